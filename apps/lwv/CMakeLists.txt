@@ -1,0 +1,10 @@
+# The headless `lwv` command (../shared/CLI.md is its contract).
+add_executable(lwv
+  main.cpp
+  commands/volume_options.cpp
+  commands/plugins_command.cpp
+  commands/info_command.cpp
+)
+target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lwv PRIVATE lwv_kernel CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)
+install(TARGETS lwv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

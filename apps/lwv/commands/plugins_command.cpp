@@ -1,0 +1,53 @@
+// lwv plugins [--json]: every plugin file found, loaded or not.
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/command.hpp"
+#include "plugins/plugin_host.hpp"
+
+namespace lwv::cli {
+
+namespace {
+
+nlohmann::json toJson(const kernel::PluginRecord& r) {
+  auto orNull = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
+  return {{"file", r.file.string()},
+          {"kind", r.kind ? nlohmann::json(lwv::toString(*r.kind)) : nlohmann::json(nullptr)},
+          {"name", orNull(r.name)},
+          {"version", orNull(r.version)},
+          {"abi", orNull(r.abi)},
+          {"description", orNull(r.description)},
+          {"status", r.ok ? "ok" : "error"},
+          {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)}};
+}
+
+}  // namespace
+
+Command addPluginsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("plugins", "List every plugin file found, loaded or not");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "One JSON document on stdout");
+  return {cmd, [json] {
+    kernel::PluginHost host;
+    host.loadFrom(kernel::defaultPluginFolders());
+    if (*json) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& r : host.records()) list.push_back(toJson(r));
+      std::cout << nlohmann::json{{"plugins", list}}.dump() << "\n";
+      return 0;
+    }
+    for (const auto& r : host.records()) {
+      std::cout << std::left << std::setw(9) << (r.kind ? lwv::toString(*r.kind) : "?") << std::setw(14)
+                << (r.name.empty() ? "?" : r.name) << std::setw(8) << (r.version.empty() ? "-" : r.version)
+                << (r.ok ? "ok    " : "error ") << r.file.string();
+      if (!r.ok) std::cout << "\n         " << r.error;
+      std::cout << "\n";
+    }
+    if (host.records().empty()) std::cout << "no plugins found\n";
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli

@@ -1,0 +1,27 @@
+// The volume flags every command that reads a volume shares (CLI.md "Volume flags").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "io/volume_reader.hpp"
+
+namespace lwv::cli {
+
+struct VolumeOptions {
+  std::string path;
+  std::vector<std::uint32_t> dims;
+  std::string type;
+  std::vector<double> spacing;
+  bool bigEndian = false;
+  std::string nonFinite = "replace";
+
+  /// Adds VOLUME and the volume flags to a subcommand.
+  void addTo(CLI::App& command);
+  /// Reads the volume; throws InputError.
+  kernel::Volume read() const;
+};
+
+}  // namespace lwv::cli

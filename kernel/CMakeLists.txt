@@ -1,0 +1,21 @@
+# The kernel: plugin host, volume and bundle I/O, and (with later issues) topology, the editing
+# model and feature inference. A static library linked into the apps and the tests; plugins never
+# link it.
+add_library(lwv_kernel STATIC
+  common/log.cpp
+  volume/volume.cpp
+  io/raw_name.cpp
+  io/byte_order.cpp
+  io/gzip.cpp
+  io/nrrd_header.cpp
+  io/volume_reader.cpp
+)
+target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
+
+if(NOT LWV_FUZZ)
+  target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp)
+  target_link_libraries(lwv_kernel PUBLIC ${CMAKE_DL_LIBS})
+  target_compile_definitions(lwv_kernel PRIVATE
+    LWV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${LWV_PLUGIN_INSTALL_DIR}")
+endif()

@@ -1,0 +1,16 @@
+// Bad input from a user (a file, a bundle, a session, a stroke, a plugin): one message that names
+// the thing and the reason. The CLI prints it on one line and exits 1.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace lwv::kernel {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(const std::string& what, const std::string& reason)
+      : std::runtime_error(what + ": " + reason) {}
+};
+
+}  // namespace lwv::kernel

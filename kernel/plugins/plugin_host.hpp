@@ -1,0 +1,80 @@
+// The plugin host: finds plugin libraries, loads them with Boost.DLL, checks their ABI before
+// anything else, and registers them by kind and name.
+//
+// A library that cannot be used — not a library, no `lwv_plugin` entry, another ABI, a factory
+// that throws — is logged once (file and reason) and recorded with status Error; the host goes
+// on. Objects created through the host keep their library loaded for as long as they live.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <lwv/plugin.hpp>
+
+namespace lwv::kernel {
+
+/// What the host knows of one plugin file, loaded or not.
+struct PluginRecord {
+  std::filesystem::path file;
+  bool ok = false;
+  std::string error;  ///< the reason when !ok
+  // Known once the descriptor could be read (empty otherwise):
+  std::optional<lwv::PluginKind> kind;
+  std::string name;
+  std::string version;
+  std::string description;
+  std::string abi;    ///< "MAJOR.MINOR" of the plugin
+};
+
+class PluginHost {
+ public:
+  PluginHost();
+  ~PluginHost();
+  PluginHost(const PluginHost&) = delete;
+  PluginHost& operator=(const PluginHost&) = delete;
+
+  /// Loads every plugin file (*.so) in each folder, in name order; missing folders are skipped.
+  void loadFrom(const std::vector<std::filesystem::path>& folders);
+
+  /// Loads one file; returns its record (also kept in records()).
+  const PluginRecord& loadFile(const std::filesystem::path& file);
+
+  /// Every file seen, in load order.
+  const std::vector<PluginRecord>& records() const { return records_; }
+
+  /// Names of the usable plugins of a kind, in load order.
+  std::vector<std::string> names(lwv::PluginKind kind) const;
+
+  /// The record of a usable plugin, or nullptr.
+  const PluginRecord* find(lwv::PluginKind kind, const std::string& name) const;
+
+  /// A new object of the named plugin; throws InputError if there is none or its factory fails.
+  /// The returned pointer keeps the plugin's library loaded.
+  template <lwv::PluginKind K>
+  std::shared_ptr<typename lwv::InterfaceOf<K>::type> create(const std::string& name) const {
+    auto [object, library] = createRaw(K, name);
+    auto* typed = static_cast<typename lwv::InterfaceOf<K>::type*>(object);
+    return std::shared_ptr<typename lwv::InterfaceOf<K>::type>(typed, [library](auto* p) { delete p; });
+  }
+
+ private:
+  struct Loaded;
+  std::pair<void*, std::shared_ptr<void>> createRaw(lwv::PluginKind kind, const std::string& name) const;
+  void destroyProbe(lwv::PluginKind kind, void* object) const;
+
+  std::vector<PluginRecord> records_;
+  std::vector<std::unique_ptr<Loaded>> loaded_;  // parallel to the usable records
+};
+
+/// The folders searched by default: the executable's ../lib/lwv/plugins (the build tree and the
+/// install prefix share that layout), the compiled-in install folder, then each entry of
+/// LWV_PLUGIN_PATH (':'-separated). Duplicates removed.
+std::vector<std::filesystem::path> defaultPluginFolders();
+
+/// The platform's suffix of plugin files: ".so" on Linux.
+const char* pluginSuffix();
+
+}  // namespace lwv::kernel

@@ -1,0 +1,51 @@
+// The kernel's owning scalar volume. Plugins only ever see its VolumeView.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <lwv/volume.hpp>
+
+namespace lwv::kernel {
+
+/// What to do with NaN and ±Inf voxels of float data. Replace: +Inf → the largest finite value,
+/// −Inf and NaN → the smallest finite value (so they join the background), counted in
+/// Volume::nonFinite. Reject: refuse the volume.
+enum class NonFinitePolicy { Replace, Reject };
+
+/// The largest grid the kernel accepts: 2^40 voxels (and 2^31 − 1 per axis).
+inline constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 40;
+
+struct Volume {
+  lwv::Dims dims{0, 0, 0};
+  std::array<double, 3> spacing{1.0, 1.0, 1.0};
+  lwv::ScalarType type = lwv::ScalarType::UInt8;
+  std::vector<std::byte> bytes;  ///< host byte order, x fastest
+  double minValue = 0.0;         ///< finite range
+  double maxValue = 0.0;
+  std::uint64_t nonFinite = 0;   ///< NaN/Inf voxels found in the file (then replaced)
+
+  std::size_t size() const { return lwv::voxelCount(dims); }
+  lwv::VolumeView view() const;
+};
+
+/// Checks a grid and returns its voxel count; throws InputError naming `what` if an axis is 0,
+/// an axis or the total exceeds the limits above.
+std::uint64_t checkedVoxelCount(const lwv::Dims& dims, const std::string& what);
+
+/// Checks spacing (finite, > 0); throws InputError naming `what`.
+void checkSpacing(const std::array<double, 3>& spacing, const std::string& what);
+
+/// Computes the finite value range and applies the non-finite policy. `what` names the source
+/// in errors.
+void finalizeVolume(Volume& volume, NonFinitePolicy policy, const std::string& what);
+
+/// Builds a volume from values (tests, synthetic data): converts to `type` with rounding and
+/// clamping and finalizes it.
+Volume makeVolume(const lwv::Dims& dims, lwv::ScalarType type, const std::vector<double>& values,
+                  std::array<double, 3> spacing = {1.0, 1.0, 1.0});
+
+}  // namespace lwv::kernel

@@ -1,0 +1,115 @@
+// lwv SDK — the one camera every renderer uses, and the primary rays it defines.
+//
+// World space: voxel (i, j, k) sits at (i·sx, j·sy, k·sz); the volume's box spans from the first
+// to the last voxel centre. The camera orbits a target:
+//  * azimuth 0, elevation 0 looks along −z at the x–y plane with +y up;
+//  * azimuth (degrees) turns the eye about +y (positive: the eye moves toward +x);
+//  * elevation (degrees) turns it about the camera's right axis (positive: the eye moves up).
+// Images: origin at the top-left pixel, pixel centres at +0.5.
+// All functions here are pure and header-only so that every renderer, and the kernel's feature
+// inference, computes bit-identical rays from the same numbers.
+#pragma once
+
+#include <array>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <lwv/volume.hpp>
+
+namespace lwv {
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline Vec3 normalized(const Vec3& a) {
+  const double n = std::sqrt(dot(a, a));
+  return n > 0.0 ? (1.0 / n) * a : Vec3{0.0, 0.0, 0.0};
+}
+
+/// An orbit camera. Distances are world units, angles degrees.
+struct Camera {
+  Vec3 target{0.0, 0.0, 0.0};
+  double distance = 1.0;       ///< eye to target, > 0
+  double azimuth = 0.0;
+  double elevation = 0.0;
+  bool orthographic = false;
+  double fovY = 30.0;          ///< perspective: full vertical field of view, (0, 180)
+  double orthoHalfHeight = 1.0;  ///< orthographic: half the view's height in world units, > 0
+};
+
+/// Output image size in pixels.
+struct Viewport {
+  std::uint32_t width = 800;
+  std::uint32_t height = 600;
+};
+
+/// Eye position and orthonormal axes of a camera.
+struct CameraBasis {
+  Vec3 eye, forward, right, up;
+};
+
+inline constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+inline CameraBasis basisOf(const Camera& c) {
+  const double az = c.azimuth * kDegToRad, el = c.elevation * kDegToRad;
+  const Vec3 toEye{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
+  CameraBasis b;
+  b.eye = c.target + c.distance * toEye;
+  b.forward = -1.0 * toEye;
+  b.right = {std::cos(az), 0.0, -std::sin(az)};  // independent of elevation: never degenerate
+  b.up = cross(b.right, b.forward);
+  return b;
+}
+
+/// World-space extent of the volume's box (first to last voxel centre).
+inline Vec3 boxExtent(const Dims& dims, const std::array<double, 3>& spacing) {
+  return {(dims[0] - 1.0) * spacing[0], (dims[1] - 1.0) * spacing[1], (dims[2] - 1.0) * spacing[2]};
+}
+
+/// The camera that frames the whole box at zoom 1 (its bounding sphere fits the view's height);
+/// zoom > 1 moves closer. A degenerate box (a single voxel) is framed as a unit sphere.
+inline Camera framingCamera(const Dims& dims, const std::array<double, 3>& spacing, double azimuth,
+                            double elevation, double zoom, bool orthographic, double fovY = 30.0) {
+  const Vec3 extent = boxExtent(dims, spacing);
+  double radius = 0.5 * std::sqrt(dot(extent, extent));
+  if (!(radius > 0.0)) radius = 1.0;
+  if (!(zoom > 0.0)) zoom = 1.0;
+  Camera c;
+  c.target = 0.5 * extent;
+  c.azimuth = azimuth;
+  c.elevation = elevation;
+  c.orthographic = orthographic;
+  c.fovY = fovY;
+  c.distance = radius / std::sin(0.5 * fovY * kDegToRad) / zoom;
+  c.orthoHalfHeight = radius / zoom;
+  if (orthographic) c.distance = std::max(c.distance, 2.0 * radius);  // eye outside the box
+  return c;
+}
+
+struct Ray {
+  Vec3 origin;
+  Vec3 direction;  ///< unit length
+};
+
+/// The primary ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
+inline Ray primaryRay(const Camera& c, const Viewport& vp, double px, double py) {
+  const CameraBasis b = basisOf(c);
+  const double aspect = static_cast<double>(vp.width) / static_cast<double>(vp.height);
+  const double ndcX = 2.0 * px / vp.width - 1.0;
+  const double ndcY = 1.0 - 2.0 * py / vp.height;
+  if (c.orthographic) {
+    const double h = c.orthoHalfHeight;
+    return {b.eye + (ndcX * h * aspect) * b.right + (ndcY * h) * b.up, b.forward};
+  }
+  const double t = std::tan(0.5 * c.fovY * kDegToRad);
+  return {b.eye, normalized(b.forward + (ndcX * t * aspect) * b.right + (ndcY * t) * b.up)};
+}
+
+}  // namespace lwv

@@ -1,0 +1,89 @@
+// lwv SDK — the renderer plugin interface (plugins/renderers/*).
+//
+// A renderer turns the scene (volume, labels, branches) and the local transfer-function table
+// into images, and reports the samples along chosen rays for feature inference, with exactly
+// the sampling of its images. It owns its memory (host or device) and never sees the editing
+// model.
+//
+// Threading: the kernel calls a renderer from one thread at a time; a renderer may use threads
+// internally. Errors: calls throw lwv::PluginError (or another std::exception).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <lwv/branch.hpp>
+#include <lwv/camera.hpp>
+#include <lwv/image.hpp>
+#include <lwv/transfer_function.hpp>
+#include <lwv/volume.hpp>
+
+namespace lwv {
+
+/// How the branch label of a sample is found. Nearest: the label of the nearest voxel (fast;
+/// staircase at branch boundaries). Classified: each of the 8 corner voxels is classified with
+/// its own branch's table, then RGBA is interpolated trilinearly (Weber et al.).
+enum class LabelMode : std::uint8_t { Nearest = 0, Classified = 1 };
+
+/// Gradients for shading: by central differences at each sample, or precomputed per voxel.
+enum class GradientMode : std::uint8_t { OnTheFly = 0, Precomputed = 1 };
+
+/// The knobs that trade speed for accuracy. Defaults are the interactive setting.
+struct RenderSettings {
+  double step = 0.5;                 ///< sampling distance in voxels (of the smallest spacing), > 0
+  double imageScale = 1.0;           ///< render at this fraction of the viewport, then upscale; (0,1]
+  double earlyTermination = 0.99;    ///< stop a ray at this accumulated alpha; ≥ 1 disables
+  bool emptySpaceSkipping = true;    ///< skip bricks whose branches are transparent there
+  LabelMode labelMode = LabelMode::Nearest;
+  GradientMode gradientMode = GradientMode::OnTheFly;
+  bool shading = true;               ///< Blinn–Phong with a headlight; gradients only when on
+  bool referenceQuality = false;     ///< double precision, no skipping, no ERT (overrides above)
+  std::array<float, 4> background{0.f, 0.f, 0.f, 0.f};  ///< straight RGBA composited behind
+};
+
+/// Measurements of one render() call.
+struct RenderStats {
+  double milliseconds = 0.0;
+  std::uint64_t rays = 0;
+  std::uint64_t samples = 0;
+};
+
+/// What a renderer draws. The views stay valid and unchanged until the next setScene() call or
+/// the renderer's destruction; `branches` likewise.
+struct Scene {
+  VolumeView volume;
+  LabelView labels;
+  const BranchList* branches = nullptr;
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+
+  /// Empty when the renderer can run on this machine; otherwise the reason (e.g. "no CUDA
+  /// device"). Cheap; never throws. A renderer that is unavailable still loads.
+  virtual std::string unavailableReason() const = 0;
+
+  /// Replaces the scene. The table is reset to `table`'s contents by the next
+  /// updateTransferFunctions() call, which the kernel makes before rendering.
+  virtual void setScene(const Scene& scene) = 0;
+
+  /// Takes the rows listed in `changedRows` from `table` (all rows when the list is empty or the
+  /// table's shape changed). Lets a GPU renderer upload only what a tool edited.
+  virtual void updateTransferFunctions(const TransferFunctionTable& table,
+                                       const std::vector<BranchId>& changedRows) = 0;
+
+  /// Camera, image size and quality knobs for the following render() and trace() calls.
+  virtual void setView(const Camera& camera, const Viewport& viewport, const RenderSettings& settings) = 0;
+
+  /// Renders the current scene. Same inputs and settings give bit-identical images whatever the
+  /// number of threads.
+  virtual Image render(RenderStats* stats) = 0;
+
+  /// For each pixel, the samples along its primary ray, front to back, with the image's sampling.
+  virtual std::vector<RayTrace> trace(const std::vector<PixelPoint>& pixels) = 0;
+};
+
+}  // namespace lwv
