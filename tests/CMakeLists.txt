@@ -1,1 +1,20 @@
+# GoogleTest suites through CTest. Labels: unit, cli, e2e, data (needs ../shared/data), gpu.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Real volumes shipped beside the checkout (../shared/data); tests skip with a reason without it.
+get_filename_component(LWV_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+add_library(lwv_test_support INTERFACE)
+target_include_directories(lwv_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(lwv_test_support INTERFACE
+  LWV_SHARED_DATA_DIR="${LWV_SHARED_DATA_DIR}"
+  LWV_PROJECT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  LWV_EXE="$<TARGET_FILE:lwv>"
+  LWV_FIXTURE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures/plugins/out")
+target_link_libraries(lwv_test_support INTERFACE GTest::gtest GTest::gtest_main lwv_kernel lwv_warnings)
+
+add_subdirectory(fixtures/plugins)
+add_subdirectory(unit)
+add_subdirectory(cli)
+add_subdirectory(out_of_tree)

@@ -1,5 +1,7 @@
 #include "plugins/plugin_host.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -66,6 +68,20 @@ std::string refuseMetadata(const lwv::PluginDescriptor& d) {
   return {};
 }
 
+// dlerror()'s reason why `file` cannot be loaded (without the file name it repeats), or empty.
+// Boost.DLL's exception text wraps the same reason in much noise, so ask the loader directly.
+std::string dlopenError(const fs::path& file) {
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle) {
+    ::dlclose(handle);
+    return {};
+  }
+  std::string why = ::dlerror();
+  const std::string prefix = file.string() + ": ";
+  if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
+  return why;
+}
+
 }  // namespace
 
 PluginHost::PluginHost() = default;
@@ -101,6 +117,7 @@ const PluginRecord& PluginHost::loadFile(const fs::path& file) {
     return records_.back();
   };
 
+  if (auto why = dlopenError(canonical); !why.empty()) return fail("not a loadable library: " + why);
   auto library = std::make_shared<boost::dll::shared_library>();
   try {
     library->load(canonical, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);

@@ -1,11 +1,11 @@
-# lwv_add_plugin(<target> SOURCES <file>... [LIBRARIES <lib>...] [OUTPUT_DIRECTORY <dir>])
+# lwv_add_plugin(<target> SOURCES <file>... [LIBRARIES <lib>...] [OUTPUT_DIRECTORY <dir>] [NO_INSTALL])
 #
 # Builds one plugin library <target>.so (no "lib" prefix) against lwv::sdk only, with hidden
 # symbols except the plugin entry, and installs it into the plugin folder lwv searches
 # (lib/lwv/plugins under the install prefix). In lwv's own tree the library lands in the build
 # tree's plugin folder, where the lwv executable finds it.
 function(lwv_add_plugin target)
-  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "lwv_add_plugin(${target}): SOURCES is required")
   endif()
@@ -26,7 +26,9 @@ function(lwv_add_plugin target)
   elseif(DEFINED LWV_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LWV_PLUGIN_OUTPUT_DIR})
   endif()
-  if(DEFINED LWV_PLUGIN_INSTALL_DIR)
+  if(ARG_NO_INSTALL)
+    return()
+  elseif(DEFINED LWV_PLUGIN_INSTALL_DIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${LWV_PLUGIN_INSTALL_DIR})
   elseif(DEFINED LWV_PLUGIN_DIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${LWV_PLUGIN_DIR})

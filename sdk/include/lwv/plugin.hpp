@@ -19,6 +19,7 @@
 
 #include <boost/dll/alias.hpp>
 
+#include <lwv/error.hpp>
 #include <lwv/gesture.hpp>
 #include <lwv/renderer.hpp>
 #include <lwv/tool.hpp>

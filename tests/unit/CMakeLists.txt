@@ -1,0 +1,11 @@
+function(lwv_unit_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lwv_test_support ${ARGN})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+lwv_unit_test(raw_name_test)
+lwv_unit_test(nrrd_header_test)
+lwv_unit_test(volume_reader_test)
+lwv_unit_test(plugin_host_test)
+add_dependencies(plugin_host_test fixture_good_tool fixture_no_entry)

@@ -1,0 +1,149 @@
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "common/input_error.hpp"
+#include "plugins/plugin_host.hpp"
+
+using lwv::PluginKind;
+using lwv::kernel::PluginHost;
+
+namespace {
+
+std::filesystem::path fixture(const std::string& name) {
+  return std::filesystem::path(LWV_FIXTURE_PLUGIN_DIR) / ("fixture_" + name + ".so");
+}
+
+bool isMapped(const std::filesystem::path& library) {
+  void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_NOLOAD);
+  if (!handle) return false;
+  dlclose(handle);
+  return true;
+}
+
+class NullContext : public lwv::EditContext {
+ public:
+  const lwv::TransferFunctionTable& table() const override { return table_; }
+  const lwv::BranchList& branches() const override { return branches_; }
+  lwv::Inference infer(const lwv::Stroke&, lwv::Scope) override { return {}; }
+  void blend(const lwv::Inference&, const std::array<float, 3>&, double, double) override {}
+  void setStyle(const lwv::Inference&, const lwv::BranchStyle&) override {}
+  void select(const std::vector<lwv::BranchId>&, lwv::SelectionMode) override {}
+  std::vector<lwv::BranchId> selection() const override { return {}; }
+
+ private:
+  lwv::TransferFunctionTable table_;
+  lwv::BranchList branches_;
+};
+
+}  // namespace
+
+TEST(PluginHost, LoadsAValidPluginAndReadsItsMetadata) {
+  PluginHost host;
+  const auto& r = host.loadFile(fixture("good_tool"));
+  EXPECT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.kind);
+  EXPECT_EQ(*r.kind, PluginKind::Tool);
+  EXPECT_EQ(r.name, "fixture-good");
+  EXPECT_EQ(r.version, "1.0.0");
+  EXPECT_EQ(r.abi, std::to_string(LWV_SDK_ABI_MAJOR) + "." + std::to_string(LWV_SDK_ABI_MINOR));
+  EXPECT_EQ(host.names(PluginKind::Tool), std::vector<std::string>{"fixture-good"});
+  EXPECT_TRUE(host.names(PluginKind::Renderer).empty());
+  auto tool = host.create<PluginKind::Tool>("fixture-good");
+  EXPECT_EQ(tool->info().label, "Counting tool");
+}
+
+TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"not_a_library", "not a loadable library"},
+      {"no_entry", "no 'lwv_plugin' entry"},
+      {"wrong_abi_major", "built for SDK ABI 99.0"},
+      {"newer_abi_minor", "built for SDK ABI 1.1, this lwv accepts 1.0 to 1.0"},
+      {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
+      {"throwing_factory", "factory threw: cannot initialise the fixture"},
+      {"null_factory", "no factory"},
+      {"bad_name", "invalid plugin name"},
+  };
+  PluginHost host;
+  for (const auto& [file, reason] : cases) {
+    const auto& r = host.loadFile(fixture(file));
+    EXPECT_FALSE(r.ok) << file;
+    EXPECT_NE(r.error.find(reason), std::string::npos) << file << ": " << r.error;
+  }
+  // The host went on: a good plugin still loads after all of them.
+  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok);
+  EXPECT_EQ(host.records().size(), std::size(cases) + 1);
+}
+
+TEST(PluginHost, ASecondPluginWithTheSameKindAndNameIsRefused) {
+  PluginHost host;
+  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok);
+  const auto& twin = host.loadFile(fixture("duplicate_name"));
+  EXPECT_FALSE(twin.ok);
+  EXPECT_NE(twin.error.find("already loaded from"), std::string::npos) << twin.error;
+  EXPECT_EQ(host.create<PluginKind::Tool>("fixture-good")->info().label, "Counting tool");
+}
+
+TEST(PluginHost, LoadingAFolderRecordsEveryFileOnceAndGoesOn) {
+  PluginHost host;
+  host.loadFrom({LWV_FIXTURE_PLUGIN_DIR, "/nonexistent/folder"});
+  host.loadFrom({LWV_FIXTURE_PLUGIN_DIR});  // again: nothing new
+  int ok = 0, failed = 0;
+  for (const auto& r : host.records()) (r.ok ? ok : failed)++;
+  EXPECT_EQ(ok, 1);  // fixture-good (one of the two files that claim the name)
+  EXPECT_EQ(failed, 9);
+}
+
+TEST(PluginHost, ObjectsKeepTheirLibraryLoadedAfterTheHostIsGone) {
+  const auto file = fixture("good_tool");
+  ASSERT_FALSE(isMapped(file));
+  std::shared_ptr<lwv::Tool> tool;
+  {
+    PluginHost host;
+    host.loadFile(file);
+    tool = host.create<PluginKind::Tool>("fixture-good");
+  }
+  ASSERT_TRUE(isMapped(file));
+  NullContext context;
+  tool->begin(context, {}, lwv::Scope::Local);
+  tool->addPoint(context, {1, 2, 0, 1});
+  tool->end(context);
+  EXPECT_EQ(tool->info().description, "Counts stroke points (test fixture)");
+  tool.reset();
+  EXPECT_FALSE(isMapped(file));
+}
+
+TEST(PluginHost, RefusedPluginsAreUnloaded) {
+  PluginHost host;
+  host.loadFile(fixture("wrong_abi_major"));
+  host.loadFile(fixture("throwing_factory"));
+  EXPECT_FALSE(isMapped(fixture("wrong_abi_major")));
+  EXPECT_FALSE(isMapped(fixture("throwing_factory")));
+}
+
+TEST(PluginHost, CreatingAnUnknownPluginNamesTheAlternatives) {
+  PluginHost host;
+  host.loadFile(fixture("good_tool"));
+  try {
+    host.create<PluginKind::Tool>("nope");
+    FAIL() << "expected an error";
+  } catch (const lwv::kernel::InputError& e) {
+    EXPECT_STREQ(e.what(), "tool plugin 'nope': not found (available: fixture-good)");
+  }
+  EXPECT_THROW(host.create<PluginKind::Renderer>("fixture-good"), lwv::kernel::InputError);
+}
+
+TEST(PluginHost, DefaultFoldersIncludeThePluginPathEntries) {
+  setenv("LWV_PLUGIN_PATH", "/tmp/lwv-a::/tmp/lwv-b:/tmp/lwv-a", 1);
+  const auto folders = lwv::kernel::defaultPluginFolders();
+  unsetenv("LWV_PLUGIN_PATH");
+  int a = 0, b = 0;
+  for (const auto& f : folders) {
+    a += f == "/tmp/lwv-a";
+    b += f == "/tmp/lwv-b";
+  }
+  EXPECT_EQ(a, 1);
+  EXPECT_EQ(b, 1);
+  EXPECT_EQ(folders.front().filename(), "plugins");  // the executable's ../lib/lwv/plugins first
+}
