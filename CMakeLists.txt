@@ -37,9 +37,13 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(sdk)
-add_subdirectory(kernel)
 
 if(LWV_FUZZ)
+  # Coverage instrumentation for everything the fuzzers reach, not just their own files.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(kernel)
+  enable_testing()
   add_subdirectory(tests/fuzz)
   return()
 endif()
@@ -47,6 +51,7 @@ endif()
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+add_subdirectory(kernel)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 
