@@ -9,6 +9,14 @@ add_library(lwv_kernel STATIC
   io/gzip.cpp
   io/nrrd_header.cpp
   io/volume_reader.cpp
+  topology/grid.cpp
+  topology/vertex_order.cpp
+  topology/merge_tree.cpp
+  topology/contour_tree.cpp
+  topology/skeleton.cpp
+  topology/branch_decomposition.cpp
+  topology/simplification.cpp
+  topology/topology.cpp
 )
 target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)

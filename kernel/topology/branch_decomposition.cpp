@@ -1,0 +1,204 @@
+#include "topology/branch_decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+#include "topology/vertex_order.hpp"
+
+namespace lwv::kernel::topology {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// The skeleton as a rooted tree: adjacency (CSR), and per node its parent arc and depth.
+struct RootedTree {
+  std::vector<std::uint32_t> first, arcs;  // arcs incident to node k: arcs[first[k] .. first[k+1])
+  std::vector<std::uint32_t> parentArc, depth;
+
+  RootedTree(const Skeleton& s, std::uint32_t rootNode) {
+    const auto nodes = static_cast<std::uint32_t>(s.nodes.size());
+    first.assign(nodes + 1, 0);
+    for (const auto& a : s.arcs) {
+      ++first[a.upper + 1];
+      ++first[a.lower + 1];
+    }
+    for (std::uint32_t k = 0; k < nodes; ++k) first[k + 1] += first[k];
+    arcs.resize(first[nodes]);
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (std::uint32_t a = 0; a < s.arcs.size(); ++a) {
+      arcs[fill[s.arcs[a].upper]++] = a;
+      arcs[fill[s.arcs[a].lower]++] = a;
+    }
+    parentArc.assign(nodes, kNone);
+    depth.assign(nodes, kNone);
+    std::vector<std::uint32_t> queue{rootNode};
+    depth[rootNode] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t k = queue[head];
+      for (std::uint32_t i = first[k]; i < first[k + 1]; ++i) {
+        const auto& arc = s.arcs[arcs[i]];
+        const std::uint32_t other = arc.upper == k ? arc.lower : arc.upper;
+        if (depth[other] != kNone) continue;
+        depth[other] = depth[k] + 1;
+        parentArc[other] = arcs[i];
+        queue.push_back(other);
+      }
+    }
+  }
+
+  static std::uint32_t across(const SkeletonArc& a, std::uint32_t node) { return a.upper == node ? a.lower : a.upper; }
+
+  // Arcs of the tree path from node a to node b, in order from a.
+  std::vector<std::uint32_t> path(const Skeleton& s, std::uint32_t a, std::uint32_t b) const {
+    std::vector<std::uint32_t> fromA, fromB;
+    while (a != b) {
+      if (depth[a] >= depth[b]) {
+        fromA.push_back(parentArc[a]);
+        a = across(s.arcs[parentArc[a]], a);
+      } else {
+        fromB.push_back(parentArc[b]);
+        b = across(s.arcs[parentArc[b]], b);
+      }
+    }
+    fromA.insert(fromA.end(), fromB.rbegin(), fromB.rend());
+    return fromA;
+  }
+};
+
+std::uint32_t nodeOf(const Skeleton& s, Vertex v) {
+  const auto it = std::lower_bound(s.nodes.begin(), s.nodes.end(), v);
+  if (it == s.nodes.end() || *it != v) throw std::logic_error("topology: a paired vertex is not a contour-tree node");
+  return static_cast<std::uint32_t>(it - s.nodes.begin());
+}
+
+struct Candidate {
+  Vertex extremum, saddle;
+  lwv::BranchKind kind;
+  double persistence;
+};
+
+}  // namespace
+
+Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const std::vector<PersistencePair>& maximumPairs,
+                        const std::vector<PersistencePair>& minimumPairs) {
+  // Global extrema: the first and last vertices of the total order.
+  Vertex globalMin = s.nodes.front(), globalMax = s.nodes.front();
+  for (Vertex v : s.nodes) {
+    if (precedes(volume, v, globalMin)) globalMin = v;
+    if (precedes(volume, globalMax, v)) globalMax = v;
+  }
+  auto persistence = [&](Vertex a, Vertex b) { return std::abs(volume.valueAt(a) - volume.valueAt(b)); };
+  std::vector<Candidate> candidates;
+  candidates.reserve(maximumPairs.size() + minimumPairs.size());
+  for (const auto& p : maximumPairs)
+    candidates.push_back({p.extremum, p.saddle, lwv::BranchKind::Max, persistence(p.extremum, p.saddle)});
+  for (const auto& p : minimumPairs)
+    candidates.push_back({p.extremum, p.saddle, lwv::BranchKind::Min, persistence(p.extremum, p.saddle)});
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.persistence != b.persistence) return a.persistence > b.persistence;
+    if (a.extremum != b.extremum) return a.extremum < b.extremum;
+    return a.saddle < b.saddle;
+  });
+
+  Decomposition d;
+  const auto arcCount = static_cast<std::uint32_t>(s.arcs.size());
+  d.segmentBranch.assign(arcCount + s.nodes.size(), kNone);
+  const RootedTree tree(s, nodeOf(s, globalMin));
+
+  // Lay down each branch's path; a path stops where it meets one laid down before.
+  auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) -> std::uint32_t {
+    std::uint32_t node = nodeOf(s, from), laid = 0;
+    for (std::uint32_t a : tree.path(s, node, nodeOf(s, to))) {
+      if (d.segmentBranch[a] != kNone) break;
+      d.segmentBranch[a] = branch;
+      node = RootedTree::across(s.arcs[a], node);
+      ++laid;
+    }
+    return laid ? node : kNone;  // where the branch ends
+  };
+  FullBranch root;
+  root.extremum = globalMax;
+  root.saddle = globalMin;
+  root.persistence = persistence(globalMax, globalMin);
+  d.branches.push_back(root);
+  layDown(globalMax, globalMin, 0);
+  for (const auto& c : candidates) {
+    const auto id = static_cast<std::uint32_t>(d.branches.size());
+    const std::uint32_t end = layDown(c.extremum, c.saddle, id);
+    if (end == kNone) {
+      ++d.overlaps;
+      continue;
+    }
+    FullBranch b;
+    b.extremum = c.extremum;
+    b.saddle = s.nodes[end];
+    b.kind = c.kind;
+    b.persistence = end == nodeOf(s, c.saddle) ? c.persistence : persistence(c.extremum, b.saddle);
+    if (b.saddle != c.saddle) ++d.overlaps;
+    d.branches.push_back(b);
+  }
+  for (std::uint32_t a = 0; a < arcCount; ++a)
+    if (d.segmentBranch[a] == kNone) throw std::logic_error("topology: a contour-tree arc belongs to no branch");
+
+  // Nodes: an extremum belongs to its branch; any other node to the branch passing through it
+  // (one that neither starts nor ends there), which is also the parent of the branches ending there.
+  std::vector<std::uint32_t> ownerOfNode(s.nodes.size(), kNone);
+  for (std::uint32_t b = 0; b < d.branches.size(); ++b) ownerOfNode[nodeOf(s, d.branches[b].extremum)] = b;
+  for (std::uint32_t k = 0; k < s.nodes.size(); ++k) {
+    if (ownerOfNode[k] != kNone) continue;
+    for (std::uint32_t i = tree.first[k]; i < tree.first[k + 1]; ++i) {
+      const std::uint32_t b = d.segmentBranch[tree.arcs[i]];
+      if (d.branches[b].saddle != s.nodes[k] || b == 0) {
+        ownerOfNode[k] = b;
+        break;
+      }
+    }
+    if (ownerOfNode[k] == kNone) ownerOfNode[k] = d.segmentBranch[tree.arcs[tree.first[k]]];
+  }
+  if (s.nodes.size() == 1) ownerOfNode[0] = 0;
+  for (std::uint32_t k = 0; k < s.nodes.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
+  for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[nodeOf(s, d.branches[b].saddle)];
+  return d;
+}
+
+void computeRegions(Decomposition& d, const std::vector<std::uint32_t>& voxelSegment, const lwv::VolumeView& volume) {
+  const std::size_t branches = d.branches.size(), n = voxelSegment.size();
+  struct Region {
+    std::uint64_t voxels = 0;
+    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  };
+  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  std::vector<std::vector<Region>> partial(threads, std::vector<Region>(branches));
+  auto work = [&](unsigned t) {
+    auto& regions = partial[t];
+    for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
+      Region& r = regions[d.segmentBranch[voxelSegment[i]]];
+      const double v = volume.valueAt(i);
+      ++r.voxels;
+      r.lo = std::min(r.lo, v);
+      r.hi = std::max(r.hi, v);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  for (std::size_t b = 0; b < branches; ++b) {
+    Region total;
+    for (const auto& p : partial) {
+      total.voxels += p[b].voxels;
+      total.lo = std::min(total.lo, p[b].lo);
+      total.hi = std::max(total.hi, p[b].hi);
+    }
+    auto& fb = d.branches[b];
+    fb.voxels = total.voxels;
+    fb.minValue = total.voxels ? total.lo : volume.valueAt(fb.extremum);
+    fb.maxValue = total.voxels ? total.hi : volume.valueAt(fb.extremum);
+  }
+}
+
+}  // namespace lwv::kernel::topology

@@ -1,0 +1,50 @@
+// The branch decomposition of the contour tree by persistence (Pascucci, Cole-McLaughlin &
+// Scorzelli 2004), from the elder-rule pairs of the join and split sweeps: each maximum–saddle
+// and minimum–saddle pair is the monotone contour-tree path between them, and the root branch
+// joins the global minimum to the global maximum. Every arc and node of the skeleton belongs to
+// exactly one branch.
+//
+// On a simply connected 3-D grid the pair paths are disjoint and cover the tree. On degenerate
+// domains (a 1-voxel-thin line), where they can overlap, paths are laid down in order of
+// decreasing persistence and a path stops where it meets an earlier one; a pair left with no
+// arc is dropped. `overlaps` counts such pairs.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <lwv/branch.hpp>
+#include <lwv/volume.hpp>
+
+#include "topology/merge_tree.hpp"
+#include "topology/skeleton.hpp"
+
+namespace lwv::kernel::topology {
+
+struct FullBranch {
+  Vertex extremum = 0;          ///< root: the global maximum
+  Vertex saddle = 0;            ///< root: the global minimum; else where the branch hangs on its parent
+  lwv::BranchKind kind = lwv::BranchKind::Root;
+  std::uint32_t parent = 0;     ///< index into the decomposition; the root (0) is its own parent
+  double persistence = 0.0;     ///< |value(extremum) − value(saddle)|, volume units
+  // The branch's own region (its arcs and nodes), filled by computeRegions():
+  std::uint64_t voxels = 0;
+  double minValue = 0.0;
+  double maxValue = 0.0;
+};
+
+struct Decomposition {
+  std::vector<FullBranch> branches;         ///< [0] is the root; then by decreasing persistence
+  std::vector<std::uint32_t> segmentBranch;  ///< branch of each skeleton segment
+  std::uint32_t overlaps = 0;
+};
+
+Decomposition decompose(const Skeleton& skeleton, const lwv::VolumeView& volume,
+                        const std::vector<PersistencePair>& maximumPairs,
+                        const std::vector<PersistencePair>& minimumPairs);
+
+/// Fills each branch's voxel count and value range from the voxels' segments (both cores).
+void computeRegions(Decomposition& decomposition, const std::vector<std::uint32_t>& voxelSegment,
+                    const lwv::VolumeView& volume);
+
+}  // namespace lwv::kernel::topology

@@ -1,0 +1,70 @@
+// The Freudenthal triangulation of a voxel grid: each voxel (vertex) is joined to the 14
+// neighbours whose offsets have all components in {0, 1} or all in {0, −1} (the cube split
+// along its (1,1,1) diagonal). The PL function on it is what the contour tree describes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <lwv/volume.hpp>
+
+namespace lwv::kernel::topology {
+
+/// Vertex ids are linear voxel indices; grids of up to 2^32 − 1 voxels.
+using Vertex = std::uint32_t;
+inline constexpr Vertex kNoVertex = 0xFFFFFFFFu;
+
+/// Exact 32-bit division by a fixed divisor with one multiply (Lemire, Kaser & Kurz 2019).
+class FastDivider {
+ public:
+  /// d ≥ 1. (For d = 1 the magic number 2^64 does not fit: m_ = 0 marks it.)
+  explicit FastDivider(std::uint32_t d = 1) : m_(d == 1 ? 0 : UINT64_C(0xFFFFFFFFFFFFFFFF) / d + 1) {}
+  std::uint32_t divide(std::uint32_t n) const {
+    if (m_ == 0) return n;
+    // High 64 bits of the 96-bit product m·n, without a 128-bit type.
+    const std::uint64_t low = (m_ & 0xFFFFFFFFu) * n, high = (m_ >> 32) * n;
+    return static_cast<std::uint32_t>((high + (low >> 32)) >> 32);
+  }
+
+ private:
+  std::uint64_t m_;
+};
+
+class Grid {
+ public:
+  explicit Grid(const lwv::Dims& dims);
+
+  std::uint32_t size() const { return size_; }
+  const lwv::Dims& dims() const { return dims_; }
+
+  /// Calls f(neighbour) for each of the ≤ 14 Freudenthal neighbours of v inside the grid.
+  template <typename F>
+  void forEachNeighbor(Vertex v, F&& f) const {
+    const std::uint32_t q = divX_.divide(v);
+    const std::uint32_t x = v - q * dims_[0];
+    const std::uint32_t z = divY_.divide(q);
+    const std::uint32_t y = q - z * dims_[1];
+    if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
+      for (int k = 0; k < 14; ++k) f(static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
+      return;
+    }
+    for (int k = 0; k < 14; ++k) {
+      const std::int64_t nx = std::int64_t{x} + delta_[k][0], ny = std::int64_t{y} + delta_[k][1],
+                         nz = std::int64_t{z} + delta_[k][2];
+      if (nx < 0 || ny < 0 || nz < 0 || nx >= dims_[0] || ny >= dims_[1] || nz >= dims_[2]) continue;
+      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
+    }
+  }
+
+  /// The 14 neighbour offsets (dx, dy, dz).
+  static const std::array<std::array<int, 3>, 14>& neighborDeltas();
+
+ private:
+  lwv::Dims dims_;
+  std::uint32_t size_;
+  FastDivider divX_, divY_;
+  std::array<std::array<int, 3>, 14> delta_;
+  std::array<std::int64_t, 14> offsets_;
+};
+
+}  // namespace lwv::kernel::topology

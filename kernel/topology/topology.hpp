@@ -1,0 +1,33 @@
+// Topology preprocessing, end to end: sort → join and split trees (in parallel) → contour tree
+// → skeleton → branch decomposition → regions. What it returns is everything a bundle keeps so
+// that the number of branches can later change by relabelling alone.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "topology/branch_decomposition.hpp"
+#include "volume/volume.hpp"
+
+namespace lwv::kernel::topology {
+
+/// Called at the start of each stage with its name and the fraction of the work done before it.
+using Progress = std::function<void(const std::string& stage, double fraction)>;
+
+/// Seconds per stage, in order.
+using StageTimings = std::vector<std::pair<std::string, double>>;
+
+struct Topology {
+  std::vector<std::uint32_t> voxelSegment;  ///< per voxel: its skeleton segment
+  Decomposition decomposition;              ///< the full branch decomposition
+  std::uint64_t criticalNodes = 0;
+  std::uint64_t arcs = 0;
+  StageTimings timings;
+};
+
+/// Throws InputError for grids of 2^32 − 1 voxels or more.
+Topology computeTopology(const Volume& volume, const Progress& progress = {});
+
+}  // namespace lwv::kernel::topology

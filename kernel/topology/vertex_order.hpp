@@ -1,0 +1,28 @@
+// The total order on vertices that makes the PL function injective (simulation of simplicity):
+// u < v iff value(u) < value(v), or the values are equal and u's index is smaller. −0.0 and +0.0
+// are the same value. Plateaus thereby become ramps in index order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <lwv/volume.hpp>
+
+#include "topology/grid.hpp"
+
+namespace lwv::kernel::topology {
+
+/// An order-preserving unsigned key of voxel i's value: key(a) < key(b) iff value a < value b.
+std::uint32_t sortableKey(const lwv::VolumeView& volume, std::size_t i);
+
+/// True if vertex a comes before vertex b in the total (value, index) order.
+inline bool precedes(const lwv::VolumeView& volume, Vertex a, Vertex b) {
+  const std::uint32_t ka = sortableKey(volume, a), kb = sortableKey(volume, b);
+  return ka < kb || (ka == kb && a < b);
+}
+
+/// All vertices in ascending order. Counting sort for 8- and 16-bit data, a stable LSD radix
+/// sort of the keys for float data: O(n) and stable, so ties stay in index order.
+std::vector<Vertex> sortVertices(const lwv::VolumeView& volume);
+
+}  // namespace lwv::kernel::topology

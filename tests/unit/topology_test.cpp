@@ -1,0 +1,354 @@
+// Topology preprocessing checked against brute force and an independent persistence computation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "topology/contour_tree.hpp"
+#include "topology/merge_tree.hpp"
+#include "topology/simplification.hpp"
+#include "topology/topology.hpp"
+#include "topology/vertex_order.hpp"
+#include "volume/volume.hpp"
+
+using namespace lwv::kernel::topology;
+using lwv::kernel::makeVolume;
+using lwv::kernel::Volume;
+
+namespace {
+
+// ---- independent reference helpers (plain code, no shared machinery beyond Grid) -------------
+
+struct PlainUnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit PlainUnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
+};
+
+std::vector<std::uint32_t> referenceOrder(const Volume& v) {
+  std::vector<std::uint32_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0u);
+  const auto view = v.view();
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+    double x = view.valueAt(a), y = view.valueAt(b);
+    return x < y || (x == y && a < b);
+  });
+  return order;
+}
+
+std::vector<std::uint32_t> rankOf(const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> rank(order.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
+  return rank;
+}
+
+// Canonical partition of `members` by a union–find: each member → smallest member of its set.
+std::map<std::uint32_t, std::uint32_t> partition(PlainUnionFind& uf, const std::vector<std::uint32_t>& members) {
+  std::map<std::uint32_t, std::uint32_t> smallest, out;
+  for (auto m : members) {
+    auto r = uf.find(m);
+    auto it = smallest.find(r);
+    if (it == smallest.end() || m < it->second) smallest[r] = m;
+  }
+  for (auto m : members) out[m] = smallest[uf.find(m)];
+  return out;
+}
+
+ContourTree contourTreeOf(const Volume& v) {
+  const Grid grid(v.dims);
+  const auto order = sortVertices(v.view());
+  return mergeTrees(computeMergeTree(grid, v.view(), order, Sweep::Down),
+                    computeMergeTree(grid, v.view(), order, Sweep::Up));
+}
+
+// For every level of the total order, the components of the superlevel (and sublevel) set in
+// the grid must be exactly the components of the contour tree restricted to that set.
+void expectContourTreeMatchesBruteForce(const Volume& v) {
+  const ContourTree ct = contourTreeOf(v);
+  const Grid grid(v.dims);
+  const auto order = referenceOrder(v);
+  const auto rank = rankOf(order);
+  const std::uint32_t n = grid.size();
+  std::uint32_t edges = 0;
+  for (std::uint32_t x = 0; x < n; ++x) {
+    if (ct.next[x] == kNoVertex) continue;
+    ++edges;
+    EXPECT_EQ(ct.goesDown(x), rank[ct.next[x]] < rank[x]) << "edge direction at " << x;
+  }
+  ASSERT_EQ(edges, n - 1) << "a tree on n vertices has n − 1 edges";
+  for (int super = 0; super < 2; ++super) {
+    for (std::uint32_t level = 0; level < n; ++level) {
+      auto inSet = [&](std::uint32_t x) { return super ? rank[x] >= level : rank[x] <= level; };
+      std::vector<std::uint32_t> members;
+      for (std::uint32_t x = 0; x < n; ++x)
+        if (inSet(x)) members.push_back(x);
+      PlainUnionFind domain(n), tree(n);
+      for (auto x : members) {
+        grid.forEachNeighbor(x, [&](std::uint32_t y) {
+          if (inSet(y)) domain.unite(x, y);
+        });
+        if (ct.next[x] != kNoVertex && inSet(ct.next[x])) tree.unite(x, ct.next[x]);
+      }
+      ASSERT_EQ(partition(domain, members), partition(tree, members))
+          << (super ? "superlevel" : "sublevel") << " set at level " << level;
+    }
+  }
+}
+
+// Elder-rule pairs computed independently: union by the pair's representative extremum.
+std::set<std::pair<std::uint32_t, std::uint32_t>> referencePairs(const Volume& v, bool maxima, double minPersistence) {
+  const Grid grid(v.dims);
+  auto order = referenceOrder(v);
+  if (maxima) std::reverse(order.begin(), order.end());
+  const auto rank = rankOf(referenceOrder(v));
+  const auto view = v.view();
+  PlainUnionFind uf(v.size());
+  std::vector<std::uint32_t> oldest(v.size());
+  std::vector<bool> seen(v.size(), false);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  auto older = [&](std::uint32_t a, std::uint32_t b) { return maxima ? rank[a] > rank[b] : rank[a] < rank[b]; };
+  for (auto x : order) {
+    seen[x] = true;
+    oldest[x] = x;
+    std::set<std::uint32_t> roots;
+    grid.forEachNeighbor(x, [&](std::uint32_t y) {
+      if (seen[y] && y != x) roots.insert(uf.find(y));
+    });
+    if (roots.empty()) continue;
+    std::uint32_t elder = oldest[*roots.begin()];
+    for (auto r : roots)
+      if (older(oldest[r], elder)) elder = oldest[r];
+    for (auto r : roots) {
+      if (oldest[r] != elder && std::abs(view.valueAt(oldest[r]) - view.valueAt(x)) > minPersistence)
+        pairs.insert({oldest[r], x});
+      uf.parent[r] = x;
+    }
+    oldest[x] = elder;
+  }
+  return pairs;
+}
+
+Volume smoothRandomVolume(std::uint32_t seed, lwv::Dims dims) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0.0, 1.0), amp(0.3, 1.0);
+  struct Bump {
+    double x, y, z, a, r;
+  };
+  std::vector<Bump> bumps(6);
+  for (auto& b : bumps) b = {pos(rng) * dims[0], pos(rng) * dims[1], pos(rng) * dims[2], amp(rng), 1.5 + 2 * pos(rng)};
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) {
+        double f = 0.02 * pos(rng);
+        for (const auto& b : bumps) {
+          const double d2 = (x - b.x) * (x - b.x) + (y - b.y) * (y - b.y) + (z - b.z) * (z - b.z);
+          f += b.a * std::exp(-d2 / (2 * b.r * b.r));
+        }
+        values[lwv::voxelIndex(dims, x, y, z)] = f;
+      }
+  return makeVolume(dims, lwv::ScalarType::Float32, values);
+}
+
+Volume fromValues(lwv::Dims dims, std::vector<double> values, lwv::ScalarType type = lwv::ScalarType::Float32) {
+  return makeVolume(dims, type, values);
+}
+
+// ---- structural checks shared by many cases ---------------------------------------------------
+
+void expectValidDecomposition(const Volume& v, const Topology& t) {
+  const auto& branches = t.decomposition.branches;
+  ASSERT_FALSE(branches.empty());
+  std::uint64_t voxels = 0;
+  for (std::size_t b = 0; b < branches.size(); ++b) {
+    voxels += branches[b].voxels;
+    EXPECT_GE(branches[b].voxels, 1u) << "branch " << b << " owns at least its extremum";
+    EXPECT_LT(branches[b].parent, branches.size());
+    EXPECT_TRUE(std::isfinite(branches[b].persistence));
+  }
+  EXPECT_EQ(voxels, v.size());
+  const auto order = referenceOrder(v);
+  EXPECT_EQ(branches[0].extremum, order.back()) << "root extremum = global maximum";
+  EXPECT_EQ(branches[0].saddle, order.front()) << "root saddle = global minimum";
+  EXPECT_EQ(branches[0].parent, 0u);
+  // Parents chain to the root without cycles.
+  for (std::size_t b = 0; b < branches.size(); ++b) {
+    std::size_t k = b, steps = 0;
+    while (k != 0 && steps++ <= branches.size()) k = branches[k].parent;
+    EXPECT_EQ(k, 0u) << "branch " << b;
+  }
+}
+
+}  // namespace
+
+TEST(FastDivider, IsExactForAll32BitDividends) {
+  std::mt19937 rng(7);
+  for (std::uint32_t d : {1u, 2u, 3u, 7u, 41u, 103u, 256u, 1023u, 65537u, 2147483647u}) {
+    const FastDivider div(d);
+    for (std::uint32_t n : {0u, 1u, d - 1, d, d + 1, 0xFFFFFFFEu, 0xFFFFFFFFu}) EXPECT_EQ(div.divide(n), n / d);
+    for (int i = 0; i < 100000; ++i) {
+      const std::uint32_t n = rng();
+      ASSERT_EQ(div.divide(n), n / d) << n << " / " << d;
+    }
+  }
+}
+
+TEST(Grid, FreudenthalNeighbourhoodIsSymmetricWith14InTheInterior) {
+  const Grid grid({5, 4, 3});
+  int interior = 0;
+  grid.forEachNeighbor(lwv::voxelIndex(grid.dims(), 2, 2, 1), [&](Vertex) { ++interior; });
+  EXPECT_EQ(interior, 14);
+  for (Vertex v = 0; v < grid.size(); ++v)
+    grid.forEachNeighbor(v, [&](Vertex u) {
+      ASSERT_LT(u, grid.size());
+      bool back = false;
+      grid.forEachNeighbor(u, [&](Vertex w) { back = back || w == v; });
+      EXPECT_TRUE(back) << v << " ↔ " << u;
+    });
+}
+
+TEST(VertexOrder, SortsByValueThenIndexForEveryType) {
+  const std::vector<double> values{3, -1, 3, 0, -1, 7, 0, 3};
+  for (auto type : {lwv::ScalarType::Int16, lwv::ScalarType::Float32}) {
+    const Volume v = fromValues({8, 1, 1}, values, type);
+    EXPECT_EQ(sortVertices(v.view()), (std::vector<Vertex>{1, 4, 3, 6, 0, 2, 7, 5}));
+  }
+  const Volume u = fromValues({4, 1, 1}, {300, 2, 65535, 2}, lwv::ScalarType::UInt16);
+  EXPECT_EQ(sortVertices(u.view()), (std::vector<Vertex>{1, 3, 0, 2}));
+  const float tiny = std::numeric_limits<float>::denorm_min(), big = std::numeric_limits<float>::max();
+  const Volume f = fromValues({6, 1, 1}, {-0.0, big, tiny, -big, 0.0, -tiny});
+  EXPECT_EQ(sortVertices(f.view()), (std::vector<Vertex>{3, 5, 0, 4, 2, 1}));  // −0.0 == +0.0: index order
+}
+
+TEST(ContourTree, MatchesBruteForceOnSmallVolumes) {
+  expectContourTreeMatchesBruteForce(smoothRandomVolume(1, {6, 5, 4}));
+  expectContourTreeMatchesBruteForce(smoothRandomVolume(2, {5, 5, 5}));
+  std::mt19937 rng(3);
+  std::vector<double> noise(7 * 6 * 5);
+  for (auto& x : noise) x = static_cast<double>(rng() % 1000);
+  expectContourTreeMatchesBruteForce(fromValues({7, 6, 5}, noise));
+}
+
+TEST(ContourTree, HandlesPlateausAndTies) {
+  expectContourTreeMatchesBruteForce(fromValues({4, 4, 4}, std::vector<double>(64, 5.0)));  // constant
+  std::vector<double> two(5 * 4 * 3);
+  for (std::size_t i = 0; i < two.size(); ++i) two[i] = (i * 7 % 5) < 2 ? 1.0 : 2.0;
+  expectContourTreeMatchesBruteForce(fromValues({5, 4, 3}, two, lwv::ScalarType::UInt8));
+  std::vector<double> ties(6 * 6 * 6);
+  for (std::size_t i = 0; i < ties.size(); ++i) ties[i] = static_cast<double>((i / 17) % 3);  // long runs
+  expectContourTreeMatchesBruteForce(fromValues({6, 6, 6}, ties, lwv::ScalarType::UInt8));
+}
+
+TEST(ContourTree, HandlesDegenerateGrids) {
+  expectContourTreeMatchesBruteForce(fromValues({1, 1, 1}, {4}));
+  expectContourTreeMatchesBruteForce(fromValues({1, 1, 9}, {0, 5, 2, 8, 1, 1, 9, 3, 4}));
+  expectContourTreeMatchesBruteForce(fromValues({2, 2, 2}, {3, 1, 4, 1, 5, 9, 2, 6}));
+  expectContourTreeMatchesBruteForce(fromValues({1, 7, 6}, std::vector<double>(42, 0.0)));
+  expectContourTreeMatchesBruteForce(smoothRandomVolume(9, {1, 8, 7}));
+}
+
+TEST(ContourTree, HandlesFloatExtremes) {
+  const double fmax = std::numeric_limits<float>::max(), den = std::numeric_limits<float>::denorm_min();
+  const double ulp = std::nextafter(1.0f, 2.0f);
+  expectContourTreeMatchesBruteForce(
+      fromValues({3, 3, 2}, {fmax, -fmax, den, -den, 0.0, -0.0, 1.0, ulp, fmax, -fmax, 1.0, ulp, den, 0.0, -0.0, 1.0,
+                             fmax, ulp}));
+}
+
+TEST(BranchDecomposition, BranchesArePersistencePairsOfAnIndependentComputation) {
+  for (std::uint32_t seed = 10; seed < 16; ++seed) {
+    const Volume v = smoothRandomVolume(seed, {11, 9, 8});
+    const Topology t = computeTopology(v);
+    expectValidDecomposition(v, t);
+    EXPECT_EQ(t.decomposition.overlaps, 0u);
+    const double eps = 1e-9;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> maxPairs, minPairs;
+    for (std::size_t b = 1; b < t.decomposition.branches.size(); ++b) {
+      const auto& br = t.decomposition.branches[b];
+      if (br.persistence <= eps) continue;
+      (br.kind == lwv::BranchKind::Max ? maxPairs : minPairs).insert({br.extremum, br.saddle});
+    }
+    EXPECT_EQ(maxPairs, referencePairs(v, true, eps)) << "seed " << seed;
+    EXPECT_EQ(minPairs, referencePairs(v, false, eps)) << "seed " << seed;
+  }
+}
+
+TEST(BranchDecomposition, DegenerateVolumesGiveValidDecompositions) {
+  for (const auto& v : {fromValues({1, 1, 1}, {4}), fromValues({1, 1, 9}, {0, 5, 2, 8, 1, 1, 9, 3, 4}),
+                        fromValues({2, 2, 2}, {3, 1, 4, 1, 5, 9, 2, 6}), fromValues({4, 4, 4}, std::vector<double>(64, 5.0)),
+                        smoothRandomVolume(4, {1, 9, 9})}) {
+    const Topology t = computeTopology(v);
+    expectValidDecomposition(v, t);
+  }
+  const Topology constant = computeTopology(fromValues({4, 4, 4}, std::vector<double>(64, 5.0)));
+  EXPECT_EQ(constant.decomposition.branches.size(), 1u) << "a plateau is a ramp in index order: one branch";
+  EXPECT_EQ(constant.decomposition.branches[0].persistence, 0.0);
+}
+
+TEST(Simplification, KeepsTheMostImportantBranchesAndFoldsTheRest) {
+  const Volume v = smoothRandomVolume(21, {12, 11, 10});
+  const Topology t = computeTopology(v);
+  const auto full = t.decomposition.branches.size();
+  ASSERT_GT(full, 8u);
+  for (std::uint32_t n : {1u, 2u, 5u, 0u}) {
+    const Simplification s = simplify(t.decomposition, {n, 0.0, Measure::Persistence}, v.view());
+    const std::size_t expected = n == 0 ? full : std::min<std::size_t>(n, full);
+    ASSERT_EQ(s.branches.size(), expected);
+    const auto labels = labelVoxels(s, t.decomposition, t.voxelSegment);
+    std::vector<std::uint64_t> count(s.branches.size(), 0);
+    for (auto l : labels) {
+      ASSERT_LT(l, s.branches.size());
+      ++count[l];
+    }
+    std::uint64_t total = 0;
+    for (const auto& b : s.branches) {
+      EXPECT_EQ(count[b.id], b.voxels) << "branch " << b.id;
+      EXPECT_LT(b.parent, s.branches.size());
+      EXPECT_LE(b.minValue, b.maxValue);
+      total += b.voxels;
+    }
+    EXPECT_EQ(total, v.size());
+    EXPECT_EQ(s.branches[0].kind, lwv::BranchKind::Root);
+  }
+  // A persistence threshold keeps exactly the subtrees holding a branch at least that persistent.
+  const double range = v.maxValue - v.minValue;
+  const Simplification s = simplify(t.decomposition, {0, 0.2, Measure::Persistence}, v.view());
+  std::size_t strong = 0;
+  for (std::size_t b = 1; b < full; ++b) strong += t.decomposition.branches[b].persistence >= 0.2 * range;
+  EXPECT_GE(s.branches.size(), strong + 1);
+  for (std::size_t id = 1; id < s.branches.size(); ++id) EXPECT_GT(s.branches[id].persistence, 0.0);
+  const Simplification byVolume = simplify(t.decomposition, {3, 0.0, Measure::Volume}, v.view());
+  EXPECT_EQ(byVolume.branches.size(), 3u);
+}
+
+TEST(Simplification, ThreeSeparateBlobsOfEqualDensityGetThreeBranches) {
+  const lwv::Dims dims{30, 12, 12};
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) {
+        double f = 0;
+        for (double cx : {5.0, 15.0, 25.0}) {
+          const double d2 = (x - cx) * (x - cx) + (y - 6.0) * (y - 6.0) + (z - 6.0) * (z - 6.0);
+          f = std::max(f, 200.0 * std::exp(-d2 / 8.0));
+        }
+        values[lwv::voxelIndex(dims, x, y, z)] = f;
+      }
+  const Volume v = makeVolume(dims, lwv::ScalarType::UInt8, values);
+  const Topology t = computeTopology(v);
+  const Simplification s = simplify(t.decomposition, {3, 0.0, Measure::Persistence}, v.view());
+  const auto labels = labelVoxels(s, t.decomposition, t.voxelSegment);
+  ASSERT_EQ(s.branches.size(), 3u);
+  std::set<lwv::BranchId> centres;
+  for (std::uint32_t cx : {5u, 15u, 25u}) centres.insert(labels[lwv::voxelIndex(dims, cx, 6, 6)]);
+  EXPECT_EQ(centres.size(), 3u) << "each blob's centre carries its own branch";
+}
