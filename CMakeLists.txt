@@ -48,9 +48,9 @@ if(LWV_FUZZ)
   return()
 endif()
 
+
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-
 add_subdirectory(kernel)
 add_subdirectory(plugins)
 add_subdirectory(apps)

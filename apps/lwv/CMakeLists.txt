@@ -4,6 +4,9 @@ add_executable(lwv
   commands/volume_options.cpp
   commands/plugins_command.cpp
   commands/info_command.cpp
+  commands/preprocess_command.cpp
+  commands/topology_command.cpp
+  commands/bench_command.cpp
 )
 target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv PRIVATE lwv_kernel CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)

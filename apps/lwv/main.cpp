@@ -17,7 +17,10 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Log debug messages on stderr");
 
-  const std::vector<lwv::cli::Command> commands{lwv::cli::addPluginsCommand(app), lwv::cli::addInfoCommand(app)};
+  const std::vector<lwv::cli::Command> commands{
+      lwv::cli::addPluginsCommand(app),  lwv::cli::addInfoCommand(app),   lwv::cli::addPreprocessCommand(app),
+      lwv::cli::addTopologyCommand(app), lwv::cli::addLabelsCommand(app), lwv::cli::addRelabelCommand(app),
+      lwv::cli::addBenchCommand(app)};
 
   try {
     app.parse(argc, argv);

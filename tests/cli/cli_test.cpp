@@ -109,3 +109,58 @@ TEST(CliPlugins, ListsEveryFixtureWithStatusAndReason) {
   // Each broken plugin is reported once on stderr, by file.
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), static_cast<long>(byFile.size() - ok)) << r.err;
 }
+
+TEST(CliTopology, PreprocessTopologyLabelsAndRelabelOnTheSample) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string();
+  const auto pre = runLwv("preprocess '" + kSample + "' --branches 24 -o '" + bundle + "' --json --progress");
+  ASSERT_EQ(pre.exitCode, 0) << pre.err;
+  const auto timings = nlohmann::json::parse(pre.out)["timings"];
+  for (const char* stage : {"read", "sort", "merge_trees", "contour_tree", "branches", "labels", "write", "total"})
+    EXPECT_TRUE(timings.contains(stage) && timings[stage].get<double>() >= 0.0) << stage;
+  EXPECT_FALSE(pre.err.empty()) << "progress goes to stderr";
+
+  const auto topo = runLwv("topology '" + bundle + "' --json");
+  ASSERT_EQ(topo.exitCode, 0) << topo.err;
+  const auto branches = nlohmann::json::parse(topo.out)["branches"];
+  ASSERT_EQ(branches.size(), 24u);
+  const auto& root = branches[0];
+  EXPECT_EQ(root["kind"], "root");
+  EXPECT_EQ(root["extremum"]["value"], 255.0);
+  EXPECT_EQ(root["saddle"]["value"], 0.0);
+  std::uint64_t voxels = 0;
+  for (const auto& b : branches) {
+    for (const char* key : {"id", "parent", "kind", "extremum", "saddle", "persistence", "voxels"})
+      EXPECT_TRUE(b.contains(key)) << key;
+    EXPECT_NEAR(b["persistence"].get<double>(),
+                std::abs(b["extremum"]["value"].get<double>() - b["saddle"]["value"].get<double>()), 1e-9);
+    voxels += b["voxels"].get<std::uint64_t>();
+  }
+  EXPECT_EQ(voxels, 103u * 94u * 161u);
+
+  const auto labels = runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'");
+  ASSERT_EQ(labels.exitCode, 0) << labels.err;
+  const std::string raw = lwv::test::readFile(dir / "labels.raw");
+  ASSERT_EQ(raw.size(), 2u * 103 * 94 * 161);
+
+  // Relabelling to 8 branches gives the labels preprocessing with 8 gives.
+  ASSERT_EQ(runLwv("relabel '" + bundle + "' --branches 8").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "relabelled.raw").string() + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 8 -o '" + (dir / "eight.lwv").string() + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + (dir / "eight.lwv").string() + "' -o '" + (dir / "eight.raw").string() + "'").exitCode, 0);
+  EXPECT_TRUE(lwv::test::readFile(dir / "relabelled.raw") == lwv::test::readFile(dir / "eight.raw"));
+}
+
+TEST(CliTopology, BadBundlesAndVolumesGetOneLineAndExitOne) {
+  TempDir dir;
+  writeFile(dir / "fake.lwv", "not a bundle at all");
+  expectBadInput("topology '" + (dir / "fake.lwv").string() + "'", "not an lwv bundle");
+  expectBadInput("labels '" + (dir / "missing.lwv").string() + "' -o '" + (dir / "l.raw").string() + "'",
+                 "no such file");
+  expectBadInput("relabel '" + (dir / "fake.lwv").string() + "' --branches 3", "not an lwv bundle");
+  expectBadInput("preprocess '" + (dir / "missing.raw").string() + "' -o '" + (dir / "x.lwv").string() + "'",
+                 "no such file");
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.lwv"));
+  EXPECT_EQ(runLwv("preprocess '" + kSample + "'").exitCode, 2) << "-o is required";
+  EXPECT_EQ(runLwv("preprocess '" + kSample + "' -o x.lwv --branches -3").exitCode, 2);
+}

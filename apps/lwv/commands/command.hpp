@@ -18,5 +18,10 @@ struct Command {
 
 Command addPluginsCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
+Command addPreprocessCommand(CLI::App& app);
+Command addTopologyCommand(CLI::App& app);
+Command addLabelsCommand(CLI::App& app);
+Command addRelabelCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 }  // namespace lwv::cli

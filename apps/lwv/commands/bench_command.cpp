@@ -1,0 +1,94 @@
+// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]
+// Median seconds per preprocessing stage over K runs, and peak memory per voxel.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "commands/command.hpp"
+#include "commands/volume_options.hpp"
+#include "topology/topology.hpp"
+
+namespace lwv::cli {
+
+namespace {
+
+std::uint64_t peakResidentBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
+}
+
+std::uint64_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size = 0, resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "Benchmarks (median of repeated runs)");
+  cmd->require_subcommand(1);
+  auto* topology = cmd->add_subcommand("topology", "Preprocessing stages of one volume");
+  struct Options {
+    VolumeOptions volume;
+    int repeat = 5;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  o->volume.addTo(*topology);
+  topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
+  topology->add_flag("--json", o->json, "One JSON document on stdout");
+  return {cmd, [o] {
+    const kernel::Volume volume = o->volume.read();
+    const std::uint64_t baseline = residentBytes();
+    std::map<std::string, std::vector<double>> stages;
+    std::vector<std::string> stageOrder;
+    std::vector<double> totals;
+    std::uint64_t critical = 0, branches = 0;
+    for (int run = 0; run < o->repeat; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto t = kernel::topology::computeTopology(volume);
+      totals.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      for (const auto& [name, seconds] : t.timings) {
+        if (!stages.count(name)) stageOrder.push_back(name);
+        stages[name].push_back(seconds);
+      }
+      critical = t.criticalNodes;
+      branches = t.decomposition.branches.size();
+    }
+    const double peakPerVoxel =
+        static_cast<double>(peakResidentBytes() - std::min(baseline, peakResidentBytes())) / static_cast<double>(volume.size());
+    nlohmann::json medians = nlohmann::json::object();
+    for (const auto& name : stageOrder) medians[name] = median(stages[name]);
+    const nlohmann::json out{{"volume", o->volume.path},
+                             {"dims", volume.dims},
+                             {"voxels", volume.size()},
+                             {"repeat", o->repeat},
+                             {"median_seconds", medians},
+                             {"median_total_seconds", median(totals)},
+                             {"peak_bytes_per_voxel", peakPerVoxel},
+                             {"critical_nodes", critical},
+                             {"full_branches", branches}};
+    if (o->json) {
+      std::cout << out.dump() << "\n";
+    } else {
+      std::cout << out.dump(2) << "\n";
+    }
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli

@@ -1,0 +1,106 @@
+// lwv topology BUNDLE [--json] · lwv labels BUNDLE -o LABELS.raw · lwv relabel BUNDLE --branches N
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bundle/bundle.hpp"
+#include "commands/command.hpp"
+#include "commands/topology_options.hpp"
+#include "common/input_error.hpp"
+
+namespace lwv::cli {
+
+namespace {
+
+nlohmann::json toJson(const lwv::BranchInfo& b) {
+  return {{"id", b.id},
+          {"parent", b.parent},
+          {"kind", lwv::toString(b.kind)},
+          {"extremum", {{"index", b.extremum.index}, {"value", b.extremum.value}}},
+          {"saddle", {{"index", b.saddle.index}, {"value", b.saddle.value}}},
+          {"persistence", b.persistence},
+          {"voxels", b.voxels},
+          {"range", {b.minValue, b.maxValue}}};
+}
+
+}  // namespace
+
+Command addTopologyCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("topology", "List the branches of a bundle");
+  auto path = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("BUNDLE", *path, "A bundle made by lwv preprocess")->required();
+  cmd->add_flag("--json", *json, "One JSON document on stdout");
+  return {cmd, [path, json] {
+    const auto bundle = kernel::readBundle(*path);
+    if (*json) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& b : bundle.branches) list.push_back(toJson(b));
+      std::cout << nlohmann::json{{"branches", list}}.dump() << "\n";
+      return 0;
+    }
+    std::cout << "  id parent kind  persistence     voxels  extremum -> saddle\n";
+    for (const auto& b : bundle.branches)
+      std::cout << std::setw(4) << b.id << std::setw(7) << b.parent << "  " << std::left << std::setw(5)
+                << lwv::toString(b.kind) << std::right << std::setw(12) << b.persistence << std::setw(11) << b.voxels
+                << "  " << b.extremum.value << " -> " << b.saddle.value << "\n";
+    return 0;
+  }};
+}
+
+Command addLabelsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("labels", "Write the labelled volume: one uint16 branch id per voxel, x fastest");
+  auto path = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("BUNDLE", *path, "A bundle made by lwv preprocess")->required();
+  cmd->add_option("-o,--out", *out, "LABELS.raw to write")->required();
+  return {cmd, [path, out] {
+    const auto bundle = kernel::readBundle(*path);
+    const std::string temp = *out + ".tmp";
+    {
+      std::ofstream f(temp, std::ios::binary | std::ios::trunc);
+      f.write(reinterpret_cast<const char*>(bundle.labels.data()),
+              static_cast<std::streamsize>(bundle.labels.size() * sizeof(lwv::BranchId)));
+      if (!f) throw kernel::InputError(*out, "cannot write");
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, *out, ec);
+    if (ec) throw kernel::InputError(*out, "cannot write: " + ec.message());
+    return 0;
+  }};
+}
+
+Command addRelabelCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("relabel", "Change the number of branches of a bundle without recomputing its tree");
+  struct Options {
+    std::string path, out;
+    SimplifyOptions simplify;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("BUNDLE", o->path, "A bundle made by lwv preprocess")->required();
+  o->simplify.addTo(*cmd);
+  cmd->add_option("-o,--out", o->out, "Write here instead of replacing BUNDLE");
+  cmd->add_flag("--json", o->json, "Timing and branch count as JSON");
+  return {cmd, [o] {
+    const auto start = std::chrono::steady_clock::now();
+    auto bundle = kernel::readBundle(o->path);
+    const auto relabelStart = std::chrono::steady_clock::now();
+    bundle.relabel(o->simplify.params());
+    const double relabelSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - relabelStart).count();
+    kernel::writeBundle(bundle, o->out.empty() ? o->path : o->out);
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (o->json)
+      std::cout << nlohmann::json{{"branches", bundle.branches.size()},
+                                  {"timings", {{"relabel", relabelSeconds}, {"total", total}}}}
+                       .dump()
+                << "\n";
+    else
+      std::cout << (o->out.empty() ? o->path : o->out) << ": " << bundle.branches.size() << " branches\n";
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli

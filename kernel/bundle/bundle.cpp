@@ -1,0 +1,316 @@
+#include "bundle/bundle.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include "common/input_error.hpp"
+
+namespace lwv::kernel {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};
+
+#pragma pack(push, 1)
+struct BranchRecord {  // one full-decomposition branch as stored
+  std::uint32_t extremum, saddle, parent;
+  std::uint8_t kind, pad[3];
+  double persistence;
+  std::uint64_t voxels;
+  double minValue, maxValue;
+};
+#pragma pack(pop)
+static_assert(sizeof(BranchRecord) == 48);
+
+std::uint32_t crcOf(const void* data, std::size_t size) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  const auto* p = static_cast<const Bytef*>(data);
+  while (size > 0) {  // crc32 takes uInt lengths
+    const auto chunk = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
+    crc = crc32(crc, p, chunk);
+    p += chunk;
+    size -= chunk;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+template <typename T>
+std::string_view bytesOf(const std::vector<T>& v) {
+  return {reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)};
+}
+
+// ---- writing -----------------------------------------------------------------------------------
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(const fs::path& target)
+      : target_(target), temp_(target.string() + ".tmp-" + std::to_string(::getpid())) {
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(target.string(), std::string("cannot write: ") + std::strerror(errno));
+  }
+  ~AtomicFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(temp_.c_str());
+  }
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::string_view bytes) {
+    while (!bytes.empty()) {
+      const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw InputError(target_.string(), std::string("write failed: ") + std::strerror(errno));
+      bytes.remove_prefix(static_cast<std::size_t>(n));
+    }
+  }
+  void commit() {
+    if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
+      fd_ = -1;
+      throw InputError(target_.string(), std::string("write failed: ") + std::strerror(errno));
+    }
+    fd_ = -1;
+    if (::rename(temp_.c_str(), target_.c_str()) != 0)
+      throw InputError(target_.string(), std::string("cannot replace: ") + std::strerror(errno));
+    committed_ = true;
+  }
+
+ private:
+  fs::path target_, temp_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+template <typename T>
+void put(std::string& out, T value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+nlohmann::json metadataOf(const Bundle& b) {
+  const auto& v = b.volume;
+  return {{"dims", v.dims},
+          {"type", lwv::toString(v.type)},
+          {"spacing", v.spacing},
+          {"range", {v.minValue, v.maxValue}},
+          {"nonfinite", v.nonFinite},
+          {"source", b.source},
+          {"params",
+           {{"branches", b.params.branches},
+            {"persistence", b.params.persistence},
+            {"measure", topology::toString(b.params.measure)}}},
+          {"segments", b.decomposition.segmentBranch.size()},
+          {"full_branches", b.decomposition.branches.size()},
+          {"critical_nodes", b.criticalNodes}};
+}
+
+std::vector<BranchRecord> recordsOf(const topology::Decomposition& d) {
+  std::vector<BranchRecord> out(d.branches.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const auto& b = d.branches[i];
+    out[i] = {b.extremum, b.saddle, b.parent, static_cast<std::uint8_t>(b.kind), {0, 0, 0},
+              b.persistence, b.voxels, b.minValue, b.maxValue};
+  }
+  return out;
+}
+
+// ---- reading -----------------------------------------------------------------------------------
+
+struct Sections {
+  std::map<std::string, std::string> payload;
+};
+
+Sections readSections(const fs::path& file, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(what, "no such file");
+  const std::uint64_t size = fs::file_size(file, ec);
+  if (ec) throw InputError(what, "cannot read: " + ec.message());
+  std::ifstream in(file, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, sizeof magic);
+  if (in.gcount() != 8 || std::memcmp(magic, kMagic, 8) != 0) throw InputError(what, "not an lwv bundle");
+  std::uint32_t version = 0, count = 0;
+  in.read(reinterpret_cast<char*>(&version), 4);
+  in.read(reinterpret_cast<char*>(&count), 4);
+  if (!in) throw InputError(what, "truncated bundle header");
+  if (version != kBundleFormatVersion)
+    throw InputError(what, "bundle format version " + std::to_string(version) + ", this lwv reads version " +
+                               std::to_string(kBundleFormatVersion) + " (preprocess the volume again)");
+  Sections s;
+  std::string crcs;
+  std::uint64_t offset = 16;
+  for (std::uint32_t k = 0;; ++k) {
+    char tag[4];
+    std::uint64_t length = 0;
+    std::uint32_t crc = 0;
+    in.read(tag, 4);
+    in.read(reinterpret_cast<char*>(&length), 8);
+    in.read(reinterpret_cast<char*>(&crc), 4);
+    if (!in) throw InputError(what, "truncated: the bundle ends after " + std::to_string(k) + " sections");
+    offset += 16;
+    const std::string name(tag, 4);
+    if (length > size - std::min(offset, size))
+      throw InputError(what, "truncated: section '" + name + "' is cut off");
+    std::string payload(length, '\0');
+    in.read(payload.data(), static_cast<std::streamsize>(length));
+    offset += length;
+    if (crcOf(payload.data(), payload.size()) != crc)
+      throw InputError(what, "corrupt: checksum mismatch in section '" + name + "'");
+    if (name == "END ") {
+      std::uint32_t all = 0;
+      if (payload.size() == 4) std::memcpy(&all, payload.data(), 4);
+      if (k != count || payload.size() != 4 || all != crcOf(crcs.data(), crcs.size()))
+        throw InputError(what, "corrupt: the section list does not match its end record");
+      return s;
+    }
+    put(crcs, crc);
+    s.payload[name] = std::move(payload);
+  }
+}
+
+const std::string& section(const Sections& s, const std::string& tag, const std::string& what) {
+  const auto it = s.payload.find(tag);
+  if (it == s.payload.end()) throw InputError(what, "corrupt: the bundle lacks section '" + tag + "'");
+  return it->second;
+}
+
+template <typename T>
+std::vector<T> arrayOf(const std::string& payload, std::size_t expected, const std::string& tag, const std::string& what) {
+  if (payload.size() != expected * sizeof(T))
+    throw InputError(what, "corrupt: section '" + tag + "' has the wrong size");
+  std::vector<T> out(expected);
+  std::memcpy(out.data(), payload.data(), payload.size());
+  return out;
+}
+
+topology::SimplifyParams paramsOf(const nlohmann::json& j) {
+  topology::SimplifyParams p;
+  p.branches = j.at("branches").get<std::uint32_t>();
+  p.persistence = j.at("persistence").get<double>();
+  p.measure = j.at("measure").get<std::string>() == "volume" ? topology::Measure::Volume : topology::Measure::Persistence;
+  return p;
+}
+
+void checkConsistent(const Bundle& b, const std::string& what) {
+  const auto segments = b.decomposition.segmentBranch.size();
+  const auto branches = b.decomposition.branches.size();
+  if (branches == 0) throw InputError(what, "corrupt: no branches");
+  for (auto s : b.voxelSegment)
+    if (s >= segments) throw InputError(what, "corrupt: a voxel's segment is out of range");
+  for (auto br : b.decomposition.segmentBranch)
+    if (br >= branches) throw InputError(what, "corrupt: a segment's branch is out of range");
+  for (const auto& br : b.decomposition.branches)
+    if (br.parent >= branches || br.extremum >= b.volume.size() || br.saddle >= b.volume.size())
+      throw InputError(what, "corrupt: a branch refers out of range");
+}
+
+}  // namespace
+
+void Bundle::relabel(const topology::SimplifyParams& p) {
+  const auto s = topology::simplify(decomposition, p, volume.view());
+  labels = topology::labelVoxels(s, decomposition, voxelSegment);
+  branches = s.branches;
+  params = p;
+}
+
+Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyParams& params,
+                  const topology::Progress& progress, topology::StageTimings* timings) {
+  Bundle b;
+  b.volume = std::move(volume);
+  b.source = std::move(source);
+  topology::Topology t = topology::computeTopology(b.volume, progress);
+  b.voxelSegment = std::move(t.voxelSegment);
+  b.decomposition = std::move(t.decomposition);
+  b.criticalNodes = t.criticalNodes;
+  if (progress) progress("labels", 0.97);
+  const auto start = std::chrono::steady_clock::now();
+  b.relabel(params);
+  t.timings.emplace_back("labels", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (timings) *timings = std::move(t.timings);
+  return b;
+}
+
+void writeBundle(const Bundle& b, const fs::path& file) {
+  AtomicFile out(file);
+  std::string header(kMagic, 8);
+  const std::uint32_t sections = 6;
+  put(header, kBundleFormatVersion);
+  put(header, sections);
+  out.write(header);
+  std::string crcs;
+  auto writeSection = [&](const char* tag, std::string_view payload) {
+    std::string head(tag, 4);
+    const std::uint32_t crc = crcOf(payload.data(), payload.size());
+    put(head, static_cast<std::uint64_t>(payload.size()));
+    put(head, crc);
+    out.write(head);
+    out.write(payload);
+    put(crcs, crc);
+  };
+  writeSection("META", metadataOf(b).dump());
+  writeSection("VOXL", bytesOf(b.volume.bytes));
+  writeSection("SEGM", bytesOf(b.voxelSegment));
+  writeSection("SEGB", bytesOf(b.decomposition.segmentBranch));
+  writeSection("BRAN", bytesOf(recordsOf(b.decomposition)));
+  writeSection("LABL", bytesOf(b.labels));
+  std::string end;
+  put(end, crcOf(crcs.data(), crcs.size()));
+  writeSection("END ", end);
+  out.commit();
+}
+
+Bundle readBundle(const fs::path& file) {
+  const std::string what = file.string();
+  const Sections s = readSections(file, what);
+  Bundle b;
+  try {
+    const auto meta = nlohmann::json::parse(section(s, "META", what));
+    b.volume.dims = meta.at("dims").get<lwv::Dims>();
+    const auto type = meta.at("type").get<std::string>();
+    const lwv::ScalarType types[] = {lwv::ScalarType::UInt8, lwv::ScalarType::UInt16, lwv::ScalarType::Int16,
+                                     lwv::ScalarType::Float32};
+    bool known = false;
+    for (auto t : types)
+      if (type == lwv::toString(t)) b.volume.type = t, known = true;
+    if (!known) throw InputError(what, "corrupt: unknown voxel type '" + type + "'");
+    b.volume.spacing = meta.at("spacing").get<std::array<double, 3>>();
+    b.source = meta.at("source").get<std::string>();
+    b.params = paramsOf(meta.at("params"));
+    b.criticalNodes = meta.at("critical_nodes").get<std::uint64_t>();
+    b.volume.nonFinite = meta.at("nonfinite").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(what, std::string("corrupt metadata: ") + e.what());
+  }
+  const std::uint64_t n = checkedVoxelCount(b.volume.dims, what);
+  b.volume.bytes = arrayOf<std::byte>(section(s, "VOXL", what), n * lwv::bytesPerVoxel(b.volume.type), "VOXL", what);
+  const std::uint64_t nonFinite = b.volume.nonFinite;  // of the original file; the stored voxels are finite
+  finalizeVolume(b.volume, NonFinitePolicy::Reject, what);
+  b.volume.nonFinite = nonFinite;
+  b.voxelSegment = arrayOf<std::uint32_t>(section(s, "SEGM", what), n, "SEGM", what);
+  const std::string& segb = section(s, "SEGB", what);
+  b.decomposition.segmentBranch = arrayOf<std::uint32_t>(segb, segb.size() / 4, "SEGB", what);
+  const std::string& bran = section(s, "BRAN", what);
+  const auto records = arrayOf<BranchRecord>(bran, bran.size() / sizeof(BranchRecord), "BRAN", what);
+  for (const auto& r : records) {
+    if (r.kind > 2) throw InputError(what, "corrupt: unknown branch kind");
+    b.decomposition.branches.push_back({r.extremum, r.saddle, static_cast<lwv::BranchKind>(r.kind), r.parent,
+                                        r.persistence, r.voxels, r.minValue, r.maxValue});
+  }
+  checkConsistent(b, what);
+  const auto simplified = topology::simplify(b.decomposition, b.params, b.volume.view());
+  b.branches = simplified.branches;
+  b.labels = arrayOf<lwv::BranchId>(section(s, "LABL", what), n, "LABL", what);
+  for (auto l : b.labels)
+    if (l >= b.branches.size()) throw InputError(what, "corrupt: a label is out of range");
+  return b;
+}
+
+}  // namespace lwv::kernel

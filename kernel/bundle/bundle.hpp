@@ -1,0 +1,51 @@
+// The preprocessed bundle (.lwv): volume, labels, the simplified branch list, and — so that the
+// number of branches can change by relabelling alone — the full branch decomposition and each
+// voxel's contour-tree segment.
+//
+// File layout (little-endian): "LWVBUNDL", u32 format version, u32 section count, then sections
+// of [4-byte tag][u64 payload size][u32 CRC-32 of the payload][payload], ending with an "END "
+// section whose payload is the CRC-32 of all earlier section CRCs. Written to a temporary file
+// in the same folder and renamed over the target, so a crash never leaves half a bundle; a
+// truncated, corrupt or foreign file is refused with the reason.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <lwv/branch.hpp>
+
+#include "topology/simplification.hpp"
+#include "topology/topology.hpp"
+#include "volume/volume.hpp"
+
+namespace lwv::kernel {
+
+inline constexpr std::uint32_t kBundleFormatVersion = 1;
+
+struct Bundle {
+  Volume volume;
+  std::string source;                        ///< file name the volume was read from
+  topology::SimplifyParams params;           ///< what the labels were made with
+  std::vector<std::uint32_t> voxelSegment;   ///< per voxel
+  topology::Decomposition decomposition;     ///< full
+  std::vector<lwv::BranchId> labels;         ///< per voxel, ids of `branches`
+  lwv::BranchList branches;                  ///< the simplified decomposition
+  std::uint64_t criticalNodes = 0;
+
+  /// Re-simplifies the full decomposition and relabels every voxel (no tree is recomputed).
+  void relabel(const topology::SimplifyParams& params);
+};
+
+/// Builds a bundle from a volume (preprocessing), labels included.
+Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyParams& params,
+                  const topology::Progress& progress = {}, topology::StageTimings* timings = nullptr);
+
+/// Atomic: the target is either the complete new bundle or untouched. Throws InputError.
+void writeBundle(const Bundle& bundle, const std::filesystem::path& file);
+
+/// Throws InputError naming the file and the reason (no such file, not a bundle, other format
+/// version, truncated, checksum mismatch in a named section, inconsistent contents).
+Bundle readBundle(const std::filesystem::path& file);
+
+}  // namespace lwv::kernel
