@@ -22,7 +22,10 @@ target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
 
 if(NOT LWV_FUZZ)
-  target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp bundle/bundle.cpp)
+  find_package(PNG REQUIRED)
+  target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp bundle/bundle.cpp render/transfer_function_spec.cpp render/renderer_session.cpp
+    image/png_writer.cpp)
+  target_link_libraries(lwv_kernel PUBLIC PNG::PNG)
   target_link_libraries(lwv_kernel PRIVATE nlohmann_json::nlohmann_json)
   target_link_libraries(lwv_kernel PUBLIC ${CMAKE_DL_LIBS})
   target_compile_definitions(lwv_kernel PRIVATE

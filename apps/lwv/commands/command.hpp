@@ -23,5 +23,6 @@ Command addTopologyCommand(CLI::App& app);
 Command addLabelsCommand(CLI::App& app);
 Command addRelabelCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace lwv::cli

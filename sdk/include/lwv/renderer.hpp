@@ -40,6 +40,7 @@ struct RenderSettings {
   GradientMode gradientMode = GradientMode::OnTheFly;
   bool shading = true;               ///< Blinn–Phong with a headlight; gradients only when on
   bool referenceQuality = false;     ///< double precision, no skipping, no ERT (overrides above)
+  unsigned threads = 0;              ///< worker threads; 0 = one per core. Never changes the image.
   std::array<float, 4> background{0.f, 0.f, 0.f, 0.f};  ///< straight RGBA composited behind
 };
 
@@ -49,6 +50,26 @@ struct RenderStats {
   std::uint64_t rays = 0;
   std::uint64_t samples = 0;
 };
+
+/// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).
+struct ShadingModel {
+  static constexpr double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 32.0;
+  /// Silhouette term: e = (1 − |n·v|)^2; colour × (1 − s·e), opacity × (1 + 2·s·e), clamped to 1.
+  static constexpr double silhouetteOpacityGain = 2.0;
+  /// A ghosted branch keeps this fraction of its opacity at ghost factor 1.
+  static constexpr double ghostOpacityAtFull = 0.1;
+  /// Gradients shorter than this (normalized value per world unit) give no normal: unshaded.
+  static constexpr double minGradient = 1e-6;
+};
+
+/// The volume's box in index space: [0, N−1] on each axis, except that an axis of one voxel is
+/// given one voxel of thickness, [−0.5, 0.5], so that a single slice still renders.
+inline std::array<double, 3> boxLow(const Dims& d) {
+  return {d[0] == 1 ? -0.5 : 0.0, d[1] == 1 ? -0.5 : 0.0, d[2] == 1 ? -0.5 : 0.0};
+}
+inline std::array<double, 3> boxHigh(const Dims& d) {
+  return {d[0] == 1 ? 0.5 : d[0] - 1.0, d[1] == 1 ? 0.5 : d[1] - 1.0, d[2] == 1 ? 0.5 : d[2] - 1.0};
+}
 
 /// What a renderer draws. The views stay valid and unchanged until the next setScene() call or
 /// the renderer's destruction; `branches` likewise.

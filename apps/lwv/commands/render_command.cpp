@@ -1,0 +1,61 @@
+// lwv render BUNDLE --out IMAGE.png [view flags] [render flags] [--frames N] [--stats]
+#include <algorithm>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bundle/bundle.hpp"
+#include "commands/command.hpp"
+#include "commands/render_options.hpp"
+#include "image/png_writer.hpp"
+#include "plugins/plugin_host.hpp"
+#include "render/renderer_session.hpp"
+
+namespace lwv::cli {
+
+Command addRenderCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Render a bundle with local transfer functions to a PNG");
+  struct Options {
+    std::string bundle, out;
+    ViewOptions view;
+    RenderOptions render;
+    int frames = 1;
+    bool stats = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("BUNDLE", o->bundle, "A bundle made by lwv preprocess")->required();
+  cmd->add_option("-o,--out", o->out, "PNG to write (alpha = accumulated opacity)")->required();
+  o->view.addTo(*cmd);
+  o->render.addTo(*cmd);
+  cmd->add_option("--frames", o->frames, "Render this many frames (the median time is reported)")->check(CLI::Range(1, 100000));
+  cmd->add_flag("--stats", o->stats, "Timing and sample counts as one JSON document on stdout");
+  return {cmd, [o] {
+    const kernel::Bundle bundle = kernel::readBundle(o->bundle);
+    const auto spec = o->render.transferFunction(bundle.volume);
+    kernel::PluginHost host;
+    host.loadFrom(kernel::defaultPluginFolders());
+    kernel::RendererSession session(host, o->render.renderer, bundle);
+    session.setTables(kernel::tableFrom(spec, bundle.branches.size()));
+    session.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
+    std::vector<double> ms;
+    lwv::RenderStats stats;
+    lwv::Image image;
+    for (int f = 0; f < o->frames; ++f) {
+      image = session.render(&stats);
+      ms.push_back(stats.milliseconds);
+    }
+    kernel::writePng(image, o->out);
+    if (o->stats) {
+      std::sort(ms.begin(), ms.end());
+      const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+      std::cout << nlohmann::json{{"renderer", session.name()}, {"frames", o->frames}, {"median_ms", median},
+                                  {"min_ms", ms.front()},        {"rays", stats.rays},   {"samples", stats.samples},
+                                  {"width", image.width},        {"height", image.height}}
+                       .dump()
+                << "\n";
+    }
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli

@@ -1,0 +1,62 @@
+#include "render/renderer_session.hpp"
+
+#include <cmath>
+
+#include "common/input_error.hpp"
+
+namespace lwv::kernel {
+
+template <typename F>
+auto RendererSession::guarded(const char* call, F&& f) {
+  try {
+    return f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError("renderer '" + name_ + "'", std::string(call) + " failed: " + e.what());
+  } catch (...) {
+    throw InputError("renderer '" + name_ + "'", std::string(call) + " failed");
+  }
+}
+
+RendererSession::RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle)
+    : name_(rendererName) {
+  renderer_ = host.create<lwv::PluginKind::Renderer>(rendererName);
+  const std::string why = guarded("unavailableReason", [&] { return renderer_->unavailableReason(); });
+  if (!why.empty()) throw InputError("renderer '" + name_ + "'", "unavailable: " + why);
+  lwv::Scene scene;
+  scene.volume = bundle.volume.view();
+  scene.labels = {bundle.volume.dims, bundle.labels.data()};
+  scene.branches = &bundle.branches;
+  guarded("setScene", [&] {
+    renderer_->setScene(scene);
+    return 0;
+  });
+}
+
+void RendererSession::setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows) {
+  guarded("updateTransferFunctions", [&] {
+    renderer_->updateTransferFunctions(table, changedRows);
+    return 0;
+  });
+}
+
+void RendererSession::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
+  guarded("setView", [&] {
+    renderer_->setView(camera, viewport, settings);
+    return 0;
+  });
+}
+
+lwv::Image RendererSession::render(lwv::RenderStats* stats) {
+  lwv::Image image = guarded("render", [&] { return renderer_->render(stats); });
+  for (float& c : image.rgba)  // the contract: nothing non-finite reaches a pixel, whatever a plugin does
+    if (!std::isfinite(c)) c = 0.f;
+  return image;
+}
+
+std::vector<lwv::RayTrace> RendererSession::trace(const std::vector<lwv::PixelPoint>& pixels) {
+  return guarded("trace", [&] { return renderer_->trace(pixels); });
+}
+
+}  // namespace lwv::kernel

@@ -1,0 +1,39 @@
+// A renderer plugin bound to a bundle: the kernel's one place that calls renderer plugins, so
+// every exception a plugin throws is caught here and becomes one InputError naming the renderer.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <lwv/renderer.hpp>
+
+#include "bundle/bundle.hpp"
+#include "plugins/plugin_host.hpp"
+
+namespace lwv::kernel {
+
+class RendererSession {
+ public:
+  /// Creates the named renderer and hands it the bundle's volume, labels and branches. Throws
+  /// InputError if the renderer is unknown, unavailable (with its reason) or fails. The bundle
+  /// must outlive the session.
+  RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle);
+
+  /// Sends the table; `changedRows` empty = all rows.
+  void setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows = {});
+  void setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings);
+  lwv::Image render(lwv::RenderStats* stats = nullptr);
+  std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
+
+  const std::string& name() const { return name_; }
+
+ private:
+  template <typename F>
+  auto guarded(const char* call, F&& f);
+
+  std::string name_;
+  std::shared_ptr<lwv::Renderer> renderer_;
+};
+
+}  // namespace lwv::kernel

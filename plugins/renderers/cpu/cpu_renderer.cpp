@@ -1,0 +1,164 @@
+#include "cpu_renderer.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include <lwv/error.hpp>
+
+#include "ray_marcher.hpp"
+
+namespace lwv::cpu {
+
+namespace {
+
+MarchConfig configOf(const lwv::RenderSettings& s) {
+  MarchConfig c;
+  c.step = s.step;
+  c.shading = s.shading;
+  c.labelMode = s.labelMode;
+  c.earlyTermination = s.referenceQuality ? 2.0 : s.earlyTermination;
+  c.skipping = s.emptySpaceSkipping && !s.referenceQuality;
+  return c;
+}
+
+// Bilinear upscaling of a premultiplied image (image scale < 1).
+lwv::Image upscale(const lwv::Image& small, const lwv::Viewport& to) {
+  lwv::Image out(to.width, to.height);
+  const double sx = static_cast<double>(small.width) / to.width, sy = static_cast<double>(small.height) / to.height;
+  for (std::uint32_t y = 0; y < to.height; ++y)
+    for (std::uint32_t x = 0; x < to.width; ++x) {
+      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, small.width - 1.0);
+      const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, small.height - 1.0);
+      const auto x0 = static_cast<std::uint32_t>(fx), y0 = static_cast<std::uint32_t>(fy);
+      const std::uint32_t x1 = std::min(x0 + 1, small.width - 1), y1 = std::min(y0 + 1, small.height - 1);
+      const double ax = fx - x0, ay = fy - y0;
+      float* o = out.pixel(x, y);
+      for (int c = 0; c < 4; ++c)
+        o[c] = static_cast<float>((1 - ay) * ((1 - ax) * small.pixel(x0, y0)[c] + ax * small.pixel(x1, y0)[c]) +
+                                  ay * ((1 - ax) * small.pixel(x0, y1)[c] + ax * small.pixel(x1, y1)[c]));
+    }
+  return out;
+}
+
+}  // namespace
+
+void CpuRenderer::setScene(const lwv::Scene& scene) {
+  const lwv::VolumeView& v = scene.volume;
+  if (!v.data || v.size() == 0) throw lwv::PluginError("cpu renderer: the scene has no volume");
+  SampledVolume s;
+  s.dims = v.dims;
+  s.spacing = v.spacing;
+  s.values.resize(v.size());
+  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
+  if (scene.labels.data) {
+    if (scene.labels.dims != v.dims) throw lwv::PluginError("cpu renderer: labels and volume differ in size");
+    s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
+  }
+  volume_ = std::move(s);
+  occupancy_.build(volume_);
+  if (table_.rows) occupancy_.classify(table_);
+}
+
+void CpuRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& table,
+                                          const std::vector<lwv::BranchId>& changedRows) {
+  if (table.rows() == 0) throw lwv::PluginError("cpu renderer: the transfer-function table has no rows");
+  const bool reshape = table.rows() != table_.rows || table.bins() != table_.bins;
+  if (reshape || changedRows.empty()) {
+    table_.rows = table.rows();
+    table_.bins = table.bins();
+    table_.entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
+    table_.styles.resize(table.rows());
+    for (std::size_t r = 0; r < table.rows(); ++r) table_.styles[r] = table.style(r);
+  } else {
+    for (lwv::BranchId r : changedRows) {
+      if (r >= table_.rows) continue;
+      std::copy(table.row(r), table.row(r) + table.bins(), table_.entries.begin() + static_cast<std::ptrdiff_t>(r * table_.bins));
+      table_.styles[r] = table.style(r);
+    }
+  }
+  occupancy_.classify(table_);
+}
+
+void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
+  if (viewport.width == 0 || viewport.height == 0) throw lwv::PluginError("cpu renderer: empty viewport");
+  if (!(settings.step > 0.0) || !std::isfinite(settings.step)) throw lwv::PluginError("cpu renderer: step must be positive");
+  camera_ = camera;
+  viewport_ = viewport;
+  settings_ = settings;
+  if (settings.gradientMode == lwv::GradientMode::Precomputed && settings.shading && volume_.gradients.empty() &&
+      !volume_.values.empty())
+    volume_.gradients = precomputeGradients(volume_);
+  if (settings.gradientMode == lwv::GradientMode::OnTheFly) std::vector<float>().swap(volume_.gradients);
+}
+
+unsigned CpuRenderer::threadCount() const {
+  return settings_.threads ? settings_.threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
+template <typename Real>
+lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stats) const {
+  lwv::Image image(vp.width, vp.height);
+  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
+  const auto& bg = settings_.background;
+  std::atomic<std::uint32_t> nextRow{0};
+  std::atomic<std::uint64_t> totalSamples{0};
+  auto work = [&] {
+    std::uint64_t samples = 0;
+    for (std::uint32_t y; (y = nextRow++) < vp.height;) {
+      for (std::uint32_t x = 0; x < vp.width; ++x) {
+        const lwv::Ray ray = lwv::primaryRay(camera_, vp, x + 0.5, y + 0.5);
+        const Rgba4<Real> c = marcher.march(ray, samples, [](const MarchSample<Real>&) {});
+        const Real rest = (1 - c.a) * static_cast<Real>(bg[3]);
+        float* out = image.pixel(x, y);
+        out[0] = static_cast<float>(std::clamp<Real>(c.r + rest * static_cast<Real>(bg[0]), 0, 1));
+        out[1] = static_cast<float>(std::clamp<Real>(c.g + rest * static_cast<Real>(bg[1]), 0, 1));
+        out[2] = static_cast<float>(std::clamp<Real>(c.b + rest * static_cast<Real>(bg[2]), 0, 1));
+        out[3] = static_cast<float>(std::clamp<Real>(c.a + rest, 0, 1));
+      }
+    }
+    totalSamples += samples;
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threadCount(); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  stats.rays = std::uint64_t{vp.width} * vp.height;
+  stats.samples = totalSamples;
+  return image;
+}
+
+lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
+  if (volume_.values.empty()) throw lwv::PluginError("cpu renderer: no scene");
+  if (table_.rows == 0) throw lwv::PluginError("cpu renderer: no transfer functions");
+  const auto start = std::chrono::steady_clock::now();
+  lwv::RenderStats s;
+  lwv::Viewport vp = viewport_;
+  const double scale = settings_.referenceQuality ? 1.0 : std::clamp(settings_.imageScale, 1e-3, 1.0);
+  if (scale < 1.0) {
+    vp.width = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(viewport_.width * scale)));
+    vp.height = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(viewport_.height * scale)));
+  }
+  lwv::Image image = settings_.referenceQuality ? renderAt<double>(vp, s) : renderAt<float>(vp, s);
+  if (vp.width != viewport_.width || vp.height != viewport_.height) image = upscale(image, viewport_);
+  s.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (stats) *stats = s;
+  return image;
+}
+
+std::vector<lwv::RayTrace> CpuRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
+  if (volume_.values.empty() || table_.rows == 0) throw lwv::PluginError("cpu renderer: no scene to trace");
+  std::vector<lwv::RayTrace> traces(pixels.size());
+  const RayMarcher<float> marcher(volume_, table_, occupancy_, configOf(settings_));
+  std::uint64_t samples = 0;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    traces[i].pixel = pixels[i];
+    const lwv::Ray ray = lwv::primaryRay(camera_, viewport_, pixels[i].x, pixels[i].y);
+    marcher.march(ray, samples, [&](const MarchSample<float>& s) {
+      traces[i].samples.push_back({s.scalar, s.opacity, s.visibility, s.depth, s.branch, {s.x, s.y, s.z}});
+    });
+  }
+  return traces;
+}
+
+}  // namespace lwv::cpu

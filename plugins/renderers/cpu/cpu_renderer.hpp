@@ -1,0 +1,36 @@
+// The CPU reference renderer: front-to-back emission–absorption raycasting with local transfer
+// functions, in float (interactive) or double (reference) precision.
+#pragma once
+
+#include <lwv/renderer.hpp>
+
+#include "occupancy_grid.hpp"
+#include "transfer_lookup.hpp"
+#include "volume_sampler.hpp"
+
+namespace lwv::cpu {
+
+class CpuRenderer : public lwv::Renderer {
+ public:
+  std::string unavailableReason() const override { return {}; }
+  void setScene(const lwv::Scene& scene) override;
+  void updateTransferFunctions(const lwv::TransferFunctionTable& table,
+                               const std::vector<lwv::BranchId>& changedRows) override;
+  void setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) override;
+  lwv::Image render(lwv::RenderStats* stats) override;
+  std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels) override;
+
+ private:
+  template <typename Real>
+  lwv::Image renderAt(const lwv::Viewport& viewport, lwv::RenderStats& stats) const;
+  unsigned threadCount() const;
+
+  SampledVolume volume_;
+  TableCopy table_;
+  OccupancyGrid occupancy_;
+  lwv::Camera camera_;
+  lwv::Viewport viewport_;
+  lwv::RenderSettings settings_;
+};
+
+}  // namespace lwv::cpu
