@@ -164,3 +164,39 @@ TEST(CliTopology, BadBundlesAndVolumesGetOneLineAndExitOne) {
   EXPECT_EQ(runLwv("preprocess '" + kSample + "'").exitCode, 2) << "-o is required";
   EXPECT_EQ(runLwv("preprocess '" + kSample + "' -o x.lwv --branches -3").exitCode, 2);
 }
+
+TEST(CliRender, RendersTheSampleToAPngWithAlpha) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), png = (dir / "tooth.png").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 8 -o '" + bundle + "'").exitCode, 0);
+  const auto r = runLwv("render '" + bundle + "' -o '" + png + "' --width 64 --height 48 --frames 3 --stats");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out);
+  EXPECT_EQ(stats["renderer"], "cpu");
+  EXPECT_EQ(stats["frames"], 3);
+  EXPECT_GT(stats["median_ms"].get<double>(), 0.0);
+  EXPECT_EQ(stats["rays"], 64 * 48);
+  const std::string bytes = lwv::test::readFile(png);
+  ASSERT_GT(bytes.size(), 33u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(bytes[25], 6) << "colour type 6: RGBA";
+  // A TF file, reference quality, a background, and the other knobs.
+  writeFile(dir / "tf.json", "{\"points\":[[0,0,0,0,0],[0.5,1,0.5,0.2,0.1],[1,1,1,1,0.8]]}");
+  const auto ref = runLwv("render '" + bundle + "' -o '" + png + "' --width 32 --height 24 --tf '" +
+                          (dir / "tf.json").string() +
+                          "' --quality reference --background 0,0,0,1 --label-mode classified --gradient precomputed --ortho");
+  EXPECT_EQ(ref.exitCode, 0) << ref.err;
+}
+
+TEST(CliRender, BadRenderInputGetsOneLine) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
+  writeFile(dir / "bad.json", "{\"points\":[[0.5,1,1,1,2]]}");
+  expectBadInput("render '" + bundle + "' -o x.png --tf '" + (dir / "bad.json").string() + "'", "outside [0,1]");
+  writeFile(dir / "order.json", "{\"points\":[[0.5,1,1,1,1],[0.2,0,0,0,0]]}");
+  expectBadInput("render '" + bundle + "' -o x.png --tf '" + (dir / "order.json").string() + "'", "ascending");
+  expectBadInput("render '" + bundle + "' -o x.png --renderer nope", "renderer plugin 'nope': not found");
+  expectBadInput("render '" + (dir / "none.lwv").string() + "' -o x.png", "no such file");
+  EXPECT_FALSE(std::filesystem::exists("x.png"));
+}

@@ -1,0 +1,246 @@
+// The CPU reference renderer, loaded as a plugin, on scenes with known answers.
+#include <cmath>
+#include <set>
+
+#include "renderer_fixture.hpp"
+
+using namespace lwv::test;
+
+namespace {
+
+class CpuRenderer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
+    renderer_ = host_.create<lwv::PluginKind::Renderer>("cpu");
+  }
+
+  lwv::Image render(const SceneData& s, const lwv::TransferFunctionTable& t, const lwv::Camera& c, lwv::Viewport vp,
+                    lwv::RenderSettings settings, lwv::RenderStats* stats = nullptr) {
+    renderer_->setScene(s.scene());
+    renderer_->updateTransferFunctions(t, {});
+    renderer_->setView(c, vp, settings);
+    return renderer_->render(stats);
+  }
+
+  static lwv::RenderSettings unshaded() {
+    lwv::RenderSettings s;
+    s.shading = false;
+    s.earlyTermination = 2.0;
+    return s;
+  }
+
+  lwv::kernel::PluginHost host_;
+  std::shared_ptr<lwv::Renderer> renderer_;
+};
+
+const float* centre(const lwv::Image& image) { return image.pixel(image.width / 2, image.height / 2); }
+
+}  // namespace
+
+TEST_F(CpuRenderer, HomogeneousRayGivesTheExactOpacityForAnyStep) {
+  const SceneData s = makeScene({9, 9, 17}, [](double, double, double) { return 1.0; });
+  const float a = 0.05f;
+  const double expected = 1.0 - std::pow(1.0 - a, 16.0);  // N − 1 = 16 voxel units along z
+  for (double step : {0.01, 0.1, 0.3, 0.5, 1.0, 2.0, 3.7, 8.0}) {
+    lwv::RenderSettings st = unshaded();
+    st.step = step;
+    const auto image = render(s, constantTable(1, {1, 1, 1, a}), orthoFront(s.volume), {33, 33}, st);
+    EXPECT_NEAR(centre(image)[3], expected, 2e-5) << "step " << step;
+    st.referenceQuality = true;
+    const auto reference = render(s, constantTable(1, {1, 1, 1, a}), orthoFront(s.volume), {33, 33}, st);
+    EXPECT_NEAR(centre(reference)[3], expected, 1e-7) << "reference, step " << step;
+  }
+}
+
+TEST_F(CpuRenderer, AnisotropicSpacingAndThinVolumesCountVoxelsOfTheSmallestSpacing) {
+  const float a = 0.1f;
+  const SceneData tall = makeScene({9, 9, 5}, [](double, double, double) { return 1.0; }, {1, 1, 2.5});
+  auto image = render(tall, constantTable(1, {1, 0, 0, a}), orthoFront(tall.volume), {21, 21}, unshaded());
+  EXPECT_NEAR(centre(image)[3], 1.0 - std::pow(1.0 - a, 4 * 2.5), 2e-5);
+  const SceneData slice = makeScene({9, 9, 1}, [](double, double, double) { return 1.0; });
+  image = render(slice, constantTable(1, {1, 0, 0, a}), orthoFront(slice.volume), {21, 21}, unshaded());
+  EXPECT_NEAR(centre(image)[3], a, 2e-5) << "a one-voxel slice is one voxel thick";
+  const SceneData line = makeScene({1, 1, 6}, [](double, double, double) { return 1.0; });
+  image = render(line, constantTable(1, {1, 0, 0, a}), lwv::framingCamera({1, 1, 6}, {1, 1, 1}, 90, 0, 1, true), {5, 5},
+                 unshaded());
+  EXPECT_TRUE(allFinite(image));
+}
+
+TEST_F(CpuRenderer, OpacityExtremesAndAnAllZeroTable) {
+  const SceneData s = makeScene({8, 8, 8}, [](double x, double, double) { return x; });
+  auto image = render(s, constantTable(1, {0.2f, 0.4f, 0.6f, 0.f}), orthoFront(s.volume), {16, 16}, {});
+  for (float c : image.rgba) EXPECT_EQ(c, 0.f);
+  image = render(s, constantTable(1, {0.2f, 0.4f, 0.6f, 1.f}), orthoFront(s.volume), {16, 16}, unshaded());
+  EXPECT_FLOAT_EQ(centre(image)[3], 1.f);
+  EXPECT_NEAR(centre(image)[0], 0.2f, 1e-6);
+  EXPECT_NEAR(centre(image)[2], 0.6f, 1e-6);
+  image = render(s, lwv::TransferFunctionTable(1, 256), orthoFront(s.volume), {16, 16}, {});
+  for (float c : image.rgba) EXPECT_EQ(c, 0.f);
+}
+
+TEST_F(CpuRenderer, ConstantVolumeWithShadingHasNoNaN) {
+  const SceneData s = makeScene({6, 6, 6}, [](double, double, double) { return 3.0; });
+  const auto image = render(s, constantTable(1, {1, 1, 1, 0.3f}), lwv::framingCamera(s.volume.dims, s.volume.spacing, 30, 20, 1, false),
+                            {40, 30}, {});
+  EXPECT_TRUE(allFinite(image));
+  EXPECT_GT(centre(image)[3], 0.5f);
+}
+
+TEST_F(CpuRenderer, CamerasInsideTheVolumeAndTinyOrHugeImagesStayFinite) {
+  const SceneData s = makeScene({12, 10, 8}, [](double x, double y, double z) { return std::sin(x) + std::cos(y * z); });
+  const auto table = constantTable(1, {0.9f, 0.5f, 0.2f, 0.2f});
+  for (double zoom : {1.0, 4.0, 50.0}) {
+    auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 10, -5, zoom, false);
+    EXPECT_TRUE(allFinite(render(s, table, camera, {64, 48}, {}))) << "zoom " << zoom;
+  }
+  auto inside = lwv::framingCamera(s.volume.dims, s.volume.spacing, 0, 0, 1, false);
+  inside.distance = 0.5;  // the eye inside the box
+  const auto image = render(s, table, inside, {32, 32}, {});
+  EXPECT_TRUE(allFinite(image));
+  EXPECT_GT(centre(image)[3], 0.f);
+  const auto one = render(s, table, orthoFront(s.volume), {1, 1}, {});
+  EXPECT_TRUE(allFinite(one));
+  EXPECT_GT(one.rgba[3], 0.f);
+}
+
+TEST_F(CpuRenderer, AHugeImageRendersWithoutTrouble) {
+  const SceneData s = makeScene({3, 3, 3}, [](double x, double, double) { return x; });
+  lwv::RenderSettings st;
+  st.step = 8;
+  const auto image = render(s, constantTable(1, {1, 1, 1, 0.5f}), orthoFront(s.volume), {8192, 8192}, st);
+  ASSERT_EQ(image.rgba.size(), 4u * 8192 * 8192);
+  EXPECT_TRUE(allFinite(image));
+  EXPECT_GT(centre(image)[3], 0.f);
+}
+
+TEST_F(CpuRenderer, ImagesAreBitIdenticalWhateverTheThreadCountAndSkipping) {
+  const SceneData s = makeScene({20, 18, 16}, [](double x, double y, double z) {
+    return std::exp(-((x - 8) * (x - 8) + (y - 9) * (y - 9) + (z - 7) * (z - 7)) / 20.0);
+  });
+  lwv::TransferFunctionTable t(1, 256);
+  for (std::size_t b = 128; b < 256; ++b) t.at(0, b) = {1.f, 0.6f, 0.3f, 0.3f};  // lower half transparent
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 35, 25, 1.2, false);
+  lwv::RenderSettings one;
+  one.threads = 1;
+  one.emptySpaceSkipping = false;
+  lwv::RenderStats stats1, stats2;
+  const auto a = render(s, t, camera, {97, 61}, one, &stats1);
+  lwv::RenderSettings two = one;
+  two.threads = 2;
+  two.emptySpaceSkipping = true;
+  const auto b = render(s, t, camera, {97, 61}, two, &stats2);
+  EXPECT_TRUE(a.rgba == b.rgba) << "max diff " << maxAbsDifference(a, b);
+  EXPECT_LT(stats2.samples, stats1.samples) << "skipping samples less";
+  two.threads = 7;
+  EXPECT_TRUE(render(s, t, camera, {97, 61}, two).rgba == a.rgba);
+}
+
+TEST_F(CpuRenderer, EarlyTerminationAndImageScaleTradeAccuracyForSamples) {
+  const SceneData s = makeScene({24, 24, 24}, [](double x, double y, double z) { return std::sin(0.3 * x) * std::cos(0.2 * y) + 0.01 * z; });
+  const auto t = constantTable(1, {0.8f, 0.7f, 0.6f, 0.4f});
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 20, 10, 1, false);
+  lwv::RenderSettings full;
+  full.earlyTermination = 2.0;
+  lwv::RenderStats fs, es;
+  const auto reference = render(s, t, camera, {64, 64}, full, &fs);
+  lwv::RenderSettings ert = full;
+  ert.earlyTermination = 0.95;
+  const auto early = render(s, t, camera, {64, 64}, ert, &es);
+  EXPECT_LT(es.samples, fs.samples);
+  EXPECT_LT(maxAbsDifference(reference, early), 0.06);
+  lwv::RenderSettings half = full;
+  half.imageScale = 0.5;
+  const auto coarse = render(s, t, camera, {64, 64}, half);
+  EXPECT_EQ(coarse.width, 64u);
+  EXPECT_TRUE(allFinite(coarse));
+}
+
+TEST_F(CpuRenderer, LocalTablesColourEachBranchAndStylesHideOrGhostIt) {
+  // Three blobs of the same density, each its own branch: no global TF could tell them apart.
+  const auto blob = [](double x, double y, double z) {
+    double f = 0;
+    for (double cx : {6.0, 16.0, 26.0}) f = std::max(f, std::exp(-((x - cx) * (x - cx) + (y - 6) * (y - 6) + (z - 6) * (z - 6)) / 6.0));
+    return f;
+  };
+  const SceneData s = makeScene({33, 13, 13}, blob, {1, 1, 1}, [](double x, double, double) {
+    return static_cast<lwv::BranchId>(x < 11 ? 1 : (x < 21 ? 2 : 3));
+  });
+  lwv::TransferFunctionTable t(4, 256);
+  const lwv::Rgba colours[4] = {{0, 0, 0, 0}, {1, 0, 0, 0.5f}, {0, 1, 0, 0.5f}, {0, 0, 1, 0.5f}};
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t b = 128; b < 256; ++b) t.at(r, b) = colours[r];
+  const lwv::Viewport vp{99, 39};
+  const auto camera = orthoFitWidth(s.volume, vp);
+  auto pixelAt = [&](const lwv::Image& img, double x) { return img.pixel(columnOf(s.volume, vp, x), 19); };
+  const auto image = render(s, t, camera, vp, unshaded());
+  EXPECT_GT(pixelAt(image, 6)[0], 0.3f);
+  EXPECT_LT(pixelAt(image, 6)[1], 0.01f);
+  EXPECT_GT(pixelAt(image, 16)[1], 0.3f);
+  EXPECT_GT(pixelAt(image, 26)[2], 0.3f);
+  // Row-wise update: only branch 2 changes.
+  t.style(2).hidden = true;
+  renderer_->updateTransferFunctions(t, {2});
+  const auto hidden = renderer_->render(nullptr);
+  EXPECT_EQ(pixelAt(hidden, 16)[3], 0.f);
+  EXPECT_EQ(pixelAt(hidden, 6)[0], pixelAt(image, 6)[0]);
+  t.style(2).hidden = false;
+  t.style(2).ghost = 1.f;
+  renderer_->updateTransferFunctions(t, {2});
+  const auto ghost = renderer_->render(nullptr);
+  EXPECT_GT(pixelAt(ghost, 16)[3], 0.f);
+  EXPECT_LT(pixelAt(ghost, 16)[3], 0.5f * pixelAt(image, 16)[3]);
+}
+
+TEST_F(CpuRenderer, ClassifiedLabelsBlendAcrossABranchBoundary) {
+  const SceneData s = makeScene({16, 8, 8}, [](double, double, double) { return 1.0; }, {1, 1, 1},
+                                [](double x, double, double) { return static_cast<lwv::BranchId>(x < 7.5 ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t b = 0; b < 256; ++b) {
+    t.at(0, b) = {1, 0, 0, 0.3f};
+    t.at(1, b) = {0, 0, 1, 0.3f};
+  }
+  lwv::RenderSettings st = unshaded();
+  std::set<int> nearestReds, classifiedReds;
+  for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified}) {
+    st.labelMode = mode;
+    const lwv::Viewport vp{151, 11};
+    const auto image = render(s, t, orthoFitWidth(s.volume, vp), vp, st);
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const float* p = image.pixel(x, 5);
+      if (p[3] <= 0) continue;
+      const int red = static_cast<int>(std::lround(100 * p[0] / (p[0] + p[2])));
+      (mode == lwv::LabelMode::Nearest ? nearestReds : classifiedReds).insert(red);
+    }
+  }
+  EXPECT_EQ(nearestReds, (std::set<int>{0, 100})) << "nearest: a hard edge";
+  EXPECT_GT(classifiedReds.size(), 4u) << "classified: a gradual blend";
+}
+
+TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
+  const SceneData s = makeScene({16, 16, 16}, [](double x, double y, double z) { return (x + y + z) / 45.0; }, {1, 1, 1},
+                                [](double x, double, double) { return static_cast<lwv::BranchId>(x < 8 ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.5f, 0.5f, 0.5f, static_cast<float>(b) / 600.f};
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 25, 15, 1, false);
+  const auto image = render(s, t, camera, {40, 40}, {});
+  const std::vector<lwv::PixelPoint> pixels{{20.5, 20.5}, {10.5, 25.5}, {0.5, 0.5}};
+  const auto traces = renderer_->trace(pixels);
+  ASSERT_EQ(traces.size(), 3u);
+  for (const auto& tr : traces) {
+    double visibility = 0, lastDepth = -1;
+    std::set<lwv::BranchId> branches;
+    for (const auto& sample : tr.samples) {
+      EXPECT_GT(sample.depth, lastDepth);
+      lastDepth = sample.depth;
+      EXPECT_GE(sample.scalar, 0.f);
+      EXPECT_LE(sample.scalar, 1.f);
+      visibility += sample.visibility;
+      branches.insert(sample.branch);
+    }
+    const float* p = image.pixel(static_cast<std::uint32_t>(tr.pixel.x), static_cast<std::uint32_t>(tr.pixel.y));
+    EXPECT_NEAR(visibility, p[3], 1e-5) << "the visibilities add up to the pixel's opacity";
+  }
+  EXPECT_FALSE(traces[0].samples.empty());
+}

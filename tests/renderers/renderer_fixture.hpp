@@ -1,0 +1,86 @@
+// Builds analytic scenes and renders them through a renderer plugin loaded by the kernel's host.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "plugins/plugin_host.hpp"
+#include "volume/volume.hpp"
+
+namespace lwv::test {
+
+struct SceneData {
+  kernel::Volume volume;
+  std::vector<lwv::BranchId> labels;
+  lwv::BranchList branches;
+  lwv::Scene scene() const {
+    lwv::Scene s;
+    s.volume = volume.view();
+    if (!labels.empty()) s.labels = {volume.dims, labels.data()};
+    s.branches = &branches;
+    return s;
+  }
+};
+
+inline SceneData makeScene(lwv::Dims dims, const std::function<double(double, double, double)>& f,
+                           std::array<double, 3> spacing = {1, 1, 1},
+                           const std::function<lwv::BranchId(double, double, double)>& label = nullptr) {
+  std::vector<double> values(lwv::voxelCount(dims));
+  SceneData s;
+  if (label) s.labels.resize(values.size());
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) {
+        values[lwv::voxelIndex(dims, x, y, z)] = f(x, y, z);
+        if (label) s.labels[lwv::voxelIndex(dims, x, y, z)] = label(x, y, z);
+      }
+  s.volume = kernel::makeVolume(dims, lwv::ScalarType::Float32, values, spacing);
+  lwv::BranchId rows = 1;
+  for (auto l : s.labels) rows = std::max<lwv::BranchId>(rows, static_cast<lwv::BranchId>(l + 1));
+  s.branches.resize(rows);
+  for (lwv::BranchId b = 0; b < rows; ++b) s.branches[b].id = b;
+  return s;
+}
+
+/// A table whose every row is the constant (r, g, b, a).
+inline lwv::TransferFunctionTable constantTable(std::size_t rows, lwv::Rgba c) {
+  lwv::TransferFunctionTable t(rows, 256);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t b = 0; b < t.bins(); ++b) t.at(r, b) = c;
+  return t;
+}
+
+/// Orthographic camera looking along −z, framing the box.
+inline lwv::Camera orthoFront(const kernel::Volume& v, double zoom = 1.0) {
+  return lwv::framingCamera(v.dims, v.spacing, 0, 0, zoom, true);
+}
+
+/// Orthographic camera along −z whose view spans exactly the box's x extent across the image width.
+inline lwv::Camera orthoFitWidth(const kernel::Volume& v, const lwv::Viewport& vp) {
+  lwv::Camera c = orthoFront(v);
+  const double halfWidth = 0.5 * (v.dims[0] - 1) * v.spacing[0];
+  c.orthoHalfHeight = halfWidth * vp.height / vp.width;
+  return c;
+}
+
+/// The image column whose pixel centre sees index-space x under orthoFitWidth.
+inline std::uint32_t columnOf(const kernel::Volume& v, const lwv::Viewport& vp, double x) {
+  const double fraction = x / (v.dims[0] - 1.0);
+  return std::min(vp.width - 1, static_cast<std::uint32_t>(fraction * vp.width));
+}
+
+inline double maxAbsDifference(const lwv::Image& a, const lwv::Image& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) m = std::max(m, std::abs(double{a.rgba[i]} - b.rgba[i]));
+  return m;
+}
+
+inline bool allFinite(const lwv::Image& image) {
+  for (float c : image.rgba)
+    if (!std::isfinite(c) || c < 0.f || c > 1.f) return false;
+  return true;
+}
+
+}  // namespace lwv::test
