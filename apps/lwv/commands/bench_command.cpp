@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "commands/bench_render.hpp"
 #include "commands/command.hpp"
 #include "commands/volume_options.hpp"
 #include "topology/topology.hpp"
@@ -51,7 +52,9 @@ Command addBenchCommand(CLI::App& app) {
   o->volume.addTo(*topology);
   topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   topology->add_flag("--json", o->json, "One JSON document on stdout");
-  return {cmd, [o] {
+  Runner render = addBenchRender(*cmd);
+  return {cmd, [o, render, topology] {
+    if (!topology->parsed()) return render();
     const kernel::Volume volume = o->volume.read();
     const std::uint64_t baseline = residentBytes();
     std::map<std::string, std::vector<double>> stages;

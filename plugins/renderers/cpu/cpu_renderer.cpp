@@ -70,14 +70,27 @@ void CpuRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& tabl
     table_.entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
     table_.styles.resize(table.rows());
     for (std::size_t r = 0; r < table.rows(); ++r) table_.styles[r] = table.style(r);
+    table_.applyStyles({});
   } else {
     for (lwv::BranchId r : changedRows) {
       if (r >= table_.rows) continue;
       std::copy(table.row(r), table.row(r) + table.bins(), table_.entries.begin() + static_cast<std::ptrdiff_t>(r * table_.bins));
       table_.styles[r] = table.style(r);
     }
+    table_.applyStyles(changedRows);
   }
   occupancy_.classify(table_);
+  prepareCorrection();
+}
+
+void CpuRenderer::prepareCorrection() {
+  const double voxel = std::min({volume_.spacing[0], volume_.spacing[1], volume_.spacing[2]});
+  if (settings_.referenceQuality || table_.rows == 0) {
+    table_.corrected.clear();  // reference: the exact pow for every sample
+    return;
+  }
+  const double delta = settings_.step * voxel;
+  table_.prepareCorrection(delta / voxel);
 }
 
 void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
@@ -90,6 +103,7 @@ void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewpo
       !volume_.values.empty())
     volume_.gradients = precomputeGradients(volume_);
   if (settings.gradientMode == lwv::GradientMode::OnTheFly) std::vector<float>().swap(volume_.gradients);
+  prepareCorrection();
 }
 
 unsigned CpuRenderer::threadCount() const {
@@ -101,13 +115,19 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
   lwv::Image image(vp.width, vp.height);
   const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
   const auto& bg = settings_.background;
-  std::atomic<std::uint32_t> nextRow{0};
+  const lwv::RayGenerator rays(camera_, vp);
+  // Tiles of 16×16 pixels: neighbouring rays read the same voxels while they are in cache.
+  constexpr std::uint32_t kTile = 16;
+  const std::uint32_t tilesX = (vp.width + kTile - 1) / kTile, tiles = tilesX * ((vp.height + kTile - 1) / kTile);
+  std::atomic<std::uint32_t> nextTile{0};
   std::atomic<std::uint64_t> totalSamples{0};
   auto work = [&] {
     std::uint64_t samples = 0;
-    for (std::uint32_t y; (y = nextRow++) < vp.height;) {
-      for (std::uint32_t x = 0; x < vp.width; ++x) {
-        const lwv::Ray ray = lwv::primaryRay(camera_, vp, x + 0.5, y + 0.5);
+    for (std::uint32_t tile; (tile = nextTile++) < tiles;) {
+      const std::uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+      for (std::uint32_t y = y0; y < std::min(y0 + kTile, vp.height); ++y)
+      for (std::uint32_t x = x0; x < std::min(x0 + kTile, vp.width); ++x) {
+        const lwv::Ray ray = rays(x + 0.5, y + 0.5);
         const Rgba4<Real> c = marcher.march(ray, samples, [](const MarchSample<Real>&) {});
         const Real rest = (1 - c.a) * static_cast<Real>(bg[3]);
         float* out = image.pixel(x, y);
@@ -146,19 +166,26 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
   return image;
 }
 
-std::vector<lwv::RayTrace> CpuRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
-  if (volume_.values.empty() || table_.rows == 0) throw lwv::PluginError("cpu renderer: no scene to trace");
+template <typename Real>
+std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<float> marcher(volume_, table_, occupancy_, configOf(settings_));
+  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
   std::uint64_t samples = 0;
+  const lwv::RayGenerator rays(camera_, viewport_);
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     traces[i].pixel = pixels[i];
-    const lwv::Ray ray = lwv::primaryRay(camera_, viewport_, pixels[i].x, pixels[i].y);
-    marcher.march(ray, samples, [&](const MarchSample<float>& s) {
-      traces[i].samples.push_back({s.scalar, s.opacity, s.visibility, s.depth, s.branch, {s.x, s.y, s.z}});
+    marcher.march(rays(pixels[i].x, pixels[i].y), samples, [&](const MarchSample<Real>& s) {
+      traces[i].samples.push_back({static_cast<float>(s.scalar), static_cast<float>(s.opacity),
+                                   static_cast<float>(s.visibility), static_cast<float>(s.depth), s.branch,
+                                   {static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z)}});
     });
   }
   return traces;
+}
+
+std::vector<lwv::RayTrace> CpuRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
+  if (volume_.values.empty() || table_.rows == 0) throw lwv::PluginError("cpu renderer: no scene to trace");
+  return settings_.referenceQuality ? traceAt<double>(pixels) : traceAt<float>(pixels);
 }
 
 }  // namespace lwv::cpu

@@ -23,7 +23,10 @@ class CpuRenderer : public lwv::Renderer {
  private:
   template <typename Real>
   lwv::Image renderAt(const lwv::Viewport& viewport, lwv::RenderStats& stats) const;
+  template <typename Real>
+  std::vector<lwv::RayTrace> traceAt(const std::vector<lwv::PixelPoint>& pixels) const;
   unsigned threadCount() const;
+  void prepareCorrection();
 
   SampledVolume volume_;
   TableCopy table_;

@@ -23,6 +23,7 @@ namespace lwv::cpu {
 template <typename Real>
 struct MarchSample {
   Real scalar, opacity, visibility, depth;
+  Real preCorrected;  // opacity corrected for a regular step from the table, or −1
   Rgba4<Real> premultiplied;  // the sample's colour × corrected opacity
   lwv::BranchId branch;
   Real x, y, z;  // index space
@@ -77,8 +78,15 @@ class RayMarcher {
       }
       ++samples;
       MarchSample<Real> s = classify(p, ray);
-      const Real corrected = s.opacity >= Real(1) ? Real(1)
-                                                   : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel);
+      s.depth = t;
+      if (!(s.opacity > 0)) {  // transparent: nothing to correct or composite
+        s.visibility = 0;
+        visit(s);
+        continue;
+      }
+      const Real corrected = s.opacity >= Real(1)                      ? Real(1)
+                             : (s.preCorrected >= 0 && length == delta) ? s.preCorrected
+                                                                        : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel);
       const Real scale = s.opacity > 0 ? corrected / s.opacity : Real(0);
       s.premultiplied = {s.premultiplied.r * scale, s.premultiplied.g * scale, s.premultiplied.b * scale, corrected};
       s.opacity = corrected;
@@ -119,7 +127,7 @@ class RayMarcher {
     const auto& n = o_.bricks();
     std::int64_t b[3];
     for (int a = 0; a < 3; ++a)
-      b[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(p[a] / OccupancyGrid::kBrick)), 0, n[a] - 1);
+      b[a] = std::min<std::int64_t>(floorNonNegative(p[a] * (Real(1) / OccupancyGrid::kBrick)), n[a] - 1);
     if (o_.occupied(b[0], b[1], b[2])) return Real(-1);
     Real leave = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a) {
@@ -137,23 +145,30 @@ class RayMarcher {
     s.z = p[2];
     const Cell<Real> cell(v_, p[0], p[1], p[2]);
     s.scalar = trilinear(v_, cell);
-    s.branch = v_.labelAt(static_cast<std::int64_t>(std::lround(p[0])), static_cast<std::int64_t>(std::lround(p[1])),
-                          static_cast<std::int64_t>(std::lround(p[2])));
+    s.branch = v_.labels.empty() ? lwv::BranchId{0}
+                                 : v_.labels[v_.index(nearest(p[0], v_.dims[0]), nearest(p[1], v_.dims[1]),
+                                                      nearest(p[2], v_.dims[2]))];
+    if (s.scalar < static_cast<Real>(t_.transparentBelow) && c_.labelMode == lwv::LabelMode::Nearest) {
+      s.opacity = 0;  // transparent in every branch: no lookup, no shading
+      s.preCorrected = 0;
+      return s;
+    }
     // Colour and opacity from the branch tables (nearest label, or per corner — Weber et al.).
     Rgba4<Real> c;
     Real silhouette = 0;
     if (c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty()) {
       c = styled(s.branch, s.scalar, silhouette);
     } else {
+      c.corrected = 0;
       for (int k = 0; k < 8; ++k) {
-        const auto q = cell.corner(k);
         Real sil = 0;
-        const Rgba4<Real> e = styled(v_.labelAt(q[0], q[1], q[2]), s.scalar, sil);
+        const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], s.scalar, sil);
         const Real w = cell.weight(k);
         c.r += w * e.r * e.a;  // interpolate premultiplied
         c.g += w * e.g * e.a;
         c.b += w * e.b * e.a;
         c.a += w * e.a;
+        c.corrected = e.corrected < 0 ? Real(-1) : (c.corrected < 0 ? c.corrected : c.corrected + w * e.corrected);
         silhouette += w * sil;
       }
       if (c.a > 0) {
@@ -162,29 +177,29 @@ class RayMarcher {
         c.b /= c.a;
       }
     }
-    if (c.a > 0 && c_.shading) shade(p, ray, c, silhouette);
+    if (c.a > 0 && c_.shading) shade(p, cell, ray, c, silhouette);
     s.opacity = std::clamp<Real>(c.a, 0, 1);
+    s.preCorrected = silhouette > 0 ? Real(-1) : c.corrected;  // silhouettes change opacity after lookup
     s.premultiplied = {c.r * s.opacity, c.g * s.opacity, c.b * s.opacity, s.opacity};
     return s;
   }
 
-  // The branch's table entry with its style: hidden, ghost, brightness; its silhouette strength.
-  Rgba4<Real> styled(lwv::BranchId branch, Real value, Real& silhouette) const {
-    const std::size_t row = std::min<std::size_t>(branch, t_.rows - 1);
-    const lwv::BranchStyle& st = t_.styles[row];
-    if (st.hidden) return {};
-    Rgba4<Real> e = t_.lookup<Real>(branch, value);
-    const Real bright = static_cast<Real>(std::max(0.f, st.brightness));
-    e.r = std::min<Real>(1, e.r * bright);
-    e.g = std::min<Real>(1, e.g * bright);
-    e.b = std::min<Real>(1, e.b * bright);
-    e.a *= Real(1) - static_cast<Real>((1.0 - lwv::ShadingModel::ghostOpacityAtFull) * std::clamp(st.ghost, 0.f, 1.f));
-    silhouette = static_cast<Real>(std::clamp(st.silhouette, 0.f, 1.f));
-    return e;
+  // floor(max(x, 0)) by truncation: std::floor is a library call on baseline x86-64 (no SSE4.1).
+  static std::int64_t floorNonNegative(Real x) { return x > 0 ? static_cast<std::int64_t>(x) : 0; }
+
+  static std::int64_t nearest(Real p, std::uint32_t n) {
+    return std::min<std::int64_t>(floorNonNegative(p + Real(0.5)), n - 1);
   }
 
-  void shade(const Real* p, const lwv::Ray& ray, Rgba4<Real>& c, Real silhouette) const {
-    const auto g = sampleGradient<Real>(v_, p[0], p[1], p[2]);
+  // The branch's table entry (its style already applied) and its silhouette strength.
+  Rgba4<Real> styled(lwv::BranchId branch, Real value, Real& silhouette) const {
+    const std::size_t row = std::min<std::size_t>(branch, t_.rows - 1);
+    silhouette = static_cast<Real>(std::clamp(t_.styles[row].silhouette, 0.f, 1.f));
+    return t_.lookup<Real>(branch, value);
+  }
+
+  void shade(const Real* p, const Cell<Real>& cell, const lwv::Ray& ray, Rgba4<Real>& c, Real silhouette) const {
+    const auto g = v_.gradients.empty() ? sampleGradient<Real>(v_, p[0], p[1], p[2]) : interpolatedGradient(v_, cell);
     Real n[3];
     for (int a = 0; a < 3; ++a) n[a] = g[a] / static_cast<Real>(v_.spacing[a]);  // per world unit
     const Real length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -194,7 +209,10 @@ class RayMarcher {
     ndotv = std::min<Real>(1, std::abs(ndotv));  // two-sided; headlight: light = view direction
     using M = lwv::ShadingModel;
     const Real diffuse = static_cast<Real>(M::ambient) + static_cast<Real>(M::diffuse) * ndotv;
-    const Real specular = static_cast<Real>(M::specular) * std::pow(ndotv, static_cast<Real>(M::shininess));
+    static_assert(M::shininess == 32.0, "the specular power is computed by five squarings");
+    Real power = ndotv;
+    for (int i = 0; i < 5; ++i) power *= power;
+    const Real specular = static_cast<Real>(M::specular) * power;
     const Real edge = (1 - ndotv) * (1 - ndotv);
     const Real darken = 1 - silhouette * edge;
     c.r = std::min<Real>(1, (c.r * diffuse + specular) * darken);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include <lwv/renderer.hpp>
 #include <lwv/transfer_function.hpp>
 
 namespace lwv::cpu {
@@ -12,6 +13,7 @@ namespace lwv::cpu {
 template <typename Real>
 struct Rgba4 {
   Real r = 0, g = 0, b = 0, a = 0;
+  Real corrected = -1;  ///< opacity already corrected for the regular step, or −1 if not known
 };
 
 /// The renderer's copy of the table (rows × bins, straight RGBA) and per-branch styles.
@@ -19,20 +21,79 @@ struct TableCopy {
   std::size_t rows = 0, bins = 0;
   std::vector<lwv::Rgba> entries;
   std::vector<lwv::BranchStyle> styles;
+  /// The entries with each row's style applied (brightness, hidden, ghost), as samples use them.
+  std::vector<lwv::Rgba> effective;
+  /// Opacity of each effective entry corrected for a step of `correctedExponent` voxels (interactive mode:
+  /// interpolating pre-corrected opacities saves a pow per sample). Empty when not prepared.
+  std::vector<float> corrected;
+  double correctedExponent = 0;
+
+  /// Rebuilds `effective` for the given rows (all when empty) and drops the corrected opacities.
+  void applyStyles(const std::vector<lwv::BranchId>& rowsChanged) {
+    effective.resize(entries.size());
+    auto one = [&](std::size_t r) {
+      const lwv::BranchStyle& st = styles[r];
+      const float bright = std::max(0.f, st.brightness);
+      const float keep = st.hidden ? 0.f
+                                   : 1.f - static_cast<float>((1.0 - lwv::ShadingModel::ghostOpacityAtFull) *
+                                                              std::clamp(st.ghost, 0.f, 1.f));
+      for (std::size_t b = 0; b < bins; ++b) {
+        const lwv::Rgba& e = entries[r * bins + b];
+        effective[r * bins + b] = {std::min(1.f, e.r * bright), std::min(1.f, e.g * bright), std::min(1.f, e.b * bright),
+                                   e.a * keep};
+      }
+    };
+    if (rowsChanged.empty())
+      for (std::size_t r = 0; r < rows; ++r) one(r);
+    else
+      for (lwv::BranchId r : rowsChanged)
+        if (r < rows) one(r);
+    corrected.clear();
+    findTransparentRange();
+  }
+
+  /// Normalized values below which every row is transparent (interpolation included): a sample
+  /// below it needs no label or lookup. Set by applyStyles.
+  float transparentBelow = 0.f;
+
+  void findTransparentRange() {
+    std::size_t first = bins;
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t b = 0; b < std::min(first, bins); ++b)
+        if (effective[r * bins + b].a > 0.f) {
+          first = b;
+          break;
+        }
+    // Values below the centre of the bin before the first opaque one interpolate zeros only.
+    transparentBelow = first == 0 ? 0.f : static_cast<float>((static_cast<double>(first) - 0.5) / static_cast<double>(bins));
+  }
+
+  void prepareCorrection(double exponent) {
+    if (corrected.size() == effective.size() && correctedExponent == exponent) return;
+    corrected.resize(effective.size());
+    for (std::size_t i = 0; i < effective.size(); ++i)
+      corrected[i] = effective[i].a >= 1.f ? 1.f : static_cast<float>(1.0 - std::pow(1.0 - effective[i].a, exponent));
+    correctedExponent = exponent;
+  }
 
   template <typename Real>
   Rgba4<Real> lookup(lwv::BranchId branch, Real value) const {
     const std::size_t row = std::min<std::size_t>(branch, rows - 1);
-    const Real x = std::clamp<Real>(value, 0, 1) * static_cast<Real>(bins) - Real(0.5);
-    const Real fl = std::floor(x);
-    const auto b0 = static_cast<std::ptrdiff_t>(fl);
-    const Real f = x - fl;
+    // Position among bin centres, shifted by one so that it is ≥ 0.5 and truncation is floor
+    // (std::floor is a library call on baseline x86-64).
+    const Real x = std::clamp<Real>(value, 0, 1) * static_cast<Real>(bins) + Real(0.5);
+    const auto shifted = static_cast<std::ptrdiff_t>(x);
+    const auto b0 = shifted - 1;
+    const Real f = x - static_cast<Real>(shifted);
     const auto clampBin = [&](std::ptrdiff_t b) {
       return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(b, 0, static_cast<std::ptrdiff_t>(bins) - 1));
     };
-    const lwv::Rgba& p = entries[row * bins + clampBin(b0)];
-    const lwv::Rgba& q = entries[row * bins + clampBin(b0 + 1)];
-    return {p.r + f * (q.r - p.r), p.g + f * (q.g - p.g), p.b + f * (q.b - p.b), p.a + f * (q.a - p.a)};
+    const std::size_t i = row * bins + clampBin(b0), j = row * bins + clampBin(b0 + 1);
+    const lwv::Rgba& p = effective[i];
+    const lwv::Rgba& q = effective[j];
+    Rgba4<Real> out{p.r + f * (q.r - p.r), p.g + f * (q.g - p.g), p.b + f * (q.b - p.b), p.a + f * (q.a - p.a), -1};
+    if (!corrected.empty()) out.corrected = corrected[i] + f * (corrected[j] - corrected[i]);
+    return out;
   }
 
   /// Largest alpha of a row over the normalized value interval [lo, hi] (interpolation included).
@@ -44,7 +105,7 @@ struct TableCopy {
     const std::ptrdiff_t first = std::max<std::ptrdiff_t>(bin(lo), 0);
     const std::ptrdiff_t last = std::min<std::ptrdiff_t>(bin(hi) + 1, static_cast<std::ptrdiff_t>(bins) - 1);
     float m = 0.f;
-    for (std::ptrdiff_t b = first; b <= last; ++b) m = std::max(m, entries[row * bins + static_cast<std::size_t>(b)].a);
+    for (std::ptrdiff_t b = first; b <= last; ++b) m = std::max(m, effective[row * bins + static_cast<std::size_t>(b)].a);
     return m;
   }
 };

@@ -38,38 +38,51 @@ struct SampledVolume {
   }
 };
 
-/// The 8 voxels around a position and their trilinear weights.
+/// The 8 voxels around a position and their trilinear weights. The cell's lower corner is kept
+/// one voxel inside the upper border (weight 1 on the border voxel) and single-voxel axes use a
+/// zero stride, so the 8 loads need no per-load clamping.
 template <typename Real>
 struct Cell {
   std::int64_t x0, y0, z0;
+  std::size_t base;
+  std::size_t sx, sy, sz;  // strides to the +1 corner on each axis
   Real fx, fy, fz;
 
   Cell(const SampledVolume& v, Real px, Real py, Real pz) {
-    px = std::clamp<Real>(px, 0, static_cast<Real>(v.dims[0] - 1));
-    py = std::clamp<Real>(py, 0, static_cast<Real>(v.dims[1] - 1));
-    pz = std::clamp<Real>(pz, 0, static_cast<Real>(v.dims[2] - 1));
-    const Real bx = std::floor(px), by = std::floor(py), bz = std::floor(pz);
-    x0 = static_cast<std::int64_t>(bx);
-    y0 = static_cast<std::int64_t>(by);
-    z0 = static_cast<std::int64_t>(bz);
-    fx = px - bx;
-    fy = py - by;
-    fz = pz - bz;
+    axis(px, v.dims[0], x0, fx);
+    axis(py, v.dims[1], y0, fy);
+    axis(pz, v.dims[2], z0, fz);
+    sx = v.dims[0] > 1 ? 1 : 0;
+    sy = v.dims[1] > 1 ? std::size_t{v.dims[0]} : 0;
+    sz = v.dims[2] > 1 ? std::size_t{v.dims[0]} * v.dims[1] : 0;
+    base = v.index(x0, y0, z0);
+  }
+  static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) {
+    if (n == 1) {
+      i0 = 0;
+      f = 0;
+      return;
+    }
+    p = std::clamp<Real>(p, 0, static_cast<Real>(n - 1));
+    i0 = std::min<std::int64_t>(static_cast<std::int64_t>(p), n - 2);
+    f = p - static_cast<Real>(i0);
   }
   Real weight(int corner) const {
     return ((corner & 1) ? fx : 1 - fx) * ((corner & 2) ? fy : 1 - fy) * ((corner & 4) ? fz : 1 - fz);
   }
-  std::array<std::int64_t, 3> corner(int c) const { return {x0 + (c & 1), y0 + ((c >> 1) & 1), z0 + ((c >> 2) & 1)}; }
+  std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
 };
 
 template <typename Real>
 Real trilinear(const SampledVolume& v, const Cell<Real>& c) {
-  Real sum = 0;
-  for (int k = 0; k < 8; ++k) {
-    const auto p = c.corner(k);
-    sum += c.weight(k) * static_cast<Real>(v.at(p[0], p[1], p[2]));
-  }
-  return sum;
+  const float* p = v.values.data() + c.base;
+  const Real c00 = p[0] + c.fx * (p[c.sx] - p[0]);
+  const Real c10 = p[c.sy] + c.fx * (p[c.sy + c.sx] - p[c.sy]);
+  const Real c01 = p[c.sz] + c.fx * (p[c.sz + c.sx] - p[c.sz]);
+  const Real c11 = p[c.sz + c.sy] + c.fx * (p[c.sz + c.sy + c.sx] - p[c.sz + c.sy]);
+  const Real c0 = c00 + c.fy * (c10 - c00);
+  const Real c1 = c01 + c.fy * (c11 - c01);
+  return c0 + c.fz * (c1 - c0);
 }
 
 template <typename Real>
@@ -77,22 +90,29 @@ Real sampleScalar(const SampledVolume& v, Real px, Real py, Real pz) {
   return trilinear(v, Cell<Real>(v, px, py, pz));
 }
 
+/// Trilinear interpolation of the precomputed per-voxel gradients over a cell (as lerps).
+template <typename Real>
+std::array<Real, 3> interpolatedGradient(const SampledVolume& v, const Cell<Real>& c) {
+  const float* p = v.gradients.data() + 3 * c.base;
+  const std::size_t sx = 3 * c.sx, sy = 3 * c.sy, sz = 3 * c.sz;
+  std::array<Real, 3> g;
+  for (int a = 0; a < 3; ++a) {
+    const float* q = p + a;
+    const Real c00 = q[0] + c.fx * (q[sx] - q[0]);
+    const Real c10 = q[sy] + c.fx * (q[sy + sx] - q[sy]);
+    const Real c01 = q[sz] + c.fx * (q[sz + sx] - q[sz]);
+    const Real c11 = q[sz + sy] + c.fx * (q[sz + sy + sx] - q[sz + sy]);
+    const Real c0 = c00 + c.fy * (c10 - c00), c1 = c01 + c.fy * (c11 - c01);
+    g[a] = c0 + c.fz * (c1 - c0);
+  }
+  return g;
+}
+
 /// Gradient in index space (per voxel step) at a position: central differences of the
 /// interpolated field, or the trilinear interpolation of precomputed per-voxel gradients.
 template <typename Real>
 std::array<Real, 3> sampleGradient(const SampledVolume& v, Real px, Real py, Real pz) {
-  if (!v.gradients.empty()) {
-    const Cell<Real> c(v, px, py, pz);
-    std::array<Real, 3> g{0, 0, 0};
-    for (int k = 0; k < 8; ++k) {
-      const auto p = c.corner(k);
-      const std::size_t i = 3 * v.index(std::min<std::int64_t>(p[0], v.dims[0] - 1),
-                                        std::min<std::int64_t>(p[1], v.dims[1] - 1),
-                                        std::min<std::int64_t>(p[2], v.dims[2] - 1));
-      for (int a = 0; a < 3; ++a) g[a] += c.weight(k) * static_cast<Real>(v.gradients[i + a]);
-    }
-    return g;
-  }
+  if (!v.gradients.empty()) return interpolatedGradient(v, Cell<Real>(v, px, py, pz));
   const Real h = Real(0.5);  // half a voxel each way: one voxel of central difference
   return {sampleScalar<Real>(v, px + h, py, pz) - sampleScalar<Real>(v, px - h, py, pz),
           sampleScalar<Real>(v, px, py + h, pz) - sampleScalar<Real>(v, px, py - h, pz),

@@ -98,18 +98,30 @@ struct Ray {
   Vec3 direction;  ///< unit length
 };
 
-/// The primary ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
-inline Ray primaryRay(const Camera& c, const Viewport& vp, double px, double py) {
-  const CameraBasis b = basisOf(c);
-  const double aspect = static_cast<double>(vp.width) / static_cast<double>(vp.height);
-  const double ndcX = 2.0 * px / vp.width - 1.0;
-  const double ndcY = 1.0 - 2.0 * py / vp.height;
-  if (c.orthographic) {
-    const double h = c.orthoHalfHeight;
-    return {b.eye + (ndcX * h * aspect) * b.right + (ndcY * h) * b.up, b.forward};
+/// Primary rays of one camera and viewport, with the camera's basis computed once.
+class RayGenerator {
+ public:
+  RayGenerator(const Camera& c, const Viewport& vp)
+      : b_(basisOf(c)), ortho_(c.orthographic), width_(vp.width), height_(vp.height) {
+    const double aspect = static_cast<double>(vp.width) / static_cast<double>(vp.height);
+    halfY_ = c.orthographic ? c.orthoHalfHeight : std::tan(0.5 * c.fovY * kDegToRad);
+    halfX_ = halfY_ * aspect;
   }
-  const double t = std::tan(0.5 * c.fovY * kDegToRad);
-  return {b.eye, normalized(b.forward + (ndcX * t * aspect) * b.right + (ndcY * t) * b.up)};
-}
+  /// The ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
+  Ray operator()(double px, double py) const {
+    const double ndcX = 2.0 * px / width_ - 1.0;
+    const double ndcY = 1.0 - 2.0 * py / height_;
+    if (ortho_) return {b_.eye + (ndcX * halfX_) * b_.right + (ndcY * halfY_) * b_.up, b_.forward};
+    return {b_.eye, normalized(b_.forward + (ndcX * halfX_) * b_.right + (ndcY * halfY_) * b_.up)};
+  }
+
+ private:
+  CameraBasis b_;
+  bool ortho_;
+  double width_, height_, halfX_ = 1, halfY_ = 1;
+};
+
+/// The primary ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
+inline Ray primaryRay(const Camera& c, const Viewport& vp, double px, double py) { return RayGenerator(c, vp)(px, py); }
 
 }  // namespace lwv
