@@ -1,6 +1,6 @@
 # The CPU reference renderer: the renderer users trust, against which every speed knob is measured.
 find_package(Threads REQUIRED)
 lwv_add_plugin(lwv_renderer_cpu
-  SOURCES plugin.cpp cpu_renderer.cpp occupancy_grid.cpp
-  LIBRARIES Threads::Threads)
+  SOURCES plugin.cpp cpu_renderer.cpp
+  LIBRARIES Threads::Threads lwv_renderer_common)
 target_include_directories(lwv_renderer_cpu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 
 #include <lwv/error.hpp>
 
+#include "image_scale.hpp"
 #include "ray_marcher.hpp"
 
 namespace lwv::cpu {
@@ -20,25 +21,6 @@ MarchConfig configOf(const lwv::RenderSettings& s) {
   c.earlyTermination = s.referenceQuality ? 2.0 : s.earlyTermination;
   c.skipping = s.emptySpaceSkipping && !s.referenceQuality;
   return c;
-}
-
-// Bilinear upscaling of a premultiplied image (image scale < 1).
-lwv::Image upscale(const lwv::Image& small, const lwv::Viewport& to) {
-  lwv::Image out(to.width, to.height);
-  const double sx = static_cast<double>(small.width) / to.width, sy = static_cast<double>(small.height) / to.height;
-  for (std::uint32_t y = 0; y < to.height; ++y)
-    for (std::uint32_t x = 0; x < to.width; ++x) {
-      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, small.width - 1.0);
-      const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, small.height - 1.0);
-      const auto x0 = static_cast<std::uint32_t>(fx), y0 = static_cast<std::uint32_t>(fy);
-      const std::uint32_t x1 = std::min(x0 + 1, small.width - 1), y1 = std::min(y0 + 1, small.height - 1);
-      const double ax = fx - x0, ay = fy - y0;
-      float* o = out.pixel(x, y);
-      for (int c = 0; c < 4; ++c)
-        o[c] = static_cast<float>((1 - ay) * ((1 - ax) * small.pixel(x0, y0)[c] + ax * small.pixel(x1, y0)[c]) +
-                                  ay * ((1 - ax) * small.pixel(x0, y1)[c] + ax * small.pixel(x1, y1)[c]));
-    }
-  return out;
 }
 
 }  // namespace
@@ -153,12 +135,7 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
   if (table_.rows == 0) throw lwv::PluginError("cpu renderer: no transfer functions");
   const auto start = std::chrono::steady_clock::now();
   lwv::RenderStats s;
-  lwv::Viewport vp = viewport_;
-  const double scale = settings_.referenceQuality ? 1.0 : std::clamp(settings_.imageScale, 1e-3, 1.0);
-  if (scale < 1.0) {
-    vp.width = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(viewport_.width * scale)));
-    vp.height = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(viewport_.height * scale)));
-  }
+  const lwv::Viewport vp = scaledViewport(viewport_, settings_);
   lwv::Image image = settings_.referenceQuality ? renderAt<double>(vp, s) : renderAt<float>(vp, s);
   if (vp.width != viewport_.width || vp.height != viewport_.height) image = upscale(image, viewport_);
   s.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

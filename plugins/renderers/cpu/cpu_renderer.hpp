@@ -5,10 +5,12 @@
 #include <lwv/renderer.hpp>
 
 #include "occupancy_grid.hpp"
-#include "transfer_lookup.hpp"
+#include "transfer_table.hpp"
 #include "volume_sampler.hpp"
 
 namespace lwv::cpu {
+
+using namespace lwv::rendering;  // the host code shared with the CUDA renderer
 
 class CpuRenderer : public lwv::Renderer {
  public:

@@ -10,7 +10,7 @@
 
 #include <lwv/volume.hpp>
 
-namespace lwv::cpu {
+namespace lwv::rendering {
 
 /// The scene's voxels as the renderer keeps them: scalars normalized to [0,1] as float.
 struct SampledVolume {
@@ -138,4 +138,4 @@ inline std::vector<float> precomputeGradients(const SampledVolume& v) {
   return g;
 }
 
-}  // namespace lwv::cpu
+}  // namespace lwv::rendering

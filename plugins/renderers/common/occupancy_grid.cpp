@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace lwv::cpu {
+namespace lwv::rendering {
 
 void OccupancyGrid::build(const SampledVolume& v) {
   for (int a = 0; a < 3; ++a) bricks_[a] = std::max<std::int64_t>(1, (std::int64_t{v.dims[a]} - 1 + kBrick - 1) / kBrick);
@@ -57,4 +57,4 @@ double OccupancyGrid::occupiedFraction() const {
          static_cast<double>(occupied_.size());
 }
 
-}  // namespace lwv::cpu
+}  // namespace lwv::rendering

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "transfer_lookup.hpp"
+#include "transfer_table.hpp"
 #include "volume_sampler.hpp"
 
-namespace lwv::cpu {
+namespace lwv::rendering {
 
 class OccupancyGrid {
  public:
@@ -39,4 +39,4 @@ class OccupancyGrid {
   std::vector<std::uint8_t> occupied_;
 };
 
-}  // namespace lwv::cpu
+}  // namespace lwv::rendering

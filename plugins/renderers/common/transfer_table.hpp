@@ -1,4 +1,6 @@
-// Lookups in the local transfer-function table: linear interpolation between bin centres.
+// A renderer's copy of the local transfer-function table with styles applied, its opacity
+// correction, and lookups (linear interpolation between bin centres). Shared by the CPU and CUDA
+// renderers so that both classify samples from identical tables.
 #pragma once
 
 #include <algorithm>
@@ -8,7 +10,7 @@
 #include <lwv/renderer.hpp>
 #include <lwv/transfer_function.hpp>
 
-namespace lwv::cpu {
+namespace lwv::rendering {
 
 template <typename Real>
 struct Rgba4 {
@@ -110,4 +112,4 @@ struct TableCopy {
   }
 };
 
-}  // namespace lwv::cpu
+}  // namespace lwv::rendering
