@@ -14,6 +14,7 @@ option(LWV_BUILD_TESTS "Build the test suites" ON)
 option(LWV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LWV_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 option(LWV_WERROR "Treat warnings as errors" OFF)
+option(LWV_CUDA "Build the CUDA renderer when nvcc is found" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake)

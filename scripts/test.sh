@@ -20,6 +20,7 @@ scripts/build.sh build-fuzz -DLWV_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCM
 ctest --test-dir build-fuzz -j "$jobs"
 
 echo "== [3/3] AddressSanitizer + UndefinedBehaviorSanitizer"
-scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLWV_SANITIZE=ON -DLWV_WERROR=ON
+# (without the CUDA plugin: the sanitizers cover host code, and nvcc would double the build time)
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLWV_SANITIZE=ON -DLWV_WERROR=ON -DLWV_CUDA=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j "$jobs" -LE "gpu|bench|sdk" --timeout 900

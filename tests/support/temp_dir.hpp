@@ -40,9 +40,11 @@ inline std::string readFile(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// ../shared/data/<name>, or empty when the shared data is not beside the checkout.
+/// ../shared/data/<name> (or $LWV_SHARED_DATA_DIR/<name>, e.g. on a GPU machine that has only a
+/// copy), or empty when the shared data is not there.
 inline std::filesystem::path sharedData(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::path(LWV_SHARED_DATA_DIR) / name;
+  const char* override = std::getenv("LWV_SHARED_DATA_DIR");
+  const std::filesystem::path p = std::filesystem::path(override ? override : LWV_SHARED_DATA_DIR) / name;
   return std::filesystem::exists(p) ? p : std::filesystem::path();
 }
 

@@ -11,7 +11,17 @@ namespace lwv::cli {
 
 namespace {
 
-nlohmann::json toJson(const kernel::PluginRecord& r) {
+// For a loaded renderer: why it cannot run here (empty when it can). Asked through a fresh object.
+std::string unavailableReason(const kernel::PluginHost& host, const kernel::PluginRecord& r) {
+  if (!r.ok || r.kind != lwv::PluginKind::Renderer) return {};
+  try {
+    return host.create<lwv::PluginKind::Renderer>(r.name)->unavailableReason();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+nlohmann::json toJson(const kernel::PluginRecord& r, const std::string& unavailable) {
   auto orNull = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
   return {{"file", r.file.string()},
           {"kind", r.kind ? nlohmann::json(lwv::toString(*r.kind)) : nlohmann::json(nullptr)},
@@ -20,7 +30,9 @@ nlohmann::json toJson(const kernel::PluginRecord& r) {
           {"abi", orNull(r.abi)},
           {"description", orNull(r.description)},
           {"status", r.ok ? "ok" : "error"},
-          {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)}};
+          {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
+          {"available", r.ok && unavailable.empty()},
+          {"unavailable", unavailable.empty() ? nlohmann::json(nullptr) : nlohmann::json(unavailable)}};
 }
 
 }  // namespace
@@ -34,7 +46,7 @@ Command addPluginsCommand(CLI::App& app) {
     host.loadFrom(kernel::defaultPluginFolders());
     if (*json) {
       nlohmann::json list = nlohmann::json::array();
-      for (const auto& r : host.records()) list.push_back(toJson(r));
+      for (const auto& r : host.records()) list.push_back(toJson(r, unavailableReason(host, r)));
       std::cout << nlohmann::json{{"plugins", list}}.dump() << "\n";
       return 0;
     }
@@ -43,6 +55,7 @@ Command addPluginsCommand(CLI::App& app) {
                 << (r.name.empty() ? "?" : r.name) << std::setw(8) << (r.version.empty() ? "-" : r.version)
                 << (r.ok ? "ok    " : "error ") << r.file.string();
       if (!r.ok) std::cout << "\n         " << r.error;
+      if (const auto why = unavailableReason(host, r); !why.empty()) std::cout << "\n         unavailable: " << why;
       std::cout << "\n";
     }
     if (host.records().empty()) std::cout << "no plugins found\n";

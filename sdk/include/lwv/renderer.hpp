@@ -49,6 +49,9 @@ struct RenderStats {
   double milliseconds = 0.0;
   std::uint64_t rays = 0;
   std::uint64_t samples = 0;
+  /// Table rows copied to the renderer's own memory since the previous render (a GPU renderer
+  /// uploads only the rows a tool changed); renderers that do not count report 0.
+  std::uint64_t tableRowsUploaded = 0;
 };
 
 /// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).

@@ -1,0 +1,118 @@
+#include "cuda_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <lwv/error.hpp>
+
+#include "image_scale.hpp"
+
+namespace lwv::cuda {
+
+std::string CudaRenderer::unavailableReason() const {
+  static const std::string reason = deviceUnavailableReason();  // asks the driver once
+  return reason;
+}
+
+void CudaRenderer::requireDevice() const {
+  if (const std::string why = unavailableReason(); !why.empty()) throw lwv::PluginError("cuda renderer: " + why);
+}
+
+void CudaRenderer::setScene(const lwv::Scene& scene) {
+  requireDevice();
+  const lwv::VolumeView& v = scene.volume;
+  if (!v.data || v.size() == 0) throw lwv::PluginError("cuda renderer: the scene has no volume");
+  rendering::SampledVolume s;
+  s.dims = v.dims;
+  s.spacing = v.spacing;
+  s.values.resize(v.size());
+  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
+  if (scene.labels.data) {
+    if (scene.labels.dims != v.dims) throw lwv::PluginError("cuda renderer: labels and volume differ in size");
+    s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
+  }
+  if (!device_) device_ = std::make_unique<DeviceScene>();
+  device_->uploadVolume(s);
+  volume_ = std::move(s);
+  gradientsUploaded_ = false;
+  occupancy_.build(volume_);
+  if (table_.rows) {
+    occupancy_.classify(table_);
+    device_->uploadOccupancy(occupancy_);
+  }
+}
+
+void CudaRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& table,
+                                           const std::vector<lwv::BranchId>& changedRows) {
+  requireDevice();
+  if (!device_) throw lwv::PluginError("cuda renderer: no scene");
+  if (table.rows() == 0) throw lwv::PluginError("cuda renderer: the transfer-function table has no rows");
+  const bool reshape = table.rows() != table_.rows || table.bins() != table_.bins;
+  if (reshape || changedRows.empty()) {
+    table_.rows = table.rows();
+    table_.bins = table.bins();
+    table_.entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
+    table_.styles.resize(table.rows());
+    for (std::size_t r = 0; r < table.rows(); ++r) table_.styles[r] = table.style(r);
+    table_.applyStyles({});
+  } else {
+    for (lwv::BranchId r : changedRows) {
+      if (r >= table_.rows) continue;
+      std::copy(table.row(r), table.row(r) + table.bins(), table_.entries.begin() + static_cast<std::ptrdiff_t>(r * table_.bins));
+      table_.styles[r] = table.style(r);
+    }
+    table_.applyStyles(changedRows);
+  }
+  prepareCorrection();
+  device_->uploadTables(table_, reshape ? std::vector<lwv::BranchId>{} : changedRows, reshape);
+  occupancy_.classify(table_);
+  device_->uploadOccupancy(occupancy_);
+}
+
+void CudaRenderer::prepareCorrection() {
+  if (frame_.settings.referenceQuality || table_.rows == 0) {
+    table_.corrected.clear();
+    return;
+  }
+  table_.prepareCorrection(frame_.settings.step);  // exponent: step in voxels of the smallest spacing
+}
+
+void CudaRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
+  if (viewport.width == 0 || viewport.height == 0) throw lwv::PluginError("cuda renderer: empty viewport");
+  if (!(settings.step > 0.0) || !std::isfinite(settings.step)) throw lwv::PluginError("cuda renderer: step must be positive");
+  const bool correctionChanged = settings.step != frame_.settings.step || settings.referenceQuality != frame_.settings.referenceQuality;
+  frame_ = {camera, viewport, settings};
+  if (!device_) return;
+  const bool wantGradients = settings.gradientMode == lwv::GradientMode::Precomputed && settings.shading;
+  if (wantGradients && !gradientsUploaded_) {
+    device_->uploadGradients(rendering::precomputeGradients(volume_));
+    gradientsUploaded_ = true;
+  }
+  if (correctionChanged && table_.rows) {
+    prepareCorrection();
+    device_->uploadTables(table_, {}, true);
+  }
+}
+
+lwv::Image CudaRenderer::render(lwv::RenderStats* stats) {
+  if (!device_ || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene or no transfer functions");
+  FrameSettings frame = frame_;
+  frame.viewport = rendering::scaledViewport(frame_.viewport, frame_.settings);
+  lwv::RenderStats s;
+  double kernelMs = 0;
+  lwv::Image image = device_->render(frame, s.samples, kernelMs);
+  if (frame.viewport.width != frame_.viewport.width || frame.viewport.height != frame_.viewport.height)
+    image = rendering::upscale(image, frame_.viewport);
+  s.rays = std::uint64_t{frame.viewport.width} * frame.viewport.height;
+  s.milliseconds = kernelMs;  // CUDA events around the kernel
+  s.tableRowsUploaded = device_->takeRowsUploaded();
+  if (stats) *stats = s;
+  return image;
+}
+
+std::vector<lwv::RayTrace> CudaRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
+  if (!device_ || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene to trace");
+  return device_->trace(frame_, pixels);
+}
+
+}  // namespace lwv::cuda

@@ -1,0 +1,5 @@
+# Benchmarks (not tests): run by hand or by scripts/, never timed inside a test.
+add_executable(lwv_render_bench render_bench.cpp)
+target_link_libraries(lwv_render_bench PRIVATE lwv_kernel nlohmann_json::nlohmann_json lwv_warnings)
+target_compile_definitions(lwv_render_bench PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}"
+  LWV_SHARED_DATA_DIR="${LWV_SHARED_DATA_DIR}")

@@ -1,0 +1,225 @@
+// The CUDA renderer against the CPU reference, both loaded as plugins. GPU cases skip with the
+// plugin's own reason where no usable device exists (CI, the dev machine).
+//
+// Parity bound: max |ΔRGBA| ≤ 2/255 and RMSE ≤ 0.5/255 over premultiplied RGBA. Why not exact:
+// the texture unit interpolates with 8-bit fractional weights (scalar trilinear and the table's
+// value axis), and the device's float arithmetic (fused multiply-adds, powf) rounds differently
+// from the host's; where the transfer function is steep a weight error of 1/256 moves a sample
+// along it. Shading adds the differences of the gradients the samples are shaded with.
+#include <cmath>
+
+#include "bundle/bundle.hpp"
+#include "io/volume_reader.hpp"
+#include "render/transfer_function_spec.hpp"
+#include "renderer_fixture.hpp"
+#include "temp_dir.hpp"
+
+using namespace lwv::test;
+
+namespace {
+
+constexpr double kMaxAbs = 2.0 / 255.0, kRmse = 0.5 / 255.0;
+
+class CudaRenderer : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
+    ASSERT_TRUE(host_.find(lwv::PluginKind::Renderer, "cuda")) << "the CUDA plugin must load, GPU or not";
+    cuda_ = host_.create<lwv::PluginKind::Renderer>("cuda");
+    cpu_ = host_.create<lwv::PluginKind::Renderer>("cpu");
+    reason_ = cuda_->unavailableReason();
+  }
+  void requireGpu() {
+    if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  }
+
+  static lwv::Image render(lwv::Renderer& r, const lwv::Scene& scene, const lwv::TransferFunctionTable& t,
+                           const lwv::Camera& c, lwv::Viewport vp, const lwv::RenderSettings& s, lwv::RenderStats* stats = nullptr) {
+    r.setScene(scene);
+    r.setView(c, vp, s);
+    r.updateTransferFunctions(t, {});
+    return r.render(stats);
+  }
+
+  void expectParity(const lwv::Scene& scene, const lwv::TransferFunctionTable& t, const lwv::Camera& c, lwv::Viewport vp,
+                    const lwv::RenderSettings& s, const std::string& what) {
+    const auto a = render(*cpu_, scene, t, c, vp, s), b = render(*cuda_, scene, t, c, vp, s);
+    double sum = 0, maxAbs = 0;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+      const double d = std::abs(double{a.rgba[i]} - b.rgba[i]);
+      sum += d * d;
+      if (d > maxAbs) maxAbs = d, worst = i / 4;
+    }
+    const double rmse = std::sqrt(sum / a.rgba.size());
+    std::size_t over = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) over += std::abs(double{a.rgba[i]} - b.rgba[i]) > kMaxAbs;
+    const float* pa = a.rgba.data() + 4 * worst;
+    const float* pb = b.rgba.data() + 4 * worst;
+    EXPECT_LE(maxAbs, kMaxAbs) << what << ": max abs " << maxAbs * 255 << "/255 at pixel (" << worst % vp.width << ", "
+                               << worst / vp.width << "): cpu " << pa[0] << " " << pa[1] << " " << pa[2] << " " << pa[3]
+                               << ", cuda " << pb[0] << " " << pb[1] << " " << pb[2] << " " << pb[3] << "; " << over
+                               << " components over the bound, RMSE " << rmse * 255 << "/255";
+    EXPECT_LE(rmse, kRmse) << what << ": RMSE " << rmse * 255 << "/255";
+    EXPECT_TRUE(allFinite(b)) << what;
+    if (maxAbs > kMaxAbs) {  // diagnose the worst pixel: the first sample where the renderers part
+      const lwv::PixelPoint px{worst % vp.width + 0.5, worst / vp.width + 0.5};
+      const auto ta = cpu_->trace({px}), tb = cuda_->trace({px});
+      const auto& sa = ta[0].samples;
+      const auto& sb = tb[0].samples;
+      std::size_t k = 0;
+      while (k < std::min(sa.size(), sb.size()) && std::abs(sa[k].opacity - sb[k].opacity) < 0.01f) ++k;
+      ADD_FAILURE() << what << ": " << sa.size() << " vs " << sb.size() << " samples; first difference at " << k
+                    << (k < std::min(sa.size(), sb.size())
+                            ? ": cpu scalar " + std::to_string(sa[k].scalar) + " opacity " + std::to_string(sa[k].opacity) +
+                                  " branch " + std::to_string(sa[k].branch) + " depth " + std::to_string(sa[k].depth) +
+                                  ", cuda scalar " + std::to_string(sb[k].scalar) + " opacity " + std::to_string(sb[k].opacity) +
+                                  " branch " + std::to_string(sb[k].branch) + " depth " + std::to_string(sb[k].depth)
+                            : std::string(""));
+    }
+  }
+
+  lwv::kernel::PluginHost host_;
+  std::shared_ptr<lwv::Renderer> cuda_, cpu_;
+  std::string reason_;
+};
+
+lwv::RenderSettings settings(bool shading, lwv::LabelMode mode = lwv::LabelMode::Nearest,
+                             lwv::GradientMode gradient = lwv::GradientMode::OnTheFly) {
+  lwv::RenderSettings s;
+  s.shading = shading;
+  s.labelMode = mode;
+  s.gradientMode = gradient;
+  return s;
+}
+
+}  // namespace
+
+TEST_F(CudaRenderer, LoadsEverywhereAndRefusesCleanlyWithoutAGpu) {
+  if (reason_.empty()) GTEST_SKIP() << "a GPU is present";
+  const SceneData s = makeScene({4, 4, 4}, [](double x, double, double) { return x; });
+  try {
+    cuda_->setScene(s.scene());
+    FAIL() << "setScene must refuse without a device";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(reason_), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(cuda_->render(nullptr), std::exception);
+}
+
+TEST_F(CudaRenderer, HomogeneousRayGivesTheExactOpacity) {
+  requireGpu();
+  const SceneData s = makeScene({9, 9, 17}, [](double, double, double) { return 1.0; });
+  for (double step : {0.1, 0.5, 1.0, 3.7}) {
+    lwv::RenderSettings st = settings(false);
+    st.step = step;
+    st.earlyTermination = 2.0;
+    const auto image = render(*cuda_, s.scene(), constantTable(1, {1, 1, 1, 0.05f}), orthoFront(s.volume), {33, 33}, st);
+    EXPECT_NEAR(image.pixel(16, 16)[3], 1.0 - std::pow(0.95, 16.0), 1e-4) << "step " << step;
+  }
+}
+
+TEST_F(CudaRenderer, MatchesTheCpuRendererOnAnalyticScenes) {
+  requireGpu();
+  const auto blob = [](double x, double y, double z) {
+    double f = 0;
+    for (double cx : {6.0, 16.0, 26.0}) f = std::max(f, std::exp(-((x - cx) * (x - cx) + (y - 6) * (y - 6) + (z - 6) * (z - 6)) / 6.0));
+    return f;
+  };
+  const SceneData blobs = makeScene({33, 13, 13}, blob, {1, 1, 1}, [](double x, double, double) {
+    return static_cast<lwv::BranchId>(x < 11 ? 1 : (x < 21 ? 2 : 3));
+  });
+  lwv::TransferFunctionTable t(4, 256);
+  const lwv::Rgba colours[4] = {{0, 0, 0, 0}, {1, 0, 0, 0.5f}, {0, 1, 0, 0.5f}, {0, 0, 1, 0.5f}};
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {colours[r].r, colours[r].g, colours[r].b, colours[r].a * b / 255.f};
+  t.style(2).silhouette = 0.8f;
+  t.style(3).brightness = 1.5f;
+  t.style(1).ghost = 0.5f;
+  const auto camera = lwv::framingCamera(blobs.volume.dims, blobs.volume.spacing, 30, 20, 1.3, false);
+  for (bool shading : {false, true})
+    for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+      for (auto gradient : {lwv::GradientMode::OnTheFly, lwv::GradientMode::Precomputed})
+        expectParity(blobs.scene(), t, camera, {160, 120}, settings(shading, mode, gradient),
+                     "blobs shading=" + std::to_string(shading) + " classified=" + std::to_string(mode == lwv::LabelMode::Classified) +
+                         " precomputed=" + std::to_string(gradient == lwv::GradientMode::Precomputed));
+  const SceneData tall = makeScene({9, 9, 5}, [](double x, double y, double z) { return x + y + z; }, {1, 1, 2.5});
+  expectParity(tall.scene(), constantTable(1, {0.3f, 0.6f, 0.9f, 0.1f}), orthoFront(tall.volume), {21, 21}, settings(true),
+               "anisotropic");
+  lwv::RenderSettings reference = settings(true);
+  reference.referenceQuality = true;
+  expectParity(blobs.scene(), t, camera, {80, 60}, reference, "reference quality");
+}
+
+TEST_F(CudaRenderer, MatchesTheCpuRendererOnRealVolumes) {
+  requireGpu();
+  struct Case {
+    std::filesystem::path file;
+    const char* name;
+  };
+  std::vector<Case> cases{{std::filesystem::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz", "tooth"}};
+  if (auto engine = sharedData("engine_256x256x128_uint8.raw.gz"); !engine.empty()) cases.push_back({engine, "engine"});
+  if (auto chest = sharedData("lidc2_chest_ct_256x256x133_uint8.raw.gz"); !chest.empty()) cases.push_back({chest, "chest"});
+  for (const auto& c : cases) {
+    const auto bundle = lwv::kernel::makeBundle(lwv::kernel::readVolume(c.file), c.name, {64, 0.0, lwv::kernel::topology::Measure::Persistence});
+    lwv::Scene scene;
+    scene.volume = bundle.volume.view();
+    scene.labels = {bundle.volume.dims, bundle.labels.data()};
+    scene.branches = &bundle.branches;
+    auto table = lwv::kernel::tableFrom(lwv::kernel::defaultTransferFunction(bundle.volume.view()), bundle.branches.size());
+    for (std::size_t r = 1; r < table.rows(); r += 3) table.style(r).brightness = 0.6f;  // local differences
+    const auto camera = lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false);
+    for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+      for (auto gradient : {lwv::GradientMode::OnTheFly, lwv::GradientMode::Precomputed})
+        expectParity(scene, table, camera, {320, 240}, settings(true, mode, gradient),
+                     std::string(c.name) + (mode == lwv::LabelMode::Nearest ? " nearest" : " classified") +
+                         (gradient == lwv::GradientMode::OnTheFly ? " on-the-fly" : " precomputed"));
+  }
+}
+
+TEST_F(CudaRenderer, UploadsOnlyTheRowsAToolChanged) {
+  requireGpu();
+  const SceneData s = makeScene({16, 16, 16}, [](double x, double, double) { return x; }, {1, 1, 1},
+                                [](double x, double, double) { return static_cast<lwv::BranchId>(x / 4); });
+  auto t = constantTable(4, {0.5f, 0.5f, 0.5f, 0.2f});
+  lwv::RenderStats stats;
+  render(*cuda_, s.scene(), t, orthoFront(s.volume), {32, 32}, settings(false), &stats);
+  EXPECT_GE(stats.tableRowsUploaded, 4u);
+  t.at(2, 100) = {1, 0, 0, 1};
+  cuda_->updateTransferFunctions(t, {2});
+  cuda_->render(&stats);
+  EXPECT_EQ(stats.tableRowsUploaded, 1u);
+  cpu_->setScene(s.scene());
+  cpu_->setView(orthoFront(s.volume), {32, 32}, settings(false));
+  cpu_->updateTransferFunctions(t, {});
+  const auto a = cpu_->render(nullptr), b = cuda_->render(nullptr);
+  EXPECT_LE(maxAbsDifference(a, b), kMaxAbs);
+}
+
+TEST_F(CudaRenderer, RayTraversalMatchesTheCpuRenderer) {
+  requireGpu();
+  const SceneData s = makeScene({20, 20, 20}, [](double x, double y, double z) { return (x + 2 * y + z) / 80.0; }, {1, 1, 1},
+                                [](double x, double, double) { return static_cast<lwv::BranchId>(x < 10 ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.5f, 0.5f, 0.5f, static_cast<float>(b) / 900.f};
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 25, 15, 1, false);
+  std::vector<lwv::PixelPoint> pixels;
+  for (int i = 0; i < 200; ++i) pixels.push_back({20.5 + 0.7 * i, 60.5 + 0.3 * i});
+  render(*cpu_, s.scene(), t, camera, {200, 150}, settings(true));
+  render(*cuda_, s.scene(), t, camera, {200, 150}, settings(true));
+  const auto a = cpu_->trace(pixels), b = cuda_->trace(pixels);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].samples.size(), b[i].samples.size()) << "pixel " << i;
+    double va = 0, vb = 0;
+    for (std::size_t k = 0; k < a[i].samples.size(); ++k) {
+      EXPECT_NEAR(a[i].samples[k].depth, b[i].samples[k].depth, 1e-3);
+      EXPECT_NEAR(a[i].samples[k].scalar, b[i].samples[k].scalar, 2e-3);
+      EXPECT_EQ(a[i].samples[k].branch, b[i].samples[k].branch);
+      va += a[i].samples[k].visibility;
+      vb += b[i].samples[k].visibility;
+    }
+    EXPECT_NEAR(va, vb, kMaxAbs);
+  }
+}
