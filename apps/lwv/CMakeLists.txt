@@ -9,6 +9,7 @@ add_executable(lwv
   commands/bench_command.cpp
   commands/render_options.cpp
   commands/render_command.cpp
+  commands/apply_command.cpp
   commands/bench_render.cpp
 )
 target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

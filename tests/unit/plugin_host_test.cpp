@@ -28,9 +28,10 @@ class NullContext : public lwv::EditContext {
   const lwv::BranchList& branches() const override { return branches_; }
   lwv::Inference infer(const lwv::Stroke&, lwv::Scope) override { return {}; }
   void blend(const lwv::Inference&, const std::array<float, 3>&, double, double) override {}
-  void setStyle(const lwv::Inference&, const lwv::BranchStyle&) override {}
+  void setStyle(lwv::BranchId, const lwv::BranchStyle&) override {}
   void select(const std::vector<lwv::BranchId>&, lwv::SelectionMode) override {}
   std::vector<lwv::BranchId> selection() const override { return {}; }
+  bool locked(lwv::BranchId) const override { return false; }
 
  private:
   lwv::TransferFunctionTable table_;

@@ -24,5 +24,6 @@ Command addLabelsCommand(CLI::App& app);
 Command addRelabelCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addApplyCommand(CLI::App& app);
 
 }  // namespace lwv::cli

@@ -41,7 +41,8 @@ struct Inference {
 /// How a selection change combines with the current selection.
 enum class SelectionMode { Replace, Add, Remove };
 
-/// Implemented by the kernel; valid only during the call that received it.
+/// Implemented by the kernel; valid only during the call that received it. Every change made
+/// through it between a tool's begin() and end() is one undo step.
 class EditContext {
  public:
   virtual ~EditContext() = default;
@@ -49,20 +50,26 @@ class EditContext {
   virtual const TransferFunctionTable& table() const = 0;
   virtual const BranchList& branches() const = 0;
 
-  /// Feature inference for the stroke points given so far (image pixels of the current view).
+  /// Feature inference (Guo & Yuan §6.2) for stroke points in image pixels of the current view:
+  /// seed pixels grown from the points by a graph cut on the rendered image, their rays, the
+  /// working branch (highest mean visibility among unlocked branches), the working set widened
+  /// by `scope`, and per branch the value ranges its visible samples cluster in. Empty when the
+  /// stroke hits nothing visible or every candidate is locked.
   virtual Inference infer(const Stroke& stroke, Scope scope) = 0;
 
-  /// T'_b = T_b ⊕ rate·ΔT over the inferred ranges: colour blended toward `color` in CIE L*a*b*
-  /// (a negative component leaves colour unchanged), opacity multiplied by `opacityFactor` (1 keeps
-  /// it). rate in [0,1] is the time-rate constant λ.
-  virtual void blend(const Inference& where, const std::array<float, 3>& color, double opacityFactor,
-                     double rate) = 0;
+  /// T'_b = T_b ⊕ rate·ΔT_b on the inferred value ranges of every branch in `where` (locked
+  /// branches excepted): colour moved toward `color` in CIE L*a*b* (any component < 0 leaves colour
+  /// alone), opacity moved toward `opacity` (< 0 leaves it alone). rate in [0,1] is the time-rate
+  /// constant λ; the change fades out over a few bins at the ranges' edges.
+  virtual void blend(const Inference& where, const std::array<float, 3>& color, double opacity, double rate) = 0;
 
-  /// Sets the per-branch parameters of every branch in `where`.
-  virtual void setStyle(const Inference& where, const BranchStyle& style) = 0;
+  /// Replaces one branch's parameters (brightness, silhouette, hidden, ghost). Ignored for a
+  /// locked branch.
+  virtual void setStyle(BranchId branch, const BranchStyle& style) = 0;
 
   virtual void select(const std::vector<BranchId>& branches, SelectionMode mode) = 0;
   virtual std::vector<BranchId> selection() const = 0;
+  virtual bool locked(BranchId branch) const = 0;
 };
 
 /// What a front end shows for a tool.

@@ -1,0 +1,56 @@
+// lwv apply BUNDLE --session S.json --out IMAGE.png [view flags] [render flags] [--dump-tf TF.json]
+#include <fstream>
+#include <iostream>
+
+#include "bundle/bundle.hpp"
+#include "commands/command.hpp"
+#include "commands/render_options.hpp"
+#include "common/input_error.hpp"
+#include "editing/edit_document.hpp"
+#include "image/png_writer.hpp"
+#include "plugins/plugin_host.hpp"
+#include "render/renderer_session.hpp"
+#include "session/session.hpp"
+
+namespace lwv::cli {
+
+Command addApplyCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("apply", "Apply a scripted editing session to a bundle and render the result");
+  struct Options {
+    std::string bundle, session, out, dumpTf;
+    ViewOptions view;
+    RenderOptions render;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("BUNDLE", o->bundle, "A bundle made by lwv preprocess")->required();
+  cmd->add_option("--session", o->session, "Session JSON: {\"version\":1,\"operations\":[...]}")->required();
+  cmd->add_option("-o,--out", o->out, "PNG of the edited volume")->required();
+  cmd->add_option("--dump-tf", o->dumpTf, "Also write the final local transfer functions (deterministic JSON text)");
+  o->view.addTo(*cmd);
+  o->render.addTo(*cmd);
+  return {cmd, [o] {
+    const kernel::Bundle bundle = kernel::readBundle(o->bundle);
+    kernel::PluginHost host;
+    host.loadFrom(kernel::defaultPluginFolders());
+    const kernel::Session session = kernel::readSession(o->session, host, o->view.viewport());
+    const auto spec = o->render.transferFunction(bundle.volume);
+    kernel::EditDocument document(kernel::tableFrom(spec, bundle.branches.size()));
+    kernel::RendererSession renderer(host, o->render.renderer, bundle);
+    renderer.setTables(document.table());
+    renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
+    kernel::runSession(session, host, document, bundle.branches, renderer);
+    kernel::writePng(renderer.render(), o->out);
+    if (!o->dumpTf.empty()) {
+      const std::string temp = o->dumpTf + ".tmp";
+      {
+        std::ofstream f(temp, std::ios::trunc);
+        f << kernel::dumpTables(document.table());
+        if (!f) throw kernel::InputError(o->dumpTf, "cannot write");
+      }
+      std::filesystem::rename(temp, o->dumpTf);
+    }
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli

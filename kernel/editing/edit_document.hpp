@@ -1,0 +1,69 @@
+// The document the user edits — the local transfer-function table and the branch sets — with an
+// exact undo/redo stack. An edit records, for every row it touched, the row's entries and style
+// before and after, and the sets before and after: undo restores them bit for bit.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <lwv/transfer_function.hpp>
+
+#include "editing/branch_sets.hpp"
+
+namespace lwv::kernel {
+
+class EditDocument {
+ public:
+  explicit EditDocument(lwv::TransferFunctionTable table);
+
+  const lwv::TransferFunctionTable& table() const { return table_; }
+  const BranchSets& sets() const { return sets_; }
+
+  /// Starts collecting changes into one undo step; `label` names it ("colorize", "lock", ...).
+  void beginEdit(const std::string& label);
+  /// Closes the step; an edit that changed nothing is dropped. Clears the redo stack otherwise.
+  void endEdit();
+  /// Throws away the open edit's changes, restoring the document (a failed tool stroke).
+  void cancelEdit();
+  bool editing() const { return open_.has_value(); }
+
+  /// Mutable access to one row (entries and style), recorded in the open edit.
+  lwv::Rgba* row(lwv::BranchId r);
+  lwv::BranchStyle& style(lwv::BranchId r);
+  /// Mutable access to the sets, recorded in the open edit.
+  BranchSets& mutableSets();
+
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+  /// Returns the rows it changed (for the renderer).
+  std::vector<lwv::BranchId> undo();
+  std::vector<lwv::BranchId> redo();
+
+  /// Rows changed since the last call (for incremental renderer uploads).
+  std::vector<lwv::BranchId> takeChangedRows();
+
+ private:
+  struct RowState {
+    std::vector<lwv::Rgba> entries;
+    lwv::BranchStyle style;
+  };
+  struct Edit {
+    std::string label;
+    std::map<lwv::BranchId, RowState> before, after;
+    std::optional<BranchSets> setsBefore, setsAfter;
+  };
+  void record(lwv::BranchId r);
+  RowState stateOf(lwv::BranchId r) const;
+  void restore(lwv::BranchId r, const RowState& s);
+  std::vector<lwv::BranchId> apply(const Edit& e, bool forward);
+
+  lwv::TransferFunctionTable table_;
+  BranchSets sets_;
+  std::optional<Edit> open_;
+  std::vector<Edit> undo_, redo_;
+  std::vector<lwv::BranchId> changed_;
+};
+
+}  // namespace lwv::kernel

@@ -1,0 +1,90 @@
+#include "editing/stroke_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "editing/color_lab.hpp"
+#include "inference/feature_inference.hpp"
+#include "inference/seed_pixels.hpp"
+
+namespace lwv::kernel {
+
+StrokeContext::StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer,
+                             lwv::Image image)
+    : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)) {}
+
+lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope) {
+  std::vector<lwv::PixelPoint> points;
+  for (const auto& p : stroke.points)
+    if (std::isfinite(p.x) && std::isfinite(p.y)) points.push_back({p.x, p.y});
+  const auto seeds = seedPixels(image_, points);
+  if (seeds.empty()) return {};
+  return inferFeatures(renderer_.trace(seeds), document_.sets(), scope, document_.table().rows());
+}
+
+void StrokeContext::blend(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate) {
+  rate = std::clamp(rate, 0.0, 1.0);
+  const bool recolour = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
+  const bool reopacity = opacity >= 0;
+  const Rgb target{std::min(1.f, color[0]), std::min(1.f, color[1]), std::min(1.f, color[2])};
+  const auto bins = static_cast<long>(document_.table().bins());
+  constexpr long kFade = 3;  // bins over which the change fades out beyond a range's edges
+  for (std::size_t k = 0; k < where.branches.size(); ++k) {
+    const lwv::BranchId b = where.branches[k];
+    if (locked(b) || b >= document_.table().rows()) continue;
+    std::vector<double> weight(static_cast<std::size_t>(bins), 0.0);
+    for (const auto& r : where.ranges[k]) {
+      const long lo = static_cast<long>(std::floor(r.low * bins)), hi = static_cast<long>(std::ceil(r.high * bins)) - 1;
+      for (long i = std::max(0L, lo - kFade); i <= std::min(bins - 1, hi + kFade); ++i) {
+        const double w = i < lo ? 1.0 - static_cast<double>(lo - i) / (kFade + 1)
+                                : (i > hi ? 1.0 - static_cast<double>(i - hi) / (kFade + 1) : 1.0);
+        weight[static_cast<std::size_t>(i)] = std::max(weight[static_cast<std::size_t>(i)], w);
+      }
+    }
+    lwv::Rgba* row = document_.row(b);
+    for (long i = 0; i < bins; ++i) {
+      const double t = rate * weight[static_cast<std::size_t>(i)];
+      if (t <= 0) continue;
+      lwv::Rgba& e = row[i];
+      if (recolour) {
+        const Rgb c = blendInLab({e.r, e.g, e.b}, target, t);
+        e.r = static_cast<float>(c[0]), e.g = static_cast<float>(c[1]), e.b = static_cast<float>(c[2]);
+      }
+      if (reopacity) e.a = static_cast<float>(std::clamp(e.a + t * (std::min(opacity, 1.0) - e.a), 0.0, 1.0));
+    }
+  }
+  syncRenderer();
+}
+
+void StrokeContext::setStyle(lwv::BranchId branch, const lwv::BranchStyle& style) {
+  if (locked(branch) || branch >= document_.table().rows()) return;
+  lwv::BranchStyle s = style;
+  s.brightness = std::max(0.f, std::isfinite(s.brightness) ? s.brightness : 1.f);
+  s.silhouette = std::clamp(std::isfinite(s.silhouette) ? s.silhouette : 0.f, 0.f, 1.f);
+  s.ghost = std::clamp(std::isfinite(s.ghost) ? s.ghost : 0.f, 0.f, 1.f);
+  document_.style(branch) = s;
+  syncRenderer();
+}
+
+void StrokeContext::select(const std::vector<lwv::BranchId>& branches, lwv::SelectionMode mode) {
+  auto& selection = document_.mutableSets().selection;
+  if (mode == lwv::SelectionMode::Replace) selection.clear();
+  for (auto b : branches) {
+    if (b >= document_.table().rows()) continue;
+    if (mode == lwv::SelectionMode::Remove) selection.erase(b);
+    else selection.insert(b);
+  }
+}
+
+std::vector<lwv::BranchId> StrokeContext::selection() const {
+  return {document_.sets().selection.begin(), document_.sets().selection.end()};
+}
+
+bool StrokeContext::locked(lwv::BranchId branch) const { return document_.sets().locks.count(branch) > 0; }
+
+void StrokeContext::syncRenderer() {
+  const auto rows = document_.takeChangedRows();
+  if (!rows.empty()) renderer_.setTables(document_.table(), rows);
+}
+
+}  // namespace lwv::kernel

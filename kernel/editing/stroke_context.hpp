@@ -1,0 +1,37 @@
+// The kernel's EditContext for one tool stroke: inference on the image rendered when the stroke
+// began (graph-cut seeds, the renderer's ray traversal, working set, clusters), and edits of the
+// document recorded in its open undo step. After every change the renderer receives the changed
+// rows, so the next inference of the same stroke sees what the user sees.
+#pragma once
+
+#include <lwv/tool.hpp>
+
+#include "editing/edit_document.hpp"
+#include "render/renderer_session.hpp"
+
+namespace lwv::kernel {
+
+class StrokeContext : public lwv::EditContext {
+ public:
+  StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer, lwv::Image image);
+
+  const lwv::TransferFunctionTable& table() const override { return document_.table(); }
+  const lwv::BranchList& branches() const override { return branches_; }
+  lwv::Inference infer(const lwv::Stroke& stroke, lwv::Scope scope) override;
+  void blend(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate) override;
+  void setStyle(lwv::BranchId branch, const lwv::BranchStyle& style) override;
+  void select(const std::vector<lwv::BranchId>& branches, lwv::SelectionMode mode) override;
+  std::vector<lwv::BranchId> selection() const override;
+  bool locked(lwv::BranchId branch) const override;
+
+  /// Sends the rows changed so far to the renderer.
+  void syncRenderer();
+
+ private:
+  EditDocument& document_;
+  const lwv::BranchList& branches_;
+  RendererSession& renderer_;
+  lwv::Image image_;
+};
+
+}  // namespace lwv::kernel

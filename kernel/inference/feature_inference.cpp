@@ -1,0 +1,73 @@
+#include "inference/feature_inference.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace lwv::kernel {
+
+std::vector<lwv::ValueRange> clusterValues(const std::vector<std::pair<float, float>>& samples) {
+  constexpr int kBins = 64;
+  std::vector<double> h(kBins, 0.0);
+  for (const auto& [s, w] : samples) h[std::min(kBins - 1, static_cast<int>(std::clamp(s, 0.f, 1.f) * kBins))] += w;
+  std::vector<lwv::ValueRange> out;
+  double firstWeight = 0;
+  for (int cluster = 0; cluster < 2; ++cluster) {
+    const int peak = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
+    if (!(h[peak] > 0)) break;
+    int lo = peak, hi = peak;
+    while (lo > 0 && h[lo - 1] >= 0.05 * h[peak]) --lo;
+    while (hi + 1 < kBins && h[hi + 1] >= 0.05 * h[peak]) ++hi;
+    const double weight = std::accumulate(h.begin() + lo, h.begin() + hi + 1, 0.0);
+    if (cluster == 0) firstWeight = weight;
+    else if (weight < 0.25 * firstWeight) break;
+    out.push_back({std::max(0, lo - 1) / static_cast<double>(kBins), std::min(kBins, hi + 2) / static_cast<double>(kBins)});
+    std::fill(h.begin() + lo, h.begin() + hi + 1, 0.0);
+  }
+  return out;
+}
+
+lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchSets& sets, lwv::Scope scope,
+                             std::size_t branchCount) {
+  lwv::Inference result;
+  std::vector<double> visibility(branchCount, 0.0);
+  for (const auto& t : traces)
+    for (const auto& s : t.samples)
+      if (s.branch < branchCount) visibility[s.branch] += s.visibility;
+  int working = -1;
+  for (std::size_t b = 0; b < branchCount; ++b)
+    if (!sets.locks.count(static_cast<lwv::BranchId>(b)) && visibility[b] > 0 && (working < 0 || visibility[b] > visibility[working]))
+      working = static_cast<int>(b);
+  if (working < 0) return result;
+  result.workingBranch = static_cast<lwv::BranchId>(working);
+
+  std::vector<lwv::BranchId> set;
+  if (scope == lwv::Scope::Global) {
+    for (std::size_t b = 0; b < branchCount; ++b) set.push_back(static_cast<lwv::BranchId>(b));
+  } else if (const auto* group = scope == lwv::Scope::Group ? sets.groupOf(result.workingBranch) : nullptr) {
+    set.assign(group->begin(), group->end());
+  } else {
+    set.push_back(result.workingBranch);
+  }
+  std::erase_if(set, [&](lwv::BranchId b) { return sets.locks.count(b) > 0; });
+
+  // The samples of B, clustered together: the value ranges the stroke is about.
+  std::vector<bool> inSet(branchCount, false);
+  for (auto b : set) inSet[b] = true;
+  std::vector<std::pair<float, float>> all;
+  std::vector<std::vector<std::pair<float, float>>> own(branchCount);
+  for (const auto& t : traces)
+    for (const auto& s : t.samples)
+      if (s.branch < branchCount && inSet[s.branch] && s.visibility > 0) {
+        all.emplace_back(s.scalar, s.visibility);
+        own[s.branch].emplace_back(s.scalar, s.visibility);
+      }
+  const auto shared = clusterValues(all);
+  for (auto b : set) {
+    result.branches.push_back(b);
+    // A branch with visible samples of its own gets its own clusters; others share B's.
+    result.ranges.push_back(own[b].empty() ? shared : clusterValues(own[b]));
+  }
+  return result;
+}
+
+}  // namespace lwv::kernel

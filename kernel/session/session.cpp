@@ -1,0 +1,230 @@
+#include "session/session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.hpp"
+#include "editing/stroke_context.hpp"
+
+namespace lwv::kernel {
+
+namespace {
+
+using nlohmann::json;
+
+const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up"};
+
+std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where, const lwv::Viewport& view) {
+  if (!j.is_array() || j.empty()) throw InputError(where, "'points' must be a non-empty array of [x,y]");
+  std::vector<lwv::PixelPoint> points;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const auto& p = j[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw InputError(where, "point " + std::to_string(i) + " is not [x,y]");
+    const double x = p[0].get<double>(), y = p[1].get<double>();
+    if (!std::isfinite(x) || !std::isfinite(y) || x < 0 || y < 0 || x >= view.width || y >= view.height)
+      throw InputError(where, "point " + std::to_string(i) + " (" + p.dump() + ") is outside the " + std::to_string(view.width) +
+                                  "x" + std::to_string(view.height) + " image");
+    points.push_back({x, y});
+  }
+  return points;
+}
+
+lwv::ParameterValue parseParameter(const lwv::ParameterSpec& spec, const json& v, const std::string& where) {
+  const std::string what = "parameter '" + spec.name + "'";
+  switch (spec.type) {
+    case lwv::ParameterType::Number: {
+      if (!v.is_number()) throw InputError(where, what + " must be a number");
+      const double x = v.get<double>();
+      if (!std::isfinite(x) || x < spec.minValue || x > spec.maxValue)
+        throw InputError(where, what + " must lie in [" + std::to_string(spec.minValue) + ", " + std::to_string(spec.maxValue) + "]");
+      return x;
+    }
+    case lwv::ParameterType::Color: {
+      if (!v.is_array() || v.size() != 3) throw InputError(where, what + " must be [r,g,b]");
+      std::array<float, 3> c{};
+      for (int k = 0; k < 3; ++k) {
+        if (!v[k].is_number() || !(v[k].get<double>() >= 0.0 && v[k].get<double>() <= 1.0))
+          throw InputError(where, what + " components must lie in [0,1]");
+        c[k] = v[k].get<float>();
+      }
+      return c;
+    }
+    case lwv::ParameterType::Choice: {
+      if (!v.is_string()) throw InputError(where, what + " must be a string");
+      const auto s = v.get<std::string>();
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+        throw InputError(where, what + " must be one of its choices, not '" + s + "'");
+      return s;
+    }
+    case lwv::ParameterType::Boolean:
+      if (!v.is_boolean()) throw InputError(where, what + " must be true or false");
+      return v.get<bool>();
+    case lwv::ParameterType::Text:
+      if (!v.is_string()) throw InputError(where, what + " must be a string");
+      return v.get<std::string>();
+  }
+  throw InputError(where, what + " has an unknown type");
+}
+
+lwv::ParameterValue defaultOf(const lwv::ParameterSpec& s) {
+  switch (s.type) {
+    case lwv::ParameterType::Number: return s.defaultNumber;
+    case lwv::ParameterType::Color: return s.defaultColor;
+    case lwv::ParameterType::Boolean: return s.defaultBoolean;
+    default: return s.defaultText;
+  }
+}
+
+SessionOperation parseTool(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
+  SessionOperation o;
+  o.kind = SessionOperation::Kind::Tool;
+  o.name = op["tool"].get<std::string>();
+  if (!host.find(lwv::PluginKind::Tool, o.name)) {
+    std::string known;
+    for (const auto& n : host.names(lwv::PluginKind::Tool)) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(where, "unknown tool '" + o.name + "' (loaded: " + (known.empty() ? "none" : known) + ")");
+  }
+  if (!op.contains("points")) throw InputError(where, "a tool operation needs 'points'");
+  o.points = parsePoints(op["points"], where, view);
+  if (op.contains("scope")) {
+    const auto s = op["scope"].is_string() ? op["scope"].get<std::string>() : "";
+    if (s == "local") o.scope = lwv::Scope::Local;
+    else if (s == "group") o.scope = lwv::Scope::Group;
+    else if (s == "global") o.scope = lwv::Scope::Global;
+    else throw InputError(where, "'scope' must be local, group or global");
+  }
+  lwv::ToolInfo info;
+  try {
+    info = host.create<lwv::PluginKind::Tool>(o.name)->info();
+  } catch (const std::exception& e) {
+    throw InputError(where, std::string("tool '") + o.name + "' failed: " + e.what());
+  }
+  for (const auto& spec : info.parameters) o.parameters[spec.name] = defaultOf(spec);
+  for (const auto& [key, value] : op.items()) {
+    if (key == "tool" || key == "points" || key == "scope") continue;
+    const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
+    if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.name + "'");
+    o.parameters[key] = parseParameter(*spec, value, where);
+  }
+  return o;
+}
+
+}  // namespace
+
+Session parseSession(const std::string& text, const std::string& what, const PluginHost& host, const lwv::Viewport& view) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(what, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("version") || j["version"] != 1)
+    throw InputError(what, "expected {\"version\":1,\"operations\":[...]}");
+  if (!j.contains("operations") || !j["operations"].is_array()) throw InputError(what, "'operations' must be an array");
+  Session s;
+  for (std::size_t i = 0; i < j["operations"].size(); ++i) {
+    const auto& op = j["operations"][i];
+    const std::string where = what + ": operation " + std::to_string(i);
+    if (!op.is_object()) throw InputError(where, "not an object");
+    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command");
+    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch' or 'command'");
+    if (op.contains("tool")) {
+      if (!op["tool"].is_string()) throw InputError(where, "'tool' must be a string");
+      s.operations.push_back(parseTool(op, where, host, view));
+    } else if (op.contains("command")) {
+      const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
+      if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
+      if (name == "roll-up") throw InputError(where, "'roll-up' needs the drill-down gestures, which this lwv does not have yet");
+      SessionOperation o;
+      o.name = name;
+      s.operations.push_back(o);
+    } else {
+      throw InputError(where, "sketch operations need the gesture recognizers, which this lwv does not have yet");
+    }
+  }
+  return s;
+}
+
+Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string(), "cannot open");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseSession(text.str(), file.string(), host, view);
+}
+
+namespace {
+
+void runCommand(const std::string& name, EditDocument& doc, RendererSession& renderer) {
+  if (name == "undo" || name == "redo") {
+    const auto rows = name == "undo" ? doc.undo() : doc.redo();
+    doc.takeChangedRows();
+    if (!rows.empty()) renderer.setTables(doc.table(), rows);
+    return;
+  }
+  doc.beginEdit(name);
+  BranchSets& sets = doc.mutableSets();
+  if (name == "group") sets.groupSelection();
+  else if (name == "ungroup") sets.ungroupSelection();
+  else if (name == "lock") sets.locks.insert(sets.selection.begin(), sets.selection.end());
+  else if (name == "unlock")
+    for (auto b : sets.selection) sets.locks.erase(b);
+  else if (name == "select-none") sets.selection.clear();
+  doc.endEdit();
+}
+
+}  // namespace
+
+void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                RendererSession& renderer) {
+  for (std::size_t i = 0; i < session.operations.size(); ++i) {
+    const SessionOperation& op = session.operations[i];
+    if (op.kind == SessionOperation::Kind::Command) {
+      runCommand(op.name, doc, renderer);
+      continue;
+    }
+    const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
+    auto tool = host.create<lwv::PluginKind::Tool>(op.name);
+    StrokeContext context(doc, branches, renderer, renderer.render());
+    doc.beginEdit(op.name);
+    try {
+      tool->begin(context, op.parameters, scope);
+      for (std::size_t k = 0; k < op.points.size(); ++k)
+        tool->addPoint(context, {op.points[k].x, op.points[k].y, 0.01 * static_cast<double>(k), 1.0});
+      tool->end(context);
+    } catch (const std::exception& e) {
+      doc.cancelEdit();
+      context.syncRenderer();
+      throw InputError("operation " + std::to_string(i) + " (tool '" + op.name + "')", e.what());
+    }
+    doc.endEdit();
+    context.syncRenderer();
+  }
+}
+
+std::string dumpTables(const lwv::TransferFunctionTable& t) {
+  std::string out = "{\"bins\":" + std::to_string(t.bins()) + ",\"branches\":[\n";
+  char buf[256];
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const auto& s = t.style(r);
+    std::snprintf(buf, sizeof buf, "{\"id\":%zu,\"style\":{\"brightness\":%.6g,\"silhouette\":%.6g,\"hidden\":%s,\"ghost\":%.6g},",
+                  r, s.brightness, s.silhouette, s.hidden ? "true" : "false", s.ghost);
+    out += buf;
+    out += "\"rgba\":[";
+    for (std::size_t b = 0; b < t.bins(); ++b) {
+      const auto& e = t.at(r, b);
+      std::snprintf(buf, sizeof buf, "%s[%.6g,%.6g,%.6g,%.6g]", b ? "," : "", e.r, e.g, e.b, e.a);
+      out += buf;
+    }
+    out += r + 1 < t.rows() ? "]},\n" : "]}\n";
+  }
+  return out + "]}\n";
+}
+
+}  // namespace lwv::kernel
