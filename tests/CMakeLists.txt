@@ -17,6 +17,7 @@ target_link_libraries(lwv_test_support INTERFACE GTest::gtest GTest::gtest_main 
 add_subdirectory(fixtures/plugins)
 add_subdirectory(unit)
 add_subdirectory(renderers)
+add_subdirectory(editing)
 add_subdirectory(cli)
 add_subdirectory(out_of_tree)
 add_subdirectory(bench)

@@ -36,6 +36,8 @@ Rgb labToLinearRgb(const Rgb& lab) {
 
 Rgb blendInLab(const Rgb& from, const Rgb& to, double t) {
   t = std::clamp(t, 0.0, 1.0);
+  if (t == 0.0) return from;  // exact ends: the conversion matrices round-trip only to ~1e-7
+  if (t == 1.0) return to;
   const Rgb a = linearRgbToLab(from), b = linearRgbToLab(to);
   return labToLinearRgb({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
 }

@@ -9,19 +9,27 @@ std::vector<lwv::ValueRange> clusterValues(const std::vector<std::pair<float, fl
   constexpr int kBins = 64;
   std::vector<double> h(kBins, 0.0);
   for (const auto& [s, w] : samples) h[std::min(kBins - 1, static_cast<int>(std::clamp(s, 0.f, 1.f) * kBins))] += w;
-  std::vector<lwv::ValueRange> out;
-  double firstWeight = 0;
-  for (int cluster = 0; cluster < 2; ++cluster) {
+  // Grow a region around each remaining peak (bins ≥ 5 % of the peak), heaviest regions first.
+  struct Cluster {
+    int lo, hi;
+    double weight;
+  };
+  std::vector<Cluster> clusters;
+  for (int k = 0; k < 4; ++k) {
     const int peak = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
     if (!(h[peak] > 0)) break;
     int lo = peak, hi = peak;
-    while (lo > 0 && h[lo - 1] >= 0.05 * h[peak]) --lo;
-    while (hi + 1 < kBins && h[hi + 1] >= 0.05 * h[peak]) ++hi;
-    const double weight = std::accumulate(h.begin() + lo, h.begin() + hi + 1, 0.0);
-    if (cluster == 0) firstWeight = weight;
-    else if (weight < 0.25 * firstWeight) break;
-    out.push_back({std::max(0, lo - 1) / static_cast<double>(kBins), std::min(kBins, hi + 2) / static_cast<double>(kBins)});
+    while (lo > 0 && h[lo - 1] > 0 && h[lo - 1] >= 0.05 * h[peak]) --lo;
+    while (hi + 1 < kBins && h[hi + 1] > 0 && h[hi + 1] >= 0.05 * h[peak]) ++hi;
+    clusters.push_back({lo, hi, std::accumulate(h.begin() + lo, h.begin() + hi + 1, 0.0)});
     std::fill(h.begin() + lo, h.begin() + hi + 1, 0.0);
+  }
+  std::sort(clusters.begin(), clusters.end(), [](const Cluster& a, const Cluster& b) { return a.weight > b.weight; });
+  std::vector<lwv::ValueRange> out;
+  for (std::size_t k = 0; k < clusters.size() && k < 2; ++k) {
+    if (k == 1 && clusters[1].weight < 0.25 * clusters[0].weight) break;
+    out.push_back({std::max(0, clusters[k].lo - 1) / static_cast<double>(kBins),
+                   std::min(kBins, clusters[k].hi + 2) / static_cast<double>(kBins)});
   }
   return out;
 }

@@ -16,9 +16,9 @@ namespace lwv::kernel {
 lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchSets& sets, lwv::Scope scope,
                              std::size_t branchCount);
 
-/// Visibility-weighted clusters of normalized scalars: the peaks of a 64-bin weighted histogram,
-/// each grown while its bins hold ≥ 5 % of the peak; a second cluster only if it carries ≥ 25 %
-/// of the first's weight. Ranges are padded by one bin.
+/// Visibility-weighted clusters of normalized scalars: regions of a 64-bin weighted histogram grown
+/// around its peaks (bins ≥ 5 % of the peak), heaviest first; a second cluster only if it carries
+/// ≥ 25 % of the first's weight. Ranges are padded by one bin.
 std::vector<lwv::ValueRange> clusterValues(const std::vector<std::pair<float, float>>& scalarAndWeight);
 
 }  // namespace lwv::kernel

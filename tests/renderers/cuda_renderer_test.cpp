@@ -29,9 +29,6 @@ class CudaRenderer : public ::testing::Test {
     cpu_ = host_.create<lwv::PluginKind::Renderer>("cpu");
     reason_ = cuda_->unavailableReason();
   }
-  void requireGpu() {
-    if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
-  }
 
   static lwv::Image render(lwv::Renderer& r, const lwv::Scene& scene, const lwv::TransferFunctionTable& t,
                            const lwv::Camera& c, lwv::Viewport vp, const lwv::RenderSettings& s, lwv::RenderStats* stats = nullptr) {
@@ -108,7 +105,7 @@ TEST_F(CudaRenderer, LoadsEverywhereAndRefusesCleanlyWithoutAGpu) {
 }
 
 TEST_F(CudaRenderer, HomogeneousRayGivesTheExactOpacity) {
-  requireGpu();
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
   const SceneData s = makeScene({9, 9, 17}, [](double, double, double) { return 1.0; });
   for (double step : {0.1, 0.5, 1.0, 3.7}) {
     lwv::RenderSettings st = settings(false);
@@ -120,7 +117,7 @@ TEST_F(CudaRenderer, HomogeneousRayGivesTheExactOpacity) {
 }
 
 TEST_F(CudaRenderer, MatchesTheCpuRendererOnAnalyticScenes) {
-  requireGpu();
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
   const auto blob = [](double x, double y, double z) {
     double f = 0;
     for (double cx : {6.0, 16.0, 26.0}) f = std::max(f, std::exp(-((x - cx) * (x - cx) + (y - 6) * (y - 6) + (z - 6) * (z - 6)) / 6.0));
@@ -152,7 +149,7 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererOnAnalyticScenes) {
 }
 
 TEST_F(CudaRenderer, MatchesTheCpuRendererOnRealVolumes) {
-  requireGpu();
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
   struct Case {
     std::filesystem::path file;
     const char* name;
@@ -178,7 +175,7 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererOnRealVolumes) {
 }
 
 TEST_F(CudaRenderer, UploadsOnlyTheRowsAToolChanged) {
-  requireGpu();
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
   const SceneData s = makeScene({16, 16, 16}, [](double x, double, double) { return x; }, {1, 1, 1},
                                 [](double x, double, double) { return static_cast<lwv::BranchId>(x / 4); });
   auto t = constantTable(4, {0.5f, 0.5f, 0.5f, 0.2f});
@@ -197,7 +194,7 @@ TEST_F(CudaRenderer, UploadsOnlyTheRowsAToolChanged) {
 }
 
 TEST_F(CudaRenderer, RayTraversalMatchesTheCpuRenderer) {
-  requireGpu();
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
   const SceneData s = makeScene({20, 20, 20}, [](double x, double y, double z) { return (x + 2 * y + z) / 80.0; }, {1, 1, 1},
                                 [](double x, double, double) { return static_cast<lwv::BranchId>(x < 10 ? 0 : 1); });
   lwv::TransferFunctionTable t(2, 256);

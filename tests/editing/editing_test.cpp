@@ -1,0 +1,249 @@
+// The editing model, feature inference and the tool plugins, end to end: real plugins loaded by
+// the kernel, the CPU renderer, scripted sessions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bundle/bundle.hpp"
+#include "common/input_error.hpp"
+#include "editing/color_lab.hpp"
+#include "editing/edit_document.hpp"
+#include "inference/feature_inference.hpp"
+#include "io/volume_reader.hpp"
+#include "render/transfer_function_spec.hpp"
+#include "session/session.hpp"
+
+using namespace lwv::kernel;
+
+namespace {
+
+TransferFunctionSpec rampSpec() {
+  TransferFunctionSpec s;
+  s.points = {{0.f, 0.f, 0.f, 0.f, 0.f}, {0.3f, 0.8f, 0.8f, 0.8f, 0.f}, {1.f, 0.9f, 0.9f, 0.9f, 0.5f}};
+  return s;
+}
+
+// Three blobs of the same density in different places: no global 1-D TF tells them apart.
+Bundle threeBlobs() {
+  const lwv::Dims dims{48, 16, 16};
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) {
+        double f = 0;
+        for (double cx : {8.0, 24.0, 40.0})
+          f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)) / 12.0));
+        values[lwv::voxelIndex(dims, x, y, z)] = f;
+      }
+  return makeBundle(makeVolume(dims, lwv::ScalarType::UInt8, values), "blobs", {3, 0.0, topology::Measure::Persistence});
+}
+
+class Editing : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
+    bundle_ = threeBlobs();
+    ASSERT_EQ(bundle_.branches.size(), 3u);
+    document_ = std::make_unique<EditDocument>(tableFrom(rampSpec(), bundle_.branches.size()));
+    renderer_ = std::make_unique<RendererSession>(host_, "cpu", bundle_);
+    renderer_->setTables(document_->table());
+    camera_ = lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 1, true);
+    camera_.orthoHalfHeight = 0.5 * 47 * view_.height / view_.width;  // the box's width fills the image
+    lwv::RenderSettings s;
+    s.threads = 1;
+    renderer_->setView(camera_, view_, s);
+  }
+
+  double columnOf(double x) const { return x / 47.0 * view_.width; }
+
+  void run(const std::string& json) {
+    runSession(parseSession(json, "session", host_, view_), host_, *document_, bundle_.branches, *renderer_);
+  }
+  std::string strokeOver(double x) const {
+    const double c = columnOf(x), r = view_.height / 2.0;
+    return "[[" + std::to_string(c - 2) + "," + std::to_string(r) + "],[" + std::to_string(c) + "," + std::to_string(r + 1) +
+           "],[" + std::to_string(c + 2) + "," + std::to_string(r) + "],[" + std::to_string(c + 1) + "," + std::to_string(r - 1) + "]]";
+  }
+  const float* at(const lwv::Image& image, double x) const {
+    return image.pixel(static_cast<std::uint32_t>(columnOf(x)), view_.height / 2);
+  }
+  static bool same(const float* a, const float* b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3]; }
+
+  PluginHost host_;
+  Bundle bundle_;
+  std::unique_ptr<EditDocument> document_;
+  std::unique_ptr<RendererSession> renderer_;
+  lwv::Camera camera_;
+  lwv::Viewport view_{192, 64};
+};
+
+}  // namespace
+
+TEST(ColorLab, RoundTripsAndBlendsBetweenItsEnds) {
+  for (const Rgb c : {Rgb{0, 0, 0}, Rgb{1, 1, 1}, Rgb{0.2, 0.5, 0.9}, Rgb{1, 0, 0}}) {
+    const Rgb back = labToLinearRgb(linearRgbToLab(c));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(back[k], c[k], 1e-6);  // the 7-digit sRGB matrices
+  }
+  const Rgb lab = linearRgbToLab({1, 1, 1});
+  EXPECT_NEAR(lab[0], 100.0, 1e-5);
+  const Rgb a{0.1, 0.7, 0.2}, b{0.9, 0.1, 0.4};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(blendInLab(a, b, 0)[k], a[k], 1e-9);
+    EXPECT_NEAR(blendInLab(a, b, 1)[k], b[k], 1e-9);
+  }
+}
+
+TEST(EditDocument, UndoRestoresTheTablesBitForBitAndRedoIsExact) {
+  EditDocument doc(tableFrom(rampSpec(), 4));
+  const auto original = doc.table();
+  doc.beginEdit("paint");
+  doc.row(2)[100] = {0.123456f, 0.5f, 0.7f, 0.3f};
+  doc.style(1).brightness = 1.7f;
+  doc.mutableSets().locks.insert(3);
+  doc.endEdit();
+  const auto edited = doc.table();
+  EXPECT_FALSE(edited == original);
+  EXPECT_EQ(doc.undo(), (std::vector<lwv::BranchId>{1, 2}));
+  EXPECT_TRUE(doc.table() == original);
+  EXPECT_TRUE(doc.sets().locks.empty());
+  doc.redo();
+  EXPECT_TRUE(doc.table() == edited);
+  EXPECT_EQ(doc.sets().locks.count(3), 1u);
+  doc.beginEdit("nothing");  // an edit that changes nothing leaves no undo step
+  doc.row(0);
+  doc.endEdit();
+  doc.undo();
+  EXPECT_TRUE(doc.table() == original);
+  doc.beginEdit("failed");
+  doc.row(0)[3].a = 1.f;
+  doc.cancelEdit();
+  EXPECT_TRUE(doc.table() == original);
+  EXPECT_FALSE(doc.canUndo());
+}
+
+TEST(FeatureInference, ClustersFindTheVisibleValueRanges) {
+  std::vector<std::pair<float, float>> samples;
+  for (int i = 0; i < 100; ++i) samples.emplace_back(0.6f + 0.001f * i, 1.f);
+  for (int i = 0; i < 50; ++i) samples.emplace_back(0.2f + 0.001f * i, 1.f);
+  samples.emplace_back(0.95f, 0.01f);  // a stray, barely visible sample
+  const auto ranges = clusterValues(samples);
+  ASSERT_EQ(ranges.size(), 2u);
+  EXPECT_LE(ranges[0].low, 0.6);
+  EXPECT_GE(ranges[0].high, 0.7);
+  EXPECT_LT(ranges[0].high, 0.8);
+  EXPECT_LE(ranges[1].low, 0.2);
+  EXPECT_TRUE(clusterValues({}).empty());
+}
+
+TEST_F(Editing, ALocalColorizeStrokeOverOneBlobChangesOnlyThatBlob) {
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"colorize","scope":"local","color":[0,0,1],"strength":0.9,"points":)" +
+      strokeOver(24) + "}]}");
+  const auto after = renderer_->render();
+  EXPECT_FALSE(same(at(before, 24), at(after, 24))) << "blob B changed";
+  EXPECT_GT(at(after, 24)[2], at(after, 24)[0]) << "and turned blue";
+  EXPECT_TRUE(same(at(before, 8), at(after, 8))) << "blob A untouched";
+  EXPECT_TRUE(same(at(before, 40), at(after, 40))) << "blob C untouched";
+}
+
+TEST_F(Editing, GlobalScopeChangesEveryBlob) {
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"colorize","scope":"global","color":[1,0,0],"strength":0.9,"points":)" +
+      strokeOver(24) + "}]}");
+  const auto after = renderer_->render();
+  for (double x : {8.0, 24.0, 40.0}) EXPECT_FALSE(same(at(before, x), at(after, x))) << "blob at " << x;
+}
+
+TEST_F(Editing, ALockedSelectionSurvivesAGlobalStroke) {
+  run(R"({"version":1,"operations":[{"tool":"magic-wand","points":)" + strokeOver(24) +
+      R"(},{"command":"lock"},{"command":"select-none"}]})");
+  ASSERT_EQ(document_->sets().locks.size(), 1u);
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"colorize","scope":"global","color":[0,1,0],"strength":0.9,"points":)" +
+      strokeOver(8) + "}]}");
+  const auto after = renderer_->render();
+  EXPECT_TRUE(same(at(before, 24), at(after, 24))) << "the locked blob is unchanged";
+  EXPECT_FALSE(same(at(before, 8), at(after, 8)));
+  EXPECT_FALSE(same(at(before, 40), at(after, 40)));
+}
+
+TEST_F(Editing, ColorizeThenUndoRestoresTheTablesExactly) {
+  const auto original = document_->table();
+  const auto image = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"colorize","color":[0,0,1],"points":)" + strokeOver(40) +
+      R"(},{"tool":"eraser","mode":"decrease","points":)" + strokeOver(8) + R"(},{"command":"undo"},{"command":"undo"}]})");
+  EXPECT_TRUE(document_->table() == original);
+  EXPECT_TRUE(renderer_->render().rgba == image.rgba) << "the renderer received the restored rows";
+  run(R"({"version":1,"operations":[{"command":"redo"}]})");
+  EXPECT_FALSE(document_->table() == original);
+}
+
+TEST_F(Editing, EveryToolChangesWhatItShould) {
+  run(R"({"version":1,"operations":[{"tool":"brightness","mode":"darker","strength":0.5,"points":)" + strokeOver(8) +
+      R"(},{"tool":"silhouette","mode":"add","points":)" + strokeOver(40) + "}]}");
+  const auto& t = document_->table();
+  int darker = 0, outlined = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    darker += t.style(r).brightness < 1.f;
+    outlined += t.style(r).silhouette > 0.f;
+  }
+  EXPECT_EQ(darker, 1);
+  EXPECT_EQ(outlined, 1);
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"eraser","mode":"decrease","strength":1.0,"points":)" + strokeOver(24) + "}]}");
+  EXPECT_LT(at(renderer_->render(), 24)[3], at(before, 24)[3]);
+}
+
+TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
+  const auto original = document_->table();
+  const std::pair<std::string, std::string> cases[] = {
+      {"{", "not valid JSON"},
+      {R"({"version":2,"operations":[]})", "version"},
+      {R"({"version":1,"operations":[{"tool":"teleport","points":[[1,1]]}]})", "unknown tool 'teleport'"},
+      {R"({"version":1,"operations":[{"frobnicate":1}]})", "exactly one of"},
+      {R"({"version":1,"operations":[{"command":"explode"}]})", "unknown command"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[[500,10]]}]})", "outside the 192x64 image"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[[5,10]],"colour":[1,0,0]}]})", "unknown parameter 'colour'"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[[5,10]],"color":[2,0,0]}]})", "components must lie in [0,1]"},
+      {R"({"version":1,"operations":[{"tool":"eraser","points":[[5,10]],"mode":"explode"}]})", "one of its choices"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[[5,10]],"scope":"cosmic"}]})", "scope"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[]}]})", "non-empty"},
+      {R"({"version":1,"operations":[{"command":"lock"},{"tool":"colorize","points":[[1,"x"]]}]})", "operation 1"},
+  };
+  for (const auto& [json, reason] : cases) {
+    try {
+      run(json);
+      ADD_FAILURE() << "accepted: " << json;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << json << " → " << e.what();
+    }
+  }
+  EXPECT_TRUE(document_->table() == original);
+  EXPECT_TRUE(document_->sets().locks.empty()) << "the lock of the refused session was not applied";
+}
+
+TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
+  PluginHost host;
+  host.loadFrom({LWV_BUILD_PLUGIN_DIR});
+  const Bundle bundle = makeBundle(readVolume(std::filesystem::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz"),
+                                   "tooth", {32, 0.0, topology::Measure::Persistence});
+  EditDocument doc(tableFrom(defaultTransferFunction(bundle.volume.view()), bundle.branches.size()));
+  RendererSession renderer(host, "cpu", bundle);
+  renderer.setTables(doc.table());
+  const lwv::Viewport view{400, 300};
+  renderer.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false), view, {});
+  const auto before = renderer.render();
+  runSession(parseSession(R"({"version":1,"operations":[{"tool":"colorize","color":[0.1,0.4,1],"strength":0.8,
+      "points":[[165,150],[175,155],[185,160],[195,165],[205,167],[215,170]]}]})",
+                          "session", host, view),
+             host, doc, bundle.branches, renderer);
+  const auto after = renderer.render();
+  std::size_t visible = 0, changed = 0;
+  for (std::size_t i = 0; i < before.rgba.size(); i += 4) {
+    if (before.rgba[i + 3] < 0.05f) continue;
+    ++visible;
+    changed += std::abs(before.rgba[i + 2] - after.rgba[i + 2]) > 1e-3f;
+  }
+  EXPECT_GT(changed, visible / 10) << "the crown turned blue";
+  EXPECT_LT(changed, visible * 8 / 10) << "the root did not";
+}
