@@ -15,3 +15,7 @@ echo "== lwv preprocess: contour tree, 32 branches -> $out/tooth.lwv"
 build/bin/lwv preprocess "$sample" --branches 32 -o "$out/tooth.lwv"
 echo "== lwv render -> $out/tooth.png"
 build/bin/lwv render "$out/tooth.lwv" -o "$out/tooth.png" --azimuth 30 --elevation 20 --stats
+echo "== lwv apply: a scripted edit (colour the crown, outline the root) -> $out/tooth-edited.png"
+build/bin/lwv apply "$out/tooth.lwv" --session data/sessions/tooth-crown-blue.json -o "$out/tooth-edited.png" \
+  --azimuth 30 --elevation 20 --dump-tf "$out/tooth-edited.tf.json"
+echo "images in $out/"

@@ -200,3 +200,22 @@ TEST(CliRender, BadRenderInputGetsOneLine) {
   expectBadInput("render '" + (dir / "none.lwv").string() + "' -o x.png", "no such file");
   EXPECT_FALSE(std::filesystem::exists("x.png"));
 }
+
+TEST(CliApply, AScriptedEditIsDeterministicAndBadSessionsAreRefused) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 16 -o '" + bundle + "'").exitCode, 0);
+  const std::string session = std::string(LWV_PROJECT_DATA_DIR) + "/sessions/tooth-crown-blue.json";
+  for (const char* name : {"a", "b"}) {
+    const auto r = runLwv("apply '" + bundle + "' --session '" + session + "' -o '" + (dir / (std::string(name) + ".png")).string() +
+                          "' --azimuth 30 --elevation 20 --dump-tf '" + (dir / (std::string(name) + ".json")).string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const std::string a = lwv::test::readFile(dir / "a.json");
+  EXPECT_EQ(a, lwv::test::readFile(dir / "b.json")) << "--dump-tf is deterministic";
+  EXPECT_EQ(nlohmann::json::parse(a)["branches"].size(), 16u);
+  writeFile(dir / "bad.json", R"({"version":1,"operations":[{"tool":"colorize","points":[[9000,1]]}]})");
+  expectBadInput("apply '" + bundle + "' --session '" + (dir / "bad.json").string() + "' -o '" + (dir / "c.png").string() + "'",
+                 "operation 0");
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.png"));
+}

@@ -51,4 +51,24 @@ string(FIND "${last_output}" "\"name\":\"straight-line\"" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "the plugin installed into the prefix is not found:\n${last_output}")
 endif()
-message(STATUS "out-of-tree plugin built against the installed SDK and listed by lwv")
+# 5. The tutorial's tool (docs/writing-a-tool-plugin.md): built out of tree, used by the unchanged
+#    lwv in a scripted session, and it changes the tables.
+set(tool_build ${WORK_DIR}/tool-build)
+run(${CMAKE_COMMAND} -S ${TOOL_SOURCE_DIR} -B ${tool_build} -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${tool_build})
+set(ENV{LWV_PLUGIN_PATH} ${tool_build})
+run(${prefix}/bin/lwv preprocess ${SAMPLE} --branches 16 -o ${WORK_DIR}/tooth.lwv)
+file(WRITE ${WORK_DIR}/session.json
+  "{\"version\":1,\"operations\":[{\"tool\":\"desaturate\",\"strength\":1.0,\"points\":[[330,300],[350,310],[370,320],[390,330],[410,335]]}]}")
+file(WRITE ${WORK_DIR}/empty.json "{\"version\":1,\"operations\":[]}")
+run(${prefix}/bin/lwv apply ${WORK_DIR}/tooth.lwv --session ${WORK_DIR}/session.json -o ${WORK_DIR}/edited.png
+    --azimuth 30 --elevation 20 --dump-tf ${WORK_DIR}/edited.json)
+run(${prefix}/bin/lwv apply ${WORK_DIR}/tooth.lwv --session ${WORK_DIR}/empty.json -o ${WORK_DIR}/plain.png
+    --azimuth 30 --elevation 20 --dump-tf ${WORK_DIR}/plain.json)
+file(READ ${WORK_DIR}/edited.json edited)
+file(READ ${WORK_DIR}/plain.json plain)
+if(edited STREQUAL plain)
+  message(FATAL_ERROR "the out-of-tree desaturate tool changed nothing")
+endif()
+message(STATUS "out-of-tree plugins built against the installed SDK, listed and used by lwv")
