@@ -1,3 +1,4 @@
+#include "topology/union_find.hpp"
 #include "topology/merge_tree.hpp"
 
 #include <array>
@@ -7,15 +8,6 @@
 namespace lwv::kernel::topology {
 
 namespace {
-
-// Root of v's component, halving the path as it goes.
-inline Vertex findRoot(std::vector<Vertex>& uf, Vertex v) {
-  while (uf[v] != v) {
-    uf[v] = uf[uf[v]];
-    v = uf[v];
-  }
-  return v;
-}
 
 // Randomized linking (Goel, Khanna, Larkin & Tarjan 2014): the root of higher pseudo-random
 // priority wins. Together with path halving this keeps finds short without a rank array.

@@ -1,18 +1,8 @@
 #include "topology/skeleton.hpp"
 
+#include "topology/union_find.hpp"
+
 namespace lwv::kernel::topology {
-
-namespace {
-
-inline Vertex findRoot(std::vector<Vertex>& uf, Vertex v) {
-  while (uf[v] != v) {
-    uf[v] = uf[uf[v]];
-    v = uf[v];
-  }
-  return v;
-}
-
-}  // namespace
 
 Skeleton buildSkeleton(ContourTree&& ct) {
   const auto n = static_cast<std::uint32_t>(ct.next.size());

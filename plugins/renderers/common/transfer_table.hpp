@@ -30,6 +30,28 @@ struct TableCopy {
   std::vector<float> corrected;
   double correctedExponent = 0;
 
+  /// Takes the listed rows of `table` (all of them when the list is empty or the shape changed)
+  /// and re-applies their styles. Returns true when the whole table was replaced.
+  bool update(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows) {
+    const bool reshape = table.rows() != rows || table.bins() != bins;
+    if (reshape || changedRows.empty()) {
+      rows = table.rows();
+      bins = table.bins();
+      entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
+      styles.resize(table.rows());
+      for (std::size_t r = 0; r < table.rows(); ++r) styles[r] = table.style(r);
+      applyStyles({});
+      return true;
+    }
+    for (lwv::BranchId r : changedRows) {
+      if (r >= rows) continue;
+      std::copy(table.row(r), table.row(r) + bins, entries.begin() + static_cast<std::ptrdiff_t>(r * bins));
+      styles[r] = table.style(r);
+    }
+    applyStyles(changedRows);
+    return false;
+  }
+
   /// Rebuilds `effective` for the given rows (all when empty) and drops the corrected opacities.
   void applyStyles(const std::vector<lwv::BranchId>& rowsChanged) {
     effective.resize(entries.size());

@@ -8,6 +8,10 @@
 #include <cstdint>
 #include <vector>
 
+#include <string>
+
+#include <lwv/error.hpp>
+#include <lwv/renderer.hpp>
 #include <lwv/volume.hpp>
 
 namespace lwv::rendering {
@@ -37,6 +41,23 @@ struct SampledVolume {
     return labels[index(x, y, z)];
   }
 };
+
+/// The renderer's copy of a scene: normalized float scalars and the labels. Throws PluginError
+/// (naming `renderer`) for a scene without voxels or with labels of another size.
+inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& renderer) {
+  const lwv::VolumeView& v = scene.volume;
+  if (!v.data || v.size() == 0) throw lwv::PluginError(renderer + " renderer: the scene has no volume");
+  SampledVolume s;
+  s.dims = v.dims;
+  s.spacing = v.spacing;
+  s.values.resize(v.size());
+  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
+  if (scene.labels.data) {
+    if (scene.labels.dims != v.dims) throw lwv::PluginError(renderer + " renderer: labels and volume differ in size");
+    s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
+  }
+  return s;
+}
 
 /// The 8 voxels around a position and their trilinear weights. The cell's lower corner is kept
 /// one voxel inside the upper border (weight 1 on the border voxel) and single-voxel axes use a

@@ -20,17 +20,7 @@ void CudaRenderer::requireDevice() const {
 
 void CudaRenderer::setScene(const lwv::Scene& scene) {
   requireDevice();
-  const lwv::VolumeView& v = scene.volume;
-  if (!v.data || v.size() == 0) throw lwv::PluginError("cuda renderer: the scene has no volume");
-  rendering::SampledVolume s;
-  s.dims = v.dims;
-  s.spacing = v.spacing;
-  s.values.resize(v.size());
-  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
-  if (scene.labels.data) {
-    if (scene.labels.dims != v.dims) throw lwv::PluginError("cuda renderer: labels and volume differ in size");
-    s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
-  }
+  rendering::SampledVolume s = rendering::sampleScene(scene, "cuda");
   if (!device_) device_ = std::make_unique<DeviceScene>();
   device_->uploadVolume(s);
   volume_ = std::move(s);
@@ -47,22 +37,7 @@ void CudaRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& tab
   requireDevice();
   if (!device_) throw lwv::PluginError("cuda renderer: no scene");
   if (table.rows() == 0) throw lwv::PluginError("cuda renderer: the transfer-function table has no rows");
-  const bool reshape = table.rows() != table_.rows || table.bins() != table_.bins;
-  if (reshape || changedRows.empty()) {
-    table_.rows = table.rows();
-    table_.bins = table.bins();
-    table_.entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
-    table_.styles.resize(table.rows());
-    for (std::size_t r = 0; r < table.rows(); ++r) table_.styles[r] = table.style(r);
-    table_.applyStyles({});
-  } else {
-    for (lwv::BranchId r : changedRows) {
-      if (r >= table_.rows) continue;
-      std::copy(table.row(r), table.row(r) + table.bins(), table_.entries.begin() + static_cast<std::ptrdiff_t>(r * table_.bins));
-      table_.styles[r] = table.style(r);
-    }
-    table_.applyStyles(changedRows);
-  }
+  const bool reshape = table_.update(table, changedRows);
   prepareCorrection();
   device_->uploadTables(table_, reshape ? std::vector<lwv::BranchId>{} : changedRows, reshape);
   occupancy_.classify(table_);
