@@ -1,8 +1,8 @@
-#include "topology/union_find.hpp"
 #include "topology/merge_tree.hpp"
 
 #include <array>
 
+#include "topology/union_find.hpp"
 #include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
