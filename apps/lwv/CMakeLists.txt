@@ -11,6 +11,7 @@ add_executable(lwv
   commands/render_command.cpp
   commands/apply_command.cpp
   commands/bench_render.cpp
+  commands/bench_inference.cpp
 )
 target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv PRIVATE lwv_kernel CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)

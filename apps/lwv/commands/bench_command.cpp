@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "commands/bench_inference.hpp"
 #include "commands/bench_render.hpp"
 #include "commands/command.hpp"
 #include "commands/volume_options.hpp"
@@ -52,9 +53,12 @@ Command addBenchCommand(CLI::App& app) {
   o->volume.addTo(*topology);
   topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   topology->add_flag("--json", o->json, "One JSON document on stdout");
-  Runner render = addBenchRender(*cmd);
-  return {cmd, [o, render, topology] {
-    if (!topology->parsed()) return render();
+  const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd);
+  return {cmd, [o, render, inference, topology] {
+    if (!topology->parsed()) {
+      const int rc = render();
+      return rc >= 0 ? rc : inference();
+    }
     const kernel::Volume volume = o->volume.read();
     const std::uint64_t baseline = residentBytes();
     std::map<std::string, std::vector<double>> stages;

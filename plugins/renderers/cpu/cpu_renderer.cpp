@@ -122,16 +122,23 @@ template <typename Real>
 std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
   const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
-  std::uint64_t samples = 0;
   const lwv::RayGenerator rays(camera_, viewport_);
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    traces[i].pixel = pixels[i];
-    marcher.march(rays(pixels[i].x, pixels[i].y), samples, [&](const MarchSample<Real>& s) {
-      traces[i].samples.push_back({static_cast<float>(s.scalar), static_cast<float>(s.opacity),
-                                   static_cast<float>(s.visibility), static_cast<float>(s.depth), s.branch,
-                                   {static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z)}});
-    });
-  }
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    std::uint64_t samples = 0;
+    for (std::size_t i; (i = next++) < pixels.size();) {
+      traces[i].pixel = pixels[i];
+      marcher.march(rays(pixels[i].x, pixels[i].y), samples, [&](const MarchSample<Real>& s) {
+        traces[i].samples.push_back({static_cast<float>(s.scalar), static_cast<float>(s.opacity),
+                                     static_cast<float>(s.visibility), static_cast<float>(s.depth), s.branch,
+                                     {static_cast<float>(s.x), static_cast<float>(s.y), static_cast<float>(s.z)}});
+      });
+    }
+  };
+  std::vector<std::thread> pool;  // each ray's samples are its own: the result is independent of threads
+  for (unsigned t = 1; t < std::min<std::size_t>(threadCount(), pixels.size()); ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
   return traces;
 }
 
