@@ -5,13 +5,25 @@
 
 #include "editing/color_lab.hpp"
 #include "inference/feature_inference.hpp"
+#include "inference/relative_visibility.hpp"
 #include "inference/seed_pixels.hpp"
 
 namespace lwv::kernel {
 
 StrokeContext::StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer,
-                             lwv::Image image)
-    : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)) {}
+                             lwv::Image image, InferenceMode mode)
+    : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)), mode_(mode) {}
+
+const std::vector<double>& StrokeContext::globalHistogram() {
+  if (global_.empty()) {
+    // The whole view's visibility distribution from a grid of rays (every 4th pixel each way).
+    std::vector<lwv::PixelPoint> grid;
+    for (std::uint32_t y = 2; y < image_.height; y += 4)
+      for (std::uint32_t x = 2; x < image_.width; x += 4) grid.push_back({x + 0.5, y + 0.5});
+    global_ = visibilityHistogram(renderer_.trace(grid), document_.table().bins());
+  }
+  return global_;
+}
 
 lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope) {
   std::vector<lwv::PixelPoint> points;
@@ -19,11 +31,34 @@ lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope)
     if (std::isfinite(p.x) && std::isfinite(p.y)) points.push_back({p.x, p.y});
   const auto seeds = seedPixels(image_, points);
   if (seeds.empty()) return {};
-  return inferFeatures(renderer_.trace(seeds), document_.sets(), scope, document_.table().rows());
+  const auto traces = renderer_.trace(seeds);
+  lwv::Inference inference = inferFeatures(traces, document_.sets(), scope, document_.table().rows());
+  if (mode_ == InferenceMode::RelativeVisibility && !inference.empty())
+    inference.binWeights = relativeVisibility(visibilityHistogram(traces, document_.table().bins()), globalHistogram());
+  return inference;
+}
+
+void StrokeContext::blendByRelativeVisibility(const lwv::Inference& where, const std::array<float, 3>& color,
+                                              double opacity, double rate) {
+  const bool recolour = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
+  for (lwv::BranchId b : where.branches) {
+    if (locked(b) || b >= document_.table().rows()) continue;
+    lwv::Rgba* row = document_.row(b);
+    if (recolour) blendColorByRelativeVisibility(row, where.binWeights, color, rate);
+    if (opacity >= 1.0) {
+      blendAlphaByRelativeVisibility(row, where.binWeights, rate);  // §4: emphasize what the region shows
+    } else if (opacity >= 0.0) {
+      for (std::size_t i = 0; i < where.binWeights.size(); ++i)  // fade what the region shows toward `opacity`
+        if (where.binWeights[i] > 0)
+          row[i].a = static_cast<float>(std::clamp(row[i].a + rate * where.binWeights[i] * (opacity - row[i].a), 0.0, 1.0));
+    }
+  }
+  syncRenderer();
 }
 
 void StrokeContext::blend(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate) {
   rate = std::clamp(rate, 0.0, 1.0);
+  if (where.binWeights.size() == document_.table().bins()) return blendByRelativeVisibility(where, color, opacity, rate);
   const bool recolour = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
   const bool reopacity = opacity >= 0;
   const Rgb target{std::min(1.f, color[0]), std::min(1.f, color[1]), std::min(1.f, color[2])};

@@ -11,9 +11,14 @@
 
 namespace lwv::kernel {
 
+/// How infer() finds the value ranges: clustering the seeds' samples (Guo & Yuan), or the relative
+/// visibility histogram of the seeds' rays against the whole view (Luo, Maji & Dingliana).
+enum class InferenceMode { Clusters, RelativeVisibility };
+
 class StrokeContext : public lwv::EditContext {
  public:
-  StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer, lwv::Image image);
+  StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer, lwv::Image image,
+                InferenceMode mode = InferenceMode::Clusters);
 
   const lwv::TransferFunctionTable& table() const override { return document_.table(); }
   const lwv::BranchList& branches() const override { return branches_; }
@@ -30,8 +35,13 @@ class StrokeContext : public lwv::EditContext {
  private:
   EditDocument& document_;
   const lwv::BranchList& branches_;
+  const std::vector<double>& globalHistogram();
+  void blendByRelativeVisibility(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate);
+
   RendererSession& renderer_;
   lwv::Image image_;
+  InferenceMode mode_;
+  std::vector<double> global_;  // H of the whole view, for this stroke (tables change as it paints)
 };
 
 }  // namespace lwv::kernel

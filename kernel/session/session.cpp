@@ -106,8 +106,14 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
     throw InputError(where, std::string("tool '") + o.name + "' failed: " + e.what());
   }
   for (const auto& spec : info.parameters) o.parameters[spec.name] = defaultOf(spec);
+  if (op.contains("inference")) {
+    const auto m = op["inference"].is_string() ? op["inference"].get<std::string>() : "";
+    if (m != "clusters" && m != "relative-visibility")
+      throw InputError(where, "'inference' must be clusters or relative-visibility");
+    o.relativeVisibility = m == "relative-visibility";
+  }
   for (const auto& [key, value] : op.items()) {
-    if (key == "tool" || key == "points" || key == "scope") continue;
+    if (key == "tool" || key == "points" || key == "scope" || key == "inference") continue;
     const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
     if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.name + "'");
     o.parameters[key] = parseParameter(*spec, value, where);
@@ -191,7 +197,8 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
     }
     const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
     auto tool = host.create<lwv::PluginKind::Tool>(op.name);
-    StrokeContext context(doc, branches, renderer, renderer.render());
+    StrokeContext context(doc, branches, renderer, renderer.render(),
+                          op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters);
     doc.beginEdit(op.name);
     try {
       tool->begin(context, op.parameters, scope);

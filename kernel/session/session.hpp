@@ -1,5 +1,6 @@
 // Scripted sessions (../shared/CLI.md): {"version":1,"operations":[...]}, each operation a tool
-// stroke in image pixels of the view, a sketch, or a command. A session is checked whole before
+// stroke in image pixels of the view, a sketch, or a command. A tool operation may choose its
+// inference with "inference": "clusters" (default) or "relative-visibility". A session is checked whole before
 // anything is applied: an unknown operation, tool or parameter, a malformed entry or a stroke
 // outside the image is refused with the entry named, and nothing changes.
 #pragma once
@@ -26,6 +27,7 @@ struct SessionOperation {
   std::optional<lwv::Scope> scope;        ///< tools; default: group if a group exists, else local
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
   std::array<float, 3> color{1, 0, 0};    ///< sketches
+  bool relativeVisibility = false;        ///< tools: "inference":"relative-visibility" (default "clusters")
 };
 
 struct Session {

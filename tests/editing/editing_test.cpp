@@ -9,6 +9,7 @@
 #include "editing/color_lab.hpp"
 #include "editing/edit_document.hpp"
 #include "inference/feature_inference.hpp"
+#include "inference/relative_visibility.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/session.hpp"
@@ -220,6 +221,52 @@ TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
   }
   EXPECT_TRUE(document_->table() == original);
   EXPECT_TRUE(document_->sets().locks.empty()) << "the lock of the refused session was not applied";
+}
+
+TEST(RelativeVisibility, HistogramsFollowTheirDefinition) {
+  std::vector<double> global(64, 1.0 / 64), local(64, 0.0);
+  for (int i = 30; i < 34; ++i) local[i] = 0.25;  // the region shows values 30..33 only
+  const auto hg = relativeVisibility(local, global, 2.0);
+  float lo = 1, hi = -1;
+  for (float v : hg) lo = std::min(lo, v), hi = std::max(hi, v);
+  EXPECT_FLOAT_EQ(hi, 1.f) << "scaled to [−1,1]";
+  EXPECT_GE(lo, -1.f);
+  EXPECT_GT(hg[31], 0.5f);
+  EXPECT_LT(hg[5], 0.f) << "what the region shows less than the view is negative";
+  for (float v : relativeVisibility(global, global)) EXPECT_EQ(v, 0.f);
+  // §4 blending: colour only where positive, opacity up where positive and down where negative.
+  std::vector<lwv::Rgba> row(64, {0.5f, 0.5f, 0.5f, 0.4f});
+  blendColorByRelativeVisibility(row.data(), hg, {1, 0, 0});
+  blendAlphaByRelativeVisibility(row.data(), hg);
+  EXPECT_GT(row[31].r, 0.9f);
+  EXPECT_LT(row[31].g, 0.3f);
+  EXPECT_EQ(row[5].r, 0.5f);
+  EXPECT_GT(row[31].a, 0.4f);
+  EXPECT_LT(row[5].a, 0.4f);
+  // §5: components from the positive part, merged by blending or by the dominant component.
+  std::vector<float> other(64, 0.f);
+  for (int i = 31; i < 40; ++i) other[i] = 0.8f;
+  const std::vector<TransferFunctionComponent> parts{componentFrom(hg, {1, 0, 0}, 1.0), componentFrom(other, {0, 0, 1}, 0.5)};
+  std::vector<lwv::Rgba> merged(64);
+  mergeComponents(parts, ComponentColors::Dominant, merged.data(), 64);
+  EXPECT_EQ(merged[31].r, 1.f) << "component one dominates at 31";
+  EXPECT_EQ(merged[38].b, 1.f) << "component two alone at 38";
+  EXPECT_LE(merged[31].a, 1.f);
+  EXPECT_EQ(merged[5].a, 0.f) << "negative relative visibility contributes nothing";
+  mergeComponents(parts, ComponentColors::Blend, merged.data(), 64);
+  EXPECT_GT(merged[32].r, 0.f);
+  EXPECT_GT(merged[32].b, 0.f);
+  EXPECT_NEAR(merged[32].r + merged[32].b, 1.f, 1e-5);
+}
+
+TEST_F(Editing, RelativeVisibilityModeColoursOnlyTheBlobUnderTheStroke) {
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"tool":"colorize","inference":"relative-visibility","scope":"local","color":[0,0,1],"strength":0.9,"points":)" +
+      strokeOver(40) + "}]}");
+  const auto after = renderer_->render();
+  EXPECT_FALSE(same(at(before, 40), at(after, 40)));
+  EXPECT_TRUE(same(at(before, 8), at(after, 8)));
+  EXPECT_TRUE(same(at(before, 24), at(after, 24)));
 }
 
 TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {

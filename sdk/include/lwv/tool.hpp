@@ -35,6 +35,10 @@ struct Inference {
   BranchId workingBranch = 0;                 ///< highest mean visibility among unlocked branches
   std::vector<BranchId> branches;             ///< the working set B (widened by scope)
   std::vector<std::vector<ValueRange>> ranges;  ///< per entry of `branches`: value ranges to edit
+  /// Relative-visibility mode (Luo, Maji & Dingliana): the smoothed relative visibility H_G per
+  /// table bin, in [−1,1]; blend() then weights its change by it instead of by `ranges`. Empty in
+  /// the default (clustering) mode.
+  std::vector<float> binWeights;
   bool empty() const { return branches.empty(); }
 };
 
