@@ -26,6 +26,7 @@ void check(cudaError_t status, const char* what) {
 struct DeviceParams {
   cudaTextureObject_t volume = 0, table = 0, corrected = 0, gradients = 0;
   cudaTextureObject_t voxels = 0;  // the volume's array again, point-sampled: exact voxel values
+  cudaTextureObject_t gradientVoxels = 0;  // the gradients' array, point-sampled
   const unsigned short* labels = nullptr;
   const unsigned char* occupancy = nullptr;
   const float* silhouette = nullptr;  // per row
@@ -165,10 +166,30 @@ __device__ void shade(const DeviceParams& p, const float q[3], const double dir[
                       float& a, float silhouette) {
   float grad[3];
   if (p.precomputed) {
-    const float4 t = tex3D<float4>(p.gradients, q[0] + 0.5f, q[1] + 0.5f, q[2] + 0.5f);
-    grad[0] = t.x;
-    grad[1] = t.y;
-    grad[2] = t.z;
+    // Exact-weight trilinear of the per-voxel gradients (the texture unit's 8-bit weights would
+    // show in the specular highlights, as for the central differences below).
+    const float pos[3] = {q[0], q[1], q[2]};
+    float base[3], f[3], step[3];
+    for (int a = 0; a < 3; ++a) {
+      if (p.dims[a] == 1) {
+        base[a] = 0, f[a] = 0, step[a] = 0;
+        continue;
+      }
+      const float c = fminf(fmaxf(pos[a], 0.f), static_cast<float>(p.dims[a] - 1));
+      base[a] = fminf(floorf(c), static_cast<float>(p.dims[a] - 2));
+      f[a] = c - base[a];
+      step[a] = 1;
+    }
+    float4 acc = make_float4(0, 0, 0, 0);
+    for (int c = 0; c < 8; ++c) {
+      const float w = ((c & 1) ? f[0] : 1 - f[0]) * ((c & 2) ? f[1] : 1 - f[1]) * ((c & 4) ? f[2] : 1 - f[2]);
+      const float4 t = tex3D<float4>(p.gradientVoxels, base[0] + ((c & 1) ? step[0] : 0.f) + 0.5f,
+                                     base[1] + ((c & 2) ? step[1] : 0.f) + 0.5f, base[2] + ((c & 4) ? step[2] : 0.f) + 0.5f);
+      acc.x += w * t.x, acc.y += w * t.y, acc.z += w * t.z;
+    }
+    grad[0] = acc.x;
+    grad[1] = acc.y;
+    grad[2] = acc.z;
   } else {
     grad[0] = exactScalarAt(p, q[0] + 0.5f, q[1], q[2]) - exactScalarAt(p, q[0] - 0.5f, q[1], q[2]);
     grad[1] = exactScalarAt(p, q[0], q[1] + 0.5f, q[2]) - exactScalarAt(p, q[0], q[1] - 0.5f, q[2]);
@@ -480,6 +501,7 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
   auto& p = impl_->params;
   impl_->gradients.release();
   p.gradients = 0;
+  p.gradientVoxels = 0;
   upload3d(impl_->volume, v.values.data(), v.dims, "uploading the volume");
   p.volume = impl_->volume.texture;
   p.voxels = impl_->volume.pointTexture;
@@ -504,6 +526,7 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
 void DeviceScene::uploadGradients(const std::vector<float>& g) {
   impl_->gradients.release();
   impl_->params.gradients = 0;
+  impl_->params.gradientVoxels = 0;
   if (g.empty()) return;
   std::vector<float4> packed(g.size() / 3);
   for (std::size_t i = 0; i < packed.size(); ++i) packed[i] = make_float4(g[3 * i], g[3 * i + 1], g[3 * i + 2], 0.f);
@@ -511,6 +534,7 @@ void DeviceScene::uploadGradients(const std::vector<float>& g) {
                        static_cast<std::uint32_t>(impl_->params.dims[2])};
   upload3d(impl_->gradients, packed.data(), dims, "uploading gradients");
   impl_->params.gradients = impl_->gradients.texture;
+  impl_->params.gradientVoxels = impl_->gradients.pointTexture;
 }
 
 void DeviceScene::uploadTables(const rendering::TableCopy& t, const std::vector<lwv::BranchId>& rows, bool reshape) {
