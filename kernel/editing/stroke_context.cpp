@@ -10,6 +10,20 @@
 
 namespace lwv::kernel {
 
+std::vector<lwv::PixelPoint> smoothStroke(const std::vector<lwv::PixelPoint>& points) {
+  // A centred moving average over 5 points (fewer at the ends): hand jitter off, shape kept.
+  constexpr long kHalf = 2;
+  std::vector<lwv::PixelPoint> out(points.size());
+  const long n = static_cast<long>(points.size());
+  for (long i = 0; i < n; ++i) {
+    const long a = std::max(0L, i - kHalf), b = std::min(n - 1, i + kHalf);
+    double x = 0, y = 0;
+    for (long k = a; k <= b; ++k) x += points[static_cast<std::size_t>(k)].x, y += points[static_cast<std::size_t>(k)].y;
+    out[static_cast<std::size_t>(i)] = {x / static_cast<double>(b - a + 1), y / static_cast<double>(b - a + 1)};
+  }
+  return out;
+}
+
 StrokeContext::StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer,
                              lwv::Image image, InferenceMode mode)
     : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)), mode_(mode) {}
@@ -29,7 +43,7 @@ lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope)
   std::vector<lwv::PixelPoint> points;
   for (const auto& p : stroke.points)
     if (std::isfinite(p.x) && std::isfinite(p.y)) points.push_back({p.x, p.y});
-  const auto seeds = seedPixels(image_, points);
+  const auto seeds = seedPixels(image_, smoothStroke(points));
   if (seeds.empty()) return {};
   const auto traces = renderer_.trace(seeds);
   lwv::Inference inference = inferFeatures(traces, document_.sets(), scope, document_.table().rows());

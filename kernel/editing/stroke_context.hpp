@@ -11,6 +11,9 @@
 
 namespace lwv::kernel {
 
+/// The painted points smoothed before inference (the paper's invisible stroke, §6.1).
+std::vector<lwv::PixelPoint> smoothStroke(const std::vector<lwv::PixelPoint>& points);
+
 /// How infer() finds the value ranges: clustering the seeds' samples (Guo & Yuan), or the relative
 /// visibility histogram of the seeds' rays against the whole view (Luo, Maji & Dingliana).
 enum class InferenceMode { Clusters, RelativeVisibility };

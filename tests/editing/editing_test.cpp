@@ -8,6 +8,7 @@
 #include "common/input_error.hpp"
 #include "editing/color_lab.hpp"
 #include "editing/edit_document.hpp"
+#include "editing/stroke_context.hpp"
 #include "inference/feature_inference.hpp"
 #include "inference/relative_visibility.hpp"
 #include "io/volume_reader.hpp"
@@ -120,6 +121,17 @@ TEST(EditDocument, UndoRestoresTheTablesBitForBitAndRedoIsExact) {
   doc.cancelEdit();
   EXPECT_TRUE(doc.table() == original);
   EXPECT_FALSE(doc.canUndo());
+}
+
+TEST(FeatureInference, StrokesAreSmoothedWithoutLosingTheirEnds) {
+  std::vector<lwv::PixelPoint> zigzag;
+  for (int i = 0; i < 20; ++i) zigzag.push_back({10.0 + i, 50.0 + (i % 2 ? 3.0 : -3.0)});
+  const auto smooth = smoothStroke(zigzag);
+  ASSERT_EQ(smooth.size(), zigzag.size());
+  for (std::size_t i = 2; i + 2 < smooth.size(); ++i) EXPECT_LT(std::abs(smooth[i].y - 50.0), 1.0);
+  EXPECT_NEAR(smooth[10].x, 20.0, 1e-9);
+  EXPECT_TRUE(smoothStroke({}).empty());
+  EXPECT_EQ(smoothStroke({{3, 4}})[0].x, 3.0);
 }
 
 TEST(FeatureInference, ClustersFindTheVisibleValueRanges) {
