@@ -10,6 +10,7 @@
 
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
+#include "sketch/sketch_operations.hpp"
 
 namespace lwv::kernel {
 
@@ -146,12 +147,28 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
     } else if (op.contains("command")) {
       const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
       if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
-      if (name == "roll-up") throw InputError(where, "'roll-up' needs the drill-down gestures, which this lwv does not have yet");
       SessionOperation o;
       o.name = name;
       s.operations.push_back(o);
     } else {
-      throw InputError(where, "sketch operations need the gesture recognizers, which this lwv does not have yet");
+      SessionOperation o;
+      o.kind = SessionOperation::Kind::Sketch;
+      o.points = parsePoints(op["sketch"], where, view);
+      if (op.contains("color")) {
+        const auto& c = op["color"];
+        if (!c.is_array() || c.size() != 3) throw InputError(where, "'color' must be [r,g,b]");
+        for (int k = 0; k < 3; ++k) {
+          if (!c[k].is_number() || !(c[k].get<double>() >= 0.0 && c[k].get<double>() <= 1.0))
+            throw InputError(where, "'color' components must lie in [0,1]");
+          o.color[k] = c[k].get<float>();
+        }
+      }
+      for (const auto& [key, value] : op.items())
+        if (key != "sketch" && key != "color") throw InputError(where, "unknown field '" + key + "' of a sketch");
+      lwv::Stroke stroke;
+      for (const auto& p : o.points) stroke.points.push_back({p.x, p.y, 0, 1});
+      o.name = recognizeSketch(host, stroke, where).gesture;  // checked (and recognised) before anything applies
+      s.operations.push_back(o);
     }
   }
   return s;
@@ -167,7 +184,7 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 
 namespace {
 
-void runCommand(const std::string& name, EditDocument& doc, RendererSession& renderer) {
+void runCommand(const std::string& name, EditDocument& doc, RendererSession& renderer, const std::string& where) {
   if (name == "undo" || name == "redo") {
     const auto rows = name == "undo" ? doc.undo() : doc.redo();
     doc.takeChangedRows();
@@ -175,6 +192,13 @@ void runCommand(const std::string& name, EditDocument& doc, RendererSession& ren
     return;
   }
   doc.beginEdit(name);
+  if (name == "roll-up") {
+    const bool rolled = rollUp(doc);
+    doc.endEdit();
+    renderer.setTables(doc.table(), doc.takeChangedRows());
+    if (!rolled) throw InputError(where, "roll-up: there is no drill-down to roll up");
+    return;
+  }
   BranchSets& sets = doc.mutableSets();
   if (name == "group") sets.groupSelection();
   else if (name == "ungroup") sets.ungroupSelection();
@@ -191,8 +215,15 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
                 RendererSession& renderer) {
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
     const SessionOperation& op = session.operations[i];
+    const std::string where = "operation " + std::to_string(i);
     if (op.kind == SessionOperation::Kind::Command) {
-      runCommand(op.name, doc, renderer);
+      runCommand(op.name, doc, renderer, where);
+      continue;
+    }
+    if (op.kind == SessionOperation::Kind::Sketch) {
+      lwv::Stroke stroke;
+      for (const auto& p : op.points) stroke.points.push_back({p.x, p.y, 0, 1});
+      applySketch(recognizeSketch(host, stroke, where), op.color, doc, branches, renderer, where + " (sketch)");
       continue;
     }
     const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);

@@ -1,0 +1,93 @@
+#include "sketch/sketch_operations.hpp"
+
+#include <cmath>
+
+#include "common/input_error.hpp"
+#include "editing/stroke_context.hpp"
+
+namespace lwv::kernel {
+
+Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what, double threshold) {
+  if (stroke.points.size() > 1000000) throw InputError(what, "the stroke has more than 1 000 000 points");
+  for (std::size_t i = 0; i < stroke.points.size(); ++i)
+    if (!std::isfinite(stroke.points[i].x) || !std::isfinite(stroke.points[i].y))
+      throw InputError(what, "point " + std::to_string(i) + " of the stroke is not finite");
+  bool distinct = false;
+  for (std::size_t i = 1; i < stroke.points.size() && !distinct; ++i)
+    distinct = stroke.points[i].x != stroke.points[0].x || stroke.points[i].y != stroke.points[0].y;
+  if (!distinct) throw InputError(what, "the stroke needs at least two distinct points");
+
+  Recognition best;
+  for (const auto& name : host.names(lwv::PluginKind::Gesture)) {
+    lwv::GestureResult r;
+    try {
+      r = host.create<lwv::PluginKind::Gesture>(name)->recognize(stroke);
+    } catch (const std::exception& e) {
+      throw InputError("gesture plugin '" + name + "'", std::string("recognize failed: ") + e.what());
+    }
+    if (std::isfinite(r.confidence) && r.confidence >= threshold && r.confidence > best.confidence)
+      best = {name, r.confidence, r.positional.points.empty() ? stroke : r.positional};
+  }
+  if (best.gesture.empty()) best.positional = stroke;
+  return best;
+}
+
+void drillDown(EditDocument& doc, const std::set<lwv::BranchId>& keep) {
+  std::set<lwv::BranchId> level;  // what this level hid and locked, so that roll-up restores exactly that
+  BranchSets& sets = doc.mutableSets();
+  for (lwv::BranchId b = 0; b < doc.table().rows(); ++b) {
+    if (keep.count(b) || (doc.table().style(b).hidden && sets.locks.count(b))) continue;
+    level.insert(b);
+    doc.style(b).hidden = true;
+    sets.locks.insert(b);
+  }
+  sets.drillDown.push_back(level);
+}
+
+bool rollUp(EditDocument& doc) {
+  BranchSets& sets = doc.mutableSets();
+  if (sets.drillDown.empty()) return false;
+  for (lwv::BranchId b : sets.drillDown.back()) {
+    doc.style(b).hidden = false;
+    sets.locks.erase(b);
+  }
+  sets.drillDown.pop_back();
+  return true;
+}
+
+void applySketch(const Recognition& rec, const std::array<float, 3>& color, EditDocument& doc,
+                 const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
+  StrokeContext context(doc, branches, renderer, renderer.render());
+  doc.beginEdit(rec.gesture.empty() ? "colored line" : rec.gesture);
+  try {
+    if (rec.gesture == "roll-up") {
+      if (!rollUp(doc)) throw InputError(what, "roll-up: there is no drill-down to roll up");
+    } else if (rec.gesture == "drill-down") {
+      std::set<lwv::BranchId> keep = doc.sets().selection;
+      if (keep.empty()) {
+        const auto under = context.infer(rec.positional, lwv::Scope::Local);
+        if (under.empty()) throw InputError(what, "drill-down: nothing selected and nothing visible under the stroke");
+        keep.insert(under.workingBranch);
+      }
+      drillDown(doc, keep);
+    } else if (rec.gesture == "pigtail") {
+      const auto under = context.infer(rec.positional, lwv::Scope::Local);
+      for (lwv::BranchId b : under.branches) {  // opacity 0: the features vanish, colours stay for later
+        lwv::Rgba* row = doc.row(b);
+        for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i].a = 0.f;
+      }
+    } else if (rec.gesture.empty()) {
+      context.blend(context.infer(rec.positional, lwv::Scope::Local), color, -1.0, 1.0);
+    } else {
+      throw InputError(what, "the gesture '" + rec.gesture + "' has no operation in this lwv");
+    }
+  } catch (...) {
+    doc.cancelEdit();
+    context.syncRenderer();
+    throw;
+  }
+  doc.endEdit();
+  context.syncRenderer();
+}
+
+}  // namespace lwv::kernel

@@ -1,0 +1,42 @@
+// Sketching (Guo & Yuan §4.1–4.3, Table 1): a sketched stroke is offered to every gesture
+// recognizer plugin; the most confident one above the threshold names the gesture, whose
+// operation the kernel applies when the stroke ends. A stroke that is no gesture is a colored
+// line: it colours the features under it with its colour.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <lwv/stroke.hpp>
+
+#include "editing/edit_document.hpp"
+#include "plugins/plugin_host.hpp"
+#include "render/renderer_session.hpp"
+
+namespace lwv::kernel {
+
+struct Recognition {
+  std::string gesture;  ///< a gesture plugin's name; empty for a colored line
+  double confidence = 0.0;
+  lwv::Stroke positional;  ///< where the operation applies (the recognizer's, or the stroke itself)
+};
+
+inline constexpr double kGestureThreshold = 0.6;
+
+/// Throws InputError naming `what` for a stroke that is neither gesture nor line: fewer than two
+/// distinct points, a non-finite coordinate, more than 1 000 000 points.
+Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what,
+                            double threshold = kGestureThreshold);
+
+/// Applies a recognised sketch as one undo step: pigtail (the features under it get opacity 0),
+/// drill-down (hide and lock all but the selection — or the feature under the stroke when nothing
+/// is selected), roll-up (undo the innermost drill-down), a colored line (colour the features
+/// under it). Other gestures are refused by name.
+void applySketch(const Recognition& recognition, const std::array<float, 3>& color, EditDocument& document,
+                 const lwv::BranchList& branches, RendererSession& renderer, const std::string& what);
+
+/// drill-down / roll-up on the document's sets and styles (also the session command "roll-up").
+void drillDown(EditDocument& document, const std::set<lwv::BranchId>& keep);
+bool rollUp(EditDocument& document);
+
+}  // namespace lwv::kernel

@@ -1,0 +1,44 @@
+// pigtail: a stroke that crosses itself once in a small loop (Guo & Yuan, Table 1): removes the
+// features under it. Tolerates scale, rotation, speed and jitter: only the loop's existence and
+// proportions count. The positional stroke is the stroke up to the crossing.
+#include <lwv/plugin.hpp>
+#include <lwv/stroke_geometry.hpp>
+
+namespace {
+
+using lwv::geometry::Point;
+
+class Pigtail : public lwv::GestureRecognizer {
+ public:
+  lwv::GestureInfo info() const override {
+    return {"Pigtail", "Draw a stroke with a small loop in it: the features under it are removed", {}};
+  }
+
+  lwv::GestureResult recognize(const lwv::Stroke& stroke) const override {
+    lwv::GestureResult r;
+    const auto p = lwv::geometry::resample(stroke, 96);
+    const double total = lwv::geometry::length(p);
+    if (p.size() < 4 || !(total > 0)) {
+      r.reason = "too short";
+      return r;
+    }
+    // The first crossing of two non-adjacent segments closes the loop p[i+1..j].
+    for (std::size_t j = 3; j < p.size(); ++j)
+      for (std::size_t i = 0; i + 2 < j; ++i) {
+        if (!lwv::geometry::segmentsCross(p[i], p[i + 1], p[j - 1], p[j])) continue;
+        const double loop = total * static_cast<double>(j - i) / static_cast<double>(p.size() - 1);
+        const double share = loop / total;
+        if (share < 0.1) continue;  // a jitter knot, not a loop
+        r.confidence = share > 0.9 ? 0.6 : 0.95;  // an all-loop stroke is a circle more than a pigtail
+        for (std::size_t k = 0; k <= i; ++k) r.positional.points.push_back({p[k].x, p[k].y, 0, 1});
+        if (r.positional.points.size() < 2) r.positional.points.push_back({p[i + 1].x, p[i + 1].y, 0, 1});
+        return r;
+      }
+    r.reason = "the stroke does not cross itself";
+    return r;
+  }
+};
+
+}  // namespace
+
+LWV_PLUGIN(lwv::PluginKind::Gesture, Pigtail, "pigtail", "1.0.0", "A looped stroke: remove the features under it")

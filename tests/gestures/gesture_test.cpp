@@ -1,0 +1,175 @@
+// Gesture recognizers (real plugins) and the sketch operations they trigger.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bundle/bundle.hpp"
+#include "common/input_error.hpp"
+#include "render/transfer_function_spec.hpp"
+#include "session/session.hpp"
+#include "sketch/sketch_operations.hpp"
+#include "stroke_generator.hpp"
+
+using namespace lwv::kernel;
+using lwv::test::makeStroke;
+using lwv::test::StrokeStyle;
+
+namespace {
+
+class Gestures : public ::testing::Test {
+ protected:
+  void SetUp() override { host_.loadFrom({LWV_BUILD_PLUGIN_DIR}); }
+  std::string recognise(const lwv::Stroke& s) { return recognizeSketch(host_, s, "stroke").gesture; }
+  PluginHost host_;
+};
+
+}  // namespace
+
+TEST_F(Gestures, RecogniseEachShapeAcrossScaleSpeedAndJitter) {
+  const std::pair<const char*, const char*> cases[] = {{"pigtail", "pigtail"}, {"v", "drill-down"}, {"caret", "roll-up"},
+                                                       {"line", ""},          {"arc", ""},          {"wave", ""}};
+  for (const auto& [shape, expected] : cases)
+    for (double scale : {0.6, 1.0, 2.5})
+      for (double jitter : {0.0, 0.8})
+        for (double density : {0.3, 1.0, 4.0}) {
+          StrokeStyle style;
+          style.scale = scale, style.jitter = jitter, style.density = density;
+          EXPECT_EQ(recognise(makeStroke(shape, style)), expected)
+              << shape << " scale " << scale << " jitter " << jitter << " density " << density;
+        }
+}
+
+TEST_F(Gestures, APigtailIsRecognisedInAnyOrientationChevronsOnlyUpright) {
+  for (double degrees : {0.0, 30.0, 90.0, 180.0, 250.0}) {
+    StrokeStyle style;
+    style.rotation = degrees * 3.14159265358979 / 180;
+    EXPECT_EQ(recognise(makeStroke("pigtail", style)), "pigtail") << degrees;
+  }
+  for (double degrees : {-20.0, 15.0}) {
+    StrokeStyle style;
+    style.rotation = degrees * 3.14159265358979 / 180;
+    EXPECT_EQ(recognise(makeStroke("v", style)), "drill-down") << degrees;
+  }
+  StrokeStyle sideways;
+  sideways.rotation = 3.14159265358979 / 2;
+  EXPECT_EQ(recognise(makeStroke("v", sideways)), "") << "a V on its side is no drill-down";
+}
+
+TEST_F(Gestures, DegenerateStrokesAreRefusedWithAReasonAndHugeOnesWork) {
+  auto reasonOf = [&](const lwv::Stroke& s) -> std::string {
+    try {
+      recognise(s);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(reasonOf({}).find("two distinct points"), std::string::npos);
+  EXPECT_NE(reasonOf({{{5, 5, 0, 1}}}).find("two distinct points"), std::string::npos);
+  EXPECT_NE(reasonOf({{{5, 5, 0, 1}, {5, 5, 0, 1}, {5, 5, 0, 1}}}).find("two distinct points"), std::string::npos);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(reasonOf({{{5, 5, 0, 1}, {nan, 5, 0, 1}}}).find("point 1 of the stroke is not finite"), std::string::npos);
+  lwv::Stroke huge;
+  for (int i = 0; i < 100000; ++i) huge.points.push_back({10 + i * 0.003, 20 + i * 0.001, 0, 1});
+  EXPECT_EQ(reasonOf(huge), "") << "100 000 points: recognised (a line), no crash";
+  EXPECT_EQ(recognise(huge), "");
+  huge.points.resize(1000001, huge.points.back());
+  EXPECT_NE(reasonOf(huge).find("more than 1 000 000 points"), std::string::npos);
+  lwv::Stroke repeats = makeStroke("pigtail", {});
+  const auto copy = repeats.points;
+  repeats.points.clear();
+  for (const auto& p : copy) repeats.points.insert(repeats.points.end(), 3, p);  // every point three times
+  EXPECT_EQ(recognise(repeats), "pigtail");
+}
+
+namespace {
+
+Bundle blobs() {
+  const lwv::Dims dims{48, 16, 16};
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) {
+        double f = 0;
+        for (double cx : {8.0, 24.0, 40.0})
+          f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)) / 12.0));
+        values[lwv::voxelIndex(dims, x, y, z)] = f;
+      }
+  return makeBundle(makeVolume(dims, lwv::ScalarType::UInt8, values), "blobs", {3, 0.0, topology::Measure::Persistence});
+}
+
+class Sketching : public Gestures {
+ protected:
+  void SetUp() override {
+    Gestures::SetUp();
+    bundle_ = blobs();
+    TransferFunctionSpec spec;
+    spec.points = {{0.f, 0.f, 0.f, 0.f, 0.f}, {0.3f, 0.8f, 0.8f, 0.8f, 0.f}, {1.f, 0.9f, 0.9f, 0.9f, 0.5f}};
+    document_ = std::make_unique<EditDocument>(tableFrom(spec, bundle_.branches.size()));
+    renderer_ = std::make_unique<RendererSession>(host_, "cpu", bundle_);
+    renderer_->setTables(document_->table());
+    auto camera = lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 1, true);
+    camera.orthoHalfHeight = 0.5 * 47 * view_.height / view_.width;
+    renderer_->setView(camera, view_, {});
+  }
+  double column(double x) const { return x / 47.0 * view_.width; }
+  // A shape centred on blob x, small enough to stay on it.
+  std::string sketchOver(const std::string& shape, double x, double scale = 0.18) const {
+    StrokeStyle s;
+    s.cx = column(x), s.cy = view_.height / 2.0, s.scale = scale;
+    std::string points;
+    for (const auto& p : makeStroke(shape, s).points)
+      points += (points.empty() ? "[" : ",[") + std::to_string(p.x) + "," + std::to_string(p.y) + "]";
+    return points;
+  }
+  void run(const std::string& operations) {
+    runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_), host_, *document_,
+               bundle_.branches, *renderer_);
+  }
+  const float* at(const lwv::Image& image, double x) const {
+    return image.pixel(static_cast<std::uint32_t>(column(x)), view_.height / 2);
+  }
+
+  Bundle bundle_;
+  std::unique_ptr<EditDocument> document_;
+  std::unique_ptr<RendererSession> renderer_;
+  lwv::Viewport view_{384, 128};
+};
+
+}  // namespace
+
+TEST_F(Sketching, APigtailOverOneBlobMakesOnlyThatBlobVanish) {
+  const auto before = renderer_->render();
+  run(R"({"sketch":[)" + sketchOver("pigtail", 24) + "]}");
+  const auto after = renderer_->render();
+  EXPECT_GT(at(before, 24)[3], 0.3f);
+  EXPECT_LT(at(after, 24)[3], 0.02f) << "blob B vanished";
+  EXPECT_EQ(at(after, 8)[3], at(before, 8)[3]);
+  EXPECT_EQ(at(after, 40)[3], at(before, 40)[3]);
+}
+
+TEST_F(Sketching, DrillDownShowsOnlyTheSelectionAndRollUpRestoresExactly) {
+  const auto table = document_->table();
+  const auto before = renderer_->render();
+  run(R"({"tool":"magic-wand","points":[[)" + std::to_string(column(8)) + ",64],[" + std::to_string(column(8) + 2) +
+      R"(,65]]},{"sketch":[)" + sketchOver("v", 24, 0.5) + "]}");
+  const auto drilled = renderer_->render();
+  EXPECT_EQ(at(drilled, 24)[3], 0.f);
+  EXPECT_EQ(at(drilled, 40)[3], 0.f);
+  EXPECT_EQ(at(drilled, 8)[3], at(before, 8)[3]) << "the selection stays";
+  EXPECT_EQ(document_->sets().drillDown.size(), 1u);
+  run(R"({"sketch":[)" + sketchOver("caret", 24, 0.5) + "]}");
+  EXPECT_TRUE(document_->table() == table);
+  EXPECT_TRUE(document_->sets().locks.empty());
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba);
+  EXPECT_THROW(run(R"({"command":"roll-up"})"), InputError) << "nothing left to roll up";
+}
+
+TEST_F(Sketching, AColoredLineColoursTheFeatureUnderIt) {
+  const auto before = renderer_->render();
+  run(R"({"sketch":[)" + sketchOver("line", 40) + R"(],"color":[0,1,0]})");
+  const auto after = renderer_->render();
+  EXPECT_GT(at(after, 40)[1], at(after, 40)[0] + 0.05f);
+  EXPECT_EQ(at(after, 8)[1], at(before, 8)[1]);
+}
