@@ -10,6 +10,7 @@
 
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
+#include "editing/style_transfer.hpp"
 #include "sketch/sketch_operations.hpp"
 
 namespace lwv::kernel {
@@ -18,7 +19,8 @@ namespace {
 
 using nlohmann::json;
 
-const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up"};
+const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
+                                      "style-transfer"};
 
 std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where, const lwv::Viewport& view) {
   if (!j.is_array() || j.empty()) throw InputError(where, "'points' must be a non-empty array of [x,y]");
@@ -149,6 +151,23 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
       SessionOperation o;
       o.name = name;
+      if (name == "style-transfer") {
+        // {"command":"style-transfer","from":[ids],"to":[ids]} ("to" defaults to the selection).
+        auto ids = [&](const char* key) {
+          std::set<lwv::BranchId> out;
+          if (!op.contains(key)) return out;
+          if (!op[key].is_array()) throw InputError(where, std::string("'") + key + "' must be an array of branch ids");
+          for (const auto& v : op[key]) {
+            if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 65535)
+              throw InputError(where, std::string("'") + key + "' holds something that is not a branch id");
+            out.insert(static_cast<lwv::BranchId>(v.get<std::uint64_t>()));
+          }
+          return out;
+        };
+        o.styleSource = ids("from");
+        o.styleDestination = ids("to");
+        if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
+      }
       s.operations.push_back(o);
     } else {
       SessionOperation o;
@@ -184,7 +203,8 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 
 namespace {
 
-void runCommand(const std::string& name, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  const std::string& name = op.name;
   if (name == "undo" || name == "redo") {
     const auto rows = name == "undo" ? doc.undo() : doc.redo();
     doc.takeChangedRows();
@@ -192,6 +212,17 @@ void runCommand(const std::string& name, EditDocument& doc, RendererSession& ren
     return;
   }
   doc.beginEdit(name);
+  if (name == "style-transfer") {
+    const auto& to = op.styleDestination.empty() ? doc.sets().selection : op.styleDestination;
+    if (to.empty()) {
+      doc.cancelEdit();
+      throw InputError(where, "style-transfer: no destination ('to' or a selection)");
+    }
+    transferStyle(doc, op.styleSource, to);
+    doc.endEdit();
+    renderer.setTables(doc.table(), doc.takeChangedRows());
+    return;
+  }
   if (name == "roll-up") {
     const bool rolled = rollUp(doc);
     doc.endEdit();
@@ -217,7 +248,7 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
     const SessionOperation& op = session.operations[i];
     const std::string where = "operation " + std::to_string(i);
     if (op.kind == SessionOperation::Kind::Command) {
-      runCommand(op.name, doc, renderer, where);
+      runCommand(op, doc, renderer, where);
       continue;
     }
     if (op.kind == SessionOperation::Kind::Sketch) {

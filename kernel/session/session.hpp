@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ struct SessionOperation {
   std::optional<lwv::Scope> scope;        ///< tools; default: group if a group exists, else local
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
   std::array<float, 3> color{1, 0, 0};    ///< sketches
-  bool relativeVisibility = false;        ///< tools: "inference":"relative-visibility" (default "clusters")
+  bool relativeVisibility = false;
+  std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"        ///< tools: "inference":"relative-visibility" (default "clusters")
 };
 
 struct Session {

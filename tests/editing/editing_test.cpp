@@ -9,6 +9,7 @@
 #include "editing/color_lab.hpp"
 #include "editing/edit_document.hpp"
 #include "editing/stroke_context.hpp"
+#include "editing/style_transfer.hpp"
 #include "inference/feature_inference.hpp"
 #include "inference/relative_visibility.hpp"
 #include "io/volume_reader.hpp"
@@ -207,6 +208,18 @@ TEST_F(Editing, EveryToolChangesWhatItShould) {
   EXPECT_LT(at(renderer_->render(), 24)[3], at(before, 24)[3]);
 }
 
+TEST_F(Editing, StyleTransferCommandCopiesColoursBetweenBranches) {
+  run(R"({"version":1,"operations":[{"tool":"colorize","scope":"local","color":[1,0,0],"strength":1,"points":)" + strokeOver(8) + "}]}");
+  lwv::BranchId red = 0;
+  for (lwv::BranchId b = 0; b < document_->table().rows(); ++b)
+    if (colourStatistics(document_->table(), {b}).mean[0] > colourStatistics(document_->table(), {red}).mean[0]) red = b;
+  const lwv::BranchId other = red == 0 ? 1 : 0;
+  run(R"({"version":1,"operations":[{"command":"style-transfer","from":[)" + std::to_string(red) + R"(],"to":[)" +
+      std::to_string(other) + "]}]}");
+  EXPECT_NEAR(colourStatistics(document_->table(), {other}).mean[0], colourStatistics(document_->table(), {red}).mean[0], 0.02);
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"style-transfer","to":[1]}]})"), InputError);
+}
+
 TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
   const auto original = document_->table();
   const std::pair<std::string, std::string> cases[] = {
@@ -279,6 +292,35 @@ TEST_F(Editing, RelativeVisibilityModeColoursOnlyTheBlobUnderTheStroke) {
   EXPECT_FALSE(same(at(before, 40), at(after, 40)));
   EXPECT_TRUE(same(at(before, 8), at(after, 8)));
   EXPECT_TRUE(same(at(before, 24), at(after, 24)));
+}
+
+TEST(StyleTransfer, ImposesTheSourcesStatisticsAndStaysStableAtTheExtremes) {
+  lwv::TransferFunctionTable t(4, 256);
+  for (std::size_t b = 0; b < 256; ++b) {
+    const float v = b / 255.f;
+    t.at(0, b) = {0.2f + 0.6f * v, 0.1f, 0.9f - 0.5f * v, 0.5f};  // source: spread in red and blue
+    t.at(1, b) = {0.5f + 0.1f * v, 0.5f, 0.5f, 0.2f};             // destination: little spread
+    t.at(2, b) = {0.3f, 0.3f, 0.3f, 0.0f};                        // no opacity, no variance
+    t.at(3, b) = {0.7f, 0.2f, 0.1f, b == 100 ? 1.f : 0.f};        // a single opaque bin
+  }
+  EditDocument doc(t);
+  doc.beginEdit("style");
+  transferStyle(doc, {0}, {1});
+  transferStyle(doc, {0}, {2});
+  transferStyle(doc, {3}, {2});
+  doc.endEdit();
+  const auto src = colourStatistics(doc.table(), {0}), dst = colourStatistics(doc.table(), {1});
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(dst.mean[k], src.mean[k], 2e-3) << k;
+    if (src.deviation[k] > 0 && dst.deviation[k] > 0) {
+      EXPECT_NEAR(dst.deviation[k], src.deviation[k], 2e-3) << k;
+    }
+  }
+  for (std::size_t b = 0; b < 256; ++b) {
+    const auto& e = doc.table().at(2, b);
+    EXPECT_TRUE(std::isfinite(e.r) && std::isfinite(e.g) && std::isfinite(e.b));
+    EXPECT_NEAR(e.r, 0.7f, 1e-6) << "zero variance and zero opacity: the single bin's colour";
+  }
 }
 
 TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
