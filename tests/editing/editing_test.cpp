@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "blob_scenes.hpp"
 #include "bundle/bundle.hpp"
 #include "common/input_error.hpp"
 #include "editing/color_lab.hpp"
@@ -26,26 +27,12 @@ TransferFunctionSpec rampSpec() {
   return s;
 }
 
-// Three blobs of the same density in different places: no global 1-D TF tells them apart.
-Bundle threeBlobs() {
-  const lwv::Dims dims{48, 16, 16};
-  std::vector<double> values(lwv::voxelCount(dims));
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) {
-        double f = 0;
-        for (double cx : {8.0, 24.0, 40.0})
-          f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)) / 12.0));
-        values[lwv::voxelIndex(dims, x, y, z)] = f;
-      }
-  return makeBundle(makeVolume(dims, lwv::ScalarType::UInt8, values), "blobs", {3, 0.0, topology::Measure::Persistence});
-}
 
 class Editing : public ::testing::Test {
  protected:
   void SetUp() override {
     host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
-    bundle_ = threeBlobs();
+    bundle_ = lwv::test::threeBlobs();
     ASSERT_EQ(bundle_.branches.size(), 3u);
     document_ = std::make_unique<EditDocument>(tableFrom(rampSpec(), bundle_.branches.size()));
     renderer_ = std::make_unique<RendererSession>(host_, "cpu", bundle_);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "blob_scenes.hpp"
 #include "bundle/bundle.hpp"
 #include "common/input_error.hpp"
 #include "render/transfer_function_spec.hpp"
@@ -85,25 +86,11 @@ TEST_F(Gestures, DegenerateStrokesAreRefusedWithAReasonAndHugeOnesWork) {
 
 namespace {
 
-Bundle blobs() {
-  const lwv::Dims dims{48, 16, 16};
-  std::vector<double> values(lwv::voxelCount(dims));
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) {
-        double f = 0;
-        for (double cx : {8.0, 24.0, 40.0})
-          f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)) / 12.0));
-        values[lwv::voxelIndex(dims, x, y, z)] = f;
-      }
-  return makeBundle(makeVolume(dims, lwv::ScalarType::UInt8, values), "blobs", {3, 0.0, topology::Measure::Persistence});
-}
-
 class Sketching : public Gestures {
  protected:
   void SetUp() override {
     Gestures::SetUp();
-    bundle_ = blobs();
+    bundle_ = lwv::test::threeBlobs();
     TransferFunctionSpec spec;
     spec.points = {{0.f, 0.f, 0.f, 0.f, 0.f}, {0.3f, 0.8f, 0.8f, 0.8f, 0.f}, {1.f, 0.9f, 0.9f, 0.9f, 0.5f}};
     document_ = std::make_unique<EditDocument>(tableFrom(spec, bundle_.branches.size()));
