@@ -2,6 +2,7 @@
 // G_i, and the drill-down stack (each level: the branches it hid and locked).
 #pragma once
 
+#include <map>
 #include <set>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct BranchSets {
   std::set<lwv::BranchId> locks;
   std::vector<std::set<lwv::BranchId>> groups;  ///< disjoint
   std::vector<std::set<lwv::BranchId>> drillDown;
+  /// The ghost view (arrow gesture): its branches, ghosted in the main view, and the ghost factors
+  /// they had before, restored by roll-up.
+  std::set<lwv::BranchId> ghostView;
+  std::map<lwv::BranchId, float> ghostBefore;
 
   /// The group holding `b`, or nullptr.
   const std::set<lwv::BranchId>* groupOf(lwv::BranchId b) const {

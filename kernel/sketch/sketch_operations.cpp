@@ -44,8 +44,35 @@ void drillDown(EditDocument& doc, const std::set<lwv::BranchId>& keep) {
   sets.drillDown.push_back(level);
 }
 
+void openGhostView(EditDocument& doc, const std::set<lwv::BranchId>& branches) {
+  BranchSets& sets = doc.mutableSets();
+  for (auto b : branches) {
+    if (b >= doc.table().rows()) continue;
+    sets.ghostBefore.emplace(b, doc.table().style(b).ghost);
+    sets.ghostView.insert(b);
+    doc.style(b).ghost = 1.f;
+  }
+}
+
+lwv::TransferFunctionTable ghostViewTable(const EditDocument& doc, const std::string& what) {
+  const BranchSets& sets = doc.sets();
+  if (sets.ghostView.empty()) throw InputError(what, "no ghost view is open (draw an arrow over the selection)");
+  lwv::TransferFunctionTable t = doc.table();
+  for (lwv::BranchId b = 0; b < t.rows(); ++b) {
+    if (sets.ghostView.count(b)) t.style(b).ghost = sets.ghostBefore.count(b) ? sets.ghostBefore.at(b) : 0.f;
+    else t.style(b).hidden = true;
+  }
+  return t;
+}
+
 bool rollUp(EditDocument& doc) {
   BranchSets& sets = doc.mutableSets();
+  if (!sets.ghostView.empty()) {
+    for (auto [b, ghost] : sets.ghostBefore) doc.style(b).ghost = ghost;
+    sets.ghostView.clear();
+    sets.ghostBefore.clear();
+    return true;
+  }
   if (sets.drillDown.empty()) return false;
   for (lwv::BranchId b : sets.drillDown.back()) {
     doc.style(b).hidden = false;
@@ -70,6 +97,14 @@ void applySketch(const Recognition& rec, const std::array<float, 3>& color, Edit
         keep.insert(under.workingBranch);
       }
       drillDown(doc, keep);
+    } else if (rec.gesture == "arrow") {
+      std::set<lwv::BranchId> shown = doc.sets().selection;
+      if (shown.empty()) {
+        const auto under = context.infer(rec.positional, lwv::Scope::Local);
+        if (under.empty()) throw InputError(what, "arrow: nothing selected and nothing visible under the shaft");
+        shown.insert(under.workingBranch);
+      }
+      openGhostView(doc, shown);
     } else if (rec.gesture == "pigtail") {
       const auto under = context.infer(rec.positional, lwv::Scope::Local);
       for (lwv::BranchId b : under.branches) {  // opacity 0: the features vanish, colours stay for later

@@ -28,7 +28,8 @@ inline constexpr double kGestureThreshold = 0.6;
 Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what,
                             double threshold = kGestureThreshold);
 
-/// Applies a recognised sketch as one undo step: pigtail (the features under it get opacity 0),
+/// Applies a recognised sketch as one undo step: arrow (a ghost view of the selection, or of the
+/// feature under the shaft), pigtail (the features under it get opacity 0),
 /// drill-down (hide and lock all but the selection — or the feature under the stroke when nothing
 /// is selected), roll-up (undo the innermost drill-down), a colored line (colour the features
 /// under it). Other gestures are refused by name.
@@ -36,7 +37,16 @@ void applySketch(const Recognition& recognition, const std::array<float, 3>& col
                  const lwv::BranchList& branches, RendererSession& renderer, const std::string& what);
 
 /// drill-down / roll-up on the document's sets and styles (also the session command "roll-up").
+/// Roll-up first closes a ghost view, if one is open, then the innermost drill-down.
 void drillDown(EditDocument& document, const std::set<lwv::BranchId>& keep);
 bool rollUp(EditDocument& document);
+
+/// Opens a ghost view of `branches`: they are ghosted in the main view and shown alone in the
+/// ghost view (ghostViewTable).
+void openGhostView(EditDocument& document, const std::set<lwv::BranchId>& branches);
+
+/// The table the ghost view renders: its branches as they are without ghosting, everything else
+/// hidden. Throws InputError naming `what` when no ghost view is open.
+lwv::TransferFunctionTable ghostViewTable(const EditDocument& document, const std::string& what);
 
 }  // namespace lwv::kernel

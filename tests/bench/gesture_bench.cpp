@@ -1,4 +1,5 @@
-// Gesture recognition measured: ≥ 200 generated strokes per gesture and per non-gesture shape,
+// Gesture recognition measured: ≥ 200 generated strokes per gesture and per non-gesture shape
+// (pigtail, V, Λ, arrow; line, arc, wave),
 // with random scale (0.4–3), rotation (any for pigtails and non-gestures, ±25° for the upright
 // chevrons), jitter (0–1.5 px) and speed (0.3–4 points per pixel); precision and recall per class
 // and the confusion matrix. Usage: lwv_gesture_bench [--per-class N]
@@ -19,9 +20,10 @@ int main(int argc, char** argv) {
   lwv::kernel::PluginHost host;
   host.loadFrom({LWV_BUILD_PLUGIN_DIR});
   const std::vector<std::pair<std::string, std::string>> shapes{{"pigtail", "pigtail"}, {"v", "drill-down"},
-                                                                {"caret", "roll-up"},   {"line", "none"},
+                                                                {"caret", "roll-up"},   {"arrow", "arrow"},
+                                                                {"line", "none"},
                                                                 {"arc", "none"},        {"wave", "none"}};
-  const std::vector<std::string> classes{"pigtail", "drill-down", "roll-up", "none"};
+  const std::vector<std::string> classes{"pigtail", "drill-down", "roll-up", "arrow", "none"};
   std::map<std::string, std::map<std::string, int>> confusion;  // truth → recognised → count
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -29,7 +29,8 @@ class Gestures : public ::testing::Test {
 
 TEST_F(Gestures, RecogniseEachShapeAcrossScaleSpeedAndJitter) {
   const std::pair<const char*, const char*> cases[] = {{"pigtail", "pigtail"}, {"v", "drill-down"}, {"caret", "roll-up"},
-                                                       {"line", ""},          {"arc", ""},          {"wave", ""}};
+                                                       {"arrow", "arrow"},     {"line", ""},         {"arc", ""},
+                                                       {"wave", ""}};
   for (const auto& [shape, expected] : cases)
     for (double scale : {0.6, 1.0, 2.5})
       for (double jitter : {0.0, 0.8})
@@ -51,6 +52,11 @@ TEST_F(Gestures, APigtailIsRecognisedInAnyOrientationChevronsOnlyUpright) {
     StrokeStyle style;
     style.rotation = degrees * 3.14159265358979 / 180;
     EXPECT_EQ(recognise(makeStroke("v", style)), "drill-down") << degrees;
+  }
+  for (double degrees : {0.0, 60.0, 135.0, 200.0, 300.0}) {
+    StrokeStyle style;
+    style.rotation = degrees * 3.14159265358979 / 180;
+    EXPECT_EQ(recognise(makeStroke("arrow", style)), "arrow") << degrees;
   }
   StrokeStyle sideways;
   sideways.rotation = 3.14159265358979 / 2;
@@ -151,6 +157,27 @@ TEST_F(Sketching, DrillDownShowsOnlyTheSelectionAndRollUpRestoresExactly) {
   EXPECT_TRUE(document_->sets().locks.empty());
   EXPECT_TRUE(renderer_->render().rgba == before.rgba);
   EXPECT_THROW(run(R"({"command":"roll-up"})"), InputError) << "nothing left to roll up";
+}
+
+TEST_F(Sketching, AnArrowOpensAGhostViewThatRollUpCloses) {
+  const auto table = document_->table();
+  const auto before = renderer_->render();
+  run(R"({"tool":"magic-wand","points":[[)" + std::to_string(column(24)) + ",64],[" + std::to_string(column(24) + 2) +
+      R"(,65]]},{"sketch":[)" + sketchOver("arrow", 24, 0.6) + "]}");
+  ASSERT_EQ(document_->sets().ghostView.size(), 1u);
+  const auto main = renderer_->render();
+  EXPECT_LT(at(main, 24)[3], 0.5f * at(before, 24)[3]) << "the selection is ghosted in the main view";
+  EXPECT_EQ(at(main, 8)[3], at(before, 8)[3]);
+  // The ghost view shows the selection alone, as it was.
+  renderer_->setTables(ghostViewTable(*document_, "ghost"));
+  const auto ghost = renderer_->render();
+  EXPECT_EQ(at(ghost, 24)[3], at(before, 24)[3]);
+  EXPECT_EQ(at(ghost, 8)[3], 0.f);
+  renderer_->setTables(document_->table());
+  run(R"({"command":"roll-up"})");
+  EXPECT_TRUE(document_->table() == table);
+  EXPECT_TRUE(document_->sets().ghostView.empty());
+  EXPECT_THROW(ghostViewTable(*document_, "ghost"), InputError);
 }
 
 TEST_F(Sketching, AColoredLineColoursTheFeatureUnderIt) {

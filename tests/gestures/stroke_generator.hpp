@@ -17,6 +17,7 @@ struct StrokeStyle {
 };
 
 /// Shapes: "pigtail" (a line with a loop in its middle), "v" (drill-down), "caret" (Λ, roll-up),
+/// "arrow" (shaft and a two-barbed head),
 /// "line" (straight), "arc" (a gentle curve), "wave" (a sine wave) — the last three are no gestures.
 inline lwv::Stroke makeStroke(const std::string& shape, const StrokeStyle& s) {
   std::vector<std::pair<double, double>> path;  // unit-size shape, y down
@@ -32,6 +33,11 @@ inline lwv::Stroke makeStroke(const std::string& shape, const StrokeStyle& s) {
     const double dir = shape == "v" ? 1 : -1;
     for (int i = 0; i <= 40; ++i) path.emplace_back(-40 + i, dir * (-30 + 1.5 * i));
     for (int i = 1; i <= 40; ++i) path.emplace_back(i, dir * (30 - 1.5 * i));
+  } else if (shape == "arrow") {
+    for (int i = 0; i <= 80; ++i) path.emplace_back(-40 + i, 0);          // the shaft, to the tip at (40, 0)
+    for (int i = 1; i <= 14; ++i) path.emplace_back(40 - i, -0.8 * i);     // one barb back
+    for (int i = 13; i >= 0; --i) path.emplace_back(40 - i, -0.8 * i);     // back to the tip
+    for (int i = 1; i <= 14; ++i) path.emplace_back(40 - i, 0.8 * i);      // the other barb
   } else if (shape == "line") {
     for (int i = 0; i <= 80; ++i) path.emplace_back(-40 + i, 0.2 * i);
   } else if (shape == "arc") {

@@ -11,13 +11,15 @@
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "session/session.hpp"
+#include "sketch/sketch_operations.hpp"
 
 namespace lwv::cli {
 
 Command addApplyCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("apply", "Apply a scripted editing session to a bundle and render the result");
   struct Options {
-    std::string bundle, session, out, dumpTf;
+    std::string bundle, session, out, dumpTf, ghostOut;
+    double ghostAzimuth = 0, ghostElevation = 0, ghostZoom = 1;
     ViewOptions view;
     RenderOptions render;
   };
@@ -26,6 +28,10 @@ Command addApplyCommand(CLI::App& app) {
   cmd->add_option("--session", o->session, "Session JSON: {\"version\":1,\"operations\":[...]}")->required();
   cmd->add_option("-o,--out", o->out, "PNG of the edited volume")->required();
   cmd->add_option("--dump-tf", o->dumpTf, "Also write the final local transfer functions (deterministic JSON text)");
+  cmd->add_option("--ghost-out", o->ghostOut, "Also write the ghost view (opened by an arrow) as its own PNG");
+  cmd->add_option("--ghost-azimuth", o->ghostAzimuth, "The ghost view's own camera: azimuth (degrees)");
+  cmd->add_option("--ghost-elevation", o->ghostElevation, "... elevation (degrees)")->check(CLI::Range(-90.0, 90.0));
+  cmd->add_option("--ghost-zoom", o->ghostZoom, "... zoom")->check(CLI::PositiveNumber);
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {
@@ -39,7 +45,17 @@ Command addApplyCommand(CLI::App& app) {
     renderer.setTables(document.table());
     renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
     kernel::runSession(session, host, document, bundle.branches, renderer);
-    kernel::writePng(renderer.render(), o->out);
+    const lwv::Image main = renderer.render();
+    lwv::Image ghost;
+    if (!o->ghostOut.empty()) {  // the ghost view: its own camera, only its branches
+      renderer.setTables(kernel::ghostViewTable(document, o->ghostOut));
+      ViewOptions ghostView = o->view;
+      ghostView.azimuth = o->ghostAzimuth, ghostView.elevation = o->ghostElevation, ghostView.zoom = o->ghostZoom;
+      renderer.setView(ghostView.camera(bundle.volume), ghostView.viewport(), o->render.settings());
+      ghost = renderer.render();
+    }
+    kernel::writePng(main, o->out);
+    if (!o->ghostOut.empty()) kernel::writePng(ghost, o->ghostOut);
     if (!o->dumpTf.empty()) {
       const std::string temp = o->dumpTf + ".tmp";
       {

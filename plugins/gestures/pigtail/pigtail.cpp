@@ -1,6 +1,8 @@
-// pigtail: a stroke that crosses itself once in a small loop (Guo & Yuan, Table 1): removes the
-// features under it. Tolerates scale, rotation, speed and jitter: only the loop's existence and
+// pigtail: a stroke that crosses itself in a loop with stroke on both sides of it (Guo & Yuan,
+// Table 1): removes the features under it. Tolerates scale, rotation, speed and jitter: only the loop's existence and
 // proportions count. The positional stroke is the stroke up to the crossing.
+#include <cmath>
+
 #include <lwv/plugin.hpp>
 #include <lwv/stroke_geometry.hpp>
 
@@ -29,6 +31,17 @@ class Pigtail : public lwv::GestureRecognizer {
         const double loop = total * static_cast<double>(j - i) / static_cast<double>(p.size() - 1);
         const double share = loop / total;
         if (share < 0.1) continue;  // a jitter knot, not a loop
+        // A pigtail's loop has stroke on both sides; a knot at an end does not.
+        if (i < p.size() / 20 || j + p.size() / 20 >= p.size()) continue;
+        // And it encloses area: a circle has area/perimeter² = 1/4π ≈ 0.08; a stroke retraced over
+        // itself (an arrow's barb drawn out and back) crosses itself but encloses almost nothing.
+        double area = 0;
+        for (std::size_t k = i + 1; k <= j; ++k) {
+          const Point& a = p[k];
+          const Point& b = k == j ? p[i + 1] : p[k + 1];
+          area += a.x * b.y - b.x * a.y;
+        }
+        if (std::abs(area) / 2 < 0.02 * loop * loop) continue;
         r.confidence = share > 0.9 ? 0.6 : 0.95;  // an all-loop stroke is a circle more than a pigtail
         for (std::size_t k = 0; k <= i; ++k) r.positional.points.push_back({p[k].x, p[k].y, 0, 1});
         if (r.positional.points.size() < 2) r.positional.points.push_back({p[i + 1].x, p[i + 1].y, 0, 1});

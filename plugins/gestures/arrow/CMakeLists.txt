@@ -1,0 +1,1 @@
+lwv_add_plugin(lwv_gesture_arrow SOURCES arrow.cpp)
