@@ -10,7 +10,7 @@ EditDocument::EditDocument(lwv::TransferFunctionTable table) : table_(std::move(
 
 void EditDocument::beginEdit(const std::string& label) {
   if (open_) throw std::logic_error("edit already open");
-  open_ = Edit{label, {}, {}, std::nullopt, std::nullopt};
+  open_ = Edit{label, {}, {}, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
 }
 
 EditDocument::RowState EditDocument::stateOf(lwv::BranchId r) const {
@@ -46,6 +46,12 @@ BranchSets& EditDocument::mutableSets() {
   return sets_;
 }
 
+std::vector<Annotation>& EditDocument::mutableAnnotations() {
+  if (!open_) throw std::logic_error("change outside an edit");
+  if (!open_->annotationsBefore) open_->annotationsBefore = annotations_;
+  return annotations_;
+}
+
 void EditDocument::endEdit() {
   if (!open_) return;
   Edit e = std::move(*open_);
@@ -61,7 +67,9 @@ void EditDocument::endEdit() {
   }
   if (e.setsBefore && *e.setsBefore == sets_) e.setsBefore.reset();
   if (e.setsBefore) e.setsAfter = sets_;
-  if (e.before.empty() && !e.setsBefore) return;
+  if (e.annotationsBefore && *e.annotationsBefore == annotations_) e.annotationsBefore.reset();
+  if (e.annotationsBefore) e.annotationsAfter = annotations_;
+  if (e.before.empty() && !e.setsBefore && !e.annotationsBefore) return;
   undo_.push_back(std::move(e));
   redo_.clear();
 }
@@ -72,6 +80,7 @@ void EditDocument::cancelEdit() {
   open_.reset();
   for (const auto& [r, s] : e.before) restore(r, s);
   if (e.setsBefore) sets_ = *e.setsBefore;
+  if (e.annotationsBefore) annotations_ = *e.annotationsBefore;
 }
 
 std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
@@ -81,6 +90,7 @@ std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
     rows.push_back(r);
   }
   if (e.setsBefore) sets_ = forward ? *e.setsAfter : *e.setsBefore;
+  if (e.annotationsBefore) annotations_ = forward ? *e.annotationsAfter : *e.annotationsBefore;
   return rows;
 }
 

@@ -10,6 +10,7 @@
 
 #include <lwv/transfer_function.hpp>
 
+#include "editing/annotations.hpp"
 #include "editing/branch_sets.hpp"
 
 namespace lwv::kernel {
@@ -35,6 +36,10 @@ class EditDocument {
   /// Mutable access to the sets, recorded in the open edit.
   BranchSets& mutableSets();
 
+  const std::vector<Annotation>& annotations() const { return annotations_; }
+  /// Mutable access to the annotations, recorded in the open edit.
+  std::vector<Annotation>& mutableAnnotations();
+
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
   /// Returns the rows it changed (for the renderer).
@@ -53,6 +58,7 @@ class EditDocument {
     std::string label;
     std::map<lwv::BranchId, RowState> before, after;
     std::optional<BranchSets> setsBefore, setsAfter;
+    std::optional<std::vector<Annotation>> annotationsBefore, annotationsAfter;
   };
   void record(lwv::BranchId r);
   RowState stateOf(lwv::BranchId r) const;
@@ -61,6 +67,7 @@ class EditDocument {
 
   lwv::TransferFunctionTable table_;
   BranchSets sets_;
+  std::vector<Annotation> annotations_;
   std::optional<Edit> open_;
   std::vector<Edit> undo_, redo_;
   std::vector<lwv::BranchId> changed_;

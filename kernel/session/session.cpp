@@ -10,6 +10,7 @@
 
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
+#include "inference/seed_pixels.hpp"
 #include "editing/style_transfer.hpp"
 #include "sketch/sketch_operations.hpp"
 
@@ -141,9 +142,19 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
     const auto& op = j["operations"][i];
     const std::string where = what + ": operation " + std::to_string(i);
     if (!op.is_object()) throw InputError(where, "not an object");
-    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command");
-    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch' or 'command'");
-    if (op.contains("tool")) {
+    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate");
+    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command' or 'annotate'");
+    if (op.contains("annotate")) {
+      SessionOperation o;
+      o.kind = SessionOperation::Kind::Annotate;
+      o.points = parsePoints(op["annotate"], where, view);
+      if (!op.contains("text") || !op["text"].is_string() || op["text"].get<std::string>().empty())
+        throw InputError(where, "an annotation needs a non-empty 'text'");
+      o.text = op["text"].get<std::string>();
+      for (const auto& [key, value] : op.items())
+        if (key != "annotate" && key != "text") throw InputError(where, "unknown field '" + key + "' of an annotation");
+      s.operations.push_back(o);
+    } else if (op.contains("tool")) {
       if (!op["tool"].is_string()) throw InputError(where, "'tool' must be a string");
       s.operations.push_back(parseTool(op, where, host, view));
     } else if (op.contains("command")) {
@@ -249,6 +260,15 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
     const std::string where = "operation " + std::to_string(i);
     if (op.kind == SessionOperation::Kind::Command) {
       runCommand(op, doc, renderer, where);
+      continue;
+    }
+    if (op.kind == SessionOperation::Kind::Annotate) {
+      const lwv::Image image = renderer.render();
+      const auto anchor = anchorUnder(renderer.trace(strokePixels(image, op.points)));
+      if (!anchor) throw InputError(where + " (annotate)", "nothing visible under the stroke to anchor the annotation to");
+      doc.beginEdit("annotate");
+      doc.mutableAnnotations().push_back({*anchor, op.text});
+      doc.endEdit();
       continue;
     }
     if (op.kind == SessionOperation::Kind::Sketch) {

@@ -21,7 +21,7 @@
 namespace lwv::kernel {
 
 struct SessionOperation {
-  enum class Kind { Tool, Sketch, Command };
+  enum class Kind { Tool, Sketch, Command, Annotate };
   Kind kind = Kind::Command;
   std::string name;                       ///< tool or command name
   std::vector<lwv::PixelPoint> points;    ///< tool and sketch strokes
@@ -29,6 +29,7 @@ struct SessionOperation {
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
   std::array<float, 3> color{1, 0, 0};    ///< sketches
   bool relativeVisibility = false;
+  std::string text;                       ///< annotations: {"annotate":[[x,y],...],"text":"..."}
   std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"        ///< tools: "inference":"relative-visibility" (default "clusters")
 };
 

@@ -9,6 +9,7 @@
 #include "common/input_error.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/session.hpp"
+#include "editing/annotations.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "stroke_generator.hpp"
 
@@ -178,6 +179,28 @@ TEST_F(Sketching, AnArrowOpensAGhostViewThatRollUpCloses) {
   EXPECT_TRUE(document_->table() == table);
   EXPECT_TRUE(document_->sets().ghostView.empty());
   EXPECT_THROW(ghostViewTable(*document_, "ghost"), InputError);
+}
+
+TEST_F(Sketching, AnAnnotationIsAnchoredUnderItsStrokeDrawnAndUndoable) {
+  run(R"({"annotate":[[)" + std::to_string(column(24)) + ",64],[" + std::to_string(column(24) + 3) + R"(,64]],"text":"b"})");
+  ASSERT_EQ(document_->annotations().size(), 1u);
+  const auto& a = document_->annotations()[0];
+  EXPECT_NEAR(a.position[0], 24.0, 6.0) << "anchored in blob B";
+  EXPECT_NEAR(a.position[1], 7.5, 6.0);
+  EXPECT_EQ(a.text, "b");
+  lwv::Image image = renderer_->render();
+  auto camera = lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 1, true);
+  camera.orthoHalfHeight = 0.5 * 47 * view_.height / view_.width;
+  drawAnnotations(image, document_->annotations(), camera, view_, bundle_.volume.spacing);
+  double px = 0, py = 0;
+  ASSERT_TRUE(lwv::projectToPixel(camera, view_, a.position, px, py));
+  const float* mark = image.pixel(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py));
+  EXPECT_FLOAT_EQ(mark[3], 1.f);
+  EXPECT_EQ(mark[0], kAnnotationInk[0]) << "the marker is drawn where the anchor appears";
+  run(R"({"command":"undo"})");
+  EXPECT_TRUE(document_->annotations().empty());
+  EXPECT_THROW(run(R"({"annotate":[[1,1],[2,2]],"text":"nothing here"})"), InputError) << "nothing visible there";
+  EXPECT_THROW(run(R"({"annotate":[[1,1]]})"), InputError) << "no text";
 }
 
 TEST_F(Sketching, AColoredLineColoursTheFeatureUnderIt) {

@@ -6,6 +6,7 @@
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
+#include "editing/annotations.hpp"
 #include "editing/edit_document.hpp"
 #include "image/png_writer.hpp"
 #include "plugins/plugin_host.hpp"
@@ -45,7 +46,9 @@ Command addApplyCommand(CLI::App& app) {
     renderer.setTables(document.table());
     renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
     kernel::runSession(session, host, document, bundle.branches, renderer);
-    const lwv::Image main = renderer.render();
+    lwv::Image main = renderer.render();
+    kernel::drawAnnotations(main, document.annotations(), o->view.camera(bundle.volume), o->view.viewport(),
+                            bundle.volume.spacing);
     lwv::Image ghost;
     if (!o->ghostOut.empty()) {  // the ghost view: its own camera, only its branches
       renderer.setTables(kernel::ghostViewTable(document, o->ghostOut));
@@ -53,6 +56,8 @@ Command addApplyCommand(CLI::App& app) {
       ghostView.azimuth = o->ghostAzimuth, ghostView.elevation = o->ghostElevation, ghostView.zoom = o->ghostZoom;
       renderer.setView(ghostView.camera(bundle.volume), ghostView.viewport(), o->render.settings());
       ghost = renderer.render();
+      kernel::drawAnnotations(ghost, document.annotations(), ghostView.camera(bundle.volume), ghostView.viewport(),
+                              bundle.volume.spacing);
     }
     kernel::writePng(main, o->out);
     if (!o->ghostOut.empty()) kernel::writePng(ghost, o->ghostOut);

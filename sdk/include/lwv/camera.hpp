@@ -121,6 +121,28 @@ class RayGenerator {
   double width_, height_, halfX_ = 1, halfY_ = 1;
 };
 
+/// Where a world-space point appears in the image (pixel coordinates, origin top-left), or false
+/// when it lies behind a perspective camera. The inverse of primaryRay for points on the ray.
+inline bool projectToPixel(const Camera& c, const Viewport& vp, const Vec3& world, double& px, double& py) {
+  const CameraBasis b = basisOf(c);
+  const Vec3 d = world - b.eye;
+  const double aspect = static_cast<double>(vp.width) / static_cast<double>(vp.height);
+  double ndcX, ndcY;
+  if (c.orthographic) {
+    ndcX = dot(d, b.right) / (c.orthoHalfHeight * aspect);
+    ndcY = dot(d, b.up) / c.orthoHalfHeight;
+  } else {
+    const double depth = dot(d, b.forward);
+    if (!(depth > 0)) return false;
+    const double t = std::tan(0.5 * c.fovY * kDegToRad);
+    ndcX = dot(d, b.right) / (depth * t * aspect);
+    ndcY = dot(d, b.up) / (depth * t);
+  }
+  px = (ndcX + 1.0) * 0.5 * vp.width;
+  py = (1.0 - ndcY) * 0.5 * vp.height;
+  return true;
+}
+
 /// The primary ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
 inline Ray primaryRay(const Camera& c, const Viewport& vp, double px, double py) { return RayGenerator(c, vp)(px, py); }
 
