@@ -82,6 +82,20 @@ bool rollUp(EditDocument& doc) {
   return true;
 }
 
+namespace {
+
+// What a selection gesture acts on: the selection, or — when nothing is selected — the working
+// branch under the stroke. Throws InputError naming `what` when there is neither.
+std::set<lwv::BranchId> selectionOrFeatureUnder(const EditDocument& doc, StrokeContext& context, const lwv::Stroke& stroke,
+                                                const std::string& what) {
+  if (!doc.sets().selection.empty()) return doc.sets().selection;
+  const auto under = context.infer(stroke, lwv::Scope::Local);
+  if (under.empty()) throw InputError(what, "nothing selected and nothing visible under the stroke");
+  return {under.workingBranch};
+}
+
+}  // namespace
+
 void applySketch(const Recognition& rec, const std::array<float, 3>& color, EditDocument& doc,
                  const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
   StrokeContext context(doc, branches, renderer, renderer.render());
@@ -90,21 +104,9 @@ void applySketch(const Recognition& rec, const std::array<float, 3>& color, Edit
     if (rec.gesture == "roll-up") {
       if (!rollUp(doc)) throw InputError(what, "roll-up: there is no drill-down to roll up");
     } else if (rec.gesture == "drill-down") {
-      std::set<lwv::BranchId> keep = doc.sets().selection;
-      if (keep.empty()) {
-        const auto under = context.infer(rec.positional, lwv::Scope::Local);
-        if (under.empty()) throw InputError(what, "drill-down: nothing selected and nothing visible under the stroke");
-        keep.insert(under.workingBranch);
-      }
-      drillDown(doc, keep);
+      drillDown(doc, selectionOrFeatureUnder(doc, context, rec.positional, what + ": drill-down"));
     } else if (rec.gesture == "arrow") {
-      std::set<lwv::BranchId> shown = doc.sets().selection;
-      if (shown.empty()) {
-        const auto under = context.infer(rec.positional, lwv::Scope::Local);
-        if (under.empty()) throw InputError(what, "arrow: nothing selected and nothing visible under the shaft");
-        shown.insert(under.workingBranch);
-      }
-      openGhostView(doc, shown);
+      openGhostView(doc, selectionOrFeatureUnder(doc, context, rec.positional, what + ": arrow"));
     } else if (rec.gesture == "pigtail") {
       const auto under = context.infer(rec.positional, lwv::Scope::Local);
       for (lwv::BranchId b : under.branches) {  // opacity 0: the features vanish, colours stay for later
