@@ -9,6 +9,7 @@ packages=(
   zlib1g-dev libpng-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
+  qt6-base-dev libgl-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -23,6 +23,12 @@ using nlohmann::json;
 const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
                                       "style-transfer"};
 
+lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
+  lwv::Stroke stroke;
+  for (std::size_t i = 0; i < points.size(); ++i) stroke.points.push_back({points[i].x, points[i].y, 0.01 * static_cast<double>(i), 1});
+  return stroke;
+}
+
 std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where, const lwv::Viewport& view) {
   if (!j.is_array() || j.empty()) throw InputError(where, "'points' must be a non-empty array of [x,y]");
   std::vector<lwv::PixelPoint> points;
@@ -194,10 +200,18 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         }
       }
       for (const auto& [key, value] : op.items())
-        if (key != "sketch" && key != "color") throw InputError(where, "unknown field '" + key + "' of a sketch");
-      lwv::Stroke stroke;
-      for (const auto& p : o.points) stroke.points.push_back({p.x, p.y, 0, 1});
-      o.name = recognizeSketch(host, stroke, where).gesture;  // checked (and recognised) before anything applies
+        if (key != "sketch" && key != "color" && key != "source" && key != "destination")
+          throw InputError(where, "unknown field '" + key + "' of a sketch");
+      o.name = recognizeSketch(host, toStroke(o.points), where).gesture;  // checked (and recognised) before anything applies
+      if (op.contains("source") != op.contains("destination"))
+        throw InputError(where, "a style transfer needs both 'source' and 'destination' strokes");
+      if (op.contains("source")) {
+        if (o.name != "arrow")
+          throw InputError(where, "'source' and 'destination' follow an arrow, but the sketch was recognised as " +
+                                      (o.name.empty() ? std::string("a colored line") : "'" + o.name + "'"));
+        o.sourcePoints = parsePoints(op["source"], where + " source", view);
+        o.destinationPoints = parsePoints(op["destination"], where + " destination", view);
+      }
       s.operations.push_back(o);
     }
   }
@@ -272,9 +286,11 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
       continue;
     }
     if (op.kind == SessionOperation::Kind::Sketch) {
-      lwv::Stroke stroke;
-      for (const auto& p : op.points) stroke.points.push_back({p.x, p.y, 0, 1});
-      applySketch(recognizeSketch(host, stroke, where), op.color, doc, branches, renderer, where + " (sketch)");
+      if (!op.sourcePoints.empty())
+        applyStyleTransferSketch(toStroke(op.sourcePoints), toStroke(op.destinationPoints), doc, branches, renderer,
+                                 where + " (style transfer)");
+      else
+        applySketch(recognizeSketch(host, toStroke(op.points), where), op.color, doc, branches, renderer, where + " (sketch)");
       continue;
     }
     const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);

@@ -1,5 +1,6 @@
 // Scripted sessions (../shared/CLI.md): {"version":1,"operations":[...]}, each operation a tool
-// stroke in image pixels of the view, a sketch, or a command. A tool operation may choose its
+// stroke in image pixels of the view, a sketch, or a command. An arrow sketch may carry the two
+// strokes of a style transfer: {"sketch":ARROW,"source":[[x,y],...],"destination":[[x,y],...]}. A tool operation may choose its
 // inference with "inference": "clusters" (default) or "relative-visibility". A session is checked whole before
 // anything is applied: an unknown operation, tool or parameter, a malformed entry or a stroke
 // outside the image is refused with the entry named, and nothing changes.
@@ -28,9 +29,11 @@ struct SessionOperation {
   std::optional<lwv::Scope> scope;        ///< tools; default: group if a group exists, else local
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
   std::array<float, 3> color{1, 0, 0};    ///< sketches
-  bool relativeVisibility = false;
+  /// An arrow sketch's two further strokes, "source" and "destination": a style transfer.
+  std::vector<lwv::PixelPoint> sourcePoints, destinationPoints;
+  bool relativeVisibility = false;        ///< tools: "inference":"relative-visibility" (default "clusters")
   std::string text;                       ///< annotations: {"annotate":[[x,y],...],"text":"..."}
-  std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"        ///< tools: "inference":"relative-visibility" (default "clusters")
+  std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"
 };
 
 struct Session {

@@ -4,6 +4,8 @@
 
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
+#include "editing/style_transfer.hpp"
+#include "sketch/straighten.hpp"
 
 namespace lwv::kernel {
 
@@ -94,10 +96,33 @@ std::set<lwv::BranchId> selectionOrFeatureUnder(const EditDocument& doc, StrokeC
   return {under.workingBranch};
 }
 
+// The working branch under a stroke, with the rest of its group.
+std::set<lwv::BranchId> featureOrGroupUnder(const EditDocument& doc, StrokeContext& context, const lwv::Stroke& stroke,
+                                            const std::string& what) {
+  const auto under = context.infer(stroke, lwv::Scope::Local);
+  if (under.empty()) throw InputError(what, "nothing visible under the stroke");
+  if (const auto* group = doc.sets().groupOf(under.workingBranch)) return *group;
+  return {under.workingBranch};
+}
+
 }  // namespace
 
-void applySketch(const Recognition& rec, const std::array<float, 3>& color, EditDocument& doc,
+void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& doc,
+                              const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
+  StrokeContext context(doc, branches, renderer, renderer.render());
+  const auto from = featureOrGroupUnder(doc, context, straightenStroke(source), what + ": the source stroke");
+  const auto to = featureOrGroupUnder(doc, context, straightenStroke(destination), what + ": the destination stroke");
+  if (from == to) throw InputError(what, "source and destination strokes mark the same feature");
+  doc.beginEdit("style transfer");
+  transferStyle(doc, from, to);
+  doc.endEdit();
+  context.syncRenderer();
+}
+
+void applySketch(const Recognition& recognised, const std::array<float, 3>& color, EditDocument& doc,
                  const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
+  Recognition rec = recognised;
+  if (!rec.gesture.empty()) rec.positional = straightenStroke(rec.positional);
   StrokeContext context(doc, branches, renderer, renderer.render());
   doc.beginEdit(rec.gesture.empty() ? "colored line" : rec.gesture);
   try {
@@ -108,8 +133,11 @@ void applySketch(const Recognition& rec, const std::array<float, 3>& color, Edit
     } else if (rec.gesture == "arrow") {
       openGhostView(doc, selectionOrFeatureUnder(doc, context, rec.positional, what + ": arrow"));
     } else if (rec.gesture == "pigtail") {
+      // The branches under it become fully transparent — the whole branch, not just the value
+      // range seen, so that no shell of the feature is left; colours stay for a later eraser
+      // stroke that brings them back.
       const auto under = context.infer(rec.positional, lwv::Scope::Local);
-      for (lwv::BranchId b : under.branches) {  // opacity 0: the features vanish, colours stay for later
+      for (lwv::BranchId b : under.branches) {
         lwv::Rgba* row = doc.row(b);
         for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i].a = 0.f;
       }

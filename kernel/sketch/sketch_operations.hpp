@@ -28,13 +28,22 @@ inline constexpr double kGestureThreshold = 0.6;
 Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what,
                             double threshold = kGestureThreshold);
 
-/// Applies a recognised sketch as one undo step: arrow (a ghost view of the selection, or of the
+/// Applies a recognised sketch as one undo step. A gesture's positional stroke is straightened
+/// first (straightenStroke: hybrid strokes, Fig. 6d). Arrow (a ghost view of the selection, or of the
 /// feature under the shaft), pigtail (the features under it get opacity 0),
 /// drill-down (hide and lock all but the selection — or the feature under the stroke when nothing
 /// is selected), roll-up (undo the innermost drill-down), a colored line (colour the features
 /// under it). Other gestures are refused by name.
 void applySketch(const Recognition& recognition, const std::array<float, 3>& color, EditDocument& document,
                  const lwv::BranchList& branches, RendererSession& renderer, const std::string& what);
+
+/// Style transfer by sketch (Table 1, §6.3.1): an arrow followed by two strokes, the first over the
+/// source feature, the second over the destination. Each side is the working branch under its
+/// stroke, widened to its group when it is grouped; the source's colour statistics are imposed on
+/// the destination (transferStyle) as one undo step. Throws InputError naming `what` when a stroke
+/// finds nothing visible, or source and destination are the same branches.
+void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& document,
+                              const lwv::BranchList& branches, RendererSession& renderer, const std::string& what);
 
 /// drill-down / roll-up on the document's sets and styles (also the session command "roll-up").
 /// Roll-up first closes a ghost view, if one is open, then the innermost drill-down.

@@ -11,6 +11,7 @@
 #include "session/session.hpp"
 #include "editing/annotations.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "sketch/straighten.hpp"
 #include "stroke_generator.hpp"
 
 using namespace lwv::kernel;
@@ -209,4 +210,85 @@ TEST_F(Sketching, AColoredLineColoursTheFeatureUnderIt) {
   const auto after = renderer_->render();
   EXPECT_GT(at(after, 40)[1], at(after, 40)[0] + 0.05f);
   EXPECT_EQ(at(after, 8)[1], at(before, 8)[1]);
+}
+
+namespace {
+
+// A pigtail standing over blob B whose loop swings out over blob C: its shaft (x ≈ 190–196)
+// is where the user means; the loop is only the gesture's shape.
+std::string wideLoopPigtail() {
+  const std::vector<std::pair<double, double>> corners{{196, 10}, {196, 50}, {330, 40}, {340, 64}, {330, 88}, {190, 45}, {196, 118}};
+  lwv::Stroke s;
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i)
+    for (int k = 0; k < 40; ++k) {
+      const double t = k / 40.0;
+      s.points.push_back({corners[i].first + t * (corners[i + 1].first - corners[i].first),
+                          corners[i].second + t * (corners[i + 1].second - corners[i].second), 0, 1});
+    }
+  s.points.push_back({corners.back().first, corners.back().second, 0, 1});
+  std::string points;
+  for (const auto& p : s.points) points += (points.empty() ? "[" : ",[") + std::to_string(p.x) + "," + std::to_string(p.y) + "]";
+  return points;
+}
+
+}  // namespace
+
+TEST_F(Sketching, APigtailActsWhereItsStraightenedShaftIsNotWhereItsLoopSwings) {
+  const auto before = renderer_->render();
+  run(R"({"sketch":[)" + wideLoopPigtail() + "]}");
+  const auto after = renderer_->render();
+  EXPECT_LT(at(after, 24)[3], 0.02f) << "blob B, under the shaft, vanished";
+  EXPECT_EQ(at(after, 40)[3], at(before, 40)[3]) << "blob C, under the loop only, stays";
+  EXPECT_EQ(at(after, 8)[3], at(before, 8)[3]);
+}
+
+TEST_F(Sketching, AnArrowWithSourceAndDestinationStrokesTransfersTheColourStyle) {
+  const auto table = document_->table();
+  run(R"({"tool":"colorize","points":[[60,60],[64,62],[68,64],[72,66]],"color":[0,1,0],"strength":1.0})");
+  const auto coloured = renderer_->render();
+  ASSERT_GT(at(coloured, 8)[1], at(coloured, 8)[0] + 0.1f) << "blob A is green";
+  const auto painted = document_->table();
+  run(R"({"sketch":[)" + sketchOver("arrow", 24, 0.6) +
+      R"(],"source":[[62,60],[66,62],[70,64]],"destination":[[322,60],[326,62],[330,64]]})");
+  const auto after = renderer_->render();
+  EXPECT_GT(at(after, 40)[1], at(after, 40)[0] + 0.1f) << "blob C took blob A's colours";
+  EXPECT_EQ(at(after, 24)[1], at(coloured, 24)[1]) << "blob B is not involved";
+  EXPECT_TRUE(document_->sets().ghostView.empty()) << "a style transfer, not a ghost view";
+  run(R"({"command":"undo"})");
+  EXPECT_TRUE(document_->table() == painted) << "one undo step, exact";
+  EXPECT_THROW(run(R"({"sketch":[)" + sketchOver("arrow", 24, 0.6) +
+                   R"(],"source":[[62,60],[66,62]],"destination":[[64,61],[68,63]]})"),
+               InputError)
+      << "source and destination on the same feature";
+  EXPECT_TRUE(document_->table() == painted);
+  EXPECT_THROW(run(R"({"sketch":[)" + sketchOver("line", 24) + R"(],"source":[[62,60],[66,62]],"destination":[[322,60],[326,62]]})"),
+               InputError)
+      << "source and destination follow an arrow only";
+  EXPECT_THROW(run(R"({"sketch":[)" + sketchOver("arrow", 24, 0.6) + R"(],"source":[[62,60],[66,62]]})"), InputError)
+      << "both strokes are needed";
+  (void)table;
+}
+
+TEST(Straightening, CutsLoopsOutAndLeavesAStraightStrokeStraight) {
+  lwv::Stroke loop;  // along y = 0 with a loop of radius 10 above, crossing the line
+  for (int i = 0; i <= 40; ++i) loop.points.push_back({-40.0 + i, 0, 0, 1});
+  for (int i = 0; i <= 60; ++i) {
+    const double a = -3.14159265 / 2 + 2 * 3.14159265 * i / 60.0;
+    loop.points.push_back({10 * std::cos(a) + 4.0 * i / 60.0, -10 - 10 * std::sin(a), 0, 1});
+  }
+  for (int i = 0; i <= 40; ++i) loop.points.push_back({4.0 + i, 0, 0, 1});
+  const auto straight = straightenStroke(loop);
+  double highest = 0;
+  for (const auto& p : straight.points) highest = std::max(highest, -p.y);
+  EXPECT_LT(highest, 2.0) << "the loop (up to y = -20) is gone";
+  EXPECT_NEAR(straight.points.front().x, -40, 1e-9);
+  EXPECT_NEAR(straight.points.back().x, 44, 1e-9) << "the ends stay";
+
+  lwv::Stroke line;
+  for (int i = 0; i <= 10; ++i) line.points.push_back({3.0 * i, 2.0 * i, 0.1 * i, 1});
+  for (const auto& p : straightenStroke(line).points) EXPECT_NEAR(p.y, 2.0 * p.x / 3.0, 1e-9);
+
+  lwv::Stroke still{{{5, 5, 0, 1}, {5, 5, 1, 1}}};
+  EXPECT_EQ(straightenStroke(still).points.size(), 2u) << "zero length: as it is";
+  EXPECT_TRUE(straightenStroke(lwv::Stroke{}).points.empty());
 }

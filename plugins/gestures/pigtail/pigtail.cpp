@@ -1,6 +1,7 @@
 // pigtail: a stroke that crosses itself in a loop with stroke on both sides of it (Guo & Yuan,
 // Table 1): removes the features under it. Tolerates scale, rotation, speed and jitter: only the loop's existence and
-// proportions count. The positional stroke is the stroke up to the crossing.
+// proportions count. The positional stroke is the whole stroke (empty positional): the kernel
+// straightens it, cutting the loop out, so the loop's far side does not reach other features.
 #include <cmath>
 
 #include <lwv/plugin.hpp>
@@ -43,8 +44,6 @@ class Pigtail : public lwv::GestureRecognizer {
         }
         if (std::abs(area) / 2 < 0.02 * loop * loop) continue;
         r.confidence = share > 0.9 ? 0.6 : 0.95;  // an all-loop stroke is a circle more than a pigtail
-        for (std::size_t k = 0; k <= i; ++k) r.positional.points.push_back({p[k].x, p[k].y, 0, 1});
-        if (r.positional.points.size() < 2) r.positional.points.push_back({p[i + 1].x, p[i + 1].y, 0, 1});
         return r;
       }
     r.reason = "the stroke does not cross itself";

@@ -1,0 +1,75 @@
+#include "sketch/straighten.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <lwv/stroke_geometry.hpp>
+
+namespace lwv::kernel {
+
+namespace {
+
+using lwv::geometry::Point;
+
+// Where segments ab and cd cross (they are known to cross properly).
+Point crossing(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const double den = (b.x - a.x) * (d.y - c.y) - (b.y - a.y) * (d.x - c.x);
+  const double t = ((c.x - a.x) * (d.y - c.y) - (c.y - a.y) * (d.x - c.x)) / den;
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+
+// Walks the polyline and, whenever the next segment crosses the path kept so far, drops the loop
+// that the crossing closes: the path jumps from the earlier segment to the crossing point.
+std::vector<Point> withoutLoops(const std::vector<Point>& p) {
+  std::vector<Point> kept;
+  for (const Point& next : p) {
+    if (kept.size() >= 3) {
+      const Point last = kept.back();
+      for (std::size_t i = 0; i + 2 < kept.size(); ++i) {
+        if (!lwv::geometry::segmentsCross(kept[i], kept[i + 1], last, next)) continue;
+        const Point at = crossing(kept[i], kept[i + 1], last, next);
+        kept.resize(i + 1);
+        kept.push_back(at);
+        break;
+      }
+    }
+    kept.push_back(next);
+  }
+  return kept;
+}
+
+std::vector<Point> movingAverage(const std::vector<Point>& p, std::size_t halfWindow) {
+  if (halfWindow == 0 || p.size() < 3) return p;
+  std::vector<Point> out(p.size());
+  out.front() = p.front();
+  out.back() = p.back();
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const std::size_t h = std::min({halfWindow, i, p.size() - 1 - i});  // narrower near the ends, which stay put
+    Point sum;
+    for (std::size_t k = i - h; k <= i + h; ++k) sum.x += p[k].x, sum.y += p[k].y;
+    out[i] = {sum.x / static_cast<double>(2 * h + 1), sum.y / static_cast<double>(2 * h + 1)};
+  }
+  return out;
+}
+
+}  // namespace
+
+lwv::Stroke straightenStroke(const lwv::Stroke& stroke, std::size_t samples, double smoothing) {
+  if (stroke.points.size() < 2 || samples < 2) return stroke;
+  const auto even = lwv::geometry::resample(stroke, std::max<std::size_t>(samples, 16) * 2);
+  if (!(lwv::geometry::length(even) > 0)) return stroke;
+  lwv::Stroke loopFree;
+  for (const Point& q : withoutLoops(even)) loopFree.points.push_back({q.x, q.y, 0, 1});
+  const auto path = lwv::geometry::resample(loopFree, samples);
+  const auto halfWindow = static_cast<std::size_t>(smoothing * static_cast<double>(samples) / 2.0);
+  lwv::Stroke out;
+  const double t0 = stroke.points.front().time, t1 = stroke.points.back().time;
+  const auto smooth = movingAverage(path, halfWindow);
+  for (std::size_t i = 0; i < smooth.size(); ++i) {
+    const double f = static_cast<double>(i) / static_cast<double>(smooth.size() - 1);
+    out.points.push_back({smooth[i].x, smooth[i].y, t0 + f * (t1 - t0), 1});
+  }
+  return out;
+}
+
+}  // namespace lwv::kernel
