@@ -25,8 +25,8 @@ std::vector<lwv::PixelPoint> smoothStroke(const std::vector<lwv::PixelPoint>& po
 }
 
 StrokeContext::StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer,
-                             lwv::Image image, InferenceMode mode)
-    : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)), mode_(mode) {}
+                             lwv::Image image, InferenceMode mode, SeedOptions seeds)
+    : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)), mode_(mode), seeds_(seeds) {}
 
 const std::vector<double>& StrokeContext::globalHistogram() {
   if (global_.empty()) {
@@ -43,7 +43,7 @@ lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope)
   std::vector<lwv::PixelPoint> points;
   for (const auto& p : stroke.points)
     if (std::isfinite(p.x) && std::isfinite(p.y)) points.push_back({p.x, p.y});
-  const auto seeds = seedPixels(image_, smoothStroke(points));
+  const auto seeds = seedPixels(image_, smoothStroke(points), seeds_);
   if (seeds.empty()) return {};
   const auto traces = renderer_.trace(seeds);
   lwv::Inference inference = inferFeatures(traces, document_.sets(), scope, document_.table().rows());

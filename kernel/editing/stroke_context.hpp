@@ -7,6 +7,7 @@
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
+#include "inference/seed_pixels.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::kernel {
@@ -20,8 +21,9 @@ enum class InferenceMode { Clusters, RelativeVisibility };
 
 class StrokeContext : public lwv::EditContext {
  public:
+  /// `seeds.margin` is the brush: how far (pixels) around the stroke the seed region may grow.
   StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer, lwv::Image image,
-                InferenceMode mode = InferenceMode::Clusters);
+                InferenceMode mode = InferenceMode::Clusters, SeedOptions seeds = {});
 
   const lwv::TransferFunctionTable& table() const override { return document_.table(); }
   const lwv::BranchList& branches() const override { return branches_; }
@@ -44,6 +46,7 @@ class StrokeContext : public lwv::EditContext {
   RendererSession& renderer_;
   lwv::Image image_;
   InferenceMode mode_;
+  SeedOptions seeds_;
   std::vector<double> global_;  // H of the whole view, for this stroke (tables change as it paints)
 };
 

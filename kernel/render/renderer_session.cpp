@@ -20,7 +20,7 @@ auto RendererSession::guarded(const char* call, F&& f) {
 }
 
 RendererSession::RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle)
-    : name_(rendererName) {
+    : name_(rendererName), bundle_(&bundle) {
   renderer_ = host.create<lwv::PluginKind::Renderer>(rendererName);
   const std::string why = guarded("unavailableReason", [&] { return renderer_->unavailableReason(); });
   if (!why.empty()) throw InputError("renderer '" + name_ + "'", "unavailable: " + why);
@@ -46,6 +46,7 @@ void RendererSession::setView(const lwv::Camera& camera, const lwv::Viewport& vi
     renderer_->setView(camera, viewport, settings);
     return 0;
   });
+  camera_ = camera, viewport_ = viewport, settings_ = settings;
 }
 
 lwv::Image RendererSession::render(lwv::RenderStats* stats) {

@@ -27,6 +27,11 @@ class RendererSession {
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
   const std::string& name() const { return name_; }
+  const Bundle& bundle() const { return *bundle_; }
+  /// The view last set (defaults until setView is called).
+  const lwv::Camera& camera() const { return camera_; }
+  const lwv::Viewport& viewport() const { return viewport_; }
+  const lwv::RenderSettings& settings() const { return settings_; }
 
  private:
   template <typename F>
@@ -34,6 +39,10 @@ class RendererSession {
 
   std::string name_;
   std::shared_ptr<lwv::Renderer> renderer_;
+  const Bundle* bundle_;
+  lwv::Camera camera_;
+  lwv::Viewport viewport_;
+  lwv::RenderSettings settings_;
 };
 
 }  // namespace lwv::kernel

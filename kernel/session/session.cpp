@@ -1,5 +1,6 @@
 #include "session/session.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,8 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include <lwv/camera.hpp>
 
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
@@ -122,13 +125,54 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
       throw InputError(where, "'inference' must be clusters or relative-visibility");
     o.relativeVisibility = m == "relative-visibility";
   }
+  if (op.contains("brush")) {
+    const auto& b = op["brush"];
+    if (!b.is_number_integer() || b.get<long long>() < 1 || b.get<long long>() > 200)
+      throw InputError(where, "'brush' must be a whole number of pixels in [1, 200]");
+    o.brush = b.get<int>();
+  }
   for (const auto& [key, value] : op.items()) {
-    if (key == "tool" || key == "points" || key == "scope" || key == "inference") continue;
+    if (key == "tool" || key == "points" || key == "scope" || key == "inference" || key == "brush") continue;
     const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
     if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.name + "'");
     o.parameters[key] = parseParameter(*spec, value, where);
   }
   return o;
+}
+
+SessionView parseView(const json& v, const std::string& where) {
+  if (!v.is_object()) throw InputError(where, "'view' must be an object");
+  SessionView view;
+  for (const auto& [key, value] : v.items()) {
+    if (key == "width" || key == "height") {
+      if (!value.is_number_unsigned() || value.get<std::uint64_t>() < 1 || value.get<std::uint64_t>() > 16384)
+        throw InputError(where, "view '" + key + "' must be a whole number of pixels in [1, 16384]");
+      (key == "width" ? view.width : view.height) = static_cast<std::uint32_t>(value.get<std::uint64_t>());
+    } else if (key == "ortho") {
+      if (!value.is_boolean()) throw InputError(where, "view 'ortho' must be true or false");
+      view.orthographic = value.get<bool>();
+    } else if (key == "azimuth" || key == "elevation" || key == "zoom" || key == "pan") {
+      auto number = [&](const json& x) {
+        if (!x.is_number() || !std::isfinite(x.get<double>())) throw InputError(where, "view '" + key + "' must hold finite numbers");
+        return x.get<double>();
+      };
+      if (key == "pan") {
+        if (!value.is_array() || value.size() != 2) throw InputError(where, "view 'pan' must be [x,y]");
+        view.panX = number(value[0]), view.panY = number(value[1]);
+      } else if (key == "azimuth") {
+        view.azimuth = number(value);
+      } else if (key == "elevation") {
+        view.elevation = number(value);
+        if (view.elevation < -90 || view.elevation > 90) throw InputError(where, "view 'elevation' must lie in [-90, 90]");
+      } else {
+        view.zoom = number(value);
+        if (!(view.zoom > 0)) throw InputError(where, "view 'zoom' must be positive");
+      }
+    } else {
+      throw InputError(where, "unknown field '" + key + "' of a view");
+    }
+  }
+  return view;
 }
 
 }  // namespace
@@ -144,16 +188,25 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
     throw InputError(what, "expected {\"version\":1,\"operations\":[...]}");
   if (!j.contains("operations") || !j["operations"].is_array()) throw InputError(what, "'operations' must be an array");
   Session s;
+  lwv::Viewport current = view;  // the image the strokes are in: the given one, then each "view" entry's
   for (std::size_t i = 0; i < j["operations"].size(); ++i) {
     const auto& op = j["operations"][i];
     const std::string where = what + ": operation " + std::to_string(i);
     if (!op.is_object()) throw InputError(where, "not an object");
-    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate");
-    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command' or 'annotate'");
-    if (op.contains("annotate")) {
+    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate") +
+                      op.contains("view");
+    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command', 'annotate' or 'view'");
+    if (op.contains("view")) {
+      if (op.size() != 1) throw InputError(where, "a view entry holds only 'view'");
+      SessionOperation o;
+      o.kind = SessionOperation::Kind::View;
+      o.view = parseView(op["view"], where);
+      current = o.view.viewport();
+      s.operations.push_back(o);
+    } else if (op.contains("annotate")) {
       SessionOperation o;
       o.kind = SessionOperation::Kind::Annotate;
-      o.points = parsePoints(op["annotate"], where, view);
+      o.points = parsePoints(op["annotate"], where, current);
       if (!op.contains("text") || !op["text"].is_string() || op["text"].get<std::string>().empty())
         throw InputError(where, "an annotation needs a non-empty 'text'");
       o.text = op["text"].get<std::string>();
@@ -162,7 +215,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       s.operations.push_back(o);
     } else if (op.contains("tool")) {
       if (!op["tool"].is_string()) throw InputError(where, "'tool' must be a string");
-      s.operations.push_back(parseTool(op, where, host, view));
+      s.operations.push_back(parseTool(op, where, host, current));
     } else if (op.contains("command")) {
       const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
       if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
@@ -189,7 +242,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
     } else {
       SessionOperation o;
       o.kind = SessionOperation::Kind::Sketch;
-      o.points = parsePoints(op["sketch"], where, view);
+      o.points = parsePoints(op["sketch"], where, current);
       if (op.contains("color")) {
         const auto& c = op["color"];
         if (!c.is_array() || c.size() != 3) throw InputError(where, "'color' must be [r,g,b]");
@@ -209,8 +262,8 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         if (o.name != "arrow")
           throw InputError(where, "'source' and 'destination' follow an arrow, but the sketch was recognised as " +
                                       (o.name.empty() ? std::string("a colored line") : "'" + o.name + "'"));
-        o.sourcePoints = parsePoints(op["source"], where + " source", view);
-        o.destinationPoints = parsePoints(op["destination"], where + " destination", view);
+        o.sourcePoints = parsePoints(op["source"], where + " source", current);
+        o.destinationPoints = parsePoints(op["destination"], where + " destination", current);
       }
       s.operations.push_back(o);
     }
@@ -267,50 +320,172 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
 
 }  // namespace
 
-void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                RendererSession& renderer) {
-  for (std::size_t i = 0; i < session.operations.size(); ++i) {
-    const SessionOperation& op = session.operations[i];
-    const std::string where = "operation " + std::to_string(i);
-    if (op.kind == SessionOperation::Kind::Command) {
+lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const std::array<double, 3>& spacing) {
+  lwv::Camera camera = lwv::framingCamera(dims, spacing, view.azimuth, view.elevation, view.zoom, view.orthographic);
+  const lwv::Vec3 extent = lwv::boxExtent(dims, spacing);
+  double radius = 0.5 * std::sqrt(lwv::dot(extent, extent));
+  if (!(radius > 0.0)) radius = 1.0;
+  const lwv::CameraBasis basis = lwv::basisOf(camera);
+  camera.target = camera.target + (view.panX * radius) * basis.right + (view.panY * radius) * basis.up;
+  return camera;
+}
+
+ToolStroke::ToolStroke(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                       RendererSession& renderer)
+    : name_(op.name), document_(doc) {
+  const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
+  tool_ = host.create<lwv::PluginKind::Tool>(op.name);
+  SeedOptions seeds;
+  seeds.margin = op.brush;
+  context_ = std::make_unique<StrokeContext>(doc, branches, renderer, renderer.render(),
+                                             op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
+                                             seeds);
+  doc.beginEdit(op.name);
+  open_ = true;
+  try {
+    tool_->begin(*context_, op.parameters, scope);
+  } catch (const std::exception& e) {
+    fail(e);
+  }
+}
+
+ToolStroke::~ToolStroke() {
+  if (!open_) return;
+  document_.cancelEdit();
+  context_->syncRenderer();
+}
+
+void ToolStroke::fail(const std::exception& e) {
+  document_.cancelEdit();
+  context_->syncRenderer();
+  open_ = false;
+  throw InputError("tool '" + name_ + "'", e.what());
+}
+
+void ToolStroke::add(const lwv::PixelPoint& p) {
+  if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
+  try {
+    tool_->addPoint(*context_, {p.x, p.y, 0.01 * static_cast<double>(points_.size()), 1.0});
+  } catch (const std::exception& e) {
+    fail(e);
+  }
+  points_.push_back(p);
+}
+
+void ToolStroke::finish() {
+  if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
+  try {
+    tool_->end(*context_);
+  } catch (const std::exception& e) {
+    fail(e);
+  }
+  open_ = false;
+  document_.endEdit();
+  context_->syncRenderer();
+}
+
+void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                    RendererSession& renderer, const std::string& where) {
+  switch (op.kind) {
+    case SessionOperation::Kind::View:
+      renderer.setView(sessionCamera(op.view, renderer.bundle().volume.dims, renderer.bundle().volume.spacing),
+                       op.view.viewport(), renderer.settings());
+      return;
+    case SessionOperation::Kind::Command:
       runCommand(op, doc, renderer, where);
-      continue;
-    }
-    if (op.kind == SessionOperation::Kind::Annotate) {
+      return;
+    case SessionOperation::Kind::Annotate: {
       const lwv::Image image = renderer.render();
       const auto anchor = anchorUnder(renderer.trace(strokePixels(image, op.points)));
       if (!anchor) throw InputError(where + " (annotate)", "nothing visible under the stroke to anchor the annotation to");
       doc.beginEdit("annotate");
       doc.mutableAnnotations().push_back({*anchor, op.text});
       doc.endEdit();
-      continue;
+      return;
     }
-    if (op.kind == SessionOperation::Kind::Sketch) {
+    case SessionOperation::Kind::Sketch:
       if (!op.sourcePoints.empty())
         applyStyleTransferSketch(toStroke(op.sourcePoints), toStroke(op.destinationPoints), doc, branches, renderer,
                                  where + " (style transfer)");
       else
         applySketch(recognizeSketch(host, toStroke(op.points), where), op.color, doc, branches, renderer, where + " (sketch)");
-      continue;
-    }
-    const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
-    auto tool = host.create<lwv::PluginKind::Tool>(op.name);
-    StrokeContext context(doc, branches, renderer, renderer.render(),
-                          op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters);
-    doc.beginEdit(op.name);
-    try {
-      tool->begin(context, op.parameters, scope);
-      for (std::size_t k = 0; k < op.points.size(); ++k)
-        tool->addPoint(context, {op.points[k].x, op.points[k].y, 0.01 * static_cast<double>(k), 1.0});
-      tool->end(context);
-    } catch (const std::exception& e) {
-      doc.cancelEdit();
-      context.syncRenderer();
-      throw InputError("operation " + std::to_string(i) + " (tool '" + op.name + "')", e.what());
-    }
-    doc.endEdit();
-    context.syncRenderer();
+      return;
+    case SessionOperation::Kind::Tool:
+      try {
+        ToolStroke stroke(op, host, doc, branches, renderer);
+        for (const auto& p : op.points) stroke.add(p);
+        stroke.finish();
+      } catch (const InputError& e) {
+        throw InputError(where + " (tool '" + op.name + "')", e.reason());
+      }
+      return;
   }
+}
+
+void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                RendererSession& renderer) {
+  for (std::size_t i = 0; i < session.operations.size(); ++i)
+    applyOperation(session.operations[i], host, doc, branches, renderer, "operation " + std::to_string(i));
+}
+
+namespace {
+
+json pointsJson(const std::vector<lwv::PixelPoint>& points) {
+  json a = json::array();
+  for (const auto& p : points) a.push_back({p.x, p.y});
+  return a;
+}
+
+json parameterJson(const lwv::ParameterValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* b = std::get_if<bool>(&v)) return *b;
+  if (const auto* c = std::get_if<std::array<float, 3>>(&v)) return {(*c)[0], (*c)[1], (*c)[2]};
+  return std::get<std::string>(v);
+}
+
+json operationJson(const SessionOperation& op) {
+  json j;
+  switch (op.kind) {
+    case SessionOperation::Kind::View:
+      j["view"] = {{"width", op.view.width},         {"height", op.view.height}, {"azimuth", op.view.azimuth},
+                   {"elevation", op.view.elevation}, {"zoom", op.view.zoom},     {"pan", {op.view.panX, op.view.panY}},
+                   {"ortho", op.view.orthographic}};
+      break;
+    case SessionOperation::Kind::Command:
+      j["command"] = op.name;
+      if (op.name == "style-transfer") {
+        j["from"] = op.styleSource;
+        if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
+      }
+      break;
+    case SessionOperation::Kind::Annotate:
+      j["annotate"] = pointsJson(op.points);
+      j["text"] = op.text;
+      break;
+    case SessionOperation::Kind::Sketch:
+      j["sketch"] = pointsJson(op.points);
+      j["color"] = {op.color[0], op.color[1], op.color[2]};
+      if (!op.sourcePoints.empty()) j["source"] = pointsJson(op.sourcePoints), j["destination"] = pointsJson(op.destinationPoints);
+      break;
+    case SessionOperation::Kind::Tool:
+      j["tool"] = op.name;
+      j["points"] = pointsJson(op.points);
+      if (op.scope) j["scope"] = *op.scope == lwv::Scope::Local ? "local" : *op.scope == lwv::Scope::Group ? "group" : "global";
+      if (op.relativeVisibility) j["inference"] = "relative-visibility";
+      if (op.brush != kDefaultBrush) j["brush"] = op.brush;
+      for (const auto& [name, value] : op.parameters) j[name] = parameterJson(value);
+      break;
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string writeSession(const Session& session) {
+  std::string out = "{\"version\":1,\"operations\":[\n";
+  for (std::size_t i = 0; i < session.operations.size(); ++i)
+    out += "  " + operationJson(session.operations[i]).dump() + (i + 1 < session.operations.size() ? ",\n" : "\n");
+  return out + "]}\n";
 }
 
 std::string dumpTables(const lwv::TransferFunctionTable& t) {

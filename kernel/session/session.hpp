@@ -16,38 +16,92 @@
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
+#include "editing/stroke_context.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::kernel {
 
+/// The camera of the operations after a {"view":{...}} entry (the studio records one whenever the
+/// user moved the camera or resized the view between two operations). Angles in degrees; pan in
+/// units of the volume's bounding-sphere radius, along the view's right and up axes.
+struct SessionView {
+  std::uint32_t width = 800, height = 600;
+  double azimuth = 0, elevation = 0, zoom = 1, panX = 0, panY = 0;
+  bool orthographic = false;
+  lwv::Viewport viewport() const { return {width, height}; }
+  bool operator==(const SessionView&) const = default;
+};
+
+/// The camera of a session view for a volume: framingCamera, then the pan.
+lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const std::array<double, 3>& spacing);
+
+inline constexpr int kDefaultBrush = 12;  ///< pixels the seed region may grow around a stroke
+
 struct SessionOperation {
-  enum class Kind { Tool, Sketch, Command, Annotate };
+  enum class Kind { Tool, Sketch, Command, Annotate, View };
   Kind kind = Kind::Command;
   std::string name;                       ///< tool or command name
   std::vector<lwv::PixelPoint> points;    ///< tool and sketch strokes
   std::optional<lwv::Scope> scope;        ///< tools; default: group if a group exists, else local
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
+  int brush = kDefaultBrush;              ///< tools: "brush" in pixels, 1–200
   std::array<float, 3> color{1, 0, 0};    ///< sketches
   /// An arrow sketch's two further strokes, "source" and "destination": a style transfer.
   std::vector<lwv::PixelPoint> sourcePoints, destinationPoints;
   bool relativeVisibility = false;        ///< tools: "inference":"relative-visibility" (default "clusters")
   std::string text;                       ///< annotations: {"annotate":[[x,y],...],"text":"..."}
   std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"
+  SessionView view;                        ///< Kind::View
 };
 
 struct Session {
   std::vector<SessionOperation> operations;
 };
 
-/// Parses and checks a session against the loaded tools and the image size. Throws InputError
-/// naming `what` and the operation.
+/// Parses and checks a session against the loaded tools and the image size (the viewport given,
+/// then that of each "view" entry). Throws InputError naming `what` and the operation.
 Session parseSession(const std::string& json, const std::string& what, const PluginHost& host, const lwv::Viewport& view);
+
+/// The session as JSON text that parseSession reads back to the same operations (one per line).
+std::string writeSession(const Session& session);
 Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view);
 
-/// Applies a checked session to the document, keeping the renderer's tables in step.
+/// Applies a checked session to the document, keeping the renderer's tables in step. A "view"
+/// entry sets the renderer's camera and viewport (its other settings stay).
 void runSession(const Session& session, const PluginHost& host, EditDocument& document, const lwv::BranchList& branches,
                 RendererSession& renderer);
+
+/// Applies one checked operation (each a single undo step); `where` names it in errors. Tool
+/// operations run through a ToolStroke, exactly as an interactive stroke does.
+void applyOperation(const SessionOperation& operation, const PluginHost& host, EditDocument& document,
+                    const lwv::BranchList& branches, RendererSession& renderer, const std::string& where);
+
+/// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
+/// points): begin on construction, add() per point (time 0.01 s apart, as sessions replay them),
+/// finish() closes the undo step; destroying an unfinished stroke cancels it exactly.
+class ToolStroke {
+ public:
+  /// `operation` gives the tool, parameters, scope, inference mode and brush (its points are ignored).
+  ToolStroke(const SessionOperation& operation, const PluginHost& host, EditDocument& document, const lwv::BranchList& branches,
+             RendererSession& renderer);
+  ~ToolStroke();
+  ToolStroke(const ToolStroke&) = delete;
+  ToolStroke& operator=(const ToolStroke&) = delete;
+  void add(const lwv::PixelPoint& point);
+  void finish();
+  /// The points added so far.
+  const std::vector<lwv::PixelPoint>& points() const { return points_; }
+
+ private:
+  void fail(const std::exception& e);
+  std::string name_;
+  EditDocument& document_;
+  std::shared_ptr<lwv::Tool> tool_;
+  std::unique_ptr<StrokeContext> context_;
+  std::vector<lwv::PixelPoint> points_;
+  bool open_ = false;
+};
 
 /// The tables as deterministic JSON text: {"bins":B,"branches":[{"id","style":{...},"rgba":[[r,g,b,a]...]}]}
 /// with 6 significant digits, one branch per line.

@@ -222,6 +222,13 @@ TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
       {R"({"version":1,"operations":[{"tool":"colorize","points":[[5,10]],"scope":"cosmic"}]})", "scope"},
       {R"({"version":1,"operations":[{"tool":"colorize","points":[]}]})", "non-empty"},
       {R"({"version":1,"operations":[{"command":"lock"},{"tool":"colorize","points":[[1,"x"]]}]})", "operation 1"},
+      {R"({"version":1,"operations":[{"tool":"colorize","points":[[5,10]],"brush":0}]})", "'brush'"},
+      {R"({"version":1,"operations":[{"view":{"width":0}}]})", "view 'width'"},
+      {R"({"version":1,"operations":[{"view":{"elevation":120}}]})", "view 'elevation'"},
+      {R"({"version":1,"operations":[{"view":{"zoom":-1}}]})", "view 'zoom'"},
+      {R"({"version":1,"operations":[{"view":{"tilt":3}}]})", "unknown field 'tilt'"},
+      {R"({"version":1,"operations":[{"view":{"width":100,"height":50}},{"tool":"colorize","points":[[150,10]]}]})",
+       "outside the 100x50 image"},
   };
   for (const auto& [json, reason] : cases) {
     try {
@@ -334,4 +341,60 @@ TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
   }
   EXPECT_GT(changed, visible / 10) << "the crown turned blue";
   EXPECT_LT(changed, visible * 8 / 10) << "the root did not";
+}
+
+TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
+  const std::string json = R"({"version":1,"operations":[
+    {"view":{"width":192,"height":64,"azimuth":10,"elevation":-5,"zoom":1.5,"pan":[0.1,-0.2],"ortho":true}},
+    {"tool":"colorize","points":[[10,20],[12,21.5]],"color":[0.1,0.2,0.3],"strength":0.7,"scope":"global","brush":30},
+    {"tool":"eraser","points":[[10,20]],"mode":"increase","inference":"relative-visibility"},
+    {"sketch":[[1,1],[50,40]],"color":[0,1,0]},
+    {"annotate":[[3,4]],"text":"a \"quoted\" note"},
+    {"command":"style-transfer","from":[0,2],"to":[1]},
+    {"command":"undo"}]})";
+  const Session first = parseSession(json, "session", host_, {10, 10});
+  ASSERT_EQ(first.operations.size(), 7u);
+  EXPECT_EQ(first.operations[1].brush, 30);
+  EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
+  const std::string written = writeSession(first);
+  const Session second = parseSession(written, "written", host_, {10, 10});
+  EXPECT_EQ(writeSession(second), written);
+  EXPECT_EQ(second.operations[4].text, "a \"quoted\" note");
+  const std::array<float, 3> colour{0.1f, 0.2f, 0.3f};
+  using Colour = std::array<float, 3>;
+  EXPECT_TRUE(std::get<Colour>(second.operations[1].parameters.at("color")) == colour);
+}
+
+TEST_F(Editing, AViewEntryMovesTheCameraForTheStrokesAfterIt) {
+  // Panned to blob C, a stroke at the image centre paints blob C (unpanned it would be blob B).
+  const double radius = 0.5 * std::sqrt(47.0 * 47 + 15 * 15 + 15 * 15);
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"view":{"width":192,"height":64,"ortho":true,"pan":[)" + std::to_string((40.0 - 23.5) / radius) +
+      R"(,0]}},{"tool":"colorize","points":[[94,32],[96,33],[98,32]],"color":[0,0,1],"strength":1}]})");
+  EXPECT_EQ(renderer_->viewport().width, 192u);
+  renderer_->setView(camera_, view_, {});
+  const auto after = renderer_->render();
+  EXPECT_FALSE(same(at(before, 40), at(after, 40))) << "blob C, under the centre of the panned view, changed";
+  EXPECT_GT(at(after, 40)[2], at(after, 40)[0]) << "and turned blue";
+  EXPECT_TRUE(same(at(before, 24), at(after, 24))) << "blob B did not";
+}
+
+TEST_F(Editing, AWiderBrushLetsTheSeedRegionReachFurther) {
+  // A short stroke on blob B's core: a 1-pixel brush seeds only the core, whose rays see a narrow
+  // value range; a brush as wide as the blob seeds all of it, edges included.
+  const auto original = document_->table();
+  auto changedBins = [&] {
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < original.rows(); ++r)
+      for (std::size_t b = 0; b < original.bins(); ++b) n += !(document_->table().at(r, b) == original.at(r, b));
+    return n;
+  };
+  const std::string c = std::to_string(columnOf(24));
+  const std::string stroke = "[[" + c + ",31],[" + c + ",33]]";
+  run(R"({"version":1,"operations":[{"tool":"colorize","points":)" + stroke + R"(,"color":[0,0,1],"brush":1}]})");
+  const std::size_t narrow = changedBins();
+  run(R"({"version":1,"operations":[{"command":"undo"},{"tool":"colorize","points":)" + stroke + R"(,"color":[0,0,1],"brush":30}]})");
+  const std::size_t wide = changedBins();
+  EXPECT_GT(narrow, 0u);
+  EXPECT_GT(wide, narrow) << "narrow " << narrow << " bins, wide " << wide;
 }
