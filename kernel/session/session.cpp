@@ -24,7 +24,7 @@ namespace {
 using nlohmann::json;
 
 const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
-                                      "style-transfer"};
+                                      "style-transfer", "select"};
 
 lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
   lwv::Stroke stroke;
@@ -221,22 +221,30 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
       SessionOperation o;
       o.name = name;
-      if (name == "style-transfer") {
-        // {"command":"style-transfer","from":[ids],"to":[ids]} ("to" defaults to the selection).
-        auto ids = [&](const char* key) {
-          std::set<lwv::BranchId> out;
-          if (!op.contains(key)) return out;
-          if (!op[key].is_array()) throw InputError(where, std::string("'") + key + "' must be an array of branch ids");
-          for (const auto& v : op[key]) {
-            if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 65535)
-              throw InputError(where, std::string("'") + key + "' holds something that is not a branch id");
-            out.insert(static_cast<lwv::BranchId>(v.get<std::uint64_t>()));
-          }
-          return out;
-        };
+      auto ids = [&](const char* key) {
+        std::set<lwv::BranchId> out;
+        if (!op.contains(key)) return out;
+        if (!op[key].is_array()) throw InputError(where, std::string("'") + key + "' must be an array of branch ids");
+        for (const auto& v : op[key]) {
+          if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 65535)
+            throw InputError(where, std::string("'") + key + "' holds something that is not a branch id");
+          out.insert(static_cast<lwv::BranchId>(v.get<std::uint64_t>()));
+        }
+        return out;
+      };
+      if (name == "style-transfer") {  // {"command":"style-transfer","from":[ids],"to":[ids]} ("to": default the selection)
         o.styleSource = ids("from");
         o.styleDestination = ids("to");
         if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
+      } else if (name == "select") {
+        if (!op.contains("branches")) throw InputError(where, "select needs 'branches' (branch ids)");
+        o.selectBranches = ids("branches");
+        const std::string mode = op.contains("mode") && op["mode"].is_string() ? op["mode"].get<std::string>()
+                                 : op.contains("mode")                          ? "?"
+                                                                                : "replace";
+        if (mode == "add") o.selectMode = lwv::SelectionMode::Add;
+        else if (mode == "remove") o.selectMode = lwv::SelectionMode::Remove;
+        else if (mode != "replace") throw InputError(where, "select 'mode' must be replace, add or remove");
       }
       s.operations.push_back(o);
     } else {
@@ -315,6 +323,14 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
   else if (name == "unlock")
     for (auto b : sets.selection) sets.locks.erase(b);
   else if (name == "select-none") sets.selection.clear();
+  else if (name == "select") {
+    if (op.selectMode == lwv::SelectionMode::Replace) sets.selection.clear();
+    for (auto b : op.selectBranches) {
+      if (b >= doc.table().rows()) continue;
+      if (op.selectMode == lwv::SelectionMode::Remove) sets.selection.erase(b);
+      else sets.selection.insert(b);
+    }
+  }
   doc.endEdit();
 }
 
@@ -456,6 +472,9 @@ json operationJson(const SessionOperation& op) {
       if (op.name == "style-transfer") {
         j["from"] = op.styleSource;
         if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
+      } else if (op.name == "select") {
+        j["branches"] = op.selectBranches;
+        j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";
       }
       break;
     case SessionOperation::Kind::Annotate:

@@ -1,5 +1,6 @@
 // Scripted sessions (../shared/CLI.md): {"version":1,"operations":[...]}, each operation a tool
-// stroke in image pixels of the view, a sketch, or a command. An arrow sketch may carry the two
+// stroke in image pixels of the view, a sketch, a command (including "select", which the studio
+// records for clicks in its branch list), an annotation, or a view. An arrow sketch may carry the two
 // strokes of a style transfer: {"sketch":ARROW,"source":[[x,y],...],"destination":[[x,y],...]}. A tool operation may choose its
 // inference with "inference": "clusters" (default) or "relative-visibility". A session is checked whole before
 // anything is applied: an unknown operation, tool or parameter, a malformed entry or a stroke
@@ -52,6 +53,9 @@ struct SessionOperation {
   bool relativeVisibility = false;        ///< tools: "inference":"relative-visibility" (default "clusters")
   std::string text;                       ///< annotations: {"annotate":[[x,y],...],"text":"..."}
   std::set<lwv::BranchId> styleSource, styleDestination;  ///< command "style-transfer"
+  /// command "select": {"command":"select","branches":[ids],"mode":"replace"|"add"|"remove"}
+  std::set<lwv::BranchId> selectBranches;
+  lwv::SelectionMode selectMode = lwv::SelectionMode::Replace;
   SessionView view;                        ///< Kind::View
 };
 

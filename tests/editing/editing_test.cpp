@@ -227,6 +227,8 @@ TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
       {R"({"version":1,"operations":[{"view":{"elevation":120}}]})", "view 'elevation'"},
       {R"({"version":1,"operations":[{"view":{"zoom":-1}}]})", "view 'zoom'"},
       {R"({"version":1,"operations":[{"view":{"tilt":3}}]})", "unknown field 'tilt'"},
+      {R"({"version":1,"operations":[{"command":"select"}]})", "needs 'branches'"},
+      {R"({"version":1,"operations":[{"command":"select","branches":[1],"mode":"xor"}]})", "replace, add or remove"},
       {R"({"version":1,"operations":[{"view":{"width":100,"height":50}},{"tool":"colorize","points":[[150,10]]}]})",
        "outside the 100x50 image"},
   };
@@ -351,9 +353,10 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
     {"sketch":[[1,1],[50,40]],"color":[0,1,0]},
     {"annotate":[[3,4]],"text":"a \"quoted\" note"},
     {"command":"style-transfer","from":[0,2],"to":[1]},
-    {"command":"undo"}]})";
+    {"command":"undo"},
+    {"command":"select","branches":[2,0],"mode":"add"}]})";
   const Session first = parseSession(json, "session", host_, {10, 10});
-  ASSERT_EQ(first.operations.size(), 7u);
+  ASSERT_EQ(first.operations.size(), 8u);
   EXPECT_EQ(first.operations[1].brush, 30);
   EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
   const std::string written = writeSession(first);
@@ -397,4 +400,13 @@ TEST_F(Editing, AWiderBrushLetsTheSeedRegionReachFurther) {
   const std::size_t wide = changedBins();
   EXPECT_GT(narrow, 0u);
   EXPECT_GT(wide, narrow) << "narrow " << narrow << " bins, wide " << wide;
+}
+
+TEST_F(Editing, SelectCommandsReplaceAddAndRemoveAndUndo) {
+  run(R"({"version":1,"operations":[{"command":"select","branches":[0]},{"command":"select","branches":[2],"mode":"add"}]})");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));
+  run(R"({"version":1,"operations":[{"command":"select","branches":[0,7],"mode":"remove"}]})");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{2}));
+  run(R"({"version":1,"operations":[{"command":"undo"}]})");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));
 }
