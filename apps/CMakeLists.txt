@@ -1,1 +1,2 @@
 add_subdirectory(lwv)
+add_subdirectory(studio)

@@ -1,0 +1,96 @@
+// lwv-studio [FILE] [--open FILE] [--session S.json] [--screenshot OUT.png] [--size WxH]
+//            [--renderer NAME] [--mode navigate|paint|sketch|annotate] [--no-recover]
+// With --screenshot the window is rendered (offscreen works: QT_QPA_PLATFORM=offscreen) to a PNG
+// once the file is open and the session applied, and the program exits: 0, or 1 with one line on
+// stderr naming what failed.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cstdio>
+
+#include "io/raw_name.hpp"
+#include "plugins/plugin_host.hpp"
+#include "ui/main_window.hpp"
+#include "ui/tool_palette.hpp"
+
+namespace {
+
+int fail(const QString& message) {
+  std::fprintf(stderr, "lwv-studio: %s\n", message.toLocal8Bit().constData());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("lwv-studio");
+  QApplication::setOrganizationName("lwv");
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Local WYSIWYG volume visualization: paint and sketch on the rendered volume");
+  parser.addHelpOption();
+  parser.addPositionalArgument("FILE", "a volume (.raw, .raw.gz, .nrrd, .nhdr) or a bundle (.lwv)", "[FILE]");
+  const QCommandLineOption open("open", "Open FILE at start.", "FILE");
+  const QCommandLineOption session("session", "Replay this session after opening.", "S.json");
+  const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.", "OUT.png");
+  const QCommandLineOption size("size", "Window size (default 1280x800).", "WxH");
+  const QCommandLineOption renderer("renderer", "Renderer plugin to start with (default: cuda if it runs, else cpu).", "NAME");
+  const QCommandLineOption mode("mode", "Start in this mode: navigate, paint, sketch or annotate.", "MODE");
+  const QCommandLineOption noRecover("no-recover", "Do not offer autosaved work back.");
+  parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover});
+  parser.process(app);
+
+  QString file = parser.value(open);
+  if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
+  const bool batch = parser.isSet(screenshot);
+  if (batch && file.isEmpty()) return fail("--screenshot needs a file to open");
+
+  lwv::kernel::PluginHost host;
+  host.loadFrom(lwv::kernel::defaultPluginFolders());
+  lwv::studio::MainWindow window(host);
+  window.setOfferRecovery(!batch && !parser.isSet(noRecover));
+  window.setPreferredRenderer(parser.value(renderer));
+  if (parser.isSet(size)) {
+    const QStringList wh = parser.value(size).split('x');
+    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 150) return fail("--size must be WxH, at least 200x150");
+    window.resize(wh[0].toInt(), wh[1].toInt());
+  }
+  if (parser.isSet(mode)) {
+    const QString m = parser.value(mode);
+    using lwv::studio::EditMode;
+    if (m == "navigate") window.renderView()->setMode(EditMode::Navigate);
+    else if (m == "paint") window.renderView()->setMode(EditMode::Paint);
+    else if (m == "sketch") window.renderView()->setMode(EditMode::Sketch);
+    else if (m == "annotate") window.renderView()->setMode(EditMode::Annotate);
+    else return fail("--mode must be navigate, paint, sketch or annotate");
+  }
+  window.show();
+
+  if (!file.isEmpty()) {
+    std::optional<lwv::kernel::VolumeReadOptions> raw;
+    const auto named = lwv::kernel::parseRawName(QFileInfo(file).fileName().toStdString());
+    if (named.dims && named.type) raw = lwv::kernel::VolumeReadOptions{};  // the name says it all: no dialog
+    else if (batch && lwv::studio::isRawFile(file)) return fail(file + ": the name gives no grid and type (e.g. name_64x64x64_uint8.raw)");
+    window.openFile(file, raw);
+    if (batch || parser.isSet(session)) {
+      if (!window.waitForLoad()) return fail(file + ": " + window.lastError());
+      if (parser.isSet(session)) {
+        try {
+          window.document().loadSession(parser.value(session));
+        } catch (const std::exception& e) {
+          if (batch) return fail(QString::fromStdString(e.what()));
+        }
+      }
+    }
+  }
+  if (batch) {
+    QApplication::processEvents();
+    window.renderView()->refine();
+    if (!window.grab().toImage().save(parser.value(screenshot), "PNG")) return fail(parser.value(screenshot) + ": cannot write");
+    window.document().discardAutosave();
+    return 0;
+  }
+  return app.exec();
+}

@@ -1,0 +1,122 @@
+#include "model/volume_loader.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QStandardPaths>
+
+#include <filesystem>
+
+#include "common/input_error.hpp"
+
+namespace lwv::studio {
+
+namespace {
+
+struct Cancelled {};
+
+bool sameParameters(const kernel::topology::SimplifyParams& a, const kernel::topology::SimplifyParams& b) {
+  return a.branches == b.branches && a.persistence == b.persistence && a.measure == b.measure;
+}
+
+// Runs `f` on the loader's thread (queued), unless the loader is gone by then.
+template <typename F>
+void post(VolumeLoader* loader, F&& f) {
+  QMetaObject::invokeMethod(loader, std::forward<F>(f), Qt::QueuedConnection);
+}
+
+}  // namespace
+
+bool isBundleFile(const QString& path) { return path.endsWith(".lwv", Qt::CaseInsensitive); }
+
+bool isRawFile(const QString& path) {
+  return path.endsWith(".raw", Qt::CaseInsensitive) || path.endsWith(".raw.gz", Qt::CaseInsensitive);
+}
+
+QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify) {
+  const QFileInfo volume(volumePath);
+  const QString name = volume.fileName() + (simplify.branches == 128 && simplify.persistence == 0 &&
+                                                    simplify.measure == kernel::topology::Measure::Persistence
+                                                ? QString()
+                                                : QString("-b%1").arg(simplify.branches)) +
+                       ".lwv";
+  if (QFileInfo(volume.absolutePath()).isWritable() && qEnvironmentVariableIsEmpty("LWV_STUDIO_CACHE_DIR"))
+    return volume.absolutePath() + "/" + name;
+  const QString folder = !qEnvironmentVariableIsEmpty("LWV_STUDIO_CACHE_DIR")
+                             ? qEnvironmentVariable("LWV_STUDIO_CACHE_DIR")
+                             : QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+  return folder + "/" + name;
+}
+
+VolumeLoader::VolumeLoader(QObject* parent) : QObject(parent) {}
+
+VolumeLoader::~VolumeLoader() {
+  cancel();
+  join();
+}
+
+void VolumeLoader::cancel() { cancel_ = true; }
+
+void VolumeLoader::join() {
+  if (worker_.joinable()) worker_.join();
+}
+
+void VolumeLoader::start(const LoadRequest& request) {
+  cancel();
+  join();
+  cancel_ = false;
+  running_ = true;
+  worker_ = std::thread([this, request] {
+    const std::string path = request.path.toStdString();
+    auto finish = [this](auto&& signal) {
+      post(this, [this, signal] {
+        running_ = false;
+        signal();
+      });
+    };
+    try {
+      if (isBundleFile(request.path)) {
+        post(this, [this] { emit progress("reading the bundle", 0.0); });
+        auto bundle = std::make_shared<const kernel::Bundle>(kernel::readBundle(path));
+        finish([this, bundle, request] { emit loaded(bundle, request.path, false); });
+        return;
+      }
+      const QString cache = cachedBundlePath(request.path, request.simplify);
+      const QFileInfo cacheInfo(cache), volumeInfo(request.path);
+      if (cacheInfo.exists() && cacheInfo.lastModified() >= volumeInfo.lastModified()) {
+        try {
+          auto cached = std::make_shared<const kernel::Bundle>(kernel::readBundle(cache.toStdString()));
+          if (cached->source == volumeInfo.fileName().toStdString() && sameParameters(cached->params, request.simplify)) {
+            finish([this, cached, cache] { emit loaded(cached, cache, true); });
+            return;
+          }
+        } catch (const kernel::InputError&) {
+          // A stale or damaged cache: preprocess again and replace it.
+        }
+      }
+      post(this, [this] { emit progress("reading the volume", 0.0); });
+      kernel::Volume volume = kernel::readVolume(path, request.options);
+      if (cancel_) throw Cancelled{};
+      auto bundle = std::make_shared<const kernel::Bundle>(kernel::makeBundle(
+          std::move(volume), volumeInfo.fileName().toStdString(), request.simplify, [this](const std::string& stage, double fraction) {
+            if (cancel_) throw Cancelled{};  // between stages: the topology code runs to the next one
+            post(this, [this, stage, fraction] { emit progress(QString::fromStdString(stage), fraction); });
+          }));
+      if (cancel_) throw Cancelled{};
+      QString where = cache;
+      try {
+        QDir().mkpath(QFileInfo(cache).absolutePath());
+        kernel::writeBundle(*bundle, cache.toStdString());
+      } catch (const kernel::InputError&) {
+        where = request.path + ".lwv";  // not cached (read-only place): opened all the same
+      }
+      finish([this, bundle, where] { emit loaded(bundle, where, false); });
+    } catch (const Cancelled&) {
+      finish([this] { emit cancelled(); });
+    } catch (const std::exception& e) {
+      const QString message = QString::fromStdString(e.what());
+      finish([this, message] { emit failed(message); });
+    }
+  });
+}
+
+}  // namespace lwv::studio

@@ -1,0 +1,81 @@
+#include "ui/ghost_window.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/input_error.hpp"
+#include "editing/annotations.hpp"
+#include "sketch/sketch_operations.hpp"
+#include "ui/image_convert.hpp"
+
+namespace lwv::studio {
+
+GhostWindow::GhostWindow(StudioDocument& document, QWidget* parent) : QWidget(parent, Qt::Window), document_(document) {
+  setWindowTitle(tr("Ghost view"));
+  setObjectName("ghost-view");
+  view_ = document.view();
+  view_.width = 480, view_.height = 360;
+  resize(480, 360);
+  renderer_ = document.makeRenderer();
+  connect(&document_, &StudioDocument::changed, this, &GhostWindow::refresh);
+  connect(&document_, &StudioDocument::opened, this, &QWidget::close);
+}
+
+void GhostWindow::refresh() {
+  if (!document_.isOpen() || document_.edits().sets().ghostView.empty()) {
+    hide();
+    return;
+  }
+  try {
+    renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
+    const lwv::Camera camera = kernel::sessionCamera(view_, document_.bundle().volume.dims, document_.bundle().volume.spacing);
+    renderer_->setView(camera, view_.viewport(), document_.settings());
+    lwv::Image image = renderer_->render();
+    kernel::drawAnnotations(image, document_.edits().annotations(), camera, view_.viewport(), document_.bundle().volume.spacing);
+    image_ = toQImage(image);
+  } catch (const kernel::InputError& e) {
+    setWindowTitle(tr("Ghost view — %1").arg(QString::fromStdString(e.what())));
+  }
+  update();
+}
+
+void GhostWindow::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(40, 44, 50));
+  if (!image_.isNull()) p.drawImage(rect(), image_);
+}
+
+void GhostWindow::resizeEvent(QResizeEvent*) {
+  view_.width = static_cast<std::uint32_t>(std::max(1, width())), view_.height = static_cast<std::uint32_t>(std::max(1, height()));
+  if (isVisible()) refresh();
+}
+
+void GhostWindow::mousePressEvent(QMouseEvent* e) {
+  last_ = e->position();
+  panning_ = e->button() == Qt::MiddleButton || e->modifiers() & Qt::ShiftModifier;
+}
+
+void GhostWindow::mouseMoveEvent(QMouseEvent* e) {
+  if (!(e->buttons() & (Qt::LeftButton | Qt::MiddleButton | Qt::RightButton))) return;
+  const QPointF d = e->position() - last_;
+  last_ = e->position();
+  if (panning_) {
+    const double perPixel = 2.0 / std::max(1, height()) / view_.zoom;
+    view_.panX -= d.x() * perPixel, view_.panY += d.y() * perPixel;
+  } else {
+    view_.azimuth = std::fmod(view_.azimuth - 0.4 * d.x(), 360.0);
+    view_.elevation = std::clamp(view_.elevation + 0.4 * d.y(), -89.0, 89.0);
+  }
+  refresh();
+}
+
+void GhostWindow::wheelEvent(QWheelEvent* e) {
+  view_.zoom = std::clamp(view_.zoom * std::pow(1.1, e->angleDelta().y() / 120.0), 0.05, 50.0);
+  refresh();
+}
+
+}  // namespace lwv::studio

@@ -1,0 +1,374 @@
+#include "ui/main_window.hpp"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QEventLoop>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "common/input_error.hpp"
+#include "image/png_writer.hpp"
+#include "ui/annotation_panel.hpp"
+#include "ui/branch_panel.hpp"
+#include "ui/ghost_window.hpp"
+#include "ui/raw_volume_dialog.hpp"
+#include "ui/tf_plot.hpp"
+#include "ui/tool_palette.hpp"
+
+namespace lwv::studio {
+
+MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainWindow(parent), document_(host) {
+  setWindowTitle("lwv-studio[*]");
+  view_ = new RenderView(document_, this);
+  view_->setObjectName("render-view");
+  setCentralWidget(view_);
+  buildDocks();
+  buildMenus();
+  rendererLabel_ = new QLabel(this);
+  frameLabel_ = new QLabel(this);
+  gestureLabel_ = new QLabel(this);
+  statusBar()->addPermanentWidget(gestureLabel_);
+  statusBar()->addPermanentWidget(rendererLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
+  resize(1280, 800);
+
+  view_->setToolOperation([this] { return palette_->currentOperation(); });
+  view_->setSketchColor(palette_->sketchColor());
+  connect(palette_, &ToolPalette::sketchColorChanged, view_, &RenderView::setSketchColor);
+  connect(view_, &RenderView::message, this, &MainWindow::showMessage);
+  connect(branches_, &BranchPanel::message, this, &MainWindow::showMessage);
+  connect(view_, &RenderView::gestureRecognized, this, [this](const QString& g) { gestureLabel_->setText(tr("Gesture: %1").arg(g)); });
+  connect(view_, &RenderView::frameRendered, this, [this](double ms, quint64 samples, double scale) {
+    frameLabel_->setText(tr("%1 ms/frame · %2 M samples%3")
+                             .arg(ms, 0, 'f', 1)
+                             .arg(static_cast<double>(samples) / 1e6, 0, 'f', 2)
+                             .arg(scale < 1 ? tr(" · coarse %1×").arg(scale, 0, 'f', 2) : QString()));
+  });
+  connect(&document_, &StudioDocument::rendererChanged, this, [this](const QString& name) {
+    rendererLabel_->setText(tr("Renderer: %1").arg(name));
+    fillRendererMenu();
+  });
+  connect(&document_, &StudioDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(&document_, &StudioDocument::changed, this, [this] {
+    updateActions();
+    if (document_.isOpen() && !document_.edits().sets().ghostView.empty() && (!ghost_ || ghost_->isHidden())) {
+      if (!ghost_) ghost_ = new GhostWindow(document_, this);
+      ghost_->show();
+      ghost_->refresh();
+    }
+  });
+
+  connect(&loader_, &VolumeLoader::progress, this, [this](const QString& stage, double fraction) {
+    if (!progress_) return;
+    progress_->setLabelText(tr("Preprocessing %1: %2").arg(QFileInfo(openingPath_).fileName(), stage));
+    progress_->setValue(static_cast<int>(100 * fraction));
+  });
+  connect(&loader_, &VolumeLoader::loaded, this,
+          [this](std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, bool fromCache) {
+            loading_ = false;
+            if (progress_) progress_->hide();
+            try {
+              document_.open(std::move(bundle), bundlePath, preferredRenderer_);
+            } catch (const kernel::InputError& e) {
+              lastError_ = QString::fromStdString(e.what());
+              showMessage(lastError_);
+              return;
+            }
+            setWindowTitle(tr("lwv-studio — %1[*]").arg(QFileInfo(openingPath_).fileName()));
+            showMessage(fromCache ? tr("Opened %1 (preprocessed earlier: %2)").arg(openingPath_, bundlePath)
+                                  : tr("Opened %1").arg(openingPath_));
+            updateActions();
+            if (offerRecovery_) offerRecovery();
+          });
+  connect(&loader_, &VolumeLoader::failed, this, [this](const QString& message) {
+    loading_ = false;
+    if (progress_) progress_->hide();
+    lastError_ = message;
+    showMessage(message);
+    if (offerRecovery_) QMessageBox::warning(this, tr("Cannot open"), message);
+  });
+  connect(&loader_, &VolumeLoader::cancelled, this, [this] {
+    loading_ = false;
+    if (progress_) progress_->hide();
+    lastError_ = tr("cancelled");
+    showMessage(tr("Opening %1 cancelled").arg(openingPath_));
+  });
+  updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(title);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  palette_ = new ToolPalette(document_.host(), this);
+  dock(tr("Tools"), palette_, Qt::LeftDockWidgetArea);
+  branches_ = new BranchPanel(document_, this);
+  dock(tr("Branches"), branches_, Qt::RightDockWidgetArea);
+  dock(tr("Transfer function"), new TransferFunctionPlot(document_, this), Qt::RightDockWidgetArea);
+  dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
+}
+
+void MainWindow::buildMenus() {
+  auto add = [this](QMenu* menu, const QString& text, QKeySequence keys, auto slot, bool needsVolume = true) {
+    QAction* a = menu->addAction(text);
+    a->setShortcut(keys);
+    connect(a, &QAction::triggered, this, slot);
+    if (needsVolume) needsVolume_ << a;
+    return a;
+  };
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  add(file, tr("&Open…"), QKeySequence::Open, [this] { chooseFileToOpen(); }, false);
+  add(file, tr("&Load session…"), QKeySequence(tr("Ctrl+Shift+O")), [this] { loadSessionFile(); });
+  save_ = add(file, tr("&Save session"), QKeySequence::Save, [this] { saveSession(false); });
+  add(file, tr("Save session &as…"), QKeySequence::SaveAs, [this] { saveSession(true); });
+  add(file, tr("&Export PNG…"), QKeySequence(tr("Ctrl+E")), [this] { exportPng(); });
+  file->addSeparator();
+  add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); }, false);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undo_ = add(edit, tr("&Undo"), QKeySequence(tr("Ctrl+Z")), [this] { command("undo"); });
+  redo_ = add(edit, tr("&Redo"), QKeySequence(tr("Ctrl+Shift+Z")), [this] { command("redo"); });
+  edit->addSeparator();
+  QAction* group = add(edit, tr("&Group selection"), QKeySequence(tr("Ctrl+G")), [this] { command("group"); });
+  QAction* ungroup = add(edit, tr("U&ngroup selection"), QKeySequence(tr("Ctrl+Shift+G")), [this] { command("ungroup"); });
+  QAction* lock = add(edit, tr("&Lock selection"), QKeySequence(tr("Ctrl+L")), [this] { command("lock"); });
+  QAction* unlock = add(edit, tr("Unloc&k selection"), QKeySequence(tr("Ctrl+Shift+L")), [this] { command("unlock"); });
+  add(edit, tr("Select &none"), QKeySequence(tr("Ctrl+Shift+A")), [this] { command("select-none"); });
+  add(edit, tr("Roll &up (undo drill-down / close ghost view)"), QKeySequence(tr("Ctrl+U")), [this] { command("roll-up"); });
+
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  add(viewMenu, tr("&Reset camera"), QKeySequence(tr("Home")), [this] {
+    kernel::SessionView v = document_.view();
+    v.azimuth = 30, v.elevation = 20, v.zoom = 1, v.panX = v.panY = 0;
+    document_.setView(v);
+    view_->refine();
+  });
+  QAction* ortho = add(viewMenu, tr("&Orthographic"), QKeySequence(tr("O")), [this](bool on) {
+    kernel::SessionView v = document_.view();
+    v.orthographic = on;
+    document_.setView(v);
+    view_->refine();
+  });
+  ortho->setCheckable(true);
+  rendererMenu_ = viewMenu->addMenu(tr("Re&nderer"));
+  fillRendererMenu();
+
+  QToolBar* bar = addToolBar(tr("Modes"));
+  bar->setObjectName("modes");
+  modes_ = new QActionGroup(this);
+  const std::pair<QString, EditMode> modes[] = {{tr("Navigate"), EditMode::Navigate},
+                                                {tr("Paint"), EditMode::Paint},
+                                                {tr("Sketch"), EditMode::Sketch},
+                                                {tr("Annotate"), EditMode::Annotate}};
+  int key = 1;
+  for (const auto& [name, mode] : modes) {
+    QAction* a = bar->addAction(name);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(QString("F%1").arg(key++)));
+    a->setToolTip(tr("%1 (%2)").arg(name, a->shortcut().toString()));
+    a->setChecked(mode == view_->mode());
+    modes_->addAction(a);
+    const EditMode m = mode;
+    connect(a, &QAction::triggered, this, [this, m] { view_->setMode(m); });
+  }
+  bar->addSeparator();
+  for (QAction* a : {group, ungroup, lock, unlock}) bar->addAction(a);
+  bar->addSeparator();
+  bar->addAction(undo_);
+  bar->addAction(redo_);
+}
+
+void MainWindow::fillRendererMenu() {
+  if (!rendererMenu_) return;
+  rendererMenu_->clear();
+  auto* group = new QActionGroup(rendererMenu_);
+  for (const auto& name : document_.host().names(lwv::PluginKind::Renderer)) {
+    std::string why;
+    try {
+      why = document_.host().create<lwv::PluginKind::Renderer>(name)->unavailableReason();
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    QAction* a = rendererMenu_->addAction(QString::fromStdString(why.empty() ? name : name + " — unavailable: " + why));
+    a->setCheckable(true);
+    a->setEnabled(why.empty());
+    a->setToolTip(QString::fromStdString(why));
+    a->setChecked(QString::fromStdString(name) == document_.rendererName());
+    group->addAction(a);
+    const QString n = QString::fromStdString(name);
+    connect(a, &QAction::triggered, this, [this, n] {
+      try {
+        document_.setRenderer(n);
+      } catch (const kernel::InputError& e) {
+        showMessage(QString::fromStdString(e.what()));
+        fillRendererMenu();
+      }
+    });
+  }
+}
+
+void MainWindow::command(const std::string& name) {
+  kernel::SessionOperation op;
+  op.kind = kernel::SessionOperation::Kind::Command;
+  op.name = name;
+  try {
+    document_.apply(op);
+  } catch (const kernel::InputError& e) {
+    showMessage(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::updateActions() {
+  const bool open = document_.isOpen();
+  for (QAction* a : needsVolume_) a->setEnabled(open && !loading_);
+  if (open) {
+    undo_->setEnabled(document_.edits().canUndo());
+    redo_->setEnabled(document_.edits().canRedo());
+  }
+}
+
+void MainWindow::showMessage(const QString& text) { statusBar()->showMessage(text, 8000); }
+
+void MainWindow::chooseFileToOpen() {
+  if (!maybeSave()) return;
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a volume or a bundle"), QString(),
+                                                    tr("Volumes and bundles (*.lwv *.raw *.raw.gz *.nrrd *.nhdr);;All files (*)"));
+  if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadOptions> rawOptions) {
+  LoadRequest request;
+  request.path = path;
+  if (isRawFile(path)) {
+    if (rawOptions) {
+      request.options = *rawOptions;
+    } else {
+      RawVolumeDialog dialog(path, this);
+      if (dialog.exec() != QDialog::Accepted) return;
+      request.options = dialog.options();
+    }
+  }
+  openingPath_ = path;
+  lastError_.clear();
+  loading_ = true;
+  updateActions();
+  if (!progress_) {
+    progress_ = new QProgressDialog(this);
+    progress_->setWindowTitle(tr("Opening"));
+    progress_->setRange(0, 100);
+    progress_->setMinimumDuration(300);
+    progress_->setAutoClose(false);
+    progress_->setAutoReset(false);
+    connect(progress_, &QProgressDialog::canceled, &loader_, &VolumeLoader::cancel);
+  }
+  progress_->setLabelText(tr("Opening %1…").arg(QFileInfo(path).fileName()));
+  progress_->setValue(0);
+  loader_.start(request);
+}
+
+bool MainWindow::waitForLoad() {
+  if (loading_) {
+    QEventLoop loop;
+    connect(&loader_, &VolumeLoader::loaded, &loop, &QEventLoop::quit, Qt::QueuedConnection);
+    connect(&loader_, &VolumeLoader::failed, &loop, &QEventLoop::quit, Qt::QueuedConnection);
+    connect(&loader_, &VolumeLoader::cancelled, &loop, &QEventLoop::quit, Qt::QueuedConnection);
+    loop.exec();
+  }
+  return document_.isOpen() && lastError_.isEmpty();
+}
+
+void MainWindow::offerRecovery() {
+  QFile autosave(document_.autosavePath());
+  if (!autosave.exists() || !autosave.open(QIODevice::ReadOnly)) return;
+  const std::string text = autosave.readAll().toStdString();
+  autosave.close();
+  const auto answer = QMessageBox::question(this, tr("Recover unsaved work?"),
+                                            tr("lwv-studio found edits of this volume that were not saved (%1). Recover them?")
+                                                .arg(document_.autosavePath()),
+                                            QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
+  if (answer == QMessageBox::Discard) document_.discardAutosave();
+  if (answer != QMessageBox::Yes) return;
+  try {
+    document_.replaySession(text, document_.autosavePath());
+    showMessage(tr("Recovered the autosaved session"));
+  } catch (const kernel::InputError& e) {
+    QMessageBox::warning(this, tr("Recovery failed"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::loadSessionFile() {
+  if (!maybeSave()) return;
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load a session"), QString(), tr("Sessions (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    document_.loadSession(path);
+    showMessage(tr("Loaded %1").arg(path));
+  } catch (const kernel::InputError& e) {
+    QMessageBox::warning(this, tr("Cannot load the session"), QString::fromStdString(e.what()));
+  }
+}
+
+bool MainWindow::saveSession(bool askForPath) {
+  QString path = document_.sessionPath();
+  if (askForPath || path.isEmpty()) {
+    path = QFileDialog::getSaveFileName(this, tr("Save the session"), QFileInfo(document_.bundlePath()).completeBaseName() + "-session.json",
+                                        tr("Sessions (*.json)"));
+    if (path.isEmpty()) return false;
+  }
+  try {
+    document_.saveSession(path);
+    showMessage(tr("Saved %1").arg(path));
+    return true;
+  } catch (const kernel::InputError& e) {
+    QMessageBox::warning(this, tr("Cannot save"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_.isOpen() || !document_.isModified()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the session before closing it?"),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) return saveSession(false);
+  document_.discardAutosave();
+  return true;
+}
+
+void MainWindow::exportPng() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export PNG"), QFileInfo(document_.bundlePath()).completeBaseName() + ".png",
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  try {
+    kernel::writePng(document_.render(1.0), path.toStdString());
+    showMessage(tr("Wrote %1").arg(path));
+  } catch (const kernel::InputError& e) {
+    QMessageBox::warning(this, tr("Cannot export"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) {
+    loader_.cancel();
+    event->accept();
+  } else {
+    event->ignore();
+  }
+}
+
+}  // namespace lwv::studio

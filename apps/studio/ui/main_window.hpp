@@ -1,0 +1,81 @@
+// The studio's main window: the render view in the middle; docks for the tool palette, the branch
+// list, the selected branch's transfer function and the annotations; File / Edit / View menus; a
+// toolbar with the modes and the triggering tools (group, ungroup, lock, unlock); a status bar with
+// the renderer, ms per frame and samples. Unsaved work is never lost silently: closing asks, and
+// every operation is autosaved so a crash can be recovered on the next open.
+#pragma once
+
+#include <QMainWindow>
+
+#include "model/studio_document.hpp"
+#include "model/volume_loader.hpp"
+#include "ui/render_view.hpp"
+
+class QActionGroup;
+class QLabel;
+class QProgressDialog;
+
+namespace lwv::studio {
+
+class BranchPanel;
+class GhostWindow;
+class ToolPalette;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(const kernel::PluginHost& host, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Opens a bundle or a volume (raw files ask for their grid unless `rawOptions` is given).
+  /// Loading runs in the background; waitForLoad blocks until it ends.
+  void openFile(const QString& path, std::optional<kernel::VolumeReadOptions> rawOptions = std::nullopt);
+  /// True when a file is open at the end (false: failed or cancelled, see lastError()).
+  bool waitForLoad();
+  QString lastError() const { return lastError_; }
+  /// Autosaved work found on opening is offered back unless this is off (scripts, tests).
+  void setOfferRecovery(bool offer) { offerRecovery_ = offer; }
+  /// The renderer a newly opened file starts with (empty: CUDA if it runs here, else CPU).
+  void setPreferredRenderer(const QString& name) { preferredRenderer_ = name; }
+
+  StudioDocument& document() { return document_; }
+  RenderView* renderView() const { return view_; }
+  ToolPalette* palette() const { return palette_; }
+  BranchPanel* branchPanel() const { return branches_; }
+  GhostWindow* ghostWindow() const { return ghost_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void buildDocks();
+  void command(const std::string& name);
+  void chooseFileToOpen();
+  void loadSessionFile();
+  bool saveSession(bool askForPath);
+  bool maybeSave();
+  void exportPng();
+  void offerRecovery();
+  void updateActions();
+  void showMessage(const QString& text);
+  void fillRendererMenu();
+
+  StudioDocument document_;
+  VolumeLoader loader_;
+  RenderView* view_;
+  ToolPalette* palette_ = nullptr;
+  BranchPanel* branches_ = nullptr;
+  GhostWindow* ghost_ = nullptr;
+  QProgressDialog* progress_ = nullptr;
+  QMenu* rendererMenu_ = nullptr;
+  QActionGroup* modes_ = nullptr;
+  QAction *undo_ = nullptr, *redo_ = nullptr, *save_ = nullptr;
+  QList<QAction*> needsVolume_;
+  QLabel *rendererLabel_, *frameLabel_, *gestureLabel_;
+  QString lastError_, preferredRenderer_, openingPath_;
+  bool loading_ = false, offerRecovery_ = true;
+};
+
+}  // namespace lwv::studio

@@ -1,0 +1,373 @@
+#include "ui/render_view.hpp"
+
+#include <QInputDialog>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/input_error.hpp"
+#include "sketch/sketch_operations.hpp"
+#include "ui/image_convert.hpp"
+#include "ui/selection_outline.hpp"
+
+namespace lwv::studio {
+
+namespace {
+
+constexpr double kTargetInteractiveMs = 40.0;  // coarse frames aim at this while the camera moves
+
+lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
+  lwv::Stroke s;
+  for (std::size_t i = 0; i < points.size(); ++i) s.points.push_back({points[i].x, points[i].y, 0.01 * static_cast<double>(i), 1});
+  return s;
+}
+
+}  // namespace
+
+RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(parent), document_(document) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(64, 64);
+  refineTimer_.setSingleShot(true);
+  refineTimer_.setInterval(250);
+  connect(&refineTimer_, &QTimer::timeout, this, &RenderView::refine);
+  antsTimer_.setInterval(120);
+  connect(&antsTimer_, &QTimer::timeout, this, [this] {
+    antsOffset_ = (antsOffset_ + 1) % 8;
+    update();
+  });
+  labelTimer_.setSingleShot(true);
+  labelTimer_.setInterval(2500);
+  connect(&labelTimer_, &QTimer::timeout, this, [this] {
+    label_.clear();
+    update();
+  });
+  textProvider_ = [this] { return QInputDialog::getText(this, tr("Annotation"), tr("Text:")); };
+  connect(&document_, &StudioDocument::changed, this, [this] {
+    requestRender(1.0);
+    refineTimer_.start();  // the outline follows the selection once the view is still
+  });
+  connect(&document_, &StudioDocument::viewChanged, this, [this] { requestRender(pendingScale_); });
+  connect(&document_, &StudioDocument::opened, this, [this] {
+    kernel::SessionView v = document_.view();
+    v.width = static_cast<std::uint32_t>(std::max(1, width())), v.height = static_cast<std::uint32_t>(std::max(1, height()));
+    document_.setView(v);
+    cancelPending();
+    refine();
+  });
+}
+
+void RenderView::setMode(EditMode mode) {
+  cancelPending();
+  mode_ = mode;
+  setCursor(mode == EditMode::Navigate ? Qt::OpenHandCursor : Qt::CrossCursor);
+  update();
+}
+
+void RenderView::cancelPending() {
+  if (pendingTransfer_) emit message(tr("Style transfer cancelled"));
+  pendingTransfer_ = 0;
+  arrow_.clear(), source_.clear();
+  if (drag_ == Drag::Paint) document_.cancelToolStroke();
+  drag_ = Drag::None;
+  stroke_.clear();
+  update();
+}
+
+QImage RenderView::frame() { return grab().toImage(); }
+
+void RenderView::requestRender(double imageScale) {
+  pendingScale_ = imageScale;
+  if (renderQueued_) return;
+  renderQueued_ = true;
+  QTimer::singleShot(0, this, &RenderView::renderNow);  // coalesces the requests of one event-loop turn
+}
+
+void RenderView::renderNow() {
+  renderQueued_ = false;
+  if (!document_.isOpen()) return;
+  lwv::RenderStats stats;
+  try {
+    image_ = toQImage(document_.render(pendingScale_, &stats));
+  } catch (const kernel::InputError& e) {
+    emit message(QString::fromStdString(e.what()));
+    return;
+  }
+  if (pendingScale_ >= 1.0) lastFullMs_ = stats.milliseconds;
+  emit frameRendered(stats.milliseconds, stats.samples, pendingScale_);
+  update();
+}
+
+void RenderView::refine() {
+  if (!document_.isOpen()) return;
+  pendingScale_ = 1.0;
+  renderNow();
+  try {
+    outline_ = selectionOutline(document_, document_.edits().sets().selection);
+  } catch (const kernel::InputError& e) {
+    outline_.clear();
+    emit message(QString::fromStdString(e.what()));
+  }
+  if (outline_.empty()) antsTimer_.stop();
+  else if (!antsTimer_.isActive()) antsTimer_.start();
+  update();
+}
+
+void RenderView::interacted() {
+  // Coarse while moving: the image scale at which a frame takes about kTargetInteractiveMs.
+  const double scale = lastFullMs_ > 0 ? std::clamp(std::sqrt(kTargetInteractiveMs / lastFullMs_), 0.25, 1.0) : 0.5;
+  outline_.clear();
+  requestRender(scale);
+  refineTimer_.start();
+}
+
+void RenderView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  QLinearGradient background(0, 0, 0, height());
+  background.setColorAt(0, QColor(58, 62, 70));
+  background.setColorAt(1, QColor(24, 26, 30));
+  p.fillRect(rect(), background);
+  if (!image_.isNull()) p.drawImage(rect(), image_);
+  if (!document_.isOpen()) {
+    p.setPen(QColor(200, 200, 200));
+    p.drawText(rect(), Qt::AlignCenter, tr("File ▸ Open… a volume or a bundle"));
+    return;
+  }
+  if (!outline_.empty()) {  // marching ants: black and white dashes moving along the outline
+    QPen white(Qt::white, 1.0), black(Qt::black, 1.0, Qt::CustomDashLine);
+    black.setDashPattern({4, 4});
+    black.setDashOffset(antsOffset_);
+    p.setPen(white);
+    p.drawLines(outline_.data(), static_cast<int>(outline_.size()));
+    p.setPen(black);
+    p.drawLines(outline_.data(), static_cast<int>(outline_.size()));
+  }
+  if (stroke_.size() > 1 && (drag_ == Drag::Sketch)) {
+    QPainterPath path(stroke_.front());
+    for (const auto& q : stroke_) path.lineTo(q);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor::fromRgbF(sketchColor_[0], sketchColor_[1], sketchColor_[2]), 2.5, Qt::SolidLine, Qt::RoundCap));
+    if (mode_ == EditMode::Annotate || pendingTransfer_) p.setPen(QPen(QColor(255, 230, 80), 2.0, Qt::DashLine));
+    p.drawPath(path);
+  }
+  if (mode_ == EditMode::Paint && underMouse() && toolOperation_) {  // the brush: how far seeds may grow
+    const double r = toolOperation_().brush;
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
+    p.drawEllipse(cursor_, r, r);
+  }
+  QString text = label_;
+  if (pendingTransfer_ == 1) text = tr("Style transfer: draw over the source feature (Esc cancels)");
+  if (pendingTransfer_ == 2) text = tr("Style transfer: now draw over the destination");
+  if (!text.isEmpty()) {
+    p.setPen(Qt::white);
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * 1.3);
+    p.setFont(f);
+    p.drawText(rect().adjusted(12, 8, -12, -8), Qt::AlignTop | Qt::AlignLeft, text);
+  }
+}
+
+void RenderView::resizeEvent(QResizeEvent*) {
+  kernel::SessionView v = document_.view();
+  v.width = static_cast<std::uint32_t>(std::max(1, width())), v.height = static_cast<std::uint32_t>(std::max(1, height()));
+  document_.setView(v);
+  interacted();
+}
+
+bool RenderView::inside(const QPointF& p) const { return p.x() >= 0 && p.y() >= 0 && p.x() < width() && p.y() < height(); }
+
+void RenderView::mousePressEvent(QMouseEvent* e) {
+  setFocus();
+  last_ = cursor_ = e->position();
+  if (!document_.isOpen()) return;
+  const bool navigate = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
+                        (e->button() == Qt::LeftButton && (mode_ == EditMode::Navigate || e->modifiers() & Qt::AltModifier));
+  if (navigate) {
+    const bool panning = e->button() == Qt::MiddleButton || e->modifiers() & Qt::ShiftModifier;
+    drag_ = panning ? Drag::Pan : Drag::Rotate;
+    setCursor(Qt::ClosedHandCursor);
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
+  if (mode_ == EditMode::Paint) {
+    if (!toolOperation_) return emit message(tr("Choose a tool in the palette first"));
+    try {
+      document_.beginToolStroke(toolOperation_());
+      drag_ = Drag::Paint;
+      document_.addToolPoint({e->position().x(), e->position().y()});
+    } catch (const kernel::InputError& err) {
+      drag_ = Drag::None;
+      emit message(QString::fromStdString(err.what()));
+    }
+    return;
+  }
+  drag_ = Drag::Sketch;  // sketch and annotate: collect the stroke, act when it ends
+  stroke_ = {e->position()};
+}
+
+void RenderView::mouseMoveEvent(QMouseEvent* e) {
+  const QPointF d = e->position() - last_;
+  cursor_ = e->position();
+  switch (drag_) {
+    case Drag::Rotate:
+      rotate(-0.4 * d.x(), 0.4 * d.y());
+      break;
+    case Drag::Pan:
+      pan(d.x(), d.y());
+      break;
+    case Drag::Paint:
+      if (inside(e->position())) {
+        try {
+          document_.addToolPoint({e->position().x(), e->position().y()});
+        } catch (const kernel::InputError& err) {
+          drag_ = Drag::None;
+          emit message(QString::fromStdString(err.what()));
+        }
+      }
+      break;
+    case Drag::Sketch:
+      if (inside(e->position())) stroke_.push_back(e->position());
+      break;
+    case Drag::None:
+      break;
+  }
+  last_ = e->position();
+  update();
+}
+
+void RenderView::mouseReleaseEvent(QMouseEvent*) {
+  const Drag was = drag_;
+  drag_ = Drag::None;
+  setCursor(mode_ == EditMode::Navigate ? Qt::OpenHandCursor : Qt::CrossCursor);
+  if (was == Drag::Paint) {
+    try {
+      document_.finishToolStroke();
+    } catch (const kernel::InputError& err) {
+      emit message(QString::fromStdString(err.what()));
+    }
+  } else if (was == Drag::Sketch) {
+    drag_ = Drag::Sketch;  // keep drawing the stroke until it is handled
+    if (mode_ == EditMode::Annotate) finishAnnotation();
+    else finishSketch();
+    drag_ = Drag::None;
+    stroke_.clear();
+  }
+  update();
+}
+
+std::vector<lwv::PixelPoint> RenderView::strokePoints() const {
+  std::vector<lwv::PixelPoint> points;
+  for (const auto& q : stroke_)
+    if (inside(q)) points.push_back({q.x(), q.y()});
+  return points;
+}
+
+void RenderView::applyOrReport(const kernel::SessionOperation& operation) {
+  try {
+    document_.apply(operation);
+  } catch (const kernel::InputError& e) {
+    emit message(QString::fromStdString(e.what()));
+  }
+}
+
+void RenderView::finishSketch() {
+  const auto points = strokePoints();
+  kernel::Recognition recognition;
+  try {
+    recognition = kernel::recognizeSketch(document_.host(), toStroke(points), "the stroke");
+  } catch (const kernel::InputError& e) {
+    emit message(QString::fromStdString(e.what()));
+    return;
+  }
+  if (pendingTransfer_ == 1) {
+    source_ = points;
+    pendingTransfer_ = 2;
+    return;
+  }
+  kernel::SessionOperation op;
+  op.kind = kernel::SessionOperation::Kind::Sketch;
+  op.color = sketchColor_;
+  if (pendingTransfer_ == 2) {
+    op.points = arrow_, op.sourcePoints = source_, op.destinationPoints = points;
+    pendingTransfer_ = 0;
+    label_ = tr("style transfer");
+    emit gestureRecognized(label_);
+    applyOrReport(op);
+    labelTimer_.start();
+    return;
+  }
+  label_ = recognition.gesture.empty() ? tr("colored line") : QString::fromStdString(recognition.gesture);
+  emit gestureRecognized(label_);
+  labelTimer_.start();
+  if (recognition.gesture == "arrow" && document_.edits().sets().selection.empty()) {
+    arrow_ = points;  // nothing selected to ghost: the arrow starts a style transfer
+    pendingTransfer_ = 1;
+    update();
+    return;
+  }
+  op.points = points;
+  applyOrReport(op);
+}
+
+void RenderView::finishAnnotation() {
+  const auto points = strokePoints();
+  if (points.empty()) return;
+  const QString text = textProvider_ ? textProvider_() : QString();
+  if (text.trimmed().isEmpty()) return;
+  kernel::SessionOperation op;
+  op.kind = kernel::SessionOperation::Kind::Annotate;
+  op.points = points;
+  op.text = text.toStdString();
+  applyOrReport(op);
+}
+
+void RenderView::rotate(double degreesAzimuth, double degreesElevation) {
+  kernel::SessionView v = document_.view();
+  v.azimuth = std::fmod(v.azimuth + degreesAzimuth, 360.0);
+  v.elevation = std::clamp(v.elevation + degreesElevation, -89.0, 89.0);
+  document_.setView(v);
+  interacted();
+}
+
+void RenderView::pan(double dx, double dy) {
+  kernel::SessionView v = document_.view();
+  const double perPixel = 2.0 / std::max(1, height()) / v.zoom;  // bounding radii per pixel at the target
+  v.panX -= dx * perPixel, v.panY += dy * perPixel;
+  document_.setView(v);
+  interacted();
+}
+
+void RenderView::zoomBy(double factor) {
+  kernel::SessionView v = document_.view();
+  v.zoom = std::clamp(v.zoom * factor, 0.05, 50.0);
+  document_.setView(v);
+  interacted();
+}
+
+void RenderView::wheelEvent(QWheelEvent* e) {
+  if (!document_.isOpen()) return;
+  zoomBy(std::pow(1.1, e->angleDelta().y() / 120.0));
+}
+
+void RenderView::keyPressEvent(QKeyEvent* e) {
+  if (!document_.isOpen()) return QWidget::keyPressEvent(e);
+  switch (e->key()) {
+    case Qt::Key_Left: rotate(5, 0); break;
+    case Qt::Key_Right: rotate(-5, 0); break;
+    case Qt::Key_Up: rotate(0, 5); break;
+    case Qt::Key_Down: rotate(0, -5); break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal: zoomBy(1.1); break;
+    case Qt::Key_Minus: zoomBy(1 / 1.1); break;
+    case Qt::Key_Escape: cancelPending(); break;
+    default: QWidget::keyPressEvent(e);
+  }
+}
+
+}  // namespace lwv::studio

@@ -1,0 +1,99 @@
+// The render view: shows the document's image, turns the mouse into camera moves (right-drag
+// rotate, middle-drag or Shift+drag pan, wheel zoom; left-drag too in Navigate mode) and, in the
+// editing modes, into tool strokes (Paint: fed point by point while dragging), sketches (Sketch:
+// recognised when the stroke ends; an arrow drawn with nothing selected waits for two more strokes,
+// source then destination, for a style transfer) and annotations. Coarse while the camera moves,
+// refined when still; the selection is outlined with marching ants.
+#pragma once
+
+#include <QImage>
+#include <QTimer>
+#include <QWidget>
+
+#include <functional>
+#include <vector>
+
+#include "model/studio_document.hpp"
+
+namespace lwv::studio {
+
+enum class EditMode { Navigate, Paint, Sketch, Annotate };
+
+class RenderView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RenderView(StudioDocument& document, QWidget* parent = nullptr);
+
+  void setMode(EditMode mode);
+  EditMode mode() const { return mode_; }
+  /// The tool operation a paint stroke starts (tool, parameters, scope, brush), from the palette.
+  void setToolOperation(std::function<kernel::SessionOperation()> provider) { toolOperation_ = std::move(provider); }
+  /// The colour of colored lines (sketch mode), components in [0,1].
+  void setSketchColor(const std::array<float, 3>& color) { sketchColor_ = color; }
+  /// Asks for an annotation's text (default: a dialog); an empty answer cancels.
+  void setTextProvider(std::function<QString()> provider) { textProvider_ = std::move(provider); }
+
+  /// Renders now at full quality and updates the outline (screenshots, tests).
+  void refine();
+  /// The last image shown, composited over the view's background.
+  QImage frame();
+  /// Cancels a pending style transfer or a stroke in progress.
+  void cancelPending();
+  bool styleTransferPending() const { return pendingTransfer_ != 0; }
+
+ signals:
+  void frameRendered(double milliseconds, quint64 samples, double imageScale);
+  /// The name of what a sketch was recognised as ("pigtail", "colored line", ...).
+  void gestureRecognized(const QString& name);
+  /// Hints and refusals for the status bar.
+  void message(const QString& text);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  enum class Drag { None, Rotate, Pan, Paint, Sketch };
+  void requestRender(double imageScale);
+  void renderNow();
+  void interacted();
+  void finishSketch();
+  void finishAnnotation();
+  void applyOrReport(const kernel::SessionOperation& operation);
+  void rotate(double degreesAzimuth, double degreesElevation);
+  void pan(double dx, double dy);
+  void zoomBy(double factor);
+  bool inside(const QPointF& p) const;
+  std::vector<lwv::PixelPoint> strokePoints() const;
+
+  StudioDocument& document_;
+  EditMode mode_ = EditMode::Paint;
+  std::function<kernel::SessionOperation()> toolOperation_;
+  std::function<QString()> textProvider_;
+  std::array<float, 3> sketchColor_{1.f, 0.3f, 0.1f};
+
+  QImage image_;  // straight RGBA, the renderer's image
+  double pendingScale_ = 1.0;
+  double lastFullMs_ = 0.0;
+  bool renderQueued_ = false;
+  QTimer refineTimer_, antsTimer_, labelTimer_;
+
+  Drag drag_ = Drag::None;
+  QPointF last_, cursor_;
+  std::vector<QPointF> stroke_;
+  QString label_;
+  int antsOffset_ = 0;
+  std::vector<QLineF> outline_;
+
+  // An arrow with nothing selected: 1 = waiting for the source stroke, 2 = for the destination.
+  int pendingTransfer_ = 0;
+  std::vector<lwv::PixelPoint> arrow_, source_;
+};
+
+}  // namespace lwv::studio
