@@ -1,4 +1,6 @@
-# GoogleTest suites through CTest. Labels: unit, cli, e2e, data (needs ../shared/data), gpu.
+# GoogleTest suites through CTest. One label per suite (gtest_discover_tests in CMake 3.25 keeps
+# only the first of a list): unit, renderer, gpu (needs an NVIDIA GPU), editing, gestures, cli,
+# studio (Qt widgets, offscreen), sdk (installs and builds out of tree), bench, fuzz.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -22,3 +24,4 @@ add_subdirectory(gestures)
 add_subdirectory(cli)
 add_subdirectory(out_of_tree)
 add_subdirectory(bench)
+add_subdirectory(studio)

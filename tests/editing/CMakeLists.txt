@@ -3,4 +3,4 @@ target_link_libraries(editing_test PRIVATE lwv_test_support)
 target_compile_definitions(editing_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}")
 add_dependencies(editing_test lwv_renderer_cpu lwv_tool_colorize lwv_tool_eraser lwv_tool_brightness lwv_tool_silhouette
   lwv_tool_magic_wand)
-gtest_discover_tests(editing_test PROPERTIES LABELS "unit;e2e;editing" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(editing_test PROPERTIES LABELS editing DISCOVERY_TIMEOUT 60)

@@ -3,11 +3,11 @@ target_link_libraries(gesture_test PRIVATE lwv_test_support)
 target_compile_definitions(gesture_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}")
 add_dependencies(gesture_test lwv_gesture_pigtail lwv_gesture_drill_down lwv_gesture_roll_up lwv_gesture_arrow lwv_renderer_cpu
   lwv_tool_magic_wand lwv_tool_colorize)
-gtest_discover_tests(gesture_test PROPERTIES LABELS "unit;e2e;gestures" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(gesture_test PROPERTIES LABELS gestures DISCOVERY_TIMEOUT 60)
 
 add_executable(sketch_real_data_test sketch_real_data_test.cpp)
 target_link_libraries(sketch_real_data_test PRIVATE lwv_test_support)
 target_compile_definitions(sketch_real_data_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}")
 add_dependencies(sketch_real_data_test lwv_gesture_pigtail lwv_gesture_drill_down lwv_gesture_roll_up lwv_gesture_arrow
   lwv_renderer_cpu lwv_tool_colorize)
-gtest_discover_tests(sketch_real_data_test PROPERTIES LABELS "e2e;gestures" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(sketch_real_data_test PROPERTIES LABELS gestures DISCOVERY_TIMEOUT 60)

@@ -11,4 +11,4 @@ add_test(NAME out_of_tree_plugin
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_tree.cmake)
-set_tests_properties(out_of_tree_plugin PROPERTIES LABELS "e2e;sdk" TIMEOUT 600)
+set_tests_properties(out_of_tree_plugin PROPERTIES LABELS "e2e;sdk" TIMEOUT 600 FIXTURES_SETUP out_of_tree_tool)

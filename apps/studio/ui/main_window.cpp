@@ -75,7 +75,7 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   connect(&loader_, &VolumeLoader::loaded, this,
           [this](std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, bool fromCache) {
             loading_ = false;
-            if (progress_) progress_->hide();
+            closeProgress();
             try {
               document_.open(std::move(bundle), bundlePath, preferredRenderer_);
             } catch (const kernel::InputError& e) {
@@ -91,14 +91,14 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
           });
   connect(&loader_, &VolumeLoader::failed, this, [this](const QString& message) {
     loading_ = false;
-    if (progress_) progress_->hide();
+    closeProgress();
     lastError_ = message;
     showMessage(message);
     if (offerRecovery_) QMessageBox::warning(this, tr("Cannot open"), message);
   });
   connect(&loader_, &VolumeLoader::cancelled, this, [this] {
     loading_ = false;
-    if (progress_) progress_->hide();
+    closeProgress();
     lastError_ = tr("cancelled");
     showMessage(tr("Opening %1 cancelled").arg(openingPath_));
   });
@@ -243,6 +243,12 @@ void MainWindow::updateActions() {
 }
 
 void MainWindow::showMessage(const QString& text) { statusBar()->showMessage(text, 8000); }
+
+void MainWindow::closeProgress() {
+  // Deleted, not hidden: a hidden QProgressDialog's own timer would show it again later.
+  if (progress_) progress_->deleteLater();
+  progress_ = nullptr;
+}
 
 void MainWindow::chooseFileToOpen() {
   if (!maybeSave()) return;

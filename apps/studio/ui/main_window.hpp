@@ -60,6 +60,7 @@ class MainWindow : public QMainWindow {
   void offerRecovery();
   void updateActions();
   void showMessage(const QString& text);
+  void closeProgress();
   void fillRendererMenu();
 
   StudioDocument document_;

@@ -1,0 +1,344 @@
+// lwv-studio's widgets, driven like a user: real plugins, the neghip volume from data/, strokes sent
+// through the render view as QTest mouse events, shortcuts, the branch list, sessions and the
+// command line's --screenshot.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QImage>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+
+#include <map>
+
+#include "../gestures/stroke_generator.hpp"
+#include "bundle/bundle.hpp"
+#include "editing/style_transfer.hpp"
+#include "io/volume_reader.hpp"
+#include "run_command.hpp"
+#include "session/session.hpp"
+#include "temp_dir.hpp"
+#include "ui/branch_panel.hpp"
+#include "ui/main_window.hpp"
+#include "ui/selection_outline.hpp"
+#include "ui/tool_palette.hpp"
+
+using namespace lwv::studio;
+using lwv::kernel::Bundle;
+
+namespace {
+
+const std::filesystem::path kNeghip = std::filesystem::path(LWV_PROJECT_DATA_DIR) / "neghip_64x64x64_uint8.raw.gz";
+
+class Studio : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new lwv::test::TempDir;
+    const Bundle bundle = lwv::kernel::makeBundle(lwv::kernel::readVolume(kNeghip), "neghip_64x64x64_uint8.raw.gz",
+                                                  {8, 0.0, lwv::kernel::topology::Measure::Volume});
+    lwv::kernel::writeBundle(bundle, *folder_ / "neghip.lwv");
+  }
+  static void TearDownTestSuite() { delete folder_; }
+
+  void SetUp() override {
+    qputenv("LWV_STUDIO_AUTOSAVE_DIR", QByteArray::fromStdString((*folder_ / "autosave").string()));
+    host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
+    window_ = std::make_unique<MainWindow>(host_);
+    window_->setOfferRecovery(false);
+    window_->setPreferredRenderer("cpu");
+    window_->resize(1000, 640);
+    window_->show();
+    window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "shortcuts need the active window";
+    window_->openFile(bundlePath());
+    ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+    view()->refine();
+  }
+  void TearDown() override {
+    if (window_) window_->document().discardAutosave();
+    window_.reset();  // no closeEvent: nothing asks about unsaved changes
+  }
+
+  static QString bundlePath() { return QString::fromStdString((*folder_ / "neghip.lwv").string()); }
+  RenderView* view() const { return window_->renderView(); }
+  StudioDocument& document() const { return window_->document(); }
+  const lwv::TransferFunctionTable& table() const { return document().edits().table(); }
+
+  // For each branch other than the root that dominates some pixel: the pixel where it is most
+  // visible; the most visible lobes first.
+  std::vector<std::pair<lwv::BranchId, QPoint>> lobes() {
+    std::vector<lwv::PixelPoint> grid;
+    for (int y = 4; y < view()->height(); y += 6)
+      for (int x = 4; x < view()->width(); x += 6) grid.push_back({x + 0.5, y + 0.5});
+    const auto traces = document().trace(grid);
+    std::map<lwv::BranchId, std::pair<float, QPoint>> best;
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+      std::map<lwv::BranchId, float> visibility;
+      for (const auto& s : traces[i].samples) visibility[s.branch] += s.visibility;
+      lwv::BranchId dominant = 0;
+      float most = 0.f;
+      for (auto [b, v] : visibility)
+        if (v > most) dominant = b, most = v;
+      if (dominant == 0 || most < 0.6f) continue;
+      if (!best.count(dominant) || most > best[dominant].first)
+        best[dominant] = {most, QPoint(static_cast<int>(grid[i].x), static_cast<int>(grid[i].y))};
+    }
+    std::vector<std::pair<float, std::pair<lwv::BranchId, QPoint>>> ranked;
+    for (const auto& [b, vp] : best) ranked.push_back({vp.first, {b, vp.second}});
+    std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<std::pair<lwv::BranchId, QPoint>> out;
+    for (const auto& r : ranked) out.push_back(r.second);
+    return out;
+  }
+  void drag(const std::vector<QPoint>& points, Qt::KeyboardModifiers modifiers = {}) {
+    QTest::mousePress(view(), Qt::LeftButton, modifiers, points.front());
+    for (std::size_t i = 1; i < points.size(); ++i) QTest::mouseMove(view(), points[i]);
+    QTest::mouseRelease(view(), Qt::LeftButton, modifiers, points.back());
+  }
+  static std::vector<QPoint> line(QPoint centre, int halfLength = 6) {
+    std::vector<QPoint> out;
+    for (int d = -halfLength; d <= halfLength; ++d) out.emplace_back(centre.x() + d, centre.y() + d / 3);
+    return out;
+  }
+  static std::vector<QPoint> shape(const std::string& name, QPoint centre, double scale) {
+    lwv::test::StrokeStyle s;
+    s.cx = centre.x(), s.cy = centre.y(), s.scale = scale, s.density = 0.5;
+    std::vector<QPoint> out;
+    for (const auto& p : lwv::test::makeStroke(name, s).points) {
+      const QPoint q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      if (out.empty() || out.back() != q) out.push_back(q);
+    }
+    return out;
+  }
+  bool rowChanged(const lwv::TransferFunctionTable& before, lwv::BranchId b) const {
+    for (std::size_t i = 0; i < before.bins(); ++i)
+      if (!(table().at(b, i) == before.at(b, i))) return true;
+    return !(table().style(b) == before.style(b));
+  }
+  void paintBlue(QPoint where) {
+    view()->setMode(EditMode::Paint);
+    window_->palette()->selectTool("colorize");
+    ASSERT_TRUE(window_->palette()->setParameter("color", std::array<float, 3>{0.1f, 0.2f, 1.f}));
+    ASSERT_TRUE(window_->palette()->setParameter("strength", 1.0));
+    drag(line(where));
+  }
+
+  static lwv::test::TempDir* folder_;
+  lwv::kernel::PluginHost host_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+lwv::test::TempDir* Studio::folder_ = nullptr;
+
+}  // namespace
+
+TEST_F(Studio, APaintStrokeThroughTheViewChangesTheBranchUnderItAndCtrlZUndoesItExactly) {
+  const auto found = lobes();
+  ASSERT_GE(found.size(), 2u) << "the neghip lobes are visible";
+  const auto [branch, where] = *found.begin();
+  const auto before = table();
+  paintBlue(where);
+  EXPECT_TRUE(rowChanged(before, branch)) << "branch " << branch << " under the stroke changed";
+  std::size_t changed = 0;
+  for (lwv::BranchId b = 0; b < before.rows(); ++b) changed += rowChanged(before, b);
+  EXPECT_LT(changed, before.rows()) << "a local stroke, not a global one";
+  EXPECT_TRUE(window_->isWindowModified());
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(table() == before) << "Ctrl+Z restores the tables bit for bit";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_TRUE(rowChanged(before, branch)) << "Ctrl+Shift+Z redoes it";
+}
+
+TEST_F(Studio, APigtailSketchedOverALobeIsNamedAndRemovesIt) {
+  const auto [branch, where] = *lobes().begin();
+  view()->setMode(EditMode::Sketch);
+  QSignalSpy named(view(), &RenderView::gestureRecognized);
+  drag(shape("pigtail", where, 0.5));
+  ASSERT_EQ(named.count(), 1);
+  EXPECT_EQ(named.takeFirst().at(0).toString(), "pigtail");
+  for (std::size_t i = 0; i < table().bins(); ++i) ASSERT_EQ(table().at(branch, i).a, 0.f) << "bin " << i;
+}
+
+TEST_F(Studio, AnArrowWithNothingSelectedWaitsForSourceAndDestinationThenTransfersTheStyle) {
+  const auto found = lobes();
+  ASSERT_GE(found.size(), 2u);
+  const auto source = *found.begin(), destination = *std::next(found.begin());
+  paintBlue(source.second);
+  const auto painted = table();
+  view()->setMode(EditMode::Sketch);
+  drag(shape("arrow", QPoint(view()->width() / 2, view()->height() - 60), 0.6));
+  ASSERT_TRUE(view()->styleTransferPending()) << "nothing selected: the arrow starts a style transfer";
+  drag(line(source.second, 4));
+  EXPECT_TRUE(view()->styleTransferPending()) << "waiting for the destination";
+  drag(line(destination.second, 4));
+  EXPECT_FALSE(view()->styleTransferPending());
+  EXPECT_TRUE(rowChanged(painted, destination.first));
+  const auto a = lwv::kernel::colourStatistics(table(), {source.first});
+  const auto b = lwv::kernel::colourStatistics(table(), {destination.first});
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.mean[k], b.mean[k], 0.05) << "channel " << k;
+}
+
+TEST_F(Studio, ClickingABranchInTheListSelectsItAndTheViewOutlinesIt) {
+  const auto [branch, where] = *lobes().begin();
+  QTableWidget* list = window_->branchPanel()->table();
+  ASSERT_EQ(list->rowCount(), static_cast<int>(document().bundle().branches.size()));
+  const QRect cell = list->visualItemRect(list->item(static_cast<int>(branch), 0));
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, cell.center());
+  EXPECT_EQ(document().edits().sets().selection, (std::set<lwv::BranchId>{branch}));
+  EXPECT_TRUE(list->item(static_cast<int>(branch), 4)->text().contains("selected"));
+  const auto outline = selectionOutline(document(), document().edits().sets().selection);
+  ASSERT_FALSE(outline.empty()) << "marching ants around the selected lobe";
+  QRectF box(outline.front().p1(), outline.front().p2());  // the outline surrounds where the lobe shows most
+  for (const auto& l : outline) box = box.united(QRectF(l.p1(), l.p2()).normalized());
+  EXPECT_TRUE(box.contains(where)) << where.x() << "," << where.y();
+  EXPECT_LT(box.width() * box.height(), 0.5 * view()->width() * view()->height()) << "around one lobe, not the whole view";
+}
+
+TEST_F(Studio, GroupAndLockFromTheMenusWorkOnTheSelection) {
+  const auto found = lobes();
+  ASSERT_GE(found.size(), 2u);
+  lwv::kernel::SessionOperation select;
+  select.kind = lwv::kernel::SessionOperation::Kind::Command;
+  select.name = "select";
+  select.selectBranches = {found.begin()->first, std::next(found.begin())->first};
+  document().apply(select);
+  QTest::keyClick(window_.get(), Qt::Key_G, Qt::ControlModifier);
+  ASSERT_EQ(document().edits().sets().groups.size(), 1u);
+  EXPECT_EQ(document().edits().sets().groups[0], select.selectBranches);
+  QTest::keyClick(window_.get(), Qt::Key_L, Qt::ControlModifier);
+  EXPECT_EQ(document().edits().sets().locks, select.selectBranches);
+}
+
+TEST_F(Studio, ASavedSessionReplaysInLwvApplyToTheSameTables) {
+  const auto found = lobes();
+  ASSERT_GE(found.size(), 2u);
+  paintBlue(found.begin()->second);
+  // The camera moves between two operations: the session records the new view.
+  QTest::keyClick(view(), Qt::Key_Left);
+  view()->refine();
+  view()->setMode(EditMode::Sketch);
+  const auto moved = lobes();
+  ASSERT_FALSE(moved.empty());
+  drag(shape("pigtail", std::prev(moved.end())->second, 0.25));
+  const QString session = QString::fromStdString((*folder_ / "replay.json").string());
+  document().saveSession(session);
+  EXPECT_FALSE(window_->isWindowModified());
+  EXPECT_FALSE(QFile::exists(document().autosavePath())) << "saving removes the autosave";
+  const auto dump = *folder_ / "replay-tf.json";
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " apply " + bundlePath().toStdString() + " --session " +
+                                       session.toStdString() + " -o " + (*folder_ / "replay.png").string() + " --dump-tf " + dump.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(table())) << "lwv apply replays the studio's session exactly";
+}
+
+TEST_F(Studio, EveryOperationIsAutosavedAndTheAutosaveRecoversTheWork) {
+  paintBlue(lobes().begin()->second);
+  QFile autosave(document().autosavePath());
+  ASSERT_TRUE(autosave.open(QIODevice::ReadOnly)) << document().autosavePath().toStdString();
+  const std::string text = autosave.readAll().toStdString();
+  const auto edited = table();
+  StudioDocument recovered(host_);
+  recovered.open(std::make_shared<const Bundle>(lwv::kernel::readBundle(bundlePath().toStdString())), bundlePath(), "cpu");
+  recovered.replaySession(text, "autosave");
+  EXPECT_TRUE(recovered.edits().table() == edited);
+  recovered.discardAutosave();
+}
+
+TEST_F(Studio, ClosingWithUnsavedChangesAsksAndCancelKeepsTheWindow) {
+  paintBlue(lobes().begin()->second);
+  auto answer = [](QMessageBox::StandardButton button) {
+    QTimer::singleShot(50, [button] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->button(button)->click();
+    });
+  };
+  answer(QMessageBox::Cancel);
+  EXPECT_FALSE(window_->close()) << "cancelled: the window stays";
+  EXPECT_TRUE(window_->isVisible());
+  EXPECT_TRUE(QFile::exists(document().autosavePath()));
+  answer(QMessageBox::Discard);
+  EXPECT_TRUE(window_->close());
+  EXPECT_FALSE(QFile::exists(document().autosavePath())) << "discarded on purpose";
+}
+
+TEST_F(Studio, TheRendererMenuOffersEachRendererAndDisablesOnesThatCannotRunWithTheirReason) {
+  QMenu* rendererMenu = nullptr;
+  for (QAction* a : window_->menuBar()->actions())
+    for (QAction* b : a->menu() ? a->menu()->actions() : QList<QAction*>{})
+      if (b->menu() && b->text().contains("nderer")) rendererMenu = b->menu();
+  ASSERT_NE(rendererMenu, nullptr);
+  bool cpu = false;
+  for (QAction* a : rendererMenu->actions()) {
+    if (a->text() == "cpu") cpu = a->isEnabled() && a->isChecked();
+    if (a->text().startsWith("cuda") && !a->isEnabled()) {
+      EXPECT_TRUE(a->text().contains("unavailable: ")) << a->text().toStdString();
+    }
+  }
+  EXPECT_TRUE(cpu) << "the CPU renderer is offered, enabled and in use";
+}
+
+TEST_F(Studio, OpeningARawVolumePreprocessesInTheBackgroundCachesTheBundleAndReusesIt) {
+  const auto copy = *folder_ / "neghip_64x64x64_uint8.raw.gz";
+  std::filesystem::copy_file(kNeghip, copy, std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::remove(copy.string() + ".lwv");
+  window_->document().discardAutosave();
+  window_->openFile(QString::fromStdString(copy.string()), lwv::kernel::VolumeReadOptions{});
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  const auto cache = std::filesystem::path(copy.string() + ".lwv");
+  ASSERT_TRUE(std::filesystem::exists(cache)) << "the bundle is cached beside the volume";
+  EXPECT_EQ(document().bundle().branches.size(), 128u <= document().bundle().decomposition.branches.size() ? 128u
+                                                                                                           : document().bundle().branches.size());
+  const auto written = std::filesystem::last_write_time(cache);
+  window_->openFile(QString::fromStdString(copy.string()), lwv::kernel::VolumeReadOptions{});
+  ASSERT_TRUE(window_->waitForLoad());
+  EXPECT_EQ(std::filesystem::last_write_time(cache), written) << "reused, not recomputed";
+  EXPECT_EQ(document().bundlePath().toStdString(), std::filesystem::absolute(cache).string());
+}
+
+TEST_F(Studio, ACancelledOpenKeepsTheOpenDocument) {
+  const QString before = document().bundlePath();
+  window_->openFile(QString::fromStdString(kNeghip.string()) + ".does-not-exist.raw", lwv::kernel::VolumeReadOptions{});
+  EXPECT_FALSE(window_->waitForLoad());
+  EXPECT_NE(window_->lastError().toStdString().find("does-not-exist"), std::string::npos) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundlePath(), before) << "a failed open leaves the document as it was";
+  window_->openFile(bundlePath());
+  if (auto* progress = window_->findChild<QProgressDialog*>()) progress->cancel();
+  window_->waitForLoad();
+  EXPECT_EQ(document().bundlePath(), before);
+}
+
+TEST(StudioCommandLine, ScreenshotWritesTheWindowAndBadFilesFailWithOneLine) {
+  lwv::test::TempDir dir;
+  const auto bundle = dir / "n.lwv";
+  lwv::kernel::writeBundle(lwv::kernel::makeBundle(lwv::kernel::readVolume(kNeghip), "neghip", {8, 0.0, lwv::kernel::topology::Measure::Volume}),
+                           bundle);
+  const auto shot = dir / "shot.png";
+  const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " ";
+  auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + " --screenshot " + shot.string() + " --size 800x500");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  QImage image(QString::fromStdString(shot.string()));
+  EXPECT_EQ(image.size(), QSize(800, 500));
+  r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + (dir / "missing.lwv").string() + " --screenshot " + shot.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("lwv-studio: "), std::string::npos);
+  EXPECT_NE(r.err.find("missing.lwv"), std::string::npos) << r.err;
+}
+
+TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
+  lwv::kernel::PluginHost host;
+  host.loadFrom({LWV_BUILD_PLUGIN_DIR, LWV_OUT_OF_TREE_TOOL_DIR});
+  ToolPalette palette(host);
+  EXPECT_TRUE(palette.toolNames().contains("desaturate")) << palette.toolNames().join(", ").toStdString();
+  auto* button = palette.findChild<QToolButton*>("tool:desaturate");
+  ASSERT_NE(button, nullptr);
+  button->click();
+  EXPECT_EQ(palette.currentTool(), "desaturate");
+  EXPECT_EQ(palette.currentOperation().name, "desaturate");
+}
