@@ -1,4 +1,4 @@
-// lwv-studio [FILE] [--open FILE] [--session S.json] [--screenshot OUT.png] [--size WxH]
+// lwv-studio [FILE] [--open FILE] [--load-session S.json] [--screenshot OUT.png] [--size WxH]
 //            [--renderer NAME] [--mode navigate|paint|sketch|annotate] [--no-recover]
 // With --screenshot the window is rendered (offscreen works: QT_QPA_PLATFORM=offscreen) to a PNG
 // once the file is open and the session applied, and the program exits: 0, or 1 with one line on
@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addPositionalArgument("FILE", "a volume (.raw, .raw.gz, .nrrd, .nhdr) or a bundle (.lwv)", "[FILE]");
   const QCommandLineOption open("open", "Open FILE at start.", "FILE");
-  const QCommandLineOption session("session", "Replay this session after opening.", "S.json");
+  // (Not --session: QApplication takes -session/--session for desktop session management.)
+  const QCommandLineOption session("load-session", "Replay this session after opening.", "S.json");
   const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.", "OUT.png");
   const QCommandLineOption size("size", "Window size (default 1280x800).", "WxH");
   const QCommandLineOption renderer("renderer", "Renderer plugin to start with (default: cuda if it runs, else cpu).", "NAME");
@@ -60,10 +61,10 @@ int main(int argc, char** argv) {
   if (parser.isSet(mode)) {
     const QString m = parser.value(mode);
     using lwv::studio::EditMode;
-    if (m == "navigate") window.renderView()->setMode(EditMode::Navigate);
-    else if (m == "paint") window.renderView()->setMode(EditMode::Paint);
-    else if (m == "sketch") window.renderView()->setMode(EditMode::Sketch);
-    else if (m == "annotate") window.renderView()->setMode(EditMode::Annotate);
+    if (m == "navigate") window.setMode(EditMode::Navigate);
+    else if (m == "paint") window.setMode(EditMode::Paint);
+    else if (m == "sketch") window.setMode(EditMode::Sketch);
+    else if (m == "annotate") window.setMode(EditMode::Annotate);
     else return fail("--mode must be navigate, paint, sketch or annotate");
   }
   window.show();

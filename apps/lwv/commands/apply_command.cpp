@@ -46,9 +46,8 @@ Command addApplyCommand(CLI::App& app) {
     renderer.setTables(document.table());
     renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
     kernel::runSession(session, host, document, bundle.branches, renderer);
-    lwv::Image main = renderer.render();
-    kernel::drawAnnotations(main, document.annotations(), o->view.camera(bundle.volume), o->view.viewport(),
-                            bundle.volume.spacing);
+    lwv::Image main = renderer.render();  // in the session's last view, if it set one
+    kernel::drawAnnotations(main, document.annotations(), renderer.camera(), renderer.viewport(), bundle.volume.spacing);
     lwv::Image ghost;
     if (!o->ghostOut.empty()) {  // the ghost view: its own camera, only its branches
       renderer.setTables(kernel::ghostViewTable(document, o->ghostOut));

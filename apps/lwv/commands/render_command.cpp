@@ -7,6 +7,7 @@
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
+#include "image/branch_map.hpp"
 #include "image/png_writer.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
@@ -16,7 +17,7 @@ namespace lwv::cli {
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a bundle with local transfer functions to a PNG");
   struct Options {
-    std::string bundle, out;
+    std::string bundle, out, branchMap;
     ViewOptions view;
     RenderOptions render;
     int frames = 1;
@@ -29,6 +30,8 @@ Command addRenderCommand(CLI::App& app) {
   o->render.addTo(*cmd);
   cmd->add_option("--frames", o->frames, "Render this many frames (the median time is reported)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats", o->stats, "Timing and sample counts as one JSON document on stdout");
+  cmd->add_option("--branch-map", o->branchMap,
+                  "Also write a PNG of the topology under this view: each pixel in the colour of its dominant branch");
   return {cmd, [o] {
     const kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const auto spec = o->render.transferFunction(bundle.volume);
@@ -45,6 +48,7 @@ Command addRenderCommand(CLI::App& app) {
       ms.push_back(stats.milliseconds);
     }
     kernel::writePng(image, o->out);
+    if (!o->branchMap.empty()) kernel::writePng(kernel::branchMap(session), o->branchMap);
     if (o->stats) {
       std::sort(ms.begin(), ms.end());
       const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);

@@ -182,6 +182,7 @@ void MainWindow::buildMenus() {
     a->setShortcut(QKeySequence(QString("F%1").arg(key++)));
     a->setToolTip(tr("%1 (%2)").arg(name, a->shortcut().toString()));
     a->setChecked(mode == view_->mode());
+    a->setData(static_cast<int>(mode));
     modes_->addAction(a);
     const EditMode m = mode;
     connect(a, &QAction::triggered, this, [this, m] { view_->setMode(m); });
@@ -191,6 +192,11 @@ void MainWindow::buildMenus() {
   bar->addSeparator();
   bar->addAction(undo_);
   bar->addAction(redo_);
+}
+
+void MainWindow::setMode(EditMode mode) {
+  view_->setMode(mode);
+  for (QAction* a : modes_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(mode));
 }
 
 void MainWindow::fillRendererMenu() {

@@ -39,6 +39,9 @@ class MainWindow : public QMainWindow {
   /// The renderer a newly opened file starts with (empty: CUDA if it runs here, else CPU).
   void setPreferredRenderer(const QString& name) { preferredRenderer_ = name; }
 
+  /// Switches the view's mode and the toolbar with it.
+  void setMode(EditMode mode);
+
   StudioDocument& document() { return document_; }
   RenderView* renderView() const { return view_; }
   ToolPalette* palette() const { return palette_; }

@@ -1,0 +1,19 @@
+// A picture of the topology under the current view: each pixel in the colour of its dominant
+// branch (the branch whose samples contribute most to the pixel), with the pixel's opacity as
+// alpha. For finding and documenting the regions that local transfer functions act on.
+#pragma once
+
+#include <lwv/image.hpp>
+
+#include "render/renderer_session.hpp"
+
+namespace lwv::kernel {
+
+/// A distinct, stable colour per branch id (golden-ratio hues), straight RGB in [0,1].
+std::array<float, 3> branchColor(lwv::BranchId branch);
+
+/// The dominant branch of every pixel of the renderer's current view (traced row by row).
+/// `dominant`, when given, receives the branch per pixel (row-major; 0xFFFF where nothing shows).
+lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* dominant = nullptr);
+
+}  // namespace lwv::kernel
