@@ -180,6 +180,9 @@ TEST(CliRender, RendersTheSampleToAPngWithAlpha) {
   ASSERT_GT(bytes.size(), 33u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   EXPECT_EQ(bytes[25], 6) << "colour type 6: RGBA";
+  const std::string map = (dir / "map.png").string();
+  ASSERT_EQ(runLwv("render '" + bundle + "' -o '" + png + "' --width 64 --height 48 --branch-map '" + map + "'").exitCode, 0);
+  EXPECT_EQ(lwv::test::readFile(map).substr(1, 3), "PNG") << "--branch-map writes the topology picture";
   // A TF file, reference quality, a background, and the other knobs.
   writeFile(dir / "tf.json", "{\"points\":[[0,0,0,0,0],[0.5,1,0.5,0.2,0.1],[1,1,1,1,0.8]]}");
   const auto ref = runLwv("render '" + bundle + "' -o '" + png + "' --width 32 --height 24 --tf '" +

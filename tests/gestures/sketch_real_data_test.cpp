@@ -12,6 +12,7 @@
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "editing/style_transfer.hpp"
+#include "image/branch_map.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/session.hpp"
@@ -191,4 +192,23 @@ TEST_F(NeghipSketching, AnAnnotationIsAnchoredInsideTheLobeUnderIt) {
   const auto voxel = lwv::voxelIndex(dims, static_cast<std::uint32_t>(std::lround(p[0])), static_cast<std::uint32_t>(std::lround(p[1])),
                                      static_cast<std::uint32_t>(std::lround(p[2])));
   EXPECT_EQ(bundle_->labels[voxel], dominantBranchAt(kLobe2)) << "anchored in the lobe it was drawn on";
+}
+
+TEST_F(NeghipSketching, TheBranchMapShowsEachLobeInItsOwnColour) {
+  std::vector<std::uint16_t> dominant;
+  const lwv::Image map = branchMap(*renderer_, &dominant);
+  ASSERT_EQ(map.width, view_.width);
+  ASSERT_EQ(dominant.size(), static_cast<std::size_t>(view_.width) * view_.height);
+  std::set<std::uint16_t> shown(dominant.begin(), dominant.end());
+  shown.erase(0xFFFF);
+  EXPECT_GE(shown.size(), 3u);
+  for (auto lobe : {kLobe6, kLobe4, kLobe2}) {
+    const auto at = static_cast<std::size_t>(lobe[1]) * view_.width + static_cast<std::size_t>(lobe[0]);
+    EXPECT_EQ(dominant[at], dominantBranchAt(lobe));
+    const auto colour = branchColor(dominant[at]);
+    const float* px = map.pixel(static_cast<std::uint32_t>(lobe[0]), static_cast<std::uint32_t>(lobe[1]));
+    EXPECT_NEAR(px[0], colour[0] * px[3], 1e-5);
+  }
+  EXPECT_EQ(map.pixel(0, 0)[3], 0.f) << "nothing shows in the corner";
+  EXPECT_FALSE(branchColor(2) == branchColor(4)) << "distinct colours";
 }
