@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   const std::vector<lwv::cli::Command> commands{
       lwv::cli::addPluginsCommand(app),  lwv::cli::addInfoCommand(app),   lwv::cli::addPreprocessCommand(app),
       lwv::cli::addTopologyCommand(app), lwv::cli::addLabelsCommand(app), lwv::cli::addRelabelCommand(app),
-      lwv::cli::addRenderCommand(app),   lwv::cli::addApplyCommand(app),  lwv::cli::addBenchCommand(app)};
+      lwv::cli::addRenderCommand(app),   lwv::cli::addApplyCommand(app),  lwv::cli::addBenchCommand(app),
+      lwv::cli::addHistogram2dCommand(app)};
 
   try {
     app.parse(argc, argv);

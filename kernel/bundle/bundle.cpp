@@ -241,7 +241,7 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 void writeBundle(const Bundle& b, const fs::path& file) {
   AtomicFile out(file);
   std::string header(kMagic, 8);
-  const std::uint32_t sections = 6;
+  const std::uint32_t sections = b.susan ? 7 : 6;
   put(header, kBundleFormatVersion);
   put(header, sections);
   out.write(header);
@@ -261,6 +261,12 @@ void writeBundle(const Bundle& b, const fs::path& file) {
   writeSection("SEGB", bytesOf(b.decomposition.segmentBranch));
   writeSection("BRAN", bytesOf(recordsOf(b.decomposition)));
   writeSection("LABL", bytesOf(b.labels));
+  if (b.susan) {
+    std::string susan;
+    for (double v : {b.susan->params.radius, b.susan->params.threshold, b.susan->params.k, b.susan->maxResponse}) put(susan, v);
+    susan.append(bytesOf(b.susan->response));
+    writeSection("SUSN", susan);
+  }
   std::string end;
   put(end, crcOf(crcs.data(), crcs.size()));
   writeSection("END ", end);
@@ -310,6 +316,18 @@ Bundle readBundle(const fs::path& file) {
   b.labels = arrayOf<lwv::BranchId>(section(s, "LABL", what), n, "LABL", what);
   for (auto l : b.labels)
     if (l >= b.branches.size()) throw InputError(what, "corrupt: a label is out of range");
+  if (const auto it = s.payload.find("SUSN"); it != s.payload.end()) {
+    const std::string& p = it->second;
+    if (p.size() != 4 * sizeof(double) + n) throw InputError(what, "corrupt: section 'SUSN' has the wrong size");
+    SusanField f;
+    double header[4];
+    std::memcpy(header, p.data(), sizeof header);
+    f.params = {header[0], header[1], header[2]};
+    f.maxResponse = header[3];
+    f.response.assign(reinterpret_cast<const std::uint8_t*>(p.data()) + sizeof header,
+                      reinterpret_cast<const std::uint8_t*>(p.data()) + p.size());
+    b.susan = std::move(f);
+  }
   return b;
 }
 

@@ -10,12 +10,14 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <lwv/branch.hpp>
 
 #include "topology/simplification.hpp"
+#include "features/susan.hpp"
 #include "topology/topology.hpp"
 #include "volume/volume.hpp"
 
@@ -32,6 +34,9 @@ struct Bundle {
   std::vector<lwv::BranchId> labels;         ///< per voxel, ids of `branches`
   lwv::BranchList branches;                  ///< the simplified decomposition
   std::uint64_t criticalNodes = 0;
+  /// The 3-D SUSAN field, when it was computed (on demand: lwv histogram2d --space is); cached in
+  /// the bundle's optional section SUSN with the parameters it was made with.
+  std::optional<SusanField> susan;
 
   /// Re-simplifies the full decomposition and relabels every voxel (no tree is recomputed).
   void relabel(const topology::SimplifyParams& params);

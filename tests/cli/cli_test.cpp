@@ -222,3 +222,29 @@ TEST(CliApply, AScriptedEditIsDeterministicAndBadSessionsAreRefused) {
                  "operation 0");
   EXPECT_FALSE(std::filesystem::exists(dir / "c.png"));
 }
+
+TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldInTheBundle) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), png = (dir / "is.png").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
+  const auto before = std::filesystem::file_size(bundle);
+  const auto r = runLwv("histogram2d '" + bundle + "' --space is -o '" + png + "' --json --radius 2");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["space"], "is");
+  EXPECT_EQ(j["x"], "intensity");
+  EXPECT_EQ(j["y"], "susan");
+  ASSERT_EQ(j["counts"].size(), 256u);
+  ASSERT_EQ(j["counts"][0].size(), 256u);
+  std::uint64_t total = 0;
+  for (const auto& row : j["counts"])
+    for (const auto& c : row) total += c.get<std::uint64_t>();
+  EXPECT_EQ(total, 103u * 94u * 161u) << "every voxel counted once";
+  EXPECT_GT(std::filesystem::file_size(bundle), before) << "the SUSAN field is cached in the bundle";
+  EXPECT_EQ(lwv::test::readFile(png).substr(1, 3), "PNG");
+  const auto igm = runLwv("histogram2d '" + bundle + "' --space igm -o '" + png + "' --json");
+  ASSERT_EQ(igm.exitCode, 0) << igm.err;
+  EXPECT_EQ(nlohmann::json::parse(igm.out)["y"], "gradient");
+  EXPECT_EQ(runLwv("histogram2d '" + bundle + "' --space xyz -o '" + png + "'").exitCode, 2);
+  expectBadInput("histogram2d '" + (dir / "none.lwv").string() + "' --space is -o x.png", "no such file");
+}

@@ -1,4 +1,4 @@
-// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]
+// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]  (also: bench render, inference, susan)
 // Median seconds per preprocessing stage over K runs, and peak memory per voxel.
 #include <sys/resource.h>
 
@@ -53,11 +53,12 @@ Command addBenchCommand(CLI::App& app) {
   o->volume.addTo(*topology);
   topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   topology->add_flag("--json", o->json, "One JSON document on stdout");
-  const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd);
-  return {cmd, [o, render, inference, topology] {
+  const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd);
+  return {cmd, [o, render, inference, susan, topology] {
     if (!topology->parsed()) {
-      const int rc = render();
-      return rc >= 0 ? rc : inference();
+      for (const Runner& r : {render, inference, susan})
+        if (const int rc = r(); rc >= 0) return rc;
+      return 2;
     }
     const kernel::Volume volume = o->volume.read();
     const std::uint64_t baseline = residentBytes();

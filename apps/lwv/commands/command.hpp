@@ -25,5 +25,6 @@ Command addRelabelCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addApplyCommand(CLI::App& app);
+Command addHistogram2dCommand(CLI::App& app);
 
 }  // namespace lwv::cli

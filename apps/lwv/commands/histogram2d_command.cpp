@@ -1,0 +1,67 @@
+// lwv histogram2d BUNDLE --space is|igm --out H.png [--json] [--radius δ] [--threshold T] [--k K]
+// The IS space computes the 3-D SUSAN field when the bundle has none made with these parameters,
+// and caches it in the bundle (rewritten atomically).
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bundle/bundle.hpp"
+#include "commands/command.hpp"
+#include "common/input_error.hpp"
+#include "features/histogram2d.hpp"
+#include "image/png_writer.hpp"
+
+namespace lwv::cli {
+
+/// The bundle's SUSAN field for `params`, computed and written into the bundle file if missing.
+const kernel::SusanField& cachedSusan(kernel::Bundle& bundle, const std::string& file, const kernel::SusanParams& params) {
+  if (!bundle.susan || !(bundle.susan->params == params)) {
+    bundle.susan = kernel::computeSusan(bundle.volume, params);
+    kernel::writeBundle(bundle, file);
+  }
+  return *bundle.susan;
+}
+
+Command addHistogram2dCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("histogram2d", "The intensity–SUSAN (IS) or intensity–gradient-magnitude (IGM) 2-D histogram");
+  struct Options {
+    std::string bundle, space, out;
+    bool json = false;
+    kernel::SusanParams susan;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("BUNDLE", o->bundle, "A bundle made by lwv preprocess")->required();
+  cmd->add_option("--space", o->space, "is (intensity × SUSAN response) or igm (intensity × gradient magnitude)")
+      ->required()
+      ->check(CLI::IsMember({"is", "igm"}));
+  cmd->add_option("-o,--out", o->out, "PNG: 256 × 256, log-scaled counts, intensity left to right, property upward")->required();
+  cmd->add_flag("--json", o->json, "Also print {space, x, y, counts: 256 rows × 256 columns of raw counts} on stdout");
+  cmd->add_option("--radius", o->susan.radius, "SUSAN mask radius δ in voxels (default 4: 251 voxels)")->check(CLI::Range(1.0, 16.0));
+  cmd->add_option("--threshold", o->susan.threshold, "SUSAN intensity threshold T on [0,255] (10 for CT, 20 for noisy MR)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--k", o->susan.k, "SUSAN geometric threshold gt = k · mask size (default 0.75)")->check(CLI::Range(0.01, 1.0));
+  return {cmd, [o] {
+    kernel::Bundle bundle = kernel::readBundle(o->bundle);
+    const bool is = o->space == "is";
+    const kernel::FeatureField property =
+        is ? kernel::susanFeature(cachedSusan(bundle, o->bundle, o->susan)) : kernel::gradientMagnitude(bundle.volume);
+    const auto histogram = kernel::histogram2d(bundle.volume, property,
+                                               is ? kernel::FeatureSpace::IntensitySusan : kernel::FeatureSpace::IntensityGradient);
+    kernel::writePng(kernel::histogramImage(histogram), o->out);
+    if (o->json) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (int r = 0; r < 256; ++r) {
+        nlohmann::json row = nlohmann::json::array();
+        for (int c = 0; c < 256; ++c) row.push_back(histogram.at(r, c));
+        rows.push_back(std::move(row));
+      }
+      std::cout << nlohmann::json{{"space", o->space}, {"x", "intensity"}, {"y", is ? "susan" : "gradient"},
+                                  {"y_max", histogram.yMax}, {"counts", rows}}
+                       .dump()
+                << "\n";
+    }
+    return 0;
+  }};
+}
+
+}  // namespace lwv::cli
