@@ -248,3 +248,34 @@ TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldInTheBundle) {
   EXPECT_EQ(runLwv("histogram2d '" + bundle + "' --space xyz -o '" + png + "'").exitCode, 2);
   expectBadInput("histogram2d '" + (dir / "none.lwv").string() + "' --space is -o x.png", "no such file");
 }
+
+TEST(CliGallery, WritesSixCandidatesAndRefinesAChosenOne) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), first = (dir / "g0").string(), second = (dir / "g1").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
+  auto r = runLwv("gallery '" + bundle + "' -o '" + first + "' --width 64 --height 48");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto summary = nlohmann::json::parse(lwv::test::readFile(dir / "g0" / "gallery.json"));
+  EXPECT_EQ(summary["iteration"], 0);
+  ASSERT_EQ(summary["peaks"].size(), 6u) << "the tooth's histogram has at least six separated peaks";
+  ASSERT_EQ(summary["candidates"].size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(lwv::test::readFile(dir / "g0" / ("candidate-" + std::to_string(i) + ".png")).substr(1, 3), "PNG");
+    EXPECT_GE(summary["candidates"][i]["frames"].get<int>(), 2) << "progressive: at least two frames to compare";
+  }
+  const auto candidate = (dir / "g0" / "candidate-2.json").string();
+  const auto tf = nlohmann::json::parse(lwv::test::readFile(candidate));
+  EXPECT_DOUBLE_EQ(tf["gallery"]["bumps"][2]["height"].get<double>(), 0.3) << "candidate 2 lowers bump 2";
+  EXPECT_EQ(runLwv("render '" + bundle + "' -o '" + (dir / "c.png").string() + "' --width 32 --height 24 --tf '" + candidate + "'").exitCode, 0)
+      << "every candidate is an ordinary --tf file, editable";
+  r = runLwv("gallery '" + bundle + "' -o '" + second + "' --width 64 --height 48 --from '" + candidate + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto refined = nlohmann::json::parse(lwv::test::readFile(dir / "g1" / "gallery.json"));
+  EXPECT_EQ(refined["iteration"], 1);
+  EXPECT_EQ(refined["refined_bump"], 0);
+  const auto last = nlohmann::json::parse(lwv::test::readFile(dir / "g1" / "candidate-5.json"));
+  EXPECT_NEAR(last["gallery"]["bumps"][0]["height"].get<double>(), 0.0, 1e-9) << "the sixth height of the refined bump: gone";
+  EXPECT_DOUBLE_EQ(last["gallery"]["bumps"][2]["height"].get<double>(), 0.3) << "the chosen candidate's other bumps stay";
+  writeFile(dir / "junk.json", "{\"points\":[[0,0,0,0,0]]}");
+  expectBadInput("gallery '" + bundle + "' -o '" + second + "' --from '" + (dir / "junk.json").string() + "'", "not a gallery candidate");
+}

@@ -26,5 +26,6 @@ Command addBenchCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addApplyCommand(CLI::App& app);
 Command addHistogram2dCommand(CLI::App& app);
+Command addGalleryCommand(CLI::App& app);
 
 }  // namespace lwv::cli
