@@ -49,6 +49,10 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 /// Atomic: the target is either the complete new bundle or untouched. Throws InputError.
 void writeBundle(const Bundle& bundle, const std::filesystem::path& file);
 
+/// The bundle's SUSAN field for `params`: the cached one, or computed now and written into the
+/// bundle `file` (atomically) so that the next use finds it.
+const SusanField& ensureSusan(Bundle& bundle, const std::filesystem::path& file, const SusanParams& params);
+
 /// Throws InputError naming the file and the reason (no such file, not a bundle, other format
 /// version, truncated, checksum mismatch in a named section, inconsistent contents).
 Bundle readBundle(const std::filesystem::path& file);

@@ -136,6 +136,7 @@ const PluginRecord& PluginHost::loadFile(const fs::path& file) {
   }
   if (!d) return fail("entry returned no descriptor");
   record.abi = abiString(d->abiMajor, d->abiMinor);
+  record.abiMinor = d->abiMinor;
   if (auto why = refuseAbi(*d); !why.empty()) return fail(why);  // unloads: nothing else was read
   if (auto why = refuseMetadata(*d); !why.empty()) return fail(why);
   record.kind = d->kind;

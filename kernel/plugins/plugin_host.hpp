@@ -27,6 +27,7 @@ struct PluginRecord {
   std::string version;
   std::string description;
   std::string abi;    ///< "MAJOR.MINOR" of the plugin
+  unsigned abiMinor = 0;  ///< what the plugin may be asked: interfaces grow at their end by minor
 };
 
 class PluginHost {

@@ -19,15 +19,18 @@ auto RendererSession::guarded(const char* call, F&& f) {
   }
 }
 
-RendererSession::RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle)
-    : name_(rendererName), bundle_(&bundle) {
+RendererSession::RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle,
+                                 const std::uint8_t* property)
+    : name_(rendererName), bundle_(&bundle), hasProperty_(property != nullptr) {
   renderer_ = host.create<lwv::PluginKind::Renderer>(rendererName);
+  if (const PluginRecord* record = host.find(lwv::PluginKind::Renderer, rendererName)) abiMinor_ = record->abiMinor;
   const std::string why = guarded("unavailableReason", [&] { return renderer_->unavailableReason(); });
   if (!why.empty()) throw InputError("renderer '" + name_ + "'", "unavailable: " + why);
   lwv::Scene scene;
   scene.volume = bundle.volume.view();
   scene.labels = {bundle.volume.dims, bundle.labels.data()};
   scene.branches = &bundle.branches;
+  if (abiMinor_ >= 1) scene.property = property;  // Scene::property is ABI 1.1
   guarded("setScene", [&] {
     renderer_->setScene(scene);
     return 0;
@@ -47,6 +50,16 @@ void RendererSession::setView(const lwv::Camera& camera, const lwv::Viewport& vi
     return 0;
   });
   camera_ = camera, viewport_ = viewport, settings_ = settings;
+}
+
+void RendererSession::setTransferFunction2D(const lwv::TransferFunction2D& function) {
+  const std::string what = "renderer '" + name_ + "'";
+  if (abiMinor_ < 1) throw InputError(what, "built against SDK ABI 1.0, which has no 2-D transfer functions");
+  if (!hasProperty_ && !function.empty()) throw InputError(what, "2-D transfer functions need the scene's second property");
+  guarded("updateTransferFunction2D", [&] {
+    renderer_->updateTransferFunction2D(function);
+    return 0;
+  });
 }
 
 lwv::Image RendererSession::render(lwv::RenderStats* stats) {

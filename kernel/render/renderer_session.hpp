@@ -18,11 +18,17 @@ class RendererSession {
   /// Creates the named renderer and hands it the bundle's volume, labels and branches. Throws
   /// InputError if the renderer is unknown, unavailable (with its reason) or fails. The bundle
   /// must outlive the session.
-  RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle);
+  /// `property` (one byte per voxel, kept by the caller while the session lives) is the second
+  /// property of 2-D transfer functions, or null.
+  RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle,
+                  const std::uint8_t* property = nullptr);
 
   /// Sends the table; `changedRows` empty = all rows.
   void setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows = {});
   void setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings);
+  /// The 2-D widgets. Throws InputError when the session has no property, or the renderer plugin
+  /// predates ABI 1.1 or has no 2-D transfer functions.
+  void setTransferFunction2D(const lwv::TransferFunction2D& function);
   lwv::Image render(lwv::RenderStats* stats = nullptr);
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
@@ -40,6 +46,8 @@ class RendererSession {
   std::string name_;
   std::shared_ptr<lwv::Renderer> renderer_;
   const Bundle* bundle_;
+  unsigned abiMinor_ = 0;
+  bool hasProperty_ = false;
   lwv::Camera camera_;
   lwv::Viewport viewport_;
   lwv::RenderSettings settings_;

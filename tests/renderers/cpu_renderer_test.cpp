@@ -244,3 +244,76 @@ TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
   }
   EXPECT_FALSE(traces[0].samples.empty());
 }
+
+TEST(TransferWidget2D, RectanglesAndTrapezoidsContainWhatTheySay) {
+  lwv::TransferWidget2D r;
+  r.x0 = 0.2f, r.x1 = 0.4f, r.y0 = 0.1f, r.y1 = 0.5f;
+  EXPECT_TRUE(lwv::insideWidget(r, 0.3f, 0.3f));
+  EXPECT_TRUE(lwv::insideWidget(r, 0.2f, 0.5f)) << "edges included";
+  EXPECT_FALSE(lwv::insideWidget(r, 0.41f, 0.3f));
+  EXPECT_FALSE(lwv::insideWidget(r, 0.3f, 0.55f));
+  lwv::TransferWidget2D t = r;  // bottom [0.2, 0.4] at y 0.1, top [0.0, 0.6] at y 0.5
+  t.shape = lwv::TransferWidget2D::Shape::Trapezoid;
+  t.topX0 = 0.0f, t.topX1 = 0.6f;
+  EXPECT_FALSE(lwv::insideWidget(t, 0.1f, 0.1f));
+  EXPECT_TRUE(lwv::insideWidget(t, 0.1f, 0.5f)) << "wider at the top";
+  EXPECT_TRUE(lwv::insideWidget(t, 0.1f, 0.35f)) << "0.2 − 0.2·(0.25/0.4)·… : 0.075 ≤ 0.1";
+  EXPECT_FALSE(lwv::insideWidget(t, 0.05f, 0.2f));
+}
+
+TEST_F(CpuRenderer, TwoDimensionalWidgetsClassifyByTheSecondPropertyAndCanBeConfinedToBranches) {
+  const SceneData s = threeBlobsWithProperty();
+  const lwv::TransferFunctionTable none = constantTable(4, {0, 0, 0, 0});
+  const lwv::Viewport vp{99, 39};
+  const auto camera = orthoFitWidth(s.volume, vp);
+  auto pixelAt = [&](const lwv::Image& img, double x) { return img.pixel(columnOf(s.volume, vp, x), 19); };
+  render(s, none, camera, vp, unshaded());
+  lwv::TransferFunction2D f;
+  lwv::TransferWidget2D red;  // high intensity, property ≈ 50/255: the first third only
+  red.x0 = 0.5f, red.x1 = 1.f, red.y0 = 0.1f, red.y1 = 0.3f, red.color = {1, 0, 0}, red.opacity = 0.5f;
+  lwv::TransferWidget2D green;  // any property, but confined to branch 3
+  green.x0 = 0.5f, green.x1 = 1.f, green.color = {0, 1, 0}, green.opacity = 0.5f, green.branches = {3};
+  f.widgets = {red, green};
+  renderer_->updateTransferFunction2D(f);
+  const auto image = renderer_->render(nullptr);
+  EXPECT_GT(pixelAt(image, 6)[0], 0.3f) << "blob 1 is red";
+  EXPECT_EQ(pixelAt(image, 16)[3], 0.f) << "blob 2: property 150 is outside the red widget, and green is confined to branch 3";
+  EXPECT_GT(pixelAt(image, 26)[1], 0.3f) << "blob 3 is green";
+  EXPECT_EQ(pixelAt(image, 26)[0], 0.f);
+  // Empty-space skipping knows the widgets: the same image without it.
+  lwv::RenderSettings noSkip = unshaded();
+  noSkip.emptySpaceSkipping = false;
+  renderer_->setView(camera, vp, noSkip);
+  EXPECT_TRUE(renderer_->render(nullptr).rgba == image.rgba);
+  renderer_->setView(camera, vp, unshaded());
+  // The branch's style applies to its widgets: hiding branch 1 hides the red.
+  lwv::TransferFunctionTable hidden = none;
+  hidden.style(1).hidden = true;
+  renderer_->updateTransferFunctions(hidden, {1});
+  EXPECT_EQ(pixelAt(renderer_->render(nullptr), 6)[3], 0.f);
+  renderer_->updateTransferFunction2D({});
+  renderer_->updateTransferFunctions(none, {1});
+  EXPECT_EQ(pixelAt(renderer_->render(nullptr), 26)[3], 0.f) << "widgets removed";
+  // A scene without a property refuses widgets.
+  const SceneData plain = makeScene({5, 5, 5}, [](double, double, double) { return 1.0; });
+  render(plain, none, orthoFront(plain.volume), {9, 9}, unshaded());
+  EXPECT_THROW(renderer_->updateTransferFunction2D(f), lwv::PluginError);
+}
+
+TEST_F(CpuRenderer, AWidgetBlendsWithTheTableByTheSdksRule) {
+  // Homogeneous slab, 16 voxels deep: table (1,1,1,0.2) and a widget (1,0,0,0.5) over it give per
+  // voxel a = 1 − 0.8·0.5 = 0.6 and colour (0.2·1 + 0.5·(1,0,0)) / 0.7.
+  SceneData s = makeScene({9, 9, 17}, [](double, double, double) { return 1.0; });
+  s.property.assign(s.volume.size(), 128);
+  lwv::RenderSettings reference = unshaded();
+  reference.referenceQuality = true;
+  render(s, constantTable(1, {1, 1, 1, 0.2f}), orthoFront(s.volume), {33, 33}, reference);
+  lwv::TransferWidget2D w;
+  w.color = {1, 0, 0}, w.opacity = 0.5f;
+  renderer_->updateTransferFunction2D({{w}});
+  const auto image = renderer_->render(nullptr);
+  const float* c = centre(image);
+  EXPECT_NEAR(c[3], 1.0 - std::pow(0.4, 16.0), 1e-6);
+  EXPECT_NEAR(c[0] / c[3], 1.0, 1e-5);
+  EXPECT_NEAR(c[1] / c[3], 0.2 / 0.7, 1e-5);
+}

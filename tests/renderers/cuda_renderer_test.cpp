@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "bundle/bundle.hpp"
+#include "features/susan.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "renderer_fixture.hpp"
@@ -31,16 +32,18 @@ class CudaRenderer : public ::testing::Test {
   }
 
   static lwv::Image render(lwv::Renderer& r, const lwv::Scene& scene, const lwv::TransferFunctionTable& t,
-                           const lwv::Camera& c, lwv::Viewport vp, const lwv::RenderSettings& s, lwv::RenderStats* stats = nullptr) {
+                           const lwv::Camera& c, lwv::Viewport vp, const lwv::RenderSettings& s, lwv::RenderStats* stats = nullptr,
+                           const lwv::TransferFunction2D& widgets = {}) {
     r.setScene(scene);
     r.setView(c, vp, s);
     r.updateTransferFunctions(t, {});
+    if (scene.property) r.updateTransferFunction2D(widgets);
     return r.render(stats);
   }
 
   void expectParity(const lwv::Scene& scene, const lwv::TransferFunctionTable& t, const lwv::Camera& c, lwv::Viewport vp,
-                    const lwv::RenderSettings& s, const std::string& what) {
-    const auto a = render(*cpu_, scene, t, c, vp, s), b = render(*cuda_, scene, t, c, vp, s);
+                    const lwv::RenderSettings& s, const std::string& what, const lwv::TransferFunction2D& widgets = {}) {
+    const auto a = render(*cpu_, scene, t, c, vp, s, nullptr, widgets), b = render(*cuda_, scene, t, c, vp, s, nullptr, widgets);
     double sum = 0, maxAbs = 0;
     std::size_t worst = 0;
     for (std::size_t i = 0; i < a.rgba.size(); ++i) {
@@ -219,4 +222,46 @@ TEST_F(CudaRenderer, RayTraversalMatchesTheCpuRenderer) {
     }
     EXPECT_NEAR(va, vb, kMaxAbs);
   }
+}
+
+TEST_F(CudaRenderer, MatchesTheCpuRendererWithTwoDimensionalWidgets) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  const SceneData blobs = threeBlobsWithProperty();
+  lwv::TransferFunctionTable t(4, 256);
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.8f, 0.8f, 0.8f, 0.2f * b / 255.f};
+  t.style(2).brightness = 1.4f;
+  t.style(3).ghost = 0.5f;
+  lwv::TransferWidget2D red, green, trapezoid;
+  red.x0 = 0.4f, red.x1 = 1.f, red.y0 = 0.1f, red.y1 = 0.3f, red.color = {1, 0, 0}, red.opacity = 0.5f;
+  green.x0 = 0.3f, green.x1 = 0.9f, green.color = {0, 1, 0}, green.opacity = 0.4f, green.branches = {3};
+  trapezoid.shape = lwv::TransferWidget2D::Shape::Trapezoid;
+  trapezoid.x0 = 0.5f, trapezoid.x1 = 0.7f, trapezoid.topX0 = 0.3f, trapezoid.topX1 = 0.95f, trapezoid.y0 = 0.5f, trapezoid.y1 = 0.7f;
+  trapezoid.color = {0.2f, 0.4f, 1.f}, trapezoid.opacity = 0.6f;
+  const lwv::TransferFunction2D widgets{{red, green, trapezoid}};
+  const auto camera = lwv::framingCamera(blobs.volume.dims, blobs.volume.spacing, 30, 20, 1.3, false);
+  for (bool shading : {false, true})
+    for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+      expectParity(blobs.scene(), t, camera, {160, 120}, settings(shading, mode),
+                   "blobs + widgets shading=" + std::to_string(shading) + " classified=" + std::to_string(mode == lwv::LabelMode::Classified),
+                   widgets);
+  // The tooth with its SUSAN field: the IS widgets of docs/design-aids.md.
+  const auto bundle = lwv::kernel::makeBundle(lwv::kernel::readVolume(std::filesystem::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz"),
+                                              "tooth", {16, 0.0, lwv::kernel::topology::Measure::Persistence});
+  const auto susan = lwv::kernel::computeSusan(bundle.volume, {2.0, 10.0, 0.75});
+  lwv::Scene scene;
+  scene.volume = bundle.volume.view();
+  scene.labels = {bundle.volume.dims, bundle.labels.data()};
+  scene.branches = &bundle.branches;
+  scene.property = susan.response.data();
+  lwv::TransferWidget2D enamel, boundary;
+  enamel.x0 = 0.55f, enamel.x1 = 1.f, enamel.y0 = 0.25f, enamel.y1 = 1.f, enamel.color = {0.95f, 0.9f, 0.8f}, enamel.opacity = 0.6f;
+  boundary.shape = lwv::TransferWidget2D::Shape::Trapezoid;
+  boundary.x0 = 0.38f, boundary.x1 = 0.5f, boundary.topX0 = 0.3f, boundary.topX1 = 0.58f, boundary.y0 = 0.f, boundary.y1 = 0.6f;
+  boundary.color = {0.9f, 0.3f, 0.2f}, boundary.opacity = 0.08f;
+  const auto none = constantTable(bundle.branches.size(), {0, 0, 0, 0});
+  const auto toothCamera = lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false);
+  for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+    expectParity(scene, none, toothCamera, {320, 240}, settings(true, mode),
+                 std::string("tooth IS widgets") + (mode == lwv::LabelMode::Nearest ? " nearest" : " classified"), {{enamel, boundary}});
 }

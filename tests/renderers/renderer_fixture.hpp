@@ -15,11 +15,13 @@ struct SceneData {
   kernel::Volume volume;
   std::vector<lwv::BranchId> labels;
   lwv::BranchList branches;
+  std::vector<std::uint8_t> property;  ///< the 2-D transfer functions' second property, or empty
   lwv::Scene scene() const {
     lwv::Scene s;
     s.volume = volume.view();
     if (!labels.empty()) s.labels = {volume.dims, labels.data()};
     s.branches = &branches;
+    if (!property.empty()) s.property = property.data();
     return s;
   }
 };
@@ -41,6 +43,23 @@ inline SceneData makeScene(lwv::Dims dims, const std::function<double(double, do
   for (auto l : s.labels) rows = std::max<lwv::BranchId>(rows, static_cast<lwv::BranchId>(l + 1));
   s.branches.resize(rows);
   for (lwv::BranchId b = 0; b < rows; ++b) s.branches[b].id = b;
+  return s;
+}
+
+/// Three blobs of the same density along x (branches 1, 2, 3), with a second property of 50, 150
+/// and 250 over the thirds of the box: only a 2-D transfer function tells the blobs apart by it.
+inline SceneData threeBlobsWithProperty() {
+  const auto blob = [](double x, double y, double z) {
+    double f = 0;
+    for (double cx : {6.0, 16.0, 26.0}) f = std::max(f, std::exp(-((x - cx) * (x - cx) + (y - 6) * (y - 6) + (z - 6) * (z - 6)) / 6.0));
+    return f;
+  };
+  const auto third = [](double x) { return x < 11 ? 0 : (x < 21 ? 1 : 2); };
+  SceneData s = makeScene({33, 13, 13}, blob, {1, 1, 1}, [&](double x, double, double) { return static_cast<lwv::BranchId>(1 + third(x)); });
+  s.property.resize(s.volume.size());
+  for (std::uint32_t z = 0; z < 13; ++z)
+    for (std::uint32_t y = 0; y < 13; ++y)
+      for (std::uint32_t x = 0; x < 33; ++x) s.property[lwv::voxelIndex(s.volume.dims, x, y, z)] = static_cast<std::uint8_t>(50 + 100 * third(x));
   return s;
 }
 

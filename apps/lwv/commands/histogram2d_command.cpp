@@ -13,15 +13,6 @@
 
 namespace lwv::cli {
 
-/// The bundle's SUSAN field for `params`, computed and written into the bundle file if missing.
-const kernel::SusanField& cachedSusan(kernel::Bundle& bundle, const std::string& file, const kernel::SusanParams& params) {
-  if (!bundle.susan || !(bundle.susan->params == params)) {
-    bundle.susan = kernel::computeSusan(bundle.volume, params);
-    kernel::writeBundle(bundle, file);
-  }
-  return *bundle.susan;
-}
-
 Command addHistogram2dCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("histogram2d", "The intensity–SUSAN (IS) or intensity–gradient-magnitude (IGM) 2-D histogram");
   struct Options {
@@ -44,7 +35,7 @@ Command addHistogram2dCommand(CLI::App& app) {
     kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const bool is = o->space == "is";
     const kernel::FeatureField property =
-        is ? kernel::susanFeature(cachedSusan(bundle, o->bundle, o->susan)) : kernel::gradientMagnitude(bundle.volume);
+        is ? kernel::susanFeature(kernel::ensureSusan(bundle, o->bundle, o->susan)) : kernel::gradientMagnitude(bundle.volume);
     const auto histogram = kernel::histogram2d(bundle.volume, property,
                                                is ? kernel::FeatureSpace::IntensitySusan : kernel::FeatureSpace::IntensityGradient);
     kernel::writePng(kernel::histogramImage(histogram), o->out);

@@ -7,7 +7,9 @@
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
+#include "features/histogram2d.hpp"
 #include "image/branch_map.hpp"
+#include "render/transfer_function_2d_spec.hpp"
 #include "image/png_writer.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
@@ -17,7 +19,7 @@ namespace lwv::cli {
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a bundle with local transfer functions to a PNG");
   struct Options {
-    std::string bundle, out, branchMap;
+    std::string bundle, out, branchMap, tf2d;
     ViewOptions view;
     RenderOptions render;
     int frames = 1;
@@ -30,15 +32,25 @@ Command addRenderCommand(CLI::App& app) {
   o->render.addTo(*cmd);
   cmd->add_option("--frames", o->frames, "Render this many frames (the median time is reported)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats", o->stats, "Timing and sample counts as one JSON document on stdout");
+  cmd->add_option("--tf2d", o->tf2d,
+                  "2-D transfer-function widgets over intensity × SUSAN or gradient magnitude (JSON), added to the 1-D tables");
   cmd->add_option("--branch-map", o->branchMap,
                   "Also write a PNG of the topology under this view: each pixel in the colour of its dominant branch");
   return {cmd, [o] {
-    const kernel::Bundle bundle = kernel::readBundle(o->bundle);
+    kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const auto spec = o->render.transferFunction(bundle.volume);
     kernel::PluginHost host;
     host.loadFrom(kernel::defaultPluginFolders());
-    kernel::RendererSession session(host, o->render.renderer, bundle);
+    kernel::FeatureField property;  // the second property, when 2-D widgets are given
+    kernel::TransferFunction2DSpec widgets;
+    if (!o->tf2d.empty()) {
+      widgets = kernel::readTransferFunction2D(o->tf2d);
+      property = widgets.property == "susan" ? kernel::susanFeature(kernel::ensureSusan(bundle, o->bundle, widgets.susan))
+                                             : kernel::gradientMagnitude(bundle.volume);
+    }
+    kernel::RendererSession session(host, o->render.renderer, bundle, property.values.empty() ? nullptr : property.values.data());
     session.setTables(kernel::tableFrom(spec, bundle.branches.size()));
+    if (!o->tf2d.empty()) session.setTransferFunction2D(widgets.function);
     session.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
     std::vector<double> ms;
     lwv::RenderStats stats;

@@ -9,6 +9,7 @@
 
 #include <lwv/renderer.hpp>
 #include <lwv/transfer_function.hpp>
+#include <lwv/transfer_function_2d.hpp>
 
 namespace lwv::rendering {
 
@@ -30,6 +31,60 @@ struct TableCopy {
   std::vector<float> corrected;
   double correctedExponent = 0;
 
+  /// The 2-D widgets, and per row the bits of the widgets that apply to it.
+  std::vector<lwv::TransferWidget2D> widgets;
+  std::vector<std::uint32_t> widgetMask;
+  /// Per row: the style's brightness and opacity factor, which widgets take as tables do.
+  std::vector<float> brightness, keep;
+
+  /// Replaces the widgets (throws PluginError for more than kMaxWidgets2D).
+  void setWidgets(const lwv::TransferFunction2D& f) {
+    if (f.widgets.size() > lwv::kMaxWidgets2D) throw lwv::PluginError("more than 32 2-D transfer-function widgets");
+    widgets = f.widgets;
+    rebuildWidgetMasks();
+    findTransparentRange();
+  }
+  void rebuildWidgetMasks() {
+    widgetMask.assign(rows, 0);
+    for (std::size_t k = 0; k < widgets.size(); ++k) {
+      if (widgets[k].branches.empty()) {
+        for (auto& m : widgetMask) m |= 1u << k;
+      } else {
+        for (lwv::BranchId b : widgets[k].branches)
+          if (b < rows) widgetMask[b] |= 1u << k;
+      }
+    }
+  }
+
+  /// Adds the widgets that contain (value, property) to `c` (the row's table entry), by the
+  /// blending rule of transfer_function_2d.hpp. Returns whether any did.
+  template <typename Real>
+  bool blendWidgets(lwv::BranchId branch, Real value, Real property, Rgba4<Real>& c) const {
+    const std::size_t row = std::min<std::size_t>(branch, rows - 1);
+    std::uint32_t mask = widgetMask.empty() ? 0u : widgetMask[row];
+    if (!mask) return false;
+    Real transmit = 1 - c.a, weight = c.a, r = c.a * c.r, g = c.a * c.g, b = c.a * c.b;
+    bool any = false;
+    for (std::size_t k = 0; mask; ++k, mask >>= 1) {
+      if (!(mask & 1u)) continue;
+      const lwv::TransferWidget2D& w = widgets[k];
+      if (!lwv::insideWidget(w, static_cast<float>(value), static_cast<float>(property))) continue;
+      const Real a = static_cast<Real>(std::clamp(w.opacity, 0.f, 1.f) * keep[row]);
+      const Real bright = static_cast<Real>(brightness[row]);
+      transmit *= 1 - a;
+      weight += a;
+      r += a * std::min<Real>(1, static_cast<Real>(w.color[0]) * bright);
+      g += a * std::min<Real>(1, static_cast<Real>(w.color[1]) * bright);
+      b += a * std::min<Real>(1, static_cast<Real>(w.color[2]) * bright);
+      any = true;
+    }
+    if (!any) return false;
+    if (weight > 0) c.r = r / weight, c.g = g / weight, c.b = b / weight;
+    c.a = 1 - transmit;
+    c.corrected = -1;  // the table's pre-corrected opacity no longer applies
+    return true;
+  }
+
   /// Takes the listed rows of `table` (all of them when the list is empty or the shape changed)
   /// and re-applies their styles. Returns true when the whole table was replaced.
   bool update(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows) {
@@ -40,6 +95,7 @@ struct TableCopy {
       entries.assign(table.row(0), table.row(0) + table.rows() * table.bins());
       styles.resize(table.rows());
       for (std::size_t r = 0; r < table.rows(); ++r) styles[r] = table.style(r);
+      rebuildWidgetMasks();
       applyStyles({});
       return true;
     }
@@ -55,12 +111,16 @@ struct TableCopy {
   /// Rebuilds `effective` for the given rows (all when empty) and drops the corrected opacities.
   void applyStyles(const std::vector<lwv::BranchId>& rowsChanged) {
     effective.resize(entries.size());
+    brightness.resize(rows, 1.f);
+    keep.resize(rows, 1.f);
     auto one = [&](std::size_t r) {
       const lwv::BranchStyle& st = styles[r];
       const float bright = std::max(0.f, st.brightness);
       const float keep = st.hidden ? 0.f
                                    : 1.f - static_cast<float>((1.0 - lwv::ShadingModel::ghostOpacityAtFull) *
                                                               std::clamp(st.ghost, 0.f, 1.f));
+      this->brightness[r] = bright;
+      this->keep[r] = keep;
       for (std::size_t b = 0; b < bins; ++b) {
         const lwv::Rgba& e = entries[r * bins + b];
         effective[r * bins + b] = {std::min(1.f, e.r * bright), std::min(1.f, e.g * bright), std::min(1.f, e.b * bright),
@@ -90,6 +150,8 @@ struct TableCopy {
         }
     // Values below the centre of the bin before the first opaque one interpolate zeros only.
     transparentBelow = first == 0 ? 0.f : static_cast<float>((static_cast<double>(first) - 0.5) / static_cast<double>(bins));
+    for (const auto& w : widgets)  // a widget may make lower values visible
+      if (w.opacity > 0.f) transparentBelow = std::min(transparentBelow, std::min(w.x0, w.topX0));
   }
 
   void prepareCorrection(double exponent) {
@@ -130,6 +192,11 @@ struct TableCopy {
     const std::ptrdiff_t last = std::min<std::ptrdiff_t>(bin(hi) + 1, static_cast<std::ptrdiff_t>(bins) - 1);
     float m = 0.f;
     for (std::ptrdiff_t b = first; b <= last; ++b) m = std::max(m, effective[row * bins + static_cast<std::size_t>(b)].a);
+    // Widgets of the row whose intensity interval meets [lo, hi] (whatever the property there).
+    std::uint32_t mask = widgetMask.empty() ? 0u : widgetMask[row];
+    for (std::size_t k = 0; mask; ++k, mask >>= 1)
+      if ((mask & 1u) && std::min(widgets[k].x0, widgets[k].topX0) <= hi && std::max(widgets[k].x1, widgets[k].topX1) >= lo)
+        m = std::max(m, widgets[k].opacity * keep[row]);
     return m;
   }
 };

@@ -23,6 +23,7 @@ struct SampledVolume {
   std::vector<float> values;            ///< normalized scalars
   std::vector<lwv::BranchId> labels;    ///< empty: every voxel is branch 0
   std::vector<float> gradients;         ///< precomputed, 3 per voxel (index-space units), or empty
+  std::vector<float> property;          ///< the scene's second property on [0,1], or empty
 
   std::size_t index(std::int64_t x, std::int64_t y, std::int64_t z) const {
     return static_cast<std::size_t>(x + std::int64_t{dims[0]} * (y + std::int64_t{dims[1]} * z));
@@ -55,6 +56,10 @@ inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& ren
   if (scene.labels.data) {
     if (scene.labels.dims != v.dims) throw lwv::PluginError(renderer + " renderer: labels and volume differ in size");
     s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
+  }
+  if (scene.property) {
+    s.property.resize(v.size());
+    for (std::size_t i = 0; i < s.property.size(); ++i) s.property[i] = static_cast<float>(scene.property[i]) / 255.f;
   }
   return s;
 }
@@ -93,6 +98,19 @@ struct Cell {
   }
   std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
 };
+
+/// Trilinear interpolation over a cell of any per-voxel field of the volume's grid.
+template <typename Real>
+Real trilinearField(const float* field, const Cell<Real>& c) {
+  const float* p = field + c.base;
+  const Real c00 = p[0] + c.fx * (p[c.sx] - p[0]);
+  const Real c10 = p[c.sy] + c.fx * (p[c.sy + c.sx] - p[c.sy]);
+  const Real c01 = p[c.sz] + c.fx * (p[c.sz + c.sx] - p[c.sz]);
+  const Real c11 = p[c.sz + c.sy] + c.fx * (p[c.sz + c.sy + c.sx] - p[c.sz + c.sy]);
+  const Real c0 = c00 + c.fy * (c10 - c00);
+  const Real c1 = c01 + c.fy * (c11 - c01);
+  return c0 + c.fz * (c1 - c0);
+}
 
 template <typename Real>
 Real trilinear(const SampledVolume& v, const Cell<Real>& c) {

@@ -32,6 +32,13 @@ void CpuRenderer::setScene(const lwv::Scene& scene) {
   if (table_.rows) occupancy_.classify(table_);
 }
 
+void CpuRenderer::updateTransferFunction2D(const lwv::TransferFunction2D& function) {
+  if (!function.empty() && volume_.property.empty())
+    throw lwv::PluginError("cpu renderer: the scene has no second property for 2-D transfer functions");
+  table_.setWidgets(function);
+  occupancy_.classify(table_);
+}
+
 void CpuRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& table,
                                           const std::vector<lwv::BranchId>& changedRows) {
   if (table.rows() == 0) throw lwv::PluginError("cpu renderer: the transfer-function table has no rows");

@@ -21,6 +21,7 @@ class CpuRenderer : public lwv::Renderer {
   void setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) override;
   lwv::Image render(lwv::RenderStats* stats) override;
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels) override;
+  void updateTransferFunction2D(const lwv::TransferFunction2D& function) override;
 
  private:
   template <typename Real>

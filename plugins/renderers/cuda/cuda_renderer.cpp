@@ -44,6 +44,19 @@ void CudaRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& tab
   device_->uploadOccupancy(occupancy_);
 }
 
+void CudaRenderer::updateTransferFunction2D(const lwv::TransferFunction2D& function) {
+  requireDevice();
+  if (!device_) throw lwv::PluginError("cuda renderer: no scene");
+  if (!function.empty() && volume_.property.empty())
+    throw lwv::PluginError("cuda renderer: the scene has no second property for 2-D transfer functions");
+  table_.setWidgets(function);
+  device_->uploadWidgets(table_);
+  if (table_.rows) {
+    occupancy_.classify(table_);
+    device_->uploadOccupancy(occupancy_);
+  }
+}
+
 void CudaRenderer::prepareCorrection() {
   if (frame_.settings.referenceQuality || table_.rows == 0) {
     table_.corrected.clear();

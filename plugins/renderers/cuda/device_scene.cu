@@ -30,6 +30,14 @@ struct DeviceParams {
   const unsigned short* labels = nullptr;
   const unsigned char* occupancy = nullptr;
   const float* silhouette = nullptr;  // per row
+  // 2-D transfer functions: the property per voxel on [0,1], the widgets, per row the widgets'
+  // bits and the style's brightness and opacity factor (as TableCopy::blendWidgets).
+  const float* property = nullptr;
+  const float* widgets = nullptr;  // 12 floats per widget: shape, x0, x1, topX0, topX1, y0, y1, r, g, b, opacity, 0
+  int widgetCount = 0;
+  const unsigned* widgetMask = nullptr;
+  const float* brightness = nullptr;
+  const float* keep = nullptr;
   int dims[3] = {0, 0, 0};
   long long bricks[3] = {0, 0, 0};
   double spacing[3] = {1, 1, 1};
@@ -215,6 +223,64 @@ __device__ void shade(const DeviceParams& p, const float q[3], const double dir[
   a = fminf(1.f, a * (1 + static_cast<float>(M::silhouetteOpacityGain) * silhouette * edge));
 }
 
+// The property at a position: trilinear with exact weights, the lerp order of trilinearField.
+__device__ float propertyAt(const DeviceParams& p, float x, float y, float z) {
+  const float pos[3] = {x, y, z};
+  long long base[3];
+  long long stride[3] = {1, p.dims[0], static_cast<long long>(p.dims[0]) * p.dims[1]};
+  float f[3];
+  for (int a = 0; a < 3; ++a) {
+    if (p.dims[a] == 1) {
+      base[a] = 0, f[a] = 0, stride[a] = 0;
+      continue;
+    }
+    base[a] = min(static_cast<long long>(pos[a]), static_cast<long long>(p.dims[a] - 2));
+    f[a] = pos[a] - static_cast<float>(base[a]);
+  }
+  const float* q = p.property + base[0] + p.dims[0] * (base[1] + static_cast<long long>(p.dims[1]) * base[2]);
+  const long long sx = stride[0], sy = stride[1], sz = stride[2];
+  const float c00 = q[0] + f[0] * (q[sx] - q[0]);
+  const float c10 = q[sy] + f[0] * (q[sy + sx] - q[sy]);
+  const float c01 = q[sz] + f[0] * (q[sz + sx] - q[sz]);
+  const float c11 = q[sz + sy] + f[0] * (q[sz + sy + sx] - q[sz + sy]);
+  const float c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
+  return c0 + f[2] * (c1 - c0);
+}
+
+// lwv::insideWidget on a packed widget.
+__device__ bool insideWidget(const float* w, float x, float y) {
+  if (!(y >= w[5] && y <= w[6])) return false;
+  if (w[0] == 0.f) return x >= w[1] && x <= w[2];
+  const float t = w[6] > w[5] ? (y - w[5]) / (w[6] - w[5]) : 0.f;
+  return x >= w[1] + t * (w[3] - w[1]) && x <= w[2] + t * (w[4] - w[2]);
+}
+
+// TableCopy::blendWidgets: the widgets of `branch` containing (value, property) added to e.
+__device__ void blendWidgets(const DeviceParams& p, int branch, float value, float property, Entry& e) {
+  const int row = min(branch, p.rows - 1);
+  unsigned mask = p.widgetMask[row];
+  if (!mask) return;
+  float transmit = 1 - e.a, weight = e.a, r = e.a * e.r, g = e.a * e.g, b = e.a * e.b;
+  bool any = false;
+  for (int k = 0; mask; ++k, mask >>= 1) {
+    if (!(mask & 1u)) continue;
+    const float* w = p.widgets + 12 * k;
+    if (!insideWidget(w, value, property)) continue;
+    const float a = fminf(fmaxf(w[10], 0.f), 1.f) * p.keep[row];
+    const float bright = p.brightness[row];
+    transmit *= 1 - a;
+    weight += a;
+    r += a * fminf(1.f, w[7] * bright);
+    g += a * fminf(1.f, w[8] * bright);
+    b += a * fminf(1.f, w[9] * bright);
+    any = true;
+  }
+  if (!any) return;
+  if (weight > 0) e.r = r / weight, e.g = g / weight, e.b = b / weight;
+  e.a = 1 - transmit;
+  e.corrected = -1.f;
+}
+
 __device__ Sample classify(const DeviceParams& p, const float q[3], const double dir[3]) {
   Sample s{};
   const float x = clampPosition(q[0], p.dims[0]), y = clampPosition(q[1], p.dims[1]), z = clampPosition(q[2], p.dims[2]);
@@ -229,8 +295,14 @@ __device__ Sample classify(const DeviceParams& p, const float q[3], const double
     return s;
   }
   float r = 0, g = 0, b = 0, a = 0, corrected = 0, silhouette = 0;
+  // Widgets test the exactly interpolated scalar, as the CPU renderer does (hard edges would
+  // otherwise flip samples on the texture unit's 8-bit interpolation weights).
+  const bool widgets = p.widgetCount > 0 && p.property;
+  const float exact = widgets ? exactScalarAt(p, x, y, z) : s.scalar;
+  const float property = widgets ? propertyAt(p, x, y, z) : 0.f;
   if (!p.classified || !p.labels) {
-    const Entry e = lookup(p, s.branch, s.scalar);
+    Entry e = lookup(p, s.branch, s.scalar);
+    if (widgets) blendWidgets(p, s.branch, exact, property, e);
     r = e.r, g = e.g, b = e.b, a = e.a, corrected = e.corrected;
     silhouette = p.silhouette[min(static_cast<int>(s.branch), p.rows - 1)];
   } else {
@@ -252,12 +324,13 @@ __device__ Sample classify(const DeviceParams& p, const float q[3], const double
                       cz = i0[2] + ((c & 4) && p.dims[2] > 1);
       const float w = ((c & 1) ? f[0] : 1 - f[0]) * ((c & 2) ? f[1] : 1 - f[1]) * ((c & 4) ? f[2] : 1 - f[2]);
       const int branch = labelAt(p, cx, cy, cz);
-      const Entry e = lookup(p, branch, s.scalar);
+      Entry e = lookup(p, branch, s.scalar);
+      if (widgets) blendWidgets(p, branch, exact, property, e);
       r += w * e.r * e.a;
       g += w * e.g * e.a;
       b += w * e.b * e.a;
       a += w * e.a;
-      corrected += w * e.corrected;
+      corrected = (e.corrected < 0 || corrected < 0) ? -1.f : corrected + w * e.corrected;
       silhouette += w * p.silhouette[min(branch, p.rows - 1)];
     }
     if (a > 0) {
@@ -268,7 +341,7 @@ __device__ Sample classify(const DeviceParams& p, const float q[3], const double
   }
   if (a > 0 && p.shading) shade(p, q, dir, r, g, b, a, silhouette);
   s.opacity = fminf(fmaxf(a, 0.f), 1.f);
-  s.preCorrected = silhouette > 0 ? -1.f : corrected;
+  s.preCorrected = silhouette > 0 || corrected < 0 ? -1.f : corrected;
   s.r = r;
   s.g = g;
   s.b = b;
@@ -447,7 +520,8 @@ struct DeviceScene::Impl {
   TextureArray volume, gradients, table, corrected;
   DeviceBuffer<unsigned short> labels;
   DeviceBuffer<unsigned char> occupancy;
-  DeviceBuffer<float> silhouette;
+  DeviceBuffer<float> silhouette, property, widgets, brightness, keep;
+  DeviceBuffer<unsigned> widgetMask;
   DeviceBuffer<float4> image;
   DeviceBuffer<unsigned long long> counter;
   std::vector<float> hostCorrected;
@@ -494,7 +568,8 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
   const std::size_t n = v.values.size();
   std::size_t freeBytes = 0, totalBytes = 0;
   check(cudaMemGetInfo(&freeBytes, &totalBytes), "querying device memory");
-  const std::size_t needed = n * (sizeof(float) + (v.labels.empty() ? 0 : sizeof(unsigned short))) + (64u << 20);
+  const std::size_t needed =
+      n * (sizeof(float) * (v.property.empty() ? 1 : 2) + (v.labels.empty() ? 0 : sizeof(unsigned short))) + (64u << 20);
   if (needed > freeBytes)
     throw lwv::PluginError("cuda renderer: not enough device memory for the volume: needs " +
                            std::to_string(needed >> 20) + " MiB, " + std::to_string(freeBytes >> 20) + " MiB free");
@@ -512,6 +587,14 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
     impl_->labels.resize(n, "allocating labels");
     check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), n * sizeof(unsigned short), cudaMemcpyHostToDevice), "uploading labels");
     p.labels = impl_->labels.ptr;
+  }
+  if (v.property.empty()) {
+    impl_->property.release();
+    p.property = nullptr;
+  } else {
+    impl_->property.resize(n, "allocating the property");
+    check(cudaMemcpy(impl_->property.ptr, v.property.data(), n * sizeof(float), cudaMemcpyHostToDevice), "uploading the property");
+    p.property = impl_->property.ptr;
   }
   const auto lo = lwv::boxLow(v.dims), hi = lwv::boxHigh(v.dims);
   for (int a = 0; a < 3; ++a) {
@@ -579,6 +662,35 @@ void DeviceScene::uploadTables(const rendering::TableCopy& t, const std::vector<
   impl_->silhouette.resize(t.rows, "allocating silhouettes");
   check(cudaMemcpy(impl_->silhouette.ptr, silhouette.data(), t.rows * sizeof(float), cudaMemcpyHostToDevice), "uploading silhouettes");
   p.silhouette = impl_->silhouette.ptr;
+  uploadWidgets(t);
+}
+
+void DeviceScene::uploadWidgets(const rendering::TableCopy& t) {
+  auto& p = impl_->params;
+  p.transparentBelow = t.transparentBelow;  // widgets may make lower values visible
+  p.widgetCount = static_cast<int>(t.widgets.size());
+  if (t.widgets.empty() || t.rows == 0) {
+    p.widgetCount = 0;
+    return;
+  }
+  std::vector<float> packed;
+  for (const auto& w : t.widgets)
+    packed.insert(packed.end(), {w.shape == lwv::TransferWidget2D::Shape::Rectangle ? 0.f : 1.f, w.x0, w.x1, w.topX0, w.topX1,
+                                 w.y0, w.y1, w.color[0], w.color[1], w.color[2], w.opacity, 0.f});
+  auto put = [](auto& buffer, const auto& host, const char* what) {
+    buffer.resize(host.size(), what);
+    check(cudaMemcpy(buffer.ptr, host.data(), host.size() * sizeof(host[0]), cudaMemcpyHostToDevice), what);
+  };
+  put(impl_->widgets, packed, "uploading 2-D widgets");
+  std::vector<unsigned> mask(t.widgetMask.begin(), t.widgetMask.end());
+  mask.resize(t.rows, 0u);
+  put(impl_->widgetMask, mask, "uploading 2-D widget masks");
+  put(impl_->brightness, t.brightness, "uploading styles");
+  put(impl_->keep, t.keep, "uploading styles");
+  p.widgets = impl_->widgets.ptr;
+  p.widgetMask = impl_->widgetMask.ptr;
+  p.brightness = impl_->brightness.ptr;
+  p.keep = impl_->keep.ptr;
 }
 
 void DeviceScene::uploadOccupancy(const rendering::OccupancyGrid& grid) {

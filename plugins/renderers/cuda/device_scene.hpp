@@ -44,6 +44,8 @@ class DeviceScene {
   /// when the shape changed), and the occupancy grid.
   void uploadTables(const rendering::TableCopy& table, const std::vector<lwv::BranchId>& rows, bool reshape);
   void uploadOccupancy(const rendering::OccupancyGrid& grid);
+  /// Uploads the table's 2-D widgets, their per-row masks and the rows' style factors.
+  void uploadWidgets(const rendering::TableCopy& table);
 
   /// Renders a frame; `milliseconds` measured with CUDA events around the kernel.
   lwv::Image render(const FrameSettings& frame, std::uint64_t& samples, double& milliseconds);

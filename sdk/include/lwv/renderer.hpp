@@ -17,7 +17,9 @@
 #include <lwv/branch.hpp>
 #include <lwv/camera.hpp>
 #include <lwv/image.hpp>
+#include <lwv/error.hpp>
 #include <lwv/transfer_function.hpp>
+#include <lwv/transfer_function_2d.hpp>
 #include <lwv/volume.hpp>
 
 namespace lwv {
@@ -80,6 +82,9 @@ struct Scene {
   VolumeView volume;
   LabelView labels;
   const BranchList* branches = nullptr;
+  /// ABI 1.1: the second property of 2-D transfer functions, one byte per voxel of the volume's
+  /// grid (0..255 ↦ [0,1]), or null when the scene has none.
+  const std::uint8_t* property = nullptr;
 };
 
 class Renderer {
@@ -108,6 +113,14 @@ class Renderer {
 
   /// For each pixel, the samples along its primary ray, front to back, with the image's sampling.
   virtual std::vector<RayTrace> trace(const std::vector<PixelPoint>& pixels) = 0;
+
+  /// ABI 1.1: the 2-D widgets (transfer_function_2d.hpp) over the scene's property, replacing
+  /// any before; an empty function removes them. The kernel calls it only on plugins built
+  /// against ABI ≥ 1.1 and only for scenes with a property. A renderer without 2-D transfer
+  /// functions keeps this default, which refuses.
+  virtual void updateTransferFunction2D(const TransferFunction2D& function) {
+    if (!function.empty()) throw PluginError("this renderer has no 2-D transfer functions");
+  }
 };
 
 }  // namespace lwv
