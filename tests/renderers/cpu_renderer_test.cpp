@@ -245,20 +245,22 @@ TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
   EXPECT_FALSE(traces[0].samples.empty());
 }
 
-TEST(TransferWidget2D, RectanglesAndTrapezoidsContainWhatTheySay) {
+TEST(TransferWidget2D, RectanglesAndTrapezoidsWeighWhatTheyContainWithAThinRampOutsideTheirEdges) {
   lwv::TransferWidget2D r;
   r.x0 = 0.2f, r.x1 = 0.4f, r.y0 = 0.1f, r.y1 = 0.5f;
-  EXPECT_TRUE(lwv::insideWidget(r, 0.3f, 0.3f));
-  EXPECT_TRUE(lwv::insideWidget(r, 0.2f, 0.5f)) << "edges included";
-  EXPECT_FALSE(lwv::insideWidget(r, 0.41f, 0.3f));
-  EXPECT_FALSE(lwv::insideWidget(r, 0.3f, 0.55f));
+  EXPECT_EQ(lwv::widgetWeight(r, 0.3f, 0.3f), 1.f);
+  EXPECT_EQ(lwv::widgetWeight(r, 0.2f, 0.3f), 1.f) << "edges included";
+  EXPECT_NEAR(lwv::widgetWeight(r, 0.2f - lwv::kWidgetEdge / 2, 0.3f), 0.5f, 1e-3) << "halfway down the ramp outside";
+  EXPECT_EQ(lwv::widgetWeight(r, 0.2f - lwv::kWidgetEdge, 0.3f), 0.f);
+  EXPECT_EQ(lwv::widgetWeight(r, 0.41f, 0.3f), 0.f);
+  EXPECT_EQ(lwv::widgetWeight(r, 0.3f, 0.55f), 0.f);
   lwv::TransferWidget2D t = r;  // bottom [0.2, 0.4] at y 0.1, top [0.0, 0.6] at y 0.5
   t.shape = lwv::TransferWidget2D::Shape::Trapezoid;
   t.topX0 = 0.0f, t.topX1 = 0.6f;
-  EXPECT_FALSE(lwv::insideWidget(t, 0.1f, 0.1f));
-  EXPECT_TRUE(lwv::insideWidget(t, 0.1f, 0.5f)) << "wider at the top";
-  EXPECT_TRUE(lwv::insideWidget(t, 0.1f, 0.35f)) << "0.2 − 0.2·(0.25/0.4)·… : 0.075 ≤ 0.1";
-  EXPECT_FALSE(lwv::insideWidget(t, 0.05f, 0.2f));
+  EXPECT_EQ(lwv::widgetWeight(t, 0.1f, 0.12f), 0.f) << "narrow at the bottom";
+  EXPECT_EQ(lwv::widgetWeight(t, 0.1f, 0.45f), 1.f) << "wider at the top: 0.025 ≤ 0.1";
+  EXPECT_EQ(lwv::widgetWeight(t, 0.1f, 0.35f), 1.f) << "at y 0.35 the interval starts at 0.075";
+  EXPECT_EQ(lwv::widgetWeight(t, 0.05f, 0.2f), 0.f) << "at y 0.2 it starts at 0.15";
 }
 
 TEST_F(CpuRenderer, TwoDimensionalWidgetsClassifyByTheSecondPropertyAndCanBeConfinedToBranches) {

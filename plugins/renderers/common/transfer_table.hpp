@@ -63,23 +63,24 @@ struct TableCopy {
     const std::size_t row = std::min<std::size_t>(branch, rows - 1);
     std::uint32_t mask = widgetMask.empty() ? 0u : widgetMask[row];
     if (!mask) return false;
-    Real transmit = 1 - c.a, weight = c.a, r = c.a * c.r, g = c.a * c.g, b = c.a * c.b;
+    Real transmit = 1 - c.a, total = c.a, r = c.a * c.r, g = c.a * c.g, b = c.a * c.b;
     bool any = false;
     for (std::size_t k = 0; mask; ++k, mask >>= 1) {
       if (!(mask & 1u)) continue;
       const lwv::TransferWidget2D& w = widgets[k];
-      if (!lwv::insideWidget(w, static_cast<float>(value), static_cast<float>(property))) continue;
-      const Real a = static_cast<Real>(std::clamp(w.opacity, 0.f, 1.f) * keep[row]);
+      const float weight = lwv::widgetWeight(w, static_cast<float>(value), static_cast<float>(property));
+      if (!(weight > 0.f)) continue;
+      const Real a = static_cast<Real>(weight * std::clamp(w.opacity, 0.f, 1.f) * keep[row]);
       const Real bright = static_cast<Real>(brightness[row]);
       transmit *= 1 - a;
-      weight += a;
+      total += a;
       r += a * std::min<Real>(1, static_cast<Real>(w.color[0]) * bright);
       g += a * std::min<Real>(1, static_cast<Real>(w.color[1]) * bright);
       b += a * std::min<Real>(1, static_cast<Real>(w.color[2]) * bright);
       any = true;
     }
     if (!any) return false;
-    if (weight > 0) c.r = r / weight, c.g = g / weight, c.b = b / weight;
+    if (total > 0) c.r = r / total, c.g = g / total, c.b = b / total;
     c.a = 1 - transmit;
     c.corrected = -1;  // the table's pre-corrected opacity no longer applies
     return true;
@@ -151,7 +152,7 @@ struct TableCopy {
     // Values below the centre of the bin before the first opaque one interpolate zeros only.
     transparentBelow = first == 0 ? 0.f : static_cast<float>((static_cast<double>(first) - 0.5) / static_cast<double>(bins));
     for (const auto& w : widgets)  // a widget may make lower values visible
-      if (w.opacity > 0.f) transparentBelow = std::min(transparentBelow, std::min(w.x0, w.topX0));
+      if (w.opacity > 0.f) transparentBelow = std::min(transparentBelow, std::min(w.x0, w.topX0) - lwv::kWidgetEdge);
   }
 
   void prepareCorrection(double exponent) {
@@ -195,7 +196,8 @@ struct TableCopy {
     // Widgets of the row whose intensity interval meets [lo, hi] (whatever the property there).
     std::uint32_t mask = widgetMask.empty() ? 0u : widgetMask[row];
     for (std::size_t k = 0; mask; ++k, mask >>= 1)
-      if ((mask & 1u) && std::min(widgets[k].x0, widgets[k].topX0) <= hi && std::max(widgets[k].x1, widgets[k].topX1) >= lo)
+      if ((mask & 1u) && std::min(widgets[k].x0, widgets[k].topX0) - lwv::kWidgetEdge <= hi &&
+          std::max(widgets[k].x1, widgets[k].topX1) + lwv::kWidgetEdge >= lo)
         m = std::max(m, widgets[k].opacity * keep[row]);
     return m;
   }

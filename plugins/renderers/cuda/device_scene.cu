@@ -247,12 +247,14 @@ __device__ float propertyAt(const DeviceParams& p, float x, float y, float z) {
   return c0 + f[2] * (c1 - c0);
 }
 
-// lwv::insideWidget on a packed widget.
-__device__ bool insideWidget(const float* w, float x, float y) {
-  if (!(y >= w[5] && y <= w[6])) return false;
-  if (w[0] == 0.f) return x >= w[1] && x <= w[2];
-  const float t = w[6] > w[5] ? (y - w[5]) / (w[6] - w[5]) : 0.f;
-  return x >= w[1] + t * (w[3] - w[1]) && x <= w[2] + t * (w[4] - w[2]);
+// lwv::widgetWeight on a packed widget, in the same operations.
+__device__ float widgetWeight(const float* w, float x, float y) {
+  const float t = w[0] != 0.f && w[6] > w[5] ? (y - w[5]) / (w[6] - w[5]) : 0.f;
+  const float lo = w[1] + t * (w[3] - w[1]), hi = w[2] + t * (w[4] - w[2]);
+  const float wx = ((x - lo < hi - x ? x - lo : hi - x) + lwv::kWidgetEdge) / lwv::kWidgetEdge;
+  const float wy = ((y - w[5] < w[6] - y ? y - w[5] : w[6] - y) + lwv::kWidgetEdge) / lwv::kWidgetEdge;
+  const float cx = wx < 0.f ? 0.f : (wx > 1.f ? 1.f : wx), cy = wy < 0.f ? 0.f : (wy > 1.f ? 1.f : wy);
+  return cx * cy;
 }
 
 // TableCopy::blendWidgets: the widgets of `branch` containing (value, property) added to e.
@@ -265,8 +267,9 @@ __device__ void blendWidgets(const DeviceParams& p, int branch, float value, flo
   for (int k = 0; mask; ++k, mask >>= 1) {
     if (!(mask & 1u)) continue;
     const float* w = p.widgets + 12 * k;
-    if (!insideWidget(w, value, property)) continue;
-    const float a = fminf(fmaxf(w[10], 0.f), 1.f) * p.keep[row];
+    const float weightHere = widgetWeight(w, value, property);
+    if (!(weightHere > 0.f)) continue;
+    const float a = weightHere * fminf(fmaxf(w[10], 0.f), 1.f) * p.keep[row];
     const float bright = p.brightness[row];
     transmit *= 1 - a;
     weight += a;

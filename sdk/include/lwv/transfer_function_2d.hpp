@@ -6,9 +6,12 @@
 // the property as its byte value / 255 (the kernel quantizes it over [0, its maximum]).
 //
 // Blending (every renderer does exactly this, per sample, before shading): with the 1-D table's
-// colour c and opacity a, and each widget k that applies to the sample's branch and contains
-// (intensity, property), of colour c_k and opacity a_k:
+// colour c and opacity a, and each widget k that applies to the sample's branch, of colour c_k,
+// opacity o_k and weight w_k = widgetWeight(k, intensity, property), a_k = w_k · o_k:
 //   a' = 1 − (1 − a) · Π (1 − a_k),   c' = (a · c + Σ a_k · c_k) / (a + Σ a_k)   (c' = c if all are 0).
+// The weight is 1 inside (edges included) and ramps to 0 over kWidgetEdge outside them, so that the last
+// bit of a sample's interpolated value cannot switch a whole sample on or off (and renderers
+// whose arithmetic rounds differently agree).
 // The branch's style (brightness, hidden, ghost) applies to widgets as to its table.
 #pragma once
 
@@ -31,13 +34,19 @@ struct TransferWidget2D {
   std::vector<BranchId> branches;  ///< the branches it applies to; empty = every branch
 };
 
-/// Whether (x, y) lies in the widget (edges included). A trapezoid's intensity interval goes
-/// linearly from [x0, x1] at y0 to [topX0, topX1] at y1.
-inline bool insideWidget(const TransferWidget2D& w, float x, float y) {
-  if (!(y >= w.y0 && y <= w.y1)) return false;
-  if (w.shape == TransferWidget2D::Shape::Rectangle) return x >= w.x0 && x <= w.x1;
-  const float t = w.y1 > w.y0 ? (y - w.y0) / (w.y1 - w.y0) : 0.f;
-  return x >= w.x0 + t * (w.topX0 - w.x0) && x <= w.x1 + t * (w.topX1 - w.x1);
+/// Width of the ramp at a widget's edges: a quarter of a bin of the 256-bin axes.
+inline constexpr float kWidgetEdge = 1.f / 1024.f;
+
+/// The widget's weight at (x, y): 1 inside (edges included), ramping linearly to 0 over
+/// kWidgetEdge outside each edge, 0 beyond. A trapezoid's intensity interval goes linearly from [x0, x1] at y0 to
+/// [topX0, topX1] at y1.
+inline float widgetWeight(const TransferWidget2D& w, float x, float y) {
+  const float t = w.shape == TransferWidget2D::Shape::Trapezoid && w.y1 > w.y0 ? (y - w.y0) / (w.y1 - w.y0) : 0.f;
+  const float lo = w.x0 + t * (w.topX0 - w.x0), hi = w.x1 + t * (w.topX1 - w.x1);
+  const float wx = ((x - lo < hi - x ? x - lo : hi - x) + kWidgetEdge) / kWidgetEdge;
+  const float wy = ((y - w.y0 < w.y1 - y ? y - w.y0 : w.y1 - y) + kWidgetEdge) / kWidgetEdge;
+  const float cx = wx < 0.f ? 0.f : (wx > 1.f ? 1.f : wx), cy = wy < 0.f ? 0.f : (wy > 1.f ? 1.f : wy);
+  return cx * cy;
 }
 
 /// At most kMaxWidgets2D widgets (renderers keep one bit per widget and branch).
