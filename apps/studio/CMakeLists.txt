@@ -10,6 +10,7 @@ add_library(lwv_studio STATIC
   model/volume_loader.cpp
   ui/annotation_panel.cpp
   ui/branch_panel.cpp
+  ui/gallery_dialog.cpp
   ui/ghost_window.cpp
   ui/main_window.cpp
   ui/raw_volume_dialog.cpp

@@ -15,6 +15,7 @@
 #include "editing/stroke_context.hpp"
 #include "inference/seed_pixels.hpp"
 #include "editing/style_transfer.hpp"
+#include "render/transfer_function_spec.hpp"
 #include "sketch/sketch_operations.hpp"
 
 namespace lwv::kernel {
@@ -24,7 +25,7 @@ namespace {
 using nlohmann::json;
 
 const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
-                                      "style-transfer", "select"};
+                                      "style-transfer", "select", "set-tf"};
 
 lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
   lwv::Stroke stroke;
@@ -236,6 +237,9 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         o.styleSource = ids("from");
         o.styleDestination = ids("to");
         if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
+      } else if (name == "set-tf") {
+        nlohmann::json tf{{"points", op.contains("points") ? op["points"] : json()}};
+        o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
       } else if (name == "select") {
         if (!op.contains("branches")) throw InputError(where, "select needs 'branches' (branch ids)");
         o.selectBranches = ids("branches");
@@ -305,6 +309,18 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
       throw InputError(where, "style-transfer: no destination ('to' or a selection)");
     }
     transferStyle(doc, op.styleSource, to);
+    doc.endEdit();
+    renderer.setTables(doc.table(), doc.takeChangedRows());
+    return;
+  }
+  if (name == "set-tf") {
+    TransferFunctionSpec spec;
+    spec.points = op.tfPoints;
+    for (lwv::BranchId b = 0; b < doc.table().rows(); ++b) {
+      if (doc.sets().locks.count(b)) continue;
+      lwv::Rgba* row = doc.row(b);
+      for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i] = spec.at((static_cast<double>(i) + 0.5) / static_cast<double>(doc.table().bins()));
+    }
     doc.endEdit();
     renderer.setTables(doc.table(), doc.takeChangedRows());
     return;
@@ -472,6 +488,8 @@ json operationJson(const SessionOperation& op) {
       if (op.name == "style-transfer") {
         j["from"] = op.styleSource;
         if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
+      } else if (op.name == "set-tf") {
+        j["points"] = op.tfPoints;
       } else if (op.name == "select") {
         j["branches"] = op.selectBranches;
         j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";

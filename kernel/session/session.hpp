@@ -56,6 +56,9 @@ struct SessionOperation {
   /// command "select": {"command":"select","branches":[ids],"mode":"replace"|"add"|"remove"}
   std::set<lwv::BranchId> selectBranches;
   lwv::SelectionMode selectMode = lwv::SelectionMode::Replace;
+  /// command "set-tf": {"command":"set-tf","points":[[v,r,g,b,a],...]} — every unlocked branch's
+  /// table becomes this transfer function (a design-gallery choice), one undo step.
+  std::vector<std::array<float, 5>> tfPoints;
   SessionView view;                        ///< Kind::View
 };
 

@@ -228,6 +228,7 @@ TEST_F(Editing, BadSessionsAreRefusedWholeAndChangeNothing) {
       {R"({"version":1,"operations":[{"view":{"zoom":-1}}]})", "view 'zoom'"},
       {R"({"version":1,"operations":[{"view":{"tilt":3}}]})", "unknown field 'tilt'"},
       {R"({"version":1,"operations":[{"command":"select"}]})", "needs 'branches'"},
+      {R"({"version":1,"operations":[{"command":"set-tf","points":[[0.5,1,1,1,1],[0.2,0,0,0,0]]}]})", "ascending"},
       {R"({"version":1,"operations":[{"command":"select","branches":[1],"mode":"xor"}]})", "replace, add or remove"},
       {R"({"version":1,"operations":[{"view":{"width":100,"height":50}},{"tool":"colorize","points":[[150,10]]}]})",
        "outside the 100x50 image"},
@@ -354,9 +355,10 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
     {"annotate":[[3,4]],"text":"a \"quoted\" note"},
     {"command":"style-transfer","from":[0,2],"to":[1]},
     {"command":"undo"},
-    {"command":"select","branches":[2,0],"mode":"add"}]})";
+    {"command":"select","branches":[2,0],"mode":"add"},
+    {"command":"set-tf","points":[[0,0,0,0,0],[0.5,1,0.5,0.25,0.75],[1,1,1,1,1]]}]})";
   const Session first = parseSession(json, "session", host_, {10, 10});
-  ASSERT_EQ(first.operations.size(), 8u);
+  ASSERT_EQ(first.operations.size(), 9u);
   EXPECT_EQ(first.operations[1].brush, 30);
   EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
   const std::string written = writeSession(first);
@@ -409,4 +411,16 @@ TEST_F(Editing, SelectCommandsReplaceAddAndRemoveAndUndo) {
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{2}));
   run(R"({"version":1,"operations":[{"command":"undo"}]})");
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));
+}
+
+TEST_F(Editing, SetTfGivesEveryUnlockedBranchTheTransferFunctionAsOneUndoStep) {
+  const auto before = document_->table();
+  run(R"({"version":1,"operations":[{"command":"select","branches":[1]},{"command":"lock"},
+      {"command":"set-tf","points":[[0,0.2,0.4,0.6,0.5],[1,0.2,0.4,0.6,0.5]]}]})");
+  EXPECT_FLOAT_EQ(document_->table().at(0, 100).a, 0.5f);
+  EXPECT_FLOAT_EQ(document_->table().at(2, 200).g, 0.4f);
+  for (std::size_t b = 0; b < before.bins(); ++b) ASSERT_TRUE(document_->table().at(1, b) == before.at(1, b)) << "locked branch 1 kept";
+  run(R"({"version":1,"operations":[{"command":"undo"}]})");
+  for (lwv::BranchId r = 0; r < before.rows(); ++r)
+    for (std::size_t b = 0; b < before.bins(); ++b) ASSERT_TRUE(document_->table().at(r, b) == before.at(r, b));
 }

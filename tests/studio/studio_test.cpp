@@ -27,6 +27,7 @@
 #include "session/session.hpp"
 #include "temp_dir.hpp"
 #include "ui/branch_panel.hpp"
+#include "ui/gallery_dialog.hpp"
 #include "ui/main_window.hpp"
 #include "ui/selection_outline.hpp"
 #include "ui/tool_palette.hpp"
@@ -341,4 +342,21 @@ TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
   button->click();
   EXPECT_EQ(palette.currentTool(), "desaturate");
   EXPECT_EQ(palette.currentOperation().name, "desaturate");
+}
+
+TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheChoice) {
+  GalleryDialog gallery(document());
+  ASSERT_EQ(gallery.candidates().size(), 6u);
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(gallery.button(i)->icon().isNull()) << "thumbnail " << i;
+  QTest::mouseClick(gallery.button(2), Qt::LeftButton);
+  EXPECT_EQ(gallery.iteration(), 1);
+  ASSERT_EQ(gallery.candidates().size(), 6u);
+  EXPECT_DOUBLE_EQ(gallery.candidates()[5][0].height, 0.0) << "six heights of the first bump";
+  EXPECT_DOUBLE_EQ(gallery.candidates()[5][2].height, 0.3) << "candidate 2 of the first iteration lowered bump 2";
+  const auto before = table();
+  gallery.applyChosen();
+  EXPECT_FALSE(table() == before);
+  EXPECT_TRUE(document().edits().canUndo()) << "applied as one undoable operation";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(table() == before);
 }

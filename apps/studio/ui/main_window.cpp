@@ -19,6 +19,7 @@
 #include "image/png_writer.hpp"
 #include "ui/annotation_panel.hpp"
 #include "ui/branch_panel.hpp"
+#include "ui/gallery_dialog.hpp"
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/tf_plot.hpp"
@@ -165,6 +166,10 @@ void MainWindow::buildMenus() {
     view_->refine();
   });
   ortho->setCheckable(true);
+  add(viewMenu, tr("Design &gallery…"), QKeySequence(tr("Ctrl+D")), [this] {
+    GalleryDialog gallery(document_, this);
+    gallery.exec();
+  });
   rendererMenu_ = viewMenu->addMenu(tr("Re&nderer"));
   fillRendererMenu();
 

@@ -1,0 +1,46 @@
+// The design gallery in the studio: six candidate transfer functions from the histogram's peaks,
+// rendered progressively as thumbnails in the current view; a click on one iterates (six heights
+// of the next bump of the chosen candidate); Apply gives every unlocked branch the chosen one
+// (a "set-tf" operation: undoable, recorded in the session).
+#pragma once
+
+#include <QDialog>
+
+#include <memory>
+#include <vector>
+
+#include "gallery/design_gallery.hpp"
+#include "model/studio_document.hpp"
+
+class QLabel;
+class QToolButton;
+
+namespace lwv::studio {
+
+class GalleryDialog : public QDialog {
+  Q_OBJECT
+
+ public:
+  explicit GalleryDialog(StudioDocument& document, QWidget* parent = nullptr);
+
+  /// Refines candidate `index` (as a click does).
+  void choose(int index);
+  /// Applies the last chosen candidate (else the first) to the document.
+  void applyChosen();
+  int iteration() const { return iteration_; }
+  const std::vector<std::vector<kernel::GalleryBump>>& candidates() const { return candidates_; }
+  QToolButton* button(int index) const { return buttons_[static_cast<std::size_t>(index)]; }
+
+ private:
+  void renderThumbnails();
+
+  StudioDocument& document_;
+  std::unique_ptr<kernel::RendererSession> renderer_;
+  std::vector<std::vector<kernel::GalleryBump>> candidates_;
+  std::vector<kernel::GalleryBump> chosen_;
+  std::vector<QToolButton*> buttons_;
+  QLabel* caption_;
+  int iteration_ = 0;
+};
+
+}  // namespace lwv::studio
