@@ -15,6 +15,7 @@ add_executable(lwv
   commands/histogram2d_command.cpp
   commands/bench_susan.cpp
   commands/gallery_command.cpp
+  commands/style_command.cpp
 )
 target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv PRIVATE lwv_kernel CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)

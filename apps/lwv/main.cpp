@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       lwv::cli::addPluginsCommand(app),  lwv::cli::addInfoCommand(app),   lwv::cli::addPreprocessCommand(app),
       lwv::cli::addTopologyCommand(app), lwv::cli::addLabelsCommand(app), lwv::cli::addRelabelCommand(app),
       lwv::cli::addRenderCommand(app),   lwv::cli::addApplyCommand(app),  lwv::cli::addBenchCommand(app),
-      lwv::cli::addHistogram2dCommand(app), lwv::cli::addGalleryCommand(app)};
+      lwv::cli::addHistogram2dCommand(app), lwv::cli::addGalleryCommand(app),
+      lwv::cli::addStyleCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -10,7 +10,7 @@ EditDocument::EditDocument(lwv::TransferFunctionTable table) : table_(std::move(
 
 void EditDocument::beginEdit(const std::string& label) {
   if (open_) throw std::logic_error("edit already open");
-  open_ = Edit{label, {}, {}, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+  open_ = Edit{label, {}, {}, std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
 }
 
 EditDocument::RowState EditDocument::stateOf(lwv::BranchId r) const {
@@ -52,6 +52,12 @@ std::vector<Annotation>& EditDocument::mutableAnnotations() {
   return annotations_;
 }
 
+LitSphereAssignment& EditDocument::mutableLitSpheres() {
+  if (!open_) throw std::logic_error("change outside an edit");
+  if (!open_->stylesBefore) open_->stylesBefore = litSpheres_;
+  return litSpheres_;
+}
+
 void EditDocument::endEdit() {
   if (!open_) return;
   Edit e = std::move(*open_);
@@ -69,7 +75,9 @@ void EditDocument::endEdit() {
   if (e.setsBefore) e.setsAfter = sets_;
   if (e.annotationsBefore && *e.annotationsBefore == annotations_) e.annotationsBefore.reset();
   if (e.annotationsBefore) e.annotationsAfter = annotations_;
-  if (e.before.empty() && !e.setsBefore && !e.annotationsBefore) return;
+  if (e.stylesBefore && *e.stylesBefore == litSpheres_) e.stylesBefore.reset();
+  if (e.stylesBefore) e.stylesAfter = litSpheres_;
+  if (e.before.empty() && !e.setsBefore && !e.annotationsBefore && !e.stylesBefore) return;
   undo_.push_back(std::move(e));
   redo_.clear();
 }
@@ -81,6 +89,7 @@ void EditDocument::cancelEdit() {
   for (const auto& [r, s] : e.before) restore(r, s);
   if (e.setsBefore) sets_ = *e.setsBefore;
   if (e.annotationsBefore) annotations_ = *e.annotationsBefore;
+  if (e.stylesBefore) litSpheres_ = *e.stylesBefore;
 }
 
 std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
@@ -91,6 +100,7 @@ std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
   }
   if (e.setsBefore) sets_ = forward ? *e.setsAfter : *e.setsBefore;
   if (e.annotationsBefore) annotations_ = forward ? *e.annotationsAfter : *e.annotationsBefore;
+  if (e.stylesBefore) litSpheres_ = forward ? *e.stylesAfter : *e.stylesBefore;
   return rows;
 }
 

@@ -11,9 +11,17 @@
 #include <lwv/transfer_function.hpp>
 
 #include "editing/annotations.hpp"
+#include "styles/lit_sphere.hpp"
 #include "editing/branch_sets.hpp"
 
 namespace lwv::kernel {
+
+/// Which branches are drawn with which lit-sphere style, and the one light all styles share.
+struct LitSphereAssignment {
+  std::map<lwv::BranchId, LitSphereStyle> styles;
+  lwv::Vec3 light = defaultStyleLight();
+  bool operator==(const LitSphereAssignment&) const = default;
+};
 
 class EditDocument {
  public:
@@ -39,6 +47,9 @@ class EditDocument {
   const std::vector<Annotation>& annotations() const { return annotations_; }
   /// Mutable access to the annotations, recorded in the open edit.
   std::vector<Annotation>& mutableAnnotations();
+  const LitSphereAssignment& litSpheres() const { return litSpheres_; }
+  /// Mutable access to the styles and their light, recorded in the open edit.
+  LitSphereAssignment& mutableLitSpheres();
 
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
@@ -59,6 +70,7 @@ class EditDocument {
     std::map<lwv::BranchId, RowState> before, after;
     std::optional<BranchSets> setsBefore, setsAfter;
     std::optional<std::vector<Annotation>> annotationsBefore, annotationsAfter;
+    std::optional<LitSphereAssignment> stylesBefore, stylesAfter;
   };
   void record(lwv::BranchId r);
   RowState stateOf(lwv::BranchId r) const;
@@ -68,6 +80,7 @@ class EditDocument {
   lwv::TransferFunctionTable table_;
   BranchSets sets_;
   std::vector<Annotation> annotations_;
+  LitSphereAssignment litSpheres_;
   std::optional<Edit> open_;
   std::vector<Edit> undo_, redo_;
   std::vector<lwv::BranchId> changed_;

@@ -1,6 +1,7 @@
 #include "editing/style_transfer.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 
 namespace lwv::kernel {
@@ -46,6 +47,20 @@ void transferStyle(EditDocument& doc, const std::set<lwv::BranchId>& source, con
         *c[k] = static_cast<float>(std::clamp(scaled, 0.0, 1.0));
       }
     }
+  }
+  // Lit-sphere styles travel too: the destination takes the source's (its first styled branch),
+  // or loses its own when the source has none.
+  const auto& styles = doc.litSpheres().styles;
+  const auto styled = std::find_if(source.begin(), source.end(), [&](lwv::BranchId b) { return styles.count(b) > 0; });
+  const bool anyDestinationStyled =
+      std::any_of(destination.begin(), destination.end(), [&](lwv::BranchId b) { return styles.count(b) > 0; });
+  if (styled == source.end() && !anyDestinationStyled) return;
+  const std::optional<LitSphereStyle> style = styled == source.end() ? std::nullopt : std::optional(styles.at(*styled));
+  LitSphereAssignment& a = doc.mutableLitSpheres();
+  for (auto r : destination) {
+    if (r >= doc.table().rows() || doc.sets().locks.count(r)) continue;
+    if (style) a.styles[r] = *style;
+    else a.styles.erase(r);
   }
 }
 

@@ -22,7 +22,7 @@ struct ChannelStatistics {
 ChannelStatistics colourStatistics(const lwv::TransferFunctionTable& table, const std::set<lwv::BranchId>& rows);
 
 /// Imposes the statistics of `source` on every row of `destination` (locked rows excepted), as
-/// part of the document's open edit.
+/// part of the document's open edit; the source's lit-sphere style (if any) goes with them.
 void transferStyle(EditDocument& document, const std::set<lwv::BranchId>& source, const std::set<lwv::BranchId>& destination);
 
 }  // namespace lwv::kernel

@@ -1,5 +1,6 @@
 #include "render/renderer_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/input_error.hpp"
@@ -60,6 +61,31 @@ void RendererSession::setTransferFunction2D(const lwv::TransferFunction2D& funct
     renderer_->updateTransferFunction2D(function);
     return 0;
   });
+}
+
+void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle>& styles, const lwv::Vec3& light) {
+  if (styles == sentStyles_ && light == sentLight_) return;
+  if (styles.empty() && sentStyles_.empty()) {
+    sentLight_ = light;
+    return;
+  }
+  const std::string what = "renderer '" + name_ + "'";
+  if (abiMinor_ < 1) throw InputError(what, "built against SDK ABI 1.0, which has no lit-sphere styles");
+  std::vector<LitSphereStyle> distinct;
+  std::vector<std::int32_t> ofRow(bundle_->branches.size(), -1);
+  for (const auto& [branch, style] : styles) {
+    if (branch >= ofRow.size()) continue;
+    auto it = std::find(distinct.begin(), distinct.end(), style);
+    if (it == distinct.end()) it = distinct.insert(distinct.end(), style);
+    ofRow[branch] = static_cast<std::int32_t>(it - distinct.begin());
+  }
+  const auto& maps = sphereMaps_.maps(distinct, light);
+  guarded("updateLitSpheres", [&] {
+    renderer_->updateLitSpheres(maps, ofRow);
+    return 0;
+  });
+  sentStyles_ = styles;
+  sentLight_ = light;
 }
 
 lwv::Image RendererSession::render(lwv::RenderStats* stats) {

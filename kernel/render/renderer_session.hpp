@@ -2,6 +2,7 @@
 // every exception a plugin throws is caught here and becomes one InputError naming the renderer.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 
 #include "bundle/bundle.hpp"
 #include "plugins/plugin_host.hpp"
+#include "styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
 
@@ -29,6 +31,10 @@ class RendererSession {
   /// The 2-D widgets. Throws InputError when the session has no property, or the renderer plugin
   /// predates ABI 1.1 or has no 2-D transfer functions.
   void setTransferFunction2D(const lwv::TransferFunction2D& function);
+  /// Lit-sphere styles per branch under one light: maps generated (only for styles that changed)
+  /// and handed to the renderer. Nothing is sent while the assignment is as last time; an empty
+  /// one is sent only if styles were set before. Throws InputError like setTransferFunction2D.
+  void setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle>& styles, const lwv::Vec3& light);
   lwv::Image render(lwv::RenderStats* stats = nullptr);
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
@@ -47,6 +53,9 @@ class RendererSession {
   std::shared_ptr<lwv::Renderer> renderer_;
   const Bundle* bundle_;
   unsigned abiMinor_ = 0;
+  SphereMapCache sphereMaps_;
+  std::map<lwv::BranchId, LitSphereStyle> sentStyles_;
+  lwv::Vec3 sentLight_{0, 0, 0};
   bool hasProperty_ = false;
   lwv::Camera camera_;
   lwv::Viewport viewport_;

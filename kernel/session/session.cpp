@@ -16,6 +16,7 @@
 #include "inference/seed_pixels.hpp"
 #include "editing/style_transfer.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "styles/style_json.hpp"
 #include "sketch/sketch_operations.hpp"
 
 namespace lwv::kernel {
@@ -25,7 +26,7 @@ namespace {
 using nlohmann::json;
 
 const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
-                                      "style-transfer", "select", "set-tf"};
+                                      "style-transfer", "select", "set-tf", "style", "light"};
 
 lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
   lwv::Stroke stroke;
@@ -237,6 +238,14 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         o.styleSource = ids("from");
         o.styleDestination = ids("to");
         if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
+      } else if (name == "style") {
+        if (!op.contains("style")) throw InputError(where, "style needs 'style': {...} (or null to remove)");
+        if (!op["style"].is_null()) o.litSphere = parseLitSphereStyle(op["style"], where + " (style)");
+      } else if (name == "light") {
+        const auto& d = op.contains("direction") ? op["direction"] : json();
+        if (!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() || !d[2].is_number())
+          throw InputError(where, "light needs 'direction': [x,y,z] (eye space: +x right, +y up, +z toward the viewer)");
+        o.light = checkedLight({d[0].get<double>(), d[1].get<double>(), d[2].get<double>()}, where);
       } else if (name == "set-tf") {
         nlohmann::json tf{{"points", op.contains("points") ? op["points"] : json()}};
         o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
@@ -311,6 +320,23 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
     transferStyle(doc, op.styleSource, to);
     doc.endEdit();
     renderer.setTables(doc.table(), doc.takeChangedRows());
+    return;
+  }
+  if (name == "style" || name == "light") {
+    LitSphereAssignment& a = doc.mutableLitSpheres();
+    if (name == "light") {
+      a.light = op.light;
+    } else {
+      if (doc.sets().selection.empty()) {
+        doc.cancelEdit();
+        throw InputError(where, "style: select the branches to style first (magic wand, or a select command)");
+      }
+      for (auto b : doc.sets().selection) {
+        if (op.litSphere) a.styles[b] = *op.litSphere;
+        else a.styles.erase(b);
+      }
+    }
+    doc.endEdit();
     return;
   }
   if (name == "set-tf") {
@@ -416,8 +442,10 @@ void ToolStroke::finish() {
   context_->syncRenderer();
 }
 
-void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                    RendererSession& renderer, const std::string& where) {
+namespace {
+
+void applyOperationToDocument(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                              RendererSession& renderer, const std::string& where) {
   switch (op.kind) {
     case SessionOperation::Kind::View:
       renderer.setView(sessionCamera(op.view, renderer.bundle().volume.dims, renderer.bundle().volume.spacing),
@@ -452,6 +480,16 @@ void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocu
       }
       return;
   }
+}
+
+}  // namespace
+
+void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
+                    RendererSession& renderer, const std::string& where) {
+  applyOperationToDocument(op, host, doc, branches, renderer, where);
+  // Styles follow the document (a style or light command, undo, redo, a style transfer); the
+  // renderer session sends them only when they changed.
+  renderer.setLitSpheres(doc.litSpheres().styles, doc.litSpheres().light);
 }
 
 void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
@@ -490,6 +528,10 @@ json operationJson(const SessionOperation& op) {
         if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
       } else if (op.name == "set-tf") {
         j["points"] = op.tfPoints;
+      } else if (op.name == "style") {
+        j["style"] = op.litSphere ? litSphereStyleJson(*op.litSphere) : json();
+      } else if (op.name == "light") {
+        j["direction"] = op.light;
       } else if (op.name == "select") {
         j["branches"] = op.selectBranches;
         j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";

@@ -319,3 +319,52 @@ TEST_F(CpuRenderer, AWidgetBlendsWithTheTableByTheSdksRule) {
   EXPECT_NEAR(c[0] / c[3], 1.0, 1e-5);
   EXPECT_NEAR(c[1] / c[3], 0.2 / 0.7, 1e-5);
 }
+
+namespace {
+
+// A square sphere map: `left` where u < 0, `right` where u ≥ 0 (opaque).
+lwv::Image halfMap(std::array<float, 3> left, std::array<float, 3> right, std::uint32_t n = 32) {
+  lwv::Image m(n, n);
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& c = 2.0 * (i + 0.5) / n - 1 < 0 ? left : right;
+      float* p = &m.rgba[(static_cast<std::size_t>(j) * n + i) * 4];
+      p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 1.f;
+    }
+  return m;
+}
+
+}  // namespace
+
+TEST_F(CpuRenderer, ALitSphereStyleColoursBySurfaceOrientationAndMixesWithPhongBranches) {
+  // A ball: normals on its visible face point left on the left, right on the right.
+  const SceneData ball = makeScene({33, 33, 33}, [](double x, double y, double z) {
+    return std::max(0.0, 1.0 - std::hypot(x - 16, y - 16, z - 16) / 12.0);
+  }, {1, 1, 1}, [](double x, double, double) { return static_cast<lwv::BranchId>(x < 16 ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t b = 20; b < 256; ++b) t.at(r, b) = {1, 1, 1, 1};
+  const lwv::Viewport vp{65, 65};
+  lwv::RenderSettings shaded;
+  render(ball, t, orthoFront(ball.volume), vp, shaded);
+  // Branch 0 (the left half) gets a map that is red facing left and green facing right.
+  renderer_->updateLitSpheres({halfMap({1, 0, 0}, {0, 1, 0})}, {0, -1});
+  const auto image = renderer_->render(nullptr);
+  const float* left = image.pixel(20, 32);
+  const float* right = image.pixel(44, 32);
+  EXPECT_GT(left[0], 0.8f * left[3]) << "left part of the ball faces left: red from the map";
+  EXPECT_LT(left[1], 0.05f * left[3]);
+  EXPECT_NEAR(right[0], right[1], 1e-4) << "branch 1 keeps Phong shading (white light, grey surface)";
+  EXPECT_NEAR(right[1], right[2], 1e-4);
+  // The same branch with the map mirrored: orientation, not position, picks the colour.
+  renderer_->updateLitSpheres({halfMap({0, 1, 0}, {1, 0, 0})}, {0, -1});
+  EXPECT_GT(renderer_->render(nullptr).pixel(20, 32)[1], 0.8f * left[3]);
+  // Brightness applies to a styled branch; styles removed restore Phong.
+  t.style(0).brightness = 0.5f;
+  renderer_->updateTransferFunctions(t, {0});
+  EXPECT_NEAR(renderer_->render(nullptr).pixel(20, 32)[1], 0.5f * left[0], 0.02f);
+  renderer_->updateLitSpheres({}, {});
+  const float* plain = renderer_->render(nullptr).pixel(20, 32);
+  EXPECT_NEAR(plain[0], plain[1], 1e-4);
+  EXPECT_THROW(renderer_->updateLitSpheres({halfMap({1, 0, 0}, {0, 1, 0})}, {1}), lwv::PluginError) << "map 1 does not exist";
+}

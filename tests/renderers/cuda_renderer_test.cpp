@@ -10,6 +10,7 @@
 
 #include "bundle/bundle.hpp"
 #include "features/susan.hpp"
+#include "styles/lit_sphere.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "renderer_fixture.hpp"
@@ -264,4 +265,37 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererWithTwoDimensionalWidgets) {
   for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
     expectParity(scene, none, toothCamera, {320, 240}, settings(true, mode),
                  std::string("tooth IS widgets") + (mode == lwv::LabelMode::Nearest ? " nearest" : " classified"), {{enamel, boundary}});
+}
+
+TEST_F(CudaRenderer, MatchesTheCpuRendererWithLitSphereStyles) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  const SceneData ball = makeScene({33, 33, 33}, [](double x, double y, double z) {
+    return std::max(0.0, 1.0 - std::hypot(x - 16, y - 16, z - 16) / 12.0);
+  }, {1, 1, 1}, [](double x, double, double) { return static_cast<lwv::BranchId>(x < 16 ? 0 : (x < 22 ? 1 : 2)); });
+  lwv::TransferFunctionTable t(3, 256);
+  for (std::size_t r = 0; r < 3; ++r)
+    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.9f, 0.9f, 0.9f, b > 20 ? 0.6f : 0.f};
+  t.style(1).brightness = 0.7f;
+  lwv::kernel::LitSphereStyle bone, contour;
+  contour.color = {0.3f, 0.5f, 0.9f}, contour.contour = true, contour.centralTransparency = true;
+  const std::vector<lwv::Image> maps{lwv::kernel::generateSphereMap(bone, lwv::kernel::defaultStyleLight(), 128),
+                                     lwv::kernel::generateSphereMap(contour, lwv::kernel::defaultStyleLight(), 128)};
+  const std::vector<std::int32_t> styleOfRow{0, 1, -1};
+  const auto camera = lwv::framingCamera(ball.volume.dims, ball.volume.spacing, 25, 15, 1.2, false);
+  for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+    for (auto gradient : {lwv::GradientMode::OnTheFly, lwv::GradientMode::Precomputed}) {
+      const auto s = settings(true, mode, gradient);
+      cpu_->setScene(ball.scene()), cuda_->setScene(ball.scene());
+      cpu_->setView(camera, {160, 120}, s), cuda_->setView(camera, {160, 120}, s);
+      cpu_->updateTransferFunctions(t, {}), cuda_->updateTransferFunctions(t, {});
+      cpu_->updateLitSpheres(maps, styleOfRow), cuda_->updateLitSpheres(maps, styleOfRow);
+      const auto a = cpu_->render(nullptr), b = cuda_->render(nullptr);
+      double maxAbs = 0, sum = 0;
+      for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+        const double d = std::abs(double{a.rgba[i]} - b.rgba[i]);
+        maxAbs = std::max(maxAbs, d), sum += d * d;
+      }
+      EXPECT_LE(maxAbs, kMaxAbs) << "lit spheres, classified=" << (mode == lwv::LabelMode::Classified) << " max " << maxAbs * 255 << "/255";
+      EXPECT_LE(std::sqrt(sum / a.rgba.size()), kRmse);
+    }
 }

@@ -27,5 +27,6 @@ Command addRenderCommand(CLI::App& app);
 Command addApplyCommand(CLI::App& app);
 Command addHistogram2dCommand(CLI::App& app);
 Command addGalleryCommand(CLI::App& app);
+Command addStyleCommand(CLI::App& app);
 
 }  // namespace lwv::cli

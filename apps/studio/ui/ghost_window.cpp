@@ -32,6 +32,7 @@ void GhostWindow::refresh() {
   }
   try {
     renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
+    renderer_->setLitSpheres(document_.edits().litSpheres().styles, document_.edits().litSpheres().light);
     const lwv::Camera camera = kernel::sessionCamera(view_, document_.bundle().volume.dims, document_.bundle().volume.spacing);
     renderer_->setView(camera, view_.viewport(), document_.settings());
     lwv::Image image = renderer_->render();

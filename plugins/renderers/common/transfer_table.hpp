@@ -17,6 +17,7 @@ template <typename Real>
 struct Rgba4 {
   Real r = 0, g = 0, b = 0, a = 0;
   Real corrected = -1;  ///< opacity already corrected for the regular step, or −1 if not known
+  Real brightness = 1;  ///< the row's brightness (lit-sphere styles take it on their map's colour)
 };
 
 /// The renderer's copy of the table (rows × bins, straight RGBA) and per-branch styles.
@@ -36,6 +37,47 @@ struct TableCopy {
   std::vector<std::uint32_t> widgetMask;
   /// Per row: the style's brightness and opacity factor, which widgets take as tables do.
   std::vector<float> brightness, keep;
+
+  /// Lit-sphere styles: the maps, and per row the map index or −1 (Renderer::updateLitSpheres).
+  std::vector<lwv::Image> sphereMaps;
+  std::vector<std::int32_t> litSphere;
+
+  void setLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) {
+    for (const auto& m : maps)
+      if (m.width == 0 || m.width != m.height || m.rgba.size() != std::size_t{4} * m.width * m.height)
+        throw lwv::PluginError("a sphere map must be a square image");
+    for (auto s : styleOfRow)
+      if (s >= static_cast<std::int32_t>(maps.size())) throw lwv::PluginError("a branch refers to a sphere map that is not there");
+    sphereMaps = maps;
+    litSphere = styleOfRow;
+  }
+  std::int32_t litSphereOf(lwv::BranchId branch) const {
+    const std::size_t row = std::min<std::size_t>(branch, rows ? rows - 1 : 0);
+    return row < litSphere.size() ? litSphere[row] : -1;
+  }
+
+  /// A sphere map's straight colour and alpha at eye-space normal (ex, ey), bilinear with exact
+  /// weights, the position clamped inside the disc.
+  template <typename Real>
+  std::array<Real, 4> sphereMapAt(std::int32_t map, Real ex, Real ey) const {
+    const lwv::Image& m = sphereMaps[static_cast<std::size_t>(map)];
+    const Real n = static_cast<Real>(m.width);
+    const Real r = std::sqrt(ex * ex + ey * ey), limit = 1 - Real(1.5) / n;
+    if (r > limit) ex *= limit / r, ey *= limit / r;
+    const Real fx = (ex + 1) * Real(0.5) * n - Real(0.5), fy = (1 - ey) * Real(0.5) * n - Real(0.5);
+    const auto ix = std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(fx), 0, static_cast<std::ptrdiff_t>(m.width) - 2);
+    const auto iy = std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(fy), 0, static_cast<std::ptrdiff_t>(m.height) - 2);
+    const Real tx = std::clamp<Real>(fx - static_cast<Real>(ix), 0, 1), ty = std::clamp<Real>(fy - static_cast<Real>(iy), 0, 1);
+    std::array<Real, 4> out{};
+    for (int k = 0; k < 4; ++k) {
+      const auto at = [&](std::ptrdiff_t x, std::ptrdiff_t y) { return static_cast<Real>(m.rgba[(static_cast<std::size_t>(y) * m.width + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(k)]); };
+      const Real top = at(ix, iy) + tx * (at(ix + 1, iy) - at(ix, iy));
+      const Real bottom = at(ix, iy + 1) + tx * (at(ix + 1, iy + 1) - at(ix, iy + 1));
+      out[static_cast<std::size_t>(k)] = top + ty * (bottom - top);
+    }
+    if (out[3] > 0) out[0] /= out[3], out[1] /= out[3], out[2] /= out[3];
+    return out;
+  }
 
   /// Replaces the widgets (throws PluginError for more than kMaxWidgets2D).
   void setWidgets(const lwv::TransferFunction2D& f) {
@@ -178,7 +220,8 @@ struct TableCopy {
     const std::size_t i = row * bins + clampBin(b0), j = row * bins + clampBin(b0 + 1);
     const lwv::Rgba& p = effective[i];
     const lwv::Rgba& q = effective[j];
-    Rgba4<Real> out{p.r + f * (q.r - p.r), p.g + f * (q.g - p.g), p.b + f * (q.b - p.b), p.a + f * (q.a - p.a), -1};
+    Rgba4<Real> out{p.r + f * (q.r - p.r), p.g + f * (q.g - p.g), p.b + f * (q.b - p.b), p.a + f * (q.a - p.a), -1,
+                    brightness.empty() ? Real(1) : static_cast<Real>(brightness[row])};
     if (!corrected.empty()) out.corrected = corrected[i] + f * (corrected[j] - corrected[i]);
     return out;
   }

@@ -13,8 +13,9 @@ namespace lwv::cpu {
 
 namespace {
 
-MarchConfig configOf(const lwv::RenderSettings& s) {
+MarchConfig configOf(const lwv::RenderSettings& s, const lwv::Camera& camera) {
   MarchConfig c;
+  c.view = lwv::basisOf(camera);
   c.step = s.step;
   c.shading = s.shading;
   c.labelMode = s.labelMode;
@@ -37,6 +38,10 @@ void CpuRenderer::updateTransferFunction2D(const lwv::TransferFunction2D& functi
     throw lwv::PluginError("cpu renderer: the scene has no second property for 2-D transfer functions");
   table_.setWidgets(function);
   occupancy_.classify(table_);
+}
+
+void CpuRenderer::updateLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) {
+  table_.setLitSpheres(maps, styleOfRow);
 }
 
 void CpuRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& table,
@@ -77,7 +82,7 @@ unsigned CpuRenderer::threadCount() const {
 template <typename Real>
 lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stats) const {
   lwv::Image image(vp.width, vp.height);
-  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
+  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_, camera_));
   const auto& bg = settings_.background;
   const lwv::RayGenerator rays(camera_, vp);
   // Tiles of 16×16 pixels: neighbouring rays read the same voxels while they are in cache.
@@ -128,7 +133,7 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
 template <typename Real>
 std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_));
+  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_, camera_));
   const lwv::RayGenerator rays(camera_, viewport_);
   std::atomic<std::size_t> next{0};
   auto work = [&] {

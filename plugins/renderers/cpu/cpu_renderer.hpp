@@ -22,6 +22,7 @@ class CpuRenderer : public lwv::Renderer {
   lwv::Image render(lwv::RenderStats* stats) override;
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels) override;
   void updateTransferFunction2D(const lwv::TransferFunction2D& function) override;
+  void updateLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) override;
 
  private:
   template <typename Real>

@@ -37,6 +37,7 @@ struct MarchConfig {
   bool skipping = false;
   bool shading = true;
   lwv::LabelMode labelMode = lwv::LabelMode::Nearest;
+  lwv::CameraBasis view;  // the camera's axes: eye space for lit-sphere styles
 };
 
 template <typename Real>
@@ -180,8 +181,9 @@ class RayMarcher {
         c.g /= c.a;
         c.b /= c.a;
       }
+      c.brightness = t_.brightness.empty() ? Real(1) : static_cast<Real>(t_.brightness[std::min<std::size_t>(s.branch, t_.rows - 1)]);
     }
-    if (c.a > 0 && c_.shading) shade(p, cell, ray, c, silhouette);
+    if (c.a > 0 && c_.shading) shade(p, cell, ray, c, silhouette, t_.litSphereOf(s.branch));
     s.opacity = std::clamp<Real>(c.a, 0, 1);
     s.preCorrected = silhouette > 0 ? Real(-1) : c.corrected;  // silhouettes change opacity after lookup
     s.premultiplied = {c.r * s.opacity, c.g * s.opacity, c.b * s.opacity, s.opacity};
@@ -204,12 +206,13 @@ class RayMarcher {
     return c;
   }
 
-  void shade(const Real* p, const Cell<Real>& cell, const lwv::Ray& ray, Rgba4<Real>& c, Real silhouette) const {
+  void shade(const Real* p, const Cell<Real>& cell, const lwv::Ray& ray, Rgba4<Real>& c, Real silhouette, std::int32_t style) const {
     const auto g = v_.gradients.empty() ? sampleGradient<Real>(v_, p[0], p[1], p[2]) : interpolatedGradient(v_, cell);
     Real n[3];
     for (int a = 0; a < 3; ++a) n[a] = g[a] / static_cast<Real>(v_.spacing[a]);  // per world unit
     const Real length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (!(length > static_cast<Real>(lwv::ShadingModel::minGradient))) return;  // no normal: unshaded
+    if (style >= 0) return styleShade(n, length, c, style);
     Real ndotv = 0;
     for (int a = 0; a < 3; ++a) ndotv += (n[a] / length) * static_cast<Real>(-ray.direction[a]);
     ndotv = std::min<Real>(1, std::abs(ndotv));  // two-sided; headlight: light = view direction
@@ -225,6 +228,22 @@ class RayMarcher {
     c.g = std::min<Real>(1, (c.g * diffuse + specular) * darken);
     c.b = std::min<Real>(1, (c.b * diffuse + specular) * darken);
     c.a = std::min<Real>(1, c.a * (1 + static_cast<Real>(M::silhouetteOpacityGain) * silhouette * edge));
+  }
+
+  // Lit-sphere style: the map at the eye-space normal (turned toward the viewer) gives the colour
+  // (times the branch's brightness, already in the table colour's place) and scales the opacity.
+  void styleShade(const Real* n, Real length, Rgba4<Real>& c, std::int32_t style) const {
+    Real e[3] = {0, 0, 0};
+    const lwv::Vec3* axes[3] = {&c_.view.right, &c_.view.up, &c_.view.forward};
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) e[k] += (n[a] / length) * static_cast<Real>((*axes[k])[static_cast<std::size_t>(a)]);
+    if (-e[2] < 0) e[0] = -e[0], e[1] = -e[1];  // eye z = −forward; two-sided: face the viewer
+    const auto m = t_.sphereMapAt<Real>(style, e[0], e[1]);
+    const Real bright = c.brightness;
+    c.r = std::min<Real>(1, m[0] * bright);
+    c.g = std::min<Real>(1, m[1] * bright);
+    c.b = std::min<Real>(1, m[2] * bright);
+    c.a = c.a * m[3];
   }
 
   const SampledVolume& v_;

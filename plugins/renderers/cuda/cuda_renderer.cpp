@@ -57,6 +57,15 @@ void CudaRenderer::updateTransferFunction2D(const lwv::TransferFunction2D& funct
   }
 }
 
+void CudaRenderer::updateLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) {
+  requireDevice();
+  if (!device_) throw lwv::PluginError("cuda renderer: no scene");
+  for (const auto& m : maps)
+    if (!maps.empty() && m.width != maps.front().width) throw lwv::PluginError("cuda renderer: sphere maps must all have one size");
+  table_.setLitSpheres(maps, styleOfRow);
+  device_->uploadLitSpheres(table_);
+}
+
 void CudaRenderer::prepareCorrection() {
   if (frame_.settings.referenceQuality || table_.rows == 0) {
     table_.corrected.clear();

@@ -38,6 +38,11 @@ struct DeviceParams {
   const unsigned* widgetMask = nullptr;
   const float* brightness = nullptr;
   const float* keep = nullptr;
+  // Lit-sphere styles: the maps (RGBA, sphereSize² each, one after the other) and per row the map or −1.
+  const float* sphereMaps = nullptr;
+  int sphereSize = 0;
+  const int* litSphere = nullptr;
+  int litSphereRows = 0;
   int dims[3] = {0, 0, 0};
   long long bricks[3] = {0, 0, 0};
   double spacing[3] = {1, 1, 1};
@@ -170,8 +175,39 @@ struct Sample {
   unsigned short branch;
 };
 
+// TableCopy::sphereMapAt and RayMarcher::styleShade, in the same operations.
+__device__ void styleShade(const DeviceParams& p, const float n[3], float length, int style, int row, float& r, float& g, float& b,
+                           float& a) {
+  float e[3] = {0, 0, 0};
+  const double* axes[3] = {p.right, p.up, p.forward};
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) e[k] += (n[c] / length) * static_cast<float>(axes[k][c]);
+  if (-e[2] < 0) e[0] = -e[0], e[1] = -e[1];
+  const float size = static_cast<float>(p.sphereSize);
+  const float radius = sqrtf(e[0] * e[0] + e[1] * e[1]), limit = 1 - 1.5f / size;
+  if (radius > limit) e[0] *= limit / radius, e[1] *= limit / radius;
+  const float fx = (e[0] + 1) * 0.5f * size - 0.5f, fy = (1 - e[1]) * 0.5f * size - 0.5f;
+  const long long ix = min(max(static_cast<long long>(fx), 0LL), static_cast<long long>(p.sphereSize - 2));
+  const long long iy = min(max(static_cast<long long>(fy), 0LL), static_cast<long long>(p.sphereSize - 2));
+  const float tx = fminf(fmaxf(fx - static_cast<float>(ix), 0.f), 1.f), ty = fminf(fmaxf(fy - static_cast<float>(iy), 0.f), 1.f);
+  const float* m = p.sphereMaps + static_cast<long long>(style) * p.sphereSize * p.sphereSize * 4;
+  float out[4];
+  for (int k = 0; k < 4; ++k) {
+    auto at = [&](long long x, long long y) { return m[(y * p.sphereSize + x) * 4 + k]; };
+    const float top = at(ix, iy) + tx * (at(ix + 1, iy) - at(ix, iy));
+    const float bottom = at(ix, iy + 1) + tx * (at(ix + 1, iy + 1) - at(ix, iy + 1));
+    out[k] = top + ty * (bottom - top);
+  }
+  if (out[3] > 0) out[0] /= out[3], out[1] /= out[3], out[2] /= out[3];
+  const float bright = p.brightness ? p.brightness[row] : 1.f;
+  r = fminf(1.f, out[0] * bright);
+  g = fminf(1.f, out[1] * bright);
+  b = fminf(1.f, out[2] * bright);
+  a = a * out[3];
+}
+
 __device__ void shade(const DeviceParams& p, const float q[3], const double dir[3], float& r, float& g, float& b,
-                      float& a, float silhouette) {
+                      float& a, float silhouette, int branch) {
   float grad[3];
   if (p.precomputed) {
     // Exact-weight trilinear of the per-voxel gradients (the texture unit's 8-bit weights would
@@ -207,6 +243,9 @@ __device__ void shade(const DeviceParams& p, const float q[3], const double dir[
   for (int k = 0; k < 3; ++k) n[k] = grad[k] / static_cast<float>(p.spacing[k]);
   const float length = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(length > static_cast<float>(lwv::ShadingModel::minGradient))) return;
+  const int row = min(branch, p.rows - 1);
+  const int style = p.litSphere && row < p.litSphereRows ? p.litSphere[row] : -1;
+  if (style >= 0) return styleShade(p, n, length, style, row, r, g, b, a);
   float ndotv = 0;
   for (int k = 0; k < 3; ++k) ndotv += (n[k] / length) * static_cast<float>(-dir[k]);
   ndotv = fminf(1.f, fabsf(ndotv));
@@ -342,7 +381,7 @@ __device__ Sample classify(const DeviceParams& p, const float q[3], const double
       b /= a;
     }
   }
-  if (a > 0 && p.shading) shade(p, q, dir, r, g, b, a, silhouette);
+  if (a > 0 && p.shading) shade(p, q, dir, r, g, b, a, silhouette, s.branch);
   s.opacity = fminf(fmaxf(a, 0.f), 1.f);
   s.preCorrected = silhouette > 0 || corrected < 0 ? -1.f : corrected;
   s.r = r;
@@ -525,6 +564,8 @@ struct DeviceScene::Impl {
   DeviceBuffer<unsigned char> occupancy;
   DeviceBuffer<float> silhouette, property, widgets, brightness, keep;
   DeviceBuffer<unsigned> widgetMask;
+  DeviceBuffer<float> sphereMaps;
+  DeviceBuffer<int> litSphere;
   DeviceBuffer<float4> image;
   DeviceBuffer<unsigned long long> counter;
   std::vector<float> hostCorrected;
@@ -672,6 +713,16 @@ void DeviceScene::uploadWidgets(const rendering::TableCopy& t) {
   auto& p = impl_->params;
   p.transparentBelow = t.transparentBelow;  // widgets may make lower values visible
   p.widgetCount = static_cast<int>(t.widgets.size());
+  auto put = [](auto& buffer, const auto& host, const char* what) {
+    buffer.resize(host.size(), what);
+    check(cudaMemcpy(buffer.ptr, host.data(), host.size() * sizeof(host[0]), cudaMemcpyHostToDevice), what);
+  };
+  if (t.rows) {  // the rows' style factors: widgets and lit-sphere styles take them
+    put(impl_->brightness, t.brightness, "uploading styles");
+    put(impl_->keep, t.keep, "uploading styles");
+    p.brightness = impl_->brightness.ptr;
+    p.keep = impl_->keep.ptr;
+  }
   if (t.widgets.empty() || t.rows == 0) {
     p.widgetCount = 0;
     return;
@@ -680,20 +731,30 @@ void DeviceScene::uploadWidgets(const rendering::TableCopy& t) {
   for (const auto& w : t.widgets)
     packed.insert(packed.end(), {w.shape == lwv::TransferWidget2D::Shape::Rectangle ? 0.f : 1.f, w.x0, w.x1, w.topX0, w.topX1,
                                  w.y0, w.y1, w.color[0], w.color[1], w.color[2], w.opacity, 0.f});
-  auto put = [](auto& buffer, const auto& host, const char* what) {
-    buffer.resize(host.size(), what);
-    check(cudaMemcpy(buffer.ptr, host.data(), host.size() * sizeof(host[0]), cudaMemcpyHostToDevice), what);
-  };
   put(impl_->widgets, packed, "uploading 2-D widgets");
   std::vector<unsigned> mask(t.widgetMask.begin(), t.widgetMask.end());
   mask.resize(t.rows, 0u);
   put(impl_->widgetMask, mask, "uploading 2-D widget masks");
-  put(impl_->brightness, t.brightness, "uploading styles");
-  put(impl_->keep, t.keep, "uploading styles");
   p.widgets = impl_->widgets.ptr;
   p.widgetMask = impl_->widgetMask.ptr;
-  p.brightness = impl_->brightness.ptr;
-  p.keep = impl_->keep.ptr;
+}
+
+void DeviceScene::uploadLitSpheres(const rendering::TableCopy& t) {
+  auto& p = impl_->params;
+  p.litSphere = nullptr;
+  p.litSphereRows = 0;
+  if (t.sphereMaps.empty() || t.litSphere.empty()) return;
+  std::vector<float> maps;
+  for (const auto& m : t.sphereMaps) maps.insert(maps.end(), m.rgba.begin(), m.rgba.end());
+  impl_->sphereMaps.resize(maps.size(), "allocating sphere maps");
+  check(cudaMemcpy(impl_->sphereMaps.ptr, maps.data(), maps.size() * sizeof(float), cudaMemcpyHostToDevice), "uploading sphere maps");
+  std::vector<int> rows(t.litSphere.begin(), t.litSphere.end());
+  impl_->litSphere.resize(rows.size(), "allocating styles");
+  check(cudaMemcpy(impl_->litSphere.ptr, rows.data(), rows.size() * sizeof(int), cudaMemcpyHostToDevice), "uploading styles");
+  p.sphereMaps = impl_->sphereMaps.ptr;
+  p.sphereSize = static_cast<int>(t.sphereMaps.front().width);
+  p.litSphere = impl_->litSphere.ptr;
+  p.litSphereRows = static_cast<int>(rows.size());
 }
 
 void DeviceScene::uploadOccupancy(const rendering::OccupancyGrid& grid) {

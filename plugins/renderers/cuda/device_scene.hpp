@@ -46,6 +46,8 @@ class DeviceScene {
   void uploadOccupancy(const rendering::OccupancyGrid& grid);
   /// Uploads the table's 2-D widgets, their per-row masks and the rows' style factors.
   void uploadWidgets(const rendering::TableCopy& table);
+  /// Uploads the table's sphere maps (all of one size) and per-row styles.
+  void uploadLitSpheres(const rendering::TableCopy& table);
 
   /// Renders a frame; `milliseconds` measured with CUDA events around the kernel.
   lwv::Image render(const FrameSettings& frame, std::uint64_t& samples, double& milliseconds);

@@ -121,6 +121,20 @@ class Renderer {
   virtual void updateTransferFunction2D(const TransferFunction2D& function) {
     if (!function.empty()) throw PluginError("this renderer has no 2-D transfer functions");
   }
+
+  /// ABI 1.1: lit-sphere styles. `maps` are square sphere maps (premultiplied RGBA; eye space
+  /// +x right, +y up, +z toward the viewer; pixel (i, j) at u = 2(i+½)/n − 1, v = 1 − 2(j+½)/n),
+  /// `styleOfRow[b]` the map of branch b, or −1 for ordinary Phong shading (rows beyond the list:
+  /// −1). With shading on, a styled sample takes its colour from its map at its eye-space normal
+  /// (bilinear, the normal turned toward the viewer, clamped inside the disc) times the branch's
+  /// brightness, and its opacity times the map's alpha; no Phong or silhouette term. In classified
+  /// label mode the style is that of the sample's nearest label. A renderer without styles keeps
+  /// this default, which refuses any style.
+  virtual void updateLitSpheres(const std::vector<Image>& maps, const std::vector<std::int32_t>& styleOfRow) {
+    (void)maps;
+    for (auto s : styleOfRow)
+      if (s >= 0) throw PluginError("this renderer has no lit-sphere styles");
+  }
 };
 
 }  // namespace lwv
