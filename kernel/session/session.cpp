@@ -245,7 +245,8 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         const auto& d = op.contains("direction") ? op["direction"] : json();
         if (!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() || !d[2].is_number())
           throw InputError(where, "light needs 'direction': [x,y,z] (eye space: +x right, +y up, +z toward the viewer)");
-        o.light = checkedLight({d[0].get<double>(), d[1].get<double>(), d[2].get<double>()}, where);
+        o.light = {d[0].get<double>(), d[1].get<double>(), d[2].get<double>()};
+        checkedLight(o.light, where);  // kept as given (maps normalize it), so sessions round-trip exactly
       } else if (name == "set-tf") {
         nlohmann::json tf{{"points", op.contains("points") ? op["points"] : json()}};
         o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;

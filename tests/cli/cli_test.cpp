@@ -279,3 +279,17 @@ TEST(CliGallery, WritesSixCandidatesAndRefinesAChosenOne) {
   writeFile(dir / "junk.json", "{\"points\":[[0,0,0,0,0]]}");
   expectBadInput("gallery '" + bundle + "' -o '" + second + "' --from '" + (dir / "junk.json").string() + "'", "not a gallery candidate");
 }
+
+TEST(CliStyle, WritesASphereMapTransparentOutsideTheDiscAndRefusesBadStyles) {
+  TempDir dir;
+  const std::string png = (dir / "s.png").string();
+  auto r = runLwv("style -o '" + png + "' --size 64 --color 0.2,0.4,0.8 --light 0.3,0.5,0.8 --contour 0,0,0,0.1 --central-transparency 0.5,0.2");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string bytes = lwv::test::readFile(png);
+  ASSERT_GT(bytes.size(), 33u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(bytes[25], 6) << "RGBA";
+  expectBadInput("style -o '" + png + "' --light 0,0,0", "light direction");
+  expectBadInput("style -o '" + png + "' --color 2,0,0", "colour components");
+  expectBadInput("style -o '" + png + "' --texture '" + (dir / "none.png").string() + "'", "cannot read the texture");
+}

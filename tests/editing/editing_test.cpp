@@ -424,3 +424,40 @@ TEST_F(Editing, SetTfGivesEveryUnlockedBranchTheTransferFunctionAsOneUndoStep) {
   for (lwv::BranchId r = 0; r < before.rows(); ++r)
     for (std::size_t b = 0; b < before.bins(); ++b) ASSERT_TRUE(document_->table().at(r, b) == before.at(r, b));
 }
+
+TEST_F(Editing, StyleCommandsStyleTheSelectionRelightUndoAndTravelWithStyleTransfer) {
+  const auto before = renderer_->render();
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"style","style":{"color":[0,0,1]}}]})"), InputError)
+      << "nothing selected";
+  run(R"({"version":1,"operations":[{"command":"select","branches":[2]},
+      {"command":"style","style":{"color":[0.1,0.2,1.0],"specular":0}}]})");
+  ASSERT_EQ(document_->litSpheres().styles.size(), 1u);
+  EXPECT_TRUE(document_->litSpheres().styles.count(2));
+  lwv::RenderSettings shaded;
+  shaded.threads = 1;
+  renderer_->setView(camera_, view_, shaded);
+  const auto styled = renderer_->render();
+  const float* c = at(styled, 40);  // one of the blobs is branch 2
+  const float* b = at(styled, 24);
+  const bool cIsBranch2 = c[2] > c[0] + 0.1f;
+  const bool bIsBranch2 = b[2] > b[0] + 0.1f;
+  EXPECT_TRUE(cIsBranch2 != bIsBranch2) << "exactly one blob wears the blue style";
+  // One light for all: changing it changes the styled blob, not the Phong ones.
+  run(R"({"version":1,"operations":[{"command":"light","direction":[1,0,0.2]}]})");
+  const auto relit = renderer_->render();
+  const double moved = std::abs(at(relit, 40)[2] - at(styled, 40)[2]) + std::abs(at(relit, 24)[2] - at(styled, 24)[2]);
+  EXPECT_GT(moved, 1e-3);
+  EXPECT_EQ(at(relit, 8)[0], at(styled, 8)[0]) << "blob A keeps Phong shading";
+  // Style transfer copies the style too.
+  run(R"({"version":1,"operations":[{"command":"style-transfer","from":[2],"to":[0]}]})");
+  EXPECT_TRUE(document_->litSpheres().styles.count(0));
+  // Undo, exactly, back to no style.
+  run(R"({"version":1,"operations":[{"command":"undo"},{"command":"undo"},{"command":"undo"}]})");
+  EXPECT_TRUE(document_->litSpheres().styles.empty());
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba) << "the renderer is back to Phong everywhere, bit for bit";
+  // Sessions keep styles: written and read back.
+  const Session s = parseSession(R"({"version":1,"operations":[{"command":"style","style":{"color":[0.5,0.5,0.5],"contour":{"color":[0,0,0],"width":0.2}}},{"command":"style","style":null},{"command":"light","direction":[0,1,1]}]})",
+                                 "s", host_, view_);
+  EXPECT_EQ(writeSession(parseSession(writeSession(s), "w", host_, view_)), writeSession(s));
+  EXPECT_FALSE(s.operations[1].litSphere) << "null removes";
+}
