@@ -87,15 +87,6 @@ lwv::ParameterValue parseParameter(const lwv::ParameterSpec& spec, const json& v
   throw InputError(where, what + " has an unknown type");
 }
 
-lwv::ParameterValue defaultOf(const lwv::ParameterSpec& s) {
-  switch (s.type) {
-    case lwv::ParameterType::Number: return s.defaultNumber;
-    case lwv::ParameterType::Color: return s.defaultColor;
-    case lwv::ParameterType::Boolean: return s.defaultBoolean;
-    default: return s.defaultText;
-  }
-}
-
 SessionOperation parseTool(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
   SessionOperation o;
   o.kind = SessionOperation::Kind::Tool;
@@ -120,7 +111,7 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
   } catch (const std::exception& e) {
     throw InputError(where, std::string("tool '") + o.name + "' failed: " + e.what());
   }
-  for (const auto& spec : info.parameters) o.parameters[spec.name] = defaultOf(spec);
+  for (const auto& spec : info.parameters) o.parameters[spec.name] = lwv::defaultValue(spec);
   if (op.contains("inference")) {
     const auto m = op["inference"].is_string() ? op["inference"].get<std::string>() : "";
     if (m != "clusters" && m != "relative-visibility")

@@ -44,15 +44,6 @@ QPushButton* colourButton(QWidget* parent, std::array<float, 3> initial, std::fu
   return button;
 }
 
-lwv::ParameterValue defaultOf(const lwv::ParameterSpec& s) {
-  switch (s.type) {
-    case lwv::ParameterType::Number: return s.defaultNumber;
-    case lwv::ParameterType::Color: return s.defaultColor;
-    case lwv::ParameterType::Boolean: return s.defaultBoolean;
-    default: return s.defaultText;
-  }
-}
-
 }  // namespace
 
 ToolPalette::ToolPalette(const kernel::PluginHost& host, QWidget* parent) : QWidget(parent) {
@@ -70,7 +61,7 @@ ToolPalette::ToolPalette(const kernel::PluginHost& host, QWidget* parent) : QWid
       continue;  // a tool whose factory fails is listed by `lwv plugins`, not offered here
     }
     infos_[name] = info;
-    for (const auto& spec : info.parameters) values_[name][spec.name] = defaultOf(spec);
+    for (const auto& spec : info.parameters) values_[name][spec.name] = lwv::defaultValue(spec);
     auto* button = new QToolButton(tools);
     button->setText(QString::fromStdString(info.label.empty() ? name : info.label));
     button->setToolTip(QString::fromStdString(info.description));

@@ -114,14 +114,7 @@ Real trilinearField(const float* field, const Cell<Real>& c) {
 
 template <typename Real>
 Real trilinear(const SampledVolume& v, const Cell<Real>& c) {
-  const float* p = v.values.data() + c.base;
-  const Real c00 = p[0] + c.fx * (p[c.sx] - p[0]);
-  const Real c10 = p[c.sy] + c.fx * (p[c.sy + c.sx] - p[c.sy]);
-  const Real c01 = p[c.sz] + c.fx * (p[c.sz + c.sx] - p[c.sz]);
-  const Real c11 = p[c.sz + c.sy] + c.fx * (p[c.sz + c.sy + c.sx] - p[c.sz + c.sy]);
-  const Real c0 = c00 + c.fy * (c10 - c00);
-  const Real c1 = c01 + c.fy * (c11 - c01);
-  return c0 + c.fz * (c1 - c0);
+  return trilinearField(v.values.data(), c);
 }
 
 template <typename Real>

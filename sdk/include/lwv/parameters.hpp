@@ -30,6 +30,16 @@ struct ParameterSpec {
 
 using ParameterValue = std::variant<double, std::array<float, 3>, std::string, bool>;
 
+/// The declared default of a parameter, as the value of its type.
+inline ParameterValue defaultValue(const ParameterSpec& s) {
+  switch (s.type) {
+    case ParameterType::Number: return s.defaultNumber;
+    case ParameterType::Color: return s.defaultColor;
+    case ParameterType::Boolean: return s.defaultBoolean;
+    default: return s.defaultText;
+  }
+}
+
 /// Values by parameter name. The kernel fills every declared parameter (defaults where the user
 /// gave none) and checks types and ranges before a plugin sees them.
 using ParameterValues = std::map<std::string, ParameterValue>;
