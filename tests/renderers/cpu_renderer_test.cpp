@@ -364,7 +364,8 @@ TEST_F(CpuRenderer, ALitSphereStyleColoursBySurfaceOrientationAndMixesWithPhongB
   renderer_->updateTransferFunctions(t, {0});
   EXPECT_NEAR(renderer_->render(nullptr).pixel(20, 32)[1], 0.5f * left[0], 0.02f);
   renderer_->updateLitSpheres({}, {});
-  const float* plain = renderer_->render(nullptr).pixel(20, 32);
+  const auto unstyled = renderer_->render(nullptr);
+  const float* plain = unstyled.pixel(20, 32);
   EXPECT_NEAR(plain[0], plain[1], 1e-4);
   EXPECT_THROW(renderer_->updateLitSpheres({halfMap({1, 0, 0}, {0, 1, 0})}, {1}), lwv::PluginError) << "map 1 does not exist";
 }
