@@ -274,7 +274,8 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererWithLitSphereStyles) {
   }, {1, 1, 1}, [](double x, double, double) { return static_cast<lwv::BranchId>(x < 16 ? 0 : (x < 22 ? 1 : 2)); });
   lwv::TransferFunctionTable t(3, 256);
   for (std::size_t r = 0; r < 3; ++r)
-    for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.9f, 0.9f, 0.9f, b > 20 ? 0.6f : 0.f};
+    for (std::size_t b = 0; b < 256; ++b)  // a ramp, not a step: see the parity bound above
+      t.at(r, b) = {0.9f, 0.9f, 0.9f, 0.6f * std::clamp((static_cast<float>(b) - 10.f) / 80.f, 0.f, 1.f)};
   t.style(1).brightness = 0.7f;
   lwv::kernel::LitSphereStyle bone, contour;
   contour.color = {0.3f, 0.5f, 0.9f}, contour.contour = true, contour.centralTransparency = true;
@@ -291,11 +292,19 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererWithLitSphereStyles) {
       cpu_->updateLitSpheres(maps, styleOfRow), cuda_->updateLitSpheres(maps, styleOfRow);
       const auto a = cpu_->render(nullptr), b = cuda_->render(nullptr);
       double maxAbs = 0, sum = 0;
+      std::size_t worst = 0, over = 0;
       for (std::size_t i = 0; i < a.rgba.size(); ++i) {
         const double d = std::abs(double{a.rgba[i]} - b.rgba[i]);
-        maxAbs = std::max(maxAbs, d), sum += d * d;
+        if (d > maxAbs) maxAbs = d, worst = i / 4;
+        sum += d * d;
+        over += d > kMaxAbs;
       }
-      EXPECT_LE(maxAbs, kMaxAbs) << "lit spheres, classified=" << (mode == lwv::LabelMode::Classified) << " max " << maxAbs * 255 << "/255";
+      const float* pa = a.rgba.data() + 4 * worst;
+      const float* pb = b.rgba.data() + 4 * worst;
+      EXPECT_LE(maxAbs, kMaxAbs) << "lit spheres, classified=" << (mode == lwv::LabelMode::Classified) << " max " << maxAbs * 255
+                                 << "/255 at (" << worst % 160 << ", " << worst / 160 << "): cpu " << pa[0] << " " << pa[1] << " "
+                                 << pa[2] << " " << pa[3] << ", cuda " << pb[0] << " " << pb[1] << " " << pb[2] << " " << pb[3] << "; "
+                                 << over << " components over; RMSE " << std::sqrt(sum / a.rgba.size()) * 255 << "/255";
       EXPECT_LE(std::sqrt(sum / a.rgba.size()), kRmse);
     }
 }

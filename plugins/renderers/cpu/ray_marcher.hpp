@@ -185,7 +185,9 @@ class RayMarcher {
     }
     if (c.a > 0 && c_.shading) shade(p, cell, ray, c, silhouette, t_.litSphereOf(s.branch));
     s.opacity = std::clamp<Real>(c.a, 0, 1);
-    s.preCorrected = silhouette > 0 ? Real(-1) : c.corrected;  // silhouettes change opacity after lookup
+    // Silhouettes and lit-sphere maps change the opacity after the lookup: correct it afresh.
+    const bool styled = c_.shading && t_.litSphereOf(s.branch) >= 0;
+    s.preCorrected = silhouette > 0 || styled ? Real(-1) : c.corrected;
     s.premultiplied = {c.r * s.opacity, c.g * s.opacity, c.b * s.opacity, s.opacity};
     return s;
   }

@@ -383,7 +383,10 @@ __device__ Sample classify(const DeviceParams& p, const float q[3], const double
   }
   if (a > 0 && p.shading) shade(p, q, dir, r, g, b, a, silhouette, s.branch);
   s.opacity = fminf(fmaxf(a, 0.f), 1.f);
-  s.preCorrected = silhouette > 0 || corrected < 0 ? -1.f : corrected;
+  // Silhouettes, lit-sphere maps and widgets change the opacity after the lookup: correct it afresh.
+  const int row = min(static_cast<int>(s.branch), p.rows - 1);
+  const bool styled = p.shading && p.litSphere && row < p.litSphereRows && p.litSphere[row] >= 0;
+  s.preCorrected = silhouette > 0 || corrected < 0 || styled ? -1.f : corrected;
   s.r = r;
   s.g = g;
   s.b = b;
