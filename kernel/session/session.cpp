@@ -324,6 +324,7 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
         throw InputError(where, "style: select the branches to style first (magic wand, or a select command)");
       }
       for (auto b : doc.sets().selection) {
+        if (doc.sets().locks.count(b)) continue;  // locked: protected from edits, styles included
         if (op.litSphere) a.styles[b] = *op.litSphere;
         else a.styles.erase(b);
       }

@@ -59,8 +59,8 @@ struct SessionOperation {
   /// command "set-tf": {"command":"set-tf","points":[[v,r,g,b,a],...]} — every unlocked branch's
   /// table becomes this transfer function (a design-gallery choice), one undo step.
   std::vector<std::array<float, 5>> tfPoints;
-  /// command "style": {"command":"style","style":{...}} gives the selected branches a lit-sphere
-  /// style (styles/style_json.hpp); "style":null removes theirs.
+  /// command "style": {"command":"style","style":{...}} gives the selected branches (locked ones
+  /// excepted) a lit-sphere style (styles/style_json.hpp); "style":null removes theirs.
   std::optional<LitSphereStyle> litSphere;
   /// command "light": {"command":"light","direction":[x,y,z]} — the one light of every style (eye space).
   lwv::Vec3 light{0, 0, 1};
