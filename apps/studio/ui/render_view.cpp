@@ -49,10 +49,14 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
   });
   textProvider_ = [this] { return QInputDialog::getText(this, tr("Annotation"), tr("Text:")); };
   connect(&document_, &StudioDocument::changed, this, [this] {
+    fullFrameValid_ = false;
     requestRender(1.0);
     refineTimer_.start();  // the outline follows the selection once the view is still
   });
-  connect(&document_, &StudioDocument::viewChanged, this, [this] { requestRender(pendingScale_); });
+  connect(&document_, &StudioDocument::viewChanged, this, [this] {
+    fullFrameValid_ = false;
+    requestRender(pendingScale_);
+  });
   connect(&document_, &StudioDocument::opened, this, [this] {
     kernel::SessionView v = document_.view();
     v.width = static_cast<std::uint32_t>(std::max(1, width())), v.height = static_cast<std::uint32_t>(std::max(1, height()));
@@ -85,7 +89,9 @@ void RenderView::requestRender(double imageScale) {
   pendingScale_ = imageScale;
   if (renderQueued_) return;
   renderQueued_ = true;
-  QTimer::singleShot(0, this, &RenderView::renderNow);  // coalesces the requests of one event-loop turn
+  QTimer::singleShot(0, this, [this] {  // coalesces the requests of one event-loop turn
+    if (renderQueued_) renderNow();       // (refine() may have rendered meanwhile)
+  });
 }
 
 void RenderView::renderNow() {
@@ -99,6 +105,7 @@ void RenderView::renderNow() {
     return;
   }
   if (pendingScale_ >= 1.0) lastFullMs_ = stats.milliseconds;
+  fullFrameValid_ = pendingScale_ >= 1.0;
   emit frameRendered(stats.milliseconds, stats.samples, pendingScale_);
   update();
 }
@@ -106,7 +113,7 @@ void RenderView::renderNow() {
 void RenderView::refine() {
   if (!document_.isOpen()) return;
   pendingScale_ = 1.0;
-  renderNow();
+  if (!fullFrameValid_ || renderQueued_) renderNow();  // the last full frame still shows this view and these tables
   try {
     outline_ = selectionOutline(document_, document_.edits().sets().selection);
   } catch (const kernel::InputError& e) {

@@ -82,6 +82,7 @@ class RenderView : public QWidget {
   double pendingScale_ = 1.0;
   double lastFullMs_ = 0.0;
   bool renderQueued_ = false;
+  bool fullFrameValid_ = false;  // the image is a full-quality frame of the current view and tables
   QTimer refineTimer_, antsTimer_, labelTimer_;
 
   Drag drag_ = Drag::None;
