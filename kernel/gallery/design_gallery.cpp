@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "volume/volume.hpp"
+
 namespace lwv::kernel {
 
 namespace {
@@ -19,8 +21,9 @@ constexpr std::array<std::array<float, 3>, 6> kColors{{{0.90f, 0.30f, 0.20f},
 
 std::vector<double> histogramPeaks(const lwv::VolumeView& volume, const GalleryOptions& options) {
   constexpr int kBins = 256;
-  std::vector<double> h(kBins, 0.0), smooth(kBins, 0.0);
-  for (std::size_t i = 0; i < volume.size(); ++i) h[static_cast<std::size_t>(std::min(kBins - 1, static_cast<int>(volume.normalizedAt(i) * kBins)))] += 1;
+  const std::vector<std::uint64_t> counts = valueHistogram(volume, kBins);
+  const std::vector<double> h(counts.begin(), counts.end());
+  std::vector<double> smooth(kBins, 0.0);
   for (int i = 0; i < kBins; ++i)
     smooth[static_cast<std::size_t>(i)] = (h[static_cast<std::size_t>(std::max(0, i - 1))] + 2 * h[static_cast<std::size_t>(i)] +
                                            h[static_cast<std::size_t>(std::min(kBins - 1, i + 1))]) / 4.0;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
+#include "volume/volume.hpp"
 
 namespace lwv::kernel {
 
@@ -64,9 +65,7 @@ TransferFunctionSpec readTransferFunction(const std::filesystem::path& file) {
 
 TransferFunctionSpec defaultTransferFunction(const lwv::VolumeView& volume) {
   constexpr int kBins = 256;
-  std::vector<std::uint64_t> histogram(kBins, 0);
-  for (std::size_t i = 0; i < volume.size(); ++i)
-    ++histogram[std::min(kBins - 1, static_cast<int>(volume.normalizedAt(i) * kBins))];
+  const std::vector<std::uint64_t> histogram = valueHistogram(volume, kBins);
   // The background: the most frequent value in the lower half (air in a CT, empty space in a
   // simulation). Everything up to a little above it stays transparent.
   const auto mode = static_cast<int>(std::max_element(histogram.begin(), histogram.begin() + kBins / 2) - histogram.begin());

@@ -28,12 +28,6 @@ using nlohmann::json;
 const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
                                       "style-transfer", "select", "set-tf", "style", "light"};
 
-lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
-  lwv::Stroke stroke;
-  for (std::size_t i = 0; i < points.size(); ++i) stroke.points.push_back({points[i].x, points[i].y, 0.01 * static_cast<double>(i), 1});
-  return stroke;
-}
-
 std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where, const lwv::Viewport& view) {
   if (!j.is_array() || j.empty()) throw InputError(where, "'points' must be a non-empty array of [x,y]");
   std::vector<lwv::PixelPoint> points;
@@ -268,7 +262,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       for (const auto& [key, value] : op.items())
         if (key != "sketch" && key != "color" && key != "source" && key != "destination")
           throw InputError(where, "unknown field '" + key + "' of a sketch");
-      o.name = recognizeSketch(host, toStroke(o.points), where).gesture;  // checked (and recognised) before anything applies
+      o.name = recognizeSketch(host, strokeThrough(o.points), where).gesture;  // checked (and recognised) before anything applies
       if (op.contains("source") != op.contains("destination"))
         throw InputError(where, "a style transfer needs both 'source' and 'destination' strokes");
       if (op.contains("source")) {
@@ -458,10 +452,10 @@ void applyOperationToDocument(const SessionOperation& op, const PluginHost& host
     }
     case SessionOperation::Kind::Sketch:
       if (!op.sourcePoints.empty())
-        applyStyleTransferSketch(toStroke(op.sourcePoints), toStroke(op.destinationPoints), doc, branches, renderer,
+        applyStyleTransferSketch(strokeThrough(op.sourcePoints), strokeThrough(op.destinationPoints), doc, branches, renderer,
                                  where + " (style transfer)");
       else
-        applySketch(recognizeSketch(host, toStroke(op.points), where), op.color, doc, branches, renderer, where + " (sketch)");
+        applySketch(recognizeSketch(host, strokeThrough(op.points), where), op.color, doc, branches, renderer, where + " (sketch)");
       return;
     case SessionOperation::Kind::Tool:
       try {

@@ -9,6 +9,12 @@
 
 namespace lwv::kernel {
 
+lwv::Stroke strokeThrough(const std::vector<lwv::PixelPoint>& points) {
+  lwv::Stroke stroke;
+  for (std::size_t i = 0; i < points.size(); ++i) stroke.points.push_back({points[i].x, points[i].y, 0.01 * static_cast<double>(i), 1});
+  return stroke;
+}
+
 Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what, double threshold) {
   if (stroke.points.size() > 1000000) throw InputError(what, "the stroke has more than 1 000 000 points");
   for (std::size_t i = 0; i < stroke.points.size(); ++i)

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
+#include <lwv/image.hpp>
 #include <lwv/stroke.hpp>
 
 #include "editing/edit_document.hpp"
@@ -22,6 +24,10 @@ struct Recognition {
 };
 
 inline constexpr double kGestureThreshold = 0.6;
+
+/// A stroke through image pixels, as sessions and the studio replay them: points 0.01 s apart,
+/// full pressure.
+lwv::Stroke strokeThrough(const std::vector<lwv::PixelPoint>& points);
 
 /// Throws InputError naming `what` for a stroke that is neither gesture nor line: fewer than two
 /// distinct points, a non-finite coordinate, more than 1 000 000 points.

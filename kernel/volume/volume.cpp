@@ -122,4 +122,12 @@ Volume makeVolume(const lwv::Dims& dims, lwv::ScalarType type, const std::vector
   return v;
 }
 
+std::vector<std::uint64_t> valueHistogram(const lwv::VolumeView& volume, std::size_t bins) {
+  std::vector<std::uint64_t> histogram(bins, 0);
+  const int last = static_cast<int>(bins) - 1;
+  for (std::size_t i = 0; i < volume.size(); ++i)
+    ++histogram[static_cast<std::size_t>(std::min(last, static_cast<int>(volume.normalizedAt(i) * static_cast<double>(bins))))];
+  return histogram;
+}
+
 }  // namespace lwv::kernel

@@ -43,6 +43,9 @@ void checkSpacing(const std::array<double, 3>& spacing, const std::string& what)
 /// in errors.
 void finalizeVolume(Volume& volume, NonFinitePolicy policy, const std::string& what);
 
+/// Counts of the voxels' normalized values (VolumeView::normalizedAt) in `bins` equal bins over [0,1].
+std::vector<std::uint64_t> valueHistogram(const lwv::VolumeView& volume, std::size_t bins = 256);
+
 /// Builds a volume from values (tests, synthetic data): converts to `type` with rounding and
 /// clamping and finalizes it.
 Volume makeVolume(const lwv::Dims& dims, lwv::ScalarType type, const std::vector<double>& values,

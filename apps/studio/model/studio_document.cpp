@@ -78,8 +78,7 @@ void StudioDocument::setRenderer(const QString& name) {
 }
 
 std::unique_ptr<kernel::RendererSession> StudioDocument::makeRenderer() const {
-  auto session = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
-  return session;
+  return std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
 }
 
 void StudioDocument::setView(const kernel::SessionView& view) {

@@ -9,6 +9,7 @@
 
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
+#include "model/view_navigation.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "ui/image_convert.hpp"
 
@@ -64,18 +65,12 @@ void GhostWindow::mouseMoveEvent(QMouseEvent* e) {
   if (!(e->buttons() & (Qt::LeftButton | Qt::MiddleButton | Qt::RightButton))) return;
   const QPointF d = e->position() - last_;
   last_ = e->position();
-  if (panning_) {
-    const double perPixel = 2.0 / std::max(1, height()) / view_.zoom;
-    view_.panX -= d.x() * perPixel, view_.panY += d.y() * perPixel;
-  } else {
-    view_.azimuth = std::fmod(view_.azimuth - 0.4 * d.x(), 360.0);
-    view_.elevation = std::clamp(view_.elevation + 0.4 * d.y(), -89.0, 89.0);
-  }
+  view_ = panning_ ? panned(view_, d.x(), d.y()) : orbited(view_, -0.4 * d.x(), 0.4 * d.y());
   refresh();
 }
 
 void GhostWindow::wheelEvent(QWheelEvent* e) {
-  view_.zoom = std::clamp(view_.zoom * std::pow(1.1, e->angleDelta().y() / 120.0), 0.05, 50.0);
+  view_ = zoomed(view_, std::pow(1.1, e->angleDelta().y() / 120.0));
   refresh();
 }
 

@@ -12,6 +12,7 @@
 
 #include "common/input_error.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "model/view_navigation.hpp"
 #include "ui/image_convert.hpp"
 #include "ui/selection_outline.hpp"
 
@@ -20,12 +21,6 @@ namespace lwv::studio {
 namespace {
 
 constexpr double kTargetInteractiveMs = 40.0;  // coarse frames aim at this while the camera moves
-
-lwv::Stroke toStroke(const std::vector<lwv::PixelPoint>& points) {
-  lwv::Stroke s;
-  for (std::size_t i = 0; i < points.size(); ++i) s.points.push_back({points[i].x, points[i].y, 0.01 * static_cast<double>(i), 1});
-  return s;
-}
 
 }  // namespace
 
@@ -287,7 +282,7 @@ void RenderView::finishSketch() {
   const auto points = strokePoints();
   kernel::Recognition recognition;
   try {
-    recognition = kernel::recognizeSketch(document_.host(), toStroke(points), "the stroke");
+    recognition = kernel::recognizeSketch(document_.host(), kernel::strokeThrough(points), "the stroke");
   } catch (const kernel::InputError& e) {
     emit message(QString::fromStdString(e.what()));
     return;
@@ -335,25 +330,17 @@ void RenderView::finishAnnotation() {
 }
 
 void RenderView::rotate(double degreesAzimuth, double degreesElevation) {
-  kernel::SessionView v = document_.view();
-  v.azimuth = std::fmod(v.azimuth + degreesAzimuth, 360.0);
-  v.elevation = std::clamp(v.elevation + degreesElevation, -89.0, 89.0);
-  document_.setView(v);
+  document_.setView(orbited(document_.view(), degreesAzimuth, degreesElevation));
   interacted();
 }
 
 void RenderView::pan(double dx, double dy) {
-  kernel::SessionView v = document_.view();
-  const double perPixel = 2.0 / std::max(1, height()) / v.zoom;  // bounding radii per pixel at the target
-  v.panX -= dx * perPixel, v.panY += dy * perPixel;
-  document_.setView(v);
+  document_.setView(panned(document_.view(), dx, dy));
   interacted();
 }
 
 void RenderView::zoomBy(double factor) {
-  kernel::SessionView v = document_.view();
-  v.zoom = std::clamp(v.zoom * factor, 0.05, 50.0);
-  document_.setView(v);
+  document_.setView(zoomed(document_.view(), factor));
   interacted();
 }
 

@@ -158,16 +158,17 @@ class RayMarcher {
     }
     // Colour and opacity from the branch tables (nearest label, or per corner — Weber et al.),
     // with the 2-D widgets over (scalar, property) where the scene has a property.
-    const Real property = v_.property.empty() ? Real(0) : trilinearField(v_.property.data(), cell);
+    const bool widgets = !v_.property.empty() && !t_.widgets.empty();
+    const Real property = widgets ? trilinearField(v_.property.data(), cell) : Real(0);
     Rgba4<Real> c;
     Real silhouette = 0;
     if (c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty()) {
-      c = styled(s.branch, s.scalar, property, silhouette);
+      c = styled(s.branch, s.scalar, widgets, property, silhouette);
     } else {
       c.corrected = 0;
       for (int k = 0; k < 8; ++k) {
         Real sil = 0;
-        const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], s.scalar, property, sil);
+        const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], s.scalar, widgets, property, sil);
         const Real w = cell.weight(k);
         c.r += w * e.r * e.a;  // interpolate premultiplied
         c.g += w * e.g * e.a;
@@ -200,11 +201,11 @@ class RayMarcher {
   }
 
   // The branch's table entry (its style already applied), its 2-D widgets, and its silhouette strength.
-  Rgba4<Real> styled(lwv::BranchId branch, Real value, Real property, Real& silhouette) const {
+  Rgba4<Real> styled(lwv::BranchId branch, Real value, bool widgets, Real property, Real& silhouette) const {
     const std::size_t row = std::min<std::size_t>(branch, t_.rows - 1);
     silhouette = static_cast<Real>(std::clamp(t_.styles[row].silhouette, 0.f, 1.f));
     Rgba4<Real> c = t_.lookup<Real>(branch, value);
-    if (!v_.property.empty()) t_.blendWidgets(branch, value, property, c);
+    if (widgets) t_.blendWidgets(branch, value, property, c);
     return c;
   }
 

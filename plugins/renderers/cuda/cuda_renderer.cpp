@@ -61,7 +61,7 @@ void CudaRenderer::updateLitSpheres(const std::vector<lwv::Image>& maps, const s
   requireDevice();
   if (!device_) throw lwv::PluginError("cuda renderer: no scene");
   for (const auto& m : maps)
-    if (!maps.empty() && m.width != maps.front().width) throw lwv::PluginError("cuda renderer: sphere maps must all have one size");
+    if (m.width != maps.front().width) throw lwv::PluginError("cuda renderer: sphere maps must all have one size");
   table_.setLitSpheres(maps, styleOfRow);
   device_->uploadLitSpheres(table_);
 }
