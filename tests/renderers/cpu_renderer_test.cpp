@@ -50,7 +50,39 @@ TEST_F(CpuRenderer, HomogeneousRayGivesTheExactOpacityForAnyStep) {
     st.referenceQuality = true;
     const auto reference = render(s, constantTable(1, {1, 1, 1, a}), orthoFront(s.volume), {33, 33}, st);
     EXPECT_NEAR(centre(reference)[3], expected, 1e-7) << "reference, step " << step;
+    // Shaded with precomputed gradients (the packed voxels and the step-corrected tables): the
+    // gradient is zero, so the ray is unshaded and its opacity the same.
+    st.referenceQuality = false;
+    st.shading = true;
+    st.gradientMode = lwv::GradientMode::Precomputed;
+    const auto packed = render(s, constantTable(1, {1, 1, 1, a}), orthoFront(s.volume), {33, 33}, st);
+    EXPECT_NEAR(centre(packed)[3], expected, 2e-5) << "precomputed gradients, step " << step;
   }
+}
+
+TEST_F(CpuRenderer, PrecomputedGradientsStayWithinTheirQuantizationOfTheReference) {
+  // A smooth ball: every sample is shaded. The interactive precomputed path keeps scalars and
+  // gradients in 16 bits; the reference keeps float gradients and marches in double.
+  const SceneData s = makeScene({40, 36, 32}, [](double x, double y, double z) {
+    return std::exp(-((x - 19) * (x - 19) + (y - 17) * (y - 17) + (z - 15) * (z - 15)) / 90.0);
+  });
+  lwv::TransferFunctionTable t(1, 256);
+  for (std::size_t b = 0; b < 256; ++b) t.at(0, b) = {0.9f, 0.6f, 0.3f, static_cast<float>(b) / 700.f};
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 35, 25, 1.1, false);
+  lwv::RenderSettings st;
+  st.gradientMode = lwv::GradientMode::Precomputed;
+  st.earlyTermination = 2.0;
+  st.emptySpaceSkipping = false;
+  const auto interactive = render(s, t, camera, {80, 64}, st);
+  st.referenceQuality = true;
+  const auto reference = render(s, t, camera, {80, 64}, st);
+  EXPECT_GT(centre(reference)[3], 0.3f);
+  EXPECT_LT(maxAbsDifference(interactive, reference), 2e-4) << "quantization and float rounding only";
+  st.referenceQuality = false;
+  st.gradientMode = lwv::GradientMode::OnTheFly;
+  const auto onTheFly = render(s, t, camera, {80, 64}, st);
+  EXPECT_GT(maxAbsDifference(onTheFly, interactive), 10 * maxAbsDifference(interactive, reference))
+      << "the gradient mode, not the quantization, is what changes the image";
 }
 
 TEST_F(CpuRenderer, AnisotropicSpacingAndThinVolumesCountVoxelsOfTheSmallestSpacing) {
@@ -224,7 +256,10 @@ TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
   for (std::size_t r = 0; r < 2; ++r)
     for (std::size_t b = 0; b < 256; ++b) t.at(r, b) = {0.5f, 0.5f, 0.5f, static_cast<float>(b) / 600.f};
   const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 25, 15, 1, false);
-  const auto image = render(s, t, camera, {40, 40}, {});
+  for (auto gradient : {lwv::GradientMode::OnTheFly, lwv::GradientMode::Precomputed}) {
+  lwv::RenderSettings settings;
+  settings.gradientMode = gradient;
+  const auto image = render(s, t, camera, {40, 40}, settings);
   const std::vector<lwv::PixelPoint> pixels{{20.5, 20.5}, {10.5, 25.5}, {0.5, 0.5}};
   const auto traces = renderer_->trace(pixels);
   ASSERT_EQ(traces.size(), 3u);
@@ -243,6 +278,7 @@ TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
     EXPECT_NEAR(visibility, p[3], 1e-5) << "the visibilities add up to the pixel's opacity";
   }
   EXPECT_FALSE(traces[0].samples.empty());
+  }
 }
 
 TEST(TransferWidget2D, RectanglesAndTrapezoidsWeighWhatTheyContainWithAThinRampOutsideTheirEdges) {

@@ -206,7 +206,7 @@ struct TableCopy {
   }
 
   template <typename Real>
-  Rgba4<Real> lookup(lwv::BranchId branch, Real value) const {
+  [[gnu::always_inline]] Rgba4<Real> lookup(lwv::BranchId branch, Real value) const {
     const std::size_t row = std::min<std::size_t>(branch, rows - 1);
     // Position among bin centres, shifted by one so that it is ≥ 0.5 and truncation is floor
     // (std::floor is a library call on baseline x86-64).

@@ -64,6 +64,21 @@ inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& ren
   return s;
 }
 
+/// What a Cell needs of the volume's grid, worked out once per frame instead of per sample.
+struct CellGrid {
+  lwv::Dims dims{0, 0, 0};
+  std::size_t sx = 0, sy = 0, sz = 0;  // strides to the +1 corner on each axis (0 on single-voxel axes)
+  std::size_t rowStride = 0, sliceStride = 0;
+
+  explicit CellGrid(const SampledVolume& v)
+      : dims(v.dims),
+        sx(v.dims[0] > 1 ? 1 : 0),
+        sy(v.dims[1] > 1 ? std::size_t{v.dims[0]} : 0),
+        sz(v.dims[2] > 1 ? std::size_t{v.dims[0]} * v.dims[1] : 0),
+        rowStride(v.dims[0]),
+        sliceStride(std::size_t{v.dims[0]} * v.dims[1]) {}
+};
+
 /// The 8 voxels around a position and their trilinear weights. The cell's lower corner is kept
 /// one voxel inside the upper border (weight 1 on the border voxel) and single-voxel axes use a
 /// zero stride, so the 8 loads need no per-load clamping.
@@ -74,14 +89,13 @@ struct Cell {
   std::size_t sx, sy, sz;  // strides to the +1 corner on each axis
   Real fx, fy, fz;
 
-  Cell(const SampledVolume& v, Real px, Real py, Real pz) {
-    axis(px, v.dims[0], x0, fx);
-    axis(py, v.dims[1], y0, fy);
-    axis(pz, v.dims[2], z0, fz);
-    sx = v.dims[0] > 1 ? 1 : 0;
-    sy = v.dims[1] > 1 ? std::size_t{v.dims[0]} : 0;
-    sz = v.dims[2] > 1 ? std::size_t{v.dims[0]} * v.dims[1] : 0;
-    base = v.index(x0, y0, z0);
+  Cell(const SampledVolume& v, Real px, Real py, Real pz) : Cell(CellGrid(v), px, py, pz) {}
+  Cell(const CellGrid& g, Real px, Real py, Real pz) : sx(g.sx), sy(g.sy), sz(g.sz) {
+    axis(px, g.dims[0], x0, fx);
+    axis(py, g.dims[1], y0, fy);
+    axis(pz, g.dims[2], z0, fz);
+    base = static_cast<std::size_t>(x0) + static_cast<std::size_t>(y0) * g.rowStride +
+           static_cast<std::size_t>(z0) * g.sliceStride;
   }
   static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) {
     if (n == 1) {
@@ -151,6 +165,17 @@ std::array<Real, 3> sampleGradient(const SampledVolume& v, Real px, Real py, Rea
           sampleScalar<Real>(v, px, py, pz + h) - sampleScalar<Real>(v, px, py, pz - h)};
 }
 
+/// The central difference of voxel (x, y, z) on axis a (one-sided at the border), in
+/// normalized value per voxel step.
+inline float centralDifference(const SampledVolume& v, std::int64_t x, std::int64_t y, std::int64_t z, int a) {
+  std::int64_t lo[3] = {x, y, z}, hi[3] = {x, y, z};
+  const std::int64_t p = lo[a];
+  lo[a] = std::max<std::int64_t>(p - 1, 0);
+  hi[a] = std::min<std::int64_t>(p + 1, v.dims[a] - 1);
+  const double span = static_cast<double>(hi[a] - lo[a]);
+  return span > 0 ? static_cast<float>((v.at(hi[0], hi[1], hi[2]) - v.at(lo[0], lo[1], lo[2])) / span) : 0.f;
+}
+
 /// Per-voxel central differences (one-sided at the border), for GradientMode::Precomputed.
 inline std::vector<float> precomputeGradients(const SampledVolume& v) {
   std::vector<float> g(3 * v.values.size());
@@ -158,14 +183,7 @@ inline std::vector<float> precomputeGradients(const SampledVolume& v) {
     for (std::int64_t y = 0; y < v.dims[1]; ++y)
       for (std::int64_t x = 0; x < v.dims[0]; ++x) {
         const std::size_t i = 3 * v.index(x, y, z);
-        const std::int64_t p[3] = {x, y, z};
-        for (int a = 0; a < 3; ++a) {
-          std::int64_t lo[3] = {x, y, z}, hi[3] = {x, y, z};
-          lo[a] = std::max<std::int64_t>(p[a] - 1, 0);
-          hi[a] = std::min<std::int64_t>(p[a] + 1, v.dims[a] - 1);
-          const double span = static_cast<double>(hi[a] - lo[a]);
-          g[i + a] = span > 0 ? static_cast<float>((v.at(hi[0], hi[1], hi[2]) - v.at(lo[0], lo[1], lo[2])) / span) : 0.f;
-        }
+        for (int a = 0; a < 3; ++a) g[i + static_cast<std::size_t>(a)] = centralDifference(v, x, y, z, a);
       }
   return g;
 }

@@ -29,6 +29,8 @@ MarchConfig configOf(const lwv::RenderSettings& s, const lwv::Camera& camera) {
 void CpuRenderer::setScene(const lwv::Scene& scene) {
   rendering::SampledVolume s = rendering::sampleScene(scene, "cpu");
   volume_ = std::move(s);
+  packed_.clear();
+  prepareGradients();
   occupancy_.build(volume_);
   if (table_.rows) occupancy_.classify(table_);
 }
@@ -56,10 +58,12 @@ void CpuRenderer::prepareCorrection() {
   const double voxel = std::min({volume_.spacing[0], volume_.spacing[1], volume_.spacing[2]});
   if (settings_.referenceQuality || table_.rows == 0) {
     table_.corrected.clear();  // reference: the exact pow for every sample
+    steps_.build(table_);
     return;
   }
   const double delta = settings_.step * voxel;
   table_.prepareCorrection(delta / voxel);
+  steps_.build(table_);
 }
 
 void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
@@ -68,11 +72,20 @@ void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewpo
   camera_ = camera;
   viewport_ = viewport;
   settings_ = settings;
-  if (settings.gradientMode == lwv::GradientMode::Precomputed && settings.shading && volume_.gradients.empty() &&
-      !volume_.values.empty())
-    volume_.gradients = precomputeGradients(volume_);
-  if (settings.gradientMode == lwv::GradientMode::OnTheFly) std::vector<float>().swap(volume_.gradients);
+  prepareGradients();
   prepareCorrection();
+}
+
+void CpuRenderer::prepareGradients() {
+  // Precomputed gradients live with the scalars (16 B per voxel) for float marching, apart from
+  // them (12 B per voxel) for the double-precision reference; only the form in use is kept.
+  const bool precomputed = settings_.gradientMode == lwv::GradientMode::Precomputed && settings_.shading &&
+                           !volume_.values.empty();
+  const bool packed = precomputed && !settings_.referenceQuality;
+  if (packed && packed_.empty()) packed_.build(volume_);
+  if (!packed) packed_.clear();
+  if (precomputed && !packed && volume_.gradients.empty()) volume_.gradients = precomputeGradients(volume_);
+  if (packed || !precomputed) std::vector<float>().swap(volume_.gradients);
 }
 
 unsigned CpuRenderer::threadCount() const {
@@ -82,7 +95,9 @@ unsigned CpuRenderer::threadCount() const {
 template <typename Real>
 lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stats) const {
   lwv::Image image(vp.width, vp.height);
-  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_, camera_));
+  MarchConfig config = configOf(settings_, camera_);
+  config.labelTransparent = false;  // an image needs no branch of a transparent sample
+  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, table_, occupancy_, config);
   const auto& bg = settings_.background;
   const lwv::RayGenerator rays(camera_, vp);
   // Tiles of 16×16 pixels: neighbouring rays read the same voxels while they are in cache.
@@ -133,7 +148,7 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
 template <typename Real>
 std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<Real> marcher(volume_, table_, occupancy_, configOf(settings_, camera_));
+  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, table_, occupancy_, configOf(settings_, camera_));
   const lwv::RayGenerator rays(camera_, viewport_);
   std::atomic<std::size_t> next{0};
   auto work = [&] {

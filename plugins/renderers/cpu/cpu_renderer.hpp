@@ -5,6 +5,8 @@
 #include <lwv/renderer.hpp>
 
 #include "occupancy_grid.hpp"
+#include "packed_voxels.hpp"
+#include "step_table.hpp"
 #include "transfer_table.hpp"
 #include "volume_sampler.hpp"
 
@@ -31,9 +33,12 @@ class CpuRenderer : public lwv::Renderer {
   std::vector<lwv::RayTrace> traceAt(const std::vector<lwv::PixelPoint>& pixels) const;
   unsigned threadCount() const;
   void prepareCorrection();
+  void prepareGradients();
 
   SampledVolume volume_;
+  PackedVoxels packed_;  // scalars with precomputed gradients (float marching), or empty
   TableCopy table_;
+  StepTable steps_;  // the tables with step-corrected opacities (float marching), or empty
   OccupancyGrid occupancy_;
   lwv::Camera camera_;
   lwv::Viewport viewport_;

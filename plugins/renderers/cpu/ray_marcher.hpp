@@ -10,11 +10,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+#include <vector>
 
 #include <lwv/camera.hpp>
 #include <lwv/renderer.hpp>
 
 #include "occupancy_grid.hpp"
+#include "packed_voxels.hpp"
+#include "step_table.hpp"
 #include "transfer_table.hpp"
 #include "volume_sampler.hpp"
 
@@ -38,16 +42,29 @@ struct MarchConfig {
   bool shading = true;
   lwv::LabelMode labelMode = lwv::LabelMode::Nearest;
   lwv::CameraBasis view;  // the camera's axes: eye space for lit-sphere styles
+  bool labelTransparent = true;  // also label samples below every table's first opacity (traces)
 };
 
 template <typename Real>
 class RayMarcher {
  public:
-  RayMarcher(const SampledVolume& v, const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
-      : v_(v), t_(t), o_(o), c_(c) {
+  /// `packed`: the scalars with their precomputed gradients, `steps`: the step-corrected tables
+  /// (both for float marching; null or empty where not prepared).
+  RayMarcher(const SampledVolume& v, const PackedVoxels* packed, const StepTable* steps, const TableCopy& t,
+             const OccupancyGrid& o, const MarchConfig& c)
+      : v_(v), packed_(packed), steps_(steps), t_(t), o_(o), c_(c), grid_(v) {
     voxel_ = std::min({v.spacing[0], v.spacing[1], v.spacing[2]});
     lo_ = lwv::boxLow(v.dims);
     hi_ = lwv::boxHigh(v.dims);
+    for (int a = 0; a < 3; ++a) invSpacing_[a] = static_cast<Real>(1.0 / v.spacing[static_cast<std::size_t>(a)]);
+    earlyTermination_ = static_cast<Real>(c.earlyTermination);
+    transparentBelow_ = static_cast<Real>(t.transparentBelow);
+    // Rows whose samples need no silhouette, lit sphere or widget: the lean path of classify().
+    widgets_ = !v.property.empty() && !t.widgets.empty();
+    plain_.resize(t.rows);
+    for (std::size_t r = 0; r < t.rows; ++r)
+      plain_[r] = !(t.styles[r].silhouette > 0.f) && !(c.shading && t.litSphereOf(static_cast<lwv::BranchId>(r)) >= 0) &&
+                  !(widgets_ && !t.widgetMask.empty() && t.widgetMask[r] != 0);
   }
 
   /// Marches the ray, calling visit(sample) for each sample taken (front to back); returns the
@@ -62,25 +79,31 @@ class RayMarcher {
     }
     Real tEnter, tExit;
     if (!clip(o, d, tEnter, tExit)) return acc;
+    const Real toEye[3] = {static_cast<Real>(-ray.direction[0]), static_cast<Real>(-ray.direction[1]),
+                           static_cast<Real>(-ray.direction[2])};
     const Real delta = static_cast<Real>(c_.step * voxel_);
     const Real invVoxel = static_cast<Real>(1.0 / voxel_);
     const auto segments = static_cast<std::int64_t>(std::ceil((tExit - tEnter) / delta));
+    Real occupiedUntil = -1;  // samples before this ray parameter lie in the occupied brick found last
     for (std::int64_t k = 0; k < segments; ++k) {
       const Real t0 = tEnter + static_cast<Real>(k) * delta;
       const Real length = std::min(delta, tExit - t0);
       if (!(length > 0)) break;
       const Real t = t0 + Real(0.5) * length;
       const Real p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-      if (c_.skipping) {
-        const Real leave = brickExit(p, o, d);
-        if (leave > t) {  // empty brick: resume at the first segment whose midpoint lies beyond it
+      if (c_.skipping && !(t < occupiedUntil)) {
+        bool occupied = false;
+        const Real leave = brickExit(p, o, d, occupied);
+        if (occupied) {
+          occupiedUntil = leave;
+        } else if (leave > t) {  // empty brick: resume at the first segment whose midpoint lies beyond it
           const auto next = static_cast<std::int64_t>(std::ceil((leave - tEnter) / delta - Real(0.5)));
           k = std::max(k, next - 1);
           continue;
         }
       }
       ++samples;
-      MarchSample<Real> s = classify(p, ray);
+      MarchSample<Real> s = classify(p, toEye, length == delta);
       s.depth = t;
       if (!(s.opacity > 0)) {  // transparent: nothing to correct or composite
         s.visibility = 0;
@@ -90,18 +113,17 @@ class RayMarcher {
       const Real corrected = s.opacity >= Real(1)                      ? Real(1)
                              : (s.preCorrected >= 0 && length == delta) ? s.preCorrected
                                                                         : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel);
-      const Real scale = s.opacity > 0 ? corrected / s.opacity : Real(0);
+      const Real scale = corrected / s.opacity;
       s.premultiplied = {s.premultiplied.r * scale, s.premultiplied.g * scale, s.premultiplied.b * scale, corrected};
       s.opacity = corrected;
       const Real remaining = Real(1) - acc.a;
       s.visibility = corrected * remaining;
-      s.depth = t;
       acc.r += remaining * s.premultiplied.r;
       acc.g += remaining * s.premultiplied.g;
       acc.b += remaining * s.premultiplied.b;
       acc.a += remaining * corrected;
       visit(s);
-      if (acc.a >= static_cast<Real>(c_.earlyTermination)) break;
+      if (acc.a >= earlyTermination_) break;
     }
     return acc;
   }
@@ -125,13 +147,14 @@ class RayMarcher {
     return tExit > tEnter;
   }
 
-  // If p lies in an empty brick, the ray parameter where it leaves that brick; else −1.
-  Real brickExit(const Real* p, const Real* o, const Real* d) const {
+  // The ray parameter where the ray leaves the brick that p lies in, and whether that brick is
+  // occupied.
+  Real brickExit(const Real* p, const Real* o, const Real* d, bool& occupied) const {
     const auto& n = o_.bricks();
     std::int64_t b[3];
     for (int a = 0; a < 3; ++a)
       b[a] = std::min<std::int64_t>(floorNonNegative(p[a] * (Real(1) / OccupancyGrid::kBrick)), n[a] - 1);
-    if (o_.occupied(b[0], b[1], b[2])) return Real(-1);
+    occupied = o_.occupied(b[0], b[1], b[2]);
     Real leave = std::numeric_limits<Real>::max();
     for (int a = 0; a < 3; ++a) {
       if (std::abs(d[a]) < Real(1e-12)) continue;
@@ -141,90 +164,158 @@ class RayMarcher {
     return leave;
   }
 
-  MarchSample<Real> classify(const Real* p, const lwv::Ray& ray) const {
+  // The sample's scalar, branch, colour and opacity (shaded). The lean path — nearest labels and
+  // a row without silhouette, lit sphere or widgets — is most samples of most scenes.
+  // `regularStep`: the sample's segment is a whole step (all but a ray's last).
+  [[gnu::always_inline]] MarchSample<Real> classify(const Real* p, const Real* toEye, bool regularStep) const {
     MarchSample<Real> s{};
     s.x = p[0];
     s.y = p[1];
     s.z = p[2];
-    const Cell<Real> cell(v_, p[0], p[1], p[2]);
-    s.scalar = trilinear(v_, cell);
-    s.branch = v_.labels.empty() ? lwv::BranchId{0}
-                                 : v_.labels[v_.index(nearest(p[0], v_.dims[0]), nearest(p[1], v_.dims[1]),
-                                                      nearest(p[2], v_.dims[2]))];
-    if (s.scalar < static_cast<Real>(t_.transparentBelow) && c_.labelMode == lwv::LabelMode::Nearest) {
+    const Cell<Real> cell(grid_, p[0], p[1], p[2]);
+    Real gradient[3] = {0, 0, 0};
+    const bool packed = scalarAndGradient(cell, s.scalar, gradient);
+    const bool nearestLabels = c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty();
+    if (s.scalar < transparentBelow_ && c_.labelMode == lwv::LabelMode::Nearest) {
       s.opacity = 0;  // transparent in every branch: no lookup, no shading
       s.preCorrected = 0;
+      if (c_.labelTransparent) s.branch = labelAt(p);
       return s;
     }
-    // Colour and opacity from the branch tables (nearest label, or per corner — Weber et al.),
-    // with the 2-D widgets over (scalar, property) where the scene has a property.
-    const bool widgets = !v_.property.empty() && !t_.widgets.empty();
-    const Real property = widgets ? trilinearField(v_.property.data(), cell) : Real(0);
+    s.branch = labelAt(p);
+    const std::size_t row = std::min<std::size_t>(s.branch, t_.rows - 1);
     Rgba4<Real> c;
-    Real silhouette = 0;
-    if (c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty()) {
-      c = styled(s.branch, s.scalar, widgets, property, silhouette);
+    if (nearestLabels && plain_[row]) {
+      const bool stepTable = std::is_same_v<Real, float> && regularStep && steps_ && !steps_->empty();
+      if (stepTable) {
+        // The opacity is corrected already: the sample's opacity is final (march scales by 1).
+        const Float4 e = steps_->lookup(row, static_cast<float>(s.scalar));
+        c.r = e[0], c.g = e[1], c.b = e[2], c.a = e[3], c.corrected = e[3];
+      } else {
+        c = t_.lookup<Real>(s.branch, s.scalar);
+      }
+      if (c.a > 0 && c_.shading) {
+        Real n[3], length;
+        if (normalAt(p, cell, packed ? gradient : nullptr, n, length)) phong(n, length, toEye, 0, c);
+      }
+      s.preCorrected = c.corrected;
     } else {
-      c.corrected = 0;
-      for (int k = 0; k < 8; ++k) {
-        Real sil = 0;
-        const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], s.scalar, widgets, property, sil);
-        const Real w = cell.weight(k);
-        c.r += w * e.r * e.a;  // interpolate premultiplied
-        c.g += w * e.g * e.a;
-        c.b += w * e.b * e.a;
-        c.a += w * e.a;
-        c.corrected = e.corrected < 0 ? Real(-1) : (c.corrected < 0 ? c.corrected : c.corrected + w * e.corrected);
-        silhouette += w * sil;
+      Real silhouette = 0;
+      c = blended(s.branch, s.scalar, cell, nearestLabels, silhouette);
+      const std::int32_t style = c_.shading ? t_.litSphereOf(s.branch) : -1;
+      if (c.a > 0 && c_.shading) {
+        Real n[3], length;
+        if (normalAt(p, cell, packed ? gradient : nullptr, n, length)) {
+          if (style >= 0)
+            styleShade(n, length, c, style);
+          else
+            phong(n, length, toEye, silhouette, c);
+        }
       }
-      if (c.a > 0) {
-        c.r /= c.a;
-        c.g /= c.a;
-        c.b /= c.a;
-      }
-      c.brightness = t_.brightness.empty() ? Real(1) : static_cast<Real>(t_.brightness[std::min<std::size_t>(s.branch, t_.rows - 1)]);
+      // Silhouettes and lit-sphere maps change the opacity after the lookup: correct it afresh.
+      s.preCorrected = silhouette > 0 || style >= 0 ? Real(-1) : c.corrected;
     }
-    if (c.a > 0 && c_.shading) shade(p, cell, ray, c, silhouette, t_.litSphereOf(s.branch));
     s.opacity = std::clamp<Real>(c.a, 0, 1);
-    // Silhouettes and lit-sphere maps change the opacity after the lookup: correct it afresh.
-    const bool styled = c_.shading && t_.litSphereOf(s.branch) >= 0;
-    s.preCorrected = silhouette > 0 || styled ? Real(-1) : c.corrected;
     s.premultiplied = {c.r * s.opacity, c.g * s.opacity, c.b * s.opacity, s.opacity};
     return s;
   }
 
+  // The scalar at the cell, and with packed voxels (float marching) the interpolated
+  // precomputed gradient too, which it then returns true for.
+  [[gnu::always_inline]] bool scalarAndGradient(const Cell<Real>& cell, Real& scalar, Real* gradient) const {
+    if constexpr (std::is_same_v<Real, float>) {
+      if (packed_ && !packed_->empty()) {
+        const Float4 q = PackedVoxels::decode(packed_->trilinear(cell));
+        scalar = q[0];
+        gradient[0] = q[1];
+        gradient[1] = q[2];
+        gradient[2] = q[3];
+        return true;
+      }
+    }
+    scalar = trilinear(v_, cell);
+    return false;
+  }
+
+  // Colour and opacity from the branch tables (nearest label, or per corner — Weber et al.),
+  // with the 2-D widgets over (scalar, property) where the scene has a property.
+  Rgba4<Real> blended(lwv::BranchId branch, Real scalar, const Cell<Real>& cell, bool nearestLabels, Real& silhouette) const {
+    const Real property = widgets_ ? trilinearField(v_.property.data(), cell) : Real(0);
+    if (nearestLabels) return styled(branch, scalar, property, silhouette);
+    Rgba4<Real> c;
+    c.corrected = 0;
+    for (int k = 0; k < 8; ++k) {
+      Real sil = 0;
+      const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], scalar, property, sil);
+      const Real w = cell.weight(k);
+      c.r += w * e.r * e.a;  // interpolate premultiplied
+      c.g += w * e.g * e.a;
+      c.b += w * e.b * e.a;
+      c.a += w * e.a;
+      c.corrected = e.corrected < 0 ? Real(-1) : (c.corrected < 0 ? c.corrected : c.corrected + w * e.corrected);
+      silhouette += w * sil;
+    }
+    if (c.a > 0) {
+      c.r /= c.a;
+      c.g /= c.a;
+      c.b /= c.a;
+    }
+    c.brightness = t_.brightness.empty() ? Real(1) : static_cast<Real>(t_.brightness[std::min<std::size_t>(branch, t_.rows - 1)]);
+    return c;
+  }
+
   // floor(max(x, 0)) by truncation: std::floor is a library call on baseline x86-64 (no SSE4.1).
   static std::int64_t floorNonNegative(Real x) { return x > 0 ? static_cast<std::int64_t>(x) : 0; }
+
+  [[gnu::always_inline]] lwv::BranchId labelAt(const Real* p) const {
+    if (v_.labels.empty()) return 0;
+    return v_.labels[v_.index(nearest(p[0], v_.dims[0]), nearest(p[1], v_.dims[1]), nearest(p[2], v_.dims[2]))];
+  }
 
   static std::int64_t nearest(Real p, std::uint32_t n) {
     return std::min<std::int64_t>(floorNonNegative(p + Real(0.5)), n - 1);
   }
 
   // The branch's table entry (its style already applied), its 2-D widgets, and its silhouette strength.
-  Rgba4<Real> styled(lwv::BranchId branch, Real value, bool widgets, Real property, Real& silhouette) const {
+  Rgba4<Real> styled(lwv::BranchId branch, Real value, Real property, Real& silhouette) const {
     const std::size_t row = std::min<std::size_t>(branch, t_.rows - 1);
     silhouette = static_cast<Real>(std::clamp(t_.styles[row].silhouette, 0.f, 1.f));
     Rgba4<Real> c = t_.lookup<Real>(branch, value);
-    if (widgets) t_.blendWidgets(branch, value, property, c);
+    if (widgets_) t_.blendWidgets(branch, value, property, c);
     return c;
   }
 
-  void shade(const Real* p, const Cell<Real>& cell, const lwv::Ray& ray, Rgba4<Real>& c, Real silhouette, std::int32_t style) const {
-    const auto g = v_.gradients.empty() ? sampleGradient<Real>(v_, p[0], p[1], p[2]) : interpolatedGradient(v_, cell);
-    Real n[3];
-    for (int a = 0; a < 3; ++a) n[a] = g[a] / static_cast<Real>(v_.spacing[a]);  // per world unit
-    const Real length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(length > static_cast<Real>(lwv::ShadingModel::minGradient))) return;  // no normal: unshaded
-    if (style >= 0) return styleShade(n, length, c, style);
+  // The gradient per world unit (precomputed and interpolated, or central differences of the
+  // interpolated field) and its length; false where it is too short to give a normal.
+  [[gnu::always_inline]] bool normalAt(const Real* p, const Cell<Real>& cell, const Real* packedGradient, Real* n, Real& length) const {
+    std::array<Real, 3> g;
+    if (packedGradient)
+      g = {packedGradient[0], packedGradient[1], packedGradient[2]};
+    else
+      g = v_.gradients.empty() ? sampleGradient<Real>(v_, p[0], p[1], p[2]) : interpolatedGradient(v_, cell);
+    for (int a = 0; a < 3; ++a) n[a] = g[static_cast<std::size_t>(a)] * invSpacing_[a];
+    length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    return length > static_cast<Real>(lwv::ShadingModel::minGradient);
+  }
+
+  // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
+  [[gnu::always_inline]] static void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) {
+    const Real inverse = Real(1) / length;
     Real ndotv = 0;
-    for (int a = 0; a < 3; ++a) ndotv += (n[a] / length) * static_cast<Real>(-ray.direction[a]);
-    ndotv = std::min<Real>(1, std::abs(ndotv));  // two-sided; headlight: light = view direction
+    for (int a = 0; a < 3; ++a) ndotv += (n[a] * inverse) * toEye[a];
+    ndotv = std::min<Real>(1, std::abs(ndotv));
     using M = lwv::ShadingModel;
     const Real diffuse = static_cast<Real>(M::ambient) + static_cast<Real>(M::diffuse) * ndotv;
     static_assert(M::shininess == 32.0, "the specular power is computed by five squarings");
     Real power = ndotv;
     for (int i = 0; i < 5; ++i) power *= power;
     const Real specular = static_cast<Real>(M::specular) * power;
+    if (!(silhouette > 0)) {
+      c.r = std::min<Real>(1, c.r * diffuse + specular);
+      c.g = std::min<Real>(1, c.g * diffuse + specular);
+      c.b = std::min<Real>(1, c.b * diffuse + specular);
+      return;
+    }
     const Real edge = (1 - ndotv) * (1 - ndotv);
     const Real darken = 1 - silhouette * edge;
     c.r = std::min<Real>(1, (c.r * diffuse + specular) * darken);
@@ -250,11 +341,18 @@ class RayMarcher {
   }
 
   const SampledVolume& v_;
+  const PackedVoxels* packed_;
+  const StepTable* steps_;
   const TableCopy& t_;
   const OccupancyGrid& o_;
   MarchConfig c_;
+  CellGrid grid_;
   double voxel_;
   std::array<double, 3> lo_, hi_;
+  Real invSpacing_[3];
+  Real earlyTermination_, transparentBelow_;
+  bool widgets_ = false;
+  std::vector<std::uint8_t> plain_;  // per row
 };
 
 }  // namespace lwv::cpu
