@@ -31,6 +31,7 @@ void CpuRenderer::setScene(const lwv::Scene& scene) {
   volume_ = std::move(s);
   packed_.clear();
   prepareGradients();
+  maxima_.build(volume_);
   occupancy_.build(volume_);
   if (table_.rows) occupancy_.classify(table_);
 }
@@ -97,28 +98,38 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
   lwv::Image image(vp.width, vp.height);
   MarchConfig config = configOf(settings_, camera_);
   config.labelTransparent = false;  // an image needs no branch of a transparent sample
-  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, table_, occupancy_, config);
+  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, &maxima_, table_, occupancy_, config);
   const auto& bg = settings_.background;
   const lwv::RayGenerator rays(camera_, vp);
   // Tiles of 16×16 pixels: neighbouring rays read the same voxels while they are in cache.
   constexpr std::uint32_t kTile = 16;
+  constexpr std::uint32_t kTogether = 2;  // rays marched together (RayMarcher::marchTogether)
   const std::uint32_t tilesX = (vp.width + kTile - 1) / kTile, tiles = tilesX * ((vp.height + kTile - 1) / kTile);
   std::atomic<std::uint32_t> nextTile{0};
   std::atomic<std::uint64_t> totalSamples{0};
+  const auto composite = [&](const Rgba4<Real>& c, std::uint32_t x, std::uint32_t y) {  // over the background
+    const Real rest = (1 - c.a) * static_cast<Real>(bg[3]);
+    float* out = image.pixel(x, y);
+    out[0] = static_cast<float>(std::clamp<Real>(c.r + rest * static_cast<Real>(bg[0]), 0, 1));
+    out[1] = static_cast<float>(std::clamp<Real>(c.g + rest * static_cast<Real>(bg[1]), 0, 1));
+    out[2] = static_cast<float>(std::clamp<Real>(c.b + rest * static_cast<Real>(bg[2]), 0, 1));
+    out[3] = static_cast<float>(std::clamp<Real>(c.a + rest, 0, 1));
+  };
   auto work = [&] {
     std::uint64_t samples = 0;
     for (std::uint32_t tile; (tile = nextTile++) < tiles;) {
       const std::uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
-      for (std::uint32_t y = y0; y < std::min(y0 + kTile, vp.height); ++y)
-      for (std::uint32_t x = x0; x < std::min(x0 + kTile, vp.width); ++x) {
-        const lwv::Ray ray = rays(x + 0.5, y + 0.5);
-        const Rgba4<Real> c = marcher.march(ray, samples, [](const MarchSample<Real>&) {});
-        const Real rest = (1 - c.a) * static_cast<Real>(bg[3]);
-        float* out = image.pixel(x, y);
-        out[0] = static_cast<float>(std::clamp<Real>(c.r + rest * static_cast<Real>(bg[0]), 0, 1));
-        out[1] = static_cast<float>(std::clamp<Real>(c.g + rest * static_cast<Real>(bg[1]), 0, 1));
-        out[2] = static_cast<float>(std::clamp<Real>(c.b + rest * static_cast<Real>(bg[2]), 0, 1));
-        out[3] = static_cast<float>(std::clamp<Real>(c.a + rest, 0, 1));
+      for (std::uint32_t y = y0; y < std::min(y0 + kTile, vp.height); ++y) {
+        const std::uint32_t x1 = std::min(x0 + kTile, vp.width);
+        std::uint32_t x = x0;
+        for (; x + kTogether <= x1; x += kTogether) {  // neighbouring rays at once
+          lwv::Ray group[kTogether];
+          Rgba4<Real> colours[kTogether];
+          for (std::uint32_t i = 0; i < kTogether; ++i) group[i] = rays(x + i + 0.5, y + 0.5);
+          marcher.template marchTogether<kTogether>(group, samples, colours);
+          for (std::uint32_t i = 0; i < kTogether; ++i) composite(colours[i], x + i, y);
+        }
+        for (; x < x1; ++x) composite(marcher.march(rays(x + 0.5, y + 0.5), samples, [](const MarchSample<Real>&) {}), x, y);
       }
     }
     totalSamples += samples;
@@ -148,7 +159,7 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
 template <typename Real>
 std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, table_, occupancy_, configOf(settings_, camera_));
+  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, &maxima_, table_, occupancy_, configOf(settings_, camera_));
   const lwv::RayGenerator rays(camera_, viewport_);
   std::atomic<std::size_t> next{0};
   auto work = [&] {

@@ -4,6 +4,7 @@
 
 #include <lwv/renderer.hpp>
 
+#include "cell_maxima.hpp"
 #include "occupancy_grid.hpp"
 #include "packed_voxels.hpp"
 #include "step_table.hpp"
@@ -38,6 +39,7 @@ class CpuRenderer : public lwv::Renderer {
   SampledVolume volume_;
   PackedVoxels packed_;  // scalars with precomputed gradients (float marching), or empty
   TableCopy table_;
+  CellMaxima maxima_;  // per cell, its largest scalar (the finest empty-space skipping)
   StepTable steps_;  // the tables with step-corrected opacities (float marching), or empty
   OccupancyGrid occupancy_;
   lwv::Camera camera_;

@@ -16,6 +16,7 @@
 #include <lwv/camera.hpp>
 #include <lwv/renderer.hpp>
 
+#include "cell_maxima.hpp"
 #include "occupancy_grid.hpp"
 #include "packed_voxels.hpp"
 #include "step_table.hpp"
@@ -50,15 +51,22 @@ class RayMarcher {
  public:
   /// `packed`: the scalars with their precomputed gradients, `steps`: the step-corrected tables
   /// (both for float marching; null or empty where not prepared).
-  RayMarcher(const SampledVolume& v, const PackedVoxels* packed, const StepTable* steps, const TableCopy& t,
-             const OccupancyGrid& o, const MarchConfig& c)
-      : v_(v), packed_(packed), steps_(steps), t_(t), o_(o), c_(c), grid_(v) {
+  RayMarcher(const SampledVolume& v, const PackedVoxels* packed, const StepTable* steps, const CellMaxima* maxima,
+             const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
+      : v_(v), packed_(packed), steps_(steps), maxima_(maxima), t_(t), o_(o), c_(c), grid_(v) {
     voxel_ = std::min({v.spacing[0], v.spacing[1], v.spacing[2]});
     lo_ = lwv::boxLow(v.dims);
     hi_ = lwv::boxHigh(v.dims);
     for (int a = 0; a < 3; ++a) invSpacing_[a] = static_cast<Real>(1.0 / v.spacing[static_cast<std::size_t>(a)]);
     earlyTermination_ = static_cast<Real>(c.earlyTermination);
+    delta_ = static_cast<Real>(c.step * voxel_);
+    invVoxel_ = static_cast<Real>(1.0 / voxel_);
     transparentBelow_ = static_cast<Real>(t.transparentBelow);
+    // Cells below every table: skipped like empty bricks, where a sample's scalar and branch
+    // are not wanted (images, not traces) and only nearest labels are in play.
+    belowLevel_ = CellMaxima::levelFor(t.transparentBelow);
+    cellSkipping_ = c.skipping && !c.labelTransparent && c.labelMode == lwv::LabelMode::Nearest && maxima &&
+                    !maxima->empty() && belowLevel_ > 0;
     // Rows whose samples need no silhouette, lit sphere or widget: the lean path of classify().
     widgets_ = !v.property.empty() && !t.widgets.empty();
     plain_.resize(t.rows);
@@ -67,68 +75,104 @@ class RayMarcher {
                   !(widgets_ && !t.widgetMask.empty() && t.widgetMask[r] != 0);
   }
 
+  /// One ray's progress through the volume (index space per world unit of t).
+  struct RayState {
+    Real o[3], d[3], toEye[3];
+    Real tEnter = 0, tExit = 0;
+    std::int64_t segments = 0, k = 0;  // segment count, next segment
+    Real occupiedUntil = -1;  // samples before this ray parameter lie in the occupied brick found last
+    Rgba4<Real> acc;
+  };
+
   /// Marches the ray, calling visit(sample) for each sample taken (front to back); returns the
   /// accumulated premultiplied RGBA. visit returns nothing; counts samples in `samples`.
   template <typename Visit>
   Rgba4<Real> march(const lwv::Ray& ray, std::uint64_t& samples, Visit&& visit) const {
-    Rgba4<Real> acc;
-    Real o[3], d[3];  // index space per world unit of t
-    for (int a = 0; a < 3; ++a) {
-      o[a] = static_cast<Real>(ray.origin[a] / v_.spacing[a]);
-      d[a] = static_cast<Real>(ray.direction[a] / v_.spacing[a]);
+    RayState r;
+    if (!begin(ray, r)) return r.acc;
+    while (step(r, samples, visit)) {
     }
-    Real tEnter, tExit;
-    if (!clip(o, d, tEnter, tExit)) return acc;
-    const Real toEye[3] = {static_cast<Real>(-ray.direction[0]), static_cast<Real>(-ray.direction[1]),
-                           static_cast<Real>(-ray.direction[2])};
-    const Real delta = static_cast<Real>(c_.step * voxel_);
-    const Real invVoxel = static_cast<Real>(1.0 / voxel_);
-    const auto segments = static_cast<std::int64_t>(std::ceil((tExit - tEnter) / delta));
-    Real occupiedUntil = -1;  // samples before this ray parameter lie in the occupied brick found last
-    for (std::int64_t k = 0; k < segments; ++k) {
-      const Real t0 = tEnter + static_cast<Real>(k) * delta;
-      const Real length = std::min(delta, tExit - t0);
-      if (!(length > 0)) break;
-      const Real t = t0 + Real(0.5) * length;
-      const Real p[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-      if (c_.skipping && !(t < occupiedUntil)) {
-        bool occupied = false;
-        const Real leave = brickExit(p, o, d, occupied);
-        if (occupied) {
-          occupiedUntil = leave;
-        } else if (leave > t) {  // empty brick: resume at the first segment whose midpoint lies beyond it
-          const auto next = static_cast<std::int64_t>(std::ceil((leave - tEnter) / delta - Real(0.5)));
-          k = std::max(k, next - 1);
-          continue;
-        }
-      }
-      ++samples;
-      MarchSample<Real> s = classify(p, toEye, length == delta);
-      s.depth = t;
-      if (!(s.opacity > 0)) {  // transparent: nothing to correct or composite
-        s.visibility = 0;
-        visit(s);
-        continue;
-      }
-      const Real corrected = s.opacity >= Real(1)                      ? Real(1)
-                             : (s.preCorrected >= 0 && length == delta) ? s.preCorrected
-                                                                        : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel);
-      const Real scale = corrected / s.opacity;
-      s.premultiplied = {s.premultiplied.r * scale, s.premultiplied.g * scale, s.premultiplied.b * scale, corrected};
-      s.opacity = corrected;
-      const Real remaining = Real(1) - acc.a;
-      s.visibility = corrected * remaining;
-      acc.r += remaining * s.premultiplied.r;
-      acc.g += remaining * s.premultiplied.g;
-      acc.b += remaining * s.premultiplied.b;
-      acc.a += remaining * corrected;
-      visit(s);
-      if (acc.a >= earlyTermination_) break;
+    return r.acc;
+  }
+
+  /// N rays at once, a sample of each in turn: the same samples and results as march() for
+  /// each, but their independent memory loads and arithmetic chains overlap in the core.
+  template <int N>
+  void marchTogether(const lwv::Ray* rays, std::uint64_t& samples, Rgba4<Real>* out) const {
+    const auto none = [](const MarchSample<Real>&) {};
+    RayState r[N];
+    bool running[N];
+    int active = 0;
+    for (int i = 0; i < N; ++i) active += (running[i] = begin(rays[i], r[i])) ? 1 : 0;
+    while (active > 0) {
+      for (int i = 0; i < N; ++i)
+        if (running[i] && !(running[i] = step(r[i], samples, none))) --active;
     }
-    return acc;
+    for (int i = 0; i < N; ++i) out[i] = r[i].acc;
   }
 
  private:
+  // Sets up the ray's state; false if it misses the box.
+  bool begin(const lwv::Ray& ray, RayState& r) const {
+    for (int a = 0; a < 3; ++a) {
+      r.o[a] = static_cast<Real>(ray.origin[a] / v_.spacing[a]);
+      r.d[a] = static_cast<Real>(ray.direction[a] / v_.spacing[a]);
+      r.toEye[a] = static_cast<Real>(-ray.direction[a]);
+    }
+    if (!clip(r.o, r.d, r.tEnter, r.tExit)) return false;
+    r.segments = static_cast<std::int64_t>(std::ceil((r.tExit - r.tEnter) / delta_));
+    return r.segments > 0;
+  }
+
+  // Takes the ray's next segment (or jumps over an empty brick); false when the ray is done.
+  template <typename Visit>
+  [[gnu::always_inline]] bool step(RayState& r, std::uint64_t& samples, Visit&& visit) const {
+    const std::int64_t k = r.k++;
+    if (k >= r.segments) return false;
+    const Real t0 = r.tEnter + static_cast<Real>(k) * delta_;
+    const Real length = std::min(delta_, r.tExit - t0);
+    if (!(length > 0)) return false;
+    const Real t = t0 + Real(0.5) * length;
+    const Real p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
+    if (c_.skipping && !(t < r.occupiedUntil)) {
+      bool occupied = false;
+      const Real leave = brickExit(p, r.o, r.d, occupied);
+      if (occupied) {
+        r.occupiedUntil = leave;
+      } else if (leave > t) {  // empty brick: resume at the first segment whose midpoint lies beyond it
+        const auto next = static_cast<std::int64_t>(std::ceil((leave - r.tEnter) / delta_ - Real(0.5)));
+        r.k = std::max(r.k, next);
+        return true;
+      }
+    }
+    ++samples;
+    MarchSample<Real> s = classify(p, r.toEye, length == delta_);
+    s.depth = t;
+    if (!(s.opacity > 0)) {  // transparent: nothing to correct or composite
+      s.visibility = 0;
+      visit(s);
+      return true;
+    }
+    const bool final = s.preCorrected >= 0 && length == delta_;  // the table's corrected opacity
+    const Real corrected = s.opacity >= Real(1) ? Real(1)
+                           : final              ? s.preCorrected
+                                                : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel_);
+    if (corrected != s.opacity) {
+      const Real scale = corrected / s.opacity;
+      s.premultiplied = {s.premultiplied.r * scale, s.premultiplied.g * scale, s.premultiplied.b * scale, corrected};
+      s.opacity = corrected;
+    }
+    Rgba4<Real>& acc = r.acc;
+    const Real remaining = Real(1) - acc.a;
+    s.visibility = corrected * remaining;
+    acc.r += remaining * s.premultiplied.r;
+    acc.g += remaining * s.premultiplied.g;
+    acc.b += remaining * s.premultiplied.b;
+    acc.a += remaining * corrected;
+    visit(s);
+    return acc.a < earlyTermination_;
+  }
+
   // Slab clipping against the box in index space.
   bool clip(const Real* o, const Real* d, Real& tEnter, Real& tExit) const {
     tEnter = 0;
@@ -173,16 +217,21 @@ class RayMarcher {
     s.y = p[1];
     s.z = p[2];
     const Cell<Real> cell(grid_, p[0], p[1], p[2]);
+    if (cellSkipping_ && maxima_->below(cell.base, belowLevel_)) {
+      s.opacity = 0;  // every corner below every table's first opacity: no loads (no scalar either)
+      s.preCorrected = 0;
+      return s;
+    }
     Real gradient[3] = {0, 0, 0};
     const bool packed = scalarAndGradient(cell, s.scalar, gradient);
     const bool nearestLabels = c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty();
     if (s.scalar < transparentBelow_ && c_.labelMode == lwv::LabelMode::Nearest) {
       s.opacity = 0;  // transparent in every branch: no lookup, no shading
       s.preCorrected = 0;
-      if (c_.labelTransparent) s.branch = labelAt(p);
+      if (c_.labelTransparent) s.branch = labelAt(cell);
       return s;
     }
-    s.branch = labelAt(p);
+    s.branch = labelAt(cell);
     const std::size_t row = std::min<std::size_t>(s.branch, t_.rows - 1);
     Rgba4<Real> c;
     if (nearestLabels && plain_[row]) {
@@ -267,13 +316,13 @@ class RayMarcher {
   // floor(max(x, 0)) by truncation: std::floor is a library call on baseline x86-64 (no SSE4.1).
   static std::int64_t floorNonNegative(Real x) { return x > 0 ? static_cast<std::int64_t>(x) : 0; }
 
-  [[gnu::always_inline]] lwv::BranchId labelAt(const Real* p) const {
+  // The label of the cell's corner nearest to the sample (on the upper border the cell's lower
+  // corner is one voxel in, with weight 1 on the border voxel, which this then picks).
+  [[gnu::always_inline]] lwv::BranchId labelAt(const Cell<Real>& cell) const {
     if (v_.labels.empty()) return 0;
-    return v_.labels[v_.index(nearest(p[0], v_.dims[0]), nearest(p[1], v_.dims[1]), nearest(p[2], v_.dims[2]))];
-  }
-
-  static std::int64_t nearest(Real p, std::uint32_t n) {
-    return std::min<std::int64_t>(floorNonNegative(p + Real(0.5)), n - 1);
+    const std::size_t i = cell.base + (cell.fx >= Real(0.5) ? cell.sx : 0) + (cell.fy >= Real(0.5) ? cell.sy : 0) +
+                          (cell.fz >= Real(0.5) ? cell.sz : 0);
+    return v_.labels[i];
   }
 
   // The branch's table entry (its style already applied), its 2-D widgets, and its silhouette strength.
@@ -343,6 +392,7 @@ class RayMarcher {
   const SampledVolume& v_;
   const PackedVoxels* packed_;
   const StepTable* steps_;
+  const CellMaxima* maxima_;
   const TableCopy& t_;
   const OccupancyGrid& o_;
   MarchConfig c_;
@@ -351,7 +401,10 @@ class RayMarcher {
   std::array<double, 3> lo_, hi_;
   Real invSpacing_[3];
   Real earlyTermination_, transparentBelow_;
+  Real delta_, invVoxel_;  // the step in world units; 1 / the voxel length
   bool widgets_ = false;
+  bool cellSkipping_ = false;
+  std::uint32_t belowLevel_ = 0;
   std::vector<std::uint8_t> plain_;  // per row
 };
 
