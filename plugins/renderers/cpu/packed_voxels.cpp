@@ -1,7 +1,6 @@
 #include "packed_voxels.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace lwv::cpu {
 
@@ -11,8 +10,9 @@ void PackedVoxels::build(const rendering::SampledVolume& v) {
     for (std::int64_t y = 0; y < v.dims[1]; ++y)
       for (std::int64_t x = 0; x < v.dims[0]; ++x) {
         const std::size_t i = v.index(x, y, z);
-        const auto quantize = [](double x, double scale, double offset) {
-          return static_cast<std::int16_t>(std::clamp(std::lround(x * scale - offset), -32768L, 32767L));
+        const auto quantize = [](double value, double scale, double offset) {  // round half away from zero
+          const double q = std::clamp(value * scale - offset, -32768.0, 32767.0);
+          return static_cast<std::int16_t>(q + (q >= 0 ? 0.5 : -0.5));
         };
         voxels_[i] = {quantize(v.values[i], kValueScale, kValueOffset),
                       quantize(rendering::centralDifference(v, x, y, z, 0), kGradientScale, 0),
