@@ -349,9 +349,7 @@ class RayMarcher {
 
   // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
   [[gnu::always_inline]] static void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) {
-    const Real inverse = Real(1) / length;
-    Real ndotv = 0;
-    for (int a = 0; a < 3; ++a) ndotv += (n[a] * inverse) * toEye[a];
+    Real ndotv = (n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2]) / length;
     ndotv = std::min<Real>(1, std::abs(ndotv));
     using M = lwv::ShadingModel;
     const Real diffuse = static_cast<Real>(M::ambient) + static_cast<Real>(M::diffuse) * ndotv;
