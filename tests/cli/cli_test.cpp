@@ -1,5 +1,7 @@
 // End-to-end tests of the `lwv` executable against ../shared/CLI.md: exit codes, one-line errors,
 // JSON documents.
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -189,6 +191,35 @@ TEST(CliRender, RendersTheSampleToAPngWithAlpha) {
                           (dir / "tf.json").string() +
                           "' --quality reference --background 0,0,0,1 --label-mode classified --gradient precomputed --ortho");
   EXPECT_EQ(ref.exitCode, 0) << ref.err;
+}
+
+TEST(CliBench, TheRenderSweepMeasuresEveryKnobAgainstTheReference) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), csv = (dir / "sweep.csv").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 8 -o '" + bundle + "'").exitCode, 0);
+  const auto r = runLwv("bench render '" + bundle + "' --width 48 --height 36 --steps 0.5,2 --ert 1 --scales 1 "
+                        "--label-modes nearest --skipping on --gradients on-the-fly,precomputed --frames 1 "
+                        "--reference-step 0.5 --json --csv '" + csv + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["settings"].size(), 4u) << "2 steps × 2 gradient modes";
+  std::set<std::string> gradients;
+  for (const auto& row : j["settings"]) {
+    gradients.insert(row["gradients"].get<std::string>());
+    EXPECT_GE(row["rmse"].get<double>(), 0.0);
+    EXPECT_GT(row["samples"].get<double>(), 0.0);
+    if (row["step"] == 0.5 && row["gradients"] == "on-the-fly") {
+      EXPECT_LT(row["rmse"].get<double>(), 1e-4) << "the reference's own step and gradients: float against double only";
+    }
+    if (row["step"] == 2.0) {
+      EXPECT_GT(row["rmse"].get<double>(), 1e-4) << "a coarser step costs accuracy";
+    }
+  }
+  EXPECT_EQ(gradients, (std::set<std::string>{"on-the-fly", "precomputed"}));
+  EXPECT_EQ(lwv::test::readFile(csv).substr(0, 44), "step,label_mode,ert,skipping,gradients,image");
+  const auto bad = runLwv("bench render '" + bundle + "' --gradients sideways");
+  EXPECT_EQ(bad.exitCode, 2) << "a usage error";
+  EXPECT_NE(bad.err.find("--gradients"), std::string::npos) << bad.err;
 }
 
 TEST(CliRender, BadRenderInputGetsOneLine) {

@@ -1,6 +1,7 @@
 // lwv bench render BUNDLE [view flags] [--renderer R] [sweep flags] [--json] [--csv F] [--plot F]
-// Sweeps step × label mode × ERT × skipping × image scale; per setting the median ms/frame and
-// the error against the renderer's reference mode (RMSE, max abs, PSNR over premultiplied RGBA).
+// Sweeps step × label mode × ERT × skipping × gradients (on the fly, precomputed) × image scale; per
+// setting the median ms/frame and the error against the renderer's reference mode (RMSE, max abs, PSNR
+// over premultiplied RGBA; the reference computes gradients on the fly).
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -61,6 +62,7 @@ Runner addBenchRender(CLI::App& bench) {
     std::string renderer = "cpu";
     std::vector<double> steps{0.25, 0.5, 1.0, 2.0}, ert{0.95, 0.99, 1.0}, scales{0.5, 1.0};
     std::vector<std::string> labelModes{"nearest", "classified"}, skipping{"on", "off"};
+    std::vector<std::string> gradients{"on-the-fly", "precomputed"};
     double referenceStep = 0.125;
     int frames = 3;
     bool json = false, noShade = false;
@@ -77,6 +79,9 @@ Runner addBenchRender(CLI::App& bench) {
   cmd->add_option("--scales", o->scales, "Image scales")->delimiter(',');
   cmd->add_option("--label-modes", o->labelModes, "nearest,classified")->delimiter(',');
   cmd->add_option("--skipping", o->skipping, "on,off")->delimiter(',');
+  cmd->add_option("--gradients", o->gradients, "on-the-fly,precomputed")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"on-the-fly", "precomputed"}));
   cmd->add_option("--reference-step", o->referenceStep, "Step of the reference image");
   cmd->add_option("--frames", o->frames, "Frames per setting (median)")->check(CLI::Range(1, 1000));
   cmd->add_option("--tf", o->tf, "Transfer function file (default: automatic)");
@@ -110,8 +115,10 @@ Runner addBenchRender(CLI::App& bench) {
       for (const auto& mode : o->labelModes)
         for (double ert : o->ert)
           for (const auto& skip : o->skipping)
+            for (const auto& gradient : o->gradients)
             for (double scale : o->scales) {
               lwv::RenderSettings s = base;
+              s.gradientMode = gradient == "precomputed" ? lwv::GradientMode::Precomputed : lwv::GradientMode::OnTheFly;
               s.step = step;
               s.labelMode = mode == "classified" ? lwv::LabelMode::Classified : lwv::LabelMode::Nearest;
               s.earlyTermination = ert >= 1.0 ? 2.0 : ert;
@@ -123,7 +130,7 @@ Runner addBenchRender(CLI::App& bench) {
               const double ms = medianMs(session, o->frames, image, samples);
               const ImageError e = compare(image, reference);
               rows.push_back({{"step", step}, {"label_mode", mode}, {"ert", ert}, {"skipping", skip == "on"},
-                              {"image_scale", scale}, {"ms", ms}, {"samples", samples}, {"rmse", e.rmse},
+                              {"gradients", gradient}, {"image_scale", scale}, {"ms", ms}, {"samples", samples}, {"rmse", e.rmse},
                               {"max_abs", e.maxAbs}, {"psnr", std::isfinite(e.psnr) ? nlohmann::json(e.psnr) : nlohmann::json("inf")}});
               points.emplace_back(ms, std::max(e.rmse, 1e-7));
             }
@@ -141,10 +148,10 @@ Runner addBenchRender(CLI::App& bench) {
                              {"settings", rows}};
     if (!o->csv.empty()) {
       std::ofstream csv(o->csv);
-      csv << "step,label_mode,ert,skipping,image_scale,ms,samples,rmse,max_abs,psnr,pareto\n";
+      csv << "step,label_mode,ert,skipping,gradients,image_scale,ms,samples,rmse,max_abs,psnr,pareto\n";
       for (const auto& r : rows)
         csv << r["step"] << "," << r["label_mode"].get<std::string>() << "," << r["ert"] << "," << r["skipping"] << ","
-            << r["image_scale"] << "," << r["ms"] << "," << r["samples"] << "," << r["rmse"] << "," << r["max_abs"] << ","
+            << r["gradients"].get<std::string>() << "," << r["image_scale"] << "," << r["ms"] << "," << r["samples"] << "," << r["rmse"] << "," << r["max_abs"] << ","
             << (r["psnr"].is_string() ? std::string("inf") : r["psnr"].dump()) << "," << r["pareto"] << "\n";
       if (!csv) throw kernel::InputError(o->csv, "cannot write");
     }
