@@ -11,6 +11,7 @@ add_library(lwv_kernel STATIC
   io/volume_reader.cpp
   topology/grid.cpp
   topology/vertex_order.cpp
+  topology/link.cpp
   topology/merge_tree.cpp
   topology/contour_tree.cpp
   topology/skeleton.cpp

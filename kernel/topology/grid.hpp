@@ -40,21 +40,39 @@ class Grid {
   /// Calls f(neighbour) for each of the ≤ 14 Freudenthal neighbours of v inside the grid.
   template <typename F>
   void forEachNeighbor(Vertex v, F&& f) const {
+    forEachNeighborIndexed(v, [&](int, Vertex u) { f(u); });
+  }
+
+  /// Calls f(k, neighbour) for each of the ≤ 14 Freudenthal neighbours of v inside the grid, k
+  /// being the neighbour's index in neighborDeltas().
+  template <typename F>
+  void forEachNeighborIndexed(Vertex v, F&& f) const {
     const std::uint32_t q = divX_.divide(v);
     const std::uint32_t x = v - q * dims_[0];
     const std::uint32_t z = divY_.divide(q);
     const std::uint32_t y = q - z * dims_[1];
     if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
-      for (int k = 0; k < 14; ++k) f(static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
+      for (int k = 0; k < 14; ++k) f(k, static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
       return;
     }
     for (int k = 0; k < 14; ++k) {
       const std::int64_t nx = std::int64_t{x} + delta_[k][0], ny = std::int64_t{y} + delta_[k][1],
                          nz = std::int64_t{z} + delta_[k][2];
       if (nx < 0 || ny < 0 || nz < 0 || nx >= dims_[0] || ny >= dims_[1] || nz >= dims_[2]) continue;
-      f(static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
+      f(k, static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
     }
   }
+
+  /// True if all 14 neighbours of v lie inside the grid (then neighbour k is v + offset(k)).
+  bool isInterior(Vertex v) const {
+    const std::uint32_t q = divX_.divide(v);
+    const std::uint32_t x = v - q * dims_[0];
+    const std::uint32_t z = divY_.divide(q);
+    const std::uint32_t y = q - z * dims_[1];
+    return x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2];
+  }
+  /// The index offset of neighbour k: positive for k < 7, negative for k ≥ 7.
+  std::int64_t offset(int k) const { return offsets_[static_cast<std::size_t>(k)]; }
 
   /// The 14 neighbour offsets (dx, dy, dz).
   static const std::array<std::array<int, 3>, 14>& neighborDeltas();

@@ -1,8 +1,9 @@
 #include "topology/merge_tree.hpp"
 
+#include <algorithm>
 #include <array>
 
-#include "topology/union_find.hpp"
+#include "topology/link.hpp"
 #include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
@@ -13,60 +14,195 @@ namespace {
 // priority wins. Together with path halving this keeps finds short without a rank array.
 inline std::uint32_t priority(Vertex v) { return v * 0x9E3779B1u; }
 
-template <typename Iterator>
-MergeTree sweepIn(const Grid& grid, const lwv::VolumeView& volume, Iterator begin, Iterator end, bool down) {
-  const std::uint32_t n = grid.size();
-  MergeTree tree{std::vector<Vertex>(n, kNoVertex), {}, {}};
-  // An extremum is older than another if the sweep met it first.
-  auto older = [&](Vertex a, Vertex b) { return down ? precedes(volume, b, a) : precedes(volume, a, b); };
-  // uf[v] == kNoVertex: not swept yet. Per component root: tail = the vertex swept last (the
-  // tree edge from a component to the vertex that extends it starts there), oldest = the oldest
-  // extremum (it survives merges by the elder rule).
-  std::vector<Vertex> uf(n, kNoVertex), tail(n), oldest(n);
-  std::array<Vertex, 14> merged;
-  for (Iterator it = begin; it != end; ++it) {
-    const Vertex v = *it;
-    uf[v] = v;
-    Vertex root = v;
-    int joined = 0;
-    grid.forEachNeighbor(v, [&](Vertex u) {
-      if (uf[u] == kNoVertex) return;
-      const Vertex r = findRoot(uf, u);
-      if (r == root) return;
-      tree.parent[tail[r]] = v;
-      merged[joined++] = oldest[r];
-      const Vertex winner = priority(r) > priority(root) ? r : root;
-      uf[winner == r ? root : r] = winner;
-      root = winner;
-    });
-    tail[root] = v;
-    if (joined == 0) {
-      oldest[root] = v;
-      continue;
-    }
-    int elder = 0;
-    for (int k = 1; k < joined; ++k)
-      if (older(merged[k], merged[elder])) elder = k;
-    oldest[root] = merged[elder];
-    for (int k = 0; k < joined; ++k)
-      if (k != elder) tree.pairs.push_back({merged[k], v});
+// Keys as the sweep reads them: unsigned voxels are their own keys; other types go through
+// sortableKey. prefetch(i) asks for voxel i's line.
+template <typename T>
+struct DirectKey {
+  const T* data;
+  explicit DirectKey(const lwv::VolumeView& v) : data(static_cast<const T*>(v.data)) {}
+  std::uint32_t operator()(Vertex i) const { return data[i]; }
+  void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
+};
+
+struct GenericKey {
+  const lwv::VolumeView& volume;
+  std::uint32_t operator()(Vertex i) const { return sortableKey(volume, i); }
+  void prefetch(Vertex i) const {
+    __builtin_prefetch(static_cast<const char*>(volume.data) + i * lwv::bytesPerVoxel(volume.type));
   }
-  std::vector<Vertex>().swap(uf);
-  std::vector<Vertex>().swap(tail);
-  std::vector<Vertex>().swap(oldest);
-  // Children per vertex, counted once the sweep's scratch memory is free.
-  tree.degree.assign(n, 0);
-  for (Vertex v = 0; v < n; ++v)
-    if (tree.parent[v] != kNoVertex) ++tree.degree[tree.parent[v]];
-  return tree;
+};
+
+// One union–find sweep. Its union–find runs over the extrema only (compact ids in birth order),
+// not over every vertex: each swept vertex records in `component_[v]` an id of its component's
+// set, and a later vertex reaches its component through one neighbour's id when its swept
+// neighbours form one piece of its link (most vertices), through every swept neighbour's
+// otherwise. The per-vertex work is then the neighbours' keys (the volume itself, a few cache
+// lines around v) and one neighbour's id, instead of a find per neighbour in a union–find as
+// large as the grid. `Key(i)` is the order-preserving key of voxel i; `down`: the join tree.
+template <typename Key>
+class Sweeper {
+ public:
+  Sweeper(const Grid& grid, const lwv::VolumeView& volume, bool down, Key key)
+      : grid_(grid), volume_(volume), down_(down), key_(key), component_(grid.size()) {
+    const std::int64_t row = grid.offset(1), slice = grid.offset(2), both = grid.offset(5);
+    around_ = {0, row, slice, both, -row, -slice, -both};
+  }
+
+  template <typename Iterator>
+  MergeTree run(Iterator begin, Iterator end) {
+    const std::uint32_t n = grid_.size();
+    tree_ = MergeTree{std::vector<Vertex>(n, kNoVertex), {}, {}};
+    const std::ptrdiff_t total = end - begin;
+    for (Iterator it = begin; it != end; ++it) {
+      if (it - begin + kAhead < total) prefetch(*(it + kAhead));
+      sweep(*it);
+    }
+    std::vector<std::uint32_t>().swap(component_);
+    std::vector<std::uint32_t>().swap(uf_);
+    std::vector<Vertex>().swap(tail_);
+    std::vector<Vertex>().swap(oldest_);
+    // Children per vertex, counted once the sweep's scratch memory is free.
+    tree_.degree.assign(n, 0);
+    for (Vertex v = 0; v < n; ++v)
+      if (tree_.parent[v] != kNoVertex) ++tree_.degree[tree_.parent[v]];
+    return std::move(tree_);
+  }
+
+ private:
+  // The sweep visits the grid in value order, so each vertex's neighbourhood is cold: the lines
+  // of a vertex kAhead steps on (its neighbours' keys and component ids) are asked for early.
+  static constexpr std::ptrdiff_t kAhead = 32;
+
+  [[gnu::always_inline]] void prefetch(Vertex w) const {
+    for (std::int64_t offset : around_) {
+      const auto i = static_cast<Vertex>(std::clamp<std::int64_t>(std::int64_t{w} + offset, 0, grid_.size() - 1));
+      key_.prefetch(i);
+      __builtin_prefetch(component_.data() + i);
+    }
+  }
+
+  [[gnu::always_inline]] void sweep(Vertex v) {
+    std::array<Vertex, 14> swept;
+    std::uint16_t mask = 0;
+    const int count = sweptNeighbours(v, swept, mask);
+    if (count == 0) return startComponent(v);
+    // The distinct components among the swept neighbours, in neighbour order (with one piece
+    // of link, the first neighbour's is the only one).
+    std::array<std::uint32_t, 14> roots;
+    int joined = 0;
+    const int probes = linkConnected(mask) ? 1 : count;
+    for (int j = 0; j < probes; ++j) {
+      const std::uint32_t r = find(component_[swept[static_cast<std::size_t>(j)]]);
+      if (std::find(roots.begin(), roots.begin() + joined, r) == roots.begin() + joined)
+        roots[static_cast<std::size_t>(joined++)] = r;
+    }
+    join(v, roots, joined);
+  }
+
+  // The neighbours swept before v, in neighbour order, and their bits over neighborDeltas().
+  [[gnu::always_inline]] int sweptNeighbours(Vertex v, std::array<Vertex, 14>& swept, std::uint16_t& mask) const {
+    const std::uint32_t keyV = key_(v);
+    int count = 0;
+    if (grid_.isInterior(v)) {
+      // Without branches (whether a neighbour was swept is a coin flip to the predictor):
+      // neighbours 0–6 have larger indices than v, 7–13 smaller, which settles ties.
+      std::uint32_t bits = 0;
+      for (int k = 0; k < 14; ++k) {
+        const std::uint32_t ku = key_(neighbour(v, k));
+        const bool before = down_ ? (k < 7 ? ku >= keyV : ku > keyV) : (k < 7 ? ku < keyV : ku <= keyV);
+        bits |= static_cast<std::uint32_t>(before) << k;
+      }
+      mask = static_cast<std::uint16_t>(bits);
+      for (std::uint32_t rest = bits; rest; rest &= rest - 1) swept[static_cast<std::size_t>(count++)] = neighbour(v, __builtin_ctz(rest));
+      return count;
+    }
+    grid_.forEachNeighborIndexed(v, [&](int k, Vertex u) {
+      const std::uint32_t ku = key_(u);
+      const bool before = down_ ? (ku > keyV || (ku == keyV && u > v)) : (ku < keyV || (ku == keyV && u < v));
+      if (!before) return;
+      mask = static_cast<std::uint16_t>(mask | (1u << k));
+      swept[static_cast<std::size_t>(count++)] = u;
+    });
+    return count;
+  }
+
+  Vertex neighbour(Vertex v, int k) const { return static_cast<Vertex>(static_cast<std::int64_t>(v) + grid_.offset(k)); }
+
+  // An extremum: a new component.
+  void startComponent(Vertex v) {
+    const auto c = static_cast<std::uint32_t>(uf_.size());
+    uf_.push_back(c);
+    tail_.push_back(v);
+    oldest_.push_back(v);
+    component_[v] = c;
+  }
+
+  // v extends the `joined` components (1: a regular vertex of the tree; more: a saddle, where
+  // all but the one with the oldest extremum die, by the elder rule).
+  void join(Vertex v, const std::array<std::uint32_t, 14>& roots, int joined) {
+    int elder = 0;
+    for (int k = 0; k < joined; ++k) {
+      const std::uint32_t r = roots[static_cast<std::size_t>(k)];
+      tree_.parent[tail_[r]] = v;
+      if (k > 0 && older(oldest_[r], oldest_[roots[static_cast<std::size_t>(elder)]])) elder = k;
+    }
+    const Vertex survivor = oldest_[roots[static_cast<std::size_t>(elder)]];
+    for (int k = 0; k < joined; ++k)
+      if (k != elder) tree_.pairs.push_back({oldest_[roots[static_cast<std::size_t>(k)]], v});
+    std::uint32_t root = roots[0];
+    for (int k = 1; k < joined; ++k) {
+      const std::uint32_t r = roots[static_cast<std::size_t>(k)];
+      const std::uint32_t winner = priority(r) > priority(root) ? r : root;
+      uf_[winner == r ? root : r] = winner;
+      root = winner;
+    }
+    tail_[root] = v;
+    oldest_[root] = survivor;
+    component_[v] = root;
+  }
+
+  // An extremum is older than another if the sweep met it first.
+  bool older(Vertex a, Vertex b) const { return down_ ? precedes(volume_, b, a) : precedes(volume_, a, b); }
+
+  std::uint32_t find(std::uint32_t c) {  // with path halving
+    while (uf_[c] != c) {
+      uf_[c] = uf_[uf_[c]];
+      c = uf_[c];
+    }
+    return c;
+  }
+
+  const Grid& grid_;
+  const lwv::VolumeView& volume_;
+  bool down_;
+  Key key_;
+  std::array<std::int64_t, 7> around_;  // index offsets of the 7 rows of a vertex's neighbourhood
+  MergeTree tree_;
+  std::vector<std::uint32_t> component_;  // per swept vertex: an id in its component's set
+  // Per set of extrema (by compact id): the union–find parent, and at its root the component's
+  // tail (the vertex swept last: the tree edge to the vertex that extends it starts there) and
+  // oldest extremum (it survives merges by the elder rule).
+  std::vector<std::uint32_t> uf_;
+  std::vector<Vertex> tail_, oldest_;
+};
+
+template <typename Key>
+MergeTree sweepWith(const Grid& grid, const lwv::VolumeView& volume, const std::vector<Vertex>& order, Sweep sweep,
+                    Key key) {
+  Sweeper<Key> sweeper(grid, volume, sweep == Sweep::Down, key);
+  return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }
 
 }  // namespace
 
 MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const std::vector<Vertex>& order,
                            Sweep sweep) {
-  return sweep == Sweep::Down ? sweepIn(grid, volume, order.rbegin(), order.rend(), true)
-                              : sweepIn(grid, volume, order.begin(), order.end(), false);
+  // The key read straight from the voxels' own type (as sortableKey, without its switch).
+  switch (volume.type) {
+    case lwv::ScalarType::UInt8: return sweepWith(grid, volume, order, sweep, DirectKey<std::uint8_t>{volume});
+    case lwv::ScalarType::UInt16: return sweepWith(grid, volume, order, sweep, DirectKey<std::uint16_t>{volume});
+    default: return sweepWith(grid, volume, order, sweep, GenericKey{volume});
+  }
 }
 
 }  // namespace lwv::kernel::topology
