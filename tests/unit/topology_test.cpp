@@ -10,6 +10,7 @@
 #include <set>
 
 #include "topology/contour_tree.hpp"
+#include "topology/link.hpp"
 #include "topology/merge_tree.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
@@ -216,6 +217,27 @@ TEST(Grid, FreudenthalNeighbourhoodIsSymmetricWith14InTheInterior) {
     });
 }
 
+TEST(Link, PiecesFollowTheTriangulationsEdges) {
+  const auto& d = Grid::neighborDeltas();
+  const auto bit = [&](int dx, int dy, int dz) {
+    for (int k = 0; k < 14; ++k)
+      if (d[static_cast<std::size_t>(k)] == std::array<int, 3>{dx, dy, dz}) return static_cast<std::uint16_t>(1u << k);
+    ADD_FAILURE() << "no neighbour " << dx << dy << dz;
+    return std::uint16_t{0};
+  };
+  EXPECT_TRUE(linkConnected(0)) << "no neighbours: no second piece";
+  EXPECT_TRUE(linkConnected(0x3FFF)) << "the whole link is a sphere";
+  EXPECT_TRUE(linkConnected(bit(1, 0, 0))) << "one neighbour";
+  EXPECT_FALSE(linkConnected(bit(1, 0, 0) | bit(-1, 0, 0))) << "opposite neighbours: a saddle's two pieces";
+  EXPECT_TRUE(linkConnected(bit(1, 0, 0) | bit(1, 1, 0))) << "(1,0,0) and (1,1,0) are neighbours of each other";
+  EXPECT_FALSE(linkConnected(bit(1, 0, 0) | bit(0, 1, 0))) << "(1,0,0) and (0,1,0) are not (their cube diagonal is not an edge)";
+  EXPECT_TRUE(linkConnected(bit(1, 0, 0) | bit(0, 1, 0) | bit(1, 1, 0))) << "joined through (1,1,0)";
+  // Every neighbour but one: still one piece (a sphere less a point).
+  for (int k = 0; k < 14; ++k) EXPECT_TRUE(linkConnected(static_cast<std::uint16_t>(0x3FFF & ~(1u << k)))) << k;
+  // The two poles of the (1,1,1) diagonal with nothing between them: two pieces.
+  EXPECT_FALSE(linkConnected(bit(1, 1, 1) | bit(-1, -1, -1)));
+}
+
 TEST(VertexOrder, SortsByValueThenIndexForEveryType) {
   const std::vector<double> values{3, -1, 3, 0, -1, 7, 0, 3};
   for (auto type : {lwv::ScalarType::Int16, lwv::ScalarType::Float32}) {
@@ -236,6 +258,12 @@ TEST(ContourTree, MatchesBruteForceOnSmallVolumes) {
   std::vector<double> noise(7 * 6 * 5);
   for (auto& x : noise) x = static_cast<double>(rng() % 1000);
   expectContourTreeMatchesBruteForce(fromValues({7, 6, 5}, noise));
+  // Mostly interior vertices, and every stored type (each reads its keys its own way): noise of
+  // few values, so that ties run through the sweeps' neighbour tests too.
+  std::vector<double> coarse(9 * 8 * 7);
+  for (auto& x : coarse) x = static_cast<double>(rng() % 7);
+  for (auto type : {lwv::ScalarType::UInt8, lwv::ScalarType::UInt16, lwv::ScalarType::Int16, lwv::ScalarType::Float32})
+    expectContourTreeMatchesBruteForce(fromValues({9, 8, 7}, coarse, type));
 }
 
 TEST(ContourTree, HandlesPlateausAndTies) {
