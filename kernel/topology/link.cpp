@@ -1,7 +1,6 @@
 #include "topology/link.hpp"
 
 #include <array>
-#include <bitset>
 #include <cstdlib>
 
 #include "topology/grid.hpp"
@@ -25,12 +24,12 @@ std::array<std::uint16_t, 14> linkAdjacency() {
   return adjacency;
 }
 
-std::bitset<1u << 14> connectedMasks() {
+std::array<std::uint8_t, 1u << 14> connectedMasks() {
   const auto adjacency = linkAdjacency();
-  std::bitset<1u << 14> connected;
+  std::array<std::uint8_t, 1u << 14> connected{};
   for (std::uint32_t mask = 0; mask < (1u << 14); ++mask) {
     if (mask == 0) {
-      connected.set(mask);
+      connected[mask] = 1;
       continue;
     }
     // Grow the piece of the lowest member until it stops; connected iff it took every member.
@@ -40,16 +39,16 @@ std::bitset<1u << 14> connectedMasks() {
       for (int k = 0; k < 14; ++k)
         if (grown & (1u << k)) piece |= adjacency[static_cast<std::size_t>(k)] & mask;
     }
-    if (piece == mask) connected.set(mask);
+    if (piece == mask) connected[mask] = 1;
   }
   return connected;
 }
 
 }  // namespace
 
-bool linkConnected(std::uint16_t mask) {
-  static const std::bitset<1u << 14> table = connectedMasks();
-  return table[mask & 0x3FFFu];
+const std::array<std::uint8_t, 1u << 14>& linkConnectedTable() {
+  static const std::array<std::uint8_t, 1u << 14> table = connectedMasks();
+  return table;
 }
 
 }  // namespace lwv::kernel::topology

@@ -4,13 +4,16 @@
 // the link is given as a 14-bit mask over Grid::neighborDeltas().
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace lwv::kernel::topology {
 
-/// True if the neighbours in `mask` form at most one connected piece of the link. For the upper
-/// (lower) neighbours of a vertex that means that they all lie in one superlevel (sublevel)
-/// component just above (below) it.
-bool linkConnected(std::uint16_t mask);
+/// Per 14-bit mask: 1 if those neighbours form at most one connected piece of the link. For the
+/// upper (lower) neighbours of a vertex that means that they all lie in one superlevel
+/// (sublevel) component just above (below) it. 16 KiB, built on first use (thread-safe).
+const std::array<std::uint8_t, 1u << 14>& linkConnectedTable();
+
+inline bool linkConnected(std::uint16_t mask) { return linkConnectedTable()[mask & 0x3FFFu] != 0; }
 
 }  // namespace lwv::kernel::topology

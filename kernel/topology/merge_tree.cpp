@@ -90,7 +90,7 @@ class Sweeper {
     // of link, the first neighbour's is the only one).
     std::array<std::uint32_t, 14> roots;
     int joined = 0;
-    const int probes = linkConnected(mask) ? 1 : count;
+    const int probes = link_[mask] ? 1 : count;
     for (int j = 0; j < probes; ++j) {
       const std::uint32_t r = find(component_[swept[static_cast<std::size_t>(j)]]);
       if (std::find(roots.begin(), roots.begin() + joined, r) == roots.begin() + joined)
@@ -174,6 +174,7 @@ class Sweeper {
 
   const Grid& grid_;
   const lwv::VolumeView& volume_;
+  const std::array<std::uint8_t, 1u << 14>& link_ = linkConnectedTable();
   bool down_;
   Key key_;
   std::array<std::int64_t, 7> around_;  // index offsets of the 7 rows of a vertex's neighbourhood

@@ -1,6 +1,5 @@
 #include "topology/skeleton.hpp"
 
-#include "topology/union_find.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -30,27 +29,38 @@ Skeleton buildSkeleton(ContourTree&& ct) {
       s.nodes.push_back(v);
     }
 
-  // Regular vertices joined by an edge lie on the same arc.
-  std::vector<Vertex> uf(n);
-  for (Vertex v = 0; v < n; ++v) uf[v] = v;
+  // Arcs without union–find: each vertex's one edge goes to next[v], and along an arc the edges
+  // all point the same way (a vertex with none of its arc's two edges is the tree's last vertex),
+  // so following next from a regular vertex through regular vertices ends at the same vertex for
+  // the whole arc. Each walk numbers the arc it ends on (or takes the number it meets) and hands
+  // it to every vertex it passed: each vertex is walked over once.
+  constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> arcOf(n, kUnknown);
+  std::vector<Vertex> walk;
   for (Vertex v = 0; v < n; ++v) {
-    const Vertex w = ct.next[v];
-    if (w != kNoVertex && regular(v) && regular(w)) {
-      const Vertex a = findRoot(uf, v), b = findRoot(uf, w);
-      if (a != b) uf[a] = b;
+    if (!regular(v) || arcOf[v] != kUnknown) continue;
+    walk.clear();
+    Vertex u = v;
+    std::uint32_t arc = kUnknown;
+    while (true) {
+      walk.push_back(u);
+      const Vertex w = ct.next[u];
+      if (w == kNoVertex || !regular(w)) break;  // u is where this arc's walks end
+      if (arcOf[w] != kUnknown) {
+        arc = arcOf[w];
+        break;
+      }
+      u = w;
     }
-  }
-  // Number the arcs: one per component of regular vertices, one per critical–critical edge.
-  constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  std::vector<std::uint32_t> arcOfRoot(n, kNone);
-  auto arcOfRegular = [&](Vertex v) {
-    const Vertex r = findRoot(uf, v);
-    if (arcOfRoot[r] == kNone) {
-      arcOfRoot[r] = static_cast<std::uint32_t>(s.arcs.size());
+    if (arc == kUnknown) {
+      arc = static_cast<std::uint32_t>(s.arcs.size());
       s.arcs.push_back({});
     }
-    return arcOfRoot[r];
-  };
+    for (Vertex x : walk) arcOf[x] = arc;
+    s.arcs[arc].voxels += walk.size();
+  }
+  // The arcs' ends, from the edges with a critical end; an edge between two critical vertices is
+  // an arc of its own, without voxels.
   for (Vertex v = 0; v < n; ++v) {
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
@@ -62,20 +72,12 @@ Skeleton buildSkeleton(ContourTree&& ct) {
     }
     const Vertex reg = regular(v) ? v : w, crit = regular(v) ? w : v;
     const bool critAbove = (crit == v) == vDown;
-    SkeletonArc& arc = s.arcs[arcOfRegular(reg)];
+    SkeletonArc& arc = s.arcs[arcOf[reg]];
     (critAbove ? arc.upper : arc.lower) = nodeOf[crit];
   }
   // Segments: arcs first, then nodes.
   const auto arcCount = static_cast<std::uint32_t>(s.arcs.size());
-  for (Vertex v = 0; v < n; ++v) {
-    if (regular(v)) {
-      const std::uint32_t a = arcOfRegular(v);
-      ++s.arcs[a].voxels;
-      s.segment[v] = a;
-    } else {
-      s.segment[v] = arcCount + nodeOf[v];
-    }
-  }
+  for (Vertex v = 0; v < n; ++v) s.segment[v] = regular(v) ? arcOf[v] : arcCount + nodeOf[v];
   return s;
 }
 
