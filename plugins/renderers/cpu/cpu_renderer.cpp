@@ -78,8 +78,9 @@ void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewpo
 }
 
 void CpuRenderer::prepareGradients() {
-  // Precomputed gradients live with the scalars (16 B per voxel) for float marching, apart from
-  // them (12 B per voxel) for the double-precision reference; only the form in use is kept.
+  // Precomputed gradients live with the scalars, quantized (8 B per voxel), for float marching,
+  // and as floats of their own (12 B per voxel) for the double-precision reference; only the form
+  // in use is kept.
   const bool precomputed = settings_.gradientMode == lwv::GradientMode::Precomputed && settings_.shading &&
                            !volume_.values.empty();
   const bool packed = precomputed && !settings_.referenceQuality;

@@ -4,7 +4,8 @@
 // shortened at the box exit, so that the segment lengths add up exactly to the path length.
 // Each sample's opacity is corrected for its segment: α' = 1 − (1 − α)^(ℓ / voxel), with the
 // voxel length the smallest spacing. Empty bricks are skipped by jumping to the first segment
-// beyond them, so the samples that are taken are the same as without skipping.
+// beyond them, so the samples that are taken are the same as without skipping; in an image (not
+// a trace), a sample whose cell lies below every table is transparent without its loads.
 #pragma once
 
 #include <algorithm>
@@ -50,7 +51,8 @@ template <typename Real>
 class RayMarcher {
  public:
   /// `packed`: the scalars with their precomputed gradients, `steps`: the step-corrected tables
-  /// (both for float marching; null or empty where not prepared).
+  /// (both for float marching), `maxima`: the cells' largest scalars (cell-level skipping); each
+  /// null or empty where not prepared.
   RayMarcher(const SampledVolume& v, const PackedVoxels* packed, const StepTable* steps, const CellMaxima* maxima,
              const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
       : v_(v), packed_(packed), steps_(steps), maxima_(maxima), t_(t), o_(o), c_(c), grid_(v) {
