@@ -74,6 +74,8 @@ class Sweeper {
   static constexpr std::ptrdiff_t kAhead = 32;
 
   [[gnu::always_inline]] void prefetch(Vertex w) const {
+    // w's own tree edge is written when its component is next extended, mostly soon after w.
+    __builtin_prefetch(tree_.parent.data() + w, 1);
     for (std::int64_t offset : around_) {
       const auto i = static_cast<Vertex>(std::clamp<std::int64_t>(std::int64_t{w} + offset, 0, grid_.size() - 1));
       key_.prefetch(i);
