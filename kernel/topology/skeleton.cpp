@@ -1,24 +1,24 @@
 #include "topology/skeleton.hpp"
 
-
 namespace lwv::kernel::topology {
 
 Skeleton buildSkeleton(ContourTree&& ct) {
   const auto n = static_cast<std::uint32_t>(ct.next.size());
-  // Contour-tree degrees; a vertex is critical unless it has exactly one edge up and one down.
-  std::vector<std::uint8_t> up(n, 0), down(n, 0);
+  // Contour-tree degrees, up in the low and down in the high nibble (each ≤ 14: a vertex's link
+  // has 14 vertices), one byte per vertex so that the scattered updates touch one array; a
+  // vertex is critical unless it has exactly one edge up and one down. The edge of the vertex
+  // kAhead on is asked for early: next[] is read in order, what it points at is scattered.
+  constexpr Vertex kAhead = 32;
+  std::vector<std::uint8_t> degree(n, 0);
   for (Vertex v = 0; v < n; ++v) {
+    if (v + kAhead < n && ct.next[v + kAhead] != kNoVertex) __builtin_prefetch(&degree[ct.next[v + kAhead]], 1);
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
-    if (ct.goesDown(v)) {
-      ++down[v];
-      ++up[w];
-    } else {
-      ++up[v];
-      ++down[w];
-    }
+    const bool down = ct.goesDown(v);
+    degree[v] = static_cast<std::uint8_t>(degree[v] + (down ? 0x10 : 0x01));
+    degree[w] = static_cast<std::uint8_t>(degree[w] + (down ? 0x01 : 0x10));
   }
-  auto regular = [&](Vertex v) { return up[v] == 1 && down[v] == 1; };
+  auto regular = [&](Vertex v) { return degree[v] == 0x11; };
 
   Skeleton s;
   s.segment.assign(n, 0);
@@ -62,6 +62,7 @@ Skeleton buildSkeleton(ContourTree&& ct) {
   // The arcs' ends, from the edges with a critical end; an edge between two critical vertices is
   // an arc of its own, without voxels.
   for (Vertex v = 0; v < n; ++v) {
+    if (v + kAhead < n && ct.next[v + kAhead] != kNoVertex) __builtin_prefetch(&degree[ct.next[v + kAhead]]);
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
     const bool vDown = ct.goesDown(v);  // v above w
