@@ -76,56 +76,51 @@ class Sweeper {
   [[gnu::always_inline]] void prefetch(Vertex w) const {
     // w's own tree edge is written when its component is next extended, mostly soon after w.
     __builtin_prefetch(tree_.parent.data() + w, 1);
+    const std::int64_t reach = around_[3];  // the farthest row
+    const bool inside = std::int64_t{w} >= reach && std::int64_t{w} + reach < std::int64_t{grid_.size()};
     for (std::int64_t offset : around_) {
-      const auto i = static_cast<Vertex>(std::clamp<std::int64_t>(std::int64_t{w} + offset, 0, grid_.size() - 1));
-      key_.prefetch(i);
+      const std::int64_t i = inside ? std::int64_t{w} + offset : std::clamp<std::int64_t>(std::int64_t{w} + offset, 0, grid_.size() - 1);
+      key_.prefetch(static_cast<Vertex>(i));
       __builtin_prefetch(component_.data() + i);
     }
   }
 
   [[gnu::always_inline]] void sweep(Vertex v) {
-    std::array<Vertex, 14> swept;
-    std::uint16_t mask = 0;
-    const int count = sweptNeighbours(v, swept, mask);
-    if (count == 0) return startComponent(v);
+    const std::uint32_t mask = sweptMask(v);
+    if (mask == 0) return startComponent(v);
     // The distinct components among the swept neighbours, in neighbour order (with one piece
     // of link, the first neighbour's is the only one).
     std::array<std::uint32_t, 14> roots;
     int joined = 0;
-    const int probes = link_[mask] ? 1 : count;
-    for (int j = 0; j < probes; ++j) {
-      const std::uint32_t r = find(component_[swept[static_cast<std::size_t>(j)]]);
+    const std::uint32_t probes = link_[mask] ? mask & (~mask + 1) : mask;
+    for (std::uint32_t rest = probes; rest; rest &= rest - 1) {
+      const std::uint32_t r = find(component_[neighbour(v, __builtin_ctz(rest))]);
       if (std::find(roots.begin(), roots.begin() + joined, r) == roots.begin() + joined)
         roots[static_cast<std::size_t>(joined++)] = r;
     }
     join(v, roots, joined);
   }
 
-  // The neighbours swept before v, in neighbour order, and their bits over neighborDeltas().
-  [[gnu::always_inline]] int sweptNeighbours(Vertex v, std::array<Vertex, 14>& swept, std::uint16_t& mask) const {
+  // The neighbours swept before v, as bits over neighborDeltas().
+  [[gnu::always_inline]] std::uint32_t sweptMask(Vertex v) const {
     const std::uint32_t keyV = key_(v);
-    int count = 0;
+    std::uint32_t bits = 0;
     if (grid_.isInterior(v)) {
       // Without branches (whether a neighbour was swept is a coin flip to the predictor):
       // neighbours 0–6 have larger indices than v, 7–13 smaller, which settles ties.
-      std::uint32_t bits = 0;
       for (int k = 0; k < 14; ++k) {
         const std::uint32_t ku = key_(neighbour(v, k));
         const bool before = down_ ? (k < 7 ? ku >= keyV : ku > keyV) : (k < 7 ? ku < keyV : ku <= keyV);
         bits |= static_cast<std::uint32_t>(before) << k;
       }
-      mask = static_cast<std::uint16_t>(bits);
-      for (std::uint32_t rest = bits; rest; rest &= rest - 1) swept[static_cast<std::size_t>(count++)] = neighbour(v, __builtin_ctz(rest));
-      return count;
+      return bits;
     }
     grid_.forEachNeighborIndexed(v, [&](int k, Vertex u) {
       const std::uint32_t ku = key_(u);
       const bool before = down_ ? (ku > keyV || (ku == keyV && u > v)) : (ku < keyV || (ku == keyV && u < v));
-      if (!before) return;
-      mask = static_cast<std::uint16_t>(mask | (1u << k));
-      swept[static_cast<std::size_t>(count++)] = u;
+      if (before) bits |= 1u << k;
     });
-    return count;
+    return bits;
   }
 
   Vertex neighbour(Vertex v, int k) const { return static_cast<Vertex>(static_cast<std::int64_t>(v) + grid_.offset(k)); }
