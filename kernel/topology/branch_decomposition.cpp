@@ -69,10 +69,11 @@ struct RootedTree {
   }
 };
 
+// The node index of a critical vertex, read off its segment (node k is segment arcs + k).
 std::uint32_t nodeOf(const Skeleton& s, Vertex v) {
-  const auto it = std::lower_bound(s.nodes.begin(), s.nodes.end(), v);
-  if (it == s.nodes.end() || *it != v) throw std::logic_error("topology: a paired vertex is not a contour-tree node");
-  return static_cast<std::uint32_t>(it - s.nodes.begin());
+  const std::uint32_t segment = s.segment[v], arcs = static_cast<std::uint32_t>(s.arcs.size());
+  if (segment < arcs) throw std::logic_error("topology: a paired vertex is not a contour-tree node");
+  return segment - arcs;
 }
 
 struct Candidate {
