@@ -9,6 +9,7 @@ add_library(lwv_kernel STATIC
   io/gzip.cpp
   io/nrrd_header.cpp
   io/volume_reader.cpp
+  io/text_file.cpp
   topology/grid.cpp
   topology/vertex_order.cpp
   topology/link.cpp

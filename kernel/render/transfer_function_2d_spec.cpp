@@ -1,12 +1,11 @@
 #include "render/transfer_function_2d_spec.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
+#include "io/text_file.hpp"
 
 namespace lwv::kernel {
 
@@ -92,11 +91,7 @@ TransferFunction2DSpec parseTransferFunction2D(const std::string& text, const st
 }
 
 TransferFunction2DSpec readTransferFunction2D(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseTransferFunction2D(text.str(), file.string());
+  return parseTransferFunction2D(readTextFile(file), file.string());
 }
 
 }  // namespace lwv::kernel

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
+#include "io/text_file.hpp"
 #include "volume/volume.hpp"
 
 namespace lwv::kernel {
@@ -56,11 +55,7 @@ TransferFunctionSpec parseTransferFunction(const std::string& text, const std::s
 }
 
 TransferFunctionSpec readTransferFunction(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseTransferFunction(text.str(), file.string());
+  return parseTransferFunction(readTextFile(file), file.string());
 }
 
 TransferFunctionSpec defaultTransferFunction(const lwv::VolumeView& volume) {

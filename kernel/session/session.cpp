@@ -3,15 +3,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include <lwv/camera.hpp>
 
 #include "common/input_error.hpp"
+#include "io/text_file.hpp"
 #include "editing/stroke_context.hpp"
 #include "inference/seed_pixels.hpp"
 #include "editing/style_transfer.hpp"
@@ -279,11 +278,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
 }
 
 Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseSession(text.str(), file.string(), host, view);
+  return parseSession(readTextFile(file), file.string(), host, view);
 }
 
 namespace {

@@ -47,30 +47,21 @@ class Grid {
   /// being the neighbour's index in neighborDeltas().
   template <typename F>
   void forEachNeighborIndexed(Vertex v, F&& f) const {
-    const std::uint32_t q = divX_.divide(v);
-    const std::uint32_t x = v - q * dims_[0];
-    const std::uint32_t z = divY_.divide(q);
-    const std::uint32_t y = q - z * dims_[1];
-    if (x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2]) {
+    const auto c = coordinates(v);
+    if (inside(c)) {
       for (int k = 0; k < 14; ++k) f(k, static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
       return;
     }
     for (int k = 0; k < 14; ++k) {
-      const std::int64_t nx = std::int64_t{x} + delta_[k][0], ny = std::int64_t{y} + delta_[k][1],
-                         nz = std::int64_t{z} + delta_[k][2];
+      const std::int64_t nx = std::int64_t{c[0]} + delta_[k][0], ny = std::int64_t{c[1]} + delta_[k][1],
+                         nz = std::int64_t{c[2]} + delta_[k][2];
       if (nx < 0 || ny < 0 || nz < 0 || nx >= dims_[0] || ny >= dims_[1] || nz >= dims_[2]) continue;
       f(k, static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[k]));
     }
   }
 
   /// True if all 14 neighbours of v lie inside the grid (then neighbour k is v + offset(k)).
-  bool isInterior(Vertex v) const {
-    const std::uint32_t q = divX_.divide(v);
-    const std::uint32_t x = v - q * dims_[0];
-    const std::uint32_t z = divY_.divide(q);
-    const std::uint32_t y = q - z * dims_[1];
-    return x > 0 && y > 0 && z > 0 && x + 1 < dims_[0] && y + 1 < dims_[1] && z + 1 < dims_[2];
-  }
+  bool isInterior(Vertex v) const { return inside(coordinates(v)); }
   /// The index offset of neighbour k: positive for k < 7, negative for k ≥ 7.
   std::int64_t offset(int k) const { return offsets_[static_cast<std::size_t>(k)]; }
 
@@ -78,6 +69,17 @@ class Grid {
   static const std::array<std::array<int, 3>, 14>& neighborDeltas();
 
  private:
+  // (x, y, z) of vertex v, by two multiplications instead of divisions.
+  std::array<std::uint32_t, 3> coordinates(Vertex v) const {
+    const std::uint32_t q = divX_.divide(v);
+    const std::uint32_t z = divY_.divide(q);
+    return {v - q * dims_[0], q - z * dims_[1], z};
+  }
+  // Not on the grid's border: all 14 neighbours exist.
+  bool inside(const std::array<std::uint32_t, 3>& c) const {
+    return c[0] > 0 && c[1] > 0 && c[2] > 0 && c[0] + 1 < dims_[0] && c[1] + 1 < dims_[1] && c[2] + 1 < dims_[2];
+  }
+
   lwv::Dims dims_;
   std::uint32_t size_;
   FastDivider divX_, divY_;

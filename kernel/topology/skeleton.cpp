@@ -10,8 +10,11 @@ Skeleton buildSkeleton(ContourTree&& ct) {
   // kAhead on is asked for early: next[] is read in order, what it points at is scattered.
   constexpr Vertex kAhead = 32;
   std::vector<std::uint8_t> degree(n, 0);
-  for (Vertex v = 0; v < n; ++v) {
+  const auto prefetchEdgeEnd = [&](Vertex v) {
     if (v + kAhead < n && ct.next[v + kAhead] != kNoVertex) __builtin_prefetch(&degree[ct.next[v + kAhead]], 1);
+  };
+  for (Vertex v = 0; v < n; ++v) {
+    prefetchEdgeEnd(v);
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
     const bool down = ct.goesDown(v);
@@ -62,7 +65,7 @@ Skeleton buildSkeleton(ContourTree&& ct) {
   // The arcs' ends, from the edges with a critical end; an edge between two critical vertices is
   // an arc of its own, without voxels.
   for (Vertex v = 0; v < n; ++v) {
-    if (v + kAhead < n && ct.next[v + kAhead] != kNoVertex) __builtin_prefetch(&degree[ct.next[v + kAhead]]);
+    prefetchEdgeEnd(v);
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
     const bool vDown = ct.goesDown(v);  // v above w
