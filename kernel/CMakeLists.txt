@@ -13,6 +13,10 @@ add_library(lwv_kernel STATIC
   topology/grid.cpp
   topology/vertex_order.cpp
   topology/link.cpp
+  topology/candidates.cpp
+  topology/neighbourhood_scan.cpp
+  topology/monotone_paths.cpp
+  topology/voxel_segments.cpp
   topology/merge_tree.cpp
   topology/contour_tree.cpp
   topology/skeleton.cpp

@@ -3,10 +3,15 @@
 #include <chrono>
 #include <future>
 
+#include "topology/candidates.hpp"
 #include "topology/contour_tree.hpp"
 #include "topology/merge_tree.hpp"
+#include "topology/neighbourhood_scan.hpp"
+#include "topology/parallel.hpp"
 #include "topology/skeleton.hpp"
+#include "topology/monotone_paths.hpp"
 #include "topology/vertex_order.hpp"
+#include "topology/voxel_segments.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -29,6 +34,23 @@ class Stages {
   StageTimings& timings_;
 };
 
+// The regular voxels inside each arc, from the voxels' segments (both cores).
+void countArcVoxels(Skeleton& s) {
+  const auto arcs = static_cast<std::uint32_t>(s.arcs.size());
+  const unsigned slabs = topologyThreads();
+  std::vector<std::vector<std::uint32_t>> counts(slabs, std::vector<std::uint32_t>(arcs, 0));
+  forEachSlab(s.segment.size(), slabs, [&](unsigned slab, std::uint64_t begin, std::uint64_t end) {
+    auto& count = counts[slab];
+    for (std::uint64_t v = begin; v < end; ++v)
+      if (s.segment[v] < arcs) ++count[s.segment[v]];
+  });
+  for (std::uint32_t a = 0; a < arcs; ++a) {
+    std::uint64_t total = 0;
+    for (const auto& count : counts) total += count[a];
+    s.arcs[a].voxels = total;
+  }
+}
+
 }  // namespace
 
 Topology computeTopology(const Volume& volume, const Progress& progress) {
@@ -37,24 +59,43 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   Topology t;
   Stages stages(progress, t.timings);
 
-  auto order = stages.run("sort", 0.0, [&] { return sortVertices(view); });
+  auto scan = stages.run("scan", 0.0, [&] { return scanNeighbourhoods(grid, view); });
+  const CandidateSet candidates(std::move(scan.candidates), grid.size());
+  auto maximumOf = stages.run("paths", 0.15, [&] { return monotonePathEnds(grid, scan.step, candidates, Direction::Up); });
+  auto minimumOf = stages.run("paths", 0.2, [&] { return monotonePathEnds(grid, scan.step, candidates, Direction::Down); });
+  auto order = stages.run("sort", 0.25, [&] {
+    std::vector<std::uint32_t> keys(candidates.size());
+    for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = sortableKey(view, candidates.vertex(c));
+    return sortByKey(keys);
+  });
   // The two sweeps are independent: one per core.
-  auto trees = stages.run("merge_trees", 0.1, [&] {
-    auto split = std::async(std::launch::async, [&] { return computeMergeTree(grid, view, order, Sweep::Up); });
-    MergeTree join = computeMergeTree(grid, view, order, Sweep::Down);
+  auto trees = stages.run("merge_trees", 0.3, [&] {
+    auto split = std::async(std::launch::async, [&] { return computeMergeTree(grid, view, candidates, order, minimumOf, Sweep::Up); });
+    MergeTree join = computeMergeTree(grid, view, candidates, order, maximumOf, Sweep::Down);
     return std::make_pair(std::move(join), split.get());
   });
-  std::vector<Vertex>().swap(order);
+  std::vector<std::uint32_t>().swap(order);
+  std::vector<std::uint32_t>().swap(maximumOf);
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);
-  auto contourTree = stages.run("contour_tree", 0.55, [&] {
+  const ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {
     return mergeTrees(std::move(trees.first), std::move(trees.second));
   });
-  auto skeleton = stages.run("arcs", 0.75, [&] { return buildSkeleton(std::move(contourTree)); });
+  Skeleton skeleton = stages.run("arcs", 0.6, [&] {
+    std::vector<std::uint32_t> edgeArc;
+    Skeleton s = buildSkeleton(contourTree, edgeArc);
+    s.segment = voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, s, edgeArc});
+    for (Vertex& node : s.nodes) node = candidates.vertex(node);
+    countArcVoxels(s);
+    return s;
+  });
+  std::vector<std::uint32_t>().swap(minimumOf);
   t.criticalNodes = skeleton.nodes.size();
   t.arcs = skeleton.arcs.size();
   t.decomposition = stages.run("branches", 0.9, [&] { return decompose(skeleton, view, maximumPairs, minimumPairs); });
   t.voxelSegment = std::move(skeleton.segment);
+  t.nodes = std::move(skeleton.nodes);
+  t.skeletonArcs = std::move(skeleton.arcs);
   stages.run("regions", 0.95, [&] {
     computeRegions(t.decomposition, t.voxelSegment, view);
     return 0;

@@ -1,5 +1,7 @@
-// Topology preprocessing, end to end: sort → join and split trees (in parallel) → contour tree
-// → skeleton → branch decomposition → regions. What it returns is everything a bundle keeps so
+// Topology preprocessing, end to end: one scan of every vertex's neighbourhood (its steps up and
+// down; the candidates for nodes) → monotone paths to the extrema → join and split trees
+// over the candidates (in parallel) → their contour tree → skeleton, with every voxel placed on
+// its arc → branch decomposition → regions. What it returns is everything a bundle keeps so
 // that the number of branches can later change by relabelling alone.
 #pragma once
 
@@ -22,6 +24,8 @@ using StageTimings = std::vector<std::pair<std::string, double>>;
 struct Topology {
   std::vector<std::uint32_t> voxelSegment;  ///< per voxel: its skeleton segment
   Decomposition decomposition;              ///< the full branch decomposition
+  std::vector<Vertex> nodes;                ///< the contour tree's critical vertices, ascending
+  std::vector<SkeletonArc> skeletonArcs;    ///< the arcs between them (segment ids 0 … size − 1)
   std::uint64_t criticalNodes = 0;
   std::uint64_t arcs = 0;
   StageTimings timings;

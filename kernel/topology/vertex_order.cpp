@@ -14,37 +14,6 @@ std::uint32_t floatKey(float f) {
   return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
 }
 
-template <typename T>
-std::vector<Vertex> countingSort(const T* data, std::size_t n, std::int32_t bias) {
-  constexpr std::size_t kBuckets = std::size_t{1} << (8 * sizeof(T));
-  std::vector<std::uint32_t> start(kBuckets + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++start[static_cast<std::size_t>(data[i] + bias) + 1];
-  for (std::size_t b = 1; b <= kBuckets; ++b) start[b] += start[b - 1];
-  std::vector<Vertex> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[start[static_cast<std::size_t>(data[i] + bias)]++] = static_cast<Vertex>(i);
-  return order;
-}
-
-std::vector<Vertex> radixSortFloat(const float* data, std::size_t n) {
-  std::vector<std::uint32_t> keys(n);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = floatKey(data[i]);
-  std::vector<Vertex> order(n), scratch(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<Vertex>(i);
-  for (int pass = 0; pass < 4; ++pass) {  // 8 bits per pass, least significant first: stable
-    const int shift = 8 * pass;
-    std::array<std::uint32_t, 257> start{};
-    for (std::size_t i = 0; i < n; ++i) ++start[((keys[i] >> shift) & 0xFF) + 1];
-    if (start[1 + ((keys[0] >> shift) & 0xFF)] == n) continue;  // all equal in this digit
-    for (int b = 1; b <= 256; ++b) start[b] += start[b - 1];
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vertex v = order[i];
-      scratch[start[(keys[v] >> shift) & 0xFF]++] = v;
-    }
-    order.swap(scratch);
-  }
-  return order;
-}
-
 }  // namespace
 
 std::uint32_t sortableKey(const lwv::VolumeView& v, std::size_t i) {
@@ -57,14 +26,30 @@ std::uint32_t sortableKey(const lwv::VolumeView& v, std::size_t i) {
   return 0;
 }
 
-std::vector<Vertex> sortVertices(const lwv::VolumeView& v) {
-  switch (v.type) {
-    case lwv::ScalarType::UInt8: return countingSort(static_cast<const std::uint8_t*>(v.data), v.size(), 0);
-    case lwv::ScalarType::UInt16: return countingSort(static_cast<const std::uint16_t*>(v.data), v.size(), 0);
-    case lwv::ScalarType::Int16: return countingSort(static_cast<const std::int16_t*>(v.data), v.size(), 32768);
-    case lwv::ScalarType::Float32: return radixSortFloat(static_cast<const float*>(v.data), v.size());
+std::vector<std::uint32_t> sortByKey(const std::vector<std::uint32_t>& keys) {
+  const std::size_t n = keys.size();
+  std::vector<std::uint32_t> order(n), scratch(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  if (n == 0) return order;
+  for (int pass = 0; pass < 4; ++pass) {  // 8 bits per pass, least significant first: stable
+    const int shift = 8 * pass;
+    std::array<std::uint32_t, 257> start{};
+    for (std::size_t i = 0; i < n; ++i) ++start[((keys[i] >> shift) & 0xFF) + 1];
+    if (start[1 + ((keys[0] >> shift) & 0xFF)] == n) continue;  // all equal in this digit
+    for (int b = 1; b <= 256; ++b) start[b] += start[b - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t v = order[i];
+      scratch[start[(keys[v] >> shift) & 0xFF]++] = v;
+    }
+    order.swap(scratch);
   }
-  return {};
+  return order;
+}
+
+std::vector<Vertex> sortVertices(const lwv::VolumeView& v) {
+  std::vector<std::uint32_t> keys(v.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = sortableKey(v, i);
+  return sortByKey(keys);
 }
 
 }  // namespace lwv::kernel::topology

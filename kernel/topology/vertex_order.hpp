@@ -21,8 +21,11 @@ inline bool precedes(const lwv::VolumeView& volume, Vertex a, Vertex b) {
   return ka < kb || (ka == kb && a < b);
 }
 
-/// All vertices in ascending order. Counting sort for 8- and 16-bit data, a stable LSD radix
-/// sort of the keys for float data: O(n) and stable, so ties stay in index order.
+/// 0 … keys.size() − 1 ordered by key, ties in index order: a stable LSD radix sort, 8 bits a
+/// pass, skipping the passes whose digit all keys share (one pass for 8-bit data, two for 16).
+std::vector<std::uint32_t> sortByKey(const std::vector<std::uint32_t>& keys);
+
+/// All vertices in ascending order.
 std::vector<Vertex> sortVertices(const lwv::VolumeView& volume);
 
 }  // namespace lwv::kernel::topology

@@ -9,9 +9,7 @@
 #include <random>
 #include <set>
 
-#include "topology/contour_tree.hpp"
 #include "topology/link.hpp"
-#include "topology/merge_tree.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
 #include "topology/vertex_order.hpp"
@@ -64,28 +62,38 @@ std::map<std::uint32_t, std::uint32_t> partition(PlainUnionFind& uf, const std::
   return out;
 }
 
-ContourTree contourTreeOf(const Volume& v) {
-  const Grid grid(v.dims);
-  const auto order = sortVertices(v.view());
-  return mergeTrees(computeMergeTree(grid, v.view(), order, Sweep::Down),
-                    computeMergeTree(grid, v.view(), order, Sweep::Up));
+// The fully augmented contour tree that computeTopology describes: along each arc, its voxels in
+// descending order between the arc's upper and lower node. Edges (higher, lower).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> augmentedContourTree(const Topology& t,
+                                                                           const std::vector<std::uint32_t>& rank) {
+  std::vector<std::vector<std::uint32_t>> inArc(t.skeletonArcs.size());
+  for (std::uint32_t x = 0; x < t.voxelSegment.size(); ++x)
+    if (t.voxelSegment[x] < t.skeletonArcs.size()) inArc[t.voxelSegment[x]].push_back(x);
+    else EXPECT_EQ(t.nodes[t.voxelSegment[x] - t.skeletonArcs.size()], x) << "a node's voxel is the node";
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (std::size_t a = 0; a < inArc.size(); ++a) {
+    auto& members = inArc[a];
+    EXPECT_EQ(members.size(), t.skeletonArcs[a].voxels) << "arc " << a;
+    std::sort(members.begin(), members.end(), [&](auto x, auto y) { return rank[x] > rank[y]; });
+    members.insert(members.begin(), t.nodes[t.skeletonArcs[a].upper]);
+    members.push_back(t.nodes[t.skeletonArcs[a].lower]);
+    for (std::size_t i = 0; i + 1 < members.size(); ++i) {
+      EXPECT_GT(rank[members[i]], rank[members[i + 1]]) << "arc " << a << " runs downward";
+      edges.emplace_back(members[i], members[i + 1]);
+    }
+  }
+  return edges;
 }
 
 // For every level of the total order, the components of the superlevel (and sublevel) set in
 // the grid must be exactly the components of the contour tree restricted to that set.
 void expectContourTreeMatchesBruteForce(const Volume& v) {
-  const ContourTree ct = contourTreeOf(v);
   const Grid grid(v.dims);
   const auto order = referenceOrder(v);
   const auto rank = rankOf(order);
   const std::uint32_t n = grid.size();
-  std::uint32_t edges = 0;
-  for (std::uint32_t x = 0; x < n; ++x) {
-    if (ct.next[x] == kNoVertex) continue;
-    ++edges;
-    EXPECT_EQ(ct.goesDown(x), rank[ct.next[x]] < rank[x]) << "edge direction at " << x;
-  }
-  ASSERT_EQ(edges, n - 1) << "a tree on n vertices has n − 1 edges";
+  const auto edges = augmentedContourTree(computeTopology(v), rank);
+  ASSERT_EQ(edges.size(), n - 1) << "a tree on n vertices has n − 1 edges";
   for (int super = 0; super < 2; ++super) {
     for (std::uint32_t level = 0; level < n; ++level) {
       auto inSet = [&](std::uint32_t x) { return super ? rank[x] >= level : rank[x] <= level; };
@@ -93,12 +101,12 @@ void expectContourTreeMatchesBruteForce(const Volume& v) {
       for (std::uint32_t x = 0; x < n; ++x)
         if (inSet(x)) members.push_back(x);
       PlainUnionFind domain(n), tree(n);
-      for (auto x : members) {
+      for (auto x : members)
         grid.forEachNeighbor(x, [&](std::uint32_t y) {
           if (inSet(y)) domain.unite(x, y);
         });
-        if (ct.next[x] != kNoVertex && inSet(ct.next[x])) tree.unite(x, ct.next[x]);
-      }
+      for (const auto& [x, y] : edges)
+        if (inSet(x) && inSet(y)) tree.unite(x, y);
       ASSERT_EQ(partition(domain, members), partition(tree, members))
           << (super ? "superlevel" : "sublevel") << " set at level " << level;
     }

@@ -1,0 +1,113 @@
+#include "topology/neighbourhood_scan.hpp"
+
+#include <array>
+
+#include "topology/keys.hpp"
+#include "topology/link.hpp"
+#include "topology/parallel.hpp"
+
+namespace lwv::kernel::topology {
+
+namespace {
+
+// What one vertex's neighbours say about it.
+struct Neighbours {
+  std::uint32_t upper = 0, present = 0;  // bits over neighborDeltas()
+  // The nearest above and below so far, as orderKey()s (no two vertices share one; no vertex
+  // has the largest, so "above" starts there).
+  std::uint64_t above = ~std::uint64_t{0}, below = 0;
+  int aboveK = kNoNeighbour, belowK = kNoNeighbour;
+
+  // Branch-free: whether a neighbour is above is a coin flip to the predictor.
+  [[gnu::always_inline]] void add(int k, std::uint64_t neighbour, std::uint64_t self) {
+    const bool isAbove = neighbour > self;
+    present |= 1u << k;
+    upper |= static_cast<std::uint32_t>(isAbove) << k;
+    const bool nearerAbove = isAbove && neighbour <= above, nearerBelow = !isAbove && neighbour >= below;
+    aboveK = nearerAbove ? k : aboveK;
+    above = nearerAbove ? neighbour : above;
+    belowK = nearerBelow ? k : belowK;
+    below = nearerBelow ? neighbour : below;
+  }
+};
+
+template <typename Key>
+class Scanner {
+ public:
+  Scanner(const Grid& grid, Key key, std::uint8_t* step)
+      : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()) {
+    for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
+  }
+
+  // The slices [zBegin, zEnd); candidates appended in index order.
+  void scan(std::uint32_t zBegin, std::uint32_t zEnd, std::vector<Vertex>& candidates) const {
+    const auto& d = grid_.dims();
+    for (std::uint32_t z = zBegin; z < zEnd; ++z)
+      for (std::uint32_t y = 0; y < d[1]; ++y) {
+        const Vertex row = static_cast<Vertex>((std::uint64_t{z} * d[1] + y) * d[0]);
+        const bool innerRow = d[0] > 2 && y > 0 && z > 0 && y + 1 < d[1] && z + 1 < d[2];
+        if (!innerRow) {
+          for (std::uint32_t x = 0; x < d[0]; ++x) visitBorder(row + x, candidates);
+          continue;
+        }
+        visitBorder(row, candidates);
+        for (std::uint32_t x = 1; x + 1 < d[0]; ++x) visitInterior(row + x, candidates);
+        visitBorder(row + d[0] - 1, candidates);
+      }
+  }
+
+ private:
+  [[gnu::always_inline]] void visitInterior(Vertex v, std::vector<Vertex>& candidates) const {
+    const std::uint64_t self = orderKey(key_(v), v);
+    Neighbours n;
+    for (int k = 0; k < 14; ++k) {
+      const auto u = static_cast<Vertex>(std::int64_t{v} + offsets_[static_cast<std::size_t>(k)]);
+      n.add(k, orderKey(key_(u), u), self);
+    }
+    finish(v, n, candidates);
+  }
+
+  void visitBorder(Vertex v, std::vector<Vertex>& candidates) const {
+    const std::uint64_t self = orderKey(key_(v), v);
+    Neighbours n;
+    grid_.forEachNeighborIndexed(v, [&](int k, Vertex u) { n.add(k, orderKey(key_(u), u), self); });
+    finish(v, n, candidates);
+  }
+
+  [[gnu::always_inline]] void finish(Vertex v, const Neighbours& n, std::vector<Vertex>& candidates) const {
+    const std::uint32_t lower = n.present & ~n.upper;
+    const int up = n.upper ? n.aboveK : kNoNeighbour, down = lower ? n.belowK : kNoNeighbour;
+    step_[v] = static_cast<std::uint8_t>(up | (down << 4));
+    if (n.upper == 0 || lower == 0 || !link_[n.upper] || !link_[lower]) candidates.push_back(v);
+  }
+
+  const Grid& grid_;
+  Key key_;
+  std::uint8_t* step_;
+  const std::array<std::uint8_t, 1u << 14>& link_;
+  std::array<std::int64_t, 14> offsets_;
+};
+
+}  // namespace
+
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume) {
+  NeighbourhoodScan result;
+  result.step.resize(grid.size());
+  const std::uint32_t slices = grid.dims()[2];
+  const unsigned slabs = topologyThreads();
+  std::vector<std::vector<Vertex>> found(slabs);
+  withKeys(volume, [&](auto key) {
+    const Scanner scanner(grid, key, result.step.data());
+    forEachSlab(slices, slabs, [&](unsigned s, std::uint64_t begin, std::uint64_t end) {
+      scanner.scan(static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end), found[s]);
+    });
+    return 0;
+  });
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
+  result.candidates.reserve(total);
+  for (const auto& f : found) result.candidates.insert(result.candidates.end(), f.begin(), f.end());
+  return result;
+}
+
+}  // namespace lwv::kernel::topology

@@ -1,0 +1,36 @@
+// One pass over the grid in index order (both cores) that looks at each vertex's 14 neighbours
+// once: its step up and its step down (the neighbours next to it in the total order, above and
+// below), and whether it is a candidate (candidates.hpp). The later stages follow these steps —
+// monotone paths between neighbours — instead of sweeping the grid in value order.
+//
+// Why the nearest neighbour and not the steepest: a vertex's contour-tree edge is found by
+// descending the tree from its step up's (voxel_segments.hpp), past every node whose value lies
+// between the two; a big contour (an organ's surface in a noisy CT) meets thousands of noise
+// saddles per unit of value, so the smallest step keeps that descent short.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <lwv/volume.hpp>
+
+#include "topology/grid.hpp"
+
+namespace lwv::kernel::topology {
+
+inline constexpr int kNoNeighbour = 15;
+
+struct NeighbourhoodScan {
+  /// Per vertex: the low nibble is the index k (Grid::neighborDeltas) of its lowest neighbour
+  /// above it in the total order, kNoNeighbour at a maximum; the high nibble the index of its
+  /// highest neighbour below it, kNoNeighbour at a minimum.
+  std::vector<std::uint8_t> step;
+  std::vector<Vertex> candidates;  ///< ascending
+};
+
+inline int stepUp(std::uint8_t s) { return s & 15; }
+inline int stepDown(std::uint8_t s) { return s >> 4; }
+
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume);
+
+}  // namespace lwv::kernel::topology

@@ -1,0 +1,36 @@
+// Every voxel's segment of the skeleton when the contour tree was built over the candidates
+// alone (candidates.hpp). A candidate's segment is its own in the skeleton. Any other vertex v
+// lies inside one contour-tree edge between candidates, and that edge is found from v's step up
+// u (neighbourhood_scan.hpp): the straight segment from v up to u is monotone, so its image in the contour
+// tree is a monotone path, and v's edge is reached by descending the tree from u's edge (or node)
+// to v's value. Where the tree forks downward (a split saddle), the branch to take is the one that
+// holds the minimum of v's descending monotone path, which lies below v in v's own sublevel
+// component. Each vertex is resolved once, from the vertex above it on its path.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <lwv/volume.hpp>
+
+#include "topology/candidates.hpp"
+#include "topology/contour_tree.hpp"
+#include "topology/grid.hpp"
+#include "topology/skeleton.hpp"
+
+namespace lwv::kernel::topology {
+
+struct CandidateContourTree {
+  const CandidateSet& candidates;
+  const ContourTree& tree;                 ///< over compact candidate ids
+  const Skeleton& skeleton;                ///< of `tree`, over compact ids
+  const std::vector<std::uint32_t>& edgeArc;  ///< per compact id: the arc of its edge to next
+};
+
+/// Per voxel: its skeleton segment (arcs, then nodes). `step` as in neighbourhood_scan.hpp,
+/// `minimumOf` the compact id of the end of each voxel's descending path. Both cores.
+std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
+                                         const std::vector<std::uint8_t>& step,
+                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct);
+
+}  // namespace lwv::kernel::topology
