@@ -61,8 +61,10 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
 
   auto scan = stages.run("scan", 0.0, [&] { return scanNeighbourhoods(grid, view); });
   const CandidateSet candidates(std::move(scan.candidates), grid.size());
-  auto maximumOf = stages.run("paths", 0.15, [&] { return monotonePathEnds(grid, scan.step, candidates, Direction::Up); });
-  auto minimumOf = stages.run("paths", 0.2, [&] { return monotonePathEnds(grid, scan.step, candidates, Direction::Down); });
+  auto [maximumOf, minimumOf] = stages.run("paths", 0.15, [&] {
+    return std::make_pair(monotonePathEnds(grid, scan.step, candidates, Direction::Up),
+                          monotonePathEnds(grid, scan.step, candidates, Direction::Down));
+  });
   auto order = stages.run("sort", 0.25, [&] {
     std::vector<std::uint32_t> keys(candidates.size());
     for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = sortableKey(view, candidates.vertex(c));
@@ -81,13 +83,13 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   const ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {
     return mergeTrees(std::move(trees.first), std::move(trees.second));
   });
-  Skeleton skeleton = stages.run("arcs", 0.6, [&] {
-    std::vector<std::uint32_t> edgeArc;
-    Skeleton s = buildSkeleton(contourTree, edgeArc);
-    s.segment = voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, s, edgeArc});
-    for (Vertex& node : s.nodes) node = candidates.vertex(node);
-    countArcVoxels(s);
-    return s;
+  std::vector<std::uint32_t> edgeArc;
+  Skeleton skeleton = stages.run("arcs", 0.6, [&] { return buildSkeleton(contourTree, edgeArc); });
+  stages.run("voxel_arcs", 0.65, [&] {
+    skeleton.segment = voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, skeleton, edgeArc});
+    for (Vertex& node : skeleton.nodes) node = candidates.vertex(node);
+    countArcVoxels(skeleton);
+    return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);
   t.criticalNodes = skeleton.nodes.size();

@@ -163,12 +163,11 @@ void resolveEdges(const Grid& grid, Key key, const std::vector<std::uint8_t>& st
       for (std::size_t i = walk.size(); i-- > 0;) {
         const Vertex x = walk[i];
         const std::uint64_t self = orderKey(key(x), x);
-        const std::uint32_t minimum = minimumOf[x];
         if (node != kNoVertex) {
-          current = descent.edgeFrom(node, self, minimum);
+          current = descent.edgeFrom(node, self, minimumOf[x]);
           node = kNoVertex;
         } else if (const std::uint32_t lower = descent.lowerEnd(current); descent.key(lower) > self) {
-          current = descent.edgeFrom(lower, self, minimum);
+          current = descent.edgeFrom(lower, self, minimumOf[x]);
         }
         std::atomic_ref<std::uint32_t>(edge[x]).store(current, std::memory_order_relaxed);
       }
