@@ -1,5 +1,5 @@
-// The fully augmented contour tree, merged from the join and split trees (Carr, Snoeyink & Axen
-// 2003): leaves are peeled one at a time; an upper leaf of the join tree whose split-tree
+// The contour tree augmented by the vertices of the join and split trees (the candidates,
+// candidates.hpp), merged from the two trees (Carr, Snoeyink & Axen 2003): leaves are peeled one at a time; an upper leaf of the join tree whose split-tree
 // down-degree is 1 contributes its join-tree edge, a lower leaf of the split tree whose join-tree
 // up-degree is 1 its split-tree edge, and the vertex is contracted out of the other tree.
 //

@@ -1,6 +1,7 @@
 // The contour tree reduced to its critical nodes (maxima, minima, saddles: CT degree ≠ (1 up,
-// 1 down)) and the arcs between them, with every voxel assigned to a segment: the arc whose
-// interior it lies in, or, for a critical voxel, its node.
+// 1 down)) and the arcs between them, with every vertex assigned to a segment: the arc whose
+// interior it lies in, or, for a critical vertex, its node. Built over the tree's own vertices
+// (the candidates); voxel_segments.hpp places the other voxels.
 //
 // Segment ids: arcs are 0 … arcs.size() − 1, node k is arcs.size() + k.
 #pragma once
