@@ -6,10 +6,10 @@
 #include "topology/candidates.hpp"
 #include "topology/contour_tree.hpp"
 #include "topology/merge_tree.hpp"
+#include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
 #include "topology/parallel.hpp"
 #include "topology/skeleton.hpp"
-#include "topology/monotone_paths.hpp"
 #include "topology/vertex_order.hpp"
 #include "topology/voxel_segments.hpp"
 
@@ -92,6 +92,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
     return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);
+  std::vector<std::uint8_t>().swap(scan.step);
   t.criticalNodes = skeleton.nodes.size();
   t.arcs = skeleton.arcs.size();
   t.decomposition = stages.run("branches", 0.9, [&] { return decompose(skeleton, view, maximumPairs, minimumPairs); });

@@ -42,7 +42,7 @@ class Descent {
       const std::uint32_t a = lastAncestor(y, [&](const Node& c) { return c.key > self && !c.holds(m); });
       const std::uint32_t p = nodes_[a].parent;
       if (nodes_[p].key < self) return edgeToParent(a);  // the edge from a to p crosses `self`
-      y = p;                               // the common ancestor, above `self`
+      y = p;  // the common ancestor, above `self`
     }
     // Up from the minimum while below `self` and below y.
     const Node& top = nodes_[y];
