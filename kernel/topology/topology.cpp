@@ -61,9 +61,13 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
 
   auto scan = stages.run("scan", 0.0, [&] { return scanNeighbourhoods(grid, view); });
   const CandidateSet candidates(std::move(scan.candidates), grid.size());
-  auto [maximumOf, minimumOf] = stages.run("paths", 0.15, [&] {
-    return std::make_pair(monotonePathEnds(grid, scan.step, candidates, Direction::Up),
-                          monotonePathEnds(grid, scan.step, candidates, Direction::Down));
+  // Named vectors, not a structured binding: lambdas below capture them (clang 14 cannot
+  // capture bindings).
+  std::vector<std::uint32_t> maximumOf, minimumOf;
+  stages.run("paths", 0.15, [&] {
+    maximumOf = monotonePathEnds(grid, scan.step, candidates, Direction::Up);
+    minimumOf = monotonePathEnds(grid, scan.step, candidates, Direction::Down);
+    return 0;
   });
   auto order = stages.run("sort", 0.25, [&] {
     std::vector<std::uint32_t> keys(candidates.size());
