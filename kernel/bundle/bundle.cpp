@@ -229,7 +229,7 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
   topology::Topology t = topology::computeTopology(b.volume, progress);
   b.voxelSegment = std::move(t.voxelSegment);
   b.decomposition = std::move(t.decomposition);
-  b.criticalNodes = t.criticalNodes;
+  b.criticalNodes = t.nodes.size();
   if (progress) progress("labels", 0.97);
   const auto start = std::chrono::steady_clock::now();
   b.relabel(params);

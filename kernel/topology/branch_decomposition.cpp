@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
+#include "topology/parallel.hpp"
 #include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
@@ -172,22 +172,18 @@ void computeRegions(Decomposition& d, const std::vector<std::uint32_t>& voxelSeg
     std::uint64_t voxels = 0;
     double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   };
-  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-  std::vector<std::vector<Region>> partial(threads, std::vector<Region>(branches));
-  auto work = [&](unsigned t) {
-    auto& regions = partial[t];
-    for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
+  const unsigned slabs = topologyThreads();
+  std::vector<std::vector<Region>> partial(slabs, std::vector<Region>(branches));
+  forEachSlab(n, slabs, [&](unsigned slab, std::uint64_t begin, std::uint64_t end) {
+    auto& regions = partial[slab];
+    for (std::uint64_t i = begin; i < end; ++i) {
       Region& r = regions[d.segmentBranch[voxelSegment[i]]];
       const double v = volume.valueAt(i);
       ++r.voxels;
       r.lo = std::min(r.lo, v);
       r.hi = std::max(r.hi, v);
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
+  });
   for (std::size_t b = 0; b < branches; ++b) {
     Region total;
     for (const auto& p : partial) {

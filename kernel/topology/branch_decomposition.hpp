@@ -43,7 +43,7 @@ Decomposition decompose(const Skeleton& skeleton, const lwv::VolumeView& volume,
                         const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs);
 
-/// Fills each branch's voxel count and value range from the voxels' segments (both cores).
+/// Fills each branch's voxel count and value range from the voxels' segments (all cores).
 void computeRegions(Decomposition& decomposition, const std::vector<std::uint32_t>& voxelSegment,
                     const lwv::VolumeView& volume);
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
-#include <thread>
 
 #include "common/input_error.hpp"
+#include "topology/parallel.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -112,12 +112,9 @@ std::vector<lwv::BranchId> labelVoxels(const Simplification& s, const Decomposit
     labelOfSegment[k] = static_cast<lwv::BranchId>(s.labelOfFull[d.segmentBranch[k]]);
   const std::size_t n = voxelSegment.size();
   std::vector<lwv::BranchId> labels(n);
-  auto work = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) labels[i] = labelOfSegment[voxelSegment[i]];
-  };
-  std::thread other(work, n / 2, n);
-  work(0, n / 2);
-  other.join();
+  forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    for (std::uint64_t i = begin; i < end; ++i) labels[i] = labelOfSegment[voxelSegment[i]];
+  });
   return labels;
 }
 

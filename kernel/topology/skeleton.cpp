@@ -60,7 +60,6 @@ Skeleton buildSkeleton(const ContourTree& ct, std::vector<std::uint32_t>& edgeAr
       s.arcs.push_back({});
     }
     for (Vertex x : walk) arcOf[x] = arc;
-    s.arcs[arc].voxels += walk.size();
   }
   // The arcs' ends, from the edges with a critical end; an edge between two critical vertices is
   // an arc of its own, without voxels.

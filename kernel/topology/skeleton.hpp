@@ -16,7 +16,7 @@ namespace lwv::kernel::topology {
 struct SkeletonArc {
   std::uint32_t upper = 0;   ///< node index of the higher end
   std::uint32_t lower = 0;   ///< node index of the lower end
-  std::uint64_t voxels = 0;  ///< regular voxels in the arc's interior
+  std::uint64_t voxels = 0;  ///< regular voxels in the arc's interior (counted once all are placed)
 };
 
 struct Skeleton {

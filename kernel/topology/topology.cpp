@@ -97,8 +97,6 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   });
   std::vector<std::uint32_t>().swap(minimumOf);
   std::vector<std::uint8_t>().swap(scan.step);
-  t.criticalNodes = skeleton.nodes.size();
-  t.arcs = skeleton.arcs.size();
   t.decomposition = stages.run("branches", 0.9, [&] { return decompose(skeleton, view, maximumPairs, minimumPairs); });
   t.voxelSegment = std::move(skeleton.segment);
   t.nodes = std::move(skeleton.nodes);

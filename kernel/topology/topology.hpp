@@ -26,8 +26,6 @@ struct Topology {
   Decomposition decomposition;              ///< the full branch decomposition
   std::vector<Vertex> nodes;                ///< the contour tree's critical vertices, ascending
   std::vector<SkeletonArc> skeletonArcs;    ///< the arcs between them (segment ids 0 … size − 1)
-  std::uint64_t criticalNodes = 0;
-  std::uint64_t arcs = 0;
   StageTimings timings;
 };
 

@@ -74,7 +74,7 @@ Command addBenchCommand(CLI::App& app) {
         if (!stages.count(name)) stageOrder.push_back(name);
         stages[name].push_back(seconds);
       }
-      critical = t.criticalNodes;
+      critical = t.nodes.size();
       branches = t.decomposition.branches.size();
     }
     const double peakPerVoxel =
