@@ -1,6 +1,12 @@
 #include "topology/neighbourhood_scan.hpp"
 
+#include <algorithm>
 #include <array>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "topology/keys.hpp"
 #include "topology/link.hpp"
@@ -37,6 +43,9 @@ class Scanner {
   Scanner(const Grid& grid, Key key, std::uint8_t* step)
       : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
+    for (int k = 0; k < 14; ++k) byOffset_[static_cast<std::size_t>(k)] = k;
+    std::sort(byOffset_.begin(), byOffset_.end(),
+              [&](int a, int b) { return offsets_[static_cast<std::size_t>(a)] < offsets_[static_cast<std::size_t>(b)]; });
   }
 
   // The slices [zBegin, zEnd); candidates appended in index order.
@@ -51,12 +60,82 @@ class Scanner {
           continue;
         }
         visitBorder(row, candidates);
-        for (std::uint32_t x = 1; x + 1 < d[0]; ++x) visitInterior(row + x, candidates);
+        std::uint32_t x = 1;
+        if constexpr (kSixteenAtOnce) x = visitSixteenAtOnce(row, x, d[0] - 1, candidates);
+        for (; x + 1 < d[0]; ++x) visitInterior(row + x, candidates);
         visitBorder(row + d[0] - 1, candidates);
       }
   }
 
  private:
+#if defined(__SSE2__)
+  static constexpr bool kSixteenAtOnce = std::is_same_v<Key, DirectKey<std::uint8_t>>;
+#else
+  static constexpr bool kSixteenAtOnce = false;
+#endif
+
+  // Interior vertices x0 … of a row, 16 at a time (SSE2, bytes), while all 16 are before xEnd;
+  // returns the first vertex not visited. The same steps and candidates as visitInterior: the
+  // neighbours go by increasing offset, so among equal values the lower index wins the step up
+  // (strict <) and the higher index the step down (≥), as in the total order.
+  std::uint32_t visitSixteenAtOnce(Vertex row, std::uint32_t x0, std::uint32_t xEnd, std::vector<Vertex>& candidates) const {
+#if defined(__SSE2__)
+    if constexpr (kSixteenAtOnce) {
+      const std::uint8_t* data = key_.data;
+      std::uint32_t x = x0;
+      for (; x + 16 <= xEnd; x += 16) {
+        const Vertex v = row + x;
+        const __m128i self = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + v));
+        __m128i upperLow = _mm_setzero_si128(), upperHigh = _mm_setzero_si128();
+        __m128i upValue = _mm_setzero_si128(), upK = _mm_set1_epi8(kNoNeighbour), hasUp = _mm_setzero_si128();
+        __m128i downValue = _mm_setzero_si128(), downK = _mm_set1_epi8(kNoNeighbour), hasDown = _mm_setzero_si128();
+        for (const int k : byOffset_) {
+          const __m128i n = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + v + offsets_[static_cast<std::size_t>(k)]));
+          // Above: greater, or equal at a higher index (positive offset).
+          const __m128i above = offsets_[static_cast<std::size_t>(k)] > 0
+                                    ? _mm_cmpeq_epi8(_mm_max_epu8(n, self), n)
+                                    : _mm_andnot_si128(_mm_cmpeq_epi8(_mm_max_epu8(n, self), self), _mm_set1_epi8(-1));
+          const __m128i bit = _mm_and_si128(above, _mm_set1_epi8(static_cast<char>(1u << (k & 7))));
+          if (k < 8) upperLow = _mm_or_si128(upperLow, bit);
+          else upperHigh = _mm_or_si128(upperHigh, bit);
+          const __m128i kVector = _mm_set1_epi8(static_cast<char>(k));
+          // Nearer above: no step yet, or a smaller value (n < upValue ⇔ not n ≥ upValue).
+          const __m128i smaller = _mm_andnot_si128(_mm_cmpeq_epi8(_mm_max_epu8(n, upValue), n), _mm_set1_epi8(-1));
+          const __m128i takeUp = _mm_and_si128(above, _mm_or_si128(smaller, _mm_andnot_si128(hasUp, _mm_set1_epi8(-1))));
+          upValue = select(takeUp, n, upValue);
+          upK = select(takeUp, kVector, upK);
+          hasUp = _mm_or_si128(hasUp, above);
+          // Nearer below: no step yet, or a value ≥ downValue.
+          const __m128i below = _mm_andnot_si128(above, _mm_set1_epi8(-1));
+          const __m128i notSmaller = _mm_cmpeq_epi8(_mm_max_epu8(n, downValue), n);
+          const __m128i takeDown = _mm_and_si128(below, _mm_or_si128(notSmaller, _mm_andnot_si128(hasDown, _mm_set1_epi8(-1))));
+          downValue = select(takeDown, n, downValue);
+          downK = select(takeDown, kVector, downK);
+          hasDown = _mm_or_si128(hasDown, below);
+        }
+        // kNoNeighbour already where there is no step.
+        const __m128i steps = _mm_or_si128(upK, _mm_and_si128(_mm_slli_epi16(downK, 4), _mm_set1_epi8(static_cast<char>(0xF0))));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(step_ + v), steps);
+        alignas(16) std::uint8_t low[16], high[16];
+        _mm_store_si128(reinterpret_cast<__m128i*>(low), upperLow);
+        _mm_store_si128(reinterpret_cast<__m128i*>(high), upperHigh);
+        for (int i = 0; i < 16; ++i) {
+          const std::uint32_t upper = low[i] | (std::uint32_t{high[i]} << 8), lower = ~upper & 0x3FFFu;
+          if (upper == 0 || lower == 0 || !link_[upper] || !link_[lower]) candidates.push_back(v + static_cast<Vertex>(i));
+        }
+      }
+      return x;
+    }
+#endif
+    return x0;
+  }
+
+#if defined(__SSE2__)
+  static __m128i select(__m128i mask, __m128i yes, __m128i no) {
+    return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
+  }
+#endif
+
   [[gnu::always_inline]] void visitInterior(Vertex v, std::vector<Vertex>& candidates) const {
     const std::uint64_t self = orderKey(key_(v), v);
     Neighbours n;
@@ -86,6 +165,7 @@ class Scanner {
   std::uint8_t* step_;
   const std::array<std::uint8_t, 1u << 14>& link_;
   std::array<std::int64_t, 14> offsets_;
+  std::array<int, 14> byOffset_;  // neighbour indices by increasing offset
 };
 
 }  // namespace

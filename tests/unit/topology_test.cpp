@@ -10,6 +10,7 @@
 #include <set>
 
 #include "topology/link.hpp"
+#include "topology/neighbourhood_scan.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
 #include "topology/vertex_order.hpp"
@@ -272,6 +273,32 @@ TEST(ContourTree, MatchesBruteForceOnSmallVolumes) {
   for (auto& x : coarse) x = static_cast<double>(rng() % 7);
   for (auto type : {lwv::ScalarType::UInt8, lwv::ScalarType::UInt16, lwv::ScalarType::Int16, lwv::ScalarType::Float32})
     expectContourTreeMatchesBruteForce(fromValues({9, 8, 7}, coarse, type));
+}
+
+// Bytes are scanned 16 voxels at a time, other types one at a time: both must give the same
+// steps and candidates, including at the rows' ends and among ties.
+TEST(NeighbourhoodScan, SixteenAtOnceAgreesWithOneAtATime) {
+  std::mt19937 rng(11);
+  for (const lwv::Dims dims : {lwv::Dims{53, 7, 6}, lwv::Dims{18, 4, 3}, lwv::Dims{17, 3, 3}, lwv::Dims{64, 9, 5}}) {
+    for (const int levels : {2, 5, 256}) {
+      std::vector<double> values(lwv::voxelCount(dims));
+      for (auto& x : values) x = static_cast<double>(rng() % static_cast<unsigned>(levels));
+      for (std::size_t i = 0; i < values.size(); i += 37) values[i] = i % 2 ? 255.0 : 0.0;  // extremes of the byte
+      const Volume bytes = fromValues(dims, values, lwv::ScalarType::UInt8);
+      const Volume words = fromValues(dims, values, lwv::ScalarType::UInt16);
+      const Grid grid(dims);
+      const NeighbourhoodScan a = scanNeighbourhoods(grid, bytes.view()), b = scanNeighbourhoods(grid, words.view());
+      ASSERT_EQ(a.step, b.step) << dims[0] << "×" << dims[1] << "×" << dims[2] << ", " << levels << " levels";
+      ASSERT_EQ(a.candidates, b.candidates) << dims[0] << "×" << dims[1] << "×" << dims[2] << ", " << levels << " levels";
+    }
+  }
+}
+
+TEST(ContourTree, MatchesBruteForceOnLongRowsOfBytes) {
+  std::mt19937 rng(5);
+  std::vector<double> coarse(37 * 5 * 4);
+  for (auto& x : coarse) x = static_cast<double>(rng() % 6);
+  expectContourTreeMatchesBruteForce(fromValues({37, 5, 4}, coarse, lwv::ScalarType::UInt8));
 }
 
 TEST(ContourTree, HandlesPlateausAndTies) {
