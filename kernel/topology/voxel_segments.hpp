@@ -1,11 +1,12 @@
 // Every voxel's segment of the skeleton when the contour tree was built over the candidates
 // alone (candidates.hpp). A candidate's segment is its own in the skeleton. Any other vertex v
-// lies inside one contour-tree edge between candidates, and that edge is found from v's step up
-// u (neighbourhood_scan.hpp): the straight segment from v up to u is monotone, so its image in the contour
-// tree is a monotone path, and v's edge is reached by descending the tree from u's edge (or node)
-// to v's value. Where the tree forks downward (a split saddle), the branch to take is the one that
-// holds the minimum of v's descending monotone path, which lies below v in v's own sublevel
-// component. Each vertex is resolved once, from the vertex above it on its path.
+// lies inside one arc, and that arc is found from v's step up u (neighbourhood_scan.hpp): the
+// straight segment from v up to u is monotone, so its image in the contour tree is a monotone
+// path, and v's arc is u's while that arc reaches below v; otherwise it is found by descending the
+// tree from that arc's lower node to v's value. Where the tree forks downward (a split saddle),
+// the branch to take is the one that holds the minimum of v's descending monotone path, which
+// lies below v in v's own sublevel component. Each vertex is placed once, from the vertex above
+// it on its path.
 #pragma once
 
 #include <cstdint>
