@@ -19,9 +19,9 @@ std::vector<std::uint32_t> monotonePathEnds(const Grid& grid, const std::vector<
   std::array<std::int64_t, 14> offsets;
   for (int k = 0; k < 14; ++k) offsets[static_cast<std::size_t>(k)] = grid.offset(k);
   // Each walk goes until a vertex whose end is known (or the extremum), then hands the end to
-  // every vertex it passed. The result does not depend on which slab walks a path first, so the
-  // slabs share `end` (two walks may write the same value).
-  forEachSlab(grid.size(), topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t stop) {
+  // every vertex it passed. The result does not depend on which thread walks a path first, so the
+  // threads share `end` (two walks may write the same value), in chunks.
+  forEachChunk(grid.size(), std::uint64_t{1} << 16, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
     std::vector<Vertex> walk;
     for (auto v = static_cast<Vertex>(begin); v < stop; ++v) {
       if (std::atomic_ref<std::uint32_t>(end[v]).load(std::memory_order_relaxed) != kUnknown) continue;

@@ -1,9 +1,11 @@
 // The topology passes over the grid split it into one contiguous slab per core (both cores of
-// the machines this is tuned on; at most 16). Passes whose results do not depend on the order
+// the machines this is tuned on; at most 16), or into chunks handed out to the cores as they
+// finish. Passes whose results do not depend on the order
 // of work share their arrays through relaxed atomic_ref (plain loads and stores on x86).
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <thread>
 #include <vector>
@@ -21,6 +23,26 @@ void forEachSlab(std::uint64_t count, unsigned slabs, F&& f) {
   for (unsigned s = 1; s < slabs; ++s)
     pool.emplace_back([&f, s, slabs, count] { f(s, count * s / slabs, count * (s + 1) / slabs); });
   f(0u, std::uint64_t{0}, count / slabs);
+  for (auto& t : pool) t.join();
+}
+
+/// Runs f(begin, end) on the chunks [i·chunk, (i + 1)·chunk) ∩ [0, count), handed out one at a
+/// time to `threads` threads (the calling thread among them), for passes whose result does not
+/// depend on the order of work: a pass whose cost varies across the grid (a noisy region in one
+/// half of a scan) keeps every core busy to the end. Returns when all are done.
+template <typename F>
+void forEachChunk(std::uint64_t count, std::uint64_t chunk, unsigned threads, F&& f) {
+  chunk = std::max<std::uint64_t>(chunk, 1);
+  const std::uint64_t chunks = (count + chunk - 1) / chunk;
+  std::atomic<std::uint64_t> next{0};
+  const auto work = [&] {
+    for (std::uint64_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;)
+      f(i * chunk, std::min(count, (i + 1) * chunk));
+  };
+  threads = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, chunks)));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
   for (auto& t : pool) t.join();
 }
 

@@ -12,6 +12,7 @@ namespace lwv::kernel::topology {
 namespace {
 
 constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 
 // The contour tree over the candidates as seen by a descent, rooted at its lowest vertex.
 //
@@ -160,11 +161,11 @@ class Placement {
   }
 
   // Each unplaced voxel walks up its steps to a placed one, then every voxel of the walk takes its
-  // segment from the one above it. The result does not depend on which slab places a voxel
-  // first: the slabs share `segment`.
+  // segment from the one above it. The result does not depend on which thread places a voxel
+  // first: the threads share `segment`, in chunks (noisy regions cost far more than smooth ones).
   template <typename Key>
   void run(Key key) const {
-    forEachSlab(grid_.size(), topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    forEachChunk(grid_.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
       std::vector<Vertex> walk;
       for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
         if (load(v) != kUnknown) continue;
