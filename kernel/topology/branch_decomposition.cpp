@@ -52,20 +52,28 @@ struct RootedTree {
 
   static std::uint32_t across(const SkeletonArc& a, std::uint32_t node) { return a.upper == node ? a.lower : a.upper; }
 
-  // Arcs of the tree path from node a to node b, in order from a.
-  std::vector<std::uint32_t> path(const Skeleton& s, std::uint32_t a, std::uint32_t b) const {
-    std::vector<std::uint32_t> fromA, fromB;
+  // Calls lay(arc) for the arcs of the tree path from node a to node b, in order from a, until
+  // lay returns false; returns the node reached. The part of the path that climbs from a is
+  // followed as it goes (a branch's path mostly climbs from its extremum and stops early, at a
+  // branch laid before), the rest kept in `fromB`.
+  template <typename Lay>
+  std::uint32_t walkPath(const Skeleton& s, std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& fromB, Lay lay) const {
+    fromB.clear();
     while (a != b) {
       if (depth[a] >= depth[b]) {
-        fromA.push_back(parentArc[a]);
-        a = across(s.arcs[parentArc[a]], a);
+        const std::uint32_t arc = parentArc[a];
+        if (!lay(arc)) return a;
+        a = across(s.arcs[arc], a);
       } else {
         fromB.push_back(parentArc[b]);
         b = across(s.arcs[parentArc[b]], b);
       }
     }
-    fromA.insert(fromA.end(), fromB.rbegin(), fromB.rend());
-    return fromA;
+    for (std::size_t i = fromB.size(); i-- > 0;) {
+      if (!lay(fromB[i])) return a;
+      a = across(s.arcs[fromB[i]], a);
+    }
+    return a;
   }
 };
 
@@ -111,15 +119,16 @@ Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const 
   const RootedTree tree(s, nodeOf(s, globalMin));
 
   // Lay down each branch's path; a path stops where it meets one laid down before.
+  std::vector<std::uint32_t> pathBuffer;
   auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) -> std::uint32_t {
-    std::uint32_t node = nodeOf(s, from), laid = 0;
-    for (std::uint32_t a : tree.path(s, node, nodeOf(s, to))) {
-      if (d.segmentBranch[a] != kNone) break;
+    std::uint32_t laid = 0;
+    const std::uint32_t end = tree.walkPath(s, nodeOf(s, from), nodeOf(s, to), pathBuffer, [&](std::uint32_t a) {
+      if (d.segmentBranch[a] != kNone) return false;
       d.segmentBranch[a] = branch;
-      node = RootedTree::across(s.arcs[a], node);
       ++laid;
-    }
-    return laid ? node : kNone;  // where the branch ends
+      return true;
+    });
+    return laid ? end : kNone;  // where the branch ends
   };
   FullBranch root;
   root.extremum = globalMax;
