@@ -9,41 +9,68 @@
 namespace lwv::kernel::topology {
 
 namespace {
-constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
-}
 
-std::vector<std::uint32_t> monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step,
-                                            const CandidateSet& candidates, Direction direction) {
-  std::vector<std::uint32_t> end(grid.size(), kUnknown);
-  const int shift = direction == Direction::Up ? 0 : 4;
-  std::array<std::int64_t, 14> offsets;
-  for (int k = 0; k < 14; ++k) offsets[static_cast<std::size_t>(k)] = grid.offset(k);
-  // Each walk goes until a vertex whose end is known (or the extremum), then hands the end to
-  // every vertex it passed. The result does not depend on which thread walks a path first, so the
-  // threads share `end` (two walks may write the same value), in chunks.
-  forEachChunk(grid.size(), std::uint64_t{1} << 16, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
-    std::vector<Vertex> walk;
-    for (auto v = static_cast<Vertex>(begin); v < stop; ++v) {
-      if (std::atomic_ref<std::uint32_t>(end[v]).load(std::memory_order_relaxed) != kUnknown) continue;
-      walk.clear();
-      Vertex u = v;
-      std::uint32_t found;
-      while (true) {
-        const int k = (step[u] >> shift) & 15;
-        if (k == kNoNeighbour) {
-          found = candidates.idOf(u);
-          walk.push_back(u);
-          break;
-        }
-        walk.push_back(u);
-        u = static_cast<Vertex>(std::int64_t{u} + offsets[static_cast<std::size_t>(k)]);
-        found = std::atomic_ref<std::uint32_t>(end[u]).load(std::memory_order_relaxed);
-        if (found != kUnknown) break;
+constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
+
+// The walks of one direction (the nibble of `step` at `shift`).
+class Walker {
+ public:
+  Walker(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates, int shift,
+         std::vector<std::uint32_t>& end)
+      : step_(step.data()), candidates_(candidates), shift_(shift), end_(end.data()) {
+    for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
+    offsets_[kNoNeighbour] = 0;
+  }
+
+  // Walks from v until a vertex whose end is known (or the extremum), then walks the same way
+  // again handing the end to every vertex it passed: no list of the passed vertices to keep.
+  void resolve(Vertex v) const {
+    if (load(v) != kUnknown) return;
+    Vertex u = v;
+    std::uint32_t found;
+    while (true) {
+      const int k = (step_[u] >> shift_) & 15;
+      if (k == kNoNeighbour) {
+        found = candidates_.idOf(u);
+        break;
       }
-      for (Vertex w : walk) std::atomic_ref<std::uint32_t>(end[w]).store(found, std::memory_order_relaxed);
+      u = static_cast<Vertex>(std::int64_t{u} + offsets_[static_cast<std::size_t>(k)]);
+      if ((found = load(u)) != kUnknown) break;
+    }
+    for (u = v; load(u) == kUnknown;) {
+      store(u, found);
+      u = static_cast<Vertex>(std::int64_t{u} + offsets_[static_cast<std::size_t>((step_[u] >> shift_) & 15)]);
+    }
+  }
+
+ private:
+  std::uint32_t load(Vertex v) const { return std::atomic_ref<std::uint32_t>(end_[v]).load(std::memory_order_relaxed); }
+  void store(Vertex v, std::uint32_t e) const {
+    std::atomic_ref<std::uint32_t>(end_[v]).store(e, std::memory_order_relaxed);
+  }
+
+  const std::uint8_t* step_;
+  const CandidateSet& candidates_;
+  int shift_;
+  std::uint32_t* end_;
+  std::array<std::int64_t, 16> offsets_{};
+};
+
+}  // namespace
+
+MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates) {
+  MonotonePathEnds ends{std::vector<std::uint32_t>(grid.size(), kUnknown), std::vector<std::uint32_t>(grid.size(), kUnknown)};
+  const Walker up(grid, step, candidates, 0, ends.maximumOf), down(grid, step, candidates, 4, ends.minimumOf);
+  // The result does not depend on which thread walks a path first, so the threads share the
+  // arrays (two walks may write the same value), in chunks; both directions in one pass, which
+  // reads the steps once.
+  forEachChunk(grid.size(), std::uint64_t{1} << 16, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
+    for (auto v = static_cast<Vertex>(begin); v < stop; ++v) {
+      up.resolve(v);
+      down.resolve(v);
     }
   });
-  return end;
+  return ends;
 }
 
 }  // namespace lwv::kernel::topology

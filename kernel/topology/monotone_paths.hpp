@@ -12,12 +12,14 @@
 
 namespace lwv::kernel::topology {
 
-enum class Direction { Up, Down };
+struct MonotonePathEnds {
+  std::vector<std::uint32_t> maximumOf;  ///< per vertex: compact id of the maximum its path up reaches
+  std::vector<std::uint32_t> minimumOf;  ///< per vertex: compact id of the minimum its path down reaches
+};
 
-/// Per vertex: the compact id of the extremum its monotone path reaches (its maximum for Up,
-/// its minimum for Down). `step` as in neighbourhood_scan.hpp. Both cores; each vertex is walked
-/// over once, and the paths run between neighbours, so the walks stay within a few cache lines.
-std::vector<std::uint32_t> monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step,
-                                            const CandidateSet& candidates, Direction direction);
+/// `step` as in neighbourhood_scan.hpp. Both cores; each vertex is walked over twice per
+/// direction at most, and the paths run between neighbours, so the walks stay within a few
+/// cache lines.
+MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates);
 
 }  // namespace lwv::kernel::topology

@@ -65,8 +65,9 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   // capture bindings).
   std::vector<std::uint32_t> maximumOf, minimumOf;
   stages.run("paths", 0.15, [&] {
-    maximumOf = monotonePathEnds(grid, scan.step, candidates, Direction::Up);
-    minimumOf = monotonePathEnds(grid, scan.step, candidates, Direction::Down);
+    MonotonePathEnds ends = monotonePathEnds(grid, scan.step, candidates);
+    maximumOf = std::move(ends.maximumOf);
+    minimumOf = std::move(ends.minimumOf);
     return 0;
   });
   auto order = stages.run("sort", 0.25, [&] {
