@@ -39,6 +39,7 @@ ContourTree mergeTrees(MergeTree&& join, MergeTree&& split) {
     if (isLeaf(v)) stack.push_back(v);
 
   ct.next.assign(n, kNoVertex);
+  ct.peeled.reserve(n > 0 ? n - 1 : 0);
   std::uint32_t remaining = n;
   while (remaining > 1 && !stack.empty()) {
     const Vertex v = stack.back();
@@ -56,6 +57,7 @@ ContourTree mergeTrees(MergeTree&& join, MergeTree&& split) {
     }
     ct.flags[v] |= kPeeled;
     ct.next[v] = w;
+    ct.peeled.push_back(v);
     --remaining;
     if (isLeaf(w)) stack.push_back(w);
   }

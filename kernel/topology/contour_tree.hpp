@@ -16,6 +16,8 @@ namespace lwv::kernel::topology {
 
 struct ContourTree {
   std::vector<Vertex> next;          ///< kNoVertex only for the last vertex
+  std::vector<Vertex> peeled;        ///< all vertices but the last, in the order they were peeled:
+                                     ///< each before next[] of it (children before parents)
   std::vector<std::uint8_t> flags;   ///< bit 0: the edge to next goes down
   bool goesDown(Vertex v) const { return flags[v] & 1u; }
 };

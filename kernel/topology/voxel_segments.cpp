@@ -70,64 +70,64 @@ class Descent {
     return c;
   }
 
-  // Roots the tree at its lowest vertex, then numbers it: subtree sizes summed leaves-up, preorder
-  // numbers handed out root-down in breadth-first order, the largest child first; that order also
-  // puts parents before children for the jump pointers (no recursion: trees can be deep).
+  // Roots the tree at its lowest vertex: the edges to next[] already form a tree rooted at the
+  // last vertex peeled, so only the path between the two turns around. Subtree sizes are summed
+  // in the peel order (children before parents), the path last; preorder numbers are handed out
+  // in the reverse order, parents first, the largest child right after its parent. That order
+  // also puts parents before children for the jump pointers.
   void build(const ContourTree& tree, const std::vector<std::uint64_t>& keys, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
     std::uint32_t root = 0;
     for (std::uint32_t c = 1; c < n; ++c)
       if (keys[c] < keys[root]) root = c;
-    // Neighbours per vertex (CSR) from the edges c – next[c].
-    std::vector<std::uint32_t> start(n + 1, 0), around;
-    for (std::uint32_t c = 0; c < n; ++c)
-      if (tree.next[c] != kNoVertex) ++start[c + 1], ++start[tree.next[c] + 1];
-    for (std::uint32_t c = 0; c < n; ++c) start[c + 1] += start[c];
-    around.resize(start[n]);
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::uint32_t c = 0; c < n; ++c)
-        if (tree.next[c] != kNoVertex) around[fill[c]++] = tree.next[c], around[fill[tree.next[c]]++] = c;
-    }
-    std::vector<std::uint32_t> parent(n, kNoVertex), size(n, 1), bfs;
-    bfs.reserve(n);
-    bfs.push_back(root);
-    for (std::size_t head = 0; head < bfs.size(); ++head) {
-      const std::uint32_t x = bfs[head];
-      for (std::uint32_t i = start[x]; i < start[x + 1]; ++i)
-        if (around[i] != parent[x]) {
-          parent[around[i]] = x;
-          bfs.push_back(around[i]);
-        }
-    }
-    for (std::size_t i = bfs.size(); i-- > 1;) size[parent[bfs[i]]] += size[bfs[i]];
+    std::vector<std::uint32_t> parent(tree.next), path;  // path: root … the last vertex peeled
+    for (std::uint32_t c = root; c != kNoVertex; c = parent[c]) path.push_back(c);
+    for (std::size_t i = path.size(); i-- > 1;) parent[path[i]] = path[i - 1];
+    parent[root] = kNoVertex;
+    std::vector<std::uint8_t> onPath(n, 0);
+    for (const std::uint32_t c : path) onPath[c] = 1;
+
+    std::vector<std::uint32_t> size(n, 1), heavy(n, kNoVertex);
+    const auto addToParent = [&](std::uint32_t c) {
+      const std::uint32_t p = parent[c];
+      size[p] += size[c];
+      if (heavy[p] == kNoVertex || size[c] > size[heavy[p]]) heavy[p] = c;
+    };
+    for (const std::uint32_t c : tree.peeled)
+      if (!onPath[c]) addToParent(c);
+    for (std::size_t i = path.size(); i-- > 1;) addToParent(path[i]);
+
     preorder_.assign(n, 0);
     nodes_.resize(n);
-    std::vector<std::uint32_t> depth(n, 0);  // by preorder
-    for (const std::uint32_t x : bfs) {
-      const std::uint32_t p = preorder_[x];
-      // The children: the heaviest right after x, the others after its subtree.
-      std::uint32_t heavy = kNoVertex;
-      for (std::uint32_t i = start[x]; i < start[x + 1]; ++i)
-        if (around[i] != parent[x] && (heavy == kNoVertex || size[around[i]] > size[heavy])) heavy = around[i];
-      std::uint32_t cursor = p + 1;
-      if (heavy != kNoVertex) preorder_[heavy] = cursor, cursor += size[heavy];
-      for (std::uint32_t i = start[x]; i < start[x + 1]; ++i)
-        if (around[i] != parent[x] && around[i] != heavy) preorder_[around[i]] = cursor, cursor += size[around[i]];
-      Node& node = nodes_[p];
+    std::vector<std::uint32_t> cursor(n), depth(n);  // cursor: next free number among x's other children; depth by preorder
+    const auto place = [&](std::uint32_t x) {
+      const std::uint32_t p = parent[x];
+      std::uint32_t number = 0;
+      if (p != kNoVertex && heavy[p] == x) {
+        number = preorder_[p] + 1;
+      } else if (p != kNoVertex) {
+        number = cursor[p];
+        cursor[p] += size[x];
+      }
+      preorder_[x] = number;
+      cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
+      Node& node = nodes_[number];
       node.key = keys[x];
       node.size = size[x];
-      if (parent[x] == kNoVertex) {
-        node.jump = p;
-        continue;
+      if (p == kNoVertex) {
+        node.jump = number;
+        return;
       }
-      const std::uint32_t up = preorder_[parent[x]];
+      const std::uint32_t up = preorder_[p];
       node.parent = up;
-      node.arc = edgeArc[tree.next[x] == parent[x] ? x : parent[x]];  // the edge's owner
-      depth[p] = depth[up] + 1;
+      node.arc = edgeArc[tree.next[x] == p ? x : p];  // the edge's owner
+      depth[number] = depth[up] + 1;
       const std::uint32_t j = nodes_[up].jump;
       node.jump = depth[up] - depth[j] == depth[j] - depth[nodes_[j].jump] ? nodes_[j].jump : up;
-    }
+    };
+    for (const std::uint32_t c : path) place(c);
+    for (std::size_t i = tree.peeled.size(); i-- > 0;)
+      if (!onPath[tree.peeled[i]]) place(tree.peeled[i]);
   }
 
   std::vector<Node> nodes_;              // by preorder
