@@ -1,6 +1,8 @@
 // lwv — the headless command line (contract: ../shared/CLI.md).
 // Exit codes: 0 success, 1 bad input (one line on stderr naming the input and the reason),
 // 2 bad usage.
+#include <malloc.h>
+
 #include <iostream>
 #include <vector>
 #include <new>
@@ -12,6 +14,10 @@
 #include "common/log.hpp"
 
 int main(int argc, char** argv) {
+  // Arrays of a volume's size are allocated and freed stage after stage; glibc would otherwise
+  // raise its mmap threshold after the first is freed and serve the next ones from a heap that
+  // it keeps resident (up to a third more resident memory in preprocessing).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   CLI::App app{"lwv: local WYSIWYG volume visualization (headless)", "lwv"};
   app.require_subcommand(1);
   bool verbose = false;

@@ -8,6 +8,8 @@
 #include <QFileInfo>
 #include <QTimer>
 
+#include <malloc.h>
+
 #include <cstdio>
 
 #include "io/raw_name.hpp"
@@ -25,6 +27,9 @@ int fail(const QString& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As in the lwv CLI: volume-sized arrays are returned to the system when freed, instead of
+  // staying resident in a heap grown past them (glibc's dynamic mmap threshold).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   QApplication app(argc, argv);
   QApplication::setApplicationName("lwv-studio");
   QApplication::setOrganizationName("lwv");

@@ -26,10 +26,11 @@ constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 // along heavy paths, so the searches of neighbouring voxels share cache lines.
 class Descent {
  public:
-  /// `keys` per compact id; `edgeArc` as in skeleton.hpp.
-  Descent(const ContourTree& tree, const std::vector<std::uint64_t>& keys, const std::vector<std::uint32_t>& edgeArc) {
+  /// `keyOf(c)`: the orderKey of compact id c; `edgeArc` as in skeleton.hpp.
+  template <typename KeyOf>
+  Descent(const ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
-    if (n > 0) build(tree, keys, edgeArc);
+    if (n > 0) build(tree, keyOf, edgeArc);
   }
 
   // The arc of a vertex at `self` (an orderKey) whose minimum is `minimum`, from a node `above`
@@ -75,11 +76,12 @@ class Descent {
   // in the peel order (children before parents), the path last; preorder numbers are handed out
   // in the reverse order, parents first, the largest child right after its parent. That order
   // also puts parents before children for the jump pointers.
-  void build(const ContourTree& tree, const std::vector<std::uint64_t>& keys, const std::vector<std::uint32_t>& edgeArc) {
+  template <typename KeyOf>
+  void build(const ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
     std::uint32_t root = 0;
     for (std::uint32_t c = 1; c < n; ++c)
-      if (keys[c] < keys[root]) root = c;
+      if (keyOf(c) < keyOf(root)) root = c;
     std::vector<std::uint32_t> parent(tree.next), path;  // path: root … the last vertex peeled
     for (std::uint32_t c = root; c != kNoVertex; c = parent[c]) path.push_back(c);
     for (std::size_t i = path.size(); i-- > 1;) parent[path[i]] = path[i - 1];
@@ -99,7 +101,10 @@ class Descent {
 
     preorder_.assign(n, 0);
     nodes_.resize(n);
-    std::vector<std::uint32_t> cursor(n), depth(n);  // cursor: next free number among x's other children; depth by preorder
+    std::vector<std::uint32_t> depth(n);  // by preorder
+    // Once x is numbered its size is in its node, and size[x] becomes the next free number among
+    // x's other children (one array less at the peak).
+    std::vector<std::uint32_t>& cursor = size;
     const auto place = [&](std::uint32_t x) {
       const std::uint32_t p = parent[x];
       std::uint32_t number = 0;
@@ -110,10 +115,10 @@ class Descent {
         cursor[p] += size[x];
       }
       preorder_[x] = number;
-      cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
       Node& node = nodes_[number];
-      node.key = keys[x];
+      node.key = keyOf(x);
       node.size = size[x];
+      cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
       if (p == kNoVertex) {
         node.jump = number;
         return;
@@ -229,12 +234,13 @@ std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView
                                          const std::vector<std::uint8_t>& step,
                                          const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct) {
   const CandidateSet& candidates = ct.candidates;
-  std::vector<std::uint32_t> segment(grid.size(), kUnknown);
-  for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.skeleton.segment[c];
+  std::vector<std::uint32_t> segment;
   withKeys(volume, [&](auto key) {
-    std::vector<std::uint64_t> keys(candidates.size());
-    for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = orderKey(key(candidates.vertex(c)), candidates.vertex(c));
-    const Descent descent(ct.tree, keys, ct.edgeArc);
+    const Descent descent(ct.tree, [&](std::uint32_t c) { return orderKey(key(candidates.vertex(c)), candidates.vertex(c)); },
+                          ct.edgeArc);
+    // Only now, for the lower peak: the descent's build needs more memory than it keeps.
+    segment.assign(grid.size(), kUnknown);
+    for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.skeleton.segment[c];
     Placement(grid, step, minimumOf, ct, descent, segment).run(key);
     return 0;
   });
