@@ -19,8 +19,8 @@ struct RootedTree {
   std::vector<std::uint32_t> first, arcs;  // arcs incident to node k: arcs[first[k] .. first[k+1])
   std::vector<std::uint32_t> parentArc, depth;
 
-  RootedTree(const Skeleton& s, std::uint32_t rootNode) {
-    const auto nodes = static_cast<std::uint32_t>(s.nodes.size());
+  RootedTree(const SkeletonNodes& s, std::uint32_t rootNode) {
+    const auto nodes = static_cast<std::uint32_t>(s.vertices.size());
     first.assign(nodes + 1, 0);
     for (const auto& a : s.arcs) {
       ++first[a.upper + 1];
@@ -57,7 +57,7 @@ struct RootedTree {
   // followed as it goes (a branch's path mostly climbs from its extremum and stops early, at a
   // branch laid before), the rest kept in `fromB`.
   template <typename Lay>
-  std::uint32_t walkPath(const Skeleton& s, std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& fromB, Lay lay) const {
+  std::uint32_t walkPath(const SkeletonNodes& s, std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& fromB, Lay lay) const {
     fromB.clear();
     while (a != b) {
       if (depth[a] >= depth[b]) {
@@ -77,13 +77,6 @@ struct RootedTree {
   }
 };
 
-// The node index of a critical vertex, read off its segment (node k is segment arcs + k).
-std::uint32_t nodeOf(const Skeleton& s, Vertex v) {
-  const std::uint32_t segment = s.segment[v], arcs = static_cast<std::uint32_t>(s.arcs.size());
-  if (segment < arcs) throw std::logic_error("topology: a paired vertex is not a contour-tree node");
-  return segment - arcs;
-}
-
 struct Candidate {
   Vertex extremum, saddle;
   lwv::BranchKind kind;
@@ -92,11 +85,11 @@ struct Candidate {
 
 }  // namespace
 
-Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const std::vector<PersistencePair>& maximumPairs,
+Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs) {
   // Global extrema: the first and last vertices of the total order.
-  Vertex globalMin = s.nodes.front(), globalMax = s.nodes.front();
-  for (Vertex v : s.nodes) {
+  Vertex globalMin = s.vertices.front(), globalMax = s.vertices.front();
+  for (Vertex v : s.vertices) {
     if (precedes(volume, v, globalMin)) globalMin = v;
     if (precedes(volume, globalMax, v)) globalMax = v;
   }
@@ -115,14 +108,14 @@ Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const 
 
   Decomposition d;
   const auto arcCount = static_cast<std::uint32_t>(s.arcs.size());
-  d.segmentBranch.assign(arcCount + s.nodes.size(), kNone);
-  const RootedTree tree(s, nodeOf(s, globalMin));
+  d.segmentBranch.assign(arcCount + s.vertices.size(), kNone);
+  const RootedTree tree(s, s.nodeOf(globalMin));
 
   // Lay down each branch's path; a path stops where it meets one laid down before.
   std::vector<std::uint32_t> pathBuffer;
   auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) -> std::uint32_t {
     std::uint32_t laid = 0;
-    const std::uint32_t end = tree.walkPath(s, nodeOf(s, from), nodeOf(s, to), pathBuffer, [&](std::uint32_t a) {
+    const std::uint32_t end = tree.walkPath(s, s.nodeOf(from), s.nodeOf(to), pathBuffer, [&](std::uint32_t a) {
       if (d.segmentBranch[a] != kNone) return false;
       d.segmentBranch[a] = branch;
       ++laid;
@@ -145,9 +138,9 @@ Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const 
     }
     FullBranch b;
     b.extremum = c.extremum;
-    b.saddle = s.nodes[end];
+    b.saddle = s.vertices[end];
     b.kind = c.kind;
-    b.persistence = end == nodeOf(s, c.saddle) ? c.persistence : persistence(c.extremum, b.saddle);
+    b.persistence = end == s.nodeOf(c.saddle) ? c.persistence : persistence(c.extremum, b.saddle);
     if (b.saddle != c.saddle) ++d.overlaps;
     d.branches.push_back(b);
   }
@@ -156,22 +149,22 @@ Decomposition decompose(const Skeleton& s, const lwv::VolumeView& volume, const 
 
   // Nodes: an extremum belongs to its branch; any other node to the branch passing through it
   // (one that neither starts nor ends there), which is also the parent of the branches ending there.
-  std::vector<std::uint32_t> ownerOfNode(s.nodes.size(), kNone);
-  for (std::uint32_t b = 0; b < d.branches.size(); ++b) ownerOfNode[nodeOf(s, d.branches[b].extremum)] = b;
-  for (std::uint32_t k = 0; k < s.nodes.size(); ++k) {
+  std::vector<std::uint32_t> ownerOfNode(s.vertices.size(), kNone);
+  for (std::uint32_t b = 0; b < d.branches.size(); ++b) ownerOfNode[s.nodeOf(d.branches[b].extremum)] = b;
+  for (std::uint32_t k = 0; k < s.vertices.size(); ++k) {
     if (ownerOfNode[k] != kNone) continue;
     for (std::uint32_t i = tree.first[k]; i < tree.first[k + 1]; ++i) {
       const std::uint32_t b = d.segmentBranch[tree.arcs[i]];
-      if (d.branches[b].saddle != s.nodes[k] || b == 0) {
+      if (d.branches[b].saddle != s.vertices[k] || b == 0) {
         ownerOfNode[k] = b;
         break;
       }
     }
     if (ownerOfNode[k] == kNone) ownerOfNode[k] = d.segmentBranch[tree.arcs[tree.first[k]]];
   }
-  if (s.nodes.size() == 1) ownerOfNode[0] = 0;
-  for (std::uint32_t k = 0; k < s.nodes.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
-  for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[nodeOf(s, d.branches[b].saddle)];
+  if (s.vertices.size() == 1) ownerOfNode[0] = 0;
+  for (std::uint32_t k = 0; k < s.vertices.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
+  for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[s.nodeOf(d.branches[b].saddle)];
   return d;
 }
 

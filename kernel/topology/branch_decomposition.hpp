@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <lwv/branch.hpp>
@@ -39,7 +40,16 @@ struct Decomposition {
   std::uint32_t overlaps = 0;
 };
 
-Decomposition decompose(const Skeleton& skeleton, const lwv::VolumeView& volume,
+/// What the decomposition reads of the skeleton: its arcs' ends, each node's grid vertex, and the
+/// node of a paired vertex (it throws std::logic_error for a vertex that is no node). It does not
+/// read the voxels' segments, so it can run while they are being placed.
+struct SkeletonNodes {
+  const std::vector<SkeletonArc>& arcs;
+  const std::vector<Vertex>& vertices;
+  std::function<std::uint32_t(Vertex)> nodeOf;
+};
+
+Decomposition decompose(const SkeletonNodes& skeleton, const lwv::VolumeView& volume,
                         const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs);
 

@@ -20,6 +20,11 @@ struct ContourTree {
                                      ///< each before next[] of it (children before parents)
   std::vector<std::uint8_t> flags;   ///< bit 0: the edge to next goes down
   bool goesDown(Vertex v) const { return flags[v] & 1u; }
+  void swap(ContourTree& other) noexcept {
+    next.swap(other.next);
+    peeled.swap(other.peeled);
+    flags.swap(other.flags);
+  }
 };
 
 /// Consumes both trees (their memory is reused).

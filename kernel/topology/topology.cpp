@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <future>
+#include <stdexcept>
 
 #include "topology/candidates.hpp"
 #include "topology/contour_tree.hpp"
@@ -85,20 +86,42 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   std::vector<std::uint32_t>().swap(maximumOf);
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);
-  const ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {
+  ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {
     return mergeTrees(std::move(trees.first), std::move(trees.second));
   });
   std::vector<std::uint32_t> edgeArc;
   Skeleton skeleton = stages.run("arcs", 0.6, [&] { return buildSkeleton(contourTree, edgeArc); });
+  // The skeleton over the candidates: its segments per compact id, its nodes as grid vertices.
+  const std::vector<std::uint32_t> candidateSegment = std::move(skeleton.segment);
+  std::vector<Vertex> nodeVertices(skeleton.nodes.size());
+  for (std::size_t k = 0; k < nodeVertices.size(); ++k) nodeVertices[k] = candidates.vertex(skeleton.nodes[k]);
+  const auto arcCount = static_cast<std::uint32_t>(skeleton.arcs.size());
+  const SkeletonNodes skeletonNodes{skeleton.arcs, nodeVertices, [&](Vertex v) {
+                                      const std::uint32_t segment =
+                                          candidates.contains(v) ? candidateSegment[candidates.idOf(v)] : 0;
+                                      if (segment < arcCount)
+                                        throw std::logic_error("topology: a paired vertex is not a contour-tree node");
+                                      return segment - arcCount;
+                                    }};
+  // The decomposition needs the skeleton and the pairs, not the voxels: it runs while they are
+  // placed, on the core that the descent's build (one thread) leaves free. Unless candidates are
+  // a quarter of the voxels or more (the tooth's noise: a third): then the two peaks would add up
+  // past 40 bytes per voxel, and the decomposition waits. "branches" is the time it takes after
+  // the voxels are placed.
+  const bool overlap = std::uint64_t{candidates.size()} * 4 < grid.size();
+  auto decomposeBranches = [&] { return decompose(skeletonNodes, view, maximumPairs, minimumPairs); };
+  std::future<Decomposition> decomposition;
+  if (overlap) decomposition = std::async(std::launch::async, decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
-    skeleton.segment = voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, skeleton, edgeArc});
-    for (Vertex& node : skeleton.nodes) node = candidates.vertex(node);
-    countArcVoxels(skeleton);
+    skeleton.segment =
+        voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, skeleton, candidateSegment, edgeArc});
     return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);
   std::vector<std::uint8_t>().swap(scan.step);
-  t.decomposition = stages.run("branches", 0.9, [&] { return decompose(skeleton, view, maximumPairs, minimumPairs); });
+  t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
+  skeleton.nodes = std::move(nodeVertices);
+  countArcVoxels(skeleton);
   t.voxelSegment = std::move(skeleton.segment);
   t.nodes = std::move(skeleton.nodes);
   t.skeletonArcs = std::move(skeleton.arcs);

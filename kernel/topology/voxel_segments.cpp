@@ -238,9 +238,12 @@ std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView
   withKeys(volume, [&](auto key) {
     const Descent descent(ct.tree, [&](std::uint32_t c) { return orderKey(key(candidates.vertex(c)), candidates.vertex(c)); },
                           ct.edgeArc);
-    // Only now, for the lower peak: the descent's build needs more memory than it keeps.
+    // The tree is all in the descent now. The voxels' array only now, for the lower peak: the
+    // descent's build needs more memory than it keeps.
+    ContourTree().swap(ct.tree);
+    std::vector<std::uint32_t>().swap(ct.edgeArc);
     segment.assign(grid.size(), kUnknown);
-    for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.skeleton.segment[c];
+    for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.candidateSegment[c];
     Placement(grid, step, minimumOf, ct, descent, segment).run(key);
     return 0;
   });

@@ -23,9 +23,10 @@ namespace lwv::kernel::topology {
 
 struct CandidateContourTree {
   const CandidateSet& candidates;
-  const ContourTree& tree;                 ///< over compact candidate ids
-  const Skeleton& skeleton;                ///< of `tree`, over compact ids
-  const std::vector<std::uint32_t>& edgeArc;  ///< per compact id: the arc of its edge to next
+  ContourTree& tree;                       ///< over compact candidate ids; freed once read
+  const Skeleton& skeleton;                ///< of `tree`, over compact ids (its segments aside)
+  const std::vector<std::uint32_t>& candidateSegment;  ///< the skeleton's segment per compact id
+  std::vector<std::uint32_t>& edgeArc;     ///< per compact id: the arc of its edge to next; freed once read
 };
 
 /// Per voxel: its skeleton segment (arcs, then nodes). `step` as in neighbourhood_scan.hpp,
