@@ -20,10 +20,12 @@ constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 // is monotone; x's arc is where that path crosses x's value. The path climbs from y to the
 // lowest common ancestor of y and m, then comes down m's ancestors. Descents are long where a
 // big contour sweeps past many small features (a noisy background puts tens of thousands of
-// saddles between two adjacent grey values), so each part of the path is searched with skew-binary
-// jump pointers (Myers 1983), O(log depth) steps, and "is an ancestor of" is read off preorder
-// intervals. The nodes are stored in preorder, heavy child first: a climb runs down the array
-// along heavy paths, so the searches of neighbouring voxels share cache lines.
+// saddles between two adjacent grey values). The nodes are stored in preorder, heavy child first
+// (heavy-path decomposition): along a heavy path the ancestors of a node are the nodes just
+// before it in the array, so each part of the path is searched by galloping down the array and
+// halving, O(log distance) probes mostly within a few cache lines, and O(log n) heavy paths.
+// "Is an ancestor of" is read off preorder intervals. (Skew-binary jump pointers, Myers 1983,
+// took 10–15 % longer.)
 class Descent {
  public:
   /// `keyOf(c)`: the orderKey of compact id c; `edgeArc` as in skeleton.hpp.
@@ -56,7 +58,7 @@ class Descent {
   // What a search reads of a node (indexed by preorder).
   struct Node {
     std::uint64_t key = 0;  // orderKey
-    std::uint32_t parent = kNoVertex, jump = 0;
+    std::uint32_t parent = kNoVertex, head = 0;  // head: the top of the node's heavy path
     std::uint32_t size = 1;  // of the subtree: [p, p + size)
     std::uint32_t arc = kUnknown;  // of the edge to the parent
   };
@@ -67,15 +69,43 @@ class Descent {
   // ancestors, holds up to some node and not after it.
   template <typename Predicate>
   std::uint32_t lastAncestor(std::uint32_t c, Predicate holds) const {
-    while (nodes_[c].parent != kNoVertex && holds(nodes_[c].parent)) c = holds(nodes_[c].jump) ? nodes_[c].jump : nodes_[c].parent;
-    return c;
+    while (true) {
+      // c's ancestors up to the top of its heavy path are c − 1, c − 2, …, head: gallop down the
+      // array (strides 1, 2, 4, …), then halve the last stride.
+      const std::uint32_t head = nodes_[c].head;
+      std::uint32_t good = c, bad = kNoVertex;
+      for (std::uint32_t stride = 1;; stride *= 2) {
+        if (good - head <= stride) {
+          if (holds(head)) good = head;
+          else bad = head;
+          break;
+        }
+        if (!holds(good - stride)) {
+          bad = good - stride;
+          break;
+        }
+        good -= stride;
+      }
+      if (bad != kNoVertex) {
+        while (good - bad > 1) {
+          const std::uint32_t middle = bad + (good - bad) / 2;
+          if (holds(middle)) good = middle;
+          else bad = middle;
+        }
+        return good;
+      }
+      // All of the heavy path holds: on to the next one up.
+      const std::uint32_t p = nodes_[head].parent;
+      if (p == kNoVertex || !holds(p)) return head;
+      c = p;
+    }
   }
 
   // Roots the tree at its lowest vertex: the edges to next[] already form a tree rooted at the
   // last vertex peeled, so only the path between the two turns around. Subtree sizes are summed
   // in the peel order (children before parents), the path last; preorder numbers are handed out
-  // in the reverse order, parents first, the largest child right after its parent. That order
-  // also puts parents before children for the jump pointers.
+  // in the reverse order, parents first, the largest child right after its parent (so that a
+  // heavy path is a run of the array).
   template <typename KeyOf>
   void build(const ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
@@ -101,7 +131,6 @@ class Descent {
 
     preorder_.assign(n, 0);
     nodes_.resize(n);
-    std::vector<std::uint32_t> depth(n);  // by preorder
     // Once x is numbered its size is in its node, and size[x] becomes the next free number among
     // x's other children (one array less at the peak).
     std::vector<std::uint32_t>& cursor = size;
@@ -119,16 +148,11 @@ class Descent {
       node.key = keyOf(x);
       node.size = size[x];
       cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
-      if (p == kNoVertex) {
-        node.jump = number;
-        return;
-      }
+      node.head = p != kNoVertex && heavy[p] == x ? nodes_[preorder_[p]].head : number;
+      if (p == kNoVertex) return;
       const std::uint32_t up = preorder_[p];
       node.parent = up;
       node.arc = edgeArc[tree.next[x] == p ? x : p];  // the edge's owner
-      depth[number] = depth[up] + 1;
-      const std::uint32_t j = nodes_[up].jump;
-      node.jump = depth[up] - depth[j] == depth[j] - depth[nodes_[j].jump] ? nodes_[j].jump : up;
     };
     for (const std::uint32_t c : path) place(c);
     for (std::size_t i = tree.peeled.size(); i-- > 0;)
