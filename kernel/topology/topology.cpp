@@ -121,14 +121,14 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   std::vector<std::uint8_t>().swap(scan.step);
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
   skeleton.nodes = std::move(nodeVertices);
-  countArcVoxels(skeleton);
+  stages.run("regions", 0.95, [&] {
+    countArcVoxels(skeleton);
+    computeRegions(t.decomposition, skeleton.segment, view);
+    return 0;
+  });
   t.voxelSegment = std::move(skeleton.segment);
   t.nodes = std::move(skeleton.nodes);
   t.skeletonArcs = std::move(skeleton.arcs);
-  stages.run("regions", 0.95, [&] {
-    computeRegions(t.decomposition, t.voxelSegment, view);
-    return 0;
-  });
   return t;
 }
 
