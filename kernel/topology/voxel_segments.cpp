@@ -28,9 +28,10 @@ constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 // took 10–15 % longer.)
 class Descent {
  public:
-  /// `keyOf(c)`: the orderKey of compact id c; `edgeArc` as in skeleton.hpp.
+  /// `keyOf(c)`: the orderKey of compact id c; `edgeArc` as in skeleton.hpp. Consumes the tree
+  /// (its next[] become the parents).
   template <typename KeyOf>
-  Descent(const ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
+  Descent(ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
     if (n > 0) build(tree, keyOf, edgeArc);
   }
@@ -42,28 +43,35 @@ class Descent {
     const std::uint32_t m = preorder_[minimum];
     if (!holds(y, m)) {
       // Up from y while below the common ancestor and above `self`.
-      const std::uint32_t a = lastAncestor(y, [&](std::uint32_t c) { return nodes_[c].key > self && !holds(c, m); });
-      const std::uint32_t p = nodes_[a].parent;
-      if (nodes_[p].key < self) return nodes_[a].arc;  // the edge from a to p crosses `self`
+      const std::uint32_t a = lastAncestor(y, [&](std::uint32_t c) { return nodes_[c].key() > self && !holds(c, m); });
+      const std::uint32_t p = parent(a);
+      if (nodes_[p].key() < self) return nodes_[a].arc;  // the edge from a to p crosses `self`
       y = p;  // the common ancestor, above `self`
     }
     // Up from the minimum while below `self` and below y.
-    return nodes_[lastAncestor(m, [&](std::uint32_t c) { return nodes_[c].key < self && !holds(c, y); })].arc;
+    return nodes_[lastAncestor(m, [&](std::uint32_t c) { return nodes_[c].key() < self && !holds(c, y); })].arc;
   }
 
   /// The key of compact id c.
-  std::uint64_t key(std::uint32_t c) const { return nodes_[preorder_[c]].key; }
+  std::uint64_t key(std::uint32_t c) const { return nodes_[preorder_[c]].key(); }
 
  private:
-  // What a search reads of a node (indexed by preorder).
+  // What a search reads of a node (indexed by preorder), in 20 bytes. A node p is the first
+  // child of p − 1, on its heavy path, exactly when p − 1 has a subtree of more than itself; then
+  // its parent is p − 1 and `link` names the top of the heavy path. At the top of a heavy path
+  // `link` names the parent (kNoVertex at the root).
   struct Node {
-    std::uint64_t key = 0;  // orderKey
-    std::uint32_t parent = kNoVertex, head = 0;  // head: the top of the node's heavy path
-    std::uint32_t size = 1;  // of the subtree: [p, p + size)
-    std::uint32_t arc = kUnknown;  // of the edge to the parent
+    std::uint32_t keyHigh = 0, keyLow = 0;  // the orderKey in two halves
+    std::uint32_t link = kNoVertex;
+    std::uint32_t size = 1;         // of the subtree: [p, p + size)
+    std::uint32_t arc = kUnknown;   // of the edge to the parent
+    std::uint64_t key() const { return (std::uint64_t{keyHigh} << 32) | keyLow; }
   };
 
   bool holds(std::uint32_t a, std::uint32_t c) const { return c - a < nodes_[a].size; }
+  bool onHeavyPathOfParent(std::uint32_t p) const { return p > 0 && nodes_[p - 1].size > 1; }
+  std::uint32_t parent(std::uint32_t p) const { return onHeavyPathOfParent(p) ? p - 1 : nodes_[p].link; }
+  std::uint32_t headOf(std::uint32_t p) const { return onHeavyPathOfParent(p) ? nodes_[p].link : p; }
 
   // The last of c's ancestors (c included) for which `holds`, which holds for c and, along the
   // ancestors, holds up to some node and not after it.
@@ -72,7 +80,7 @@ class Descent {
     while (true) {
       // c's ancestors up to the top of its heavy path are c − 1, c − 2, …, head: gallop down the
       // array (strides 1, 2, 4, …), then halve the last stride.
-      const std::uint32_t head = nodes_[c].head;
+      const std::uint32_t head = headOf(c);
       std::uint32_t good = c, bad = kNoVertex;
       for (std::uint32_t stride = 1;; stride *= 2) {
         if (good - head <= stride) {
@@ -95,7 +103,7 @@ class Descent {
         return good;
       }
       // All of the heavy path holds: on to the next one up.
-      const std::uint32_t p = nodes_[head].parent;
+      const std::uint32_t p = nodes_[head].link;
       if (p == kNoVertex || !holds(p)) return head;
       c = p;
     }
@@ -107,12 +115,13 @@ class Descent {
   // in the reverse order, parents first, the largest child right after its parent (so that a
   // heavy path is a run of the array).
   template <typename KeyOf>
-  void build(const ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
+  void build(ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
     const auto n = static_cast<std::uint32_t>(tree.next.size());
     std::uint32_t root = 0;
     for (std::uint32_t c = 1; c < n; ++c)
       if (keyOf(c) < keyOf(root)) root = c;
-    std::vector<std::uint32_t> parent(tree.next), path;  // path: root … the last vertex peeled
+    std::vector<std::uint32_t>& parent = tree.next;  // turned into the parents in place
+    std::vector<std::uint32_t> path;                 // root … the last vertex peeled
     for (std::uint32_t c = root; c != kNoVertex; c = parent[c]) path.push_back(c);
     for (std::size_t i = path.size(); i-- > 1;) parent[path[i]] = path[i - 1];
     parent[root] = kNoVertex;
@@ -134,6 +143,11 @@ class Descent {
     // Once x is numbered its size is in its node, and size[x] becomes the next free number among
     // x's other children (one array less at the peak).
     std::vector<std::uint32_t>& cursor = size;
+    // The number of the top of placed x's heavy path (the array's nodes are not all placed yet,
+    // so this reads `heavy`, not the sizes).
+    const auto headNumber = [&](std::uint32_t x) {
+      return parent[x] != kNoVertex && heavy[parent[x]] == x ? nodes_[preorder_[x]].link : preorder_[x];
+    };
     const auto place = [&](std::uint32_t x) {
       const std::uint32_t p = parent[x];
       std::uint32_t number = 0;
@@ -145,14 +159,14 @@ class Descent {
       }
       preorder_[x] = number;
       Node& node = nodes_[number];
-      node.key = keyOf(x);
+      const std::uint64_t key = keyOf(x);
+      node.keyHigh = static_cast<std::uint32_t>(key >> 32);
+      node.keyLow = static_cast<std::uint32_t>(key);
       node.size = size[x];
       cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
-      node.head = p != kNoVertex && heavy[p] == x ? nodes_[preorder_[p]].head : number;
       if (p == kNoVertex) return;
-      const std::uint32_t up = preorder_[p];
-      node.parent = up;
-      node.arc = edgeArc[tree.next[x] == p ? x : p];  // the edge's owner
+      node.link = heavy[p] == x ? headNumber(p) : preorder_[p];
+      node.arc = edgeArc[onPath[x] ? p : x];  // the edge's owner: next[] pointed the other way on the path
     };
     for (const std::uint32_t c : path) place(c);
     for (std::size_t i = tree.peeled.size(); i-- > 0;)
