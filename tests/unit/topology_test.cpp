@@ -301,6 +301,78 @@ TEST(ContourTree, MatchesBruteForceOnLongRowsOfBytes) {
   expectContourTreeMatchesBruteForce(fromValues({37, 5, 4}, coarse, lwv::ScalarType::UInt8));
 }
 
+// Every voxel's arc, checked on a volume too big for the brute force by an independent rule:
+// a voxel lies on the tree path between the maximum and the minimum that its steepest ascent and
+// descent reach (the image of a monotone path is monotone), where that path crosses its value.
+// The tree path is walked naively (no search structure), the ascents go to the highest
+// neighbour (the placement follows the nearest). Noise of a few grey levels over smooth bumps:
+// long trunks, many small branches, long searches.
+TEST(ContourTree, EveryVoxelLiesWhereItsMonotonePathsCrossItsValue) {
+  const lwv::Dims dims{40, 36, 30};
+  const Volume smooth = smoothRandomVolume(4, dims);
+  std::mt19937 rng(12);
+  std::vector<double> values(smooth.size());
+  for (std::uint32_t i = 0; i < values.size(); ++i) values[i] = std::floor(smooth.view().valueAt(i) * 40.0) + rng() % 4;
+  const Volume v = fromValues(dims, values, lwv::ScalarType::UInt8);
+  const Topology t = computeTopology(v);
+  const Grid grid(dims);
+  const auto rank = rankOf(referenceOrder(v));
+  const auto arcs = static_cast<std::uint32_t>(t.skeletonArcs.size());
+  // The skeleton rooted at node 0: parent node and the arc to it, and depth.
+  const auto nodes = static_cast<std::uint32_t>(t.nodes.size());
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> around(nodes);
+  for (std::uint32_t a = 0; a < arcs; ++a) {
+    around[t.skeletonArcs[a].upper].push_back({t.skeletonArcs[a].lower, a});
+    around[t.skeletonArcs[a].lower].push_back({t.skeletonArcs[a].upper, a});
+  }
+  std::vector<std::uint32_t> parent(nodes, kNoVertex), parentArc(nodes, kNoVertex), depth(nodes, 0);
+  std::vector<std::uint32_t> queue{0};
+  std::vector<bool> seen(nodes, false);
+  seen[0] = true;
+  for (std::size_t h = 0; h < queue.size(); ++h)
+    for (auto [w, a] : around[queue[h]])
+      if (!seen[w]) {
+        seen[w] = true;
+        parent[w] = queue[h], parentArc[w] = a, depth[w] = depth[queue[h]] + 1;
+        queue.push_back(w);
+      }
+  std::map<Vertex, std::uint32_t> nodeOf;
+  for (std::uint32_t k = 0; k < nodes; ++k) nodeOf[t.nodes[k]] = k;
+  const auto steepest = [&](Vertex x, bool up) {
+    while (true) {
+      Vertex best = x;
+      grid.forEachNeighbor(x, [&](Vertex u) {
+        if (up ? rank[u] > rank[best] : rank[u] < rank[best]) best = u;
+      });
+      if (best == x) return x;
+      x = best;
+    }
+  };
+  std::uint32_t checked = 0;
+  for (Vertex x = 0; x < grid.size(); ++x) {
+    const std::uint32_t segment = t.voxelSegment[x];
+    if (segment >= arcs) {
+      ASSERT_EQ(t.nodes[segment - arcs], x) << "a node's own segment";
+      continue;
+    }
+    std::uint32_t a = nodeOf.at(steepest(x, true)), b = nodeOf.at(steepest(x, false));
+    std::uint32_t found = kNoVertex;
+    const auto consider = [&](std::uint32_t arc) {
+      if (rank[t.nodes[t.skeletonArcs[arc].lower]] < rank[x] && rank[x] < rank[t.nodes[t.skeletonArcs[arc].upper]]) {
+        EXPECT_EQ(found, kNoVertex) << "the path crosses the voxel's value once";
+        found = arc;
+      }
+    };
+    while (a != b) {
+      if (depth[a] >= depth[b]) consider(parentArc[a]), a = parent[a];
+      else consider(parentArc[b]), b = parent[b];
+    }
+    ASSERT_EQ(segment, found) << "voxel " << x;
+    ++checked;
+  }
+  EXPECT_GT(checked, grid.size() / 2);
+}
+
 TEST(ContourTree, HandlesPlateausAndTies) {
   expectContourTreeMatchesBruteForce(fromValues({4, 4, 4}, std::vector<double>(64, 5.0)));  // constant
   std::vector<double> two(5 * 4 * 3);
