@@ -4,13 +4,11 @@
 #include <array>
 #include <type_traits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 #include "topology/keys.hpp"
 #include "topology/link.hpp"
 #include "topology/parallel.hpp"
+#include "topology/scan_lanes.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -61,7 +59,7 @@ class Scanner {
         }
         visitBorder(row, candidates);
         std::uint32_t x = 1;
-        if constexpr (kSixteenAtOnce) x = visitSixteenAtOnce(row, x, d[0] - 1, candidates);
+        if constexpr (kManyAtOnce) x = visitManyAtOnce(row, x, d[0] - 1, candidates);
         for (; x + 1 < d[0]; ++x) visitInterior(row + x, candidates);
         visitBorder(row + d[0] - 1, candidates);
       }
@@ -69,59 +67,27 @@ class Scanner {
 
  private:
 #if defined(__SSE2__)
-  static constexpr bool kSixteenAtOnce = std::is_same_v<Key, DirectKey<std::uint8_t>>;
+  using Value = std::conditional_t<std::is_same_v<Key, DirectKey<std::uint8_t>>, std::uint8_t, std::uint16_t>;
+  static constexpr bool kManyAtOnce =
+      std::is_same_v<Key, DirectKey<std::uint8_t>> || std::is_same_v<Key, DirectKey<std::uint16_t>>;
 #else
-  static constexpr bool kSixteenAtOnce = false;
+  static constexpr bool kManyAtOnce = false;
 #endif
 
-  // Interior vertices x0 … of a row, 16 at a time (SSE2, bytes), while all 16 are before xEnd;
-  // returns the first vertex not visited. The same steps and candidates as visitInterior: the
-  // neighbours go by increasing offset, so among equal values the lower index wins the step up
-  // (strict <) and the higher index the step down (≥), as in the total order.
-  std::uint32_t visitSixteenAtOnce(Vertex row, std::uint32_t x0, std::uint32_t xEnd, std::vector<Vertex>& candidates) const {
+  // Interior vertices x0 … of a row, many at a time (scan_lanes.hpp), while all of them are
+  // before xEnd; returns the first vertex not visited.
+  std::uint32_t visitManyAtOnce(Vertex row, std::uint32_t x0, std::uint32_t xEnd, std::vector<Vertex>& candidates) const {
 #if defined(__SSE2__)
-    if constexpr (kSixteenAtOnce) {
-      const std::uint8_t* data = key_.data;
+    if constexpr (kManyAtOnce) {
+      constexpr int kWidth = Lanes<Value>::kWidth;
+      std::array<std::uint16_t, kWidth> upper;
       std::uint32_t x = x0;
-      for (; x + 16 <= xEnd; x += 16) {
+      for (; x + kWidth <= xEnd; x += kWidth) {
         const Vertex v = row + x;
-        const __m128i self = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + v));
-        __m128i upperLow = _mm_setzero_si128(), upperHigh = _mm_setzero_si128();
-        __m128i upValue = _mm_setzero_si128(), upK = _mm_set1_epi8(kNoNeighbour), hasUp = _mm_setzero_si128();
-        __m128i downValue = _mm_setzero_si128(), downK = _mm_set1_epi8(kNoNeighbour), hasDown = _mm_setzero_si128();
-        for (const int k : byOffset_) {
-          const __m128i n = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + v + offsets_[static_cast<std::size_t>(k)]));
-          // Above: greater, or equal at a higher index (positive offset).
-          const __m128i above = offsets_[static_cast<std::size_t>(k)] > 0
-                                    ? _mm_cmpeq_epi8(_mm_max_epu8(n, self), n)
-                                    : _mm_andnot_si128(_mm_cmpeq_epi8(_mm_max_epu8(n, self), self), _mm_set1_epi8(-1));
-          const __m128i bit = _mm_and_si128(above, _mm_set1_epi8(static_cast<char>(1u << (k & 7))));
-          if (k < 8) upperLow = _mm_or_si128(upperLow, bit);
-          else upperHigh = _mm_or_si128(upperHigh, bit);
-          const __m128i kVector = _mm_set1_epi8(static_cast<char>(k));
-          // Nearer above: no step yet, or a smaller value (n < upValue ⇔ not n ≥ upValue).
-          const __m128i smaller = _mm_andnot_si128(_mm_cmpeq_epi8(_mm_max_epu8(n, upValue), n), _mm_set1_epi8(-1));
-          const __m128i takeUp = _mm_and_si128(above, _mm_or_si128(smaller, _mm_andnot_si128(hasUp, _mm_set1_epi8(-1))));
-          upValue = select(takeUp, n, upValue);
-          upK = select(takeUp, kVector, upK);
-          hasUp = _mm_or_si128(hasUp, above);
-          // Nearer below: no step yet, or a value ≥ downValue.
-          const __m128i below = _mm_andnot_si128(above, _mm_set1_epi8(-1));
-          const __m128i notSmaller = _mm_cmpeq_epi8(_mm_max_epu8(n, downValue), n);
-          const __m128i takeDown = _mm_and_si128(below, _mm_or_si128(notSmaller, _mm_andnot_si128(hasDown, _mm_set1_epi8(-1))));
-          downValue = select(takeDown, n, downValue);
-          downK = select(takeDown, kVector, downK);
-          hasDown = _mm_or_si128(hasDown, below);
-        }
-        // kNoNeighbour already where there is no step.
-        const __m128i steps = _mm_or_si128(upK, _mm_and_si128(_mm_slli_epi16(downK, 4), _mm_set1_epi8(static_cast<char>(0xF0))));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(step_ + v), steps);
-        alignas(16) std::uint8_t low[16], high[16];
-        _mm_store_si128(reinterpret_cast<__m128i*>(low), upperLow);
-        _mm_store_si128(reinterpret_cast<__m128i*>(high), upperHigh);
-        for (int i = 0; i < 16; ++i) {
-          const std::uint32_t upper = low[i] | (std::uint32_t{high[i]} << 8), lower = ~upper & 0x3FFFu;
-          if (upper == 0 || lower == 0 || !link_[upper] || !link_[lower]) candidates.push_back(v + static_cast<Vertex>(i));
+        scanLanes(key_.data, v, offsets_, byOffset_, kNoNeighbour, step_, upper);
+        for (int i = 0; i < kWidth; ++i) {
+          const std::uint32_t up = upper[static_cast<std::size_t>(i)], lower = ~up & 0x3FFFu;
+          if (up == 0 || lower == 0 || !link_[up] || !link_[lower]) candidates.push_back(v + static_cast<Vertex>(i));
         }
       }
       return x;
@@ -129,12 +95,6 @@ class Scanner {
 #endif
     return x0;
   }
-
-#if defined(__SSE2__)
-  static __m128i select(__m128i mask, __m128i yes, __m128i no) {
-    return _mm_or_si128(_mm_and_si128(mask, yes), _mm_andnot_si128(mask, no));
-  }
-#endif
 
   [[gnu::always_inline]] void visitInterior(Vertex v, std::vector<Vertex>& candidates) const {
     const std::uint64_t self = orderKey(key_(v), v);

@@ -275,21 +275,28 @@ TEST(ContourTree, MatchesBruteForceOnSmallVolumes) {
     expectContourTreeMatchesBruteForce(fromValues({9, 8, 7}, coarse, type));
 }
 
-// Bytes are scanned 16 voxels at a time, other types one at a time: both must give the same
-// steps and candidates, including at the rows' ends and among ties.
-TEST(NeighbourhoodScan, SixteenAtOnceAgreesWithOneAtATime) {
+// Bytes and 16-bit words are scanned many voxels at a time, other types one at a time: both
+// must give the same steps and candidates, including at the rows' ends, among ties and at the
+// ends of the types' ranges (words across the sign bit that SSE2's signed compares flip).
+TEST(NeighbourhoodScan, ManyAtOnceAgreesWithOneAtATime) {
   std::mt19937 rng(11);
-  for (const lwv::Dims dims : {lwv::Dims{53, 7, 6}, lwv::Dims{18, 4, 3}, lwv::Dims{17, 3, 3}, lwv::Dims{64, 9, 5}}) {
+  const auto expectSameScan = [](const lwv::Dims& dims, const std::vector<double>& values, lwv::ScalarType many,
+                                 lwv::ScalarType one) {
+    const Grid grid(dims);
+    const Volume a = fromValues(dims, values, many), b = fromValues(dims, values, one);
+    const NeighbourhoodScan x = scanNeighbourhoods(grid, a.view()), y = scanNeighbourhoods(grid, b.view());
+    EXPECT_EQ(x.step, y.step) << dims[0] << "×" << dims[1] << "×" << dims[2];
+    EXPECT_EQ(x.candidates, y.candidates) << dims[0] << "×" << dims[1] << "×" << dims[2];
+  };
+  for (const lwv::Dims dims : {lwv::Dims{53, 7, 6}, lwv::Dims{18, 4, 3}, lwv::Dims{17, 3, 3}, lwv::Dims{11, 4, 4}, lwv::Dims{64, 9, 5}}) {
     for (const int levels : {2, 5, 256}) {
       std::vector<double> values(lwv::voxelCount(dims));
       for (auto& x : values) x = static_cast<double>(rng() % static_cast<unsigned>(levels));
-      for (std::size_t i = 0; i < values.size(); i += 37) values[i] = i % 2 ? 255.0 : 0.0;  // extremes of the byte
-      const Volume bytes = fromValues(dims, values, lwv::ScalarType::UInt8);
-      const Volume words = fromValues(dims, values, lwv::ScalarType::UInt16);
-      const Grid grid(dims);
-      const NeighbourhoodScan a = scanNeighbourhoods(grid, bytes.view()), b = scanNeighbourhoods(grid, words.view());
-      ASSERT_EQ(a.step, b.step) << dims[0] << "×" << dims[1] << "×" << dims[2] << ", " << levels << " levels";
-      ASSERT_EQ(a.candidates, b.candidates) << dims[0] << "×" << dims[1] << "×" << dims[2] << ", " << levels << " levels";
+      for (std::size_t i = 0; i < values.size(); i += 37) values[i] = i % 2 ? 255.0 : 0.0;  // the byte's extremes
+      expectSameScan(dims, values, lwv::ScalarType::UInt8, lwv::ScalarType::Int16);
+      std::vector<double> words(values);
+      for (std::size_t i = 0; i < words.size(); ++i) words[i] = values[i] * 257.0 - (i % 3 == 0 && values[i] > 0 ? 1.0 : 0.0);
+      expectSameScan(dims, words, lwv::ScalarType::UInt16, lwv::ScalarType::Float32);
     }
   }
 }
