@@ -10,6 +10,7 @@ add_library(lwv_kernel STATIC
   io/nrrd_header.cpp
   io/volume_reader.cpp
   io/text_file.cpp
+  memory/large_allocations.cpp
   topology/grid.cpp
   topology/vertex_order.cpp
   topology/link.cpp
@@ -28,6 +29,12 @@ add_library(lwv_kernel STATIC
 )
 target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
+
+# The apps' operator new (memory/huge_page_new.cpp): an object library, so that only the
+# executables that link it replace operator new.
+add_library(lwv_huge_page_new OBJECT memory/huge_page_new.cpp)
+target_include_directories(lwv_huge_page_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lwv_huge_page_new PRIVATE lwv_warnings)
 
 if(NOT LWV_FUZZ)
   find_package(PNG REQUIRED)

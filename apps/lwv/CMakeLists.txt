@@ -18,5 +18,5 @@ add_executable(lwv
   commands/style_command.cpp
 )
 target_include_directories(lwv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lwv PRIVATE lwv_kernel CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)
+target_link_libraries(lwv PRIVATE lwv_kernel lwv_huge_page_new CLI11::CLI11 nlohmann_json::nlohmann_json lwv_warnings)
 install(TARGETS lwv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

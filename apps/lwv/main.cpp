@@ -1,8 +1,6 @@
 // lwv — the headless command line (contract: ../shared/CLI.md).
 // Exit codes: 0 success, 1 bad input (one line on stderr naming the input and the reason),
 // 2 bad usage.
-#include <malloc.h>
-
 #include <iostream>
 #include <vector>
 #include <new>
@@ -12,12 +10,12 @@
 #include "commands/command.hpp"
 #include "common/input_error.hpp"
 #include "common/log.hpp"
+#include "memory/large_allocations.hpp"
 
 int main(int argc, char** argv) {
-  // Arrays of a volume's size are allocated and freed stage after stage; glibc would otherwise
-  // raise its mmap threshold after the first is freed and serve the next ones from a heap that
-  // it keeps resident (up to a third more resident memory in preprocessing).
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  // Arrays of a volume's size go back to the system when freed (and, through this executable's
+  // operator new, into huge pages when allocated): memory/large_allocations.hpp.
+  lwv::kernel::memory::configureLargeAllocations();
   CLI::App app{"lwv: local WYSIWYG volume visualization (headless)", "lwv"};
   app.require_subcommand(1);
   bool verbose = false;

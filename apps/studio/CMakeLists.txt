@@ -24,5 +24,5 @@ target_include_directories(lwv_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_studio PUBLIC lwv_kernel Qt6::Widgets PRIVATE nlohmann_json::nlohmann_json lwv_warnings)
 
 add_executable(lwv-studio main.cpp)
-target_link_libraries(lwv-studio PRIVATE lwv_studio lwv_warnings)
+target_link_libraries(lwv-studio PRIVATE lwv_studio lwv_huge_page_new lwv_warnings)
 install(TARGETS lwv-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,11 +8,10 @@
 #include <QFileInfo>
 #include <QTimer>
 
-#include <malloc.h>
-
 #include <cstdio>
 
 #include "io/raw_name.hpp"
+#include "memory/large_allocations.hpp"
 #include "plugins/plugin_host.hpp"
 #include "ui/main_window.hpp"
 #include "ui/tool_palette.hpp"
@@ -27,9 +26,9 @@ int fail(const QString& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // As in the lwv CLI: volume-sized arrays are returned to the system when freed, instead of
-  // staying resident in a heap grown past them (glibc's dynamic mmap threshold).
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  // As in the lwv CLI: volume-sized arrays go back to the system when freed, and into huge
+  // pages when allocated (memory/large_allocations.hpp).
+  lwv::kernel::memory::configureLargeAllocations();
   QApplication app(argc, argv);
   QApplication::setApplicationName("lwv-studio");
   QApplication::setOrganizationName("lwv");
