@@ -12,9 +12,11 @@
 
 namespace lwv::kernel::memory {
 
-/// Blocks of at least this many bytes get the huge-page advice (such a block holds at least one
-/// whole aligned 2 MiB page).
-inline constexpr std::size_t kHugePageAdviceBytes = std::size_t{4} << 20;
+/// The transparent huge page of x86-64 and of most arm64 kernels.
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+/// Blocks of at least this many bytes get the huge-page advice from the apps' operator new.
+inline constexpr std::size_t kHugePageAdviceBytes = kHugePageBytes;
 
 /// Asks the OS to back the 2 MiB-aligned pages inside [data, data + bytes) by transparent huge
 /// pages (madvise MADV_HUGEPAGE). Call before the pages are first touched. Advice only: where

@@ -107,6 +107,7 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
   });
 
   Decomposition d;
+  d.branches.reserve(candidates.size() + 1);  // at most: the root and one per pair
   const auto arcCount = static_cast<std::uint32_t>(s.arcs.size());
   d.segmentBranch.assign(arcCount + s.vertices.size(), kNone);
   const RootedTree tree(s, s.nodeOf(globalMin));

@@ -26,6 +26,12 @@ Skeleton buildSkeleton(const ContourTree& ct, std::vector<std::uint32_t>& edgeAr
   Skeleton s;
   s.segment.assign(n, 0);
   std::vector<std::uint32_t>& nodeOf = s.segment;  // reused: node index of critical vertices for now
+  // Reserved exactly: the skeleton is a tree over the critical vertices, so it has one arc fewer
+  // than nodes (no doubling leaves capacity that huge pages would make resident).
+  std::uint32_t critical = 0;
+  for (Vertex v = 0; v < n; ++v) critical += regular(v) ? 0 : 1;
+  s.nodes.reserve(critical);
+  s.arcs.reserve(critical > 0 ? critical - 1 : 0);
   for (Vertex v = 0; v < n; ++v)
     if (!regular(v)) {
       nodeOf[v] = static_cast<std::uint32_t>(s.nodes.size());

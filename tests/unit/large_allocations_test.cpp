@@ -86,11 +86,14 @@ TEST_F(LargeAllocations, ABlockWithoutAWholeHugePageIsLeftAlone) {
   munmap(block, bytes);
 }
 
-TEST_F(LargeAllocations, OperatorNewAdvisesLargeBlocksOnly) {
-  const auto large = std::make_unique<char[]>(kHugePageAdviceBytes);
-  EXPECT_TRUE(advised(firstWholeHugePage(large.get())));
-  const auto small = std::make_unique<char[]>(64 << 10);
+TEST_F(LargeAllocations, OperatorNewAlignsAndAdvisesLargeBlocksOnly) {
+  // Just over the threshold: without the alignment it would hold no whole huge page.
+  const auto large = std::make_unique<char[]>(kHugePageAdviceBytes + 1);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.get()) % kHugePage, 0u);
+  EXPECT_TRUE(advised(large.get()));
+  const auto small = std::make_unique<char[]>(kHugePageAdviceBytes - 1);
   EXPECT_FALSE(advised(small.get()));
+  EXPECT_FALSE(advised(small.get() + kHugePageAdviceBytes - 2));
 }
 
 TEST(LargeAllocationsNew, AFailedAllocationCallsTheNewHandlerThenThrows) {
