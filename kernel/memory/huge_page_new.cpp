@@ -4,8 +4,9 @@
 // plugins comes through here, so no array type has to change. Linked into the apps' executables
 // only (the object library lwv_huge_page_new): replacing operator new is a whole-program choice.
 //
-// Only the plain forms (and the sized delete) are replaced: libstdc++'s array and nothrow forms
-// call these. The aligned forms stay as they are, with their own delete.
+// The plain and array forms are replaced (a sanitizer's runtime brings its own array forms,
+// which would not call these); libstdc++'s nothrow forms call them. The aligned forms stay as
+// they are, with their own delete.
 #include <stdlib.h>  // posix_memalign
 
 #include <cstdlib>
@@ -40,5 +41,9 @@ void* operator new(std::size_t bytes) {
   }
 }
 
+void* operator new[](std::size_t bytes) { return ::operator new(bytes); }
+
 void operator delete(void* block) noexcept { std::free(block); }
 void operator delete(void* block, std::size_t) noexcept { std::free(block); }
+void operator delete[](void* block) noexcept { std::free(block); }
+void operator delete[](void* block, std::size_t) noexcept { std::free(block); }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "topology/keys.hpp"
 #include "topology/link.hpp"
+#include "topology/neighbourhood_scan.hpp"
 #include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
@@ -17,17 +17,16 @@ inline std::uint32_t priority(std::uint32_t c) { return c * 0x9E3779B1u; }
 
 // One union–find sweep over the candidates. The union–find's elements are the candidates' compact
 // ids (only extrema ever start a set); a swept neighbour u of the candidate at hand names its
-// component through the extremum its monotone path reaches, which the sweep met before u. When
-// the swept neighbours form one piece of the link (a 16 KiB table over the 14-bit mask), one of
-// them names the only component. `Key(i)` is the order-preserving key of voxel i; `down`: the join tree.
-template <typename Key>
+// component through the extremum its monotone path reaches, which the sweep met before u. The
+// swept neighbours are the candidate's upper link (down) or lower link (up), as the scan found
+// them: the sweep reads no neighbour's value. When they form one piece of the link (a 16 KiB
+// table over the 14-bit mask), one of them names the only component. `down`: the join tree.
 class Sweeper {
  public:
   Sweeper(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-          const std::vector<std::uint32_t>& pathEnd, bool down, Key key)
-      : grid_(grid), volume_(volume), candidates_(candidates), pathEnd_(pathEnd), down_(down), key_(key) {
-    const std::int64_t row = grid.offset(1), slice = grid.offset(2), both = grid.offset(5);
-    around_ = {0, row, slice, both, -row, -slice, -both};
+          const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, bool down)
+      : volume_(volume), candidates_(candidates), links_(links), pathEnd_(pathEnd), down_(down) {
+    for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
   }
 
   template <typename Iterator>
@@ -39,7 +38,9 @@ class Sweeper {
     oldest_.resize(n);
     const std::ptrdiff_t total = end - begin;
     for (Iterator it = begin; it != end; ++it) {
-      if (it - begin + kAhead < total) prefetch(candidates_.vertex(*(it + kAhead)));
+      const std::ptrdiff_t at = it - begin;
+      if (at + 2 * kAhead < total) prefetchCandidate(*(it + 2 * kAhead));
+      if (at + kAhead < total) prefetchProbes(*(it + kAhead));
       sweep(*it);
     }
     tree_.degree.assign(n, 0);
@@ -49,29 +50,34 @@ class Sweeper {
   }
 
  private:
-  // The sweep visits the grid in value order, so each candidate's neighbourhood is cold: the
-  // lines of the one kAhead steps on (its neighbours' keys and path ends) are asked for early.
+  // The sweep visits the candidates in value order, so what it reads of each is cold: a
+  // candidate's vertex and links are asked for 2·kAhead steps early, the path ends of the
+  // neighbours it will probe kAhead steps early.
   static constexpr std::ptrdiff_t kAhead = 16;
 
-  [[gnu::always_inline]] void prefetch(Vertex w) const {
-    const std::int64_t reach = around_[3];  // the farthest row
-    const bool inside = std::int64_t{w} >= reach && std::int64_t{w} + reach < std::int64_t{grid_.size()};
-    for (std::int64_t offset : around_) {
-      const std::int64_t i = inside ? std::int64_t{w} + offset : std::clamp<std::int64_t>(std::int64_t{w} + offset, 0, grid_.size() - 1);
-      key_.prefetch(static_cast<Vertex>(i));
-      __builtin_prefetch(pathEnd_.data() + i);
-    }
+  [[gnu::always_inline]] void prefetchCandidate(std::uint32_t c) const {
+    __builtin_prefetch(candidates_.vertices().data() + c);
+    __builtin_prefetch(links_.data() + c);
   }
+  [[gnu::always_inline]] void prefetchProbes(std::uint32_t c) const {
+    const Vertex v = candidates_.vertex(c);
+    for (std::uint32_t rest = probes(swept(c)); rest; rest &= rest - 1)
+      __builtin_prefetch(pathEnd_.data() + neighbour(v, __builtin_ctz(rest)));
+  }
+
+  // The neighbours swept before candidate c, as bits over neighborDeltas().
+  std::uint32_t swept(std::uint32_t c) const { return down_ ? upperLink(links_[c]) : lowerLink(links_[c]); }
+  // The neighbours whose components are looked up: one where the swept ones are one piece.
+  std::uint32_t probes(std::uint32_t mask) const { return link_[mask] ? mask & (~mask + 1) : mask; }
 
   [[gnu::always_inline]] void sweep(std::uint32_t c) {
     const Vertex v = candidates_.vertex(c);
-    const std::uint32_t mask = sweptMask(v);
+    const std::uint32_t mask = swept(c);
     if (mask == 0) return startComponent(c);
     // The distinct components among the swept neighbours, in neighbour order.
     std::array<std::uint32_t, 14> roots;
     int joined = 0;
-    const std::uint32_t probes = link_[mask] ? mask & (~mask + 1) : mask;
-    for (std::uint32_t rest = probes; rest; rest &= rest - 1) {
+    for (std::uint32_t rest = probes(mask); rest; rest &= rest - 1) {
       const std::uint32_t r = find(pathEnd_[neighbour(v, __builtin_ctz(rest))]);
       if (std::find(roots.begin(), roots.begin() + joined, r) == roots.begin() + joined)
         roots[static_cast<std::size_t>(joined++)] = r;
@@ -79,18 +85,9 @@ class Sweeper {
     join(c, roots, joined);
   }
 
-  // The neighbours swept before v, as bits over neighborDeltas().
-  [[gnu::always_inline]] std::uint32_t sweptMask(Vertex v) const {
-    const std::uint64_t self = orderKey(key_(v), v);
-    std::uint32_t bits = 0;
-    grid_.forEachNeighborIndexed(v, [&](int k, Vertex u) {
-      const std::uint64_t other = orderKey(key_(u), u);
-      bits |= static_cast<std::uint32_t>(down_ ? other > self : other < self) << k;
-    });
-    return bits;
+  Vertex neighbour(Vertex v, int k) const {
+    return static_cast<Vertex>(static_cast<std::int64_t>(v) + offsets_[static_cast<std::size_t>(k)]);
   }
-
-  Vertex neighbour(Vertex v, int k) const { return static_cast<Vertex>(static_cast<std::int64_t>(v) + grid_.offset(k)); }
 
   // An extremum: a new component.
   void startComponent(std::uint32_t c) {
@@ -137,14 +134,13 @@ class Sweeper {
     return c;
   }
 
-  const Grid& grid_;
   const lwv::VolumeView& volume_;
   const CandidateSet& candidates_;
+  const std::vector<std::uint32_t>& links_;
   const std::vector<std::uint32_t>& pathEnd_;
   const std::array<std::uint8_t, 1u << 14>& link_ = linkConnectedTable();
   bool down_;
-  Key key_;
-  std::array<std::int64_t, 7> around_;  // index offsets of the 7 rows of a vertex's neighbourhood
+  std::array<std::int64_t, 14> offsets_;
   MergeTree tree_;
   // Per set of extrema (by compact id): the union–find parent, and at its root the component's
   // tail (the candidate swept last: the tree edge to the candidate that extends it starts there)
@@ -155,12 +151,10 @@ class Sweeper {
 }  // namespace
 
 MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& pathEnd,
-                           Sweep sweep) {
-  return withKeys(volume, [&](auto key) {
-    Sweeper sweeper(grid, volume, candidates, pathEnd, sweep == Sweep::Down, key);
-    return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
-  });
+                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
+                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
+  Sweeper sweeper(grid, volume, candidates, links, pathEnd, sweep == Sweep::Down);
+  return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }
 
 }  // namespace lwv::kernel::topology

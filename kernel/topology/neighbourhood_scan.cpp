@@ -35,6 +35,22 @@ struct Neighbours {
   }
 };
 
+// The candidates one slab of the scan found, in index order, with their links (one array: one
+// append per candidate in the scan's inner loop).
+struct Found {
+  struct Candidate {
+    Vertex vertex;
+    std::uint32_t links;
+  };
+  std::vector<Candidate> candidates;
+
+  // v is a candidate unless both its links are non-empty and connected (one piece each).
+  [[gnu::always_inline]] void visit(Vertex v, std::uint32_t upper, std::uint32_t lower, const std::array<std::uint8_t, 1u << 14>& connected) {
+    if (upper != 0 && lower != 0 && connected[upper] && connected[lower]) return;
+    candidates.push_back({v, upper | (lower << 16)});
+  }
+};
+
 template <typename Key>
 class Scanner {
  public:
@@ -47,7 +63,7 @@ class Scanner {
   }
 
   // The slices [zBegin, zEnd); candidates appended in index order.
-  void scan(std::uint32_t zBegin, std::uint32_t zEnd, std::vector<Vertex>& candidates) const {
+  void scan(std::uint32_t zBegin, std::uint32_t zEnd, Found& candidates) const {
     const auto& d = grid_.dims();
     for (std::uint32_t z = zBegin; z < zEnd; ++z)
       for (std::uint32_t y = 0; y < d[1]; ++y) {
@@ -76,7 +92,7 @@ class Scanner {
 
   // Interior vertices x0 … of a row, many at a time (scan_lanes.hpp), while all of them are
   // before xEnd; returns the first vertex not visited.
-  std::uint32_t visitManyAtOnce(Vertex row, std::uint32_t x0, std::uint32_t xEnd, std::vector<Vertex>& candidates) const {
+  std::uint32_t visitManyAtOnce(Vertex row, std::uint32_t x0, std::uint32_t xEnd, Found& candidates) const {
 #if defined(__SSE2__)
     if constexpr (kManyAtOnce) {
       constexpr int kWidth = Lanes<Value>::kWidth;
@@ -86,8 +102,8 @@ class Scanner {
         const Vertex v = row + x;
         scanLanes(key_.data, v, offsets_, byOffset_, kNoNeighbour, step_, upper);
         for (int i = 0; i < kWidth; ++i) {
-          const std::uint32_t up = upper[static_cast<std::size_t>(i)], lower = ~up & 0x3FFFu;
-          if (up == 0 || lower == 0 || !link_[up] || !link_[lower]) candidates.push_back(v + static_cast<Vertex>(i));
+          const std::uint32_t up = upper[static_cast<std::size_t>(i)];
+          candidates.visit(v + static_cast<Vertex>(i), up, ~up & 0x3FFFu, link_);
         }
       }
       return x;
@@ -96,7 +112,7 @@ class Scanner {
     return x0;
   }
 
-  [[gnu::always_inline]] void visitInterior(Vertex v, std::vector<Vertex>& candidates) const {
+  [[gnu::always_inline]] void visitInterior(Vertex v, Found& candidates) const {
     const std::uint64_t self = orderKey(key_(v), v);
     Neighbours n;
     for (int k = 0; k < 14; ++k) {
@@ -106,18 +122,18 @@ class Scanner {
     finish(v, n, candidates);
   }
 
-  void visitBorder(Vertex v, std::vector<Vertex>& candidates) const {
+  void visitBorder(Vertex v, Found& candidates) const {
     const std::uint64_t self = orderKey(key_(v), v);
     Neighbours n;
     grid_.forEachNeighborIndexed(v, [&](int k, Vertex u) { n.add(k, orderKey(key_(u), u), self); });
     finish(v, n, candidates);
   }
 
-  [[gnu::always_inline]] void finish(Vertex v, const Neighbours& n, std::vector<Vertex>& candidates) const {
+  [[gnu::always_inline]] void finish(Vertex v, const Neighbours& n, Found& candidates) const {
     const std::uint32_t lower = n.present & ~n.upper;
     const int up = n.upper ? n.aboveK : kNoNeighbour, down = lower ? n.belowK : kNoNeighbour;
     step_[v] = static_cast<std::uint8_t>(up | (down << 4));
-    if (n.upper == 0 || lower == 0 || !link_[n.upper] || !link_[lower]) candidates.push_back(v);
+    candidates.visit(v, n.upper, lower, link_);
   }
 
   const Grid& grid_;
@@ -135,7 +151,7 @@ NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& vo
   result.step.resize(grid.size());
   const std::uint32_t slices = grid.dims()[2];
   const unsigned slabs = topologyThreads();
-  std::vector<std::vector<Vertex>> found(slabs);
+  std::vector<Found> found(slabs);
   withKeys(volume, [&](auto key) {
     const Scanner scanner(grid, key, result.step.data());
     forEachSlab(slices, slabs, [&](unsigned s, std::uint64_t begin, std::uint64_t end) {
@@ -144,9 +160,16 @@ NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& vo
     return 0;
   });
   std::size_t total = 0;
-  for (const auto& f : found) total += f.size();
+  for (const auto& f : found) total += f.candidates.size();
   result.candidates.reserve(total);
-  for (const auto& f : found) result.candidates.insert(result.candidates.end(), f.begin(), f.end());
+  result.links.reserve(total);
+  for (auto& f : found) {
+    for (const auto& c : f.candidates) {
+      result.candidates.push_back(c.vertex);
+      result.links.push_back(c.links);
+    }
+    f = Found();  // the slab's list, freed as soon as it is taken
+  }
   return result;
 }
 

@@ -26,7 +26,14 @@ struct NeighbourhoodScan {
   /// highest neighbour below it, kNoNeighbour at a minimum.
   std::vector<std::uint8_t> step;
   std::vector<Vertex> candidates;  ///< ascending
+  /// Per candidate, in the order of `candidates`: the neighbours above it (bits 0–13) and below
+  /// it (bits 16–29), as bits over Grid::neighborDeltas: what the merge trees' sweeps would
+  /// otherwise read the 14 neighbours' values again for.
+  std::vector<std::uint32_t> links;
 };
+
+inline std::uint32_t upperLink(std::uint32_t links) { return links & 0x3FFFu; }
+inline std::uint32_t lowerLink(std::uint32_t links) { return links >> 16; }
 
 inline int stepUp(std::uint8_t s) { return s & 15; }
 inline int stepDown(std::uint8_t s) { return s >> 4; }

@@ -78,11 +78,13 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   });
   // The two sweeps are independent: one per core.
   auto trees = stages.run("merge_trees", 0.3, [&] {
-    auto split = std::async(std::launch::async, [&] { return computeMergeTree(grid, view, candidates, order, minimumOf, Sweep::Up); });
-    MergeTree join = computeMergeTree(grid, view, candidates, order, maximumOf, Sweep::Down);
+    auto split = std::async(std::launch::async,
+                            [&] { return computeMergeTree(grid, view, candidates, order, scan.links, minimumOf, Sweep::Up); });
+    MergeTree join = computeMergeTree(grid, view, candidates, order, scan.links, maximumOf, Sweep::Down);
     return std::make_pair(std::move(join), split.get());
   });
   std::vector<std::uint32_t>().swap(order);
+  std::vector<std::uint32_t>().swap(scan.links);
   std::vector<std::uint32_t>().swap(maximumOf);
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);

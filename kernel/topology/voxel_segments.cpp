@@ -36,37 +36,39 @@ class Descent {
     if (n > 0) build(tree, keyOf, edgeArc);
   }
 
-  // The arc of a vertex at `self` (an orderKey) whose minimum is `minimum`, from a node `above`
-  // on its way down (key above `self`). Compact ids.
+  // The arc of a vertex at `self` (an orderKey) whose minimum is `minimum` (a compact id), from
+  // a node on its way down (key above `self`), given by its preorder number `above`.
   std::uint32_t arcFrom(std::uint32_t above, std::uint64_t self, std::uint32_t minimum) const {
-    std::uint32_t y = preorder_[above];
+    std::uint32_t y = above;
     const std::uint32_t m = preorder_[minimum];
     if (!holds(y, m)) {
       // Up from y while below the common ancestor and above `self`.
-      const std::uint32_t a = lastAncestor(y, [&](std::uint32_t c) { return nodes_[c].key() > self && !holds(c, m); });
+      const std::uint32_t a = lastAncestor(y, [&](std::uint32_t c) { return nodes_[c].key > self && !holds(c, m); });
       const std::uint32_t p = parent(a);
-      if (nodes_[p].key() < self) return nodes_[a].arc;  // the edge from a to p crosses `self`
+      if (nodes_[p].key < self) return arc_[a];  // the edge from a to p crosses `self`
       y = p;  // the common ancestor, above `self`
     }
     // Up from the minimum while below `self` and below y.
-    return nodes_[lastAncestor(m, [&](std::uint32_t c) { return nodes_[c].key() < self && !holds(c, y); })].arc;
+    return arc_[lastAncestor(m, [&](std::uint32_t c) { return nodes_[c].key < self && !holds(c, y); })];
   }
 
-  /// The key of compact id c.
-  std::uint64_t key(std::uint32_t c) const { return nodes_[preorder_[c]].key(); }
+  /// The preorder number of compact id c.
+  std::uint32_t preorderOf(std::uint32_t c) const { return preorder_[c]; }
+  /// The key of the node numbered p.
+  std::uint64_t keyAt(std::uint32_t p) const { return nodes_[p].key; }
 
  private:
-  // What a search reads of a node (indexed by preorder), in 20 bytes. A node p is the first
+  // What a search's probes read of a node (indexed by preorder), in 16 bytes: a probe reads one
+  // cache line (the edge's arc, read once per search, is kept apart). A node p is the first
   // child of p − 1, on its heavy path, exactly when p − 1 has a subtree of more than itself; then
   // its parent is p − 1 and `link` names the top of the heavy path. At the top of a heavy path
   // `link` names the parent (kNoVertex at the root).
   struct Node {
-    std::uint32_t keyHigh = 0, keyLow = 0;  // the orderKey in two halves
+    std::uint64_t key = 0;  // the orderKey
     std::uint32_t link = kNoVertex;
-    std::uint32_t size = 1;         // of the subtree: [p, p + size)
-    std::uint32_t arc = kUnknown;   // of the edge to the parent
-    std::uint64_t key() const { return (std::uint64_t{keyHigh} << 32) | keyLow; }
+    std::uint32_t size = 1;  // of the subtree: [p, p + size)
   };
+  static_assert(sizeof(Node) == 16);
 
   bool holds(std::uint32_t a, std::uint32_t c) const { return c - a < nodes_[a].size; }
   bool onHeavyPathOfParent(std::uint32_t p) const { return p > 0 && nodes_[p - 1].size > 1; }
@@ -140,6 +142,7 @@ class Descent {
 
     preorder_.assign(n, 0);
     nodes_.resize(n);
+    arc_.assign(n, kUnknown);
     // Once x is numbered its size is in its node, and size[x] becomes the next free number among
     // x's other children (one array less at the peak).
     std::vector<std::uint32_t>& cursor = size;
@@ -159,14 +162,12 @@ class Descent {
       }
       preorder_[x] = number;
       Node& node = nodes_[number];
-      const std::uint64_t key = keyOf(x);
-      node.keyHigh = static_cast<std::uint32_t>(key >> 32);
-      node.keyLow = static_cast<std::uint32_t>(key);
+      node.key = keyOf(x);
       node.size = size[x];
       cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
       if (p == kNoVertex) return;
       node.link = heavy[p] == x ? headNumber(p) : preorder_[p];
-      node.arc = edgeArc[onPath[x] ? p : x];  // the edge's owner: next[] pointed the other way on the path
+      arc_[number] = edgeArc[onPath[x] ? p : x];  // the edge's owner: next[] pointed the other way on the path
     };
     for (const std::uint32_t c : path) place(c);
     for (std::size_t i = tree.peeled.size(); i-- > 0;)
@@ -174,20 +175,21 @@ class Descent {
   }
 
   std::vector<Node> nodes_;              // by preorder
+  std::vector<std::uint32_t> arc_;       // by preorder: the arc of the edge to the parent
   std::vector<std::uint32_t> preorder_;  // per compact id
 };
 
 // What a placement reads of a skeleton arc: its lower end, where a voxel below it goes on from.
 struct ArcEnd {
   std::uint64_t key = 0;
-  std::uint32_t node = 0;  // compact id
+  std::uint32_t node = 0;  // the descent's preorder number
 };
 
 std::vector<ArcEnd> lowerEnds(const Skeleton& skeleton, const Descent& descent) {
   std::vector<ArcEnd> ends(skeleton.arcs.size());
   for (std::size_t a = 0; a < ends.size(); ++a) {
-    const std::uint32_t lower = skeleton.nodes[skeleton.arcs[a].lower];
-    ends[a] = {descent.key(lower), lower};
+    const std::uint32_t lower = descent.preorderOf(skeleton.nodes[skeleton.arcs[a].lower]);
+    ends[a] = {descent.keyAt(lower), lower};
   }
   return ends;
 }
@@ -240,7 +242,7 @@ class Placement {
       if (lowerEnds_[above].key < self) return above;
       from = lowerEnds_[above].node;
     } else {
-      from = ct_.skeleton.nodes[above - arcs_];
+      from = descent_.preorderOf(ct_.skeleton.nodes[above - arcs_]);
     }
     return descent_.arcFrom(from, self, minimumOf_[x]);
   }

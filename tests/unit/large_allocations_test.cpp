@@ -13,8 +13,16 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "memory/large_allocations.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+// An impossible allocation is refused with a null (then std::bad_alloc), as without the
+// sanitizer, instead of ending the test.
+extern "C" const char* __asan_default_options();
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+#endif
 
 namespace {
 
@@ -87,13 +95,17 @@ TEST_F(LargeAllocations, ABlockWithoutAWholeHugePageIsLeftAlone) {
 }
 
 TEST_F(LargeAllocations, OperatorNewAlignsAndAdvisesLargeBlocksOnly) {
-  // Just over the threshold: without the alignment it would hold no whole huge page.
-  const auto large = std::make_unique<char[]>(kHugePageAdviceBytes + 1);
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.get()) % kHugePage, 0u);
-  EXPECT_TRUE(advised(large.get()));
-  const auto small = std::make_unique<char[]>(kHugePageAdviceBytes - 1);
-  EXPECT_FALSE(advised(small.get()));
-  EXPECT_FALSE(advised(small.get() + kHugePageAdviceBytes - 2));
+  // Just over the threshold: without the alignment it would hold no whole huge page. Through
+  // std::vector (the plain operator new) and new[].
+  const std::vector<char> large(kHugePageAdviceBytes + 1);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.data()) % kHugePage, 0u);
+  EXPECT_TRUE(advised(large.data()));
+  const auto array = std::make_unique<char[]>(kHugePageAdviceBytes + 1);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(array.get()) % kHugePage, 0u);
+  EXPECT_TRUE(advised(array.get()));
+  const std::vector<char> small(kHugePageAdviceBytes - 1);
+  EXPECT_FALSE(advised(small.data()));
+  EXPECT_FALSE(advised(small.data() + kHugePageAdviceBytes - 2));
 }
 
 TEST(LargeAllocationsNew, AFailedAllocationCallsTheNewHandlerThenThrows) {

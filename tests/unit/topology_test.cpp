@@ -275,6 +275,31 @@ TEST(ContourTree, MatchesBruteForceOnSmallVolumes) {
     expectContourTreeMatchesBruteForce(fromValues({9, 8, 7}, coarse, type));
 }
 
+// The links the scan hands to the merge trees' sweeps: for every candidate, exactly its
+// neighbours above and below in the total order (ties by index), at borders too.
+TEST(NeighbourhoodScan, CandidatesLinksAreTheirNeighboursAboveAndBelow) {
+  std::mt19937 rng(5);
+  for (const lwv::Dims dims : {lwv::Dims{23, 5, 4}, lwv::Dims{1, 1, 9}, lwv::Dims{3, 1, 4}}) {
+    std::vector<double> values(lwv::voxelCount(dims));
+    for (auto& x : values) x = static_cast<double>(rng() % 4);
+    for (auto type : {lwv::ScalarType::UInt8, lwv::ScalarType::Float32}) {
+      const Volume volume = fromValues(dims, values, type);
+      const Grid grid(dims);
+      const NeighbourhoodScan scan = scanNeighbourhoods(grid, volume.view());
+      ASSERT_EQ(scan.links.size(), scan.candidates.size());
+      for (std::size_t c = 0; c < scan.candidates.size(); ++c) {
+        const Vertex v = scan.candidates[c];
+        std::uint32_t above = 0, below = 0;
+        grid.forEachNeighborIndexed(v, [&](int k, Vertex u) {
+          (precedes(volume.view(), v, u) ? above : below) |= 1u << k;
+        });
+        EXPECT_EQ(upperLink(scan.links[c]), above) << "vertex " << v;
+        EXPECT_EQ(lowerLink(scan.links[c]), below) << "vertex " << v;
+      }
+    }
+  }
+}
+
 // Bytes and 16-bit words are scanned many voxels at a time, other types one at a time: both
 // must give the same steps and candidates, including at the rows' ends, among ties and at the
 // ends of the types' ranges (words across the sign bit that SSE2's signed compares flip).
@@ -287,6 +312,7 @@ TEST(NeighbourhoodScan, ManyAtOnceAgreesWithOneAtATime) {
     const NeighbourhoodScan x = scanNeighbourhoods(grid, a.view()), y = scanNeighbourhoods(grid, b.view());
     EXPECT_EQ(x.step, y.step) << dims[0] << "×" << dims[1] << "×" << dims[2];
     EXPECT_EQ(x.candidates, y.candidates) << dims[0] << "×" << dims[1] << "×" << dims[2];
+    EXPECT_EQ(x.links, y.links) << dims[0] << "×" << dims[1] << "×" << dims[2];
   };
   for (const lwv::Dims dims : {lwv::Dims{53, 7, 6}, lwv::Dims{18, 4, 3}, lwv::Dims{17, 3, 3}, lwv::Dims{11, 4, 4}, lwv::Dims{64, 9, 5}}) {
     for (const int levels : {2, 5, 256}) {
