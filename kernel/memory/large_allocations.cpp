@@ -11,10 +11,9 @@ namespace lwv::kernel::memory {
 
 void adviseHugePages(void* data, std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = kHugePageBytes;
   const auto start = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
+  const std::uintptr_t begin = (start + kHugePageBytes - 1) & ~std::uintptr_t{kHugePageBytes - 1};
+  const std::uintptr_t end = (start + bytes) & ~std::uintptr_t{kHugePageBytes - 1};
   // Only whole huge pages: the partial ones at either end may share their 4 KiB pages with
   // other blocks. A refusal (THP compiled out) leaves the block as it was.
   if (end > begin) (void)madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);

@@ -29,7 +29,7 @@ namespace {
 using lwv::kernel::memory::adviseHugePages;
 using lwv::kernel::memory::kHugePageAdviceBytes;
 
-constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+constexpr std::uintptr_t kHugePage = lwv::kernel::memory::kHugePageBytes;
 
 // The VmFlags of the mapping holding `address`, or nothing where smaps cannot be read.
 std::optional<std::string> mappingFlags(const void* address) {
@@ -63,6 +63,8 @@ class LargeAllocations : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!mappingFlags(this)) GTEST_SKIP() << "/proc/self/smaps cannot be read here";
+    if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
+      GTEST_SKIP() << "this kernel has no transparent huge pages (the advice is refused)";
   }
 };
 
