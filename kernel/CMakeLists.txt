@@ -15,6 +15,7 @@ add_library(lwv_kernel STATIC
   topology/vertex_order.cpp
   topology/link.cpp
   topology/candidates.cpp
+  topology/extrema.cpp
   topology/neighbourhood_scan.cpp
   topology/monotone_paths.cpp
   topology/voxel_segments.cpp

@@ -15,17 +15,20 @@ namespace {
 // priority wins. Together with path halving this keeps finds short without a rank array.
 inline std::uint32_t priority(std::uint32_t c) { return c * 0x9E3779B1u; }
 
-// One union–find sweep over the candidates. The union–find's elements are the candidates' compact
-// ids (only extrema ever start a set); a swept neighbour u of the candidate at hand names its
+// One union–find sweep over the candidates. The union–find's elements are the numbers of the
+// sweep's extrema (extrema.hpp: only they start a set, and there are far fewer of them than
+// candidates, so the sets stay in cache); a swept neighbour u of the candidate at hand names its
 // component through the extremum its monotone path reaches, which the sweep met before u. The
 // swept neighbours are the candidate's upper link (down) or lower link (up), as the scan found
 // them: the sweep reads no neighbour's value. When they form one piece of the link (a 16 KiB
 // table over the 14-bit mask), one of them names the only component. `down`: the join tree.
 class Sweeper {
  public:
-  Sweeper(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
+  Sweeper(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates, const Extrema& extrema,
           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, bool down)
-      : volume_(volume), candidates_(candidates), links_(links), pathEnd_(pathEnd), down_(down) {
+      : volume_(volume), candidates_(candidates), numberOf_(extrema.numberOf),
+        extrema_(static_cast<std::uint32_t>(down ? extrema.maxima.size() : extrema.minima.size())), links_(links),
+        pathEnd_(pathEnd), down_(down) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
   }
 
@@ -33,9 +36,9 @@ class Sweeper {
   MergeTree run(Iterator begin, Iterator end) {
     const std::uint32_t n = candidates_.size();
     tree_ = MergeTree{std::vector<std::uint32_t>(n, kNoVertex), {}, {}};
-    uf_.resize(n);
-    tail_.resize(n);
-    oldest_.resize(n);
+    uf_.resize(extrema_);
+    tail_.resize(extrema_);
+    oldest_.resize(extrema_);
     const std::ptrdiff_t total = end - begin;
     for (Iterator it = begin; it != end; ++it) {
       const std::ptrdiff_t at = it - begin;
@@ -91,9 +94,10 @@ class Sweeper {
 
   // An extremum: a new component.
   void startComponent(std::uint32_t c) {
-    uf_[c] = c;
-    tail_[c] = c;
-    oldest_[c] = c;
+    const std::uint32_t k = numberOf_[c];
+    uf_[k] = k;
+    tail_[k] = c;
+    oldest_[k] = c;
   }
 
   // c extends the `joined` components (1: a regular vertex of the tree; more: a saddle, where
@@ -136,24 +140,26 @@ class Sweeper {
 
   const lwv::VolumeView& volume_;
   const CandidateSet& candidates_;
+  const std::vector<std::uint32_t>& numberOf_;
+  const std::uint32_t extrema_;  // of the sweep's kind
   const std::vector<std::uint32_t>& links_;
   const std::vector<std::uint32_t>& pathEnd_;
   const std::array<std::uint8_t, 1u << 14>& link_ = linkConnectedTable();
   bool down_;
   std::array<std::int64_t, 14> offsets_;
   MergeTree tree_;
-  // Per set of extrema (by compact id): the union–find parent, and at its root the component's
-  // tail (the candidate swept last: the tree edge to the candidate that extends it starts there)
-  // and oldest extremum (it survives merges by the elder rule).
+  // Per set of extrema (by number): the union–find parent, and at its root the component's tail
+  // (the candidate swept last, by compact id: the tree edge to the candidate that extends it
+  // starts there) and oldest extremum (compact id: it survives merges by the elder rule).
   std::vector<std::uint32_t> uf_, tail_, oldest_;
 };
 
 }  // namespace
 
 MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
-                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
-  Sweeper sweeper(grid, volume, candidates, links, pathEnd, sweep == Sweep::Down);
+                           const Extrema& extrema, const std::vector<std::uint32_t>& order,
+                           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
+  Sweeper sweeper(grid, volume, candidates, extrema, links, pathEnd, sweep == Sweep::Down);
   return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }
 

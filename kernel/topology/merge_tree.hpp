@@ -17,6 +17,7 @@
 #include <lwv/volume.hpp>
 
 #include "topology/candidates.hpp"
+#include "topology/extrema.hpp"
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {
@@ -40,11 +41,11 @@ enum class Sweep { Down, Up };
 
 /// `order`: the candidates' compact ids ascending in the total order (vertex_order.hpp).
 /// `links`: per compact id, the candidate's upper and lower links (neighbourhood_scan.hpp).
-/// `pathEnd`: per vertex, the compact id of the extremum its monotone path reaches — upward for
-/// Down (the join tree and the maximum–saddle pairs), downward for Up (the split tree and the
-/// minimum–saddle pairs).
+/// `pathEnd`: per vertex, the number (extrema.hpp) of the extremum its monotone path reaches —
+/// the maximum upward for Down (the join tree and the maximum–saddle pairs), the minimum
+/// downward for Up (the split tree and the minimum–saddle pairs).
 MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
-                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
+                           const Extrema& extrema, const std::vector<std::uint32_t>& order,
+                           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
 
 }  // namespace lwv::kernel::topology

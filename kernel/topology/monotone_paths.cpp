@@ -15,9 +15,9 @@ constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
 // The walks of one direction (the nibble of `step` at `shift`).
 class Walker {
  public:
-  Walker(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates, int shift,
-         std::vector<std::uint32_t>& end)
-      : step_(step.data()), candidates_(candidates), shift_(shift), end_(end.data()) {
+  Walker(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates,
+         const Extrema& extrema, int shift, std::vector<std::uint32_t>& end)
+      : step_(step.data()), candidates_(candidates), numberOf_(extrema.numberOf.data()), shift_(shift), end_(end.data()) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
     offsets_[kNoNeighbour] = 0;
   }
@@ -31,7 +31,7 @@ class Walker {
     while (true) {
       const int k = (step_[u] >> shift_) & 15;
       if (k == kNoNeighbour) {
-        found = candidates_.idOf(u);
+        found = numberOf_[candidates_.idOf(u)];
         break;
       }
       u = static_cast<Vertex>(std::int64_t{u} + offsets_[static_cast<std::size_t>(k)]);
@@ -51,6 +51,7 @@ class Walker {
 
   const std::uint8_t* step_;
   const CandidateSet& candidates_;
+  const std::uint32_t* numberOf_;
   int shift_;
   std::uint32_t* end_;
   std::array<std::int64_t, 16> offsets_{};
@@ -58,9 +59,11 @@ class Walker {
 
 }  // namespace
 
-MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates) {
+MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates,
+                                  const Extrema& extrema) {
   MonotonePathEnds ends{std::vector<std::uint32_t>(grid.size(), kUnknown), std::vector<std::uint32_t>(grid.size(), kUnknown)};
-  const Walker up(grid, step, candidates, 0, ends.maximumOf), down(grid, step, candidates, 4, ends.minimumOf);
+  const Walker up(grid, step, candidates, extrema, 0, ends.maximumOf),
+      down(grid, step, candidates, extrema, 4, ends.minimumOf);
   // The result does not depend on which thread walks a path first, so the threads share the
   // arrays (two walks may write the same value), in chunks; both directions in one pass, which
   // reads the steps once.

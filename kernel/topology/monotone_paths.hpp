@@ -8,18 +8,20 @@
 #include <vector>
 
 #include "topology/candidates.hpp"
+#include "topology/extrema.hpp"
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {
 
 struct MonotonePathEnds {
-  std::vector<std::uint32_t> maximumOf;  ///< per vertex: compact id of the maximum its path up reaches
-  std::vector<std::uint32_t> minimumOf;  ///< per vertex: compact id of the minimum its path down reaches
+  std::vector<std::uint32_t> maximumOf;  ///< per vertex: number (extrema.hpp) of the maximum its path up reaches
+  std::vector<std::uint32_t> minimumOf;  ///< per vertex: number of the minimum its path down reaches
 };
 
 /// `step` as in neighbourhood_scan.hpp. Both cores; each vertex is walked over twice per
 /// direction at most, and the paths run between neighbours, so the walks stay within a few
 /// cache lines.
-MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates);
+MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates,
+                                  const Extrema& extrema);
 
 }  // namespace lwv::kernel::topology

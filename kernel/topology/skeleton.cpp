@@ -2,7 +2,7 @@
 
 namespace lwv::kernel::topology {
 
-Skeleton buildSkeleton(const ContourTree& ct, std::vector<std::uint32_t>& edgeArc) {
+Skeleton buildSkeleton(const ContourTree& ct) {
   const auto n = static_cast<std::uint32_t>(ct.next.size());
   // Contour-tree degrees, up in the low and down in the high nibble (each ≤ 14: a vertex's link
   // has 14 vertices), one byte per vertex so that the scattered updates touch one array; a
@@ -69,24 +69,18 @@ Skeleton buildSkeleton(const ContourTree& ct, std::vector<std::uint32_t>& edgeAr
   }
   // The arcs' ends, from the edges with a critical end; an edge between two critical vertices is
   // an arc of its own, without voxels.
-  edgeArc.assign(n, kUnknown);
   for (Vertex v = 0; v < n; ++v) {
     prefetchEdgeEnd(v);
     const Vertex w = ct.next[v];
     if (w == kNoVertex) continue;
     const bool vDown = ct.goesDown(v);  // v above w
-    if (regular(v) && regular(w)) {
-      edgeArc[v] = arcOf[v];
-      continue;
-    }
+    if (regular(v) && regular(w)) continue;
     if (!regular(v) && !regular(w)) {
-      edgeArc[v] = static_cast<std::uint32_t>(s.arcs.size());
       s.arcs.push_back(vDown ? SkeletonArc{nodeOf[v], nodeOf[w], 0} : SkeletonArc{nodeOf[w], nodeOf[v], 0});
       continue;
     }
     const Vertex reg = regular(v) ? v : w, crit = regular(v) ? w : v;
     const bool critAbove = (crit == v) == vDown;
-    edgeArc[v] = arcOf[reg];
     SkeletonArc& arc = s.arcs[arcOf[reg]];
     (critAbove ? arc.upper : arc.lower) = nodeOf[crit];
   }

@@ -26,8 +26,7 @@ struct Skeleton {
   std::uint32_t nodeSegment(std::uint32_t node) const { return static_cast<std::uint32_t>(arcs.size()) + node; }
 };
 
-/// The skeleton of `tree` over the tree's own vertex ids; edgeArc[v] is the arc that v's edge
-/// to next[v] lies on (kNoVertex for the last vertex).
-Skeleton buildSkeleton(const ContourTree& tree, std::vector<std::uint32_t>& edgeArc);
+/// The skeleton of `tree` over the tree's own vertex ids.
+Skeleton buildSkeleton(const ContourTree& tree);
 
 }  // namespace lwv::kernel::topology

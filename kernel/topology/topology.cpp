@@ -6,6 +6,7 @@
 
 #include "topology/candidates.hpp"
 #include "topology/contour_tree.hpp"
+#include "topology/extrema.hpp"
 #include "topology/merge_tree.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
@@ -64,9 +65,11 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   const CandidateSet candidates(std::move(scan.candidates), grid.size());
   // Named vectors, not a structured binding: lambdas below capture them (clang 14 cannot
   // capture bindings).
+  Extrema extrema;
   std::vector<std::uint32_t> maximumOf, minimumOf;
   stages.run("paths", 0.15, [&] {
-    MonotonePathEnds ends = monotonePathEnds(grid, scan.step, candidates);
+    extrema = findExtrema(scan.links);
+    MonotonePathEnds ends = monotonePathEnds(grid, scan.step, candidates, extrema);
     maximumOf = std::move(ends.maximumOf);
     minimumOf = std::move(ends.minimumOf);
     return 0;
@@ -79,20 +82,22 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   // The two sweeps are independent: one per core.
   auto trees = stages.run("merge_trees", 0.3, [&] {
     auto split = std::async(std::launch::async,
-                            [&] { return computeMergeTree(grid, view, candidates, order, scan.links, minimumOf, Sweep::Up); });
-    MergeTree join = computeMergeTree(grid, view, candidates, order, scan.links, maximumOf, Sweep::Down);
+                            [&] { return computeMergeTree(grid, view, candidates, extrema, order, scan.links, minimumOf, Sweep::Up); });
+    MergeTree join = computeMergeTree(grid, view, candidates, extrema, order, scan.links, maximumOf, Sweep::Down);
     return std::make_pair(std::move(join), split.get());
   });
   std::vector<std::uint32_t>().swap(order);
   std::vector<std::uint32_t>().swap(scan.links);
   std::vector<std::uint32_t>().swap(maximumOf);
+  std::vector<std::uint32_t>().swap(extrema.numberOf);  // the placement needs only the minima
+  std::vector<std::uint32_t>().swap(extrema.maxima);
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);
   ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {
     return mergeTrees(std::move(trees.first), std::move(trees.second));
   });
-  std::vector<std::uint32_t> edgeArc;
-  Skeleton skeleton = stages.run("arcs", 0.6, [&] { return buildSkeleton(contourTree, edgeArc); });
+  Skeleton skeleton = stages.run("arcs", 0.6, [&] { return buildSkeleton(contourTree); });
+  ContourTree().swap(contourTree);
   // The skeleton over the candidates: its segments per compact id, its nodes as grid vertices.
   const std::vector<std::uint32_t> candidateSegment = std::move(skeleton.segment);
   std::vector<Vertex> nodeVertices(skeleton.nodes.size());
@@ -116,7 +121,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   if (overlap) decomposition = std::async(std::launch::async, decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
     skeleton.segment =
-        voxelSegments(grid, view, scan.step, minimumOf, {candidates, contourTree, skeleton, candidateSegment, edgeArc});
+        voxelSegments(grid, view, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment});
     return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);

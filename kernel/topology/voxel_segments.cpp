@@ -1,7 +1,9 @@
 #include "topology/voxel_segments.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
+#include <stdexcept>
 
 #include "topology/keys.hpp"
 #include "topology/neighbourhood_scan.hpp"
@@ -14,7 +16,9 @@ namespace {
 constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
 constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 
-// The contour tree over the candidates as seen by a descent, rooted at its lowest vertex.
+// The skeleton as seen by a descent: a tree over the critical nodes, rooted at the lowest one,
+// each arc the edge from its child end to its parent end. (The regular candidates inside the arcs
+// are left out: the arc a search ends on is the same, and the tree is half the size.)
 //
 // A vertex x between a node y above it and x's minimum m lies on the tree path from y to m, which
 // is monotone; x's arc is where that path crosses x's value. The path climbs from y to the
@@ -28,22 +32,38 @@ constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 // took 10–15 % longer.)
 class Descent {
  public:
-  /// `keyOf(c)`: the orderKey of compact id c; `edgeArc` as in skeleton.hpp. Consumes the tree
-  /// (its next[] become the parents).
+  /// `keyOf(k)`: the orderKey of skeleton node k.
   template <typename KeyOf>
-  Descent(ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
-    const auto n = static_cast<std::uint32_t>(tree.next.size());
-    if (n > 0) build(tree, keyOf, edgeArc);
+  Descent(const Skeleton& skeleton, KeyOf keyOf) {
+    if (!skeleton.nodes.empty()) build(skeleton, keyOf);
   }
 
-  // The arc of a vertex at `self` (an orderKey) whose minimum is `minimum` (a compact id), from
-  // a node on its way down (key above `self`), given by its preorder number `above`.
-  std::uint32_t arcFrom(std::uint32_t above, std::uint64_t self, std::uint32_t minimum) const {
+  // Where the last searches up from a node ended, per value (its low 10 bits): in a noisy
+  // background a search climbs thousands of saddles of the trunk it hangs on (adjacent grey values
+  // are far apart in the total order, each holding a saddle of every small feature), and the
+  // voxels of one value that a thread places one after another cross that trunk close together,
+  // so a search that starts where the last one of its value ended probes a few cache lines, not
+  // ~20. One per thread.
+  class Fingers {
+   public:
+    Fingers() { at_.fill(kNoVertex); }
+    std::uint32_t& of(std::uint64_t self) { return at_[static_cast<std::uint32_t>(self >> 32) & (at_.size() - 1)]; }
+
+   private:
+    std::array<std::uint32_t, 1024> at_;
+  };
+
+  // The arc of a vertex at `self` (an orderKey) whose minimum is the node numbered `minimum`,
+  // from a node on its way down (key above `self`), given by its preorder number `above`.
+  std::uint32_t arcFrom(std::uint32_t above, std::uint64_t self, std::uint32_t minimum, Fingers& fingers) const {
     std::uint32_t y = above;
-    const std::uint32_t m = preorder_[minimum];
+    const std::uint32_t m = minimum;
     if (!holds(y, m)) {
       // Up from y while below the common ancestor and above `self`.
-      const std::uint32_t a = lastAncestor(y, [&](std::uint32_t c) { return nodes_[c].key > self && !holds(c, m); });
+      std::uint32_t& finger = fingers.of(self);
+      const std::uint32_t a =
+          lastAncestorNear(y, finger, [&](std::uint32_t c) { return nodes_[c].key > self && !holds(c, m); });
+      finger = a;
       const std::uint32_t p = parent(a);
       if (nodes_[p].key < self) return arc_[a];  // the edge from a to p crosses `self`
       y = p;  // the common ancestor, above `self`
@@ -52,8 +72,8 @@ class Descent {
     return arc_[lastAncestor(m, [&](std::uint32_t c) { return nodes_[c].key < self && !holds(c, y); })];
   }
 
-  /// The preorder number of compact id c.
-  std::uint32_t preorderOf(std::uint32_t c) const { return preorder_[c]; }
+  /// The preorder number of skeleton node k.
+  std::uint32_t preorderOf(std::uint32_t k) const { return preorder_[k]; }
   /// The key of the node numbered p.
   std::uint64_t keyAt(std::uint32_t p) const { return nodes_[p].key; }
 
@@ -80,30 +100,9 @@ class Descent {
   template <typename Predicate>
   std::uint32_t lastAncestor(std::uint32_t c, Predicate holds) const {
     while (true) {
-      // c's ancestors up to the top of its heavy path are c − 1, c − 2, …, head: gallop down the
-      // array (strides 1, 2, 4, …), then halve the last stride.
       const std::uint32_t head = headOf(c);
-      std::uint32_t good = c, bad = kNoVertex;
-      for (std::uint32_t stride = 1;; stride *= 2) {
-        if (good - head <= stride) {
-          if (holds(head)) good = head;
-          else bad = head;
-          break;
-        }
-        if (!holds(good - stride)) {
-          bad = good - stride;
-          break;
-        }
-        good -= stride;
-      }
-      if (bad != kNoVertex) {
-        while (good - bad > 1) {
-          const std::uint32_t middle = bad + (good - bad) / 2;
-          if (holds(middle)) good = middle;
-          else bad = middle;
-        }
-        return good;
-      }
+      const std::uint32_t last = lastOnHeavyPath(c, head, holds);
+      if (last != kNoVertex) return last;
       // All of the heavy path holds: on to the next one up.
       const std::uint32_t p = nodes_[head].link;
       if (p == kNoVertex || !holds(p)) return head;
@@ -111,46 +110,107 @@ class Descent {
     }
   }
 
-  // Roots the tree at its lowest vertex: the edges to next[] already form a tree rooted at the
-  // last vertex peeled, so only the path between the two turns around. Subtree sizes are summed
-  // in the peel order (children before parents), the path last; preorder numbers are handed out
-  // in the reverse order, parents first, the largest child right after its parent (so that a
-  // heavy path is a run of the array).
+  // The same, the search starting at `finger` when that is on c's heavy path at or above c (any
+  // node there is an ancestor of c): up from it if it holds, else down from it towards c.
+  template <typename Predicate>
+  std::uint32_t lastAncestorNear(std::uint32_t c, std::uint32_t finger, Predicate holds) const {
+    const std::uint32_t head = headOf(c);
+    if (finger - head > c - head) return lastAncestor(c, holds);  // elsewhere (or kNoVertex)
+    if (holds(finger)) {
+      const std::uint32_t last = lastOnHeavyPath(finger, head, holds);
+      if (last != kNoVertex) return last;
+      const std::uint32_t p = nodes_[head].link;
+      if (p == kNoVertex || !holds(p)) return head;
+      return lastAncestor(p, holds);
+    }
+    std::uint32_t bad = finger;
+    for (std::uint32_t stride = 1;; stride *= 2) {
+      if (c - bad <= stride) return halve(bad, c, holds);
+      if (holds(bad + stride)) return halve(bad, bad + stride, holds);
+      bad += stride;
+    }
+  }
+
+  // On the heavy path from `good` (which holds) up to its top `head` — the nodes good − 1,
+  // good − 2, …, head —: the last that holds, or kNoVertex if all do. Gallops down the array
+  // (strides 1, 2, 4, …), then halves the last stride.
+  template <typename Predicate>
+  std::uint32_t lastOnHeavyPath(std::uint32_t good, std::uint32_t head, Predicate holds) const {
+    for (std::uint32_t stride = 1;; stride *= 2) {
+      if (good - head <= stride) return holds(head) ? kNoVertex : halve(head, good, holds);
+      if (!holds(good - stride)) return halve(good - stride, good, holds);
+      good -= stride;
+    }
+  }
+
+  // Between `bad` (which does not hold) and the higher-numbered `good` (which does) on one heavy
+  // path: the lowest-numbered node that holds.
+  template <typename Predicate>
+  static std::uint32_t halve(std::uint32_t bad, std::uint32_t good, Predicate holds) {
+    while (good - bad > 1) {
+      const std::uint32_t middle = bad + (good - bad) / 2;
+      if (holds(middle)) good = middle;
+      else bad = middle;
+    }
+    return good;
+  }
+
+  // Roots the skeleton at its lowest node by peeling its leaves (the root aside) in node order,
+  // which is the grid's order, so that the arrays are read near where they were last: a leaf's one
+  // neighbour is the XOR of its neighbours, and that neighbour is its parent. The peel order has
+  // children before parents: subtree sizes are summed in it, preorder numbers are handed out in
+  // its reverse, the largest child right after its parent (so that a heavy path is a run of the
+  // array).
   template <typename KeyOf>
-  void build(ContourTree& tree, KeyOf keyOf, const std::vector<std::uint32_t>& edgeArc) {
-    const auto n = static_cast<std::uint32_t>(tree.next.size());
-    std::uint32_t root = 0;
-    for (std::uint32_t c = 1; c < n; ++c)
-      if (keyOf(c) < keyOf(root)) root = c;
-    std::vector<std::uint32_t>& parent = tree.next;  // turned into the parents in place
-    std::vector<std::uint32_t> path;                 // root … the last vertex peeled
-    for (std::uint32_t c = root; c != kNoVertex; c = parent[c]) path.push_back(c);
-    for (std::size_t i = path.size(); i-- > 1;) parent[path[i]] = path[i - 1];
-    parent[root] = kNoVertex;
-    std::vector<std::uint8_t> onPath(n, 0);
-    for (const std::uint32_t c : path) onPath[c] = 1;
+  void build(const Skeleton& skeleton, KeyOf keyOf) {
+    const auto n = static_cast<std::uint32_t>(skeleton.nodes.size());
+    std::vector<std::uint64_t> key(n);
+    for (std::uint32_t k = 0; k < n; ++k) key[k] = keyOf(k);
+    const auto root = static_cast<std::uint32_t>(std::min_element(key.begin(), key.end()) - key.begin());
+
+    std::vector<std::uint32_t> parent(n, kNoVertex), parentArc(n, kNoVertex), peeled;
+    peeled.reserve(n - 1);
+    {
+      struct Unpeeled {
+        std::uint32_t neighbours = 0;  // XOR of the neighbours' ids
+        std::uint32_t arcs = 0;        // XOR of the arcs' ids
+        std::uint32_t degree = 0;
+      };
+      std::vector<Unpeeled> at(n);
+      for (std::uint32_t a = 0; a < skeleton.arcs.size(); ++a) {
+        const SkeletonArc& arc = skeleton.arcs[a];
+        at[arc.upper] = {at[arc.upper].neighbours ^ arc.lower, at[arc.upper].arcs ^ a, at[arc.upper].degree + 1};
+        at[arc.lower] = {at[arc.lower].neighbours ^ arc.upper, at[arc.lower].arcs ^ a, at[arc.lower].degree + 1};
+      }
+      for (std::uint32_t k = 0; k < n; ++k) {
+        // Peel k if it is a leaf, then its parent if that became one and was passed already.
+        for (std::uint32_t x = k; x != root && at[x].degree == 1;) {
+          const std::uint32_t p = at[x].neighbours, a = at[x].arcs;
+          parent[x] = p;
+          parentArc[x] = a;
+          peeled.push_back(x);
+          at[x].degree = 0;
+          at[p] = {at[p].neighbours ^ x, at[p].arcs ^ a, at[p].degree - 1};
+          if (p > k) break;
+          x = p;
+        }
+      }
+    }
+    if (peeled.size() + 1 != n) throw std::logic_error("topology: the skeleton is not one tree");
 
     std::vector<std::uint32_t> size(n, 1), heavy(n, kNoVertex);
-    const auto addToParent = [&](std::uint32_t c) {
+    for (const std::uint32_t c : peeled) {
       const std::uint32_t p = parent[c];
       size[p] += size[c];
       if (heavy[p] == kNoVertex || size[c] > size[heavy[p]]) heavy[p] = c;
-    };
-    for (const std::uint32_t c : tree.peeled)
-      if (!onPath[c]) addToParent(c);
-    for (std::size_t i = path.size(); i-- > 1;) addToParent(path[i]);
+    }
 
     preorder_.assign(n, 0);
     nodes_.resize(n);
-    arc_.assign(n, kUnknown);
+    arc_.assign(n, kNoVertex);
     // Once x is numbered its size is in its node, and size[x] becomes the next free number among
-    // x's other children (one array less at the peak).
+    // x's other children.
     std::vector<std::uint32_t>& cursor = size;
-    // The number of the top of placed x's heavy path (the array's nodes are not all placed yet,
-    // so this reads `heavy`, not the sizes).
-    const auto headNumber = [&](std::uint32_t x) {
-      return parent[x] != kNoVertex && heavy[parent[x]] == x ? nodes_[preorder_[x]].link : preorder_[x];
-    };
     const auto place = [&](std::uint32_t x) {
       const std::uint32_t p = parent[x];
       std::uint32_t number = 0;
@@ -162,21 +222,22 @@ class Descent {
       }
       preorder_[x] = number;
       Node& node = nodes_[number];
-      node.key = keyOf(x);
+      node.key = key[x];
       node.size = size[x];
       cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
       if (p == kNoVertex) return;
-      node.link = heavy[p] == x ? headNumber(p) : preorder_[p];
-      arc_[number] = edgeArc[onPath[x] ? p : x];  // the edge's owner: next[] pointed the other way on the path
+      // On p's heavy path, link names its top (p's own link unless p is the top); else the parent.
+      const bool pContinuesAHeavyPath = parent[p] != kNoVertex && heavy[parent[p]] == p;
+      node.link = heavy[p] == x && pContinuesAHeavyPath ? nodes_[preorder_[p]].link : preorder_[p];
+      arc_[number] = parentArc[x];
     };
-    for (const std::uint32_t c : path) place(c);
-    for (std::size_t i = tree.peeled.size(); i-- > 0;)
-      if (!onPath[tree.peeled[i]]) place(tree.peeled[i]);
+    place(root);
+    for (std::size_t i = peeled.size(); i-- > 0;) place(peeled[i]);
   }
 
   std::vector<Node> nodes_;              // by preorder
-  std::vector<std::uint32_t> arc_;       // by preorder: the arc of the edge to the parent
-  std::vector<std::uint32_t> preorder_;  // per compact id
+  std::vector<std::uint32_t> arc_;       // by preorder: the arc to the parent
+  std::vector<std::uint32_t> preorder_;  // per skeleton node
 };
 
 // What a placement reads of a skeleton arc: its lower end, where a voxel below it goes on from.
@@ -188,10 +249,23 @@ struct ArcEnd {
 std::vector<ArcEnd> lowerEnds(const Skeleton& skeleton, const Descent& descent) {
   std::vector<ArcEnd> ends(skeleton.arcs.size());
   for (std::size_t a = 0; a < ends.size(); ++a) {
-    const std::uint32_t lower = descent.preorderOf(skeleton.nodes[skeleton.arcs[a].lower]);
+    const std::uint32_t lower = descent.preorderOf(skeleton.arcs[a].lower);
     ends[a] = {descent.keyAt(lower), lower};
   }
   return ends;
+}
+
+// Per minimum (by number, extrema.hpp): its node's preorder number. A table the size of the
+// minima, mostly in cache, which a descent reads first.
+std::vector<std::uint32_t> minimumNodes(const CandidateContourTree& ct, const Descent& descent) {
+  const auto arcs = static_cast<std::uint32_t>(ct.skeleton.arcs.size());
+  std::vector<std::uint32_t> nodes(ct.extrema.minima.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const std::uint32_t segment = ct.candidateSegment[ct.extrema.minima[k]];
+    if (segment < arcs) throw std::logic_error("topology: a minimum is not a contour-tree node");
+    nodes[k] = descent.preorderOf(segment - arcs);
+  }
+  return nodes;
 }
 
 // Places the voxels that are not candidates; `segment` holds the candidates' segments already.
@@ -199,9 +273,9 @@ class Placement {
  public:
   Placement(const Grid& grid, const std::vector<std::uint8_t>& step, const std::vector<std::uint32_t>& minimumOf,
             const CandidateContourTree& ct, const Descent& descent, std::vector<std::uint32_t>& segment)
-      : grid_(grid), step_(step), minimumOf_(minimumOf), ct_(ct), descent_(descent),
-        lowerEnds_(lowerEnds(ct.skeleton, descent)), arcs_(static_cast<std::uint32_t>(ct.skeleton.arcs.size())),
-        segment_(segment) {
+      : grid_(grid), step_(step), minimumOf_(minimumOf), descent_(descent),
+        lowerEnds_(lowerEnds(ct.skeleton, descent)), minimumNodes_(minimumNodes(ct, descent)),
+        arcs_(static_cast<std::uint32_t>(ct.skeleton.arcs.size())), segment_(segment) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
   }
 
@@ -212,6 +286,7 @@ class Placement {
   void run(Key key) const {
     forEachChunk(grid_.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
       std::vector<Vertex> walk;
+      Descent::Fingers fingers;
       for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
         if (load(v) != kUnknown) continue;
         walk.clear();
@@ -223,7 +298,7 @@ class Placement {
         }
         for (std::size_t i = walk.size(); i-- > 0;) {
           const Vertex x = walk[i];
-          above = segmentBelow(x, orderKey(key(x), x), above);
+          above = segmentBelow(x, orderKey(key(x), x), above, fingers);
           store(x, above);
         }
       }
@@ -236,15 +311,15 @@ class Placement {
   // descent from that arc's lower node (or from the node itself) to x's minimum. (Tried and
   // dropped: first testing the arcs of x's neighbours and of the last searches, in O(1) each: in
   // a noisy background they seldom hold x, and testing them cost more than it saved.)
-  std::uint32_t segmentBelow(Vertex x, std::uint64_t self, std::uint32_t above) const {
+  std::uint32_t segmentBelow(Vertex x, std::uint64_t self, std::uint32_t above, Descent::Fingers& fingers) const {
     std::uint32_t from;
     if (above < arcs_) {
       if (lowerEnds_[above].key < self) return above;
       from = lowerEnds_[above].node;
     } else {
-      from = descent_.preorderOf(ct_.skeleton.nodes[above - arcs_]);
+      from = descent_.preorderOf(above - arcs_);
     }
-    return descent_.arcFrom(from, self, minimumOf_[x]);
+    return descent_.arcFrom(from, self, minimumNodes_[minimumOf_[x]], fingers);
   }
 
   Vertex neighbour(Vertex v, int k) const {
@@ -260,9 +335,9 @@ class Placement {
   const Grid& grid_;
   const std::vector<std::uint8_t>& step_;
   const std::vector<std::uint32_t>& minimumOf_;
-  const CandidateContourTree& ct_;
   const Descent& descent_;
   const std::vector<ArcEnd> lowerEnds_;
+  const std::vector<std::uint32_t> minimumNodes_;  // per minimum (extrema.hpp): its preorder number
   const std::uint32_t arcs_;
   std::vector<std::uint32_t>& segment_;
   std::array<std::int64_t, 14> offsets_;
@@ -276,12 +351,13 @@ std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView
   const CandidateSet& candidates = ct.candidates;
   std::vector<std::uint32_t> segment;
   withKeys(volume, [&](auto key) {
-    const Descent descent(ct.tree, [&](std::uint32_t c) { return orderKey(key(candidates.vertex(c)), candidates.vertex(c)); },
-                          ct.edgeArc);
-    // The tree is all in the descent now. The voxels' array only now, for the lower peak: the
-    // descent's build needs more memory than it keeps.
-    ContourTree().swap(ct.tree);
-    std::vector<std::uint32_t>().swap(ct.edgeArc);
+    const auto keyOfNode = [&](std::uint32_t k) {
+      const Vertex v = candidates.vertex(ct.skeleton.nodes[k]);
+      return orderKey(key(v), v);
+    };
+    const Descent descent(ct.skeleton, keyOfNode);
+    // The voxels' array only now, for the lower peak: the descent's build needs more memory than
+    // it keeps.
     segment.assign(grid.size(), kUnknown);
     for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.candidateSegment[c];
     Placement(grid, step, minimumOf, ct, descent, segment).run(key);

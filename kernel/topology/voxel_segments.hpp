@@ -15,7 +15,7 @@
 #include <lwv/volume.hpp>
 
 #include "topology/candidates.hpp"
-#include "topology/contour_tree.hpp"
+#include "topology/extrema.hpp"
 #include "topology/grid.hpp"
 #include "topology/skeleton.hpp"
 
@@ -23,14 +23,13 @@ namespace lwv::kernel::topology {
 
 struct CandidateContourTree {
   const CandidateSet& candidates;
-  ContourTree& tree;                       ///< over compact candidate ids; freed once read
-  const Skeleton& skeleton;                ///< of `tree`, over compact ids (its segments aside)
+  const Extrema& extrema;
+  const Skeleton& skeleton;  ///< over compact ids (its segments aside)
   const std::vector<std::uint32_t>& candidateSegment;  ///< the skeleton's segment per compact id
-  std::vector<std::uint32_t>& edgeArc;     ///< per compact id: the arc of its edge to next; freed once read
 };
 
 /// Per voxel: its skeleton segment (arcs, then nodes). `step` as in neighbourhood_scan.hpp,
-/// `minimumOf` the compact id of the end of each voxel's descending path. Both cores.
+/// `minimumOf` the number (extrema.hpp) of the end of each voxel's descending path. Both cores.
 std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
                                          const std::vector<std::uint8_t>& step,
                                          const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct);
