@@ -157,10 +157,10 @@ class Descent {
 
   // Roots the skeleton at its lowest node by peeling its leaves (the root aside) in node order,
   // which is the grid's order, so that the arrays are read near where they were last: a leaf's one
-  // neighbour is the XOR of its neighbours, and that neighbour is its parent. The peel order has
-  // children before parents: subtree sizes are summed in it, preorder numbers are handed out in
-  // its reverse, the largest child right after its parent (so that a heavy path is a run of the
-  // array).
+  // neighbour is the XOR of its neighbours, and that neighbour is its parent. A node is peeled
+  // once all its children are, so its subtree's size is known then and is added to its parent's
+  // right away. Preorder numbers are handed out in the reverse peel order (parents first), the
+  // largest child right after its parent (so that a heavy path is a run of the array).
   template <typename KeyOf>
   void build(const Skeleton& skeleton, KeyOf keyOf) {
     const auto n = static_cast<std::uint32_t>(skeleton.nodes.size());
@@ -168,67 +168,71 @@ class Descent {
     for (std::uint32_t k = 0; k < n; ++k) key[k] = keyOf(k);
     const auto root = static_cast<std::uint32_t>(std::min_element(key.begin(), key.end()) - key.begin());
 
+    // What the peeling and the numbering read of a node, in one place.
+    struct Peeling {
+      std::uint32_t neighbours = 0;  // XOR of the unpeeled neighbours' ids
+      std::uint32_t arcs = 0;        // XOR of their arcs' ids
+      std::uint32_t degree = 0;      // unpeeled neighbours
+      std::uint32_t size = 1;        // of the subtree; once numbered, the next free number below it
+      std::uint32_t heavy = kNoVertex;  // the child with the largest subtree
+      std::uint32_t heavySize = 0;
+    };
+    std::vector<Peeling> at(n);
+    const auto attach = [&](std::uint32_t end, std::uint32_t other, std::uint32_t a) {
+      at[end].neighbours ^= other;
+      at[end].arcs ^= a;
+      ++at[end].degree;
+    };
+    for (std::uint32_t a = 0; a < skeleton.arcs.size(); ++a) {
+      attach(skeleton.arcs[a].upper, skeleton.arcs[a].lower, a);
+      attach(skeleton.arcs[a].lower, skeleton.arcs[a].upper, a);
+    }
     std::vector<std::uint32_t> parent(n, kNoVertex), parentArc(n, kNoVertex), peeled;
     peeled.reserve(n - 1);
-    {
-      struct Unpeeled {
-        std::uint32_t neighbours = 0;  // XOR of the neighbours' ids
-        std::uint32_t arcs = 0;        // XOR of the arcs' ids
-        std::uint32_t degree = 0;
-      };
-      std::vector<Unpeeled> at(n);
-      for (std::uint32_t a = 0; a < skeleton.arcs.size(); ++a) {
-        const SkeletonArc& arc = skeleton.arcs[a];
-        at[arc.upper] = {at[arc.upper].neighbours ^ arc.lower, at[arc.upper].arcs ^ a, at[arc.upper].degree + 1};
-        at[arc.lower] = {at[arc.lower].neighbours ^ arc.upper, at[arc.lower].arcs ^ a, at[arc.lower].degree + 1};
-      }
-      for (std::uint32_t k = 0; k < n; ++k) {
-        // Peel k if it is a leaf, then its parent if that became one and was passed already.
-        for (std::uint32_t x = k; x != root && at[x].degree == 1;) {
-          const std::uint32_t p = at[x].neighbours, a = at[x].arcs;
-          parent[x] = p;
-          parentArc[x] = a;
-          peeled.push_back(x);
-          at[x].degree = 0;
-          at[p] = {at[p].neighbours ^ x, at[p].arcs ^ a, at[p].degree - 1};
-          if (p > k) break;
-          x = p;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      // Peel k if it is a leaf, then its parent if that became one and was passed already.
+      for (std::uint32_t x = k; x != root && at[x].degree == 1;) {
+        const std::uint32_t p = at[x].neighbours, a = at[x].arcs;
+        parent[x] = p;
+        parentArc[x] = a;
+        peeled.push_back(x);
+        at[x].degree = 0;
+        Peeling& up = at[p];
+        up.neighbours ^= x;
+        up.arcs ^= a;
+        --up.degree;
+        up.size += at[x].size;
+        if (at[x].size > up.heavySize) {
+          up.heavy = x;
+          up.heavySize = at[x].size;
         }
+        if (p > k) break;
+        x = p;
       }
     }
     if (peeled.size() + 1 != n) throw std::logic_error("topology: the skeleton is not one tree");
 
-    std::vector<std::uint32_t> size(n, 1), heavy(n, kNoVertex);
-    for (const std::uint32_t c : peeled) {
-      const std::uint32_t p = parent[c];
-      size[p] += size[c];
-      if (heavy[p] == kNoVertex || size[c] > size[heavy[p]]) heavy[p] = c;
-    }
-
     preorder_.assign(n, 0);
     nodes_.resize(n);
     arc_.assign(n, kNoVertex);
-    // Once x is numbered its size is in its node, and size[x] becomes the next free number among
-    // x's other children.
-    std::vector<std::uint32_t>& cursor = size;
     const auto place = [&](std::uint32_t x) {
       const std::uint32_t p = parent[x];
       std::uint32_t number = 0;
-      if (p != kNoVertex && heavy[p] == x) {
+      if (p != kNoVertex && at[p].heavy == x) {
         number = preorder_[p] + 1;
       } else if (p != kNoVertex) {
-        number = cursor[p];
-        cursor[p] += size[x];
+        number = at[p].size;
+        at[p].size += at[x].size;
       }
       preorder_[x] = number;
       Node& node = nodes_[number];
       node.key = key[x];
-      node.size = size[x];
-      cursor[x] = number + 1 + (heavy[x] != kNoVertex ? size[heavy[x]] : 0);
+      node.size = at[x].size;
+      at[x].size = number + 1 + at[x].heavySize;
       if (p == kNoVertex) return;
       // On p's heavy path, link names its top (p's own link unless p is the top); else the parent.
-      const bool pContinuesAHeavyPath = parent[p] != kNoVertex && heavy[parent[p]] == p;
-      node.link = heavy[p] == x && pContinuesAHeavyPath ? nodes_[preorder_[p]].link : preorder_[p];
+      const bool pContinuesAHeavyPath = parent[p] != kNoVertex && at[parent[p]].heavy == p;
+      node.link = at[p].heavy == x && pContinuesAHeavyPath ? nodes_[preorder_[p]].link : preorder_[p];
       arc_[number] = parentArc[x];
     };
     place(root);
