@@ -297,6 +297,9 @@ class Placement {
         std::uint32_t above;
         for (Vertex u = v;;) {
           walk.push_back(u);
+          // What the way back reads of u, asked for while the walk goes on.
+          key.prefetch(u);
+          __builtin_prefetch(&minimumOf_[u]);
           u = neighbour(u, stepUp(step_[u]));
           if ((above = load(u)) != kUnknown) break;
         }
