@@ -65,13 +65,17 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
   const Walker up(grid, step, candidates, extrema, 0, ends.maximumOf),
       down(grid, step, candidates, extrema, 4, ends.minimumOf);
   // The result does not depend on which thread walks a path first, so the threads share the
-  // arrays (two walks may write the same value), in chunks; both directions in one pass, which
-  // reads the steps once.
-  forEachChunk(grid.size(), std::uint64_t{1} << 16, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
-    for (auto v = static_cast<Vertex>(begin); v < stop; ++v) {
-      up.resolve(v);
-      down.resolve(v);
-    }
+  // arrays (two walks may write the same value), in chunks. Inside a plateau (a CT's air: most of
+  // the chest's and the bonsai's voxels) ties go by index, so the steps up lead to higher indices
+  // and the steps down to lower ones: the walks down go through the grid forwards and those up
+  // backwards, and there each walk meets a vertex that is done after one step. (Both forwards,
+  // the first walk up in a plateau crossed all of it, on both cores at once.)
+  constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
+  forEachChunk(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
+    for (auto v = static_cast<Vertex>(begin); v < stop; ++v) down.resolve(v);
+  });
+  forEachChunkBackwards(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
+    for (auto v = static_cast<Vertex>(stop); v-- > begin;) up.resolve(v);
   });
   return ends;
 }

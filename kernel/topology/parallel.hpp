@@ -27,23 +27,39 @@ void forEachSlab(std::uint64_t count, unsigned slabs, F&& f) {
 }
 
 /// Runs f(begin, end) on the chunks [i·chunk, (i + 1)·chunk) ∩ [0, count), handed out one at a
-/// time to `threads` threads (the calling thread among them), for passes whose result does not
-/// depend on the order of work: a pass whose cost varies across the grid (a noisy region in one
-/// half of a scan) keeps every core busy to the end. Returns when all are done.
+/// time to `threads` threads (the calling thread among them), in index order or `backwards`
+/// (the last chunk first), for passes whose result does not depend on the order of work: a pass
+/// whose cost varies across the grid (a noisy region in one half of a scan) keeps every core busy
+/// to the end. Returns when all are done.
 template <typename F>
-void forEachChunk(std::uint64_t count, std::uint64_t chunk, unsigned threads, F&& f) {
+void forEachChunkInOrder(std::uint64_t count, std::uint64_t chunk, unsigned threads, bool backwards, F&& f) {
   chunk = std::max<std::uint64_t>(chunk, 1);
   const std::uint64_t chunks = (count + chunk - 1) / chunk;
   std::atomic<std::uint64_t> next{0};
   const auto work = [&] {
-    for (std::uint64_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;)
-      f(i * chunk, std::min(count, (i + 1) * chunk));
+    for (std::uint64_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+      const std::uint64_t c = backwards ? chunks - 1 - i : i;
+      f(c * chunk, std::min(count, (c + 1) * chunk));
+    }
   };
   threads = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, chunks)));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& t : pool) t.join();
+}
+
+template <typename F>
+void forEachChunk(std::uint64_t count, std::uint64_t chunk, unsigned threads, F&& f) {
+  forEachChunkInOrder(count, chunk, threads, false, f);
+}
+
+/// The chunks from the last to the first: for walks that go towards higher indices, such as the
+/// steps up inside a plateau (ties go to the higher index), which then meet vertices that are
+/// done already.
+template <typename F>
+void forEachChunkBackwards(std::uint64_t count, std::uint64_t chunk, unsigned threads, F&& f) {
+  forEachChunkInOrder(count, chunk, threads, true, f);
 }
 
 }  // namespace lwv::kernel::topology

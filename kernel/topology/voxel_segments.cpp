@@ -288,10 +288,12 @@ class Placement {
   // first: the threads share `segment`, in chunks (noisy regions cost far more than smooth ones).
   template <typename Key>
   void run(Key key) const {
-    forEachChunk(grid_.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
+    // Backwards through the grid: inside a plateau the steps up go to higher indices, which are
+    // then placed already (forwards, the first walk in a plateau climbed all of it).
+    forEachChunkBackwards(grid_.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
       std::vector<Vertex> walk;
       Descent::Fingers fingers;
-      for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
+      for (auto v = static_cast<Vertex>(end); v-- > begin;) {
         if (load(v) != kUnknown) continue;
         walk.clear();
         std::uint32_t above;
