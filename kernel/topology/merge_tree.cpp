@@ -55,7 +55,7 @@ class Sweeper {
  private:
   // The sweep visits the candidates in value order, so what it reads of each is cold: a
   // candidate's vertex and links are asked for 2·kAhead steps early, the path ends of the
-  // neighbours it will probe kAhead steps early.
+  // neighbours it will probe (or an extremum's number) kAhead steps early.
   static constexpr std::ptrdiff_t kAhead = 16;
 
   [[gnu::always_inline]] void prefetchCandidate(std::uint32_t c) const {
@@ -64,7 +64,9 @@ class Sweeper {
   }
   [[gnu::always_inline]] void prefetchProbes(std::uint32_t c) const {
     const Vertex v = candidates_.vertex(c);
-    for (std::uint32_t rest = probes(swept(c)); rest; rest &= rest - 1)
+    const std::uint32_t mask = swept(c);
+    if (mask == 0) __builtin_prefetch(numberOf_.data() + c);  // an extremum: its number
+    for (std::uint32_t rest = probes(mask); rest; rest &= rest - 1)
       __builtin_prefetch(pathEnd_.data() + neighbour(v, __builtin_ctz(rest)));
   }
 
