@@ -1,5 +1,5 @@
 // Order-preserving keys read straight from a volume's voxels, for the passes that read many of
-// them: unsigned voxels are their own keys, other types go through sortableKey (with its switch).
+// them: one reader per voxel type, so that the type is switched on once per pass, not per voxel.
 // With the index as tie-break they give the total order of vertex_order.hpp.
 #pragma once
 
@@ -12,21 +12,20 @@
 
 namespace lwv::kernel::topology {
 
+/// The key of one value (sortableKey without its switch on the type).
+inline std::uint32_t keyOfValue(std::uint8_t v) { return v; }
+inline std::uint32_t keyOfValue(std::uint16_t v) { return v; }
+inline std::uint32_t keyOfValue(std::int16_t v) { return static_cast<std::uint32_t>(v + 32768); }
+inline std::uint32_t keyOfValue(float v) { return floatKey(v); }
+
+/// The keys of a volume whose voxels are of type T (uint8_t, uint16_t, int16_t or float).
 template <typename T>
 struct DirectKey {
+  using Value = T;
   const T* data;
   explicit DirectKey(const lwv::VolumeView& v) : data(static_cast<const T*>(v.data)) {}
-  std::uint32_t operator()(Vertex i) const { return data[i]; }
+  std::uint32_t operator()(Vertex i) const { return keyOfValue(data[i]); }
   void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
-};
-
-struct GenericKey {
-  const lwv::VolumeView* volume;
-  explicit GenericKey(const lwv::VolumeView& v) : volume(&v) {}
-  std::uint32_t operator()(Vertex i) const { return sortableKey(*volume, i); }
-  void prefetch(Vertex i) const {
-    __builtin_prefetch(static_cast<const char*>(volume->data) + std::size_t{i} * lwv::bytesPerVoxel(volume->type));
-  }
 };
 
 /// Calls f(key) with the key reader that fits the volume's type; returns what f returns.
@@ -35,8 +34,10 @@ decltype(auto) withKeys(const lwv::VolumeView& volume, F&& f) {
   switch (volume.type) {
     case lwv::ScalarType::UInt8: return f(DirectKey<std::uint8_t>{volume});
     case lwv::ScalarType::UInt16: return f(DirectKey<std::uint16_t>{volume});
-    default: return f(GenericKey{volume});
+    case lwv::ScalarType::Int16: return f(DirectKey<std::int16_t>{volume});
+    case lwv::ScalarType::Float32: break;
   }
+  return f(DirectKey<float>{volume});
 }
 
 /// The vertex's place in the total order as one number: (key, index).

@@ -54,8 +54,8 @@ struct Found {
 template <typename Key>
 class Scanner {
  public:
-  Scanner(const Grid& grid, Key key, std::uint8_t* step)
-      : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()) {
+  Scanner(const Grid& grid, Key key, std::uint8_t* step, bool manyAtOnce)
+      : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()), manyAtOnce_(manyAtOnce) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
     for (int k = 0; k < 14; ++k) byOffset_[static_cast<std::size_t>(k)] = k;
     std::sort(byOffset_.begin(), byOffset_.end(),
@@ -75,7 +75,8 @@ class Scanner {
         }
         visitBorder(row, candidates);
         std::uint32_t x = 1;
-        if constexpr (kManyAtOnce) x = visitManyAtOnce(row, x, d[0] - 1, candidates);
+        if constexpr (kManyAtOnce)
+          if (manyAtOnce_) x = visitManyAtOnce(row, x, d[0] - 1, candidates);
         for (; x + 1 < d[0]; ++x) visitInterior(row + x, candidates);
         visitBorder(row + d[0] - 1, candidates);
       }
@@ -83,9 +84,8 @@ class Scanner {
 
  private:
 #if defined(__SSE2__)
-  using Value = std::conditional_t<std::is_same_v<Key, DirectKey<std::uint8_t>>, std::uint8_t, std::uint16_t>;
-  static constexpr bool kManyAtOnce =
-      std::is_same_v<Key, DirectKey<std::uint8_t>> || std::is_same_v<Key, DirectKey<std::uint16_t>>;
+  using Value = typename Key::Value;
+  static constexpr bool kManyAtOnce = true;
 #else
   static constexpr bool kManyAtOnce = false;
 #endif
@@ -142,18 +142,19 @@ class Scanner {
   const std::array<std::uint8_t, 1u << 14>& link_;
   std::array<std::int64_t, 14> offsets_;
   std::array<int, 14> byOffset_;  // neighbour indices by increasing offset
+  bool manyAtOnce_;
 };
 
 }  // namespace
 
-NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume) {
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume, bool manyAtOnce) {
   NeighbourhoodScan result;
   result.step.resize(grid.size());
   const std::uint32_t slices = grid.dims()[2];
   const unsigned slabs = topologyThreads();
   std::vector<Found> found(slabs);
   withKeys(volume, [&](auto key) {
-    const Scanner scanner(grid, key, result.step.data());
+    const Scanner scanner(grid, key, result.step.data(), manyAtOnce);
     forEachSlab(slices, slabs, [&](unsigned s, std::uint64_t begin, std::uint64_t end) {
       scanner.scan(static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end), found[s]);
     });

@@ -38,6 +38,8 @@ inline std::uint32_t lowerLink(std::uint32_t links) { return links >> 16; }
 inline int stepUp(std::uint8_t s) { return s & 15; }
 inline int stepDown(std::uint8_t s) { return s >> 4; }
 
-NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume);
+/// `manyAtOnce`: the interior of each row in SIMD lanes (scan_lanes.hpp); false scans one voxel
+/// at a time, the reference that the lanes are tested against.
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume, bool manyAtOnce = true);
 
 }  // namespace lwv::kernel::topology

@@ -1,13 +1,16 @@
 // The neighbourhood scan's inner loop over many voxels of a row at once (SSE2, the x86-64
-// baseline): 16 voxels of bytes or 8 of 16-bit words per step. For each voxel it gives what the
-// one-at-a-time scan gives: the index of its nearest neighbour above and below in the total
-// order, and the mask of its neighbours above. The neighbours come by increasing offset, so
-// among equal values the lower index wins the step up (strict <) and the higher index the step
-// down (≥), as in the total order (value, index).
+// baseline): 16 voxels of bytes, 8 of 16-bit words or 4 of floats per step. For each voxel it
+// gives what the one-at-a-time scan gives: the index of its nearest neighbour above and below in
+// the total order, and the mask of its neighbours above. The neighbours come by increasing
+// offset, so among equal values the lower index wins the step up (strict <) and the higher index
+// the step down (≥), as in the total order (value, index). Floats are compared as floats, which
+// orders them as their keys do (vertex_order.hpp): −0.0 equals +0.0, and a volume holds no NaN
+// (volume.hpp's finalizeVolume replaces or refuses them).
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -17,7 +20,7 @@ namespace lwv::kernel::topology {
 
 #if defined(__SSE2__)
 
-/// Unsigned lanes of T (uint8_t or uint16_t) and the comparisons the scan needs.
+/// Lanes of T (uint8_t, uint16_t, int16_t or float) and the comparisons the scan needs.
 template <typename T>
 struct Lanes;
 
@@ -45,6 +48,28 @@ struct Lanes<std::uint16_t> {
   static void storeSteps(std::uint8_t* out, __m128i up, __m128i down) {
     const __m128i steps = _mm_or_si128(up, _mm_slli_epi16(down, 4));  // ≤ 255 per lane
     _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(steps, steps));
+  }
+};
+
+template <>
+struct Lanes<std::int16_t> {
+  static constexpr int kWidth = 8;
+  static __m128i atLeast(__m128i a, __m128i b) { return _mm_andnot_si128(_mm_cmpgt_epi16(b, a), _mm_set1_epi16(-1)); }
+  static __m128i broadcast(int v) { return _mm_set1_epi16(static_cast<short>(v)); }
+  static void storeSteps(std::uint8_t* out, __m128i up, __m128i down) { Lanes<std::uint16_t>::storeSteps(out, up, down); }
+};
+
+template <>
+struct Lanes<float> {
+  static constexpr int kWidth = 4;
+  static __m128i atLeast(__m128i a, __m128i b) {
+    return _mm_castps_si128(_mm_cmpge_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b)));
+  }
+  static __m128i broadcast(int v) { return _mm_set1_epi32(v); }
+  static void storeSteps(std::uint8_t* out, __m128i up, __m128i down) {
+    const __m128i words = _mm_packs_epi32(_mm_or_si128(up, _mm_slli_epi32(down, 4)), _mm_setzero_si128());
+    const int bytes = _mm_cvtsi128_si32(_mm_packus_epi16(words, words));  // ≤ 255 per lane
+    std::memcpy(out, &bytes, 4);
   }
 };
 
@@ -96,8 +121,10 @@ inline void scanLanes(const T* data, std::uint32_t v, const std::array<std::int6
     _mm_store_si128(reinterpret_cast<__m128i*>(low), upperLow);
     _mm_store_si128(reinterpret_cast<__m128i*>(high), upperHigh);
     for (int i = 0; i < 16; ++i) upper[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(low[i] | (high[i] << 8));
-  } else {
+  } else if constexpr (sizeof(T) == 2) {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(upper.data()), upperLow);
+  } else {
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(upper.data()), _mm_packs_epi32(upperLow, upperLow));  // < 2^14
   }
 }
 

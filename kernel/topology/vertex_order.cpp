@@ -1,20 +1,8 @@
 #include "topology/vertex_order.hpp"
 
 #include <array>
-#include <cstring>
 
 namespace lwv::kernel::topology {
-
-namespace {
-
-std::uint32_t floatKey(float f) {
-  if (f == 0.0f) f = 0.0f;  // −0.0 → +0.0
-  std::uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
-}
-
-}  // namespace
 
 std::uint32_t sortableKey(const lwv::VolumeView& v, std::size_t i) {
   switch (v.type) {

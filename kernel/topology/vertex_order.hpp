@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include <lwv/volume.hpp>
@@ -11,6 +12,14 @@
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {
+
+/// An order-preserving unsigned key of a finite float: −0.0 and +0.0 get the same key.
+inline std::uint32_t floatKey(float f) {
+  if (f == 0.0f) f = 0.0f;  // −0.0 → +0.0
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
+}
 
 /// An order-preserving unsigned key of voxel i's value: key(a) < key(b) iff value a < value b.
 std::uint32_t sortableKey(const lwv::VolumeView& volume, std::size_t i);

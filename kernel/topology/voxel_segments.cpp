@@ -38,7 +38,7 @@ class Descent {
     if (!skeleton.nodes.empty()) build(skeleton, keyOf);
   }
 
-  // Where the last searches up from a node ended, per value (its low 10 bits): in a noisy
+  // Where the last searches up from a node ended, per value (1024 slots): in a noisy
   // background a search climbs thousands of saddles of the trunk it hangs on (adjacent grey values
   // are far apart in the total order, each holding a saddle of every small feature), and the
   // voxels of one value that a thread places one after another cross that trunk close together,
@@ -47,7 +47,12 @@ class Descent {
   class Fingers {
    public:
     Fingers() { at_.fill(kNoVertex); }
-    std::uint32_t& of(std::uint64_t self) { return at_[static_cast<std::uint32_t>(self >> 32) & (at_.size() - 1)]; }
+    // By the value's key folded to 10 bits: a byte's own value, and a float's exponent and
+    // leading mantissa bits (its low bits are often all zero).
+    std::uint32_t& of(std::uint64_t self) {
+      const auto key = static_cast<std::uint32_t>(self >> 32);
+      return at_[(key ^ (key >> 10) ^ (key >> 20)) & (at_.size() - 1)];
+    }
 
    private:
     std::array<std::uint32_t, 1024> at_;

@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <random>
 #include <set>
+#include <string>
 
 #include "topology/link.hpp"
 #include "topology/neighbourhood_scan.hpp"
@@ -300,29 +302,45 @@ TEST(NeighbourhoodScan, CandidatesLinksAreTheirNeighboursAboveAndBelow) {
   }
 }
 
-// Bytes and 16-bit words are scanned many voxels at a time, other types one at a time: both
-// must give the same steps and candidates, including at the rows' ends, among ties and at the
-// ends of the types' ranges (words across the sign bit that SSE2's signed compares flip).
+// Every type is scanned many voxels of a row at a time (SIMD lanes) and, as a reference, one at
+// a time: both must give the same steps, candidates and links, including at the rows' ends,
+// among ties and at the ends of the types' ranges (unsigned words across the sign bit that SSE2's
+// signed compares flip, int16's extremes, floats' ±FLT_MAX, denormals, values one ulp apart and
+// −0.0 against +0.0).
 TEST(NeighbourhoodScan, ManyAtOnceAgreesWithOneAtATime) {
   std::mt19937 rng(11);
-  const auto expectSameScan = [](const lwv::Dims& dims, const std::vector<double>& values, lwv::ScalarType many,
-                                 lwv::ScalarType one) {
+  const auto expectSameScan = [](const lwv::Dims& dims, const std::vector<double>& values, lwv::ScalarType type) {
     const Grid grid(dims);
-    const Volume a = fromValues(dims, values, many), b = fromValues(dims, values, one);
-    const NeighbourhoodScan x = scanNeighbourhoods(grid, a.view()), y = scanNeighbourhoods(grid, b.view());
-    EXPECT_EQ(x.step, y.step) << dims[0] << "×" << dims[1] << "×" << dims[2];
-    EXPECT_EQ(x.candidates, y.candidates) << dims[0] << "×" << dims[1] << "×" << dims[2];
-    EXPECT_EQ(x.links, y.links) << dims[0] << "×" << dims[1] << "×" << dims[2];
+    const Volume v = fromValues(dims, values, type);
+    const NeighbourhoodScan x = scanNeighbourhoods(grid, v.view(), true), y = scanNeighbourhoods(grid, v.view(), false);
+    const std::string where = std::to_string(dims[0]) + "×" + std::to_string(dims[1]) + "×" + std::to_string(dims[2]) +
+                              " type " + std::to_string(static_cast<int>(type));
+    EXPECT_EQ(x.step, y.step) << where;
+    EXPECT_EQ(x.candidates, y.candidates) << where;
+    EXPECT_EQ(x.links, y.links) << where;
   };
+  const float fmax = std::numeric_limits<float>::max(), denormal = std::numeric_limits<float>::denorm_min();
   for (const lwv::Dims dims : {lwv::Dims{53, 7, 6}, lwv::Dims{18, 4, 3}, lwv::Dims{17, 3, 3}, lwv::Dims{11, 4, 4}, lwv::Dims{64, 9, 5}}) {
     for (const int levels : {2, 5, 256}) {
       std::vector<double> values(lwv::voxelCount(dims));
       for (auto& x : values) x = static_cast<double>(rng() % static_cast<unsigned>(levels));
       for (std::size_t i = 0; i < values.size(); i += 37) values[i] = i % 2 ? 255.0 : 0.0;  // the byte's extremes
-      expectSameScan(dims, values, lwv::ScalarType::UInt8, lwv::ScalarType::Int16);
-      std::vector<double> words(values);
-      for (std::size_t i = 0; i < words.size(); ++i) words[i] = values[i] * 257.0 - (i % 3 == 0 && values[i] > 0 ? 1.0 : 0.0);
-      expectSameScan(dims, words, lwv::ScalarType::UInt16, lwv::ScalarType::Float32);
+      expectSameScan(dims, values, lwv::ScalarType::UInt8);
+      std::vector<double> words(values), signedWords(values), floats(values);
+      for (std::size_t i = 0; i < words.size(); ++i) {
+        words[i] = values[i] * 257.0 - (i % 3 == 0 && values[i] > 0 ? 1.0 : 0.0);
+        signedWords[i] = words[i] - 32768.0;  // −32768 … 32767, across zero
+      }
+      expectSameScan(dims, words, lwv::ScalarType::UInt16);
+      expectSameScan(dims, signedWords, lwv::ScalarType::Int16);
+      // Floats: the levels spread over the extremes of the type, and ties between −0.0 and +0.0.
+      const std::array<double, 9> specials{-fmax, -1.0, -denormal, -0.0, 0.0, denormal, 1.0,
+                                           std::nextafter(1.0f, 2.0f), fmax};
+      for (std::size_t i = 0; i < floats.size(); ++i) {
+        const double special = specials[static_cast<std::size_t>(values[i]) % specials.size()];
+        floats[i] = levels <= 5 || i % 2 ? special : (values[i] - 128.0) * 0.37;
+      }
+      expectSameScan(dims, floats, lwv::ScalarType::Float32);
     }
   }
 }
