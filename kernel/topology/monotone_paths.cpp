@@ -43,6 +43,12 @@ class Walker {
     }
   }
 
+  /// The vertices [first, last) get the end of `from`, which is known.
+  void fill(Vertex first, Vertex last, Vertex from) const {
+    const std::uint32_t found = load(from);
+    for (Vertex u = first; u < last; ++u) store(u, found);
+  }
+
  private:
   std::uint32_t load(Vertex v) const { return std::atomic_ref<std::uint32_t>(end_[v]).load(std::memory_order_relaxed); }
   void store(Vertex v, std::uint32_t e) const {
@@ -71,11 +77,28 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
   // backwards, and there each walk meets a vertex that is done after one step. (Both forwards,
   // the first walk up in a plateau crossed all of it, on both cores at once.)
   constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
+  // A block of voxels that all step along their row to the one just done (a plateau's row) takes
+  // that one's end at once.
+  const std::uint8_t* steps = step.data();
   forEachChunk(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
-    for (auto v = static_cast<Vertex>(begin); v < stop; ++v) down.resolve(v);
+    for (auto v = static_cast<Vertex>(begin); v < stop;) {
+      if (v > begin && v + kRowBlock <= stop && blockStepsAlongRow(steps + v, false)) {
+        down.fill(v, v + kRowBlock, v - 1);
+        v += kRowBlock;
+      } else {
+        down.resolve(v++);
+      }
+    }
   });
   forEachChunkBackwards(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
-    for (auto v = static_cast<Vertex>(stop); v-- > begin;) up.resolve(v);
+    for (auto v = static_cast<Vertex>(stop); v > begin;) {  // v: the voxel done last
+      if (v < stop && v >= begin + kRowBlock && blockStepsAlongRow(steps + v - kRowBlock, true)) {
+        up.fill(v - kRowBlock, v, v);
+        v -= kRowBlock;
+      } else {
+        up.resolve(--v);
+      }
+    }
   });
   return ends;
 }

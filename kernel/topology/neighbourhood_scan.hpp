@@ -12,6 +12,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <lwv/volume.hpp>
 
 #include "topology/grid.hpp"
@@ -37,6 +41,28 @@ inline std::uint32_t lowerLink(std::uint32_t links) { return links >> 16; }
 
 inline int stepUp(std::uint8_t s) { return s & 15; }
 inline int stepDown(std::uint8_t s) { return s >> 4; }
+
+/// The neighbours along +x and −x (Grid::neighborDeltas), the smallest index offsets: a vertex
+/// whose next voxel in its row has its value (a plateau, such as a CT's air) steps up to it, and
+/// down to the previous one.
+inline constexpr int kPlusX = 0, kMinusX = 7;
+
+/// Voxels a pass takes at once where a whole block of them steps along its row.
+inline constexpr int kRowBlock = 16;
+
+/// True if each of the kRowBlock steps from `step` goes up to +x (`up`) or down to −x.
+inline bool blockStepsAlongRow(const std::uint8_t* step, bool up) {
+#if defined(__SSE2__)
+  const __m128i s = _mm_loadu_si128(reinterpret_cast<const __m128i*>(step));
+  const __m128i nibble = _mm_and_si128(s, _mm_set1_epi8(static_cast<char>(up ? 0x0F : 0xF0)));
+  const __m128i want = _mm_set1_epi8(static_cast<char>(up ? kPlusX : kMinusX << 4));
+  return _mm_movemask_epi8(_mm_cmpeq_epi8(nibble, want)) == 0xFFFF;
+#else
+  for (int i = 0; i < kRowBlock; ++i)
+    if ((up ? stepUp(step[i]) : stepDown(step[i])) != (up ? kPlusX : kMinusX)) return false;
+  return true;
+#endif
+}
 
 /// `manyAtOnce`: the interior of each row in SIMD lanes (scan_lanes.hpp); false scans one voxel
 /// at a time, the reference that the lanes are tested against.

@@ -299,6 +299,10 @@ class Placement {
       std::vector<Vertex> walk;
       Descent::Fingers fingers;
       for (auto v = static_cast<Vertex>(end); v-- > begin;) {
+        if (v + 1 < end && v + 1 >= begin + kRowBlock && placeRowBlock(v + 1, key)) {
+          v -= kRowBlock - 1;
+          continue;
+        }
         if (load(v) != kUnknown) continue;
         walk.clear();
         std::uint32_t above;
@@ -320,6 +324,21 @@ class Placement {
   }
 
  private:
+  // The kRowBlock voxels before `next` (placed), if all of them step up along their row (a
+  // plateau's row) and are unplaced, and next's arc reaches below the first of them: then the
+  // arc is theirs (their keys rise along the row). Returns whether it placed them.
+  template <typename Key>
+  bool placeRowBlock(Vertex next, Key key) const {
+    const Vertex first = next - kRowBlock;
+    if (!blockStepsAlongRow(&step_[first], true)) return false;
+    const std::uint32_t above = load(next);
+    if (above >= arcs_ || !(lowerEnds_[above].key < orderKey(key(first), first))) return false;
+    for (Vertex u = first; u < next; ++u)
+      if (load(u) != kUnknown) return false;  // a candidate (or placed by a walk)
+    for (Vertex u = first; u < next; ++u) store(u, above);
+    return true;
+  }
+
   // The segment of x (key `self`, not a candidate) from the segment of a vertex above it on its
   // monotone path: the same arc while that arc reaches below x; otherwise x's arc is found by a
   // descent from that arc's lower node (or from the node itself) to x's minimum. (Tried and

@@ -11,7 +11,10 @@
 #include <set>
 #include <string>
 
+#include "topology/candidates.hpp"
+#include "topology/extrema.hpp"
 #include "topology/link.hpp"
+#include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
@@ -432,6 +435,58 @@ TEST(ContourTree, HandlesPlateausAndTies) {
   std::vector<double> ties(6 * 6 * 6);
   for (std::size_t i = 0; i < ties.size(); ++i) ties[i] = static_cast<double>((i / 17) % 3);  // long runs
   expectContourTreeMatchesBruteForce(fromValues({6, 6, 6}, ties, lwv::ScalarType::UInt8));
+}
+
+// Each voxel's path ends, against a naive walk of its steps: on rows long enough for the blocks
+// the passes take at once (plateaus, ramps up and down along x), with spikes, and on noise.
+TEST(MonotonePaths, EveryVoxelsEndsAreWhereItsStepsLead) {
+  std::mt19937 rng(23);
+  const auto check = [](const Volume& v) {
+    const Grid grid(v.dims);
+    const NeighbourhoodScan scan = scanNeighbourhoods(grid, v.view());
+    const CandidateSet candidates(scan.candidates, grid.size());
+    const Extrema extrema = findExtrema(scan.links);
+    const MonotonePathEnds ends = monotonePathEnds(grid, scan.step, candidates, extrema);
+    const auto endOf = [&](Vertex u, bool up) {
+      for (int k; (k = up ? stepUp(scan.step[u]) : stepDown(scan.step[u])) != kNoNeighbour;)
+        u = static_cast<Vertex>(std::int64_t{u} + grid.offset(k));
+      return extrema.numberOf[candidates.idOf(u)];
+    };
+    for (Vertex u = 0; u < grid.size(); ++u) {
+      ASSERT_EQ(ends.maximumOf[u], endOf(u, true)) << "voxel " << u;
+      ASSERT_EQ(ends.minimumOf[u], endOf(u, false)) << "voxel " << u;
+    }
+  };
+  const lwv::Dims dims{70, 5, 4};
+  std::vector<double> rows(lwv::voxelCount(dims)), noise(rows.size());
+  for (std::uint32_t z = 0, i = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x, ++i) {
+        const std::uint32_t kind = (y + 2 * z) % 3;
+        rows[i] = kind == 0 ? 20.0 : kind == 1 ? 2.0 * x + y : 200.0 - 2.0 * x - z;
+        if (rng() % 29 == 0) rows[i] = static_cast<double>(rng() % 250);
+        noise[i] = static_cast<double>(rng() % 7);
+      }
+  check(fromValues(dims, rows, lwv::ScalarType::UInt8));
+  check(fromValues(dims, noise, lwv::ScalarType::UInt8));
+  check(fromValues({33, 3, 3}, std::vector<double>(297, 4.0), lwv::ScalarType::UInt8));  // one plateau
+}
+
+// Rows long enough for the passes' blocks of voxels that all step along their row: plateau rows,
+// rows that rise along x (whose arcs may end between two of their voxels, at a critical point of
+// another row with a value in between) and rows that fall, with spikes among them.
+TEST(ContourTree, MatchesBruteForceAlongLongPlateausAndRamps) {
+  const lwv::Dims dims{41, 4, 3};
+  std::mt19937 rng(21);
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0, i = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x, ++i) {
+        const std::uint32_t kind = (y + 2 * z) % 3;
+        values[i] = kind == 0 ? 20.0 : kind == 1 ? 2.0 * x + y : 90.0 - 2.0 * x - z;
+        if (rng() % 23 == 0) values[i] = static_cast<double>(rng() % 100);
+      }
+  expectContourTreeMatchesBruteForce(fromValues(dims, values, lwv::ScalarType::UInt8));
 }
 
 TEST(ContourTree, HandlesDegenerateGrids) {
