@@ -76,11 +76,11 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
   // and the steps down to lower ones: the walks down go through the grid forwards and those up
   // backwards, and there each walk meets a vertex that is done after one step. (Both forwards,
   // the first walk up in a plateau crossed all of it, on both cores at once.)
-  constexpr std::uint64_t kChunk = std::uint64_t{1} << 16;
+  const std::uint64_t chunk = walkChunk(grid.size());
   // A block of voxels that all step along their row to the one just done (a plateau's row) takes
   // that one's end at once.
   const std::uint8_t* steps = step.data();
-  forEachChunk(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
+  forEachChunk(grid.size(), chunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
     for (auto v = static_cast<Vertex>(begin); v < stop;) {
       if (v > begin && v + kRowBlock <= stop && blockStepsAlongRow(steps + v, false)) {
         down.fill(v, v + kRowBlock, v - 1);
@@ -90,7 +90,7 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
       }
     }
   });
-  forEachChunkBackwards(grid.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
+  forEachChunkBackwards(grid.size(), chunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t stop) {
     for (auto v = static_cast<Vertex>(stop); v > begin;) {  // v: the voxel done last
       if (v < stop && v >= begin + kRowBlock && blockStepsAlongRow(steps + v - kRowBlock, true)) {
         up.fill(v - kRowBlock, v, v);

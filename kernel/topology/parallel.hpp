@@ -49,6 +49,11 @@ void forEachChunkInOrder(std::uint64_t count, std::uint64_t chunk, unsigned thre
   for (auto& t : pool) t.join();
 }
 
+/// Chunks for a pass over a grid of `count` voxels that walks between neighbours: about 16 of
+/// them (so that a thread's walks mostly stay in the slices it did last, in its own cache, while
+/// the cores still share the work evenly), and at least 64 Ki voxels.
+inline std::uint64_t walkChunk(std::uint64_t count) { return std::max<std::uint64_t>(std::uint64_t{1} << 16, count / 16); }
+
 template <typename F>
 void forEachChunk(std::uint64_t count, std::uint64_t chunk, unsigned threads, F&& f) {
   forEachChunkInOrder(count, chunk, threads, false, f);

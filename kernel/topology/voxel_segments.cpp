@@ -14,7 +14,6 @@ namespace lwv::kernel::topology {
 namespace {
 
 constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
-constexpr std::uint64_t kChunk = 1u << 16;  // voxels handed out at a time
 
 // The skeleton as seen by a descent: a tree over the critical nodes, rooted at the lowest one,
 // each arc the edge from its child end to its parent end. (The regular candidates inside the arcs
@@ -295,7 +294,7 @@ class Placement {
   void run(Key key) const {
     // Backwards through the grid: inside a plateau the steps up go to higher indices, which are
     // then placed already (forwards, the first walk in a plateau climbed all of it).
-    forEachChunkBackwards(grid_.size(), kChunk, topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
+    forEachChunkBackwards(grid_.size(), walkChunk(grid_.size()), topologyThreads(), [&](std::uint64_t begin, std::uint64_t end) {
       std::vector<Vertex> walk;
       Descent::Fingers fingers;
       for (auto v = static_cast<Vertex>(end); v-- > begin;) {
