@@ -437,8 +437,26 @@ TEST(ContourTree, HandlesPlateausAndTies) {
   expectContourTreeMatchesBruteForce(fromValues({6, 6, 6}, ties, lwv::ScalarType::UInt8));
 }
 
-// Each voxel's path ends, against a naive walk of its steps: on rows long enough for the blocks
-// the passes take at once (plateaus, ramps up and down along x), with spikes, and on noise.
+// Rows long enough for the passes' blocks of voxels that all step along their row (kRowBlock):
+// plateau rows, rows that rise along x (whose arcs may end between two of their voxels, at a
+// critical point of another row with a value in between) and rows that fall from `top`, with
+// spikes among them (one voxel in `spikeEvery`, on average).
+namespace {
+Volume plateauAndRampRows(const lwv::Dims& dims, double top, unsigned spikeEvery, std::mt19937& rng) {
+  std::vector<double> values(lwv::voxelCount(dims));
+  for (std::uint32_t z = 0, i = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x, ++i) {
+        const std::uint32_t kind = (y + 2 * z) % 3;
+        values[i] = kind == 0 ? 20.0 : kind == 1 ? 2.0 * x + y : top - 2.0 * x - z;
+        if (rng() % spikeEvery == 0) values[i] = static_cast<double>(rng() % static_cast<unsigned>(top + 10.0));
+      }
+  return fromValues(dims, values, lwv::ScalarType::UInt8);
+}
+}  // namespace
+
+// Each voxel's path ends, against a naive walk of its steps: along plateaus and ramps, and on
+// noise.
 TEST(MonotonePaths, EveryVoxelsEndsAreWhereItsStepsLead) {
   std::mt19937 rng(23);
   const auto check = [](const Volume& v) {
@@ -458,35 +476,16 @@ TEST(MonotonePaths, EveryVoxelsEndsAreWhereItsStepsLead) {
     }
   };
   const lwv::Dims dims{70, 5, 4};
-  std::vector<double> rows(lwv::voxelCount(dims)), noise(rows.size());
-  for (std::uint32_t z = 0, i = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x, ++i) {
-        const std::uint32_t kind = (y + 2 * z) % 3;
-        rows[i] = kind == 0 ? 20.0 : kind == 1 ? 2.0 * x + y : 200.0 - 2.0 * x - z;
-        if (rng() % 29 == 0) rows[i] = static_cast<double>(rng() % 250);
-        noise[i] = static_cast<double>(rng() % 7);
-      }
-  check(fromValues(dims, rows, lwv::ScalarType::UInt8));
+  check(plateauAndRampRows(dims, 200.0, 29, rng));
+  std::vector<double> noise(lwv::voxelCount(dims));
+  for (auto& x : noise) x = static_cast<double>(rng() % 7);
   check(fromValues(dims, noise, lwv::ScalarType::UInt8));
   check(fromValues({33, 3, 3}, std::vector<double>(297, 4.0), lwv::ScalarType::UInt8));  // one plateau
 }
 
-// Rows long enough for the passes' blocks of voxels that all step along their row: plateau rows,
-// rows that rise along x (whose arcs may end between two of their voxels, at a critical point of
-// another row with a value in between) and rows that fall, with spikes among them.
 TEST(ContourTree, MatchesBruteForceAlongLongPlateausAndRamps) {
-  const lwv::Dims dims{41, 4, 3};
   std::mt19937 rng(21);
-  std::vector<double> values(lwv::voxelCount(dims));
-  for (std::uint32_t z = 0, i = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x, ++i) {
-        const std::uint32_t kind = (y + 2 * z) % 3;
-        values[i] = kind == 0 ? 20.0 : kind == 1 ? 2.0 * x + y : 90.0 - 2.0 * x - z;
-        if (rng() % 23 == 0) values[i] = static_cast<double>(rng() % 100);
-      }
-  expectContourTreeMatchesBruteForce(fromValues(dims, values, lwv::ScalarType::UInt8));
+  expectContourTreeMatchesBruteForce(plateauAndRampRows({41, 4, 3}, 90.0, 23, rng));
 }
 
 TEST(ContourTree, HandlesDegenerateGrids) {
