@@ -6,21 +6,14 @@ namespace lwv::kernel::topology {
 
 Extrema findExtrema(const std::vector<std::uint32_t>& links) {
   const auto n = static_cast<std::uint32_t>(links.size());
-  std::uint32_t maxima = 0, minima = 0;
-  for (const std::uint32_t l : links) {
-    maxima += upperLink(l) == 0 ? 1 : 0;
-    minima += lowerLink(l) == 0 ? 1 : 0;
-  }
+  std::uint32_t minima = 0;
+  for (const std::uint32_t l : links) minima += lowerLink(l) == 0 ? 1 : 0;
   Extrema e;
-  e.maxima.reserve(maxima);
   e.minima.reserve(minima);
   e.numberOf.resize(n);
   for (std::uint32_t c = 0; c < n; ++c) {
     std::uint32_t number = kNoVertex;
-    if (upperLink(links[c]) == 0) {
-      number = static_cast<std::uint32_t>(e.maxima.size());
-      e.maxima.push_back(c);
-    }
+    if (upperLink(links[c]) == 0) number = e.maxima++;
     if (lowerLink(links[c]) == 0) {
       number = static_cast<std::uint32_t>(e.minima.size());
       e.minima.push_back(c);

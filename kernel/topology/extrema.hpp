@@ -12,8 +12,8 @@
 namespace lwv::kernel::topology {
 
 struct Extrema {
-  std::vector<std::uint32_t> maxima;  ///< number → compact candidate id, ascending
-  std::vector<std::uint32_t> minima;  ///< number → compact candidate id, ascending
+  std::uint32_t maxima = 0;           ///< how many (the sweeps need no more of them)
+  std::vector<std::uint32_t> minima;  ///< number → compact candidate id, ascending (the placement's table)
   /// Per compact candidate id: its number among the maxima or the minima, kNoVertex for a
   /// candidate that is neither. (Only the one vertex of a 1×1×1 grid is both: number 0 twice.)
   std::vector<std::uint32_t> numberOf;

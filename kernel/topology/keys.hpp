@@ -12,12 +12,6 @@
 
 namespace lwv::kernel::topology {
 
-/// The key of one value (sortableKey without its switch on the type).
-inline std::uint32_t keyOfValue(std::uint8_t v) { return v; }
-inline std::uint32_t keyOfValue(std::uint16_t v) { return v; }
-inline std::uint32_t keyOfValue(std::int16_t v) { return static_cast<std::uint32_t>(v + 32768); }
-inline std::uint32_t keyOfValue(float v) { return floatKey(v); }
-
 /// The keys of a volume whose voxels are of type T (uint8_t, uint16_t, int16_t or float).
 template <typename T>
 struct DirectKey {

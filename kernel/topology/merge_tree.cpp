@@ -27,7 +27,7 @@ class Sweeper {
   Sweeper(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates, const Extrema& extrema,
           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, bool down)
       : volume_(volume), candidates_(candidates), numberOf_(extrema.numberOf),
-        extrema_(static_cast<std::uint32_t>(down ? extrema.maxima.size() : extrema.minima.size())), links_(links),
+        extrema_(down ? extrema.maxima : static_cast<std::uint32_t>(extrema.minima.size())), links_(links),
         pathEnd_(pathEnd), down_(down) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
   }

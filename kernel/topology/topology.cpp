@@ -90,7 +90,6 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   std::vector<std::uint32_t>().swap(scan.links);
   std::vector<std::uint32_t>().swap(maximumOf);
   std::vector<std::uint32_t>().swap(extrema.numberOf);  // the placement needs only the minima
-  std::vector<std::uint32_t>().swap(extrema.maxima);
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);
   ContourTree contourTree = stages.run("contour_tree", 0.5, [&] {

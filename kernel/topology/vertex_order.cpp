@@ -6,10 +6,10 @@ namespace lwv::kernel::topology {
 
 std::uint32_t sortableKey(const lwv::VolumeView& v, std::size_t i) {
   switch (v.type) {
-    case lwv::ScalarType::UInt8: return static_cast<const std::uint8_t*>(v.data)[i];
-    case lwv::ScalarType::UInt16: return static_cast<const std::uint16_t*>(v.data)[i];
-    case lwv::ScalarType::Int16: return static_cast<std::uint32_t>(static_cast<const std::int16_t*>(v.data)[i] + 32768);
-    case lwv::ScalarType::Float32: return floatKey(static_cast<const float*>(v.data)[i]);
+    case lwv::ScalarType::UInt8: return keyOfValue(static_cast<const std::uint8_t*>(v.data)[i]);
+    case lwv::ScalarType::UInt16: return keyOfValue(static_cast<const std::uint16_t*>(v.data)[i]);
+    case lwv::ScalarType::Int16: return keyOfValue(static_cast<const std::int16_t*>(v.data)[i]);
+    case lwv::ScalarType::Float32: return keyOfValue(static_cast<const float*>(v.data)[i]);
   }
   return 0;
 }

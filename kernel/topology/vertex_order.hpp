@@ -21,6 +21,12 @@ inline std::uint32_t floatKey(float f) {
   return (bits & 0x80000000u) ? ~bits : (bits | 0x80000000u);
 }
 
+/// The key of one value of a voxel type: order-preserving, unsigned.
+inline std::uint32_t keyOfValue(std::uint8_t v) { return v; }
+inline std::uint32_t keyOfValue(std::uint16_t v) { return v; }
+inline std::uint32_t keyOfValue(std::int16_t v) { return static_cast<std::uint32_t>(v + 32768); }
+inline std::uint32_t keyOfValue(float v) { return floatKey(v); }
+
 /// An order-preserving unsigned key of voxel i's value: key(a) < key(b) iff value a < value b.
 std::uint32_t sortableKey(const lwv::VolumeView& volume, std::size_t i);
 
