@@ -22,6 +22,7 @@ add_library(lwv_kernel STATIC
   topology/merge_tree.cpp
   topology/contour_tree.cpp
   topology/skeleton.cpp
+  topology/rooted_skeleton.cpp
   topology/branch_decomposition.cpp
   topology/simplification.cpp
   topology/topology.cpp

@@ -14,67 +14,36 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
-// The skeleton as a rooted tree: adjacency (CSR), and per node its parent arc and depth.
-struct RootedTree {
-  std::vector<std::uint32_t> first, arcs;  // arcs incident to node k: arcs[first[k] .. first[k+1])
-  std::vector<std::uint32_t> parentArc, depth;
-
-  RootedTree(const SkeletonNodes& s, std::uint32_t rootNode) {
-    const auto nodes = static_cast<std::uint32_t>(s.vertices.size());
-    first.assign(nodes + 1, 0);
-    for (const auto& a : s.arcs) {
-      ++first[a.upper + 1];
-      ++first[a.lower + 1];
-    }
-    for (std::uint32_t k = 0; k < nodes; ++k) first[k + 1] += first[k];
-    arcs.resize(first[nodes]);
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::uint32_t a = 0; a < s.arcs.size(); ++a) {
-      arcs[fill[s.arcs[a].upper]++] = a;
-      arcs[fill[s.arcs[a].lower]++] = a;
-    }
-    parentArc.assign(nodes, kNone);
-    depth.assign(nodes, kNone);
-    std::vector<std::uint32_t> queue{rootNode};
-    depth[rootNode] = 0;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::uint32_t k = queue[head];
-      for (std::uint32_t i = first[k]; i < first[k + 1]; ++i) {
-        const auto& arc = s.arcs[arcs[i]];
-        const std::uint32_t other = arc.upper == k ? arc.lower : arc.upper;
-        if (depth[other] != kNone) continue;
-        depth[other] = depth[k] + 1;
-        parentArc[other] = arcs[i];
-        queue.push_back(other);
-      }
-    }
-  }
-
-  static std::uint32_t across(const SkeletonArc& a, std::uint32_t node) { return a.upper == node ? a.lower : a.upper; }
+// Walks of tree paths over the skeleton's rooted tree.
+class PathWalker {
+ public:
+  explicit PathWalker(const std::vector<RootedSkeleton::Up>& up) : up_(up) {}
 
   // Calls lay(arc) for the arcs of the tree path from node a to node b, in order from a, until
   // lay returns false; returns the node reached. The part of the path that climbs from a is
   // followed as it goes (a branch's path mostly climbs from its extremum and stops early, at a
   // branch laid before), the rest kept in `fromB`.
   template <typename Lay>
-  std::uint32_t walkPath(const SkeletonNodes& s, std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& fromB, Lay lay) const {
+  std::uint32_t walk(std::uint32_t a, std::uint32_t b, std::vector<std::uint32_t>& fromB, Lay lay) const {
     fromB.clear();
     while (a != b) {
-      if (depth[a] >= depth[b]) {
-        const std::uint32_t arc = parentArc[a];
-        if (!lay(arc)) return a;
-        a = across(s.arcs[arc], a);
+      if (up_[a].depth >= up_[b].depth) {
+        if (!lay(up_[a].arc)) return a;
+        a = up_[a].parent;
       } else {
-        fromB.push_back(parentArc[b]);
-        b = across(s.arcs[parentArc[b]], b);
+        fromB.push_back(b);
+        b = up_[b].parent;
       }
     }
     for (std::size_t i = fromB.size(); i-- > 0;) {
-      if (!lay(fromB[i])) return a;
-      a = across(s.arcs[fromB[i]], a);
+      if (!lay(up_[fromB[i]].arc)) return a;
+      a = fromB[i];
     }
     return a;
   }
+
+ private:
+  const std::vector<RootedSkeleton::Up>& up_;
 };
 
 struct Candidate {
@@ -110,13 +79,13 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
   d.branches.reserve(candidates.size() + 1);  // at most: the root and one per pair
   const auto arcCount = static_cast<std::uint32_t>(s.arcs.size());
   d.segmentBranch.assign(arcCount + s.vertices.size(), kNone);
-  const RootedTree tree(s, s.nodeOf(globalMin));
+  const PathWalker tree(s.rooted.up);
 
   // Lay down each branch's path; a path stops where it meets one laid down before.
   std::vector<std::uint32_t> pathBuffer;
   auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) -> std::uint32_t {
     std::uint32_t laid = 0;
-    const std::uint32_t end = tree.walkPath(s, s.nodeOf(from), s.nodeOf(to), pathBuffer, [&](std::uint32_t a) {
+    const std::uint32_t end = tree.walk(s.nodeOf(from), s.nodeOf(to), pathBuffer, [&](std::uint32_t a) {
       if (d.segmentBranch[a] != kNone) return false;
       d.segmentBranch[a] = branch;
       ++laid;
@@ -149,20 +118,19 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
     if (d.segmentBranch[a] == kNone) throw std::logic_error("topology: a contour-tree arc belongs to no branch");
 
   // Nodes: an extremum belongs to its branch; any other node to the branch passing through it
-  // (one that neither starts nor ends there), which is also the parent of the branches ending there.
-  std::vector<std::uint32_t> ownerOfNode(s.vertices.size(), kNone);
+  // (one that neither starts nor ends there), which is also the parent of the branches ending
+  // there: the first such of its arcs' branches (by arc id), else its first arc's.
+  std::vector<std::uint32_t> ownerOfNode(s.vertices.size(), kNone), firstArcBranch(s.vertices.size(), kNone);
   for (std::uint32_t b = 0; b < d.branches.size(); ++b) ownerOfNode[s.nodeOf(d.branches[b].extremum)] = b;
-  for (std::uint32_t k = 0; k < s.vertices.size(); ++k) {
-    if (ownerOfNode[k] != kNone) continue;
-    for (std::uint32_t i = tree.first[k]; i < tree.first[k + 1]; ++i) {
-      const std::uint32_t b = d.segmentBranch[tree.arcs[i]];
-      if (d.branches[b].saddle != s.vertices[k] || b == 0) {
-        ownerOfNode[k] = b;
-        break;
-      }
+  for (std::uint32_t a = 0; a < arcCount; ++a) {
+    const std::uint32_t b = d.segmentBranch[a];
+    for (const std::uint32_t k : {s.arcs[a].upper, s.arcs[a].lower}) {
+      if (firstArcBranch[k] == kNone) firstArcBranch[k] = b;
+      if (ownerOfNode[k] == kNone && (b == 0 || d.branches[b].saddle != s.vertices[k])) ownerOfNode[k] = b;
     }
-    if (ownerOfNode[k] == kNone) ownerOfNode[k] = d.segmentBranch[tree.arcs[tree.first[k]]];
   }
+  for (std::uint32_t k = 0; k < s.vertices.size(); ++k)
+    if (ownerOfNode[k] == kNone) ownerOfNode[k] = firstArcBranch[k];
   if (s.vertices.size() == 1) ownerOfNode[0] = 0;
   for (std::uint32_t k = 0; k < s.vertices.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
   for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[s.nodeOf(d.branches[b].saddle)];

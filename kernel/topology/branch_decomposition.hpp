@@ -18,6 +18,7 @@
 #include <lwv/volume.hpp>
 
 #include "topology/merge_tree.hpp"
+#include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 
 namespace lwv::kernel::topology {
@@ -40,11 +41,12 @@ struct Decomposition {
   std::uint32_t overlaps = 0;
 };
 
-/// What the decomposition reads of the skeleton: its arcs' ends, each node's grid vertex, and the
-/// node of a paired vertex (it throws std::logic_error for a vertex that is no node). It does not
-/// read the voxels' segments, so it can run while they are being placed.
+/// What the decomposition reads of the skeleton: its arcs' ends, its rooted tree, each node's
+/// grid vertex, and the node of a paired vertex (it throws std::logic_error for a vertex that is
+/// no node). It does not read the voxels' segments, so it can run while they are being placed.
 struct SkeletonNodes {
   const std::vector<SkeletonArc>& arcs;
+  const RootedSkeleton& rooted;  ///< only its `up` is read
   const std::vector<Vertex>& vertices;
   std::function<std::uint32_t(Vertex)> nodeOf;
 };

@@ -11,6 +11,7 @@
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
 #include "topology/parallel.hpp"
+#include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 #include "topology/vertex_order.hpp"
 #include "topology/voxel_segments.hpp"
@@ -35,6 +36,14 @@ class Stages {
   const Progress& progress_;
   StageTimings& timings_;
 };
+
+// The node at the lowest of `vertices` in the total order (0 if there are none).
+std::uint32_t lowestNode(const lwv::VolumeView& view, const std::vector<Vertex>& vertices) {
+  std::uint32_t lowest = 0;
+  for (std::uint32_t k = 1; k < vertices.size(); ++k)
+    if (precedes(view, vertices[k], vertices[lowest])) lowest = k;
+  return lowest;
+}
 
 // The regular voxels inside each arc, from the voxels' segments (both cores).
 void countArcVoxels(Skeleton& s) {
@@ -102,7 +111,10 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   std::vector<Vertex> nodeVertices(skeleton.nodes.size());
   for (std::size_t k = 0; k < nodeVertices.size(); ++k) nodeVertices[k] = candidates.vertex(skeleton.nodes[k]);
   const auto arcCount = static_cast<std::uint32_t>(skeleton.arcs.size());
-  const SkeletonNodes skeletonNodes{skeleton.arcs, nodeVertices, [&](Vertex v) {
+  RootedSkeleton rooted = stages.run("rooted_tree", 0.62, [&] {
+    return rootSkeleton(skeleton.arcs, static_cast<std::uint32_t>(nodeVertices.size()), lowestNode(view, nodeVertices));
+  });
+  const SkeletonNodes skeletonNodes{skeleton.arcs, rooted, nodeVertices, [&](Vertex v) {
                                       const std::uint32_t segment =
                                           candidates.contains(v) ? candidateSegment[candidates.idOf(v)] : 0;
                                       if (segment < arcCount)
@@ -120,7 +132,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   if (overlap) decomposition = std::async(std::launch::async, decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
     skeleton.segment =
-        voxelSegments(grid, view, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment});
+        voxelSegments(grid, view, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment}, rooted);
     return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);

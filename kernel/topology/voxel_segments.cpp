@@ -15,9 +15,10 @@ namespace {
 
 constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
 
-// The skeleton as seen by a descent: a tree over the critical nodes, rooted at the lowest one,
-// each arc the edge from its child end to its parent end. (The regular candidates inside the arcs
-// are left out: the arc a search ends on is the same, and the tree is half the size.)
+// The skeleton as seen by a descent: a tree over the critical nodes, rooted at the lowest one
+// (rooted_skeleton.hpp), each arc the edge from its child end to its parent end. (The regular
+// candidates inside the arcs are left out: the arc a search ends on is the same, and the tree is
+// half the size.)
 //
 // A vertex x between a node y above it and x's minimum m lies on the tree path from y to m, which
 // is monotone; x's arc is where that path crosses x's value. The path climbs from y to the
@@ -33,8 +34,8 @@ class Descent {
  public:
   /// `keyOf(k)`: the orderKey of skeleton node k.
   template <typename KeyOf>
-  Descent(const Skeleton& skeleton, KeyOf keyOf) {
-    if (!skeleton.nodes.empty()) build(skeleton, keyOf);
+  Descent(const RootedSkeleton& tree, KeyOf keyOf) {
+    if (!tree.up.empty()) build(tree, keyOf);
   }
 
   // Where the last searches up from a node ended, per value (1024 slots): in a noisy
@@ -159,88 +160,38 @@ class Descent {
     return good;
   }
 
-  // Roots the skeleton at its lowest node by peeling its leaves (the root aside) in node order,
-  // which is the grid's order, so that the arrays are read near where they were last: a leaf's one
-  // neighbour is the XOR of its neighbours, and that neighbour is its parent. A node is peeled
-  // once all its children are, so its subtree's size is known then and is added to its parent's
-  // right away. Preorder numbers are handed out in the reverse peel order (parents first), the
-  // largest child right after its parent (so that a heavy path is a run of the array).
+  // Preorder numbers are handed out parents first (the rooted skeleton's peel order reversed),
+  // the largest child right after its parent, so that a heavy path is a run of the array.
   template <typename KeyOf>
-  void build(const Skeleton& skeleton, KeyOf keyOf) {
-    const auto n = static_cast<std::uint32_t>(skeleton.nodes.size());
-    std::vector<std::uint64_t> key(n);
-    for (std::uint32_t k = 0; k < n; ++k) key[k] = keyOf(k);
-    const auto root = static_cast<std::uint32_t>(std::min_element(key.begin(), key.end()) - key.begin());
-
-    // What the peeling and the numbering read of a node, in one place.
-    struct Peeling {
-      std::uint32_t neighbours = 0;  // XOR of the unpeeled neighbours' ids
-      std::uint32_t arcs = 0;        // XOR of their arcs' ids
-      std::uint32_t degree = 0;      // unpeeled neighbours
-      std::uint32_t size = 1;        // of the subtree; once numbered, the next free number below it
-      std::uint32_t heavy = kNoVertex;  // the child with the largest subtree
-      std::uint32_t heavySize = 0;
-    };
-    std::vector<Peeling> at(n);
-    const auto attach = [&](std::uint32_t end, std::uint32_t other, std::uint32_t a) {
-      at[end].neighbours ^= other;
-      at[end].arcs ^= a;
-      ++at[end].degree;
-    };
-    for (std::uint32_t a = 0; a < skeleton.arcs.size(); ++a) {
-      attach(skeleton.arcs[a].upper, skeleton.arcs[a].lower, a);
-      attach(skeleton.arcs[a].lower, skeleton.arcs[a].upper, a);
-    }
-    std::vector<std::uint32_t> parent(n, kNoVertex), parentArc(n, kNoVertex), peeled;
-    peeled.reserve(n - 1);
-    for (std::uint32_t k = 0; k < n; ++k) {
-      // Peel k if it is a leaf, then its parent if that became one and was passed already.
-      for (std::uint32_t x = k; x != root && at[x].degree == 1;) {
-        const std::uint32_t p = at[x].neighbours, a = at[x].arcs;
-        parent[x] = p;
-        parentArc[x] = a;
-        peeled.push_back(x);
-        at[x].degree = 0;
-        Peeling& up = at[p];
-        up.neighbours ^= x;
-        up.arcs ^= a;
-        --up.degree;
-        up.size += at[x].size;
-        if (at[x].size > up.heavySize) {
-          up.heavy = x;
-          up.heavySize = at[x].size;
-        }
-        if (p > k) break;
-        x = p;
-      }
-    }
-    if (peeled.size() + 1 != n) throw std::logic_error("topology: the skeleton is not one tree");
-
+  void build(const RootedSkeleton& tree, KeyOf keyOf) {
+    const auto n = static_cast<std::uint32_t>(tree.up.size());
+    // Per node, once numbered: the next free number in its subtree for a light child.
+    std::vector<std::uint32_t> nextFree(n);
     preorder_.assign(n, 0);
     nodes_.resize(n);
     arc_.assign(n, kNoVertex);
+    const auto isHeavyChild = [&](std::uint32_t x) { return tree.up[x].parent != kNoVertex && tree.heavy[tree.up[x].parent] == x; };
     const auto place = [&](std::uint32_t x) {
-      const std::uint32_t p = parent[x];
+      const std::uint32_t p = tree.up[x].parent;
       std::uint32_t number = 0;
-      if (p != kNoVertex && at[p].heavy == x) {
+      if (isHeavyChild(x)) {
         number = preorder_[p] + 1;
       } else if (p != kNoVertex) {
-        number = at[p].size;
-        at[p].size += at[x].size;
+        number = nextFree[p];
+        nextFree[p] += tree.size[x];
       }
       preorder_[x] = number;
       Node& node = nodes_[number];
-      node.key = key[x];
-      node.size = at[x].size;
-      at[x].size = number + 1 + at[x].heavySize;
+      node.key = keyOf(x);
+      node.size = tree.size[x];
+      nextFree[x] = number + 1 + (tree.heavy[x] == kNoVertex ? 0 : tree.size[tree.heavy[x]]);
       if (p == kNoVertex) return;
       // On p's heavy path, link names its top (p's own link unless p is the top); else the parent.
-      const bool pContinuesAHeavyPath = parent[p] != kNoVertex && at[parent[p]].heavy == p;
-      node.link = at[p].heavy == x && pContinuesAHeavyPath ? nodes_[preorder_[p]].link : preorder_[p];
-      arc_[number] = parentArc[x];
+      node.link = isHeavyChild(x) && isHeavyChild(p) ? nodes_[preorder_[p]].link : preorder_[p];
+      arc_[number] = tree.up[x].arc;
     };
-    place(root);
-    for (std::size_t i = peeled.size(); i-- > 0;) place(peeled[i]);
+    place(tree.root);
+    for (std::size_t i = tree.peeled.size(); i-- > 0;) place(tree.peeled[i]);
   }
 
   std::vector<Node> nodes_;              // by preorder
@@ -379,7 +330,8 @@ class Placement {
 
 std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
                                          const std::vector<std::uint8_t>& step,
-                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct) {
+                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
+                                         RootedSkeleton& rooted) {
   const CandidateSet& candidates = ct.candidates;
   std::vector<std::uint32_t> segment;
   withKeys(volume, [&](auto key) {
@@ -387,9 +339,10 @@ std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView
       const Vertex v = candidates.vertex(ct.skeleton.nodes[k]);
       return orderKey(key(v), v);
     };
-    const Descent descent(ct.skeleton, keyOfNode);
+    const Descent descent(rooted, keyOfNode);
     // The voxels' array only now, for the lower peak: the descent's build needs more memory than
     // it keeps.
+    rooted.releaseDescentParts();
     segment.assign(grid.size(), kUnknown);
     for (std::uint32_t c = 0; c < candidates.size(); ++c) segment[candidates.vertex(c)] = ct.candidateSegment[c];
     Placement(grid, step, minimumOf, ct, descent, segment).run(key);

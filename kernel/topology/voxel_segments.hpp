@@ -17,6 +17,7 @@
 #include "topology/candidates.hpp"
 #include "topology/extrema.hpp"
 #include "topology/grid.hpp"
+#include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 
 namespace lwv::kernel::topology {
@@ -29,9 +30,12 @@ struct CandidateContourTree {
 };
 
 /// Per voxel: its skeleton segment (arcs, then nodes). `step` as in neighbourhood_scan.hpp,
-/// `minimumOf` the number (extrema.hpp) of the end of each voxel's descending path. Both cores.
+/// `minimumOf` the number (extrema.hpp) of the end of each voxel's descending path, `rooted` the
+/// skeleton's tree, whose descent-only parts are released once the descent is built (its `up`
+/// is only read, and may be read by another thread meanwhile). Both cores.
 std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
                                          const std::vector<std::uint8_t>& step,
-                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct);
+                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
+                                         RootedSkeleton& rooted);
 
 }  // namespace lwv::kernel::topology

@@ -16,6 +16,7 @@
 #include "topology/link.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
+#include "topology/rooted_skeleton.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
 #include "topology/vertex_order.hpp"
@@ -229,6 +230,117 @@ TEST(Grid, FreudenthalNeighbourhoodIsSymmetricWith14InTheInterior) {
       grid.forEachNeighbor(u, [&](Vertex w) { back = back || w == v; });
       EXPECT_TRUE(back) << v << " ↔ " << u;
     });
+}
+
+namespace {
+
+// Checks `r` against a breadth-first search from its root over `arcs`: parents, arcs to them,
+// depths and subtree sizes; each heavy child is a child with the largest subtree; the peel order
+// holds every node but the root once, each before its parent.
+void expectRootedLikeABreadthFirstSearch(const std::vector<SkeletonArc>& arcs, std::uint32_t n, const RootedSkeleton& r) {
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> adjacent(n);  // (node, arc)
+  for (std::uint32_t a = 0; a < arcs.size(); ++a) {
+    adjacent[arcs[a].upper].push_back({arcs[a].lower, a});
+    adjacent[arcs[a].lower].push_back({arcs[a].upper, a});
+  }
+  std::vector<std::uint32_t> parent(n, kNoVertex), arc(n, kNoVertex), depth(n, 0), queue{r.root};
+  std::vector<bool> seen(n, false);
+  seen[r.root] = true;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    for (const auto& [other, a] : adjacent[queue[head]])
+      if (!seen[other]) {
+        seen[other] = true;
+        parent[other] = queue[head];
+        arc[other] = a;
+        depth[other] = depth[queue[head]] + 1;
+        queue.push_back(other);
+      }
+  std::vector<std::uint32_t> size(n, 1);
+  for (std::size_t i = queue.size(); i-- > 1;) size[parent[queue[i]]] += size[queue[i]];
+  ASSERT_EQ(r.up.size(), n);
+  ASSERT_EQ(r.peeled.size(), n - 1);
+  std::vector<std::uint32_t> position(n, kNoVertex);
+  for (std::uint32_t i = 0; i < r.peeled.size(); ++i) {
+    ASSERT_EQ(position[r.peeled[i]], kNoVertex) << "node " << r.peeled[i] << " peeled twice";
+    position[r.peeled[i]] = i;
+  }
+  for (std::uint32_t k = 0; k < n; ++k) {
+    EXPECT_EQ(r.up[k].parent, parent[k]) << "node " << k;
+    EXPECT_EQ(r.up[k].arc, arc[k]) << "node " << k;
+    EXPECT_EQ(r.up[k].depth, depth[k]) << "node " << k;
+    EXPECT_EQ(r.size[k], size[k]) << "node " << k;
+    std::uint32_t largestChild = 0;
+    for (const auto& [other, a] : adjacent[k])
+      if (parent[other] == k) largestChild = std::max(largestChild, size[other]);
+    if (largestChild == 0) {
+      EXPECT_EQ(r.heavy[k], kNoVertex) << "leaf " << k;
+    } else {
+      ASSERT_NE(r.heavy[k], kNoVertex) << "node " << k;
+      EXPECT_EQ(parent[r.heavy[k]], k) << "node " << k;
+      EXPECT_EQ(size[r.heavy[k]], largestChild) << "node " << k;
+    }
+    if (k == r.root) continue;
+    ASSERT_NE(position[k], kNoVertex) << "node " << k << " never peeled";
+    if (parent[k] != r.root) {
+      EXPECT_LT(position[k], position[parent[k]]) << "node " << k << " after its parent";
+    }
+  }
+}
+
+}  // namespace
+
+TEST(RootedSkeleton, KnowsParentsDepthsAndSubtreesOfASmallTree) {
+  // Rooted at 0: 1 and 6 hang on 0, 2 and 3 on 1, 4 and 5 on 3.
+  // Arcs: 0–1 (0), 1–2 (1), 1–3 (2), 3–4 (3), 3–5 (4), 0–6 (5).
+  const std::vector<SkeletonArc> arcs{{0, 1, 0}, {1, 2, 0}, {3, 1, 0}, {3, 4, 0}, {5, 3, 0}, {0, 6, 0}};
+  const RootedSkeleton r = rootSkeleton(arcs, 7, 0);
+  const std::vector<std::uint32_t> parent{kNoVertex, 0, 1, 1, 3, 3, 0}, arc{kNoVertex, 0, 1, 2, 3, 4, 5},
+      depth{0, 1, 2, 2, 3, 3, 1}, size{7, 5, 1, 3, 1, 1, 1}, heavy{1, 3, kNoVertex, 4, kNoVertex, kNoVertex, kNoVertex};
+  for (std::uint32_t k = 0; k < 7; ++k) {
+    EXPECT_EQ(r.up[k].parent, parent[k]) << "node " << k;
+    EXPECT_EQ(r.up[k].arc, arc[k]) << "node " << k;
+    EXPECT_EQ(r.up[k].depth, depth[k]) << "node " << k;
+    EXPECT_EQ(r.size[k], size[k]) << "node " << k;
+    EXPECT_EQ(r.heavy[k], heavy[k]) << "node " << k;  // 4 and 5 tie: the first peeled, 4
+  }
+  // Rooted at a leaf instead, the same arcs point the other way along the path to it.
+  const RootedSkeleton atLeaf = rootSkeleton(arcs, 7, 5);
+  EXPECT_EQ(atLeaf.up[5].parent, kNoVertex);
+  EXPECT_EQ(atLeaf.up[3].parent, 5u);
+  EXPECT_EQ(atLeaf.up[1].parent, 3u);
+  EXPECT_EQ(atLeaf.up[0].parent, 1u);
+  EXPECT_EQ(atLeaf.up[6].depth, 4u);
+  EXPECT_EQ(atLeaf.size[3], 6u);
+  expectRootedLikeABreadthFirstSearch(arcs, 7, atLeaf);
+}
+
+TEST(RootedSkeleton, MatchesABreadthFirstSearchOnRandomTrees) {
+  std::mt19937 rng(11);
+  for (std::uint32_t n : {1u, 2u, 3u, 10u, 100u, 5000u}) {
+    for (int trial = 0; trial < 4; ++trial) {
+      // Node i > 0 hangs on an earlier one (a path, a star, or random), then the names shuffled.
+      std::vector<std::uint32_t> name(n);
+      std::iota(name.begin(), name.end(), 0u);
+      std::shuffle(name.begin(), name.end(), rng);
+      std::vector<SkeletonArc> arcs;
+      for (std::uint32_t i = 1; i < n; ++i) {
+        const std::uint32_t to = trial == 0 ? i - 1 : trial == 1 ? 0 : static_cast<std::uint32_t>(rng() % i);
+        arcs.push_back(rng() % 2 ? SkeletonArc{name[i], name[to], 0} : SkeletonArc{name[to], name[i], 0});
+      }
+      std::shuffle(arcs.begin(), arcs.end(), rng);
+      const auto root = static_cast<std::uint32_t>(rng() % n);
+      SCOPED_TRACE("n " + std::to_string(n) + ", trial " + std::to_string(trial));
+      expectRootedLikeABreadthFirstSearch(arcs, n, rootSkeleton(arcs, n, root));
+    }
+  }
+}
+
+TEST(RootedSkeleton, RefusesArcsThatAreNoTree) {
+  // A cycle (and a node apart), and two pieces.
+  EXPECT_THROW(rootSkeleton({{0, 1, 0}, {1, 2, 0}, {2, 0, 0}}, 4, 0), std::logic_error);
+  EXPECT_THROW(rootSkeleton({{0, 1, 0}, {2, 3, 0}}, 4, 0), std::logic_error);
+  EXPECT_THROW(rootSkeleton({}, 2, 1), std::logic_error);
+  EXPECT_NO_THROW(rootSkeleton({}, 1, 0));
 }
 
 TEST(Link, PiecesFollowTheTriangulationsEdges) {
