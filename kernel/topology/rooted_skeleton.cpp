@@ -16,9 +16,7 @@ RootedSkeleton rootSkeleton(const std::vector<SkeletonArc>& arcs, std::uint32_t 
     std::uint32_t neighbours = 0;  // XOR of the unpeeled neighbours' ids
     std::uint32_t arcs = 0;        // XOR of their arcs' ids
     std::uint32_t degree = 0;      // unpeeled neighbours
-    std::uint32_t size = 1;
-    std::uint32_t heavy = kNoVertex;
-    std::uint32_t heavySize = 0;
+    RootedSkeleton::Subtree subtree;
   };
   std::vector<Peeling> at(nodeCount);
   const auto attach = [&](std::uint32_t end, std::uint32_t other, std::uint32_t a) {
@@ -43,11 +41,9 @@ RootedSkeleton rootSkeleton(const std::vector<SkeletonArc>& arcs, std::uint32_t 
       up.neighbours ^= x;
       up.arcs ^= a;
       --up.degree;
-      up.size += at[x].size;
-      if (at[x].size > up.heavySize) {
-        up.heavy = x;
-        up.heavySize = at[x].size;
-      }
+      const std::uint32_t size = at[x].subtree.size;
+      up.subtree.size += size;
+      if (size > up.subtree.heavySize) up.subtree = {up.subtree.size, x, size};
       if (p > k) break;
       x = p;
     }
@@ -55,12 +51,10 @@ RootedSkeleton rootSkeleton(const std::vector<SkeletonArc>& arcs, std::uint32_t 
   if (nodeCount > 0 && r.peeled.size() + 1 != nodeCount) throw std::logic_error("topology: the skeleton is not one tree");
   // A peeled node's neighbours and arcs are left at its parent and the arc to it.
   r.up.resize(nodeCount);
-  r.size.resize(nodeCount);
-  r.heavy.resize(nodeCount);
+  r.subtree.resize(nodeCount);
   for (std::uint32_t k = 0; k < nodeCount; ++k) {
     if (k != root) r.up[k] = {at[k].neighbours, at[k].arcs, 0};
-    r.size[k] = at[k].size;
-    r.heavy[k] = at[k].heavy;
+    r.subtree[k] = at[k].subtree;
   }
   for (std::size_t i = r.peeled.size(); i-- > 0;) {  // parents first
     RootedSkeleton::Up& x = r.up[r.peeled[i]];

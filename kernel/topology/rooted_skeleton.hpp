@@ -21,19 +21,23 @@ struct RootedSkeleton {
     std::uint32_t arc = kNoVertex;
     std::uint32_t depth = 0;
   };
+  /// What the descent's build reads of a node's subtree: its size (nodes, itself included), its
+  /// heavy child — the child with the largest subtree, the first peeled of equal ones, kNoVertex
+  /// for a leaf — and that child's size (0 for a leaf).
+  struct Subtree {
+    std::uint32_t size = 1;
+    std::uint32_t heavy = kNoVertex;
+    std::uint32_t heavySize = 0;
+  };
   std::uint32_t root = 0;
   std::vector<Up> up;  ///< per node
-  // What the descent's build reads besides `up`:
-  std::vector<std::uint32_t> size;  ///< per node: the nodes of its subtree, itself included
-  /// Per node: its child with the largest subtree (the first peeled of equal ones); kNoVertex
-  /// for a leaf.
-  std::vector<std::uint32_t> heavy;
+  // For the descent's build only:
+  std::vector<Subtree> subtree;       ///< per node
   std::vector<std::uint32_t> peeled;  ///< the nodes other than the root, each before its parent
 
-  /// Frees `size`, `heavy` and `peeled`.
+  /// Frees `subtree` and `peeled`.
   void releaseDescentParts() {
-    std::vector<std::uint32_t>().swap(size);
-    std::vector<std::uint32_t>().swap(heavy);
+    std::vector<Subtree>().swap(subtree);
     std::vector<std::uint32_t>().swap(peeled);
   }
 };

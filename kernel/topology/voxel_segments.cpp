@@ -161,37 +161,52 @@ class Descent {
   }
 
   // Preorder numbers are handed out parents first (the rooted skeleton's peel order reversed),
-  // the largest child right after its parent, so that a heavy path is a run of the array.
+  // the largest child right after its parent, so that a heavy path is a run of the array. What
+  // the numbering reads and writes of a node's parent is in one place (`Numbering`): the parent
+  // is mostly far away in the peel order, one cache miss.
   template <typename KeyOf>
   void build(const RootedSkeleton& tree, KeyOf keyOf) {
     const auto n = static_cast<std::uint32_t>(tree.up.size());
-    // Per node, once numbered: the next free number in its subtree for a light child.
-    std::vector<std::uint32_t> nextFree(n);
-    preorder_.assign(n, 0);
+    // The keys first, in node order: the nodes' vertices and values are then read in grid order.
+    std::vector<std::uint64_t> key(n);
+    for (std::uint32_t k = 0; k < n; ++k) key[k] = keyOf(k);
+    struct Numbering {
+      std::uint32_t heavy;     // the heavy child
+      std::uint32_t number;    // once numbered: its preorder number,
+      std::uint32_t nextFree;  // the next free one in its subtree for a light child,
+      std::uint32_t top;       // and the number of the top of its heavy path
+    };
+    std::vector<Numbering> at(n);
+    for (std::uint32_t k = 0; k < n; ++k) at[k].heavy = tree.subtree[k].heavy;
     nodes_.resize(n);
-    arc_.assign(n, kNoVertex);
-    const auto isHeavyChild = [&](std::uint32_t x) { return tree.up[x].parent != kNoVertex && tree.heavy[tree.up[x].parent] == x; };
+    arc_.resize(n);
     const auto place = [&](std::uint32_t x) {
-      const std::uint32_t p = tree.up[x].parent;
-      std::uint32_t number = 0;
-      if (isHeavyChild(x)) {
-        number = preorder_[p] + 1;
-      } else if (p != kNoVertex) {
-        number = nextFree[p];
-        nextFree[p] += tree.size[x];
+      const RootedSkeleton::Up& up = tree.up[x];
+      const RootedSkeleton::Subtree& subtree = tree.subtree[x];
+      Numbering& self = at[x];
+      std::uint32_t link = kNoVertex;
+      if (up.parent == kNoVertex) {
+        self.number = self.top = 0;
+      } else {
+        Numbering& parent = at[up.parent];
+        const bool heavy = parent.heavy == x;
+        if (heavy) {
+          self.number = parent.number + 1;
+        } else {
+          self.number = parent.nextFree;
+          parent.nextFree += subtree.size;
+        }
+        self.top = heavy ? parent.top : self.number;
+        link = heavy ? parent.top : parent.number;  // on the parent's heavy path its top; else the parent
       }
-      preorder_[x] = number;
-      Node& node = nodes_[number];
-      node.key = keyOf(x);
-      node.size = tree.size[x];
-      nextFree[x] = number + 1 + (tree.heavy[x] == kNoVertex ? 0 : tree.size[tree.heavy[x]]);
-      if (p == kNoVertex) return;
-      // On p's heavy path, link names its top (p's own link unless p is the top); else the parent.
-      node.link = isHeavyChild(x) && isHeavyChild(p) ? nodes_[preorder_[p]].link : preorder_[p];
-      arc_[number] = tree.up[x].arc;
+      self.nextFree = self.number + 1 + subtree.heavySize;
+      nodes_[self.number] = {key[x], link, subtree.size};
+      arc_[self.number] = up.arc;
     };
     place(tree.root);
     for (std::size_t i = tree.peeled.size(); i-- > 0;) place(tree.peeled[i]);
+    preorder_.resize(n);
+    for (std::uint32_t k = 0; k < n; ++k) preorder_[k] = at[k].number;
   }
 
   std::vector<Node> nodes_;              // by preorder

@@ -268,17 +268,18 @@ void expectRootedLikeABreadthFirstSearch(const std::vector<SkeletonArc>& arcs, s
     EXPECT_EQ(r.up[k].parent, parent[k]) << "node " << k;
     EXPECT_EQ(r.up[k].arc, arc[k]) << "node " << k;
     EXPECT_EQ(r.up[k].depth, depth[k]) << "node " << k;
-    EXPECT_EQ(r.size[k], size[k]) << "node " << k;
+    EXPECT_EQ(r.subtree[k].size, size[k]) << "node " << k;
     std::uint32_t largestChild = 0;
     for (const auto& [other, a] : adjacent[k])
       if (parent[other] == k) largestChild = std::max(largestChild, size[other]);
     if (largestChild == 0) {
-      EXPECT_EQ(r.heavy[k], kNoVertex) << "leaf " << k;
+      EXPECT_EQ(r.subtree[k].heavy, kNoVertex) << "leaf " << k;
     } else {
-      ASSERT_NE(r.heavy[k], kNoVertex) << "node " << k;
-      EXPECT_EQ(parent[r.heavy[k]], k) << "node " << k;
-      EXPECT_EQ(size[r.heavy[k]], largestChild) << "node " << k;
+      ASSERT_NE(r.subtree[k].heavy, kNoVertex) << "node " << k;
+      EXPECT_EQ(parent[r.subtree[k].heavy], k) << "node " << k;
+      EXPECT_EQ(size[r.subtree[k].heavy], largestChild) << "node " << k;
     }
+    EXPECT_EQ(r.subtree[k].heavySize, largestChild) << "node " << k;
     if (k == r.root) continue;
     ASSERT_NE(position[k], kNoVertex) << "node " << k << " never peeled";
     if (parent[k] != r.root) {
@@ -300,8 +301,8 @@ TEST(RootedSkeleton, KnowsParentsDepthsAndSubtreesOfASmallTree) {
     EXPECT_EQ(r.up[k].parent, parent[k]) << "node " << k;
     EXPECT_EQ(r.up[k].arc, arc[k]) << "node " << k;
     EXPECT_EQ(r.up[k].depth, depth[k]) << "node " << k;
-    EXPECT_EQ(r.size[k], size[k]) << "node " << k;
-    EXPECT_EQ(r.heavy[k], heavy[k]) << "node " << k;  // 4 and 5 tie: the first peeled, 4
+    EXPECT_EQ(r.subtree[k].size, size[k]) << "node " << k;
+    EXPECT_EQ(r.subtree[k].heavy, heavy[k]) << "node " << k;  // 4 and 5 tie: the first peeled, 4
   }
   // Rooted at a leaf instead, the same arcs point the other way along the path to it.
   const RootedSkeleton atLeaf = rootSkeleton(arcs, 7, 5);
@@ -310,7 +311,8 @@ TEST(RootedSkeleton, KnowsParentsDepthsAndSubtreesOfASmallTree) {
   EXPECT_EQ(atLeaf.up[1].parent, 3u);
   EXPECT_EQ(atLeaf.up[0].parent, 1u);
   EXPECT_EQ(atLeaf.up[6].depth, 4u);
-  EXPECT_EQ(atLeaf.size[3], 6u);
+  EXPECT_EQ(atLeaf.subtree[3].size, 6u);
+  EXPECT_EQ(atLeaf.subtree[3].heavySize, 4u);  // 1, with 0, 2 and 6
   expectRootedLikeABreadthFirstSearch(arcs, 7, atLeaf);
 }
 
