@@ -7,6 +7,7 @@
 #include "topology/candidates.hpp"
 #include "topology/contour_tree.hpp"
 #include "topology/extrema.hpp"
+#include "topology/keys.hpp"
 #include "topology/merge_tree.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
@@ -39,10 +40,12 @@ class Stages {
 
 // The node at the lowest of `vertices` in the total order (0 if there are none).
 std::uint32_t lowestNode(const lwv::VolumeView& view, const std::vector<Vertex>& vertices) {
-  std::uint32_t lowest = 0;
-  for (std::uint32_t k = 1; k < vertices.size(); ++k)
-    if (precedes(view, vertices[k], vertices[lowest])) lowest = k;
-  return lowest;
+  return withKeys(view, [&](auto key) {
+    std::uint32_t lowest = 0;
+    for (std::uint32_t k = 1; k < vertices.size(); ++k)
+      if (orderKey(key(vertices[k]), vertices[k]) < orderKey(key(vertices[lowest]), vertices[lowest])) lowest = k;
+    return lowest;
+  });
 }
 
 // The regular voxels inside each arc, from the voxels' segments (both cores).
@@ -85,7 +88,10 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   });
   auto order = stages.run("sort", 0.25, [&] {
     std::vector<std::uint32_t> keys(candidates.size());
-    for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = sortableKey(view, candidates.vertex(c));
+    withKeys(view, [&](auto key) {
+      for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = key(candidates.vertex(c));
+      return 0;
+    });
     return sortByKey(keys);
   });
   // The two sweeps are independent: one per core.
