@@ -56,12 +56,12 @@ struct Candidate {
 
 Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs) {
-  // Global extrema: the first and last vertices of the total order.
-  Vertex globalMin = s.vertices.front(), globalMax = s.vertices.front();
-  for (Vertex v : s.vertices) {
-    if (precedes(volume, v, globalMin)) globalMin = v;
+  // Global extrema: the first and last vertices of the total order; the first is the rooted
+  // skeleton's root.
+  const Vertex globalMin = s.vertices[s.rooted.root];
+  Vertex globalMax = s.vertices.front();
+  for (Vertex v : s.vertices)
     if (precedes(volume, globalMax, v)) globalMax = v;
-  }
   auto persistence = [&](Vertex a, Vertex b) { return std::abs(volume.valueAt(a) - volume.valueAt(b)); };
   std::vector<Candidate> candidates;
   candidates.reserve(maximumPairs.size() + minimumPairs.size());

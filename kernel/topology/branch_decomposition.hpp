@@ -46,7 +46,7 @@ struct Decomposition {
 /// no node). It does not read the voxels' segments, so it can run while they are being placed.
 struct SkeletonNodes {
   const std::vector<SkeletonArc>& arcs;
-  const RootedSkeleton& rooted;  ///< only its `up` is read
+  const RootedSkeleton& rooted;  ///< rooted at the global minimum; only its `root` and `up` are read
   const std::vector<Vertex>& vertices;
   std::function<std::uint32_t(Vertex)> nodeOf;
 };

@@ -3,7 +3,7 @@
 // (branch_decomposition.hpp), which walks tree paths by `up`, and the placement's descent
 // (voxel_segments.hpp), which is built from all of it. The two run at the same time, one per
 // core; the placement releases the parts only its build reads (`releaseDescentParts`) before it
-// places the voxels, and the decomposition reads nothing else.
+// places the voxels, and the decomposition reads only `root` and `up`.
 #pragma once
 
 #include <cstdint>
