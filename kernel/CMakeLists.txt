@@ -24,6 +24,7 @@ add_library(lwv_kernel STATIC
   topology/skeleton.cpp
   topology/rooted_skeleton.cpp
   topology/branch_decomposition.cpp
+  topology/regions.cpp
   topology/simplification.cpp
   topology/topology.cpp
   features/susan.cpp

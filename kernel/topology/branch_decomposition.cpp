@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
-#include "topology/parallel.hpp"
 #include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
@@ -135,38 +133,6 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
   for (std::uint32_t k = 0; k < s.vertices.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
   for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[s.nodeOf(d.branches[b].saddle)];
   return d;
-}
-
-void computeRegions(Decomposition& d, const std::vector<std::uint32_t>& voxelSegment, const lwv::VolumeView& volume) {
-  const std::size_t branches = d.branches.size(), n = voxelSegment.size();
-  struct Region {
-    std::uint64_t voxels = 0;
-    double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-  };
-  const unsigned slabs = topologyThreads();
-  std::vector<std::vector<Region>> partial(slabs, std::vector<Region>(branches));
-  forEachSlab(n, slabs, [&](unsigned slab, std::uint64_t begin, std::uint64_t end) {
-    auto& regions = partial[slab];
-    for (std::uint64_t i = begin; i < end; ++i) {
-      Region& r = regions[d.segmentBranch[voxelSegment[i]]];
-      const double v = volume.valueAt(i);
-      ++r.voxels;
-      r.lo = std::min(r.lo, v);
-      r.hi = std::max(r.hi, v);
-    }
-  });
-  for (std::size_t b = 0; b < branches; ++b) {
-    Region total;
-    for (const auto& p : partial) {
-      total.voxels += p[b].voxels;
-      total.lo = std::min(total.lo, p[b].lo);
-      total.hi = std::max(total.hi, p[b].hi);
-    }
-    auto& fb = d.branches[b];
-    fb.voxels = total.voxels;
-    fb.minValue = total.voxels ? total.lo : volume.valueAt(fb.extremum);
-    fb.maxValue = total.voxels ? total.hi : volume.valueAt(fb.extremum);
-  }
 }
 
 }  // namespace lwv::kernel::topology

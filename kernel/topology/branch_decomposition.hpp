@@ -29,7 +29,7 @@ struct FullBranch {
   lwv::BranchKind kind = lwv::BranchKind::Root;
   std::uint32_t parent = 0;     ///< index into the decomposition; the root (0) is its own parent
   double persistence = 0.0;     ///< |value(extremum) − value(saddle)|, volume units
-  // The branch's own region (its arcs and nodes), filled by computeRegions():
+  // The branch's own region (its arcs and nodes), filled by computeRegions() (regions.hpp):
   std::uint64_t voxels = 0;
   double minValue = 0.0;
   double maxValue = 0.0;
@@ -54,9 +54,5 @@ struct SkeletonNodes {
 Decomposition decompose(const SkeletonNodes& skeleton, const lwv::VolumeView& volume,
                         const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs);
-
-/// Fills each branch's voxel count and value range from the voxels' segments (all cores).
-void computeRegions(Decomposition& decomposition, const std::vector<std::uint32_t>& voxelSegment,
-                    const lwv::VolumeView& volume);
 
 }  // namespace lwv::kernel::topology

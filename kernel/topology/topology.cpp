@@ -11,7 +11,7 @@
 #include "topology/merge_tree.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
-#include "topology/parallel.hpp"
+#include "topology/regions.hpp"
 #include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 #include "topology/vertex_order.hpp"
@@ -46,23 +46,6 @@ std::uint32_t lowestNode(const lwv::VolumeView& view, const std::vector<Vertex>&
       if (orderKey(key(vertices[k]), vertices[k]) < orderKey(key(vertices[lowest]), vertices[lowest])) lowest = k;
     return lowest;
   });
-}
-
-// The regular voxels inside each arc, from the voxels' segments (both cores).
-void countArcVoxels(Skeleton& s) {
-  const auto arcs = static_cast<std::uint32_t>(s.arcs.size());
-  const unsigned slabs = topologyThreads();
-  std::vector<std::vector<std::uint32_t>> counts(slabs, std::vector<std::uint32_t>(arcs, 0));
-  forEachSlab(s.segment.size(), slabs, [&](unsigned slab, std::uint64_t begin, std::uint64_t end) {
-    auto& count = counts[slab];
-    for (std::uint64_t v = begin; v < end; ++v)
-      if (s.segment[v] < arcs) ++count[s.segment[v]];
-  });
-  for (std::uint32_t a = 0; a < arcs; ++a) {
-    std::uint64_t total = 0;
-    for (const auto& count : counts) total += count[a];
-    s.arcs[a].voxels = total;
-  }
 }
 
 }  // namespace
@@ -146,8 +129,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
   skeleton.nodes = std::move(nodeVertices);
   stages.run("regions", 0.95, [&] {
-    countArcVoxels(skeleton);
-    computeRegions(t.decomposition, skeleton.segment, view);
+    computeRegions(t.decomposition, skeleton.arcs, skeleton.segment, view);
     return 0;
   });
   t.voxelSegment = std::move(skeleton.segment);

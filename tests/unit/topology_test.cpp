@@ -94,12 +94,35 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> augmentedContourTree(const 
 
 // For every level of the total order, the components of the superlevel (and sublevel) set in
 // the grid must be exactly the components of the contour tree restricted to that set.
+// Each branch's region as computeRegions() gives it, against one gathered here voxel by voxel:
+// its voxel count and its lowest and highest value.
+void expectRegionsMatchTheirVoxels(const Volume& v, const Topology& t) {
+  const auto& branches = t.decomposition.branches;
+  std::vector<std::uint64_t> voxels(branches.size(), 0);
+  std::vector<double> lo(branches.size(), std::numeric_limits<double>::infinity()),
+      hi(branches.size(), -std::numeric_limits<double>::infinity());
+  for (std::uint32_t x = 0; x < v.size(); ++x) {
+    const std::uint32_t b = t.decomposition.segmentBranch[t.voxelSegment[x]];
+    ++voxels[b];
+    lo[b] = std::min(lo[b], v.view().valueAt(x));
+    hi[b] = std::max(hi[b], v.view().valueAt(x));
+  }
+  for (std::size_t b = 0; b < branches.size(); ++b) {
+    EXPECT_EQ(branches[b].voxels, voxels[b]) << "branch " << b;
+    if (voxels[b] == 0) continue;
+    EXPECT_EQ(branches[b].minValue, lo[b]) << "branch " << b;
+    EXPECT_EQ(branches[b].maxValue, hi[b]) << "branch " << b;
+  }
+}
+
 void expectContourTreeMatchesBruteForce(const Volume& v) {
   const Grid grid(v.dims);
   const auto order = referenceOrder(v);
   const auto rank = rankOf(order);
   const std::uint32_t n = grid.size();
-  const auto edges = augmentedContourTree(computeTopology(v), rank);
+  const Topology t = computeTopology(v);
+  expectRegionsMatchTheirVoxels(v, t);
+  const auto edges = augmentedContourTree(t, rank);
   ASSERT_EQ(edges.size(), n - 1) << "a tree on n vertices has n − 1 edges";
   for (int super = 0; super < 2; ++super) {
     for (std::uint32_t level = 0; level < n; ++level) {
@@ -192,6 +215,7 @@ void expectValidDecomposition(const Volume& v, const Topology& t) {
     EXPECT_TRUE(std::isfinite(branches[b].persistence));
   }
   EXPECT_EQ(voxels, v.size());
+  expectRegionsMatchTheirVoxels(v, t);
   const auto order = referenceOrder(v);
   EXPECT_EQ(branches[0].extremum, order.back()) << "root extremum = global maximum";
   EXPECT_EQ(branches[0].saddle, order.front()) << "root saddle = global minimum";
