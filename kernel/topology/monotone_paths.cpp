@@ -43,6 +43,19 @@ class Walker {
     }
   }
 
+  // Most vertices step to one whose end is known (75–90 % of them on the CTs), or are done
+  // already, and then so is the one they step to (a walk hands its end down the whole path, a
+  // row block gets it from the voxel its row steps to): either way they take that one's end,
+  // without a branch on whether they were done, which the predictor cannot guess. (Under the
+  // other thread's walks a vertex may be done before the one it steps to; it then walks, and
+  // finds itself done.) The rest walk.
+  void visit(Vertex v) const {
+    const auto next = static_cast<Vertex>(std::int64_t{v} + offsets_[static_cast<std::size_t>((step_[v] >> shift_) & 15)]);
+    const std::uint32_t end = load(next);  // an extremum steps to itself
+    if (end != kUnknown) return store(v, end);
+    resolve(v);
+  }
+
   /// The vertices [first, last) get the end of `from`, which is known.
   void fill(Vertex first, Vertex last, Vertex from) const {
     const std::uint32_t found = load(from);
@@ -86,7 +99,7 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
         down.fill(v, v + kRowBlock, v - 1);
         v += kRowBlock;
       } else {
-        down.resolve(v++);
+        down.visit(v++);
       }
     }
   });
@@ -96,7 +109,7 @@ MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8
         up.fill(v - kRowBlock, v, v);
         v -= kRowBlock;
       } else {
-        up.resolve(--v);
+        up.visit(--v);
       }
     }
   });
