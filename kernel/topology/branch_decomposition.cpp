@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "topology/vertex_order.hpp"
+#include "topology/keys.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -57,9 +57,12 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
   // Global extrema: the first and last vertices of the total order; the first is the rooted
   // skeleton's root.
   const Vertex globalMin = s.vertices[s.rooted.root];
-  Vertex globalMax = s.vertices.front();
-  for (Vertex v : s.vertices)
-    if (precedes(volume, globalMax, v)) globalMax = v;
+  const Vertex globalMax = withKeys(volume, [&](auto key) {
+    Vertex highest = s.vertices.front();
+    for (Vertex v : s.vertices)
+      if (orderKey(key(v), v) > orderKey(key(highest), highest)) highest = v;
+    return highest;
+  });
   auto persistence = [&](Vertex a, Vertex b) { return std::abs(volume.valueAt(a) - volume.valueAt(b)); };
   std::vector<Candidate> candidates;
   candidates.reserve(maximumPairs.size() + minimumPairs.size());

@@ -5,7 +5,6 @@
 
 #include "topology/link.hpp"
 #include "topology/neighbourhood_scan.hpp"
-#include "topology/vertex_order.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -24,9 +23,9 @@ inline std::uint32_t priority(std::uint32_t c) { return c * 0x9E3779B1u; }
 // table over the 14-bit mask), one of them names the only component. `down`: the join tree.
 class Sweeper {
  public:
-  Sweeper(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates, const Extrema& extrema,
-          const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, bool down)
-      : volume_(volume), candidates_(candidates), numberOf_(extrema.numberOf),
+  Sweeper(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema, const std::vector<std::uint32_t>& links,
+          const std::vector<std::uint32_t>& pathEnd, bool down)
+      : candidates_(candidates), numberOf_(extrema.numberOf),
         extrema_(down ? extrema.maxima : static_cast<std::uint32_t>(extrema.minima.size())), links_(links),
         pathEnd_(pathEnd), down_(down) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
@@ -39,12 +38,13 @@ class Sweeper {
     uf_.resize(extrema_);
     tail_.resize(extrema_);
     oldest_.resize(extrema_);
+    born_.resize(extrema_);
     const std::ptrdiff_t total = end - begin;
     for (Iterator it = begin; it != end; ++it) {
       const std::ptrdiff_t at = it - begin;
       if (at + 2 * kAhead < total) prefetchCandidate(*(it + 2 * kAhead));
       if (at + kAhead < total) prefetchProbes(*(it + kAhead));
-      sweep(*it);
+      sweep(*it, static_cast<std::uint32_t>(at));
     }
     tree_.degree.assign(n, 0);
     for (std::uint32_t c = 0; c < n; ++c)
@@ -75,10 +75,11 @@ class Sweeper {
   // The neighbours whose components are looked up: one where the swept ones are one piece.
   std::uint32_t probes(std::uint32_t mask) const { return link_[mask] ? mask & (~mask + 1) : mask; }
 
-  [[gnu::always_inline]] void sweep(std::uint32_t c) {
+  // c, the candidate at step `at` of the sweep.
+  [[gnu::always_inline]] void sweep(std::uint32_t c, std::uint32_t at) {
     const Vertex v = candidates_.vertex(c);
     const std::uint32_t mask = swept(c);
-    if (mask == 0) return startComponent(c);
+    if (mask == 0) return startComponent(c, at);
     // The distinct components among the swept neighbours, in neighbour order.
     std::array<std::uint32_t, 14> roots;
     int joined = 0;
@@ -95,11 +96,12 @@ class Sweeper {
   }
 
   // An extremum: a new component.
-  void startComponent(std::uint32_t c) {
+  void startComponent(std::uint32_t c, std::uint32_t at) {
     const std::uint32_t k = numberOf_[c];
     uf_[k] = k;
     tail_[k] = c;
     oldest_[k] = c;
+    born_[k] = at;
   }
 
   // c extends the `joined` components (1: a regular vertex of the tree; more: a saddle, where
@@ -109,9 +111,10 @@ class Sweeper {
     for (int k = 0; k < joined; ++k) {
       const std::uint32_t r = roots[static_cast<std::size_t>(k)];
       tree_.parent[tail_[r]] = c;
-      if (k > 0 && older(oldest_[r], oldest_[roots[static_cast<std::size_t>(elder)]])) elder = k;
+      if (k > 0 && born_[r] < born_[roots[static_cast<std::size_t>(elder)]]) elder = k;
     }
-    const std::uint32_t survivor = oldest_[roots[static_cast<std::size_t>(elder)]];
+    const std::uint32_t survivor = oldest_[roots[static_cast<std::size_t>(elder)]],
+                        survivorBorn = born_[roots[static_cast<std::size_t>(elder)]];
     for (int k = 0; k < joined; ++k)
       if (k != elder)
         tree_.pairs.push_back({candidates_.vertex(oldest_[roots[static_cast<std::size_t>(k)]]), candidates_.vertex(c)});
@@ -124,12 +127,7 @@ class Sweeper {
     }
     tail_[root] = c;
     oldest_[root] = survivor;
-  }
-
-  // An extremum is older than another if the sweep met it first (compact ids keep index order).
-  bool older(std::uint32_t a, std::uint32_t b) const {
-    const Vertex va = candidates_.vertex(a), vb = candidates_.vertex(b);
-    return down_ ? precedes(volume_, vb, va) : precedes(volume_, va, vb);
+    born_[root] = survivorBorn;
   }
 
   std::uint32_t find(std::uint32_t c) {  // with path halving
@@ -140,7 +138,6 @@ class Sweeper {
     return c;
   }
 
-  const lwv::VolumeView& volume_;
   const CandidateSet& candidates_;
   const std::vector<std::uint32_t>& numberOf_;
   const std::uint32_t extrema_;  // of the sweep's kind
@@ -152,16 +149,17 @@ class Sweeper {
   MergeTree tree_;
   // Per set of extrema (by number): the union–find parent, and at its root the component's tail
   // (the candidate swept last, by compact id: the tree edge to the candidate that extends it
-  // starts there) and oldest extremum (compact id: it survives merges by the elder rule).
-  std::vector<std::uint32_t> uf_, tail_, oldest_;
+  // starts there), its oldest extremum (compact id: it survives merges by the elder rule) and the
+  // step of the sweep that met that extremum (the sweep goes in the total order, so the smaller
+  // step is the older extremum).
+  std::vector<std::uint32_t> uf_, tail_, oldest_, born_;
 };
 
 }  // namespace
 
-MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-                           const Extrema& extrema, const std::vector<std::uint32_t>& order,
+MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema, const std::vector<std::uint32_t>& order,
                            const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
-  Sweeper sweeper(grid, volume, candidates, extrema, links, pathEnd, sweep == Sweep::Down);
+  Sweeper sweeper(grid, candidates, extrema, links, pathEnd, sweep == Sweep::Down);
   return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }
 

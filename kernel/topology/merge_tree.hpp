@@ -14,8 +14,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <lwv/volume.hpp>
-
 #include "topology/candidates.hpp"
 #include "topology/extrema.hpp"
 #include "topology/grid.hpp"
@@ -44,8 +42,8 @@ enum class Sweep { Down, Up };
 /// `pathEnd`: per vertex, the number (extrema.hpp) of the extremum its monotone path reaches —
 /// the maximum upward for Down (the join tree and the maximum–saddle pairs), the minimum
 /// downward for Up (the split tree and the minimum–saddle pairs).
-MergeTree computeMergeTree(const Grid& grid, const lwv::VolumeView& volume, const CandidateSet& candidates,
-                           const Extrema& extrema, const std::vector<std::uint32_t>& order,
+MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema,
+                           const std::vector<std::uint32_t>& order,
                            const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
 
 }  // namespace lwv::kernel::topology

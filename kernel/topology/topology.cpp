@@ -80,8 +80,8 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   // The two sweeps are independent: one per core.
   auto trees = stages.run("merge_trees", 0.3, [&] {
     auto split = std::async(std::launch::async,
-                            [&] { return computeMergeTree(grid, view, candidates, extrema, order, scan.links, minimumOf, Sweep::Up); });
-    MergeTree join = computeMergeTree(grid, view, candidates, extrema, order, scan.links, maximumOf, Sweep::Down);
+                            [&] { return computeMergeTree(grid, candidates, extrema, order, scan.links, minimumOf, Sweep::Up); });
+    MergeTree join = computeMergeTree(grid, candidates, extrema, order, scan.links, maximumOf, Sweep::Down);
     return std::make_pair(std::move(join), split.get());
   });
   std::vector<std::uint32_t>().swap(order);
