@@ -44,10 +44,23 @@ std::array<std::uint8_t, 1u << 14> connectedMasks() {
   return connected;
 }
 
+std::array<std::uint8_t, 1u << 14> interiorRegularMasks() {
+  const auto& connected = linkConnectedTable();
+  std::array<std::uint8_t, 1u << 14> regular{};
+  for (std::uint32_t upper = 1; upper + 1 < (1u << 14); ++upper)
+    regular[upper] = connected[upper] & connected[~upper & 0x3FFFu];
+  return regular;
+}
+
 }  // namespace
 
 const std::array<std::uint8_t, 1u << 14>& linkConnectedTable() {
   static const std::array<std::uint8_t, 1u << 14> table = connectedMasks();
+  return table;
+}
+
+const std::array<std::uint8_t, 1u << 14>& interiorRegularTable() {
+  static const std::array<std::uint8_t, 1u << 14> table = interiorRegularMasks();
   return table;
 }
 

@@ -14,6 +14,11 @@ namespace lwv::kernel::topology {
 /// (sublevel) component just above (below) it. 16 KiB, built on first use (thread-safe).
 const std::array<std::uint8_t, 1u << 14>& linkConnectedTable();
 
+/// Per 14-bit mask of the neighbours above a vertex that has all 14 neighbours: 1 if the vertex
+/// is regular (some neighbours above and some below, each one piece of the link), so that no
+/// contour-tree node can be there. 16 KiB, built on first use (thread-safe).
+const std::array<std::uint8_t, 1u << 14>& interiorRegularTable();
+
 inline bool linkConnected(std::uint16_t mask) { return linkConnectedTable()[mask & 0x3FFFu] != 0; }
 
 }  // namespace lwv::kernel::topology

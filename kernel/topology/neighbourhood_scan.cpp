@@ -49,13 +49,29 @@ struct Found {
     if (upper != 0 && lower != 0 && connected[upper] && connected[lower]) return;
     candidates.push_back({v, upper | (lower << 16)});
   }
+
+  // Vertices v, v + 1, … with all 14 neighbours, given the masks of their neighbours above: one
+  // table lookup each, and no branch per vertex (which of them are candidates is a coin flip to
+  // the predictor in a noisy region).
+  template <std::size_t N>
+  [[gnu::always_inline]] void visitInterior(Vertex v, const std::array<std::uint16_t, N>& upper,
+                                            const std::array<std::uint8_t, 1u << 14>& regular) {
+    static_assert(N <= 32);
+    std::uint32_t irregular = 0;
+    for (std::size_t i = 0; i < N; ++i) irregular |= std::uint32_t{regular[upper[i]] ^ 1u} << i;
+    for (; irregular != 0; irregular &= irregular - 1) {
+      const auto i = static_cast<std::size_t>(__builtin_ctz(irregular));
+      candidates.push_back({v + static_cast<Vertex>(i), upper[i] | ((~std::uint32_t{upper[i]} & 0x3FFFu) << 16)});
+    }
+  }
 };
 
 template <typename Key>
 class Scanner {
  public:
   Scanner(const Grid& grid, Key key, std::uint8_t* step, bool manyAtOnce)
-      : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()), manyAtOnce_(manyAtOnce) {
+      : grid_(grid), key_(key), step_(step), link_(linkConnectedTable()), regular_(interiorRegularTable()),
+        manyAtOnce_(manyAtOnce) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
     for (int k = 0; k < 14; ++k) byOffset_[static_cast<std::size_t>(k)] = k;
     std::sort(byOffset_.begin(), byOffset_.end(),
@@ -101,10 +117,7 @@ class Scanner {
       for (; x + kWidth <= xEnd; x += kWidth) {
         const Vertex v = row + x;
         scanLanes(key_.data, v, offsets_, byOffset_, kNoNeighbour, step_, upper);
-        for (int i = 0; i < kWidth; ++i) {
-          const std::uint32_t up = upper[static_cast<std::size_t>(i)];
-          candidates.visit(v + static_cast<Vertex>(i), up, ~up & 0x3FFFu, link_);
-        }
+        candidates.visitInterior(v, upper, regular_);
       }
       return x;
     }
@@ -140,6 +153,7 @@ class Scanner {
   Key key_;
   std::uint8_t* step_;
   const std::array<std::uint8_t, 1u << 14>& link_;
+  const std::array<std::uint8_t, 1u << 14>& regular_;  // interiorRegularTable()
   std::array<std::int64_t, 14> offsets_;
   std::array<int, 14> byOffset_;  // neighbour indices by increasing offset
   bool manyAtOnce_;

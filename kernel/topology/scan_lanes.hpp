@@ -117,10 +117,9 @@ inline void scanLanes(const T* data, std::uint32_t v, const std::array<std::int6
   }
   L::storeSteps(step + v, upK, downK);  // `none` already where there is no step
   if constexpr (sizeof(T) == 1) {
-    alignas(16) std::uint8_t low[16], high[16];
-    _mm_store_si128(reinterpret_cast<__m128i*>(low), upperLow);
-    _mm_store_si128(reinterpret_cast<__m128i*>(high), upperHigh);
-    for (int i = 0; i < 16; ++i) upper[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(low[i] | (high[i] << 8));
+    // Lane i's two bytes side by side: its 16-bit mask.
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(upper.data()), _mm_unpacklo_epi8(upperLow, upperHigh));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(upper.data() + 8), _mm_unpackhi_epi8(upperLow, upperHigh));
   } else if constexpr (sizeof(T) == 2) {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(upper.data()), upperLow);
   } else {
