@@ -157,8 +157,9 @@ class Sweeper {
 
 }  // namespace
 
-MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema, const std::vector<std::uint32_t>& order,
-                           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
+MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema,
+                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
+                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
   Sweeper sweeper(grid, candidates, extrema, links, pathEnd, sweep == Sweep::Down);
   return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }

@@ -43,7 +43,7 @@ enum class Sweep { Down, Up };
 /// the maximum upward for Down (the join tree and the maximum–saddle pairs), the minimum
 /// downward for Up (the split tree and the minimum–saddle pairs).
 MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema,
-                           const std::vector<std::uint32_t>& order,
-                           const std::vector<std::uint32_t>& links, const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
+                           const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
+                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
 
 }  // namespace lwv::kernel::topology

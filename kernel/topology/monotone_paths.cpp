@@ -50,7 +50,8 @@ class Walker {
   // other thread's walks a vertex may be done before the one it steps to; it then walks, and
   // finds itself done.) The rest walk.
   void visit(Vertex v) const {
-    const auto next = static_cast<Vertex>(std::int64_t{v} + offsets_[static_cast<std::size_t>((step_[v] >> shift_) & 15)]);
+    const auto k = static_cast<std::size_t>((step_[v] >> shift_) & 15);
+    const auto next = static_cast<Vertex>(std::int64_t{v} + offsets_[k]);
     const std::uint32_t end = load(next);  // an extremum steps to itself
     if (end != kUnknown) return store(v, end);
     resolve(v);

@@ -92,8 +92,6 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> augmentedContourTree(const 
   return edges;
 }
 
-// For every level of the total order, the components of the superlevel (and sublevel) set in
-// the grid must be exactly the components of the contour tree restricted to that set.
 // Each branch's region as computeRegions() gives it, against one gathered here voxel by voxel:
 // its voxel count and its lowest and highest value.
 void expectRegionsMatchTheirVoxels(const Volume& v, const Topology& t) {
@@ -115,6 +113,8 @@ void expectRegionsMatchTheirVoxels(const Volume& v, const Topology& t) {
   }
 }
 
+// For every level of the total order, the components of the superlevel (and sublevel) set in
+// the grid must be exactly the components of the contour tree restricted to that set.
 void expectContourTreeMatchesBruteForce(const Volume& v) {
   const Grid grid(v.dims);
   const auto order = referenceOrder(v);
