@@ -2,6 +2,7 @@
 
 #include <array>
 #include <atomic>
+#include <stdexcept>
 
 #include "topology/neighbourhood_scan.hpp"
 #include "topology/parallel.hpp"
@@ -31,7 +32,9 @@ class Walker {
     while (true) {
       const int k = (step_[u] >> shift_) & 15;
       if (k == kNoNeighbour) {
-        found = numberOf_[candidates_.idOf(u)];
+        // Every extremum is a numbered candidate; else the walks below would never end.
+        if (!candidates_.contains(u) || (found = numberOf_[candidates_.idOf(u)]) == kUnknown)
+          throw std::logic_error("topology: an extremum is not a numbered contour-tree candidate");
         break;
       }
       u = static_cast<Vertex>(std::int64_t{u} + offsets_[static_cast<std::size_t>(k)]);

@@ -1,12 +1,16 @@
 // The topology passes over the grid split it into one contiguous slab per core (both cores of
 // the machines this is tuned on; at most 16), or into chunks handed out to the cores as they
 // finish. Passes whose results do not depend on the order
-// of work share their arrays through relaxed atomic_ref (plain loads and stores on x86).
+// of work share their arrays through relaxed atomic_ref (plain loads and stores on x86). What a
+// part throws (std::bad_alloc of a large volume, a broken invariant) reaches the caller once all
+// threads are joined, instead of ending the process from a worker thread.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -14,39 +18,75 @@ namespace lwv::kernel::topology {
 
 inline unsigned topologyThreads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 16u); }
 
+/// The first exception that the parts of one parallel pass threw, handed to the caller after
+/// the pass; the other parts run to their end (or stop early, where a pass asks `failed`).
+class FirstError {
+ public:
+  template <typename F>
+  void run(F&& f) noexcept {
+    try {
+      f();
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!first_) first_ = std::current_exception();
+      failed_.store(true, std::memory_order_relaxed);
+    }
+  }
+  bool failed() const { return failed_.load(std::memory_order_relaxed); }
+  void rethrow() const {
+    if (first_) std::rethrow_exception(first_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::exception_ptr first_;
+  std::atomic<bool> failed_{false};
+};
+
+/// Runs work(t) for t = 0 … threads − 1, t = 0 on the calling thread, and returns once all are
+/// done, rethrowing the first exception any of them threw (or the failure to start a thread).
+template <typename Work>
+void onThreads(unsigned threads, FirstError& error, Work&& work) {
+  std::vector<std::thread> pool;
+  bool started = false;
+  error.run([&] {
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&error, &work, t] { error.run([&] { work(t); }); });
+    started = true;
+  });
+  if (started) error.run([&] { work(0u); });
+  for (auto& thread : pool) thread.join();
+  error.rethrow();
+}
+
 /// Runs f(slab, begin, end) on `slabs` contiguous parts of [0, count), the calling thread
-/// taking slab 0; returns when all are done.
+/// taking slab 0; returns when all are done (rethrowing the first exception of any).
 template <typename F>
 void forEachSlab(std::uint64_t count, unsigned slabs, F&& f) {
   slabs = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(slabs, count)));
-  std::vector<std::thread> pool;
-  for (unsigned s = 1; s < slabs; ++s)
-    pool.emplace_back([&f, s, slabs, count] { f(s, count * s / slabs, count * (s + 1) / slabs); });
-  f(0u, std::uint64_t{0}, count / slabs);
-  for (auto& t : pool) t.join();
+  FirstError error;
+  onThreads(slabs, error, [&](unsigned s) { f(s, count * s / slabs, count * (s + 1) / slabs); });
 }
 
 /// Runs f(begin, end) on the chunks [i·chunk, (i + 1)·chunk) ∩ [0, count), handed out one at a
 /// time to `threads` threads (the calling thread among them), in index order or `backwards`
 /// (the last chunk first), for passes whose result does not depend on the order of work: a pass
 /// whose cost varies across the grid (a noisy region in one half of a scan) keeps every core busy
-/// to the end. Returns when all are done.
+/// to the end. Returns when all are done; after an exception no further chunk is handed out, and
+/// the first exception is rethrown.
 template <typename F>
 void forEachChunkInOrder(std::uint64_t count, std::uint64_t chunk, unsigned threads, bool backwards, F&& f) {
   chunk = std::max<std::uint64_t>(chunk, 1);
   const std::uint64_t chunks = (count + chunk - 1) / chunk;
   std::atomic<std::uint64_t> next{0};
-  const auto work = [&] {
-    for (std::uint64_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+  FirstError error;
+  const auto work = [&](unsigned) {
+    for (std::uint64_t i; !error.failed() && (i = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
       const std::uint64_t c = backwards ? chunks - 1 - i : i;
       f(c * chunk, std::min(count, (c + 1) * chunk));
     }
   };
   threads = static_cast<unsigned>(std::max<std::uint64_t>(1, std::min<std::uint64_t>(threads, chunks)));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  onThreads(threads, error, work);
 }
 
 /// Chunks for a pass over a grid of `count` voxels that walks between neighbours: about 16 of

@@ -276,7 +276,10 @@ class Placement {
           // What the way back reads of u, asked for while the walk goes on.
           key.prefetch(u);
           __builtin_prefetch(&minimumOf_[u]);
-          u = neighbour(u, stepUp(step_[u]));
+          const int up = stepUp(step_[u]);
+          // Every maximum is a candidate, placed before the walks: a walk never climbs past one.
+          if (up == kNoNeighbour) throw std::logic_error("topology: a maximum is not a contour-tree candidate");
+          u = neighbour(u, up);
           if ((above = load(u)) != kUnknown) break;
         }
         for (std::size_t i = walk.size(); i-- > 0;) {

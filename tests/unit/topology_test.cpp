@@ -16,6 +16,7 @@
 #include "topology/link.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
+#include "topology/parallel.hpp"
 #include "topology/rooted_skeleton.hpp"
 #include "topology/simplification.hpp"
 #include "topology/topology.hpp"
@@ -229,6 +230,36 @@ void expectValidDecomposition(const Volume& v, const Topology& t) {
 }
 
 }  // namespace
+
+// What a part of a parallel pass throws reaches the caller after all threads are joined (from a
+// worker thread it would end the process); the other parts still run, or stop taking chunks.
+TEST(ParallelPasses, HandTheFirstExceptionOfAnyPartToTheCaller) {
+  std::atomic<int> slabsRun{0};
+  EXPECT_THROW(forEachSlab(1000, 4,
+                           [&](unsigned slab, std::uint64_t, std::uint64_t) {
+                             ++slabsRun;
+                             if (slab == 3) throw std::bad_alloc();
+                           }),
+               std::bad_alloc);
+  EXPECT_EQ(slabsRun.load(), 4) << "the other slabs ran to their end";
+  std::atomic<std::uint64_t> covered{0};
+  EXPECT_THROW(forEachChunk(1000, 10, 3,
+                            [&](std::uint64_t begin, std::uint64_t end) {
+                              if (begin == 500) throw std::logic_error("chunk 50");
+                              covered += end - begin;
+                            }),
+               std::logic_error);
+  EXPECT_LT(covered.load(), 1000u);
+  // Without exceptions, every slab and chunk runs once.
+  std::vector<std::atomic<int>> seen(1000);
+  forEachChunkBackwards(1000, 7, 3, [&](std::uint64_t begin, std::uint64_t end) {
+    for (auto i = begin; i < end; ++i) ++seen[i];
+  });
+  forEachSlab(1000, 3, [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    for (auto i = begin; i < end; ++i) ++seen[i];
+  });
+  for (const auto& s : seen) ASSERT_EQ(s.load(), 2);
+}
 
 TEST(FastDivider, IsExactForAll32BitDividends) {
   std::mt19937 rng(7);
@@ -619,6 +650,28 @@ TEST(MonotonePaths, EveryVoxelsEndsAreWhereItsStepsLead) {
   for (auto& x : noise) x = static_cast<double>(rng() % 7);
   check(fromValues(dims, noise, lwv::ScalarType::UInt8));
   check(fromValues({33, 3, 3}, std::vector<double>(297, 4.0), lwv::ScalarType::UInt8));  // one plateau
+}
+
+// A broken invariant (an extremum missing from the candidates) ends the walks with an error,
+// raised on whichever thread meets it, instead of a walk off the extremum through memory.
+TEST(MonotonePaths, RefuseAnExtremumThatIsNoCandidate) {
+  const Volume v = smoothRandomVolume(5, {9, 8, 7});
+  const Grid grid(v.dims);
+  const NeighbourhoodScan scan = scanNeighbourhoods(grid, v.view());
+  const Extrema extrema = findExtrema(scan.links);
+  const CandidateSet whole(scan.candidates, grid.size());
+  std::vector<Vertex> broken;
+  bool dropped = false;
+  for (std::uint32_t c = 0; c < scan.candidates.size(); ++c) {
+    if (!dropped && upperLink(scan.links[c]) == 0) {
+      dropped = true;  // the first maximum
+      continue;
+    }
+    broken.push_back(scan.candidates[c]);
+  }
+  ASSERT_TRUE(dropped);
+  EXPECT_NO_THROW(monotonePathEnds(grid, scan.step, whole, extrema));
+  EXPECT_THROW(monotonePathEnds(grid, scan.step, CandidateSet(broken, grid.size()), extrema), std::logic_error);
 }
 
 TEST(ContourTree, MatchesBruteForceAlongLongPlateausAndRamps) {
