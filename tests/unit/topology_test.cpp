@@ -242,14 +242,18 @@ TEST(ParallelPasses, HandTheFirstExceptionOfAnyPartToTheCaller) {
                            }),
                std::bad_alloc);
   EXPECT_EQ(slabsRun.load(), 4) << "the other slabs ran to their end";
+  const auto throwAtChunk50 = [](std::atomic<std::uint64_t>& covered) {
+    return [&covered](std::uint64_t begin, std::uint64_t end) {
+      if (begin == 500) throw std::logic_error("chunk 50");
+      covered += end - begin;
+    };
+  };
   std::atomic<std::uint64_t> covered{0};
-  EXPECT_THROW(forEachChunk(1000, 10, 3,
-                            [&](std::uint64_t begin, std::uint64_t end) {
-                              if (begin == 500) throw std::logic_error("chunk 50");
-                              covered += end - begin;
-                            }),
-               std::logic_error);
+  EXPECT_THROW(forEachChunk(1000, 10, 3, throwAtChunk50(covered)), std::logic_error);
   EXPECT_LT(covered.load(), 1000u);
+  covered = 0;  // one thread: the pass stops at the chunk that threw
+  EXPECT_THROW(forEachChunk(1000, 10, 1, throwAtChunk50(covered)), std::logic_error);
+  EXPECT_EQ(covered.load(), 500u);
   // Without exceptions, every slab and chunk runs once.
   std::vector<std::atomic<int>> seen(1000);
   forEachChunkBackwards(1000, 7, 3, [&](std::uint64_t begin, std::uint64_t end) {
