@@ -57,12 +57,7 @@ Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, c
   // Global extrema: the first and last vertices of the total order; the first is the rooted
   // skeleton's root.
   const Vertex globalMin = s.vertices[s.rooted.root];
-  const Vertex globalMax = withKeys(volume, [&](auto key) {
-    Vertex highest = s.vertices.front();
-    for (Vertex v : s.vertices)
-      if (orderKey(key(v), v) > orderKey(key(highest), highest)) highest = v;
-    return highest;
-  });
+  const Vertex globalMax = s.vertices[extremesOf(volume, s.vertices).highest];
   auto persistence = [&](Vertex a, Vertex b) { return std::abs(volume.valueAt(a) - volume.valueAt(b)); };
   std::vector<Candidate> candidates;
   candidates.reserve(maximumPairs.size() + minimumPairs.size());

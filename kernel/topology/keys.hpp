@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <lwv/volume.hpp>
 
@@ -36,5 +37,22 @@ decltype(auto) withKeys(const lwv::VolumeView& volume, F&& f) {
 
 /// The vertex's place in the total order as one number: (key, index).
 inline std::uint64_t orderKey(std::uint32_t key, Vertex v) { return (std::uint64_t{key} << 32) | v; }
+
+/// Where in `vertices` its lowest and its highest vertex in the total order are (0 if empty).
+struct Extremes {
+  std::uint32_t lowest = 0, highest = 0;
+};
+inline Extremes extremesOf(const lwv::VolumeView& volume, const std::vector<Vertex>& vertices) {
+  return withKeys(volume, [&](auto key) {
+    Extremes e;
+    std::uint64_t lowest = ~std::uint64_t{0}, highest = 0;
+    for (std::uint32_t k = 0; k < vertices.size(); ++k) {
+      const std::uint64_t at = orderKey(key(vertices[k]), vertices[k]);
+      if (at < lowest) lowest = at, e.lowest = k;
+      if (at > highest) highest = at, e.highest = k;
+    }
+    return e;
+  });
+}
 
 }  // namespace lwv::kernel::topology

@@ -38,16 +38,6 @@ class Stages {
   StageTimings& timings_;
 };
 
-// The node at the lowest of `vertices` in the total order (0 if there are none).
-std::uint32_t lowestNode(const lwv::VolumeView& view, const std::vector<Vertex>& vertices) {
-  return withKeys(view, [&](auto key) {
-    std::uint32_t lowest = 0;
-    for (std::uint32_t k = 1; k < vertices.size(); ++k)
-      if (orderKey(key(vertices[k]), vertices[k]) < orderKey(key(vertices[lowest]), vertices[lowest])) lowest = k;
-    return lowest;
-  });
-}
-
 }  // namespace
 
 Topology computeTopology(const Volume& volume, const Progress& progress) {
@@ -101,7 +91,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   for (std::size_t k = 0; k < nodeVertices.size(); ++k) nodeVertices[k] = candidates.vertex(skeleton.nodes[k]);
   const auto arcCount = static_cast<std::uint32_t>(skeleton.arcs.size());
   RootedSkeleton rooted = stages.run("rooted_tree", 0.62, [&] {
-    return rootSkeleton(skeleton.arcs, static_cast<std::uint32_t>(nodeVertices.size()), lowestNode(view, nodeVertices));
+    return rootSkeleton(skeleton.arcs, static_cast<std::uint32_t>(nodeVertices.size()), extremesOf(view, nodeVertices).lowest);
   });
   const SkeletonNodes skeletonNodes{skeleton.arcs, rooted, nodeVertices, [&](Vertex v) {
                                       const std::uint32_t segment =
