@@ -13,6 +13,8 @@ add_library(lwv_kernel STATIC
   memory/large_allocations.cpp
   topology/grid.cpp
   topology/vertex_order.cpp
+  topology/plateau_order.cpp
+  topology/plateau_blobs.cpp
   topology/link.cpp
   topology/candidates.cpp
   topology/extrema.cpp

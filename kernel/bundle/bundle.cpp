@@ -22,15 +22,23 @@ namespace {
 constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};
 
 #pragma pack(push, 1)
-struct BranchRecord {  // one full-decomposition branch as stored
+struct BranchRecordV1 {  // one full-decomposition branch as format version 1 stored it
   std::uint32_t extremum, saddle, parent;
   std::uint8_t kind, pad[3];
   double persistence;
   std::uint64_t voxels;
   double minValue, maxValue;
 };
+struct BranchRecord {  // version 2: with the plateau depth, the hypervolume and the prominent voxels
+  BranchRecordV1 v1;
+  double depth, hypervolume;
+  std::uint64_t prominent;
+};
+struct GrownRecord {
+  std::uint32_t voxel, from, to;
+};
 #pragma pack(pop)
-static_assert(sizeof(BranchRecord) == 48);
+static_assert(sizeof(BranchRecordV1) == 48 && sizeof(BranchRecord) == 72 && sizeof(GrownRecord) == 12);
 
 std::uint32_t crcOf(const void* data, std::size_t size) {
   uLong crc = crc32(0L, Z_NULL, 0);
@@ -106,8 +114,12 @@ nlohmann::json metadataOf(const Bundle& b) {
           {"params",
            {{"branches", b.params.branches},
             {"persistence", b.params.persistence},
-            {"measure", topology::toString(b.params.measure)}}},
+            {"measure", topology::toString(b.params.measure)},
+            {"min_blob_depth", b.params.minBlobDepth},
+            {"noise_sigmas", b.params.noiseSigmas},
+            {"ties", topology::toString(b.ties)}}},
           {"segments", b.decomposition.segmentBranch.size()},
+          {"noise_floor", b.decomposition.noiseFloor},
           {"full_branches", b.decomposition.branches.size()},
           {"critical_nodes", b.criticalNodes}};
 }
@@ -116,19 +128,30 @@ std::vector<BranchRecord> recordsOf(const topology::Decomposition& d) {
   std::vector<BranchRecord> out(d.branches.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const auto& b = d.branches[i];
-    out[i] = {b.extremum, b.saddle, b.parent, static_cast<std::uint8_t>(b.kind), {0, 0, 0},
-              b.persistence, b.voxels, b.minValue, b.maxValue};
+    out[i] = {{b.extremum, b.saddle, b.parent, static_cast<std::uint8_t>(b.kind), {0, 0, 0}, b.persistence, b.voxels,
+               b.minValue, b.maxValue},
+              b.depth,
+              b.hypervolume,
+              b.prominent};
   }
+  return out;
+}
+
+std::vector<GrownRecord> recordsOf(const std::vector<topology::GrownVoxel>& grown) {
+  std::vector<GrownRecord> out(grown.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {grown[i].voxel, grown[i].from, grown[i].to};
   return out;
 }
 
 // ---- reading -----------------------------------------------------------------------------------
 
 struct Sections {
+  std::uint32_t version = 0;
   std::map<std::string, std::string> payload;
 };
 
 Sections readSections(const fs::path& file, const std::string& what) {
+  Sections s;
   std::error_code ec;
   if (!fs::exists(file, ec)) throw InputError(what, "no such file");
   const std::uint64_t size = fs::file_size(file, ec);
@@ -137,14 +160,14 @@ Sections readSections(const fs::path& file, const std::string& what) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   if (in.gcount() != 8 || std::memcmp(magic, kMagic, 8) != 0) throw InputError(what, "not an lwv bundle");
-  std::uint32_t version = 0, count = 0;
+  std::uint32_t count = 0;
+  std::uint32_t& version = s.version;
   in.read(reinterpret_cast<char*>(&version), 4);
   in.read(reinterpret_cast<char*>(&count), 4);
   if (!in) throw InputError(what, "truncated bundle header");
-  if (version != kBundleFormatVersion)
+  if (version != kBundleFormatVersion && version != 1)
     throw InputError(what, "bundle format version " + std::to_string(version) + ", this lwv reads version " +
                                std::to_string(kBundleFormatVersion) + " (preprocess the volume again)");
-  Sections s;
   std::string crcs;
   std::uint64_t offset = 16;
   for (std::uint32_t k = 0;; ++k) {
@@ -191,12 +214,32 @@ std::vector<T> arrayOf(const std::string& payload, std::size_t expected, const s
   return out;
 }
 
-topology::SimplifyParams paramsOf(const nlohmann::json& j) {
+topology::SimplifyParams paramsOf(const nlohmann::json& j, const std::string& what) {
   topology::SimplifyParams p;
   p.branches = j.at("branches").get<std::uint32_t>();
   p.persistence = j.at("persistence").get<double>();
-  p.measure = j.at("measure").get<std::string>() == "volume" ? topology::Measure::Volume : topology::Measure::Persistence;
+  const auto measure = j.at("measure").get<std::string>();
+  if (!topology::measureNamed(measure, p.measure)) throw InputError(what, "corrupt: unknown measure '" + measure + "'");
+  p.minBlobDepth = j.value("min_blob_depth", 0.0);  // version 1: no blobs were separated
+  p.noiseSigmas = j.value("noise_sigmas", 0.0);     // version 1: every persistence > 0 counted
   return p;
+}
+
+topology::Ties tiesOf(const nlohmann::json& j) {
+  return j.value("ties", std::string("index")) == "geometry" ? topology::Ties::Geometry : topology::Ties::Index;
+}
+
+// Version 1 stored no hypervolumes: one pass over the voxels gives them.
+void fillHypervolumes(Bundle& b) {
+  auto& branches = b.decomposition.branches;
+  std::vector<double> sum(branches.size(), 0.0);
+  const auto view = b.volume.view();
+  for (std::size_t v = 0; v < b.voxelSegment.size(); ++v)
+    sum[b.decomposition.segmentBranch[b.voxelSegment[v]]] += view.valueAt(v);
+  for (std::size_t i = 0; i < branches.size(); ++i) {
+    const double above = sum[i] - static_cast<double>(branches[i].voxels) * view.valueAt(branches[i].saddle);
+    branches[i].hypervolume = std::max(0.0, branches[i].kind == lwv::BranchKind::Min ? -above : above);
+  }
 }
 
 void checkConsistent(const Bundle& b, const std::string& what) {
@@ -210,6 +253,9 @@ void checkConsistent(const Bundle& b, const std::string& what) {
   for (const auto& br : b.decomposition.branches)
     if (br.parent >= branches || br.extremum >= b.volume.size() || br.saddle >= b.volume.size())
       throw InputError(what, "corrupt: a branch refers out of range");
+  for (const auto& g : b.decomposition.grown)
+    if (g.voxel >= b.volume.size() || g.from >= branches || g.to >= branches)
+      throw InputError(what, "corrupt: a grown voxel refers out of range");
 }
 
 }  // namespace
@@ -218,15 +264,18 @@ void Bundle::relabel(const topology::SimplifyParams& p) {
   const auto s = topology::simplify(decomposition, p, volume.view());
   labels = topology::labelVoxels(s, decomposition, voxelSegment);
   branches = s.branches;
+  measures = s.measures;
+  noiseFloor = s.noiseFloor;
   params = p;
 }
 
 Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyParams& params,
-                  const topology::Progress& progress, topology::StageTimings* timings) {
+                  const topology::Progress& progress, topology::StageTimings* timings, topology::Ties ties) {
   Bundle b;
   b.volume = std::move(volume);
   b.source = std::move(source);
-  topology::Topology t = topology::computeTopology(b.volume, progress);
+  b.ties = ties;
+  topology::Topology t = topology::computeTopology(b.volume, progress, {ties, params.minBlobDepth, params.noiseSigmas});
   b.voxelSegment = std::move(t.voxelSegment);
   b.decomposition = std::move(t.decomposition);
   b.criticalNodes = t.nodes.size();
@@ -241,7 +290,7 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 void writeBundle(const Bundle& b, const fs::path& file) {
   AtomicFile out(file);
   std::string header(kMagic, 8);
-  const std::uint32_t sections = b.susan ? 7 : 6;
+  const std::uint32_t sections = 7 + (b.susan ? 1 : 0);
   put(header, kBundleFormatVersion);
   put(header, sections);
   out.write(header);
@@ -261,6 +310,7 @@ void writeBundle(const Bundle& b, const fs::path& file) {
   writeSection("SEGB", bytesOf(b.decomposition.segmentBranch));
   writeSection("BRAN", bytesOf(recordsOf(b.decomposition)));
   writeSection("LABL", bytesOf(b.labels));
+  writeSection("GROW", bytesOf(recordsOf(b.decomposition.grown)));
   if (b.susan) {
     std::string susan;
     for (double v : {b.susan->params.radius, b.susan->params.threshold, b.susan->params.k, b.susan->maxResponse}) put(susan, v);
@@ -297,9 +347,11 @@ Bundle readBundle(const fs::path& file) {
     if (!known) throw InputError(what, "corrupt: unknown voxel type '" + type + "'");
     b.volume.spacing = meta.at("spacing").get<std::array<double, 3>>();
     b.source = meta.at("source").get<std::string>();
-    b.params = paramsOf(meta.at("params"));
+    b.params = paramsOf(meta.at("params"), what);
+    b.ties = tiesOf(meta.at("params"));
     b.criticalNodes = meta.at("critical_nodes").get<std::uint64_t>();
     b.volume.nonFinite = meta.at("nonfinite").get<std::uint64_t>();
+    b.decomposition.noiseFloor = meta.value("noise_floor", 0.0);  // version 1: none
   } catch (const nlohmann::json::exception& e) {
     throw InputError(what, std::string("corrupt metadata: ") + e.what());
   }
@@ -312,15 +364,37 @@ Bundle readBundle(const fs::path& file) {
   const std::string& segb = section(s, "SEGB", what);
   b.decomposition.segmentBranch = arrayOf<std::uint32_t>(segb, segb.size() / 4, "SEGB", what);
   const std::string& bran = section(s, "BRAN", what);
-  const auto records = arrayOf<BranchRecord>(bran, bran.size() / sizeof(BranchRecord), "BRAN", what);
-  for (const auto& r : records) {
+  const auto addBranch = [&](const BranchRecordV1& r, double depth, double hypervolume, std::uint64_t prominent) {
     if (r.kind > 2) throw InputError(what, "corrupt: unknown branch kind");
-    b.decomposition.branches.push_back({r.extremum, r.saddle, static_cast<lwv::BranchKind>(r.kind), r.parent,
-                                        r.persistence, r.voxels, r.minValue, r.maxValue});
+    topology::FullBranch f;
+    f.extremum = r.extremum;
+    f.saddle = r.saddle;
+    f.kind = static_cast<lwv::BranchKind>(r.kind);
+    f.parent = r.parent;
+    f.persistence = r.persistence;
+    f.depth = depth;
+    f.voxels = r.voxels;
+    f.minValue = r.minValue;
+    f.maxValue = r.maxValue;
+    f.hypervolume = hypervolume;
+    f.prominent = prominent;
+    b.decomposition.branches.push_back(f);
+  };
+  if (s.version == 1) {
+    for (const auto& r : arrayOf<BranchRecordV1>(bran, bran.size() / sizeof(BranchRecordV1), "BRAN", what)) addBranch(r, 0.0, 0.0, r.voxels);
+  } else {
+    for (const auto& r : arrayOf<BranchRecord>(bran, bran.size() / sizeof(BranchRecord), "BRAN", what))
+      addBranch(r.v1, r.depth, r.hypervolume, r.prominent);
+    const std::string& grow = section(s, "GROW", what);
+    for (const auto& g : arrayOf<GrownRecord>(grow, grow.size() / sizeof(GrownRecord), "GROW", what))
+      b.decomposition.grown.push_back({g.voxel, g.from, g.to});
   }
   checkConsistent(b, what);
-  const auto simplified = topology::simplify(b.decomposition, b.params, b.volume.view());
-  b.branches = simplified.branches;
+  if (s.version == 1) fillHypervolumes(b);
+  auto simplified = topology::simplify(b.decomposition, b.params, b.volume.view());
+  b.branches = std::move(simplified.branches);
+  b.measures = std::move(simplified.measures);
+  b.noiseFloor = simplified.noiseFloor;
   b.labels = arrayOf<lwv::BranchId>(section(s, "LABL", what), n, "LABL", what);
   for (auto l : b.labels)
     if (l >= b.branches.size()) throw InputError(what, "corrupt: a label is out of range");

@@ -23,16 +23,21 @@
 
 namespace lwv::kernel {
 
-inline constexpr std::uint32_t kBundleFormatVersion = 1;
+/// Version 2 added the plateau depth and hypervolume of each branch and the grown voxels of
+/// plateau blobs (section GROW); version 1 bundles are still read (hypervolumes recomputed).
+inline constexpr std::uint32_t kBundleFormatVersion = 2;
 
 struct Bundle {
   Volume volume;
   std::string source;                        ///< file name the volume was read from
   topology::SimplifyParams params;           ///< what the labels were made with
+  topology::Ties ties = topology::Ties::Geometry;  ///< how the tree's order broke ties (fixed at preprocessing)
   std::vector<std::uint32_t> voxelSegment;   ///< per voxel
   topology::Decomposition decomposition;     ///< full
   std::vector<lwv::BranchId> labels;         ///< per voxel, ids of `branches`
   lwv::BranchList branches;                  ///< the simplified decomposition
+  std::vector<topology::BranchMeasures> measures;  ///< of each of `branches`
+  double noiseFloor = 0.0;                         ///< the persistence a significant branch exceeds
   std::uint64_t criticalNodes = 0;
   /// The 3-D SUSAN field, when it was computed (on demand: lwv histogram2d --space is); cached in
   /// the bundle's optional section SUSN with the parameters it was made with.
@@ -44,7 +49,8 @@ struct Bundle {
 
 /// Builds a bundle from a volume (preprocessing), labels included.
 Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyParams& params,
-                  const topology::Progress& progress = {}, topology::StageTimings* timings = nullptr);
+                  const topology::Progress& progress = {}, topology::StageTimings* timings = nullptr,
+                  topology::Ties ties = topology::Ties::Geometry);
 
 /// Atomic: the target is either the complete new bundle or untouched. Throws InputError.
 void writeBundle(const Bundle& bundle, const std::filesystem::path& file);

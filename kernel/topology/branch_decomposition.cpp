@@ -52,12 +52,13 @@ struct Candidate {
 
 }  // namespace
 
-Decomposition decompose(const SkeletonNodes& s, const lwv::VolumeView& volume, const std::vector<PersistencePair>& maximumPairs,
+Decomposition decompose(const SkeletonNodes& s, const OrderKeys& keys, const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs) {
   // Global extrema: the first and last vertices of the total order; the first is the rooted
   // skeleton's root.
   const Vertex globalMin = s.vertices[s.rooted.root];
-  const Vertex globalMax = s.vertices[extremesOf(volume, s.vertices).highest];
+  const Vertex globalMax = s.vertices[extremesOf(keys, s.vertices).highest];
+  const lwv::VolumeView& volume = keys.volume;
   auto persistence = [&](Vertex a, Vertex b) { return std::abs(volume.valueAt(a) - volume.valueAt(b)); };
   std::vector<Candidate> candidates;
   candidates.reserve(maximumPairs.size() + minimumPairs.size());

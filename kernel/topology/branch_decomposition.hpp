@@ -17,6 +17,7 @@
 #include <lwv/branch.hpp>
 #include <lwv/volume.hpp>
 
+#include "topology/keys.hpp"
 #include "topology/merge_tree.hpp"
 #include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
@@ -29,15 +30,32 @@ struct FullBranch {
   lwv::BranchKind kind = lwv::BranchKind::Root;
   std::uint32_t parent = 0;     ///< index into the decomposition; the root (0) is its own parent
   double persistence = 0.0;     ///< |value(extremum) − value(saddle)|, volume units
+  /// Where extremum and saddle share a value (a blob of a plateau and its neck): how much deeper
+  /// inside the plateau the extremum lies than the saddle, world units (plateau_order.hpp); else 0.
+  double depth = 0.0;
   // The branch's own region (its arcs and nodes), filled by computeRegions() (regions.hpp):
   std::uint64_t voxels = 0;
   double minValue = 0.0;
   double maxValue = 0.0;
+  /// Σ |value − value(saddle)| over the region (Carr, Snoeyink & van de Panne 2004), volume units × voxels.
+  double hypervolume = 0.0;
+  /// The region's voxels that stand out of the noise: beyond `noiseFloor` from the saddle's value
+  /// (above it for maxima and the root, below for minima); all of a plateau blob's.
+  std::uint64_t prominent = 0;
+};
+
+/// A voxel of a plateau that a blob's branch takes from the branch whose arc it lies on
+/// (plateau_blobs.hpp): the labels follow `to`, the contour tree keeps it on `from`.
+struct GrownVoxel {
+  Vertex voxel = 0;
+  std::uint32_t from = 0, to = 0;  ///< full-decomposition branches
 };
 
 struct Decomposition {
   std::vector<FullBranch> branches;         ///< [0] is the root; then by decreasing persistence
   std::vector<std::uint32_t> segmentBranch;  ///< branch of each skeleton segment
+  std::vector<GrownVoxel> grown;             ///< by increasing voxel
+  double noiseFloor = 0.0;                   ///< the persistence a significant branch exceeds (simplification.hpp)
   std::uint32_t overlaps = 0;
 };
 
@@ -51,7 +69,7 @@ struct SkeletonNodes {
   std::function<std::uint32_t(Vertex)> nodeOf;
 };
 
-Decomposition decompose(const SkeletonNodes& skeleton, const lwv::VolumeView& volume,
+Decomposition decompose(const SkeletonNodes& skeleton, const OrderKeys& keys,
                         const std::vector<PersistencePair>& maximumPairs,
                         const std::vector<PersistencePair>& minimumPairs);
 

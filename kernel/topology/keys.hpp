@@ -23,6 +23,22 @@ struct DirectKey {
   void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
 };
 
+/// The keys of a volume whose plateaus are ordered by geometry (plateau_order.hpp).
+struct RefinedKey {
+  using Value = std::uint32_t;
+  const std::uint32_t* data;
+  std::uint32_t operator()(Vertex i) const { return data[i]; }
+  void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
+};
+
+/// What the total order reads: the volume's values, or refined keys where plateaus were ordered
+/// by geometry (then the index breaks only the ties those leave).
+struct OrderKeys {
+  OrderKeys(const lwv::VolumeView& v, const std::uint32_t* refinedKeys = nullptr) : volume(v), refined(refinedKeys) {}
+  lwv::VolumeView volume;
+  const std::uint32_t* refined;
+};
+
 /// Calls f(key) with the key reader that fits the volume's type; returns what f returns.
 template <typename F>
 decltype(auto) withKeys(const lwv::VolumeView& volume, F&& f) {
@@ -35,6 +51,13 @@ decltype(auto) withKeys(const lwv::VolumeView& volume, F&& f) {
   return f(DirectKey<float>{volume});
 }
 
+/// Calls f(key) with the reader of the order's keys: refined ones where there are.
+template <typename F>
+decltype(auto) withKeys(const OrderKeys& keys, F&& f) {
+  if (keys.refined) return f(RefinedKey{keys.refined});
+  return withKeys(keys.volume, f);
+}
+
 /// The vertex's place in the total order as one number: (key, index).
 inline std::uint64_t orderKey(std::uint32_t key, Vertex v) { return (std::uint64_t{key} << 32) | v; }
 
@@ -42,8 +65,8 @@ inline std::uint64_t orderKey(std::uint32_t key, Vertex v) { return (std::uint64
 struct Extremes {
   std::uint32_t lowest = 0, highest = 0;
 };
-inline Extremes extremesOf(const lwv::VolumeView& volume, const std::vector<Vertex>& vertices) {
-  return withKeys(volume, [&](auto key) {
+inline Extremes extremesOf(const OrderKeys& keys, const std::vector<Vertex>& vertices) {
+  return withKeys(keys, [&](auto key) {
     Extremes e;
     std::uint64_t lowest = ~std::uint64_t{0}, highest = 0;
     for (std::uint32_t k = 0; k < vertices.size(); ++k) {

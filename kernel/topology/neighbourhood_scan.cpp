@@ -161,7 +161,7 @@ class Scanner {
 
 }  // namespace
 
-NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume, bool manyAtOnce) {
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const OrderKeys& volume, bool manyAtOnce) {
   NeighbourhoodScan result;
   result.step.resize(grid.size());
   const std::uint32_t slices = grid.dims()[2];

@@ -19,6 +19,7 @@
 #include <lwv/volume.hpp>
 
 #include "topology/grid.hpp"
+#include "topology/keys.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -66,6 +67,6 @@ inline bool blockStepsAlongRow(const std::uint8_t* step, bool up) {
 
 /// `manyAtOnce`: the interior of each row in SIMD lanes (scan_lanes.hpp); false scans one voxel
 /// at a time, the reference that the lanes are tested against.
-NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const lwv::VolumeView& volume, bool manyAtOnce = true);
+NeighbourhoodScan scanNeighbourhoods(const Grid& grid, const OrderKeys& volume, bool manyAtOnce = true);
 
 }  // namespace lwv::kernel::topology

@@ -14,10 +14,12 @@
 
 namespace lwv::kernel::topology {
 
-/// Fills `arcs[a].voxels` and each branch's `voxels`, `minValue` and `maxValue` (a branch
-/// without voxels takes its extremum's value) from `voxelSegment` (per voxel: its segment, arcs
-/// then nodes, as `decomposition.segmentBranch` is indexed). Both cores.
+/// Fills `arcs[a].voxels` and each branch's `voxels`, `minValue`, `maxValue` (a branch without
+/// voxels takes its extremum's value), `hypervolume` and `prominent` from `voxelSegment` (per
+/// voxel: its segment, arcs then nodes, as `decomposition.segmentBranch` is indexed), with
+/// `decomposition.noiseFloor` as the prominence a voxel needs. Both cores.
 void computeRegions(Decomposition& decomposition, std::vector<SkeletonArc>& arcs,
-                    const std::vector<std::uint32_t>& voxelSegment, const lwv::VolumeView& volume);
+                    const std::vector<std::uint32_t>& voxelSegment, const lwv::VolumeView& volume,
+                    double minBlobDepth);
 
 }  // namespace lwv::kernel::topology

@@ -20,7 +20,7 @@ namespace lwv::kernel::topology {
 
 #if defined(__SSE2__)
 
-/// Lanes of T (uint8_t, uint16_t, int16_t or float) and the comparisons the scan needs.
+/// Lanes of T (uint8_t, uint16_t, int16_t, float, or uint32_t refined keys) and the comparisons the scan needs.
 template <typename T>
 struct Lanes;
 
@@ -71,6 +71,19 @@ struct Lanes<float> {
     const int bytes = _mm_cvtsi128_si32(_mm_packus_epi16(words, words));  // ≤ 255 per lane
     std::memcpy(out, &bytes, 4);
   }
+};
+
+/// Refined keys (plateau_order.hpp): unsigned 32-bit lanes.
+template <>
+struct Lanes<std::uint32_t> {
+  static constexpr int kWidth = 4;
+  // SSE2 compares 32-bit lanes as signed: flipping the sign bit orders unsigned values.
+  static __m128i atLeast(__m128i a, __m128i b) {
+    const __m128i flip = _mm_set1_epi32(static_cast<int>(0x80000000u));
+    return _mm_andnot_si128(_mm_cmpgt_epi32(_mm_xor_si128(b, flip), _mm_xor_si128(a, flip)), _mm_set1_epi32(-1));
+  }
+  static __m128i broadcast(int v) { return _mm_set1_epi32(v); }
+  static void storeSteps(std::uint8_t* out, __m128i up, __m128i down) { Lanes<float>::storeSteps(out, up, down); }
 };
 
 /// Scans the kWidth voxels from `v` (all with 14 neighbours); `offsets` by neighbour index,

@@ -1,6 +1,7 @@
 #include "topology/simplification.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -9,7 +10,23 @@
 
 namespace lwv::kernel::topology {
 
-const char* toString(Measure m) { return m == Measure::Volume ? "volume" : "persistence"; }
+const char* toString(Measure m) {
+  switch (m) {
+    case Measure::Volume: return "volume";
+    case Measure::Hypervolume: return "hypervolume";
+    case Measure::Persistence: break;
+  }
+  return "persistence";
+}
+
+bool measureNamed(const std::string& name, Measure& measure) {
+  for (const Measure m : {Measure::Persistence, Measure::Volume, Measure::Hypervolume})
+    if (name == toString(m)) {
+      measure = m;
+      return true;
+    }
+  return false;
+}
 
 namespace {
 
@@ -31,7 +48,55 @@ std::vector<std::uint32_t> depths(const std::vector<FullBranch>& b) {
   return depth;
 }
 
+// Each full branch's labelled voxels and hypervolume: its region's, with the voxels that plateau
+// blobs grew into (plateau_blobs.hpp) moved from the branch they lie on to the blob.
+struct LabelledRegions {
+  std::vector<double> voxels, prominent, hypervolume;
+  LabelledRegions(const Decomposition& d, const lwv::VolumeView& volume) {
+    const auto& full = d.branches;
+    voxels.resize(full.size());
+    prominent.resize(full.size());
+    hypervolume.resize(full.size());
+    for (std::size_t i = 0; i < full.size(); ++i) {
+      voxels[i] = static_cast<double>(full[i].voxels);
+      prominent[i] = static_cast<double>(full[i].prominent);
+      hypervolume[i] = full[i].hypervolume;
+    }
+    for (const GrownVoxel& g : d.grown) {
+      const double value = volume.valueAt(g.voxel), from = volume.valueAt(full[g.from].saddle);
+      const bool wasProminent =
+          full[g.from].kind == lwv::BranchKind::Min ? value < from - d.noiseFloor : value > from + d.noiseFloor;
+      voxels[g.from] -= 1;
+      voxels[g.to] += 1;
+      prominent[g.from] -= wasProminent;
+      prominent[g.to] += 1;  // a blob's voxels all count
+      hypervolume[g.from] = std::max(0.0, hypervolume[g.from] - std::abs(value - volume.valueAt(full[g.from].saddle)));
+      hypervolume[g.to] += std::abs(value - volume.valueAt(full[g.to].saddle));
+    }
+  }
+};
+
 }  // namespace
+
+double noiseLevel(const lwv::VolumeView& volume) {
+  const lwv::Dims& d = volume.dims;
+  const std::uint64_t pairs = std::uint64_t{d[0] > 1 ? d[0] - 1 : 0} * d[1] * d[2];
+  if (pairs == 0) return 0.0;
+  // At most about 2^20 pairs, evenly strided over the volume.
+  const std::uint64_t stride = std::max<std::uint64_t>(1, pairs >> 20);
+  std::vector<double> differences;
+  differences.reserve(static_cast<std::size_t>(pairs / stride + 1));
+  for (std::uint64_t p = 0; p < pairs; p += stride) {
+    const std::uint64_t row = p / (d[0] - 1), x = p % (d[0] - 1);
+    const std::size_t i = static_cast<std::size_t>(row * d[0] + x);
+    const double difference = std::abs(volume.valueAt(i + 1) - volume.valueAt(i));
+    if (difference > 0.0) differences.push_back(difference);
+  }
+  if (differences.empty()) return 0.0;
+  auto middle = differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2);
+  std::nth_element(differences.begin(), middle, differences.end());
+  return 1.4826 * *middle / std::sqrt(2.0);
+}
 
 Simplification simplify(const Decomposition& d, const SimplifyParams& params, const lwv::VolumeView& volume) {
   const auto& full = d.branches;
@@ -41,26 +106,41 @@ Simplification simplify(const Decomposition& d, const SimplifyParams& params, co
   std::iota(deepestFirst.begin(), deepestFirst.end(), 0u);
   std::sort(deepestFirst.begin(), deepestFirst.end(), [&](auto a, auto b) { return depth[a] > depth[b]; });
 
-  // Subtree maxima of persistence, subtree sums of voxels: children before parents.
-  std::vector<double> subtreePersistence(count), subtreeVoxels(count);
+  const LabelledRegions regions(d, volume);
+  const double smallestSpacing = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
+  const double minDepth = params.minBlobDepth * smallestSpacing;
+  const double noiseFloor = d.noiseFloor;
+  // Subtree maxima of persistence (then blob depth), subtree sums of voxels and hypervolumes,
+  // and whether a significant branch is in the subtree: children before parents.
+  std::vector<double> subtreePersistence(count), subtreeDepth(count), subtreeVoxels(count), subtreeHypervolume(count);
+  std::vector<char> significant(count);
   for (std::size_t i = 0; i < count; ++i) {
     subtreePersistence[i] = full[i].persistence;
-    subtreeVoxels[i] = static_cast<double>(full[i].voxels);
+    subtreeDepth[i] = full[i].depth;
+    subtreeVoxels[i] = regions.prominent[i];
+    subtreeHypervolume[i] = regions.hypervolume[i];
+    significant[i] = full[i].persistence > noiseFloor || full[i].depth >= minDepth;
   }
   for (std::uint32_t b : deepestFirst) {
     if (b == 0) continue;
     const std::uint32_t p = full[b].parent;
     subtreePersistence[p] = std::max(subtreePersistence[p], subtreePersistence[b]);
+    subtreeDepth[p] = std::max(subtreeDepth[p], subtreeDepth[b]);
     subtreeVoxels[p] += subtreeVoxels[b];
+    subtreeHypervolume[p] += subtreeHypervolume[b];
+    significant[p] = significant[p] || significant[b];
   }
-  const std::vector<double>& importance = params.measure == Measure::Volume ? subtreeVoxels : subtreePersistence;
+  const std::vector<double>& importance = params.measure == Measure::Volume        ? subtreeVoxels
+                                          : params.measure == Measure::Hypervolume ? subtreeHypervolume
+                                                                                   : subtreePersistence;
   const double threshold = params.persistence * (volume.maxValue - volume.minValue);
 
   std::vector<std::uint32_t> order;
   for (std::uint32_t b = 1; b < count; ++b)
-    if (params.persistence <= 0.0 || subtreePersistence[b] >= threshold) order.push_back(b);
+    if (significant[b] && (params.persistence <= 0.0 || subtreePersistence[b] >= threshold)) order.push_back(b);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) {
     if (importance[a] != importance[b]) return importance[a] > importance[b];
+    if (subtreeDepth[a] != subtreeDepth[b]) return subtreeDepth[a] > subtreeDepth[b];
     if (depth[a] != depth[b]) return depth[a] < depth[b];
     return a < b;
   });
@@ -71,6 +151,7 @@ Simplification simplify(const Decomposition& d, const SimplifyParams& params, co
                                        " branches exceed the 65535 labels; give --branches or --persistence");
 
   Simplification s;
+  s.noiseFloor = noiseFloor;
   s.kept.push_back(0);
   s.kept.insert(s.kept.end(), order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep - 1));
   constexpr std::uint32_t kPruned = std::numeric_limits<std::uint32_t>::max();
@@ -81,6 +162,7 @@ Simplification simplify(const Decomposition& d, const SimplifyParams& params, co
     if (s.labelOfFull[*it] == kPruned) s.labelOfFull[*it] = s.labelOfFull[full[*it].parent];
 
   s.branches.resize(s.kept.size());
+  s.measures.resize(s.kept.size());
   for (std::uint32_t id = 0; id < s.kept.size(); ++id) {
     const FullBranch& f = full[s.kept[id]];
     lwv::BranchInfo& b = s.branches[id];
@@ -92,14 +174,19 @@ Simplification simplify(const Decomposition& d, const SimplifyParams& params, co
     b.persistence = f.persistence;
     b.minValue = std::numeric_limits<double>::infinity();
     b.maxValue = -std::numeric_limits<double>::infinity();
+    s.measures[id].depth = f.depth;
+    s.measures[id].importance = importance[s.kept[id]];
+    s.measures[id].significant = significant[s.kept[id]] != 0;
   }
   for (std::size_t i = 0; i < count; ++i) {
+    s.measures[s.labelOfFull[i]].hypervolume += regions.hypervolume[i];
     if (full[i].voxels == 0) continue;
     lwv::BranchInfo& b = s.branches[s.labelOfFull[i]];
-    b.voxels += full[i].voxels;
     b.minValue = std::min(b.minValue, full[i].minValue);
     b.maxValue = std::max(b.maxValue, full[i].maxValue);
   }
+  for (std::size_t i = 0; i < count; ++i)
+    s.branches[s.labelOfFull[i]].voxels += static_cast<std::uint64_t>(std::llround(regions.voxels[i]));
   for (auto& b : s.branches)
     if (b.voxels == 0) b.minValue = b.maxValue = b.extremum.value;
   return s;
@@ -115,6 +202,7 @@ std::vector<lwv::BranchId> labelVoxels(const Simplification& s, const Decomposit
   forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
     for (std::uint64_t i = begin; i < end; ++i) labels[i] = labelOfSegment[voxelSegment[i]];
   });
+  for (const GrownVoxel& g : d.grown) labels[g.voxel] = static_cast<lwv::BranchId>(s.labelOfFull[g.to]);
   return labels;
 }
 

@@ -1,5 +1,6 @@
 #include "topology/topology.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <future>
 #include <stdexcept>
@@ -11,7 +12,9 @@
 #include "topology/merge_tree.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
+#include "topology/plateau_blobs.hpp"
 #include "topology/regions.hpp"
+#include "topology/simplification.hpp"
 #include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 #include "topology/vertex_order.hpp"
@@ -40,13 +43,16 @@ class Stages {
 
 }  // namespace
 
-Topology computeTopology(const Volume& volume, const Progress& progress) {
+Topology computeTopology(const Volume& volume, const Progress& progress, const TopologyOptions& options) {
   const lwv::VolumeView view = volume.view();
   const Grid grid(volume.dims);
   Topology t;
   Stages stages(progress, t.timings);
 
-  auto scan = stages.run("scan", 0.0, [&] { return scanNeighbourhoods(grid, view); });
+  if (options.ties == Ties::Geometry)
+    t.plateaus = stages.run("plateaus", 0.0, [&] { return orderPlateaus(grid, view, volume.spacing); });
+  const OrderKeys keys(view, t.plateaus.refined() ? t.plateaus.keys.data() : nullptr);
+  auto scan = stages.run("scan", 0.02, [&] { return scanNeighbourhoods(grid, keys); });
   const CandidateSet candidates(std::move(scan.candidates), grid.size());
   // Named vectors, not a structured binding: lambdas below capture them (clang 14 cannot
   // capture bindings).
@@ -60,12 +66,12 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
     return 0;
   });
   auto order = stages.run("sort", 0.25, [&] {
-    std::vector<std::uint32_t> keys(candidates.size());
-    withKeys(view, [&](auto key) {
-      for (std::uint32_t c = 0; c < candidates.size(); ++c) keys[c] = key(candidates.vertex(c));
+    std::vector<std::uint32_t> sortKeys(candidates.size());
+    withKeys(keys, [&](auto key) {
+      for (std::uint32_t c = 0; c < candidates.size(); ++c) sortKeys[c] = key(candidates.vertex(c));
       return 0;
     });
-    return sortByKey(keys);
+    return sortByKey(sortKeys);
   });
   // The two sweeps are independent: one per core.
   auto trees = stages.run("merge_trees", 0.3, [&] {
@@ -91,7 +97,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   for (std::size_t k = 0; k < nodeVertices.size(); ++k) nodeVertices[k] = candidates.vertex(skeleton.nodes[k]);
   const auto arcCount = static_cast<std::uint32_t>(skeleton.arcs.size());
   RootedSkeleton rooted = stages.run("rooted_tree", 0.62, [&] {
-    return rootSkeleton(skeleton.arcs, static_cast<std::uint32_t>(nodeVertices.size()), extremesOf(view, nodeVertices).lowest);
+    return rootSkeleton(skeleton.arcs, static_cast<std::uint32_t>(nodeVertices.size()), extremesOf(keys, nodeVertices).lowest);
   });
   const SkeletonNodes skeletonNodes{skeleton.arcs, rooted, nodeVertices, [&](Vertex v) {
                                       const std::uint32_t segment =
@@ -106,20 +112,27 @@ Topology computeTopology(const Volume& volume, const Progress& progress) {
   // past 40 bytes per voxel, and the decomposition waits. "branches" is the time it takes after
   // the voxels are placed.
   const bool overlap = std::uint64_t{candidates.size()} * 4 < grid.size();
-  auto decomposeBranches = [&] { return decompose(skeletonNodes, view, maximumPairs, minimumPairs); };
+  auto decomposeBranches = [&] { return decompose(skeletonNodes, keys, maximumPairs, minimumPairs); };
   std::future<Decomposition> decomposition;
   if (overlap) decomposition = std::async(std::launch::async, decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
     skeleton.segment =
-        voxelSegments(grid, view, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment}, rooted);
+        voxelSegments(grid, keys, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment}, rooted);
     return 0;
   });
   std::vector<std::uint32_t>().swap(minimumOf);
   std::vector<std::uint8_t>().swap(scan.step);
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
   skeleton.nodes = std::move(nodeVertices);
+  const double smallestSpacing = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
+  const double minDepth = options.minBlobDepth * smallestSpacing;
+  stages.run("blobs", 0.93, [&] {
+    return separatePlateauBlobs(t.decomposition, skeleton.arcs, skeleton.nodes, t.plateaus, view, minDepth);
+  });
+  t.decomposition.noiseFloor = options.noiseSigmas * noiseLevel(view);
   stages.run("regions", 0.95, [&] {
-    computeRegions(t.decomposition, skeleton.arcs, skeleton.segment, view);
+    computeRegions(t.decomposition, skeleton.arcs, skeleton.segment, view, minDepth);
+    growPlateauBlobs(t.decomposition, grid, skeleton.segment, t.plateaus, view, volume.spacing, minDepth);
     return 0;
   });
   t.voxelSegment = std::move(skeleton.segment);

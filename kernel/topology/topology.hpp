@@ -1,4 +1,4 @@
-// Topology preprocessing, end to end: one scan of every vertex's neighbourhood (its steps up and
+// Topology preprocessing, end to end: the plateaus' order (plateau_order.hpp) → one scan of every vertex's neighbourhood (its steps up and
 // down; the candidates for nodes) → monotone paths to the extrema → join and split trees
 // over the candidates (in parallel) → their contour tree → skeleton, with every voxel placed on
 // its arc → branch decomposition → regions. What it returns is everything a bundle keeps so
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "topology/branch_decomposition.hpp"
+#include "topology/plateau_order.hpp"
 #include "volume/volume.hpp"
 
 namespace lwv::kernel::topology {
@@ -26,10 +27,21 @@ struct Topology {
   Decomposition decomposition;              ///< the full branch decomposition
   std::vector<Vertex> nodes;                ///< the contour tree's critical vertices, ascending
   std::vector<SkeletonArc> skeletonArcs;    ///< the arcs between them (segment ids 0 … size − 1)
+  PlateauOrder plateaus;                    ///< the order's refined keys, where ties were broken by geometry
   StageTimings timings;
 };
 
+struct TopologyOptions {
+  Ties ties = Ties::Geometry;
+  /// How much deeper than its neck a blob of a plateau must reach to be a branch of its own
+  /// (plateau_blobs.hpp), in voxels of the smallest spacing.
+  double minBlobDepth = 2.0;
+  /// The noise floor for the regions' prominent voxels and the branches' significance, in noise
+  /// levels (simplification.hpp's noiseLevel()).
+  double noiseSigmas = 3.0;
+};
+
 /// Throws InputError for grids of 2^32 − 1 voxels or more.
-Topology computeTopology(const Volume& volume, const Progress& progress = {});
+Topology computeTopology(const Volume& volume, const Progress& progress = {}, const TopologyOptions& options = {});
 
 }  // namespace lwv::kernel::topology

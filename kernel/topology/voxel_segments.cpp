@@ -346,7 +346,7 @@ class Placement {
 
 }  // namespace
 
-std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
+std::vector<std::uint32_t> voxelSegments(const Grid& grid, const OrderKeys& volume,
                                          const std::vector<std::uint8_t>& step,
                                          const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
                                          RootedSkeleton& rooted) {

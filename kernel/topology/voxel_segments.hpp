@@ -17,6 +17,7 @@
 #include "topology/candidates.hpp"
 #include "topology/extrema.hpp"
 #include "topology/grid.hpp"
+#include "topology/keys.hpp"
 #include "topology/rooted_skeleton.hpp"
 #include "topology/skeleton.hpp"
 
@@ -33,7 +34,7 @@ struct CandidateContourTree {
 /// `minimumOf` the number (extrema.hpp) of the end of each voxel's descending path, `rooted` the
 /// skeleton's tree, whose descent-only parts are released once the descent is built (its `up`
 /// is only read, and may be read by another thread meanwhile). Both cores.
-std::vector<std::uint32_t> voxelSegments(const Grid& grid, const lwv::VolumeView& volume,
+std::vector<std::uint32_t> voxelSegments(const Grid& grid, const OrderKeys& volume,
                                          const std::vector<std::uint8_t>& step,
                                          const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
                                          RootedSkeleton& rooted);

@@ -2,3 +2,8 @@ add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE lwv_test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_test lwv fixture_good_tool fixture_no_entry)
 gtest_discover_tests(cli_test PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
+add_executable(regions_cli_test regions_cli_test.cpp)
+target_link_libraries(regions_cli_test PRIVATE lwv_test_support nlohmann_json::nlohmann_json)
+add_dependencies(regions_cli_test lwv lwv_tool_colorize lwv_renderer_cpu)
+gtest_discover_tests(regions_cli_test PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

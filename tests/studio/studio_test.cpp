@@ -294,8 +294,8 @@ TEST_F(Studio, OpeningARawVolumePreprocessesInTheBackgroundCachesTheBundleAndReu
   ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
   const auto cache = std::filesystem::path(copy.string() + ".lwv");
   ASSERT_TRUE(std::filesystem::exists(cache)) << "the bundle is cached beside the volume";
-  EXPECT_EQ(document().bundle().branches.size(), 128u <= document().bundle().decomposition.branches.size() ? 128u
-                                                                                                           : document().bundle().branches.size());
+  EXPECT_TRUE(document().bundle().params == lwv::kernel::topology::SimplifyParams{}) << "the defaults";
+  EXPECT_LE(document().bundle().branches.size(), 128u);
   const auto written = std::filesystem::last_write_time(cache);
   window_->openFile(QString::fromStdString(copy.string()), lwv::kernel::VolumeReadOptions{});
   ASSERT_TRUE(window_->waitForLoad());

@@ -52,6 +52,23 @@ std::vector<std::uint32_t> referenceOrder(const Volume& v) {
   return order;
 }
 
+// The order the topology was computed in: by value, ties by the plateau's refined keys where
+// there are (plateau_order.hpp), then by index. The refined keys must keep the values' order.
+std::vector<std::uint32_t> referenceOrder(const Volume& v, const Topology& t) {
+  if (!t.plateaus.refined()) return referenceOrder(v);
+  const auto& keys = t.plateaus.keys;
+  const auto view = v.view();
+  std::vector<std::uint32_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+    double x = view.valueAt(a), y = view.valueAt(b);
+    return x < y || (x == y && (keys[a] < keys[b] || (keys[a] == keys[b] && a < b)));
+  });
+  for (std::size_t i = 0; i + 1 < order.size(); ++i)
+    EXPECT_LE(keys[order[i]], keys[order[i + 1]]) << "the refined keys keep the values' order";
+  return order;
+}
+
 std::vector<std::uint32_t> rankOf(const std::vector<std::uint32_t>& order) {
   std::vector<std::uint32_t> rank(order.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
@@ -116,12 +133,12 @@ void expectRegionsMatchTheirVoxels(const Volume& v, const Topology& t) {
 
 // For every level of the total order, the components of the superlevel (and sublevel) set in
 // the grid must be exactly the components of the contour tree restricted to that set.
-void expectContourTreeMatchesBruteForce(const Volume& v) {
+void expectContourTreeMatchesBruteForceIn(const Volume& v, Ties ties) {
   const Grid grid(v.dims);
-  const auto order = referenceOrder(v);
+  const Topology t = computeTopology(v, {}, {ties});
+  const auto order = referenceOrder(v, t);
   const auto rank = rankOf(order);
   const std::uint32_t n = grid.size();
-  const Topology t = computeTopology(v);
   expectRegionsMatchTheirVoxels(v, t);
   const auto edges = augmentedContourTree(t, rank);
   ASSERT_EQ(edges.size(), n - 1) << "a tree on n vertices has n − 1 edges";
@@ -142,6 +159,16 @@ void expectContourTreeMatchesBruteForce(const Volume& v) {
           << (super ? "superlevel" : "sublevel") << " set at level " << level;
     }
   }
+}
+
+// In both orders: ties by index (simulation of simplicity) and by depth inside plateaus.
+void expectContourTreeMatchesBruteForce(const Volume& v) {
+  {
+    SCOPED_TRACE("ties by index");
+    expectContourTreeMatchesBruteForceIn(v, Ties::Index);
+  }
+  SCOPED_TRACE("ties by geometry");
+  expectContourTreeMatchesBruteForceIn(v, Ties::Geometry);
 }
 
 // Elder-rule pairs computed independently: union by the pair's representative extremum.
@@ -217,7 +244,7 @@ void expectValidDecomposition(const Volume& v, const Topology& t) {
   }
   EXPECT_EQ(voxels, v.size());
   expectRegionsMatchTheirVoxels(v, t);
-  const auto order = referenceOrder(v);
+  const auto order = referenceOrder(v, t);
   EXPECT_EQ(branches[0].extremum, order.back()) << "root extremum = global maximum";
   EXPECT_EQ(branches[0].saddle, order.front()) << "root saddle = global minimum";
   EXPECT_EQ(branches[0].parent, 0u);
@@ -543,7 +570,7 @@ TEST(ContourTree, EveryVoxelLiesWhereItsMonotonePathsCrossItsValue) {
   const Volume v = fromValues(dims, values, lwv::ScalarType::UInt8);
   const Topology t = computeTopology(v);
   const Grid grid(dims);
-  const auto rank = rankOf(referenceOrder(v));
+  const auto rank = rankOf(referenceOrder(v, t));
   const auto arcs = static_cast<std::uint32_t>(t.skeletonArcs.size());
   // The skeleton rooted at node 0: parent node and the arc to it, and depth.
   const auto nodes = static_cast<std::uint32_t>(t.nodes.size());
@@ -731,11 +758,11 @@ TEST(BranchDecomposition, DegenerateVolumesGiveValidDecompositions) {
 
 TEST(Simplification, KeepsTheMostImportantBranchesAndFoldsTheRest) {
   const Volume v = smoothRandomVolume(21, {12, 11, 10});
-  const Topology t = computeTopology(v);
+  const Topology t = computeTopology(v, {}, {Ties::Geometry, 2.0, 0.0});  // no noise floor: every branch counts
   const auto full = t.decomposition.branches.size();
   ASSERT_GT(full, 8u);
   for (std::uint32_t n : {1u, 2u, 5u, 0u}) {
-    const Simplification s = simplify(t.decomposition, {n, 0.0, Measure::Persistence}, v.view());
+    const Simplification s = simplify(t.decomposition, {n, 0.0, Measure::Persistence, 2.0, 0.0}, v.view());
     const std::size_t expected = n == 0 ? full : std::min<std::size_t>(n, full);
     ASSERT_EQ(s.branches.size(), expected);
     const auto labels = labelVoxels(s, t.decomposition, t.voxelSegment);

@@ -48,11 +48,14 @@ Command addBenchCommand(CLI::App& app) {
     VolumeOptions volume;
     int repeat = 5;
     bool json = false;
+    std::string ties = "geometry";
   };
   auto o = std::make_shared<Options>();
   o->volume.addTo(*topology);
   topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   topology->add_flag("--json", o->json, "One JSON document on stdout");
+  topology->add_option("--ties", o->ties, "Order of equal values: geometry (the default) or index")
+      ->check(CLI::IsMember({"geometry", "index"}));
   const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd);
   return {cmd, [o, render, inference, susan, topology] {
     if (!topology->parsed()) {
@@ -68,7 +71,8 @@ Command addBenchCommand(CLI::App& app) {
     std::uint64_t critical = 0, branches = 0;
     for (int run = 0; run < o->repeat; ++run) {
       const auto start = std::chrono::steady_clock::now();
-      const auto t = kernel::topology::computeTopology(volume);
+      const auto t = kernel::topology::computeTopology(
+          volume, {}, {o->ties == "index" ? kernel::topology::Ties::Index : kernel::topology::Ties::Geometry});
       totals.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       for (const auto& [name, seconds] : t.timings) {
         if (!stages.count(name)) stageOrder.push_back(name);
@@ -85,6 +89,7 @@ Command addBenchCommand(CLI::App& app) {
                              {"dims", volume.dims},
                              {"voxels", volume.size()},
                              {"repeat", o->repeat},
+                             {"ties", o->ties},
                              {"median_seconds", medians},
                              {"median_total_seconds", median(totals)},
                              {"peak_bytes_per_voxel", peakPerVoxel},

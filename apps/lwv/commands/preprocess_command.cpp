@@ -1,4 +1,5 @@
-// lwv preprocess VOLUME [volume flags] [--branches N] [--persistence P] [--measure M] -o BUNDLE [--json]
+// lwv preprocess VOLUME [volume flags] [--branches N] [--persistence P] [--measure M] [--ties T]
+//                [--min-blob-depth D] -o BUNDLE [--json]
 #include <chrono>
 #include <iostream>
 
@@ -32,6 +33,7 @@ Command addPreprocessCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   o->volume.addTo(*cmd);
   o->simplify.addTo(*cmd);
+  o->simplify.addPreprocessTo(*cmd);
   cmd->add_option("-o,--out", o->out, "The bundle to write (.lwv)")->required();
   cmd->add_flag("--json", o->json, "Stage timings (seconds) as one JSON document on stdout");
   cmd->add_flag("--progress", o->progress, "Report each stage on stderr even when it is not a terminal");
@@ -44,7 +46,8 @@ Command addPreprocessCommand(CLI::App& app) {
     kernel::topology::StageTimings timings;
     const auto bundle = kernel::makeBundle(std::move(volume), std::filesystem::path(o->volume.path).filename().string(),
                                            o->simplify.params(),
-                                           [&](const std::string& stage, double f) { bar.update(stage, f); }, &timings);
+                                           [&](const std::string& stage, double f) { bar.update(stage, f); }, &timings,
+                                           o->simplify.tieOrder());
     bar.update("write", 0.99);
     const auto writeStart = std::chrono::steady_clock::now();
     kernel::writeBundle(bundle, o->out);

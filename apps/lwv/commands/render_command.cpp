@@ -1,5 +1,7 @@
-// lwv render BUNDLE --out IMAGE.png [view flags] [render flags] [--frames N] [--stats]
+// lwv render BUNDLE --out IMAGE.png [view flags] [render flags] [--frames N] [--stats] [--branch-map MAP.png]
+//            [--branch-map-json IDS.json]
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +9,7 @@
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
+#include "common/input_error.hpp"
 #include "features/histogram2d.hpp"
 #include "image/branch_map.hpp"
 #include "render/transfer_function_2d_spec.hpp"
@@ -16,10 +19,30 @@
 
 namespace lwv::cli {
 
+namespace {
+
+// The branch under each pixel, for scripts that place strokes on a branch or read what a pixel shows.
+void writeBranchIds(std::uint32_t width, std::uint32_t height, const std::vector<std::uint16_t>& dominant,
+                    const std::string& file) {
+  nlohmann::json ids = nlohmann::json::array();
+  for (const std::uint16_t id : dominant) ids.push_back(id == 0xFFFF ? -1 : static_cast<int>(id));
+  const std::string temp = file + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    out << nlohmann::json{{"width", width}, {"height", height}, {"ids", ids}}.dump() << "\n";
+    if (!out) throw kernel::InputError(file, "cannot write");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, file, ec);
+  if (ec) throw kernel::InputError(file, "cannot write: " + ec.message());
+}
+
+}  // namespace
+
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a bundle with local transfer functions to a PNG");
   struct Options {
-    std::string bundle, out, branchMap, tf2d;
+    std::string bundle, out, branchMap, branchMapJson, tf2d;
     ViewOptions view;
     RenderOptions render;
     int frames = 1;
@@ -36,6 +59,8 @@ Command addRenderCommand(CLI::App& app) {
                   "2-D transfer-function widgets over intensity × SUSAN or gradient magnitude (JSON), added to the 1-D tables");
   cmd->add_option("--branch-map", o->branchMap,
                   "Also write a PNG of the topology under this view: each pixel in the colour of its dominant branch");
+  cmd->add_option("--branch-map-json", o->branchMapJson,
+                  "Also write the dominant branch of every pixel as JSON: {\"width\",\"height\",\"ids\":[row-major id or -1]}");
   return {cmd, [o] {
     kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const auto spec = o->render.transferFunction(bundle.volume);
@@ -60,7 +85,12 @@ Command addRenderCommand(CLI::App& app) {
       ms.push_back(stats.milliseconds);
     }
     kernel::writePng(image, o->out);
-    if (!o->branchMap.empty()) kernel::writePng(kernel::branchMap(session), o->branchMap);
+    if (!o->branchMap.empty() || !o->branchMapJson.empty()) {
+      std::vector<std::uint16_t> dominant;
+      const lwv::Image map = kernel::branchMap(session, &dominant);
+      if (!o->branchMap.empty()) kernel::writePng(map, o->branchMap);
+      if (!o->branchMapJson.empty()) writeBranchIds(map.width, map.height, dominant, o->branchMapJson);
+    }
     if (o->stats) {
       std::sort(ms.begin(), ms.end());
       const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);

@@ -14,7 +14,7 @@ namespace lwv::cli {
 
 namespace {
 
-nlohmann::json toJson(const lwv::BranchInfo& b) {
+nlohmann::json toJson(const lwv::BranchInfo& b, const kernel::topology::BranchMeasures& m) {
   return {{"id", b.id},
           {"parent", b.parent},
           {"kind", lwv::toString(b.kind)},
@@ -22,6 +22,9 @@ nlohmann::json toJson(const lwv::BranchInfo& b) {
           {"saddle", {{"index", b.saddle.index}, {"value", b.saddle.value}}},
           {"persistence", b.persistence},
           {"voxels", b.voxels},
+          {"hypervolume", m.hypervolume},
+          {"depth", m.depth},
+          {"importance", m.importance},
           {"range", {b.minValue, b.maxValue}}};
 }
 
@@ -37,15 +40,25 @@ Command addTopologyCommand(CLI::App& app) {
     const auto bundle = kernel::readBundle(*path);
     if (*json) {
       nlohmann::json list = nlohmann::json::array();
-      for (const auto& b : bundle.branches) list.push_back(toJson(b));
-      std::cout << nlohmann::json{{"branches", list}}.dump() << "\n";
+      for (std::size_t i = 0; i < bundle.branches.size(); ++i) list.push_back(toJson(bundle.branches[i], bundle.measures[i]));
+      std::cout << nlohmann::json{{"measure", kernel::topology::toString(bundle.params.measure)},
+                                  {"noise_floor", bundle.noiseFloor},
+                                  {"branches", list}}
+                       .dump()
+                << "\n";
       return 0;
     }
-    std::cout << "  id parent kind  persistence     voxels  extremum -> saddle\n";
-    for (const auto& b : bundle.branches)
+    std::cout << "measure: " << kernel::topology::toString(bundle.params.measure)
+              << ", noise floor (persistence): " << bundle.noiseFloor << "\n";
+    std::cout << "  id parent kind  persistence     voxels  hypervolume  depth  extremum -> saddle\n";
+    for (std::size_t i = 0; i < bundle.branches.size(); ++i) {
+      const auto& b = bundle.branches[i];
+      const auto& m = bundle.measures[i];
       std::cout << std::setw(4) << b.id << std::setw(7) << b.parent << "  " << std::left << std::setw(5)
                 << lwv::toString(b.kind) << std::right << std::setw(12) << b.persistence << std::setw(11) << b.voxels
-                << "  " << b.extremum.value << " -> " << b.saddle.value << "\n";
+                << std::setw(13) << std::setprecision(6) << m.hypervolume << std::setw(7) << std::setprecision(3)
+                << m.depth << std::setprecision(6) << "  " << b.extremum.value << " -> " << b.saddle.value << "\n";
+    }
     return 0;
   }};
 }
@@ -88,7 +101,10 @@ Command addRelabelCommand(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     auto bundle = kernel::readBundle(o->path);
     const auto relabelStart = std::chrono::steady_clock::now();
-    bundle.relabel(o->simplify.params());
+    auto params = o->simplify.params();
+    params.minBlobDepth = bundle.params.minBlobDepth;  // the blobs were separated with it when preprocessing,
+    params.noiseSigmas = bundle.params.noiseSigmas;    // and the noise floor fixed
+    bundle.relabel(params);
     const double relabelSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - relabelStart).count();
     kernel::writeBundle(bundle, o->out.empty() ? o->path : o->out);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

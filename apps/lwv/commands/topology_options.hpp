@@ -10,7 +10,7 @@ namespace lwv::cli {
 struct SimplifyOptions {
   std::uint32_t branches = 128;
   double persistence = 0.0;
-  std::string measure = "persistence";
+  std::string measure = "volume";
 
   void addTo(CLI::App& command) {
     command.add_option("--branches", branches, "Keep this many branches (0: no simplification)")
@@ -18,14 +18,37 @@ struct SimplifyOptions {
         ->check(CLI::Range(0u, 65535u));
     command.add_option("--persistence", persistence, "Keep branches of at least this persistence (fraction of the range)")
         ->check(CLI::Range(0.0, 1.0));
-    command.add_option("--measure", measure, "Importance of a branch: persistence or volume (voxel count)")
-        ->check(CLI::IsMember({"persistence", "volume"}));
+    command.add_option("--measure", measure,
+                       "Importance of a branch's subtree: volume (voxels; the default), hypervolume (the integral of "
+                       "value above the saddle) or persistence")
+        ->check(CLI::IsMember({"persistence", "volume", "hypervolume"}));
+  }
+
+  /// The preprocessing-only flags: how ties are broken and how deep a plateau blob must be.
+  void addPreprocessTo(CLI::App& command) {
+    command.add_option("--ties", ties, "Order of equal values: geometry (by depth inside the plateau) or index")
+        ->check(CLI::IsMember({"geometry", "index"}));
+    command.add_option("--noise-sigmas", noiseSigmas,
+                       "The noise floor in noise levels: a branch counts if its persistence exceeds it, a voxel "
+                       "counts towards volume if it stands out of it (0: any)")
+        ->check(CLI::Range(0.0, 1000.0));
+    command.add_option("--min-blob-depth", minBlobDepth,
+                       "A plateau blob is a branch of its own if this many voxels deeper than its neck")
+        ->check(CLI::Range(0.0, 1e6));
   }
 
   kernel::topology::SimplifyParams params() const {
-    return {branches, persistence,
-            measure == "volume" ? kernel::topology::Measure::Volume : kernel::topology::Measure::Persistence};
+    kernel::topology::SimplifyParams p{branches, persistence, kernel::topology::Measure::Volume, minBlobDepth, noiseSigmas};
+    kernel::topology::measureNamed(measure, p.measure);
+    return p;
   }
+  kernel::topology::Ties tieOrder() const {
+    return ties == "index" ? kernel::topology::Ties::Index : kernel::topology::Ties::Geometry;
+  }
+
+  double noiseSigmas = 3.0;
+  std::string ties = "geometry";
+  double minBlobDepth = 2.0;
 };
 
 }  // namespace lwv::cli

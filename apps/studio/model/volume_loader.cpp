@@ -15,7 +15,7 @@ namespace {
 struct Cancelled {};
 
 bool sameParameters(const kernel::topology::SimplifyParams& a, const kernel::topology::SimplifyParams& b) {
-  return a.branches == b.branches && a.persistence == b.persistence && a.measure == b.measure;
+  return a == b;
 }
 
 // Runs `f` on the loader's thread (queued), unless the loader is gone by then.
@@ -34,10 +34,10 @@ bool isRawFile(const QString& path) {
 
 QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify) {
   const QFileInfo volume(volumePath);
-  const QString name = volume.fileName() + (simplify.branches == 128 && simplify.persistence == 0 &&
-                                                    simplify.measure == kernel::topology::Measure::Persistence
-                                                ? QString()
-                                                : QString("-b%1").arg(simplify.branches)) +
+  const QString name = volume.fileName() +
+                       (simplify == kernel::topology::SimplifyParams{}
+                            ? QString()
+                            : QString("-b%1-%2").arg(simplify.branches).arg(kernel::topology::toString(simplify.measure))) +
                        ".lwv";
   if (QFileInfo(volume.absolutePath()).isWritable() && qEnvironmentVariableIsEmpty("LWV_STUDIO_CACHE_DIR"))
     return volume.absolutePath() + "/" + name;

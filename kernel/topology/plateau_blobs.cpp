@@ -1,0 +1,177 @@
+#include "topology/plateau_blobs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "topology/keys.hpp"
+
+namespace lwv::kernel::topology {
+
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+// What the separation reads of the order: each vertex's place in it, depth and value.
+struct PlateauReader {
+  const PlateauOrder& order;
+  const lwv::VolumeView& volume;
+  std::uint64_t at(Vertex v) const { return orderKey(order.keys[v], v); }
+  double depth(Vertex v) const { return order.depthOf(order.keys[v]); }
+  double value(Vertex v) const { return volume.valueAt(v); }
+};
+
+// The branches' segments and children, kept current while blobs are swapped off.
+struct Ownership {
+  std::vector<std::vector<std::uint32_t>> segments, children;
+  std::vector<Vertex> top;  // each branch's highest vertex (the root's may differ from its extremum)
+
+  explicit Ownership(const Decomposition& d) : segments(d.branches.size()), children(d.branches.size()), top(d.branches.size()) {
+    for (std::uint32_t s = 0; s < d.segmentBranch.size(); ++s) segments[d.segmentBranch[s]].push_back(s);
+    for (std::uint32_t b = 0; b < d.branches.size(); ++b) {
+      top[b] = d.branches[b].extremum;
+      if (b != 0) children[d.branches[b].parent].push_back(b);
+    }
+  }
+};
+
+// The rival whose saddle is the branch's neck: a maximum of the same plateau hanging on it, at
+// the highest saddle at least minDepth below the branch's top. kNone if there is none.
+std::uint32_t neckRival(const Decomposition& d, const Ownership& own, const PlateauReader& r, std::uint32_t b,
+                        double minDepth) {
+  const Vertex top = own.top[b];
+  const double value = r.value(top), deepest = r.depth(top) - minDepth;
+  if (r.depth(top) < minDepth) return kNone;
+  std::uint32_t best = kNone;
+  for (const std::uint32_t c : own.children[b]) {
+    const FullBranch& child = d.branches[c];
+    if (child.kind != lwv::BranchKind::Max || r.value(child.extremum) != value || r.value(child.saddle) != value) continue;
+    if (r.depth(child.saddle) > deepest) continue;
+    if (best == kNone || r.at(child.saddle) > r.at(d.branches[best].saddle)) best = c;
+  }
+  return best;
+}
+
+// Moves branch b's part above the neck to `rival`, and rival's path to b.
+void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>& arcs, const std::vector<Vertex>& nodes,
+                const PlateauReader& r, std::uint32_t b, std::uint32_t rival) {
+  const auto arcCount = static_cast<std::uint32_t>(arcs.size());
+  const std::uint64_t neck = r.at(d.branches[rival].saddle);
+  const auto above = [&](std::uint32_t s) {
+    return s < arcCount ? r.at(nodes[arcs[s].lower]) >= neck : r.at(nodes[s - arcCount]) > neck;
+  };
+  std::vector<std::uint32_t> up, stay;
+  for (const std::uint32_t s : own.segments[b]) (above(s) ? up : stay).push_back(s);
+  for (const std::uint32_t s : up) d.segmentBranch[s] = rival;
+  for (const std::uint32_t s : own.segments[rival]) d.segmentBranch[s] = b;
+  stay.insert(stay.end(), own.segments[rival].begin(), own.segments[rival].end());
+  own.segments[b] = std::move(stay);
+  own.segments[rival] = std::move(up);
+
+  std::vector<std::uint32_t> upKids, stayKids;
+  for (const std::uint32_t c : own.children[b])
+    if (c != rival) (r.at(d.branches[c].saddle) > neck ? upKids : stayKids).push_back(c);
+  for (const std::uint32_t c : upKids) d.branches[c].parent = rival;
+  for (const std::uint32_t c : own.children[rival]) d.branches[c].parent = b;
+  stayKids.insert(stayKids.end(), own.children[rival].begin(), own.children[rival].end());
+  stayKids.push_back(rival);
+  own.children[b] = std::move(stayKids);
+  own.children[rival] = std::move(upKids);
+
+  const Vertex blobTop = own.top[b];
+  own.top[b] = own.top[rival];
+  own.top[rival] = blobTop;
+  if (b != 0) d.branches[b].extremum = own.top[b];
+  FullBranch& blob = d.branches[rival];
+  blob.extremum = blobTop;
+  blob.persistence = std::abs(r.value(blobTop) - r.value(blob.saddle));
+}
+
+void fillDepths(Decomposition& d, const PlateauReader& r) {
+  for (FullBranch& b : d.branches)
+    b.depth = r.order.refined() && r.value(b.extremum) == r.value(b.saddle)
+                  ? std::abs(r.depth(b.extremum) - r.depth(b.saddle))
+                  : 0.0;
+}
+
+}  // namespace
+
+std::uint32_t separatePlateauBlobs(Decomposition& d, const std::vector<SkeletonArc>& arcs, const std::vector<Vertex>& nodes,
+                                   const PlateauOrder& order, const lwv::VolumeView& volume, double minDepth) {
+  const PlateauReader r{order, volume};
+  if (!order.refined() || d.branches.empty()) {
+    fillDepths(d, r);
+    return 0;
+  }
+  Ownership own(d);
+  std::vector<std::uint32_t> work;
+  for (std::uint32_t b = 0; b < d.branches.size(); ++b)
+    if (b == 0 || d.branches[b].kind == lwv::BranchKind::Max) work.push_back(b);
+  std::uint32_t separated = 0;
+  // Each swap gives a branch a shallower top, so the work ends; the bound guards the proof.
+  const std::size_t bound = 4 * d.branches.size() + 16;
+  for (std::size_t steps = 0; !work.empty() && steps < bound; ++steps) {
+    const std::uint32_t b = work.back();
+    work.pop_back();
+    const std::uint32_t rival = neckRival(d, own, r, b, minDepth);
+    if (rival == kNone) continue;
+    swapAtNeck(d, own, arcs, nodes, r, b, rival);
+    ++separated;
+    work.push_back(b);
+    work.push_back(rival);
+  }
+  fillDepths(d, r);
+  if (!d.branches.empty()) d.branches[0].depth = 0.0;  // the root spans the range
+  return separated;
+}
+
+void growPlateauBlobs(Decomposition& d, const Grid& grid, const std::vector<std::uint32_t>& voxelSegment,
+                      const PlateauOrder& order, const lwv::VolumeView& volume, const std::array<double, 3>& spacing,
+                      double minDepth) {
+  d.grown.clear();
+  if (!order.refined()) return;
+  std::vector<char> isBlob(d.branches.size(), 0);
+  bool any = false;
+  for (std::uint32_t b = 1; b < d.branches.size(); ++b) {
+    const FullBranch& f = d.branches[b];
+    isBlob[b] = f.kind == lwv::BranchKind::Max && f.depth >= minDepth && volume.valueAt(f.extremum) == volume.valueAt(f.saddle);
+    any = any || isBlob[b];
+  }
+  if (!any) return;
+  const auto branchOf = [&](Vertex v) { return d.segmentBranch[voxelSegment[v]]; };
+  // Every voxel of a blob's own region is a centre, its depth the radius of its ball.
+  std::vector<Vertex> centre(grid.size(), kNoVertex), queue;
+  for (Vertex v = 0; v < grid.size(); ++v) {
+    const std::uint32_t b = branchOf(v);
+    if (isBlob[b] && volume.valueAt(v) == volume.valueAt(d.branches[b].saddle)) {
+      centre[v] = v;
+      queue.push_back(v);
+    }
+  }
+  const lwv::Dims& dims = grid.dims();
+  const auto coordinate = [&](Vertex v, int axis) {
+    return axis == 0 ? v % dims[0] : axis == 1 ? v / dims[0] % dims[1] : v / dims[0] / dims[1];
+  };
+  const double tolerance = 0.5 * std::min({spacing[0], spacing[1], spacing[2]});
+  const auto insideBallOf = [&](Vertex u, Vertex c) {
+    double d2 = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double delta = (static_cast<double>(coordinate(u, axis)) - coordinate(c, axis)) * spacing[axis];
+      d2 += delta * delta;
+    }
+    const double radius = order.depthOf(order.keys[c]) + tolerance;
+    return d2 <= radius * radius;
+  };
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Vertex v = queue[head], c = centre[v];
+    grid.forEachNeighbor(v, [&](Vertex u) {
+      if (centre[u] != kNoVertex || volume.valueAt(u) != volume.valueAt(v) || isBlob[branchOf(u)]) return;
+      if (!insideBallOf(u, c)) return;
+      centre[u] = c;
+      queue.push_back(u);
+    });
+  }
+  for (Vertex v = 0; v < grid.size(); ++v)
+    if (centre[v] != kNoVertex && centre[v] != v) d.grown.push_back({v, branchOf(v), branchOf(centre[v])});
+}
+
+}  // namespace lwv::kernel::topology

@@ -1,0 +1,103 @@
+// What a user painting on real data expects of the regions, end to end through the command line:
+// a colorize stroke on a saturated ball changes the ball and not the saturated tube tree it sits
+// on. Voxels are counted through `lwv labels` and the tables of `lwv apply --dump-tf`, the
+// stroke is placed through `lwv render --branch-map-json`.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "feature_scenes.hpp"
+#include "run_command.hpp"
+
+using lwv::test::runLwv;
+using lwv::test::TempDir;
+using lwv::test::writeFile;
+
+namespace {
+
+void writeBytes(const std::filesystem::path& file, const void* data, std::size_t size) {
+  std::ofstream out(file, std::ios::binary);
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
+std::vector<std::uint16_t> readLabels(const std::filesystem::path& file, std::size_t count) {
+  std::vector<std::uint16_t> labels(count);
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(labels.data()), static_cast<std::streamsize>(count * 2));
+  EXPECT_TRUE(in) << "labels of " << count << " voxels";
+  return labels;
+}
+
+// Per voxel: whether its branch's table entry at its value differs between two dumps.
+std::vector<bool> changedVoxels(const lwv::kernel::Volume& volume, const std::vector<std::uint16_t>& labels,
+                                const nlohmann::json& before, const nlohmann::json& after) {
+  const std::size_t bins = before["bins"].get<std::size_t>();
+  const auto view = volume.view();
+  std::vector<bool> changed(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::size_t bin = std::min(bins - 1, static_cast<std::size_t>(view.normalizedAt(i) * static_cast<double>(bins)));
+    changed[i] = before["branches"][labels[i]]["rgba"][bin] != after["branches"][labels[i]]["rgba"][bin];
+  }
+  return changed;
+}
+
+}  // namespace
+
+TEST(CliRegions, AColorizeStrokeOnASaturatedBallChangesTheBallAndNotTheTreeItSitsOn) {
+  TempDir dir;
+  const auto scene = lwv::test::saturatedTubeTreeWithBall();
+  const auto& dims = scene.volume.dims;
+  const auto raw = dir / "angio_72x72x48_uint8.raw";
+  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
+  const std::string bundle = (dir / "angio.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
+  const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
+
+  // The ball's branch: the label most of its voxels carry.
+  std::map<std::uint16_t, std::size_t> ballLabels;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (scene.feature[i] == 1) ++ballLabels[labels[i]];
+  const auto ball =
+      std::max_element(ballLabels.begin(), ballLabels.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+
+  // A short stroke across the middle of the ball's pixels in the default view.
+  const std::string view = " --width 240 --height 240";
+  ASSERT_EQ(runLwv("render '" + bundle + "' -o '" + (dir / "r.png").string() + "'" + view + " --branch-map-json '" +
+                   (dir / "ids.json").string() + "'")
+                .exitCode,
+            0);
+  const auto ids = nlohmann::json::parse(lwv::test::readFile(dir / "ids.json"));
+  double sx = 0, sy = 0, n = 0;
+  const int width = ids["width"].get<int>();
+  for (std::size_t p = 0; p < ids["ids"].size(); ++p)
+    if (ids["ids"][p].get<int>() == ball) sx += static_cast<double>(p % width) + 0.5, sy += static_cast<double>(p / width) + 0.5, ++n;
+  ASSERT_GT(n, 50) << "the ball is in view";
+  sx /= n, sy /= n;
+  writeFile(dir / "none.json", R"({"version":1,"operations":[]})");
+  const nlohmann::json stroke{{"version", 1},
+                              {"operations",
+                               {{{"tool", "colorize"},
+                                 {"color", {0, 0, 1}},
+                                 {"strength", 1},
+                                 {"points", {{sx - 4, sy}, {sx, sy + 1}, {sx + 4, sy}}}}}}};
+  writeFile(dir / "stroke.json", stroke.dump());
+  for (const char* name : {"none", "stroke"}) {
+    const auto r = runLwv("apply '" + bundle + "' --session '" + (dir / (std::string(name) + ".json")).string() + "' -o '" +
+                          (dir / (std::string(name) + ".png")).string() + "'" + view + " --dump-tf '" +
+                          (dir / (std::string(name) + "-tf.json")).string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const auto changed = changedVoxels(scene.volume, labels, nlohmann::json::parse(lwv::test::readFile(dir / "none-tf.json")),
+                                     nlohmann::json::parse(lwv::test::readFile(dir / "stroke-tf.json")));
+  std::size_t ballVoxels = 0, ballChanged = 0, treeVoxels = 0, treeChanged = 0;
+  for (std::size_t i = 0; i < changed.size(); ++i) {
+    if (scene.feature[i] == 1) ++ballVoxels, ballChanged += changed[i];
+    if (scene.feature[i] == 2) ++treeVoxels, treeChanged += changed[i];
+  }
+  EXPECT_GE(static_cast<double>(ballChanged), 0.9 * static_cast<double>(ballVoxels)) << ballChanged << " of " << ballVoxels;
+  EXPECT_LE(static_cast<double>(treeChanged), 0.1 * static_cast<double>(treeVoxels)) << treeChanged << " of " << treeVoxels;
+}
