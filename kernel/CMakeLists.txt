@@ -10,6 +10,7 @@ add_library(lwv_kernel STATIC
   io/nrrd_header.cpp
   io/volume_reader.cpp
   io/text_file.cpp
+  io/atomic_file.cpp
   memory/large_allocations.cpp
   topology/grid.cpp
   topology/vertex_order.cpp

@@ -1,6 +1,7 @@
 // lwv — the headless command line (contract: ../shared/CLI.md).
 // Exit codes: 0 success, 1 bad input (one line on stderr naming the input and the reason),
 // 2 bad usage.
+#include <csignal>
 #include <iostream>
 #include <vector>
 #include <new>
@@ -16,6 +17,9 @@ int main(int argc, char** argv) {
   // Arrays of a volume's size go back to the system when freed (and, through this executable's
   // operator new, into huge pages when allocated): memory/large_allocations.hpp.
   lwv::kernel::memory::configureLargeAllocations();
+  // An output whose reader went away (a FIFO, `| head`) fails its write with EPIPE and a message
+  // instead of killing the process by signal.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"lwv: local WYSIWYG volume visualization (headless)", "lwv"};
   app.require_subcommand(1);
   bool verbose = false;

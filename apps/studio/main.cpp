@@ -4,12 +4,14 @@
 // once the file is open and the session applied, and the program exits: 0, or 1 with one line on
 // stderr naming what failed.
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QTimer>
 
 #include <cstdio>
 
+#include "io/atomic_file.hpp"
 #include "io/raw_name.hpp"
 #include "memory/large_allocations.hpp"
 #include "plugins/plugin_host.hpp"
@@ -93,7 +95,15 @@ int main(int argc, char** argv) {
   if (batch) {
     QApplication::processEvents();
     window.renderView()->refine();
-    if (!window.grab().toImage().save(parser.value(screenshot), "PNG")) return fail(parser.value(screenshot) + ": cannot write");
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!window.grab().toImage().save(&buffer, "PNG")) return fail(parser.value(screenshot) + ": cannot encode the screenshot");
+    try {  // through the one writer of every output (io/atomic_file.hpp): devices and links followed
+      lwv::kernel::writeOutputFile(parser.value(screenshot).toStdString(), {png.constData(), static_cast<std::size_t>(png.size())});
+    } catch (const std::exception& e) {
+      return fail(QString::fromStdString(e.what()));
+    }
     window.document().discardAutosave();
     return 0;
   }

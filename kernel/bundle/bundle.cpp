@@ -1,8 +1,5 @@
 #include "bundle/bundle.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstring>
 #include <fstream>
@@ -12,6 +9,7 @@
 #include <zlib.h>
 
 #include "common/input_error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lwv::kernel {
 
@@ -58,45 +56,6 @@ std::string_view bytesOf(const std::vector<T>& v) {
 }
 
 // ---- writing -----------------------------------------------------------------------------------
-
-class AtomicFile {
- public:
-  explicit AtomicFile(const fs::path& target)
-      : target_(target), temp_(target.string() + ".tmp-" + std::to_string(::getpid())) {
-    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(target.string(), std::string("cannot write: ") + std::strerror(errno));
-  }
-  ~AtomicFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(temp_.c_str());
-  }
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  void write(std::string_view bytes) {
-    while (!bytes.empty()) {
-      const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw InputError(target_.string(), std::string("write failed: ") + std::strerror(errno));
-      bytes.remove_prefix(static_cast<std::size_t>(n));
-    }
-  }
-  void commit() {
-    if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
-      fd_ = -1;
-      throw InputError(target_.string(), std::string("write failed: ") + std::strerror(errno));
-    }
-    fd_ = -1;
-    if (::rename(temp_.c_str(), target_.c_str()) != 0)
-      throw InputError(target_.string(), std::string("cannot replace: ") + std::strerror(errno));
-    committed_ = true;
-  }
-
- private:
-  fs::path target_, temp_;
-  int fd_ = -1;
-  bool committed_ = false;
-};
 
 template <typename T>
 void put(std::string& out, T value) {
@@ -288,7 +247,7 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 }
 
 void writeBundle(const Bundle& b, const fs::path& file) {
-  AtomicFile out(file);
+  OutputFile out(file);
   std::string header(kMagic, 8);
   const std::uint32_t sections = 7 + (b.susan ? 1 : 0);
   put(header, kBundleFormatVersion);

@@ -4,9 +4,9 @@
 //
 // File layout (little-endian): "LWVBUNDL", u32 format version, u32 section count, then sections
 // of [4-byte tag][u64 payload size][u32 CRC-32 of the payload][payload], ending with an "END "
-// section whose payload is the CRC-32 of all earlier section CRCs. Written to a temporary file
-// in the same folder and renamed over the target, so a crash never leaves half a bundle; a
-// truncated, corrupt or foreign file is refused with the reason.
+// section whose payload is the CRC-32 of all earlier section CRCs. Written through OutputFile
+// (io/atomic_file.hpp: a temporary in the same folder renamed over the target), so a crash never
+// leaves half a bundle; a truncated, corrupt or foreign file is refused with the reason.
 #pragma once
 
 #include <filesystem>

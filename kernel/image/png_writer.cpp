@@ -1,12 +1,12 @@
 #include "image/png_writer.hpp"
 
 #include <png.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "common/input_error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lwv::kernel {
 
@@ -30,25 +30,26 @@ std::vector<std::uint8_t> toSrgb8(const lwv::Image& image) {
   return out;
 }
 
-void writePng(const lwv::Image& image, const std::filesystem::path& file) {
-  if (image.width == 0 || image.height == 0) throw InputError(file.string(), "empty image");
+std::string encodePng(const lwv::Image& image, const std::string& what) {
+  if (image.width == 0 || image.height == 0) throw InputError(what, "empty image");
   const std::vector<std::uint8_t> bytes = toSrgb8(image);
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   png.width = image.width;
   png.height = image.height;
   png.format = PNG_FORMAT_RGBA;
-  const std::string temp = file.string() + ".tmp-" + std::to_string(::getpid());
-  if (!png_image_write_to_file(&png, temp.c_str(), 0, bytes.data(), 0, nullptr)) {
-    ::unlink(temp.c_str());
-    throw InputError(file.string(), std::string("cannot write PNG: ") + png.message);
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    ::unlink(temp.c_str());
-    throw InputError(file.string(), "cannot write: " + ec.message());
-  }
+  png_alloc_size_t size = 0;  // first call: the size the encoding needs
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, bytes.data(), 0, nullptr))
+    throw InputError(what, std::string("cannot encode PNG: ") + png.message);
+  std::string out(size, '\0');
+  if (!png_image_write_to_memory(&png, out.data(), &size, 0, bytes.data(), 0, nullptr))
+    throw InputError(what, std::string("cannot encode PNG: ") + png.message);
+  out.resize(size);
+  return out;
+}
+
+void writePng(const lwv::Image& image, const std::filesystem::path& file) {
+  writeOutputFile(file, encodePng(image, file.string()));
 }
 
 }  // namespace lwv::kernel

@@ -9,6 +9,7 @@
 #include "editing/annotations.hpp"
 #include "editing/edit_document.hpp"
 #include "image/png_writer.hpp"
+#include "io/atomic_file.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "session/session.hpp"
@@ -36,6 +37,7 @@ Command addApplyCommand(CLI::App& app) {
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {
+    for (const auto& output : {o->out, o->ghostOut, o->dumpTf}) kernel::refuseOutputOverInput(output, {o->bundle, o->session, o->render.tf});
     const kernel::Bundle bundle = kernel::readBundle(o->bundle);
     kernel::PluginHost host;
     host.loadFrom(kernel::defaultPluginFolders());
@@ -58,17 +60,11 @@ Command addApplyCommand(CLI::App& app) {
       kernel::drawAnnotations(ghost, document.annotations(), ghostView.camera(bundle.volume), ghostView.viewport(),
                               bundle.volume.spacing);
     }
-    kernel::writePng(main, o->out);
-    if (!o->ghostOut.empty()) kernel::writePng(ghost, o->ghostOut);
-    if (!o->dumpTf.empty()) {
-      const std::string temp = o->dumpTf + ".tmp";
-      {
-        std::ofstream f(temp, std::ios::trunc);
-        f << kernel::dumpTables(document.table());
-        if (!f) throw kernel::InputError(o->dumpTf, "cannot write");
-      }
-      std::filesystem::rename(temp, o->dumpTf);
-    }
+    kernel::OutputBatch outputs;  // all or none: no image is left behind when --dump-tf fails
+    outputs.add(o->out, kernel::encodePng(main, o->out));
+    if (!o->ghostOut.empty()) outputs.add(o->ghostOut, kernel::encodePng(ghost, o->ghostOut));
+    if (!o->dumpTf.empty()) outputs.add(o->dumpTf, kernel::dumpTables(document.table()));
+    outputs.commit();
     return 0;
   }};
 }

@@ -4,7 +4,7 @@
 // over premultiplied RGBA; the reference computes gradients on the fly).
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +14,7 @@
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "image/plot.hpp"
+#include "io/atomic_file.hpp"
 #include "image/png_writer.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
@@ -147,13 +148,13 @@ Runner addBenchRender(CLI::App& bench) {
                              {"height", o->view.height}, {"reference_ms", refMs},      {"reference_step", o->referenceStep},
                              {"settings", rows}};
     if (!o->csv.empty()) {
-      std::ofstream csv(o->csv);
+      std::ostringstream csv;
       csv << "step,label_mode,ert,skipping,gradients,image_scale,ms,samples,rmse,max_abs,psnr,pareto\n";
       for (const auto& r : rows)
         csv << r["step"] << "," << r["label_mode"].get<std::string>() << "," << r["ert"] << "," << r["skipping"] << ","
             << r["gradients"].get<std::string>() << "," << r["image_scale"] << "," << r["ms"] << "," << r["samples"] << "," << r["rmse"] << "," << r["max_abs"] << ","
             << (r["psnr"].is_string() ? std::string("inf") : r["psnr"].dump()) << "," << r["pareto"] << "\n";
-      if (!csv) throw kernel::InputError(o->csv, "cannot write");
+      kernel::writeOutputFile(o->csv, csv.str());
     }
     if (!o->plot.empty()) {
       kernel::PlotSpec plot;

@@ -16,6 +16,7 @@
 #include "common/input_error.hpp"
 #include "gallery/design_gallery.hpp"
 #include "image/png_writer.hpp"
+#include "io/atomic_file.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
@@ -52,16 +53,6 @@ Chosen readChosen(const std::string& file) {
   } catch (const nlohmann::json::exception& e) {
     throw kernel::InputError(file, std::string("not a gallery candidate (") + e.what() + ")");
   }
-}
-
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  const auto temp = file.string() + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << text;
-    if (!out) throw kernel::InputError(file.string(), "cannot write");
-  }
-  std::filesystem::rename(temp, file);
 }
 
 }  // namespace
@@ -116,10 +107,10 @@ Command addGalleryCommand(CLI::App& app) {
       nlohmann::json points = nlohmann::json::array();
       for (const auto& p : spec.points) points.push_back(p);
       nlohmann::json tf{{"points", points}, {"gallery", {{"iteration", iteration}, {"bumps", bumpsJson(candidates[i])}}}};
-      writeText(std::filesystem::path(o->out) / (name + ".json"), tf.dump() + "\n");
+      kernel::writeOutputFile(std::filesystem::path(o->out) / (name + ".json"), tf.dump() + "\n");
       summary["candidates"].push_back({{"png", name + ".png"}, {"tf", name + ".json"}, {"frames", result.frames}, {"rmse", result.lastRmse}});
     }
-    writeText(std::filesystem::path(o->out) / "gallery.json", summary.dump(2) + "\n");
+    kernel::writeOutputFile(std::filesystem::path(o->out) / "gallery.json", summary.dump(2) + "\n");
     std::cout << summary.dump() << "\n";
     return 0;
   }};

@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "features/histogram2d.hpp"
 #include "image/png_writer.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lwv::cli {
 
@@ -32,6 +33,7 @@ Command addHistogram2dCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--k", o->susan.k, "SUSAN geometric threshold gt = k · mask size (default 0.75)")->check(CLI::Range(0.01, 1.0));
   return {cmd, [o] {
+    kernel::refuseOutputOverInput(o->out, {o->bundle});
     kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const bool is = o->space == "is";
     const kernel::FeatureField property =

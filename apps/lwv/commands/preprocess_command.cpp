@@ -10,6 +10,7 @@
 #include "commands/progress_bar.hpp"
 #include "commands/topology_options.hpp"
 #include "commands/volume_options.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lwv::cli {
 
@@ -38,6 +39,7 @@ Command addPreprocessCommand(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Stage timings (seconds) as one JSON document on stdout");
   cmd->add_flag("--progress", o->progress, "Report each stage on stderr even when it is not a terminal");
   return {cmd, [o] {
+    kernel::refuseOutputOverInput(o->out, {o->volume.path});
     const auto start = std::chrono::steady_clock::now();
     ProgressBar bar("preprocess", o->progress);
     bar.update("read", 0.0);

@@ -1,7 +1,6 @@
 // lwv render BUNDLE --out IMAGE.png [view flags] [render flags] [--frames N] [--stats] [--branch-map MAP.png]
 //            [--branch-map-json IDS.json]
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +13,7 @@
 #include "image/branch_map.hpp"
 #include "render/transfer_function_2d_spec.hpp"
 #include "image/png_writer.hpp"
+#include "io/atomic_file.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
@@ -22,19 +22,11 @@ namespace lwv::cli {
 namespace {
 
 // The branch under each pixel, for scripts that place strokes on a branch or read what a pixel shows.
-void writeBranchIds(std::uint32_t width, std::uint32_t height, const std::vector<std::uint16_t>& dominant,
-                    const std::string& file) {
+/// The --branch-map-json document: {"width","height","ids":[row-major branch id or -1]}.
+std::string branchIdsJson(std::uint32_t width, std::uint32_t height, const std::vector<std::uint16_t>& dominant) {
   nlohmann::json ids = nlohmann::json::array();
   for (const std::uint16_t id : dominant) ids.push_back(id == 0xFFFF ? -1 : static_cast<int>(id));
-  const std::string temp = file + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << nlohmann::json{{"width", width}, {"height", height}, {"ids", ids}}.dump() << "\n";
-    if (!out) throw kernel::InputError(file, "cannot write");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  if (ec) throw kernel::InputError(file, "cannot write: " + ec.message());
+  return nlohmann::json{{"width", width}, {"height", height}, {"ids", ids}}.dump() + "\n";
 }
 
 }  // namespace
@@ -62,6 +54,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--branch-map-json", o->branchMapJson,
                   "Also write the dominant branch of every pixel as JSON: {\"width\",\"height\",\"ids\":[row-major id or -1]}");
   return {cmd, [o] {
+    for (const auto& output : {o->out, o->branchMap, o->branchMapJson}) kernel::refuseOutputOverInput(output, {o->bundle, o->render.tf, o->tf2d});
     kernel::Bundle bundle = kernel::readBundle(o->bundle);
     const auto spec = o->render.transferFunction(bundle.volume);
     kernel::PluginHost host;
@@ -84,13 +77,15 @@ Command addRenderCommand(CLI::App& app) {
       image = session.render(&stats);
       ms.push_back(stats.milliseconds);
     }
-    kernel::writePng(image, o->out);
+    kernel::OutputBatch outputs;  // the image and its branch maps together, or none of them
+    outputs.add(o->out, kernel::encodePng(image, o->out));
     if (!o->branchMap.empty() || !o->branchMapJson.empty()) {
       std::vector<std::uint16_t> dominant;
       const lwv::Image map = kernel::branchMap(session, &dominant);
-      if (!o->branchMap.empty()) kernel::writePng(map, o->branchMap);
-      if (!o->branchMapJson.empty()) writeBranchIds(map.width, map.height, dominant, o->branchMapJson);
+      if (!o->branchMap.empty()) outputs.add(o->branchMap, kernel::encodePng(map, o->branchMap));
+      if (!o->branchMapJson.empty()) outputs.add(o->branchMapJson, branchIdsJson(map.width, map.height, dominant));
     }
+    outputs.commit();
     if (o->stats) {
       std::sort(ms.begin(), ms.end());
       const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);

@@ -6,6 +6,7 @@
 #include "commands/command.hpp"
 #include "common/input_error.hpp"
 #include "image/png_writer.hpp"
+#include "io/atomic_file.hpp"
 #include "styles/lit_sphere.hpp"
 
 namespace lwv::cli {
@@ -31,6 +32,7 @@ Command addStyleCommand(CLI::App& app) {
   cmd->add_option("--contour", o->contour, "Contour highlighting: R,G,B,WIDTH")->delimiter(',')->expected(4);
   cmd->add_option("--central-transparency", o->central, "Central transparency: RADIUS,BAND")->delimiter(',')->expected(2);
   return {cmd, [o] {
+    kernel::refuseOutputOverInput(o->out, {o->texture});
     kernel::LitSphereStyle s = o->style;
     for (int k = 0; k < 3; ++k) s.color[static_cast<std::size_t>(k)] = static_cast<float>(o->color[static_cast<std::size_t>(k)]);
     s.texture = o->texture;

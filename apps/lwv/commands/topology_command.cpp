@@ -1,5 +1,4 @@
 // lwv topology BUNDLE [--json] · lwv labels BUNDLE -o LABELS.raw · lwv relabel BUNDLE --branches N
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -9,6 +8,7 @@
 #include "commands/command.hpp"
 #include "commands/topology_options.hpp"
 #include "common/input_error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace lwv::cli {
 
@@ -70,17 +70,10 @@ Command addLabelsCommand(CLI::App& app) {
   cmd->add_option("BUNDLE", *path, "A bundle made by lwv preprocess")->required();
   cmd->add_option("-o,--out", *out, "LABELS.raw to write")->required();
   return {cmd, [path, out] {
+    kernel::refuseOutputOverInput(*out, {*path});
     const auto bundle = kernel::readBundle(*path);
-    const std::string temp = *out + ".tmp";
-    {
-      std::ofstream f(temp, std::ios::binary | std::ios::trunc);
-      f.write(reinterpret_cast<const char*>(bundle.labels.data()),
-              static_cast<std::streamsize>(bundle.labels.size() * sizeof(lwv::BranchId)));
-      if (!f) throw kernel::InputError(*out, "cannot write");
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, *out, ec);
-    if (ec) throw kernel::InputError(*out, "cannot write: " + ec.message());
+    kernel::writeOutputFile(*out, {reinterpret_cast<const char*>(bundle.labels.data()),
+                                   bundle.labels.size() * sizeof(lwv::BranchId)});
     return 0;
   }};
 }

@@ -4,13 +4,13 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
+#include "io/atomic_file.hpp"
 #include "render/transfer_function_spec.hpp"
 
 namespace lwv::studio {
@@ -189,12 +189,9 @@ std::string StudioDocument::sessionText() const {
 
 namespace {
 
-void writeAtomically(const QString& path, const std::string& text) {
-  QSaveFile file(path);  // writes a temporary beside the target and renames it on commit
-  if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-      !file.commit())
-    throw kernel::InputError(path.toStdString(), "cannot write (" + file.errorString().toStdString() + ")");
-}
+// The one writer of every output (io/atomic_file.hpp): a file is replaced atomically, a link
+// followed, a device written in place.
+void writeAtomically(const QString& path, const std::string& text) { kernel::writeOutputFile(path.toStdString(), text); }
 
 }  // namespace
 

@@ -1,0 +1,139 @@
+// Issue 21: hostile inputs and faults. Nothing a user points lwv at is destroyed, nothing hangs,
+// nothing aborts: every case exits 0, 1 (bad input, one line naming it) or 2 (bad usage), never by
+// a signal. Device nodes are made with mknod in the test's own folder, never the machine's /dev.
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+using lwv::test::readFile;
+using lwv::test::runLwv;
+using lwv::test::TempDir;
+using lwv::test::writeFile;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const fs::path& p) {  // (appended, not "'" + ...: GCC 12 warns falsely on that)
+  std::string out(1, '\'');
+  out += p.string();
+  out += '\'';
+  return out;
+}
+
+/// Two smooth blobs on 12³ voxels: a volume that preprocesses in a blink.
+fs::path writeBlobs(const TempDir& dir) {
+  std::string bytes;
+  for (int z = 0; z < 12; ++z)
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 12; ++x) {
+        const double a = std::exp(-((x - 3) * (x - 3) + (y - 4) * (y - 4) + (z - 5) * (z - 5)) / 6.0);
+        const double b = std::exp(-((x - 8) * (x - 8) + (y - 7) * (y - 7) + (z - 6) * (z - 6)) / 6.0);
+        bytes.push_back(static_cast<char>(static_cast<unsigned char>(std::lround(200 * a + 150 * b))));
+      }
+  const fs::path p = dir / "blobs_12x12x12_uint8.raw";
+  writeFile(p, bytes);
+  return p;
+}
+
+fs::path preprocess(const TempDir& dir) {
+  const fs::path bundle = dir / "blobs.lwv";
+  const auto r = runLwv("preprocess " + quoted(writeBlobs(dir)) + " -o " + quoted(bundle));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return bundle;
+}
+
+/// Exit 1 with one line on stderr naming `subject` and containing `reason`.
+void expectRefused(const std::string& args, const std::string& subject, const std::string& reason) {
+  const auto r = runLwv(args);
+  EXPECT_EQ(r.signal, 0) << args;
+  EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(subject), std::string::npos) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(reason), std::string::npos) << args << "\n" << r.err;
+}
+
+bool makeFullDevice(const fs::path& p) { return ::mknod(p.c_str(), S_IFCHR | 0666, makedev(1, 7)) == 0; }
+
+const char* kEmptySession = R"({"version":1,"operations":[]})";
+
+}  // namespace
+
+TEST(CliHostileOutputs, ADeviceNodeAsOutputIsWrittenInPlaceNotReplaced) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir), full = dir / "full";
+  if (!makeFullDevice(full)) GTEST_SKIP() << "mknod not allowed here";
+  expectRefused("preprocess " + quoted(dir / "blobs_12x12x12_uint8.raw") + " -o " + quoted(full), full.string(), "No space left");
+  expectRefused("render " + quoted(bundle) + " --width 16 --height 16 -o " + quoted(full), full.string(), "No space left");
+  expectRefused("labels " + quoted(bundle) + " -o " + quoted(full), full.string(), "No space left");
+  EXPECT_TRUE(fs::is_character_file(full)) << "the node survives";
+  // A node like /dev/null takes the output and stays a node.
+  ASSERT_EQ(::mknod((dir / "null").c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
+  EXPECT_EQ(runLwv("labels " + quoted(bundle) + " -o " + quoted(dir / "null")).exitCode, 0);
+  EXPECT_TRUE(fs::is_character_file(dir / "null"));
+}
+
+TEST(CliHostileOutputs, ASymbolicLinkAsOutputStaysALink) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  fs::create_directories(dir / "elsewhere");
+  writeFile(dir / "elsewhere" / "image.png", "old");
+  fs::create_symlink(dir / "elsewhere" / "image.png", dir / "link.png");
+  const auto r = runLwv("render " + quoted(bundle) + " --width 16 --height 16 -o " + quoted(dir / "link.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "link.png"));
+  EXPECT_EQ(readFile(dir / "elsewhere" / "image.png").substr(1, 3), "PNG");
+}
+
+TEST(CliHostileOutputs, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir), volume = dir / "blobs_12x12x12_uint8.raw";
+  const std::string volumeBytes = readFile(volume), bundleBytes = readFile(bundle);
+  expectRefused("preprocess " + quoted(volume) + " -o " + quoted(volume), volume.string(), "is the input");
+  expectRefused("labels " + quoted(bundle) + " -o " + quoted(bundle), bundle.string(), "is the input");
+  expectRefused("render " + quoted(bundle) + " -o " + quoted(bundle), bundle.string(), "is the input");
+  expectRefused("histogram2d " + quoted(bundle) + " --space igm -o " + quoted(bundle), bundle.string(), "is the input");
+  writeFile(dir / "s.json", kEmptySession);
+  expectRefused("apply " + quoted(bundle) + " --session " + quoted(dir / "s.json") + " -o " + quoted(dir / "a.png") +
+                    " --dump-tf " + quoted(dir / "s.json"),
+                (dir / "s.json").string(), "is the input");
+  fs::create_symlink(volume, dir / "alias.raw");
+  expectRefused("preprocess " + quoted(volume) + " -o " + quoted(dir / "alias.raw"), "alias.raw", "is the input");
+  EXPECT_EQ(readFile(volume), volumeBytes);
+  EXPECT_EQ(readFile(bundle), bundleBytes);
+  EXPECT_EQ(readFile(dir / "s.json"), kEmptySession);
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  // relabel's documented default replaces its bundle; that stays allowed.
+  EXPECT_EQ(runLwv("relabel " + quoted(bundle) + " --branches 2").exitCode, 0);
+}
+
+TEST(CliHostileOutputs, ApplyWritesNoImageWhenItsDumpFails) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir), full = dir / "full";
+  if (!makeFullDevice(full)) GTEST_SKIP() << "mknod not allowed here";
+  writeFile(dir / "s.json", kEmptySession);
+  expectRefused("apply " + quoted(bundle) + " --session " + quoted(dir / "s.json") + " --width 16 --height 16 -o " +
+                    quoted(dir / "a.png") + " --dump-tf " + quoted(full),
+                full.string(), "No space left");
+  EXPECT_FALSE(fs::exists(dir / "a.png")) << "all outputs or none";
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "a temporary left: " << e.path();
+}
+
+TEST(CliHostileOutputs, AStaleTemporaryOfAKilledRunIsRemoved) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  writeFile(dir / "labels.raw.tmp-999999999", "left by a kill");  // no process has this PID (above pid_max)
+  ASSERT_EQ(runLwv("labels " + quoted(bundle) + " -o " + quoted(dir / "labels.raw")).exitCode, 0);
+  EXPECT_FALSE(fs::exists(dir / "labels.raw.tmp-999999999"));
+  EXPECT_EQ(fs::file_size(dir / "labels.raw"), 2u * 12 * 12 * 12);
+}
