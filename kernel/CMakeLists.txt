@@ -3,6 +3,7 @@
 # link it.
 add_library(lwv_kernel STATIC
   common/log.cpp
+  common/number_ranges.cpp
   volume/volume.cpp
   io/raw_name.cpp
   io/byte_order.cpp

@@ -10,6 +10,7 @@
 #include <lwv/camera.hpp>
 
 #include "common/input_error.hpp"
+#include "common/number_ranges.hpp"
 #include "io/text_file.hpp"
 #include "editing/stroke_context.hpp"
 #include "inference/seed_pixels.hpp"
@@ -138,21 +139,19 @@ SessionView parseView(const json& v, const std::string& where) {
       if (!value.is_boolean()) throw InputError(where, "view 'ortho' must be true or false");
       view.orthographic = value.get<bool>();
     } else if (key == "azimuth" || key == "elevation" || key == "zoom" || key == "pan") {
-      auto number = [&](const json& x) {
-        if (!x.is_number() || !std::isfinite(x.get<double>())) throw InputError(where, "view '" + key + "' must hold finite numbers");
-        return x.get<double>();
+      // The ranges of the CLI's view flags (common/number_ranges.hpp), so that a session replays
+      // exactly the views the command line accepts.
+      const std::string name = "view '" + key + "'";
+      auto number = [&](const json& x, const NumberRange& range) {
+        if (!x.is_number()) throw InputError(where, name + " must hold numbers");
+        return checkedNumber(x.get<double>(), {name, range.lo, range.hi}, where);
       };
       if (key == "pan") {
         if (!value.is_array() || value.size() != 2) throw InputError(where, "view 'pan' must be [x,y]");
-        view.panX = number(value[0]), view.panY = number(value[1]);
-      } else if (key == "azimuth") {
-        view.azimuth = number(value);
-      } else if (key == "elevation") {
-        view.elevation = number(value);
-        if (view.elevation < -90 || view.elevation > 90) throw InputError(where, "view 'elevation' must lie in [-90, 90]");
+        view.panX = number(value[0], ranges::kPan), view.panY = number(value[1], ranges::kPan);
       } else {
-        view.zoom = number(value);
-        if (!(view.zoom > 0)) throw InputError(where, "view 'zoom' must be positive");
+        double& field = key == "azimuth" ? view.azimuth : key == "elevation" ? view.elevation : view.zoom;
+        field = number(value, key == "azimuth" ? ranges::kAzimuth : key == "elevation" ? ranges::kElevation : ranges::kZoom);
       }
     } else {
       throw InputError(where, "unknown field '" + key + "' of a view");
@@ -253,7 +252,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
         const auto& c = op["color"];
         if (!c.is_array() || c.size() != 3) throw InputError(where, "'color' must be [r,g,b]");
         for (int k = 0; k < 3; ++k) {
-          if (!c[k].is_number() || !(c[k].get<double>() >= 0.0 && c[k].get<double>() <= 1.0))
+          if (!c[k].is_number() || !ranges::kColour.contains(c[k].get<double>()))
             throw InputError(where, "'color' components must lie in [0,1]");
           o.color[k] = c[k].get<float>();
         }

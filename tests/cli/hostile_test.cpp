@@ -137,3 +137,42 @@ TEST(CliHostileOutputs, AStaleTemporaryOfAKilledRunIsRemoved) {
   EXPECT_FALSE(fs::exists(dir / "labels.raw.tmp-999999999"));
   EXPECT_EQ(fs::file_size(dir / "labels.raw"), 2u * 12 * 12 * 12);
 }
+
+namespace {
+
+/// lwv under a time limit: a hang fails the test (exit 124) instead of stalling the suite.
+lwv::test::CommandResult runLwvBounded(const std::string& args) {
+  return lwv::test::runCommand("timeout 60 '" LWV_EXE "' " + args);
+}
+
+/// Exit 2 (bad usage) with the option named on stderr.
+void expectUsageError(const std::string& args, const std::string& option) {
+  const auto r = runLwvBounded(args);
+  EXPECT_EQ(r.signal, 0) << args;
+  EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(option), std::string::npos) << args << "\n" << r.err;
+}
+
+}  // namespace
+
+TEST(CliHostileNumbers, NaNAndOutOfRangeOptionsAreUsageErrors) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  const std::string render = "render " + quoted(bundle) + " --width 8 --height 8 -o " + quoted(dir / "r.png");
+  for (const std::string option : {"--zoom", "--ert", "--image-scale", "--azimuth", "--elevation", "--step"})
+    for (const std::string value : {"nan", "inf", "-inf"}) expectUsageError(render + " " + option + " " + value, option);
+  expectUsageError(render + " --background 5,-5,1e308,2", "--background");
+  expectUsageError(render + " --background nan,0,0,1", "--background");
+  expectUsageError(render + " --zoom 1e308", "--zoom");
+  EXPECT_FALSE(fs::exists(dir / "r.png"));
+  EXPECT_EQ(runLwvBounded(render + " --background 0,0.5,1,1 --zoom 2 --azimuth -720").exitCode, 0);
+}
+
+TEST(CliHostileNumbers, SessionViewsAreCheckedAgainstTheSameRanges) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  writeFile(dir / "s.json", R"({"version":1,"operations":[{"view":{"zoom":1e300}}]})");
+  expectRefused("apply " + quoted(bundle) + " --session " + quoted(dir / "s.json") + " -o " + quoted(dir / "a.png"),
+                (dir / "s.json").string() + ": operation 0", "view 'zoom' must be a finite number in [0.001, 1000]");
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+}

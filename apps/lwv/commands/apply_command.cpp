@@ -4,6 +4,7 @@
 
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
+#include "commands/number_options.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
@@ -31,9 +32,9 @@ Command addApplyCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "PNG of the edited volume")->required();
   cmd->add_option("--dump-tf", o->dumpTf, "Also write the final local transfer functions (deterministic JSON text)");
   cmd->add_option("--ghost-out", o->ghostOut, "Also write the ghost view (opened by an arrow) as its own PNG");
-  cmd->add_option("--ghost-azimuth", o->ghostAzimuth, "The ghost view's own camera: azimuth (degrees)");
-  cmd->add_option("--ghost-elevation", o->ghostElevation, "... elevation (degrees)")->check(CLI::Range(-90.0, 90.0));
-  cmd->add_option("--ghost-zoom", o->ghostZoom, "... zoom")->check(CLI::PositiveNumber);
+  cmd->add_option("--ghost-azimuth", o->ghostAzimuth, "The ghost view's own camera: azimuth (degrees)")->check(within(kernel::ranges::kAzimuth));
+  cmd->add_option("--ghost-elevation", o->ghostElevation, "... elevation (degrees)")->check(within(kernel::ranges::kElevation));
+  cmd->add_option("--ghost-zoom", o->ghostZoom, "... zoom")->check(within(kernel::ranges::kZoom));
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {

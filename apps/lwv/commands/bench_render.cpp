@@ -11,6 +11,7 @@
 
 #include "bench_render.hpp"
 #include "bundle/bundle.hpp"
+#include "commands/number_options.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "image/plot.hpp"
@@ -75,15 +76,15 @@ Runner addBenchRender(CLI::App& bench) {
   cmd->add_option("BUNDLE", o->bundle, "A bundle made by lwv preprocess")->required();
   o->view.addTo(*cmd);
   cmd->add_option("--renderer", o->renderer, "Renderer plugin");
-  cmd->add_option("--steps", o->steps, "Steps in voxels")->delimiter(',');
-  cmd->add_option("--ert", o->ert, "Early-termination thresholds (1 = off)")->delimiter(',');
-  cmd->add_option("--scales", o->scales, "Image scales")->delimiter(',');
+  cmd->add_option("--steps", o->steps, "Steps in voxels")->delimiter(',')->check(within(kernel::ranges::kStep));
+  cmd->add_option("--ert", o->ert, "Early-termination thresholds (1 = off)")->delimiter(',')->check(within(kernel::ranges::kEarlyTermination));
+  cmd->add_option("--scales", o->scales, "Image scales")->delimiter(',')->check(within(kernel::ranges::kImageScale));
   cmd->add_option("--label-modes", o->labelModes, "nearest,classified")->delimiter(',');
   cmd->add_option("--skipping", o->skipping, "on,off")->delimiter(',');
   cmd->add_option("--gradients", o->gradients, "on-the-fly,precomputed")
       ->delimiter(',')
       ->check(CLI::IsMember({"on-the-fly", "precomputed"}));
-  cmd->add_option("--reference-step", o->referenceStep, "Step of the reference image");
+  cmd->add_option("--reference-step", o->referenceStep, "Step of the reference image")->check(within(kernel::ranges::kStep));
   cmd->add_option("--frames", o->frames, "Frames per setting (median)")->check(CLI::Range(1, 1000));
   cmd->add_option("--tf", o->tf, "Transfer function file (default: automatic)");
   cmd->add_flag("--no-shade", o->noShade, "No shading");

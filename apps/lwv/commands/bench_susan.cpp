@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/bench_inference.hpp"
+#include "commands/number_options.hpp"
 #include "commands/volume_options.hpp"
 #include "features/susan.hpp"
 
@@ -22,8 +23,8 @@ Runner addBenchSusan(CLI::App& bench) {
   };
   auto o = std::make_shared<Options>();
   o->volume.addTo(*cmd);
-  cmd->add_option("--radius", o->params.radius, "Mask radius δ in voxels")->check(CLI::Range(1.0, 16.0));
-  cmd->add_option("--threshold", o->params.threshold, "Intensity threshold T on [0,255]")->check(CLI::PositiveNumber);
+  cmd->add_option("--radius", o->params.radius, "Mask radius δ in voxels")->check(within(kernel::ranges::kSusanRadius));
+  cmd->add_option("--threshold", o->params.threshold, "Intensity threshold T on [0,255]")->check(within(kernel::ranges::kSusanThreshold));
   cmd->add_option("--threads", o->threads, "Worker threads (0 = one per core)");
   cmd->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   return [o, cmd]() -> int {

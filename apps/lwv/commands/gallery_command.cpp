@@ -12,6 +12,7 @@
 
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
+#include "commands/number_options.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "gallery/design_gallery.hpp"
@@ -72,7 +73,7 @@ Command addGalleryCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Folder for candidate-N.png / .json and gallery.json")->required();
   cmd->add_option("--from", o->from, "A candidate JSON of an earlier iteration: refine it");
   cmd->add_option("--bump", o->bump, "With --from: the bump to vary (default: the next one)")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rmse", o->rmse, "Progressive rendering stops when two frames differ less (grey RMSE)")->check(CLI::PositiveNumber);
+  cmd->add_option("--rmse", o->rmse, "Progressive rendering stops when two frames differ less (grey RMSE)")->check(within(kernel::ranges::kRmse));
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {

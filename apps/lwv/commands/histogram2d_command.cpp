@@ -7,6 +7,7 @@
 
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
+#include "commands/number_options.hpp"
 #include "common/input_error.hpp"
 #include "features/histogram2d.hpp"
 #include "image/png_writer.hpp"
@@ -28,10 +29,10 @@ Command addHistogram2dCommand(CLI::App& app) {
       ->check(CLI::IsMember({"is", "igm"}));
   cmd->add_option("-o,--out", o->out, "PNG: 256 × 256, log-scaled counts, intensity left to right, property upward")->required();
   cmd->add_flag("--json", o->json, "Also print {space, x, y, counts: 256 rows × 256 columns of raw counts} on stdout");
-  cmd->add_option("--radius", o->susan.radius, "SUSAN mask radius δ in voxels (default 4: 251 voxels)")->check(CLI::Range(1.0, 16.0));
+  cmd->add_option("--radius", o->susan.radius, "SUSAN mask radius δ in voxels (default 4: 251 voxels)")->check(within(kernel::ranges::kSusanRadius));
   cmd->add_option("--threshold", o->susan.threshold, "SUSAN intensity threshold T on [0,255] (10 for CT, 20 for noisy MR)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--k", o->susan.k, "SUSAN geometric threshold gt = k · mask size (default 0.75)")->check(CLI::Range(0.01, 1.0));
+      ->check(within(kernel::ranges::kSusanThreshold));
+  cmd->add_option("--k", o->susan.k, "SUSAN geometric threshold gt = k · mask size (default 0.75)")->check(within(kernel::ranges::kSusanK));
   return {cmd, [o] {
     kernel::refuseOutputOverInput(o->out, {o->bundle});
     kernel::Bundle bundle = kernel::readBundle(o->bundle);

@@ -1,13 +1,15 @@
 #include "commands/render_options.hpp"
 
+#include "commands/number_options.hpp"
+
 namespace lwv::cli {
 
 void ViewOptions::addTo(CLI::App& c) {
   c.add_option("--width", width, "Image width in pixels")->check(CLI::Range(1u, 16384u));
   c.add_option("--height", height, "Image height in pixels")->check(CLI::Range(1u, 16384u));
-  c.add_option("--azimuth", azimuth, "Degrees about +y (0 looks along −z)");
-  c.add_option("--elevation", elevation, "Degrees about the camera's right axis")->check(CLI::Range(-90.0, 90.0));
-  c.add_option("--zoom", zoom, "1 frames the whole volume")->check(CLI::PositiveNumber);
+  c.add_option("--azimuth", azimuth, "Degrees about +y (0 looks along −z)")->check(within(kernel::ranges::kAzimuth));
+  c.add_option("--elevation", elevation, "Degrees about the camera's right axis")->check(within(kernel::ranges::kElevation));
+  c.add_option("--zoom", zoom, "1 frames the whole volume")->check(within(kernel::ranges::kZoom));
   c.add_flag("--ortho", ortho, "Orthographic projection (default perspective)");
 }
 
@@ -17,18 +19,18 @@ lwv::Camera ViewOptions::camera(const kernel::Volume& v) const {
 
 void RenderOptions::addTo(CLI::App& c) {
   c.add_option("--renderer", renderer, "Renderer plugin name (cpu, cuda, ...)");
-  c.add_option("--step", step, "Sampling step in voxels")->check(CLI::Range(1e-3, 64.0));
+  c.add_option("--step", step, "Sampling step in voxels")->check(within(kernel::ranges::kStep));
   c.add_flag("--no-shade", noShade, "No gradient shading");
   c.add_option("--tf", tf, "Transfer function for every branch: {\"points\":[[v,r,g,b,a],...]}");
   c.add_option("--quality", quality, "reference: the renderer's most accurate mode")
       ->check(CLI::IsMember({"interactive", "reference"}));
-  c.add_option("--background", background, "R,G,B,A in [0,1] (default transparent)")->delimiter(',')->expected(4);
+  c.add_option("--background", background, "R,G,B,A in [0,1] (default transparent)")->delimiter(',')->expected(4)->check(within(kernel::ranges::kColour));
   c.add_option("--label-mode", labelMode, "nearest or classified (interpolated across branches)")
       ->check(CLI::IsMember({"nearest", "classified"}));
-  c.add_option("--ert", earlyTermination, "Early ray termination at this opacity (1 disables)")->check(CLI::Range(0.0, 1.0));
+  c.add_option("--ert", earlyTermination, "Early ray termination at this opacity (1 disables)")->check(within(kernel::ranges::kEarlyTermination));
   c.add_flag("--no-skip", noSkip, "No empty-space skipping");
   c.add_option("--image-scale", imageScale, "Render at this fraction of the size, then upscale")
-      ->check(CLI::Range(0.01, 1.0));
+      ->check(within(kernel::ranges::kImageScale));
   c.add_option("--gradient", gradient, "on-the-fly or precomputed")->check(CLI::IsMember({"on-the-fly", "precomputed"}));
   c.add_option("--threads", threads, "Worker threads (0: one per core)");
 }
@@ -45,7 +47,7 @@ lwv::RenderSettings RenderOptions::settings() const {
   s.gradientMode = gradient == "precomputed" ? lwv::GradientMode::Precomputed : lwv::GradientMode::OnTheFly;
   s.threads = threads;
   if (background.size() == 4)
-    for (int i = 0; i < 4; ++i) s.background[i] = static_cast<float>(std::clamp(background[i], 0.0, 1.0));
+    for (int i = 0; i < 4; ++i) s.background[i] = static_cast<float>(background[i]);  // checked in [0,1] by within()
   return s;
 }
 
