@@ -10,7 +10,7 @@ add_library(lwv_kernel STATIC
   io/gzip.cpp
   io/nrrd_header.cpp
   io/volume_reader.cpp
-  io/text_file.cpp
+  io/bounded_read.cpp
   io/atomic_file.cpp
   memory/large_allocations.cpp
   topology/grid.cpp

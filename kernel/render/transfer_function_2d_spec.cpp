@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
-#include "io/text_file.hpp"
+#include "io/bounded_read.hpp"
 
 namespace lwv::kernel {
 
@@ -91,7 +91,7 @@ TransferFunction2DSpec parseTransferFunction2D(const std::string& text, const st
 }
 
 TransferFunction2DSpec readTransferFunction2D(const std::filesystem::path& file) {
-  return parseTransferFunction2D(readTextFile(file), file.string());
+  return parseTransferFunction2D(readBoundedFile(file), file.string());
 }
 
 }  // namespace lwv::kernel

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/input_error.hpp"
-#include "io/text_file.hpp"
+#include "io/bounded_read.hpp"
 #include "volume/volume.hpp"
 
 namespace lwv::kernel {
@@ -55,7 +55,7 @@ TransferFunctionSpec parseTransferFunction(const std::string& text, const std::s
 }
 
 TransferFunctionSpec readTransferFunction(const std::filesystem::path& file) {
-  return parseTransferFunction(readTextFile(file), file.string());
+  return parseTransferFunction(readBoundedFile(file), file.string());
 }
 
 TransferFunctionSpec defaultTransferFunction(const lwv::VolumeView& volume) {

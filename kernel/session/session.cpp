@@ -11,7 +11,7 @@
 
 #include "common/input_error.hpp"
 #include "common/number_ranges.hpp"
-#include "io/text_file.hpp"
+#include "io/bounded_read.hpp"
 #include "editing/stroke_context.hpp"
 #include "inference/seed_pixels.hpp"
 #include "editing/style_transfer.hpp"
@@ -277,7 +277,7 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
 }
 
 Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view) {
-  return parseSession(readTextFile(file), file.string(), host, view);
+  return parseSession(readBoundedFile(file), file.string(), host, view);
 }
 
 namespace {

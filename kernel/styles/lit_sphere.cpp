@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/input_error.hpp"
+#include "io/bounded_read.hpp"
 
 namespace lwv::kernel {
 
@@ -33,10 +34,24 @@ float srgbToLinear(std::uint8_t v) {
   return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
 }
 
+constexpr std::uint32_t kMaxTextureSide = 8192;
+
 Texture readTexture(const std::string& file) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, file.c_str())) throw InputError(file, std::string("cannot read the texture: ") + image.message);
+  // Through the bounded reader: a FIFO or a device as --texture is refused instead of read forever.
+  std::string data;
+  try {
+    data = readBoundedFile(file);
+  } catch (const InputError& e) {
+    throw InputError(file, "cannot read the texture: " + e.reason());
+  }
+  if (!png_image_begin_read_from_memory(&image, data.data(), data.size()))
+    throw InputError(file, std::string("cannot read the texture: ") + image.message);
+  if (image.width > kMaxTextureSide || image.height > kMaxTextureSide) {  // a small file can claim a huge image
+    png_image_free(&image);
+    throw InputError(file, "the texture is larger than " + std::to_string(kMaxTextureSide) + " pixels a side");
+  }
   image.format = PNG_FORMAT_RGB;
   std::vector<std::uint8_t> bytes(PNG_IMAGE_SIZE(image));
   if (!png_image_finish_read(&image, nullptr, bytes.data(), 0, nullptr)) {

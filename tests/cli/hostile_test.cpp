@@ -176,3 +176,28 @@ TEST(CliHostileNumbers, SessionViewsAreCheckedAgainstTheSameRanges) {
                 (dir / "s.json").string() + ": operation 0", "view 'zoom' must be a finite number in [0.001, 1000]");
   EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
+
+TEST(CliHostileReads, JsonInputsAreRegularFilesOfBoundedSize) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const std::string render = "render " + quoted(bundle) + " --width 8 --height 8 -o " + quoted(dir / "r.png");
+  const std::string apply = "apply " + quoted(bundle) + " --width 8 --height 8 -o " + quoted(dir / "a.png");
+  // Each of these hung (a FIFO waits for a writer) or grew without bound (/dev/zero).
+  for (const std::string& args : {render + " --tf " + quoted(dir / "fifo"), render + " --tf2d " + quoted(dir / "fifo"),
+                                  apply + " --session " + quoted(dir / "fifo")}) {
+    const auto r = runLwvBounded(args);
+    EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find((dir / "fifo").string() + ": not a regular file"), std::string::npos) << r.err;
+  }
+  if (::mknod((dir / "zero").c_str(), S_IFCHR | 0666, makedev(1, 5)) == 0) {
+    const auto r = runLwvBounded(render + " --tf " + quoted(dir / "zero"));
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+  }
+  {
+    std::ofstream touch(dir / "huge.json");
+  }
+  ASSERT_EQ(::truncate((dir / "huge.json").c_str(), std::int64_t{1} << 36), 0);
+  expectRefused(render + " --tf " + quoted(dir / "huge.json"), (dir / "huge.json").string(), "over the limit");
+}

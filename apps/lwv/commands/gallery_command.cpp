@@ -5,7 +5,6 @@
 // the first iteration (one bump lowered per candidate); with it: the chosen candidate refined,
 // six heights of one bump (by default the next one).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +17,7 @@
 #include "gallery/design_gallery.hpp"
 #include "image/png_writer.hpp"
 #include "io/atomic_file.hpp"
+#include "io/bounded_read.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
@@ -37,10 +37,9 @@ struct Chosen {
 };
 
 Chosen readChosen(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw kernel::InputError(file, "cannot open");
+  const std::string text = kernel::readBoundedFile(file);
   try {
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(text);
     Chosen c;
     c.iteration = j.at("gallery").at("iteration").get<int>();
     for (const auto& b : j.at("gallery").at("bumps")) {

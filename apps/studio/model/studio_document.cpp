@@ -11,6 +11,7 @@
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "io/atomic_file.hpp"
+#include "io/bounded_read.hpp"
 #include "render/transfer_function_spec.hpp"
 
 namespace lwv::studio {
@@ -203,9 +204,7 @@ void StudioDocument::saveSession(const QString& path) {
 }
 
 void StudioDocument::loadSession(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) throw kernel::InputError(path.toStdString(), "cannot open");
-  replaySession(file.readAll().toStdString(), path);
+  replaySession(kernel::readBoundedFile(path.toStdString()), path);  // a regular file of bounded size: a FIFO never hangs
   sessionPath_ = path;
   setModified(false);
 }

@@ -17,6 +17,7 @@
 
 #include "common/input_error.hpp"
 #include "image/png_writer.hpp"
+#include "io/bounded_read.hpp"
 #include "ui/annotation_panel.hpp"
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
@@ -310,10 +311,13 @@ bool MainWindow::waitForLoad() {
 }
 
 void MainWindow::offerRecovery() {
-  QFile autosave(document_.autosavePath());
-  if (!autosave.exists() || !autosave.open(QIODevice::ReadOnly)) return;
-  const std::string text = autosave.readAll().toStdString();
-  autosave.close();
+  if (!QFile::exists(document_.autosavePath())) return;
+  std::string text;
+  try {
+    text = kernel::readBoundedFile(document_.autosavePath().toStdString());
+  } catch (const kernel::InputError&) {
+    return;  // an autosave that cannot be read is no work to recover
+  }
   const auto answer = QMessageBox::question(this, tr("Recover unsaved work?"),
                                             tr("lwv-studio found edits of this volume that were not saved (%1). Recover them?")
                                                 .arg(document_.autosavePath()),
