@@ -20,6 +20,8 @@
 
 namespace {
 
+constexpr int kMaxWindowSide = 8192;  ///< pixels: the frame stays under 256 MiB
+
 int fail(const QString& message) {
   std::fprintf(stderr, "lwv-studio: %s\n", message.toLocal8Bit().constData());
   return 1;
@@ -60,9 +62,13 @@ int main(int argc, char** argv) {
   window.setOfferRecovery(!batch && !parser.isSet(noRecover));
   window.setPreferredRenderer(parser.value(renderer));
   if (parser.isSet(size)) {
+    // Bounded above too: a window of 100000x100000 asks for a 40 GB frame and crashed the studio.
     const QStringList wh = parser.value(size).split('x');
-    if (wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 150) return fail("--size must be WxH, at least 200x150");
-    window.resize(wh[0].toInt(), wh[1].toInt());
+    bool okW = false, okH = false;
+    const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0, h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+    if (!okW || !okH || w < 200 || h < 150 || w > kMaxWindowSide || h > kMaxWindowSide)
+      return fail("--size must be WxH, from 200x150 to " + QString::number(kMaxWindowSide) + "x" + QString::number(kMaxWindowSide));
+    window.resize(w, h);
   }
   if (parser.isSet(mode)) {
     const QString m = parser.value(mode);

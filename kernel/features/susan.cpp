@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <system_error>
 #include <thread>
 
 #include "common/input_error.hpp"
@@ -124,11 +125,18 @@ SusanField computeSusan(const Volume& volume, const SusanParams& params, unsigne
         }
       }
   };
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  threads = threads == 0 ? cores : std::min(threads, cores);  // more than the cores never helps
   threads = static_cast<unsigned>(std::min<long>(threads, std::max(1L, Z)));
   std::vector<std::thread> workers;
-  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(slab, Z * t / threads, Z * (t + 1) / threads);
+  unsigned started = 1;
+  try {
+    for (; started < threads; ++started) workers.emplace_back(slab, Z * started / threads, Z * (started + 1) / threads);
+  } catch (const std::system_error&) {
+    // The system refused a thread (its limit, little memory): this thread takes the slabs left.
+  }
   slab(0, Z / threads);
+  for (unsigned t = started; t < threads; ++t) slab(Z * t / threads, Z * (t + 1) / threads);
   for (auto& w : workers) w.join();
   return field;
 }

@@ -201,3 +201,18 @@ TEST(CliHostileReads, JsonInputsAreRegularFilesOfBoundedSize) {
   ASSERT_EQ(::truncate((dir / "huge.json").c_str(), std::int64_t{1} << 36), 0);
   expectRefused(render + " --tf " + quoted(dir / "huge.json"), (dir / "huge.json").string(), "over the limit");
 }
+
+TEST(CliHostileThreads, AHugeThreadCountIsClampedNotAnAbort) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  for (const std::string threads : {"50000", "300", "4294967295"}) {
+    const auto r = runLwvBounded("render " + quoted(bundle) + " --width 16 --height 16 -o " + quoted(dir / "r.png") + " --threads " + threads);
+    EXPECT_EQ(r.signal, 0) << threads;
+    EXPECT_EQ(r.exitCode, 0) << threads << "\n" << r.err;
+  }
+  // Under a memory limit too (it aborted with "terminate called without an active exception").
+  const auto limited = lwv::test::runCommand("ulimit -v 4000000; timeout 60 '" LWV_EXE "' render " + quoted(bundle) +
+                                             " --width 16 --height 16 -o " + quoted(dir / "r.png") + " --threads 300");
+  EXPECT_EQ(limited.signal, 0);
+  EXPECT_TRUE(limited.exitCode == 0 || limited.exitCode == 1) << limited.exitCode << "\n" << limited.err;
+}

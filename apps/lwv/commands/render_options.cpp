@@ -32,7 +32,7 @@ void RenderOptions::addTo(CLI::App& c) {
   c.add_option("--image-scale", imageScale, "Render at this fraction of the size, then upscale")
       ->check(within(kernel::ranges::kImageScale));
   c.add_option("--gradient", gradient, "on-the-fly or precomputed")->check(CLI::IsMember({"on-the-fly", "precomputed"}));
-  c.add_option("--threads", threads, "Worker threads (0: one per core)");
+  c.add_option("--threads", threads, "Worker threads (0: one per core; more than the cores are clamped to them)");
 }
 
 lwv::RenderSettings RenderOptions::settings() const {

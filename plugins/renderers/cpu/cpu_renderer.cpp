@@ -7,6 +7,7 @@
 #include <lwv/error.hpp>
 
 #include "image_scale.hpp"
+#include "parallel_slabs.hpp"
 #include "ray_marcher.hpp"
 
 namespace lwv::cpu {
@@ -91,7 +92,7 @@ void CpuRenderer::prepareGradients() {
 }
 
 unsigned CpuRenderer::threadCount() const {
-  return settings_.threads ? settings_.threads : std::max(1u, std::thread::hardware_concurrency());
+  return rendering::workerCount(settings_.threads);
 }
 
 template <typename Real>
@@ -135,10 +136,7 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
     }
     totalSamples += samples;
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threadCount(); ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  rendering::onWorkers(threadCount(), work);
   stats.rays = std::uint64_t{vp.width} * vp.height;
   stats.samples = totalSamples;
   return image;
@@ -174,10 +172,8 @@ std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoin
       });
     }
   };
-  std::vector<std::thread> pool;  // each ray's samples are its own: the result is independent of threads
-  for (unsigned t = 1; t < std::min<std::size_t>(threadCount(), pixels.size()); ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  // Each ray's samples are its own: the result is independent of threads.
+  rendering::onWorkers(static_cast<unsigned>(std::min<std::size_t>(threadCount(), std::max<std::size_t>(pixels.size(), 1))), work);
   return traces;
 }
 
