@@ -473,10 +473,29 @@ void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocu
   renderer.setLitSpheres(doc.litSpheres().styles, doc.litSpheres().light);
 }
 
+namespace {
+
+/// Branch ids a command names must exist in this bundle; checked before any operation applies
+/// (parseSession cannot: it knows no bundle). Out-of-range ids used to be skipped silently.
+void checkBranchIds(const Session& session, std::size_t branches, const std::string& prefix) {
+  for (std::size_t i = 0; i < session.operations.size(); ++i) {
+    const auto& op = session.operations[i];
+    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination})
+      if (!ids->empty() && *ids->rbegin() >= branches)
+        throw InputError(prefix + "operation " + std::to_string(i),
+                         "branch " + std::to_string(*ids->rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
+                             " branches, ids 0 to " + std::to_string(branches - 1) + ")");
+  }
+}
+
+}  // namespace
+
 void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                RendererSession& renderer) {
+                RendererSession& renderer, const std::string& what) {
+  const std::string prefix = what.empty() ? "" : what + ": ";
+  checkBranchIds(session, doc.table().rows(), prefix);
   for (std::size_t i = 0; i < session.operations.size(); ++i)
-    applyOperation(session.operations[i], host, doc, branches, renderer, "operation " + std::to_string(i));
+    applyOperation(session.operations[i], host, doc, branches, renderer, prefix + "operation " + std::to_string(i));
 }
 
 namespace {

@@ -80,9 +80,11 @@ std::string writeSession(const Session& session);
 Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view);
 
 /// Applies a checked session to the document, keeping the renderer's tables in step. A "view"
-/// entry sets the renderer's camera and viewport (its other settings stay).
+/// entry sets the renderer's camera and viewport (its other settings stay). Branch ids the
+/// session names are checked against the document first (InputError, nothing applied). Errors
+/// name `what` (the session's file, when given) and the operation by its 0-based index in the file.
 void runSession(const Session& session, const PluginHost& host, EditDocument& document, const lwv::BranchList& branches,
-                RendererSession& renderer);
+                RendererSession& renderer, const std::string& what = {});
 
 /// Applies one checked operation (each a single undo step); `where` names it in errors. Tool
 /// operations run through a ToolStroke, exactly as an interactive stroke does.

@@ -216,3 +216,12 @@ TEST(CliHostileThreads, AHugeThreadCountIsClampedNotAnAbort) {
   EXPECT_EQ(limited.signal, 0);
   EXPECT_TRUE(limited.exitCode == 0 || limited.exitCode == 1) << limited.exitCode << "\n" << limited.err;
 }
+
+TEST(CliHostileSessions, BranchIdsOutOfRangeAreRefusedBeforeAnythingApplies) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  writeFile(dir / "s.json", R"({"version":1,"operations":[{"command":"select","branches":[0]},{"command":"select","branches":[999]}]})");
+  expectRefused("apply " + quoted(bundle) + " --session " + quoted(dir / "s.json") + " -o " + quoted(dir / "a.png"),
+                (dir / "s.json").string() + ": operation 1", "branch 999 does not exist");
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+}

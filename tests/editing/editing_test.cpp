@@ -407,7 +407,11 @@ TEST_F(Editing, AWiderBrushLetsTheSeedRegionReachFurther) {
 TEST_F(Editing, SelectCommandsReplaceAddAndRemoveAndUndo) {
   run(R"({"version":1,"operations":[{"command":"select","branches":[0]},{"command":"select","branches":[2],"mode":"add"}]})");
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));
-  run(R"({"version":1,"operations":[{"command":"select","branches":[0,7],"mode":"remove"}]})");
+  // An id the bundle lacks is refused before anything applies (issue 21: it was skipped silently).
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"select","branches":[0],"mode":"remove"},{"command":"select","branches":[7]}]})"),
+               InputError);
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));
+  run(R"({"version":1,"operations":[{"command":"select","branches":[0],"mode":"remove"}]})");
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{2}));
   run(R"({"version":1,"operations":[{"command":"undo"}]})");
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{0, 2}));

@@ -1,5 +1,4 @@
 // lwv apply BUNDLE --session S.json --out IMAGE.png [view flags] [render flags] [--dump-tf TF.json]
-#include <fstream>
 #include <iostream>
 
 #include "bundle/bundle.hpp"
@@ -48,7 +47,7 @@ Command addApplyCommand(CLI::App& app) {
     kernel::RendererSession renderer(host, o->render.renderer, bundle);
     renderer.setTables(document.table());
     renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
-    kernel::runSession(session, host, document, bundle.branches, renderer);
+    kernel::runSession(session, host, document, bundle.branches, renderer, o->session);
     lwv::Image main = renderer.render();  // in the session's last view, if it set one
     kernel::drawAnnotations(main, document.annotations(), renderer.camera(), renderer.viewport(), bundle.volume.spacing);
     lwv::Image ghost;

@@ -212,18 +212,19 @@ void StudioDocument::loadSession(const QString& path) {
 void StudioDocument::replaySession(const std::string& text, const QString& what) {
   if (!isOpen()) throw kernel::InputError(what.toStdString(), "open a volume before loading a session");
   kernel::Session session = kernel::parseSession(text, what.toStdString(), host_, view_.viewport());
-  if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
-    kernel::SessionOperation start;  // the view it replays in, so that the saved session says so
-    start.kind = kernel::SessionOperation::Kind::View;
-    start.view = view_;
-    session.operations.insert(session.operations.begin(), start);
-  }
   // Replayed on a fresh document and renderer: the current ones stay untouched until it succeeds.
   auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle_));
   auto renderer = makeRenderer();
   renderer->setTables(edits->table());
   renderer->setView(camera(), view_.viewport(), settings_);
-  kernel::runSession(session, host_, *edits, bundle_->branches, *renderer);
+  // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
+  kernel::runSession(session, host_, *edits, bundle_->branches, *renderer, what.toStdString());
+  if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
+    kernel::SessionOperation start;  // the view it replayed in, so that the saved session says so
+    start.kind = kernel::SessionOperation::Kind::View;
+    start.view = view_;
+    session.operations.insert(session.operations.begin(), start);
+  }
   stroke_.reset();
   edits_ = std::move(edits);
   renderer_ = std::move(renderer);
