@@ -3,6 +3,7 @@
 // 2 bad usage.
 #include <csignal>
 #include <iostream>
+#include <string>
 #include <vector>
 #include <new>
 
@@ -12,6 +13,24 @@
 #include "common/input_error.hpp"
 #include "common/log.hpp"
 #include "memory/large_allocations.hpp"
+
+namespace {
+
+/// One line on stderr (escaped: messages quote file contents) and exit code 1.
+int fail(const std::string& message) {
+  std::cerr << "lwv: " << lwv::kernel::printableLine(message) << "\n";
+  return 1;
+}
+
+/// "FILE: " for the subcommand's input (its first positional argument), for failures that do
+/// not name one themselves (out of memory, an internal error), or "" for commands without one.
+std::string inputOf(const CLI::App& subcommand) {
+  for (const CLI::Option* option : subcommand.get_options())
+    if (option->get_positional() && option->count() > 0) return option->results().front() + ": ";
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Arrays of a volume's size go back to the system when freed (and, through this executable's
@@ -39,18 +58,17 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   lwv::kernel::logger()->set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
+  const lwv::cli::Command* parsed = nullptr;
+  for (const auto& command : commands)
+    if (command.subcommand->parsed()) parsed = &command;
+  if (!parsed) return 2;
   try {
-    for (const auto& command : commands)
-      if (command.subcommand->parsed()) return command.run();
+    return parsed->run();
   } catch (const lwv::kernel::InputError& e) {
-    std::cerr << "lwv: " << e.what() << "\n";
-    return 1;
+    return fail(e.what());
   } catch (const std::bad_alloc&) {
-    std::cerr << "lwv: out of memory\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "lwv: " << e.what() << "\n";
-    return 1;
+    return fail(inputOf(*parsed->subcommand) + "out of memory (it needs more than this process may allocate)");
+  } catch (const std::exception& e) {  // an internal failure: still named by the input that caused it
+    return fail(inputOf(*parsed->subcommand) + e.what());
   }
-  return 2;
 }

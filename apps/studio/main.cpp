@@ -9,8 +9,11 @@
 #include <QFileInfo>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 
+#include "common/input_error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/raw_name.hpp"
 #include "memory/large_allocations.hpp"
@@ -22,8 +25,12 @@ namespace {
 
 constexpr int kMaxWindowSide = 8192;  ///< pixels: the frame stays under 256 MiB
 
+void dropQtNotes(QtMsgType type, const QMessageLogContext&, const QString& message) {
+  if (type == QtCriticalMsg || type == QtFatalMsg) std::fprintf(stderr, "lwv-studio: %s\n", message.toLocal8Bit().constData());
+}
+
 int fail(const QString& message) {
-  std::fprintf(stderr, "lwv-studio: %s\n", message.toLocal8Bit().constData());
+  std::fprintf(stderr, "lwv-studio: %s\n", lwv::kernel::printableLine(message.toLocal8Bit().toStdString()).c_str());
   return 1;
 }
 
@@ -33,6 +40,10 @@ int main(int argc, char** argv) {
   // As in the lwv CLI: volume-sized arrays go back to the system when freed, and into huge
   // pages when allocated (memory/large_allocations.hpp).
   lwv::kernel::memory::configureLargeAllocations();
+  // With --screenshot the studio is a batch command: its stderr is one line on failure, as the
+  // CLI's is, so Qt's own notes (XDG_RUNTIME_DIR, the offscreen platform's limits) are dropped.
+  if (std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--screenshot") == 0; }))
+    qInstallMessageHandler(dropQtNotes);
   QApplication app(argc, argv);
   QApplication::setApplicationName("lwv-studio");
   QApplication::setOrganizationName("lwv");
@@ -88,7 +99,10 @@ int main(int argc, char** argv) {
     else if (batch && lwv::studio::isRawFile(file)) return fail(file + ": the name gives no grid and type (e.g. name_64x64x64_uint8.raw)");
     window.openFile(file, raw);
     if (batch || parser.isSet(session)) {
-      if (!window.waitForLoad()) return fail(file + ": " + window.lastError());
+      if (!window.waitForLoad()) {  // the error names the file already, as an InputError does: not twice
+        const QString error = window.lastError();
+        return fail(error.contains(QFileInfo(file).fileName()) ? error : file + ": " + error);
+      }
       if (parser.isSet(session)) {
         try {
           window.document().loadSession(parser.value(session));

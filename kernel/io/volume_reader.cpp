@@ -83,6 +83,10 @@ std::string readHeaderText(const fs::path& file, const std::string& what) {
   std::string text(kMaxHeader, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
+  // A header cut at the limit would be parsed as if it ended there (and reported as lacking a
+  // field it has further on): say what is wrong instead.
+  if (text.size() == kMaxHeader && text.find("\n\n") == std::string::npos && text.find("\n\r\n") == std::string::npos)
+    throw InputError(what, "NRRD header is longer than 1 MiB (no blank line ends it within the first 1 MiB)");
   return text;
 }
 

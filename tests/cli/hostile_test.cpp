@@ -225,3 +225,33 @@ TEST(CliHostileSessions, BranchIdsOutOfRangeAreRefusedBeforeAnythingApplies) {
                 (dir / "s.json").string() + ": operation 1", "branch 999 does not exist");
   EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
+
+TEST(CliHostileMessages, EscapeSequencesFromAFileAreNotEchoedRaw) {
+  TempDir dir;
+  writeFile(dir / "esc.nrrd", "NRRD0004\ntype: \x1b[31mred\x1b]0;owned\x07\ndimension: 3\n\n");
+  const auto r = runLwvBounded("info " + quoted(dir / "esc.nrrd"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << "ESC reached the terminal";
+  EXPECT_EQ(r.err.find('\x07'), std::string::npos);
+  EXPECT_NE(r.err.find("\\x1b[31mred"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(CliHostileMessages, AnOverlongHeaderIsReportedAsSuch) {
+  TempDir dir;
+  // It was reported as lacking its 'type' field: the reader cut it at 1 MiB.
+  writeFile(dir / "long.nrrd", "NRRD0004\n# " + std::string(2 << 20, 'c') + "\ntype: uint8\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\nx");
+  expectRefused("info " + quoted(dir / "long.nrrd"), (dir / "long.nrrd").string(), "NRRD header is longer than 1 MiB");
+}
+
+TEST(CliHostileMessages, OutOfMemoryNamesTheInput) {
+  // Under a small address-space limit preprocessing cannot get its arrays: the message still
+  // names the file (it said only "lwv: out of memory").
+  const std::string sample = std::string(LWV_PROJECT_DATA_DIR) + "/tooth_103x94x161_uint8.raw.gz";
+  TempDir dir;
+  const auto r = lwv::test::runCommand("ulimit -v 45000; timeout 60 '" LWV_EXE "' preprocess '" + sample + "' -o " + quoted(dir / "t.lwv"));
+  EXPECT_EQ(r.signal, 0);
+  ASSERT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("lwv: " + sample + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}

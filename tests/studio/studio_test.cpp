@@ -1,6 +1,8 @@
 // lwv-studio's widgets, driven like a user: real plugins, the neghip volume from data/, strokes sent
 // through the render view as QTest mouse events, shortcuts, the branch list, sessions and the
 // command line's --screenshot.
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include <QAction>
@@ -330,6 +332,35 @@ TEST(StudioCommandLine, ScreenshotWritesTheWindowAndBadFilesFailWithOneLine) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("lwv-studio: "), std::string::npos);
   EXPECT_NE(r.err.find("missing.lwv"), std::string::npos) << r.err;
+}
+
+TEST(StudioCommandLine, HostileOptionsFailWithOneLineNotACrash) {
+  lwv::test::TempDir dir;
+  const auto bundle = dir / "n.lwv";
+  lwv::kernel::writeBundle(lwv::kernel::makeBundle(lwv::kernel::readVolume(kNeghip), "neghip", {8, 0.0, lwv::kernel::topology::Measure::Volume}),
+                           bundle);
+  const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " timeout 120 ";
+  const std::string shot = " --screenshot " + (dir / "shot.png").string();
+  // --size 100000x100000 crashed the studio (SIGSEGV); a FIFO as --load-session hung it.
+  for (const std::string size : {"100000x100000", "800x99999999999", "x", "-5x-5"}) {
+    const auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + shot + " --size " + size);
+    EXPECT_EQ(r.signal, 0) << size;
+    EXPECT_EQ(r.exitCode, 1) << size << "\n" << r.err;
+    EXPECT_NE(r.err.find("lwv-studio: --size must be WxH"), std::string::npos) << r.err;
+  }
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + shot + " --load-session " + (dir / "fifo").string());
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find((dir / "fifo").string() + ": not a regular file"), std::string::npos) << r.err;
+  // One line, the file named once, no Qt notes; operations numbered from 0 as lwv apply numbers them.
+  const auto missing = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + (dir / "missing.lwv").string() + shot);
+  EXPECT_EQ(missing.err, "lwv-studio: " + (dir / "missing.lwv").string() + ": no such file\n");
+  lwv::test::writeFile(dir / "s.json", R"({"version":1,"operations":[{"command":"select","branches":[0]},{"command":"select","branches":[999]}]})");
+  const auto bad = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + shot + " --load-session " + (dir / "s.json").string());
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_EQ(bad.err, "lwv-studio: " + (dir / "s.json").string() + ": operation 1: branch 999 does not exist (the bundle has " +
+                         std::to_string(lwv::kernel::readBundle(bundle).branches.size()) + " branches, ids 0 to " +
+                         std::to_string(lwv::kernel::readBundle(bundle).branches.size() - 1) + ")\n");
 }
 
 TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
