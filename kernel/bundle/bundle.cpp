@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include "bundle/bundle_checks.hpp"
 #include "common/input_error.hpp"
 #include "io/atomic_file.hpp"
 
@@ -202,6 +203,7 @@ void fillHypervolumes(Bundle& b) {
 }
 
 void checkConsistent(const Bundle& b, const std::string& what) {
+  checkBundleStructure(b, what);  // a tree, values and counts in range: what simplification relies on
   const auto segments = b.decomposition.segmentBranch.size();
   const auto branches = b.decomposition.branches.size();
   if (branches == 0) throw InputError(what, "corrupt: no branches");
