@@ -284,14 +284,6 @@ void writeBundle(const Bundle& b, const fs::path& file) {
   out.commit();
 }
 
-const SusanField& ensureSusan(Bundle& b, const fs::path& file, const SusanParams& params) {
-  if (!b.susan || !(b.susan->params == params)) {
-    b.susan = computeSusan(b.volume, params);
-    writeBundle(b, file);
-  }
-  return *b.susan;
-}
-
 Bundle readBundle(const fs::path& file) {
   const std::string what = file.string();
   const Sections s = readSections(file, what);

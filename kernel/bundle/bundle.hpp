@@ -39,8 +39,8 @@ struct Bundle {
   std::vector<topology::BranchMeasures> measures;  ///< of each of `branches`
   double noiseFloor = 0.0;                         ///< the persistence a significant branch exceeds
   std::uint64_t criticalNodes = 0;
-  /// The 3-D SUSAN field, when it was computed (on demand: lwv histogram2d --space is); cached in
-  /// the bundle's optional section SUSN with the parameters it was made with.
+  /// The 3-D SUSAN field, when it was computed (on demand: bundle/susan_cache.hpp, which caches it
+  /// beside the bundle); bundles of earlier versions may carry it in the optional section SUSN.
   std::optional<SusanField> susan;
 
   /// Re-simplifies the full decomposition and relabels every voxel (no tree is recomputed).
@@ -54,10 +54,6 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 
 /// Atomic: the target is either the complete new bundle or untouched. Throws InputError.
 void writeBundle(const Bundle& bundle, const std::filesystem::path& file);
-
-/// The bundle's SUSAN field for `params`: the cached one, or computed now and written into the
-/// bundle `file` (atomically) so that the next use finds it.
-const SusanField& ensureSusan(Bundle& bundle, const std::filesystem::path& file, const SusanParams& params);
 
 /// Throws InputError naming the file and the reason (no such file, not a bundle, other format
 /// version, truncated, checksum mismatch in a named section, inconsistent contents).

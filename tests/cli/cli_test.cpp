@@ -254,7 +254,7 @@ TEST(CliApply, AScriptedEditIsDeterministicAndBadSessionsAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(dir / "c.png"));
 }
 
-TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldInTheBundle) {
+TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldBesideTheBundle) {
   TempDir dir;
   const std::string bundle = (dir / "tooth.lwv").string(), png = (dir / "is.png").string();
   ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
@@ -271,7 +271,8 @@ TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldInTheBundle) {
   for (const auto& row : j["counts"])
     for (const auto& c : row) total += c.get<std::uint64_t>();
   EXPECT_EQ(total, 103u * 94u * 161u) << "every voxel counted once";
-  EXPECT_GT(std::filesystem::file_size(bundle), before) << "the SUSAN field is cached in the bundle";
+  EXPECT_EQ(std::filesystem::file_size(bundle), before) << "the bundle is only read (issue 21)";
+  EXPECT_TRUE(std::filesystem::exists(bundle + ".susan")) << "the SUSAN field is cached beside the bundle";
   EXPECT_EQ(lwv::test::readFile(png).substr(1, 3), "PNG");
   const auto igm = runLwv("histogram2d '" + bundle + "' --space igm -o '" + png + "' --json");
   ASSERT_EQ(igm.exitCode, 0) << igm.err;

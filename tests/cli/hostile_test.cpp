@@ -226,6 +226,28 @@ TEST(CliHostileSessions, BranchIdsOutOfRangeAreRefusedBeforeAnythingApplies) {
   EXPECT_FALSE(fs::exists(dir / "a.png"));
 }
 
+TEST(CliHostileAnalysis, TheSusanCacheGoesBesideTheBundleNeverIntoIt) {
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  const std::string before = readFile(bundle);
+  const std::string args = "histogram2d " + quoted(bundle) + " --space is --radius 2 -o " + quoted(dir / "h.png") + " --json";
+  const auto first = runLwvBounded(args);
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  EXPECT_TRUE(readFile(bundle) == before) << "an analysis only reads its bundle";
+  ASSERT_TRUE(fs::exists(bundle.string() + ".susan")) << "the cache lies beside it";
+  const auto second = runLwvBounded(args);
+  ASSERT_EQ(second.exitCode, 0) << second.err;
+  EXPECT_EQ(nlohmann::json::parse(first.out), nlohmann::json::parse(second.out)) << "the cached field gives the same histogram";
+  // A cache that does not match the bundle (another volume, damaged) is not used.
+  std::string damaged = readFile(bundle.string() + ".susan");
+  damaged[damaged.size() / 2] = static_cast<char>(damaged[damaged.size() / 2] ^ 0x40);
+  writeFile(bundle.string() + ".susan", damaged);
+  const auto third = runLwvBounded(args);
+  ASSERT_EQ(third.exitCode, 0) << third.err;
+  EXPECT_EQ(nlohmann::json::parse(first.out), nlohmann::json::parse(third.out));
+  EXPECT_TRUE(readFile(bundle) == before);
+}
+
 TEST(CliHostileMessages, EscapeSequencesFromAFileAreNotEchoedRaw) {
   TempDir dir;
   writeFile(dir / "esc.nrrd", "NRRD0004\ntype: \x1b[31mred\x1b]0;owned\x07\ndimension: 3\n\n");

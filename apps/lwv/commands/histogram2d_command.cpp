@@ -1,11 +1,12 @@
 // lwv histogram2d BUNDLE --space is|igm --out H.png [--json] [--radius δ] [--threshold T] [--k K]
-// The IS space computes the 3-D SUSAN field when the bundle has none made with these parameters,
-// and caches it in the bundle (rewritten atomically).
+// The IS space computes the 3-D SUSAN field when no cache of it made with these parameters exists,
+// and caches it beside the bundle, never in it (bundle/susan_cache.hpp).
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "bundle/bundle.hpp"
+#include "bundle/susan_cache.hpp"
 #include "commands/command.hpp"
 #include "commands/number_options.hpp"
 #include "common/input_error.hpp"

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bundle/bundle.hpp"
+#include "bundle/susan_cache.hpp"
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
