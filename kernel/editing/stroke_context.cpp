@@ -24,6 +24,19 @@ std::vector<lwv::PixelPoint> smoothStroke(const std::vector<lwv::PixelPoint>& po
   return out;
 }
 
+bool farEnough(const lwv::PixelPoint& last, const lwv::PixelPoint& next, double spacing) {
+  return std::hypot(next.x - last.x, next.y - last.y) >= spacing;
+}
+
+std::vector<lwv::PixelPoint> resampleStroke(const std::vector<lwv::PixelPoint>& points, double spacing) {
+  std::vector<lwv::PixelPoint> out;
+  for (const auto& p : points)
+    if (out.empty() || farEnough(out.back(), p, spacing)) out.push_back(p);
+  if (points.size() > 1 && !(out.back().x == points.back().x && out.back().y == points.back().y))
+    out.push_back(points.back());  // the stroke ends where the user lifted the pen
+  return out;
+}
+
 StrokeContext::StrokeContext(EditDocument& document, const lwv::BranchList& branches, RendererSession& renderer,
                              lwv::Image image, InferenceMode mode, SeedOptions seeds)
     : document_(document), branches_(branches), renderer_(renderer), image_(std::move(image)), mode_(mode), seeds_(seeds) {}

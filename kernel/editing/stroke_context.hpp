@@ -15,6 +15,20 @@ namespace lwv::kernel {
 /// The painted points smoothed before inference (the paper's invisible stroke, §6.1).
 std::vector<lwv::PixelPoint> smoothStroke(const std::vector<lwv::PixelPoint>& points);
 
+/// Points closer than this (pixels) to the previous kept point of a stroke add nothing the image
+/// can show, and are dropped before inference.
+inline constexpr double kStrokeSpacing = 1.0;
+
+/// The stroke at the image's resolution: the first point, each next point at least `spacing` from
+/// the last one kept, and the last point. Every inference a stroke costs then follows its path's
+/// length in pixels, not its point count (a million points along a short line cost what the line
+/// does; they took minutes). Idempotent, so a session written back reads as the same strokes.
+std::vector<lwv::PixelPoint> resampleStroke(const std::vector<lwv::PixelPoint>& points, double spacing = kStrokeSpacing);
+
+/// Whether `next` is far enough from `last` to be kept (resampleStroke's rule, for strokes fed
+/// point by point).
+bool farEnough(const lwv::PixelPoint& last, const lwv::PixelPoint& next, double spacing = kStrokeSpacing);
+
 /// How infer() finds the value ranges: clustering the seeds' samples (Guo & Yuan), or the relative
 /// visibility histogram of the seeds' rays against the whole view (Luo, Maji & Dingliana).
 enum class InferenceMode { Clusters, RelativeVisibility };

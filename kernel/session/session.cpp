@@ -41,7 +41,7 @@ std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where
                                   "x" + std::to_string(view.height) + " image");
     points.push_back({x, y});
   }
-  return points;
+  return resampleStroke(points);  // at the image's resolution: what a stroke costs follows its length
 }
 
 lwv::ParameterValue parseParameter(const lwv::ParameterSpec& spec, const json& v, const std::string& where) {
@@ -403,6 +403,15 @@ void ToolStroke::fail(const std::exception& e) {
 
 void ToolStroke::add(const lwv::PixelPoint& p) {
   if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
+  if (!points_.empty() && !farEnough(points_.back(), p)) {
+    pending_ = p;  // adds nothing the image can show, unless it is where the stroke ends
+    return;
+  }
+  pending_.reset();
+  feed(p);
+}
+
+void ToolStroke::feed(const lwv::PixelPoint& p) {
   try {
     tool_->addPoint(*context_, {p.x, p.y, 0.01 * static_cast<double>(points_.size()), 1.0});
   } catch (const std::exception& e) {
@@ -413,6 +422,8 @@ void ToolStroke::add(const lwv::PixelPoint& p) {
 
 void ToolStroke::finish() {
   if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
+  if (pending_ && !(pending_->x == points_.back().x && pending_->y == points_.back().y)) feed(*pending_);
+  pending_.reset();
   try {
     tool_->end(*context_);
   } catch (const std::exception& e) {

@@ -93,7 +93,8 @@ void applyOperation(const SessionOperation& operation, const PluginHost& host, E
 
 /// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
 /// points): begin on construction, add() per point (time 0.01 s apart, as sessions replay them),
-/// finish() closes the undo step; destroying an unfinished stroke cancels it exactly.
+/// finish() closes the undo step; destroying an unfinished stroke cancels it exactly. Points reach
+/// the tool at the image's resolution (resampleStroke's rule, applied as they come).
 class ToolStroke {
  public:
   /// `operation` gives the tool, parameters, scope, inference mode and brush (its points are ignored).
@@ -104,11 +105,13 @@ class ToolStroke {
   ToolStroke& operator=(const ToolStroke&) = delete;
   void add(const lwv::PixelPoint& point);
   void finish();
-  /// The points added so far.
+  /// The points the tool received so far.
   const std::vector<lwv::PixelPoint>& points() const { return points_; }
 
  private:
   void fail(const std::exception& e);
+  void feed(const lwv::PixelPoint& point);
+  std::optional<lwv::PixelPoint> pending_;  ///< the latest point too close to be fed (fed by finish if last)
   std::string name_;
   EditDocument& document_;
   std::shared_ptr<lwv::Tool> tool_;

@@ -277,3 +277,32 @@ TEST(CliHostileMessages, OutOfMemoryNamesTheInput) {
   EXPECT_EQ(r.err.rfind("lwv: " + sample + ": ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
+
+TEST(CliHostileStrokes, AMillionPointStrokeCostsWhatItsPathDoes) {
+  // Points closer than a pixel are dropped before inference: a stroke of 10^6 points along a
+  // 40-pixel line gives the tables its 41 pixel-spaced points give (it took minutes, now seconds).
+  TempDir dir;
+  const fs::path bundle = preprocess(dir);
+  auto session = [](const std::vector<double>& xs) {
+    std::string points;
+    char buffer[64];
+    for (double x : xs) {
+      std::snprintf(buffer, sizeof buffer, "%s[%.17g,32]", points.empty() ? "" : ",", x);
+      points += buffer;
+    }
+    return R"({"version":1,"operations":[{"tool":"colorize","color":[0,0,1],"strength":0.8,"points":[)" + points + "]}]}";
+  };
+  std::vector<double> dense, sparse;
+  constexpr int kPoints = 1000000;
+  for (int i = 0; i <= kPoints; ++i) dense.push_back(10 + 40.0 * i / kPoints);
+  for (int x = 10; x <= 50; ++x) sparse.push_back(x);
+  writeFile(dir / "dense.json", session(dense));
+  writeFile(dir / "sparse.json", session(sparse));
+  for (const char* name : {"dense", "sparse"}) {
+    const auto r = runLwvBounded("apply " + quoted(bundle) + " --width 64 --height 64 --session " + quoted(dir / (std::string(name) + ".json")) +
+                                 " -o " + quoted(dir / (std::string(name) + ".png")) + " --dump-tf " + quoted(dir / (std::string(name) + ".tf")));
+    ASSERT_EQ(r.exitCode, 0) << name << "\n" << r.err;
+  }
+  EXPECT_TRUE(readFile(dir / "dense.tf") == readFile(dir / "sparse.tf"));
+  EXPECT_FALSE(readFile(dir / "sparse.tf").empty());
+}
