@@ -10,6 +10,7 @@
 
 #include "bundle/bundle_checks.hpp"
 #include "common/input_error.hpp"
+#include "common/number_ranges.hpp"
 #include "io/atomic_file.hpp"
 
 namespace lwv::kernel {
@@ -249,6 +250,9 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
 }
 
 void writeBundle(const Bundle& b, const fs::path& file) {
+  // Never write what readBundle refuses: a NaN persistence was written as null, and every later
+  // command (relabel included) failed on the bundle.
+  checkedNumber(b.params.persistence, ranges::kPersistence, file.string());
   OutputFile out(file);
   std::string header(kMagic, 8);
   const std::uint32_t sections = 7 + (b.susan ? 1 : 0);

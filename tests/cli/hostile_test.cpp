@@ -168,6 +168,23 @@ TEST(CliHostileNumbers, NaNAndOutOfRangeOptionsAreUsageErrors) {
   EXPECT_EQ(runLwvBounded(render + " --background 0,0.5,1,1 --zoom 2 --azimuth -720").exitCode, 0);
 }
 
+TEST(CliHostileNumbers, ANaNPersistenceNeverReachesABundle) {
+  // relabel --persistence nan wrote "persistence":null, and every later command failed on the bundle.
+  TempDir dir;
+  const fs::path bundle = preprocess(dir), volume = dir / "blobs_12x12x12_uint8.raw";
+  const std::string before = readFile(bundle);
+  for (const std::string& args : {"relabel " + quoted(bundle) + " --persistence nan",
+                                  "preprocess " + quoted(volume) + " --persistence nan -o " + quoted(dir / "n.lwv")}) {
+    const auto r = runLwvBounded(args);
+    EXPECT_EQ(r.signal, 0) << args;
+    EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("persistence"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(readFile(bundle) == before) << "the bundle is untouched";
+  EXPECT_EQ(runLwvBounded("topology " + quoted(bundle)).exitCode, 0);
+  EXPECT_FALSE(fs::exists(dir / "n.lwv"));
+}
+
 TEST(CliHostileNumbers, SessionViewsAreCheckedAgainstTheSameRanges) {
   TempDir dir;
   const fs::path bundle = preprocess(dir);

@@ -78,7 +78,14 @@ TEST(BundleStructure, ValuesAndCountsAreChecked) {
             std::string::npos);
   EXPECT_NE(refusalOf([](Bundle& b) { b.decomposition.branches[1].voxels = b.volume.size(); }).find("more voxels than the grid"),
             std::string::npos);
-  EXPECT_NE(refusalOf([](Bundle& b) { b.params.persistence = 2.0; }).find("the persistence parameter"), std::string::npos);
+  // A parameter out of range is not even written (and refused by the reader in a foreign bundle).
+  TempDir dir;
+  for (const double p : {2.0, nan}) {
+    Bundle b = sampleBundle();
+    b.params.persistence = p;
+    EXPECT_THROW(lwv::kernel::writeBundle(b, dir / "p.lwv"), InputError) << p;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.lwv"));
   EXPECT_NE(refusalOf([](Bundle& b) { b.volume.spacing[1] = -1; }).find("spacing"), std::string::npos);
   EXPECT_NE(refusalOf([](Bundle& b) { b.decomposition.segmentBranch[0] = 60000; }).find("segment's branch is out of range"),
             std::string::npos);
