@@ -78,17 +78,27 @@ Decomposition decompose(const SkeletonNodes& s, const OrderKeys& keys, const std
   d.segmentBranch.assign(arcCount + s.vertices.size(), kNone);
   const PathWalker tree(s.rooted.up);
 
-  // Lay down each branch's path; a path stops where it meets one laid down before.
+  // Lay down each branch's path: every arc of it not laid before. A path that meets a branch laid
+  // before goes on past it: the elder-rule pairs of the two sweeps are not always disjoint paths
+  // of the contour tree (a minimum's path can run down through a maximum's and up again to its
+  // saddle: 2-D slabs of noise showed it), and the arcs after the crossing belong to no other
+  // pair. Such a branch's region is then in pieces; `overlaps` counts them.
   std::vector<std::uint32_t> pathBuffer;
-  auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) -> std::uint32_t {
-    std::uint32_t laid = 0;
-    const std::uint32_t end = tree.walk(s.nodeOf(from), s.nodeOf(to), pathBuffer, [&](std::uint32_t a) {
-      if (d.segmentBranch[a] != kNone) return false;
-      d.segmentBranch[a] = branch;
-      ++laid;
+  struct Laid {
+    std::uint32_t arcs = 0, crossed = 0;
+  };
+  auto layDown = [&](Vertex from, Vertex to, std::uint32_t branch) {
+    Laid laid;
+    tree.walk(s.nodeOf(from), s.nodeOf(to), pathBuffer, [&](std::uint32_t a) {
+      if (d.segmentBranch[a] != kNone) {
+        ++laid.crossed;
+      } else {
+        d.segmentBranch[a] = branch;
+        ++laid.arcs;
+      }
       return true;
     });
-    return laid ? end : kNone;  // where the branch ends
+    return laid;
   };
   FullBranch root;
   root.extremum = globalMax;
@@ -98,17 +108,17 @@ Decomposition decompose(const SkeletonNodes& s, const OrderKeys& keys, const std
   layDown(globalMax, globalMin, 0);
   for (const auto& c : candidates) {
     const auto id = static_cast<std::uint32_t>(d.branches.size());
-    const std::uint32_t end = layDown(c.extremum, c.saddle, id);
-    if (end == kNone) {
+    const Laid laid = layDown(c.extremum, c.saddle, id);
+    if (laid.arcs == 0) {
       ++d.overlaps;
       continue;
     }
+    if (laid.crossed > 0) ++d.overlaps;
     FullBranch b;
     b.extremum = c.extremum;
-    b.saddle = s.vertices[end];
+    b.saddle = c.saddle;
     b.kind = c.kind;
-    b.persistence = end == s.nodeOf(c.saddle) ? c.persistence : persistence(c.extremum, b.saddle);
-    if (b.saddle != c.saddle) ++d.overlaps;
+    b.persistence = c.persistence;
     d.branches.push_back(b);
   }
   for (std::uint32_t a = 0; a < arcCount; ++a)
@@ -130,7 +140,19 @@ Decomposition decompose(const SkeletonNodes& s, const OrderKeys& keys, const std
     if (ownerOfNode[k] == kNone) ownerOfNode[k] = firstArcBranch[k];
   if (s.vertices.size() == 1) ownerOfNode[0] = 0;
   for (std::uint32_t k = 0; k < s.vertices.size(); ++k) d.segmentBranch[arcCount + k] = ownerOfNode[k];
-  for (std::uint32_t b = 1; b < d.branches.size(); ++b) d.branches[b].parent = ownerOfNode[s.nodeOf(d.branches[b].saddle)];
+  // A branch hangs on the branch through its saddle, which was laid before it (more persistent).
+  // Where paths crossed, that owner can be a later branch, or the branch itself: it then hangs on
+  // the earliest branch with an arc at its saddle, so that parents always come first and the
+  // hierarchy has no cycle.
+  std::vector<std::uint32_t> earliestAtNode(s.vertices.size(), kNone);
+  for (std::uint32_t a = 0; a < arcCount; ++a)
+    for (const std::uint32_t k : {s.arcs[a].upper, s.arcs[a].lower})
+      earliestAtNode[k] = std::min(earliestAtNode[k], d.segmentBranch[a]);
+  for (std::uint32_t b = 1; b < d.branches.size(); ++b) {
+    const std::uint32_t node = s.nodeOf(d.branches[b].saddle);
+    const std::uint32_t owner = ownerOfNode[node];
+    d.branches[b].parent = owner < b ? owner : earliestAtNode[node] < b ? earliestAtNode[node] : 0;
+  }
   return d;
 }
 

@@ -4,10 +4,11 @@
 // joins the global minimum to the global maximum. Every arc and node of the skeleton belongs to
 // exactly one branch.
 //
-// On a simply connected 3-D grid the pair paths are disjoint and cover the tree. On degenerate
-// domains (a 1-voxel-thin line), where they can overlap, paths are laid down in order of
-// decreasing persistence and a path stops where it meets an earlier one; a pair left with no
-// arc is dropped. `overlaps` counts such pairs.
+// The pair paths are mostly disjoint and cover the tree, but not always: a pair's tree path can
+// cross a branch laid before (seen on 2-D slabs of noise: a minimum's path running down through a
+// maximum's and up again to its saddle). Paths are laid down in order of decreasing persistence;
+// each takes the arcs of its path that no earlier one took, past any crossing; a pair left with
+// no arc is dropped. `overlaps` counts the pairs that crossed or were dropped.
 #pragma once
 
 #include <cstdint>

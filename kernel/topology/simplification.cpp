@@ -48,11 +48,15 @@ std::vector<std::uint32_t> depths(const std::vector<FullBranch>& b) {
   return depth;
 }
 
-// Each full branch's labelled voxels and hypervolume: its region's, with the voxels that plateau
-// blobs grew into (plateau_blobs.hpp) moved from the branch they lie on to the blob.
+// Each full branch's labelled voxels, prominent voxels and hypervolume: its region's, with the
+// voxels that plateau blobs grew into (plateau_blobs.hpp) moved from the branch they lie on to the
+// blob. A blob hangs on its plateau at its own value, so its hypervolume above its saddle would
+// be 0: it counts instead its height above where its plateau stands out of the rest — the saddle
+// of its nearest ancestor of nonzero persistence (a saturated aneurism is as bright a feature as
+// its saturated vessels).
 struct LabelledRegions {
   std::vector<double> voxels, prominent, hypervolume;
-  LabelledRegions(const Decomposition& d, const lwv::VolumeView& volume) {
+  LabelledRegions(const Decomposition& d, const lwv::VolumeView& volume, double minBlobDepth) {
     const auto& full = d.branches;
     voxels.resize(full.size());
     prominent.resize(full.size());
@@ -72,6 +76,12 @@ struct LabelledRegions {
       prominent[g.to] += 1;  // a blob's voxels all count
       hypervolume[g.from] = std::max(0.0, hypervolume[g.from] - std::abs(value - volume.valueAt(full[g.from].saddle)));
       hypervolume[g.to] += std::abs(value - volume.valueAt(full[g.to].saddle));
+    }
+    for (std::size_t b = 1; b < full.size(); ++b) {
+      if (!(full[b].depth >= minBlobDepth && full[b].persistence == 0.0)) continue;
+      std::uint32_t a = full[b].parent;
+      for (std::size_t steps = 0; a != 0 && full[a].persistence == 0.0 && steps < full.size(); ++steps) a = full[a].parent;
+      hypervolume[b] = voxels[b] * std::abs(volume.valueAt(full[b].extremum) - volume.valueAt(full[a].saddle));
     }
   }
 };
@@ -106,9 +116,9 @@ Simplification simplify(const Decomposition& d, const SimplifyParams& params, co
   std::iota(deepestFirst.begin(), deepestFirst.end(), 0u);
   std::sort(deepestFirst.begin(), deepestFirst.end(), [&](auto a, auto b) { return depth[a] > depth[b]; });
 
-  const LabelledRegions regions(d, volume);
   const double smallestSpacing = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
   const double minDepth = params.minBlobDepth * smallestSpacing;
+  const LabelledRegions regions(d, volume, minDepth);
   const double noiseFloor = d.noiseFloor;
   // Subtree maxima of persistence (then blob depth), subtree sums of voxels and hypervolumes,
   // and whether a significant branch is in the subtree: children before parents.

@@ -39,7 +39,7 @@ bool measureNamed(const std::string& name, Measure& measure);
 struct SimplifyParams {
   std::uint32_t branches = 128;  ///< 0: no limit
   double persistence = 0.0;      ///< fraction of the value range, [0, 1]
-  Measure measure = Measure::Volume;
+  Measure measure = Measure::Hypervolume;
   double minBlobDepth = 2.0;     ///< voxels of the smallest spacing (topology.hpp's TopologyOptions)
   double noiseSigmas = 3.0;      ///< the noise floor in noise levels (preprocessing: TopologyOptions)
 

@@ -118,13 +118,15 @@ TEST(PlateauBlobs, BlobsTouchingAtANeckAreTwoBranches) {
   EXPECT_LE(shareOf(b, scene.feature, 2, one), 0.1);
 }
 
-// Specks merge only at the background: their persistence is the whole range. By volume they
-// rank below the ball (the first branch after the root: ids go by importance); by persistence
-// they outrank it. Noise never counts on its own, nor a plateau piece cut by the tie-break alone.
+// Specks merge only at the background: their persistence is the whole range. By hypervolume
+// (the default) and by volume they rank below the ball (the first branch after the root: ids go
+// by importance); by persistence they outrank it. Noise never counts on its own, nor a plateau
+// piece cut by the tie-break alone.
 TEST(Simplification, SpecksNeverOutrankFeaturesAndZeroPersistencePiecesAreNotKept) {
   const auto scene = lwv::test::saturatedTubeTreeWithBall(5, {72, 72, 48}, 2.5, 7.0, 60);
-  const Bundle b = bundleOf(scene, {8, 0.0, Measure::Volume});
-  EXPECT_EQ(mainLabel(b, scene.feature, 1), 1u);
+  EXPECT_EQ(mainLabel(bundleOf(scene, {8, 0.0, Measure::Volume}), scene.feature, 1), 1u) << "by volume";
+  const Bundle b = bundleOf(scene, {8, 0.0, Measure::Hypervolume});
+  EXPECT_EQ(mainLabel(b, scene.feature, 1), 1u) << "by hypervolume";
   for (const auto& branch : b.branches) EXPECT_TRUE(b.measures[branch.id].significant) << "branch " << branch.id;
   EXPECT_NEAR(b.noiseFloor, 3 * 6.0, 3.0) << "three noise levels of the scene's σ = 6";
   const Bundle byPersistence = bundleOf(scene, {8, 0.0, Measure::Persistence});

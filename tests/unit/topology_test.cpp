@@ -814,3 +814,26 @@ TEST(Simplification, ThreeSeparateBlobsOfEqualDensityGetThreeBranches) {
   for (std::uint32_t cx : {5u, 15u, 25u}) centres.insert(labels[lwv::voxelIndex(dims, cx, 6, 6)]);
   EXPECT_EQ(centres.size(), 3u) << "each blob's centre carries its own branch";
 }
+
+// Degenerate grids of one voxel's thickness (2-D slabs) are valid volumes: random noise on each
+// orientation, in both orders. Issue 21: 9 of 36 such volumes were refused with "a contour-tree
+// arc belongs to no branch".
+TEST(ContourTree, NoiseOnSlabsOfOneVoxelsThickness) {
+  std::mt19937 rng(36);
+  for (const lwv::Dims dims : {lwv::Dims{1, 64, 64}, lwv::Dims{64, 1, 64}, lwv::Dims{64, 64, 1}})
+    for (int k = 0; k < 12; ++k) {
+      std::vector<double> noise(lwv::voxelCount(dims));
+      for (auto& x : noise) x = static_cast<double>(rng() % 256);
+      const Volume v = fromValues(dims, noise, lwv::ScalarType::UInt8);
+      for (const Ties ties : {Ties::Index, Ties::Geometry}) {
+        Topology t;
+        ASSERT_NO_THROW(t = computeTopology(v, {}, {ties})) << dims[0] << "×" << dims[1] << "×" << dims[2] << " #" << k;
+        expectValidDecomposition(v, t);
+      }
+    }
+  for (const lwv::Dims dims : {lwv::Dims{1, 12, 11}, lwv::Dims{12, 1, 11}, lwv::Dims{12, 11, 1}}) {
+    std::vector<double> noise(lwv::voxelCount(dims));
+    for (auto& x : noise) x = static_cast<double>(rng() % 256);
+    expectContourTreeMatchesBruteForce(fromValues(dims, noise, lwv::ScalarType::UInt8));
+  }
+}

@@ -10,7 +10,7 @@ namespace lwv::cli {
 struct SimplifyOptions {
   std::uint32_t branches = 128;
   double persistence = 0.0;
-  std::string measure = "volume";
+  std::string measure = "hypervolume";
 
   void addTo(CLI::App& command) {
     command.add_option("--branches", branches, "Keep this many branches (0: no simplification)")
@@ -19,8 +19,8 @@ struct SimplifyOptions {
     command.add_option("--persistence", persistence, "Keep branches of at least this persistence (fraction of the range)")
         ->check(CLI::Range(0.0, 1.0));
     command.add_option("--measure", measure,
-                       "Importance of a branch's subtree: volume (voxels; the default), hypervolume (the integral of "
-                       "value above the saddle) or persistence")
+                       "Importance of a branch's subtree: hypervolume (the integral of value above the saddle; the "
+                       "default), volume (voxels that stand out of the noise) or persistence")
         ->check(CLI::IsMember({"persistence", "volume", "hypervolume"}));
   }
 
@@ -38,7 +38,7 @@ struct SimplifyOptions {
   }
 
   kernel::topology::SimplifyParams params() const {
-    kernel::topology::SimplifyParams p{branches, persistence, kernel::topology::Measure::Volume, minBlobDepth, noiseSigmas};
+    kernel::topology::SimplifyParams p{branches, persistence, kernel::topology::Measure::Hypervolume, minBlobDepth, noiseSigmas};
     kernel::topology::measureNamed(measure, p.measure);
     return p;
   }
