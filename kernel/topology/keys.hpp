@@ -23,10 +23,11 @@ struct DirectKey {
   void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
 };
 
-/// The keys of a volume whose plateaus are ordered by geometry (plateau_order.hpp).
+/// The keys of a volume whose plateaus are ordered by geometry (plateau_order.hpp), 16 or 32 bits.
+template <typename T>
 struct RefinedKey {
-  using Value = std::uint32_t;
-  const std::uint32_t* data;
+  using Value = T;
+  const T* data;
   std::uint32_t operator()(Vertex i) const { return data[i]; }
   void prefetch(Vertex i) const { __builtin_prefetch(data + i); }
 };
@@ -34,9 +35,11 @@ struct RefinedKey {
 /// What the total order reads: the volume's values, or refined keys where plateaus were ordered
 /// by geometry (then the index breaks only the ties those leave).
 struct OrderKeys {
-  OrderKeys(const lwv::VolumeView& v, const std::uint32_t* refinedKeys = nullptr) : volume(v), refined(refinedKeys) {}
+  OrderKeys(const lwv::VolumeView& v, const std::uint32_t* refinedKeys = nullptr, const std::uint16_t* narrowKeys = nullptr)
+      : volume(v), refined(refinedKeys), refined16(narrowKeys) {}
   lwv::VolumeView volume;
   const std::uint32_t* refined;
+  const std::uint16_t* refined16;
 };
 
 /// Calls f(key) with the key reader that fits the volume's type; returns what f returns.
@@ -54,7 +57,8 @@ decltype(auto) withKeys(const lwv::VolumeView& volume, F&& f) {
 /// Calls f(key) with the reader of the order's keys: refined ones where there are.
 template <typename F>
 decltype(auto) withKeys(const OrderKeys& keys, F&& f) {
-  if (keys.refined) return f(RefinedKey{keys.refined});
+  if (keys.refined16) return f(RefinedKey<std::uint16_t>{keys.refined16});
+  if (keys.refined) return f(RefinedKey<std::uint32_t>{keys.refined});
   return withKeys(keys.volume, f);
 }
 

@@ -15,8 +15,8 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 struct PlateauReader {
   const PlateauOrder& order;
   const lwv::VolumeView& volume;
-  std::uint64_t at(Vertex v) const { return orderKey(order.keys[v], v); }
-  double depth(Vertex v) const { return order.depthOf(order.keys[v]); }
+  std::uint64_t at(Vertex v) const { return orderKey(order.key(v), v); }
+  double depth(Vertex v) const { return order.depthOf(order.key(v)); }
   double value(Vertex v) const { return volume.valueAt(v); }
 };
 
@@ -158,7 +158,7 @@ void growPlateauBlobs(Decomposition& d, const Grid& grid, const std::vector<std:
       const double delta = (static_cast<double>(coordinate(u, axis)) - coordinate(c, axis)) * spacing[axis];
       d2 += delta * delta;
     }
-    const double radius = order.depthOf(order.keys[c]) + tolerance;
+    const double radius = order.depthOf(order.key(c)) + tolerance;
     return d2 <= radius * radius;
   };
   for (std::size_t head = 0; head < queue.size(); ++head) {

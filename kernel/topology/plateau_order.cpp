@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <type_traits>
 
 #include "topology/parallel.hpp"
 #include "topology/vertex_order.hpp"
@@ -13,6 +14,8 @@
 namespace lwv::kernel::topology {
 
 const char* toString(Ties ties) { return ties == Ties::Index ? "index" : "geometry"; }
+
+std::uint32_t PlateauOrder::key(Vertex v) const { return keys16.empty() ? keys[v] : keys16[v]; }
 
 double PlateauOrder::depthOf(std::uint32_t key) const {
   if (!refined()) return 0.0;
@@ -197,28 +200,36 @@ PlateauOrder order(const Grid& grid, const lwv::VolumeView& volume, const std::a
   if (result.plateauVoxels == 0) return result;
   const ValueRanks<T> ranks(data, n, volume);
   if (ranks.bits > 24) return result;
-  result.placeBits = std::min(24u, 32u - ranks.bits);
+  // Values of at most 8 bits take 16-bit keys (8 bits of place, in quarter voxels, saturating
+  // 32 voxels deep): the passes that read every voxel's key then read half as much.
+  const bool narrow = ranks.bits <= 8;
+  result.placeBits = narrow ? 8u : std::min(24u, 32u - ranks.bits);
   const std::uint32_t half = 1u << (result.placeBits - 1);
   const lwv::Dims& dims = grid.dims();
   const double smallest = std::min({spacing[0], spacing[1], spacing[2]});
   const double diagonal = std::hypot(dims[0] * spacing[0], dims[1] * spacing[1], dims[2] * spacing[2]);
-  result.depthPerStep = std::max(smallest / 16.0, diagonal / (half - 1));
+  result.depthPerStep = narrow ? smallest / 4.0 : std::max(smallest / 16.0, diagonal / (half - 1));
 
   std::vector<Offset> offset(n, Offset{kUnreached, 0, 0});
   propagateDepths(grid, data, static_cast<T>(volume.minValue), kinds, spacing, offset);
+  std::vector<std::uint8_t>().swap(kinds);
 
-  result.keys.resize(n);
-  forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
-    for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
-      std::uint32_t place = half - 1;  // minimum plateaus and voxels of no plateau: by index
-      if (offset[v].x != kUnreached) {
-        const double x = offset[v].x * spacing[0], y = offset[v].y * spacing[1], z = offset[v].z * spacing[2];
-        place = half + static_cast<std::uint32_t>(
-                           std::min<double>(half - 1, std::lround(std::sqrt(x * x + y * y + z * z) / result.depthPerStep)));
+  const auto fill = [&](auto& keys) {
+    keys.resize(n);
+    forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+      for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
+        std::uint32_t place = half - 1;  // minimum plateaus and voxels of no plateau: by index
+        if (offset[v].x != kUnreached) {
+          const double x = offset[v].x * spacing[0], y = offset[v].y * spacing[1], z = offset[v].z * spacing[2];
+          place = half + static_cast<std::uint32_t>(
+                             std::min<double>(half - 1, std::lround(std::sqrt(x * x + y * y + z * z) / result.depthPerStep)));
+        }
+        keys[v] = static_cast<std::remove_reference_t<decltype(keys[v])>>((ranks(data[v]) << result.placeBits) | place);
       }
-      result.keys[v] = (ranks(data[v]) << result.placeBits) | place;
-    }
-  });
+    });
+  };
+  if (narrow) fill(result.keys16);
+  else fill(result.keys);
   return result;
 }
 

@@ -14,9 +14,10 @@
 //
 // Keys: (the rank of the voxel's value) << placeBits | place, where place = half + depth
 // (plateaus with lower values beside them) or half − 1 (every other voxel), half =
-// 2^(placeBits−1), and depth in steps of 1/16 of the smallest spacing (coarser where the place
-// has too few bits for the grid's diagonal). Values keep their order: a key compares as its
-// value does, and within a value as its place.
+// 2^(placeBits−1). Values of at most 8 bits take 16-bit keys, depth in quarters of the smallest
+// spacing saturating 32 voxels deep; others 32-bit keys, depth in sixteenths (coarser where the
+// place has too few bits for the grid's diagonal). Values keep their order: a key compares as
+// its value does, and within a value as its place.
 #pragma once
 
 #include <array>
@@ -38,12 +39,16 @@ enum class Ties : std::uint8_t {
 const char* toString(Ties ties);
 
 struct PlateauOrder {
-  std::vector<std::uint32_t> keys;  ///< per voxel; empty: no plateau, or no bits to spare below the values
+  std::vector<std::uint32_t> keys;    ///< per voxel, for values of more than 8 bits
+  std::vector<std::uint16_t> keys16;  ///< per voxel, for values of at most 8 bits
+  // (both empty: no plateau, or no bits to spare below the values)
   unsigned placeBits = 0;           ///< the low bits of a key that hold the place in its plateau
   double depthPerStep = 0.0;        ///< world units of depth per step of the place
   std::uint64_t plateauVoxels = 0;  ///< voxels that have a neighbour of the same value
 
-  bool refined() const { return !keys.empty(); }
+  bool refined() const { return !keys.empty() || !keys16.empty(); }
+  /// Voxel v's key, from whichever of the two arrays holds them.
+  std::uint32_t key(Vertex v) const;
   /// The depth (world units) that a key's place stands for: 0 at a plateau's lower boundary, in
   /// minimum plateaus and where the order is not refined.
   double depthOf(std::uint32_t key) const;

@@ -51,7 +51,8 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
 
   if (options.ties == Ties::Geometry)
     t.plateaus = stages.run("plateaus", 0.0, [&] { return orderPlateaus(grid, view, volume.spacing); });
-  const OrderKeys keys(view, t.plateaus.refined() ? t.plateaus.keys.data() : nullptr);
+  const OrderKeys keys(view, t.plateaus.keys.empty() ? nullptr : t.plateaus.keys.data(),
+                       t.plateaus.keys16.empty() ? nullptr : t.plateaus.keys16.data());
   auto scan = stages.run("scan", 0.02, [&] { return scanNeighbourhoods(grid, keys); });
   const CandidateSet candidates(std::move(scan.candidates), grid.size());
   // Named vectors, not a structured binding: lambdas below capture them (clang 14 cannot

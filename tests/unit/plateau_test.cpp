@@ -60,15 +60,15 @@ TEST(PlateauOrder, ABallsCentreIsItsHighestVoxelAndDepthGrowsInwards) {
   const std::size_t centre = lwv::voxelIndex(dims, 10, 10, 10);
   for (std::size_t i = 0; i < values.size(); ++i)
     if (i != centre && values[i] == 200.0) {
-      ASSERT_LT(order.keys[i], order.keys[centre]) << "voxel " << i;
+      ASSERT_LT(order.key(i), order.key(centre)) << "voxel " << i;
     }
   // The centre lies about 8 voxels deep (the nearest lower voxel is 9 away: depth to its centre − 1).
-  EXPECT_NEAR(order.depthOf(order.keys[centre]), 8.0, 1.01);
+  EXPECT_NEAR(order.depthOf(order.key(centre)), 8.0, 1.01);
   // A voxel halfway out lies half as deep; the background (a plateau with nothing below it)
   // keeps the index order.
-  EXPECT_NEAR(order.depthOf(order.keys[lwv::voxelIndex(dims, 14, 10, 10)]), 4.0, 1.01);
-  EXPECT_EQ(order.keys[0], order.keys[lwv::voxelIndex(dims, 10, 10, 1)]);
-  EXPECT_EQ(order.depthOf(order.keys[0]), 0.0);
+  EXPECT_NEAR(order.depthOf(order.key(lwv::voxelIndex(dims, 14, 10, 10))), 4.0, 1.01);
+  EXPECT_EQ(order.key(0), order.key(lwv::voxelIndex(dims, 10, 10, 1)));
+  EXPECT_EQ(order.depthOf(order.key(0)), 0.0);
 }
 
 TEST(PlateauOrder, LeavesVolumesWithoutTiesAlone) {
@@ -78,17 +78,24 @@ TEST(PlateauOrder, LeavesVolumesWithoutTiesAlone) {
   EXPECT_FALSE(orderPlateaus(Grid(v.dims), v.view(), v.spacing).refined());
 }
 
-// The scan's lanes over refined keys agree with the scan one voxel at a time.
+// The scan's lanes over refined keys (16-bit for bytes, 32-bit for wider values) agree with the
+// scan one voxel at a time.
 TEST(PlateauOrder, RefinedKeysScanInLanesAsOneAtATime) {
   const auto scene = lwv::test::saturatedTubeTreeWithBall(4, {40, 36, 30}, 2.5, 6.0, 10);
-  const Grid grid(scene.volume.dims);
-  const PlateauOrder order = orderPlateaus(grid, scene.volume.view(), scene.volume.spacing);
-  ASSERT_TRUE(order.refined());
-  const OrderKeys keys(scene.volume.view(), order.keys.data());
-  const NeighbourhoodScan many = scanNeighbourhoods(grid, keys, true), one = scanNeighbourhoods(grid, keys, false);
-  EXPECT_EQ(many.step, one.step);
-  EXPECT_EQ(many.candidates, one.candidates);
-  EXPECT_EQ(many.links, one.links);
+  std::vector<double> wide(scene.volume.size());
+  for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = scene.volume.view().valueAt(i) * 200.0;
+  for (const Volume& v : {scene.volume, makeVolume(scene.volume.dims, lwv::ScalarType::UInt16, wide)}) {
+    const Grid grid(v.dims);
+    const PlateauOrder order = orderPlateaus(grid, v.view(), v.spacing);
+    ASSERT_TRUE(order.refined());
+    EXPECT_EQ(order.keys16.empty(), v.type != lwv::ScalarType::UInt8) << "bytes take 16-bit keys";
+    const OrderKeys keys(v.view(), order.keys.empty() ? nullptr : order.keys.data(),
+                         order.keys16.empty() ? nullptr : order.keys16.data());
+    const NeighbourhoodScan many = scanNeighbourhoods(grid, keys, true), one = scanNeighbourhoods(grid, keys, false);
+    EXPECT_EQ(many.step, one.step);
+    EXPECT_EQ(many.candidates, one.candidates);
+    EXPECT_EQ(many.links, one.links);
+  }
 }
 
 // The angiography's failure: vessels and aneurism both saturated, one plateau. By index the ball

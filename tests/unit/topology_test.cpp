@@ -56,16 +56,16 @@ std::vector<std::uint32_t> referenceOrder(const Volume& v) {
 // there are (plateau_order.hpp), then by index. The refined keys must keep the values' order.
 std::vector<std::uint32_t> referenceOrder(const Volume& v, const Topology& t) {
   if (!t.plateaus.refined()) return referenceOrder(v);
-  const auto& keys = t.plateaus.keys;
   const auto view = v.view();
+  const auto key = [&](std::uint32_t i) { return t.plateaus.key(i); };
   std::vector<std::uint32_t> order(v.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) {
     double x = view.valueAt(a), y = view.valueAt(b);
-    return x < y || (x == y && (keys[a] < keys[b] || (keys[a] == keys[b] && a < b)));
+    return x < y || (x == y && (key(a) < key(b) || (key(a) == key(b) && a < b)));
   });
   for (std::size_t i = 0; i + 1 < order.size(); ++i)
-    EXPECT_LE(keys[order[i]], keys[order[i + 1]]) << "the refined keys keep the values' order";
+    EXPECT_LE(key(order[i]), key(order[i + 1])) << "the refined keys keep the values' order";
   return order;
 }
 
