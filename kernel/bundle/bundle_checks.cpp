@@ -20,6 +20,9 @@ void checkMetadata(const Bundle& b, const std::string& what) {
     if (!(std::isfinite(s) && s > 0)) corrupt(what, "the voxel spacing must be finite and positive");
   if (!ranges::kPersistence.contains(b.params.persistence)) corrupt(what, "the persistence parameter is not " + ranges::kPersistence.describe());
   if (b.params.branches > 65535) corrupt(what, "more than 65535 branches asked for");
+  if (!ranges::kMinBlobDepth.contains(b.params.minBlobDepth)) corrupt(what, "the min blob depth is not " + ranges::kMinBlobDepth.describe());
+  if (!ranges::kNoiseSigmas.contains(b.params.noiseSigmas)) corrupt(what, "the noise sigmas are not " + ranges::kNoiseSigmas.describe());
+  if (!ranges::kNoiseFloor.contains(b.decomposition.noiseFloor)) corrupt(what, "the noise floor is not " + ranges::kNoiseFloor.describe());
   if (b.criticalNodes > b.volume.size()) corrupt(what, "more critical points than voxels");
 }
 
@@ -33,6 +36,9 @@ void checkBranch(const topology::FullBranch& br, std::size_t i, std::size_t coun
   if (!(std::isfinite(br.minValue) && std::isfinite(br.maxValue) && br.minValue <= br.maxValue))
     corrupt(what, branchName(i) + "'s value range is not finite and ordered");
   if (br.voxels > voxels) corrupt(what, branchName(i) + " has more voxels than the grid");
+  if (br.prominent > br.voxels) corrupt(what, branchName(i) + " has more prominent voxels than voxels");
+  if (!(std::isfinite(br.depth) && br.depth >= 0 && std::isfinite(br.hypervolume) && br.hypervolume >= 0))
+    corrupt(what, branchName(i) + "'s depth or hypervolume is not a finite, non-negative number");
 }
 
 /// Every branch's chain of parents reaches the root: each chain is walked once, marking the

@@ -35,6 +35,9 @@ inline constexpr NumberRange kRmse{"rmse", 1e-9, 1.0};               ///< grey R
 inline constexpr NumberRange kSusanRadius{"SUSAN radius", 1.0, 16.0};       ///< voxels
 inline constexpr NumberRange kSusanThreshold{"SUSAN threshold", 1e-3, 255.0};  ///< on [0,255]
 inline constexpr NumberRange kSusanK{"SUSAN k", 0.01, 1.0};          ///< fraction of the mask
+inline constexpr NumberRange kMinBlobDepth{"min blob depth", 0.0, 1e6};  ///< voxels of the smallest spacing
+inline constexpr NumberRange kNoiseSigmas{"noise sigmas", 0.0, 1000.0};  ///< noise levels
+inline constexpr NumberRange kNoiseFloor{"noise floor", 0.0, 1e300};     ///< volume units
 }  // namespace ranges
 
 /// `v` when the range holds it; else throws InputError(what, "NAME must be a finite number in

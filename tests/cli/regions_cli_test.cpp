@@ -101,3 +101,25 @@ TEST(CliRegions, AColorizeStrokeOnASaturatedBallChangesTheBallAndNotTheTreeItSit
   EXPECT_GE(static_cast<double>(ballChanged), 0.9 * static_cast<double>(ballVoxels)) << ballChanged << " of " << ballVoxels;
   EXPECT_LE(static_cast<double>(treeChanged), 0.1 * static_cast<double>(treeVoxels)) << treeChanged << " of " << treeVoxels;
 }
+
+TEST(CliRegions, TheRegionOptionsAreCheckedAndReported) {
+  TempDir dir;
+  const std::string sample = std::string(LWV_PROJECT_DATA_DIR) + "/tooth_103x94x161_uint8.raw.gz";
+  const std::string bundle = (dir / "t.lwv").string();
+  for (const char* bad : {"--min-blob-depth nan", "--min-blob-depth -1", "--noise-sigmas inf", "--ties random",
+                          "--measure size"})
+    EXPECT_EQ(runLwv("preprocess '" + sample + "' " + bad + " -o '" + bundle + "'").exitCode, 2) << bad;
+  EXPECT_FALSE(std::filesystem::exists(bundle));
+  ASSERT_EQ(runLwv("preprocess '" + sample + "' --branches 8 -o '" + bundle + "'").exitCode, 0);
+  const auto r = runLwv("topology '" + bundle + "' --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto t = nlohmann::json::parse(r.out);
+  EXPECT_EQ(t["measure"], "hypervolume") << "the default";
+  EXPECT_GT(t["noise_floor"].get<double>(), 0.0);
+  ASSERT_EQ(t["branches"].size(), 8u);
+  for (std::size_t i = 1; i < t["branches"].size(); ++i) {
+    EXPECT_GE(t["branches"][i - 1]["importance"].get<double>() + (i == 1 ? 1e300 : 0.0), t["branches"][i]["importance"].get<double>())
+        << "ids go by importance";
+    EXPECT_GT(t["branches"][i]["hypervolume"].get<double>(), 0.0);
+  }
+}

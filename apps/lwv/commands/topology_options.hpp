@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/number_options.hpp"
 #include "topology/simplification.hpp"
 
 namespace lwv::cli {
@@ -31,10 +32,10 @@ struct SimplifyOptions {
     command.add_option("--noise-sigmas", noiseSigmas,
                        "The noise floor in noise levels: a branch counts if its persistence exceeds it, a voxel "
                        "counts towards volume if it stands out of it (0: any)")
-        ->check(CLI::Range(0.0, 1000.0));
+        ->check(within(kernel::ranges::kNoiseSigmas));
     command.add_option("--min-blob-depth", minBlobDepth,
                        "A plateau blob is a branch of its own if this many voxels deeper than its neck")
-        ->check(CLI::Range(0.0, 1e6));
+        ->check(within(kernel::ranges::kMinBlobDepth));
   }
 
   kernel::topology::SimplifyParams params() const {
