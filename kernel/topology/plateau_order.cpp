@@ -198,6 +198,9 @@ PlateauOrder order(const Grid& grid, const lwv::VolumeView& volume, const std::a
   if (n == 0) return result;
   std::vector<std::uint8_t> kinds = neighbourKinds(grid, data, result.plateauVoxels);
   if (result.plateauVoxels == 0) return result;
+  // Floats rank their values by a sort of them all: worth it only where ties are common
+  // (clipped or quantised data), not for the odd equal pair of a simulation's field.
+  if (std::is_same_v<T, float> && result.plateauVoxels * 100 < n) return result;
   const ValueRanks<T> ranks(data, n, volume);
   if (ranks.bits > 24) return result;
   // Values of at most 8 bits take 16-bit keys (8 bits of place, in quarter voxels, saturating

@@ -55,8 +55,10 @@ struct PlateauOrder {
 };
 
 /// The refined keys of `volume` (spacing in world units per voxel step, each > 0). Returns an
-/// order that is not refined when no two neighbours share a value, or when the values need more
-/// than 24 of the 32 bits (floats of more than 16 Mi distinct values: ties are then rare).
+/// order that is not refined when no two neighbours share a value, when the values need more
+/// than 24 of the 32 bits (floats of more than 16 Mi distinct values), or for floats where fewer
+/// than 1 % of the voxels have a neighbour of their value (ties are then rare; ranking the values
+/// would cost a sort of them all).
 PlateauOrder orderPlateaus(const Grid& grid, const lwv::VolumeView& volume, const std::array<double, 3>& spacing);
 
 }  // namespace lwv::kernel::topology
