@@ -100,6 +100,18 @@ TEST(CliRegions, AColorizeStrokeOnASaturatedBallChangesTheBallAndNotTheTreeItSit
   }
   EXPECT_GE(static_cast<double>(ballChanged), 0.9 * static_cast<double>(ballVoxels)) << ballChanged << " of " << ballVoxels;
   EXPECT_LE(static_cast<double>(treeChanged), 0.1 * static_cast<double>(treeVoxels)) << treeChanged << " of " << treeVoxels;
+
+  // Relabelled to a handful of branches, the ball keeps its branch and the voxels it grew into.
+  const std::string few = (dir / "few.lwv").string();
+  ASSERT_EQ(runLwv("relabel '" + bundle + "' --branches 3 -o '" + few + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + few + "' -o '" + (dir / "few.raw").string() + "'").exitCode, 0);
+  const auto relabelled = readLabels(dir / "few.raw", labels.size());
+  std::map<std::uint16_t, std::size_t> kept;
+  for (std::size_t i = 0; i < relabelled.size(); ++i)
+    if (scene.feature[i] == 1) ++kept[relabelled[i]];
+  const auto keptBall = std::max_element(kept.begin(), kept.end(), [](auto& a, auto& b) { return a.second < b.second; });
+  EXPECT_NE(keptBall->first, 0u);
+  EXPECT_GE(static_cast<double>(keptBall->second), 0.9 * static_cast<double>(ballVoxels));
 }
 
 TEST(CliRegions, TheRegionOptionsAreCheckedAndReported) {
