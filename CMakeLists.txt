@@ -43,6 +43,7 @@ if(LWV_FUZZ)
   # Coverage instrumentation for everything the fuzzers reach, not just their own files.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
   add_link_options(-fsanitize=address,undefined)
+  find_package(nlohmann_json REQUIRED)
   add_subdirectory(kernel)
   enable_testing()
   add_subdirectory(tests/fuzz)

@@ -56,9 +56,9 @@ class PluginHost {
   /// The returned pointer keeps the plugin's library loaded.
   template <lwv::PluginKind K>
   std::shared_ptr<typename lwv::InterfaceOf<K>::type> create(const std::string& name) const {
-    auto [object, library] = createRaw(K, name);
-    auto* typed = static_cast<typename lwv::InterfaceOf<K>::type*>(object);
-    return std::shared_ptr<typename lwv::InterfaceOf<K>::type>(typed, [library](auto* p) { delete p; });
+    auto created = createRaw(K, name);  // (no structured binding: clang 14, the fuzz build's, cannot capture one)
+    auto* typed = static_cast<typename lwv::InterfaceOf<K>::type*>(created.first);
+    return std::shared_ptr<typename lwv::InterfaceOf<K>::type>(typed, [library = std::move(created.second)](auto* p) { delete p; });
   }
 
  private:

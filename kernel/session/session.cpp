@@ -118,7 +118,9 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
       throw InputError(where, "'brush' must be a whole number of pixels in [1, 200]");
     o.brush = b.get<int>();
   }
-  for (const auto& [key, value] : op.items()) {
+  for (const auto& item : op.items()) {  // (not a structured binding: clang 14 cannot capture one below)
+    const std::string& key = item.key();
+    const json& value = item.value();
     if (key == "tool" || key == "points" || key == "scope" || key == "inference" || key == "brush") continue;
     const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
     if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.name + "'");
