@@ -177,9 +177,11 @@ TEST(CliHostileNumbers, ANaNPersistenceNeverReachesABundle) {
                                   "preprocess " + quoted(volume) + " --persistence nan -o " + quoted(dir / "n.lwv")}) {
     const auto r = runLwvBounded(args);
     EXPECT_EQ(r.signal, 0) << args;
-    EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find("persistence"), std::string::npos) << r.err;
+    EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;  // a usage error, refused before any work
+    EXPECT_NE(r.err.find("--persistence"), std::string::npos) << r.err;
   }
+  for (const std::string option : {"--noise-sigmas", "--min-blob-depth"})
+    expectUsageError("preprocess " + quoted(volume) + " " + option + " nan -o " + quoted(dir / "n.lwv"), option);
   EXPECT_TRUE(readFile(bundle) == before) << "the bundle is untouched";
   EXPECT_EQ(runLwvBounded("topology " + quoted(bundle)).exitCode, 0);
   EXPECT_FALSE(fs::exists(dir / "n.lwv"));

@@ -18,7 +18,7 @@ struct SimplifyOptions {
         ->default_val(128)
         ->check(CLI::Range(0u, 65535u));
     command.add_option("--persistence", persistence, "Keep branches of at least this persistence (fraction of the range)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(within(kernel::ranges::kPersistence));
     command.add_option("--measure", measure,
                        "Importance of a branch's subtree: hypervolume (the integral of value above the saddle; the "
                        "default), volume (voxels that stand out of the noise) or persistence")
