@@ -203,15 +203,16 @@ PlateauOrder order(const Grid& grid, const lwv::VolumeView& volume, const std::a
   if (std::is_same_v<T, float> && result.plateauVoxels * 100 < n) return result;
   const ValueRanks<T> ranks(data, n, volume);
   if (ranks.bits > 24) return result;
-  // Values of at most 8 bits take 16-bit keys (8 bits of place, in quarter voxels, saturating
-  // 32 voxels deep): the passes that read every voxel's key then read half as much.
+  // Values of at most 8 bits take 16-bit keys (8 bits of place, in eighths of a voxel, saturating
+  // 16 voxels deep): the passes that read every voxel's key then read half as much. Quarters
+  // moved regions enough to be seen (a style transfer between two of the neghip's lobes).
   const bool narrow = ranks.bits <= 8;
   result.placeBits = narrow ? 8u : std::min(24u, 32u - ranks.bits);
   const std::uint32_t half = 1u << (result.placeBits - 1);
   const lwv::Dims& dims = grid.dims();
   const double smallest = std::min({spacing[0], spacing[1], spacing[2]});
   const double diagonal = std::hypot(dims[0] * spacing[0], dims[1] * spacing[1], dims[2] * spacing[2]);
-  result.depthPerStep = narrow ? smallest / 4.0 : std::max(smallest / 16.0, diagonal / (half - 1));
+  result.depthPerStep = narrow ? smallest / 8.0 : std::max(smallest / 16.0, diagonal / (half - 1));
 
   std::vector<Offset> offset(n, Offset{kUnreached, 0, 0});
   propagateDepths(grid, data, static_cast<T>(volume.minValue), kinds, spacing, offset);

@@ -14,8 +14,9 @@
 //
 // Keys: (the rank of the voxel's value) << placeBits | place, where place = half + depth
 // (plateaus with lower values beside them) or half − 1 (every other voxel), half =
-// 2^(placeBits−1). Values of at most 8 bits take 16-bit keys, depth in quarters of the smallest
-// spacing saturating 32 voxels deep; others 32-bit keys, depth in sixteenths (coarser where the
+// 2^(placeBits−1). Values of at most 8 bits take 16-bit keys, depth in eighths of the smallest
+// spacing saturating 16 voxels deep (a deeper blob's core still reaches its rim through the
+// inscribed balls of its core's outer voxels); others 32-bit keys, depth in sixteenths (coarser where the
 // place has too few bits for the grid's diagonal). Values keep their order: a key compares as
 // its value does, and within a value as its place.
 #pragma once
