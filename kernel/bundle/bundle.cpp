@@ -171,7 +171,7 @@ std::vector<T> arrayOf(const std::string& payload, std::size_t expected, const s
   if (payload.size() != expected * sizeof(T))
     throw InputError(what, "corrupt: section '" + tag + "' has the wrong size");
   std::vector<T> out(expected);
-  std::memcpy(out.data(), payload.data(), payload.size());
+  if (!payload.empty()) std::memcpy(out.data(), payload.data(), payload.size());  // an empty vector's data() may be null
   return out;
 }
 
