@@ -1,4 +1,9 @@
 add_executable(cli_test cli_test.cpp hostile_test.cpp)
+if(LWV_SANITIZE)
+  # Its tests that run lwv under an address-space limit skip themselves: ASan reserves terabytes
+  # of shadow memory, which no such limit leaves room for.
+  target_compile_definitions(cli_test PRIVATE LWV_SANITIZED=1)
+endif()
 target_link_libraries(cli_test PRIVATE lwv_test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_test lwv fixture_good_tool fixture_no_entry)
 gtest_discover_tests(cli_test PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -230,6 +230,9 @@ TEST(CliHostileThreads, AHugeThreadCountIsClampedNotAnAbort) {
     EXPECT_EQ(r.exitCode, 0) << threads << "\n" << r.err;
   }
   // Under a memory limit too (it aborted with "terminate called without an active exception").
+#ifdef LWV_SANITIZED
+  GTEST_SKIP() << "an address-space limit leaves AddressSanitizer no room for its shadow memory";
+#endif
   const auto limited = lwv::test::runCommand("ulimit -v 4000000; timeout 60 '" LWV_EXE "' render " + quoted(bundle) +
                                              " --width 16 --height 16 -o " + quoted(dir / "r.png") + " --threads 300");
   EXPECT_EQ(limited.signal, 0);
@@ -286,6 +289,9 @@ TEST(CliHostileMessages, AnOverlongHeaderIsReportedAsSuch) {
 }
 
 TEST(CliHostileMessages, OutOfMemoryNamesTheInput) {
+#ifdef LWV_SANITIZED
+  GTEST_SKIP() << "an address-space limit leaves AddressSanitizer no room for its shadow memory";
+#endif
   // Under a small address-space limit preprocessing cannot get its arrays: the message still
   // names the file (it said only "lwv: out of memory").
   const std::string sample = std::string(LWV_PROJECT_DATA_DIR) + "/tooth_103x94x161_uint8.raw.gz";
