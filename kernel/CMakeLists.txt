@@ -12,6 +12,7 @@ add_library(lwv_kernel STATIC
   io/volume_reader.cpp
   io/bounded_read.cpp
   io/atomic_file.cpp
+  io/checksum.cpp
   memory/large_allocations.cpp
   topology/grid.cpp
   topology/vertex_order.cpp

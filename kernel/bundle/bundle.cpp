@@ -6,10 +6,10 @@
 #include <map>
 
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include "bundle/bundle_checks.hpp"
 #include "common/input_error.hpp"
+#include "io/checksum.hpp"
 #include "common/number_ranges.hpp"
 #include "io/atomic_file.hpp"
 
@@ -39,18 +39,6 @@ struct GrownRecord {
 };
 #pragma pack(pop)
 static_assert(sizeof(BranchRecordV1) == 48 && sizeof(BranchRecord) == 72 && sizeof(GrownRecord) == 12);
-
-std::uint32_t crcOf(const void* data, std::size_t size) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* p = static_cast<const Bytef*>(data);
-  while (size > 0) {  // crc32 takes uInt lengths
-    const auto chunk = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
-    crc = crc32(crc, p, chunk);
-    p += chunk;
-    size -= chunk;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
 
 template <typename T>
 std::string_view bytesOf(const std::vector<T>& v) {
@@ -146,12 +134,12 @@ Sections readSections(const fs::path& file, const std::string& what) {
     std::string payload(length, '\0');
     in.read(payload.data(), static_cast<std::streamsize>(length));
     offset += length;
-    if (crcOf(payload.data(), payload.size()) != crc)
+    if (crc32Of(payload.data(), payload.size()) != crc)
       throw InputError(what, "corrupt: checksum mismatch in section '" + name + "'");
     if (name == "END ") {
       std::uint32_t all = 0;
       if (payload.size() == 4) std::memcpy(&all, payload.data(), 4);
-      if (k != count || payload.size() != 4 || all != crcOf(crcs.data(), crcs.size()))
+      if (k != count || payload.size() != 4 || all != crc32Of(crcs.data(), crcs.size()))
         throw InputError(what, "corrupt: the section list does not match its end record");
       return s;
     }
@@ -262,7 +250,7 @@ void writeBundle(const Bundle& b, const fs::path& file) {
   std::string crcs;
   auto writeSection = [&](const char* tag, std::string_view payload) {
     std::string head(tag, 4);
-    const std::uint32_t crc = crcOf(payload.data(), payload.size());
+    const std::uint32_t crc = crc32Of(payload.data(), payload.size());
     put(head, static_cast<std::uint64_t>(payload.size()));
     put(head, crc);
     out.write(head);
@@ -283,7 +271,7 @@ void writeBundle(const Bundle& b, const fs::path& file) {
     writeSection("SUSN", susan);
   }
   std::string end;
-  put(end, crcOf(crcs.data(), crcs.size()));
+  put(end, crc32Of(crcs.data(), crcs.size()));
   writeSection("END ", end);
   out.commit();
 }

@@ -7,9 +7,9 @@
 #include <functional>
 #include <optional>
 
-#include <zlib.h>
 
 #include "common/input_error.hpp"
+#include "io/checksum.hpp"
 #include "common/log.hpp"
 #include "io/atomic_file.hpp"
 #include "io/bounded_read.hpp"
@@ -35,18 +35,6 @@ struct CacheHeader {  // then `voxels` response bytes
 };
 #pragma pack(pop)
 
-std::uint32_t crcOf(const void* data, std::size_t size) {
-  uLong crc = crc32(0L, Z_NULL, 0);
-  const auto* p = static_cast<const Bytef*>(data);
-  while (size > 0) {  // crc32 takes uInt lengths
-    const auto chunk = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
-    crc = crc32(crc, p, chunk);
-    p += chunk;
-    size -= chunk;
-  }
-  return static_cast<std::uint32_t>(crc);
-}
-
 fs::path cacheFolder() {
   if (const char* dir = std::getenv("LWV_CACHE_DIR"); dir && *dir) return dir;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "lwv";
@@ -67,7 +55,7 @@ std::optional<SusanField> readCache(const fs::path& file, std::uint32_t voxelCrc
   std::memcpy(&h, bytes.data(), sizeof h);
   const SusanParams stored{h.radius, h.threshold, h.k};
   if (std::memcmp(h.magic, kMagic, 8) != 0 || h.version != kVersion || h.voxelCrc != voxelCrc || h.voxels != voxels ||
-      !(stored == params) || !std::isfinite(h.maxResponse) || crcOf(bytes.data() + sizeof h, voxels) != h.responseCrc)
+      !(stored == params) || !std::isfinite(h.maxResponse) || crc32Of(bytes.data() + sizeof h, voxels) != h.responseCrc)
     return std::nullopt;
   SusanField f;
   f.params = params;
@@ -83,7 +71,7 @@ void writeCache(const fs::path& file, const SusanField& f, std::uint32_t voxelCr
   h.voxelCrc = voxelCrc;
   h.voxels = f.response.size();
   h.radius = f.params.radius, h.threshold = f.params.threshold, h.k = f.params.k, h.maxResponse = f.maxResponse;
-  h.responseCrc = crcOf(f.response.data(), f.response.size());
+  h.responseCrc = crc32Of(f.response.data(), f.response.size());
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   OutputFile out(file);
@@ -109,7 +97,7 @@ std::vector<fs::path> susanCachePaths(const fs::path& file) {
 
 const SusanField& ensureSusan(Bundle& b, const fs::path& file, const SusanParams& params) {
   if (b.susan && b.susan->params == params) return *b.susan;
-  const std::uint32_t voxelCrc = crcOf(b.volume.bytes.data(), b.volume.bytes.size());
+  const std::uint32_t voxelCrc = crc32Of(b.volume.bytes.data(), b.volume.bytes.size());
   const auto paths = susanCachePaths(file);
   for (const auto& path : paths)
     if (auto cached = readCache(path, voxelCrc, b.volume.size(), params)) return *(b.susan = std::move(cached));

@@ -40,6 +40,14 @@ inline double distance(const Point& a, const Point& b) {
 // Partial volume: the share of a voxel inside a surface at signed distance `inside` (> 0 inside).
 inline double coverage(double inside) { return std::clamp(inside + 0.5, 0.0, 1.0); }
 
+// Calls f(point, index) for every voxel, x fastest.
+template <typename F>
+void forEachVoxel(const lwv::Dims& dims, F&& f) {
+  for (std::uint32_t z = 0; z < dims[2]; ++z)
+    for (std::uint32_t y = 0; y < dims[1]; ++y)
+      for (std::uint32_t x = 0; x < dims[0]; ++x) f(Point{double(x), double(y), double(z)}, lwv::voxelIndex(dims, x, y, z));
+}
+
 }  // namespace detail
 
 /// A tube tree (radius `tubeRadius`) and a ball (radius `ballRadius`) bulging from one tube,
@@ -65,20 +73,16 @@ inline FeatureScene saturatedTubeTreeWithBall(std::uint32_t seed = 1, lwv::Dims 
   FeatureScene s;
   std::vector<double> values(lwv::voxelCount(dims));
   s.feature.assign(values.size(), 0);
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) {
-        const Point p{double(x), double(y), double(z)};
-        double tube = 1e9;
-        for (const auto& [a, b] : tubes) tube = std::min(tube, detail::distanceToSegment(p, a, b));
-        const double inBall = ballRadius - detail::distance(p, ball), inTube = tubeRadius - tube;
-        const double share = std::max(detail::coverage(inBall), detail::coverage(inTube));
-        const double f = 20.0 + noise(rng) + share * 1000.0;  // far above 255: saturated
-        const std::size_t i = lwv::voxelIndex(dims, x, y, z);
-        values[i] = std::clamp(std::round(f), 0.0, 255.0);
-        if (inTube >= 0.0) s.feature[i] = 2;
-        else if (inBall >= 0.0 && values[i] == 255.0) s.feature[i] = 1;
-      }
+  detail::forEachVoxel(dims, [&](const Point& p, std::size_t i) {
+    double tube = 1e9;
+    for (const auto& [a, b] : tubes) tube = std::min(tube, detail::distanceToSegment(p, a, b));
+    const double inBall = ballRadius - detail::distance(p, ball), inTube = tubeRadius - tube;
+    const double share = std::max(detail::coverage(inBall), detail::coverage(inTube));
+    const double f = 20.0 + noise(rng) + share * 1000.0;  // far above 255: saturated
+    values[i] = std::clamp(std::round(f), 0.0, 255.0);
+    if (inTube >= 0.0) s.feature[i] = 2;
+    else if (inBall >= 0.0 && values[i] == 255.0) s.feature[i] = 1;
+  });
   std::uniform_int_distribution<std::uint32_t> at(2, dims[0] - 3);
   for (int k = 0; k < specks; ++k) {
     const std::uint32_t x = at(rng), y = at(rng) % (dims[1] - 4) + 2, z = at(rng) % (dims[2] - 4) + 2;
@@ -100,17 +104,13 @@ inline FeatureScene blobsTouchingAtANeck(std::uint32_t seed = 2, lwv::Dims dims 
   FeatureScene s;
   std::vector<double> values(lwv::voxelCount(dims));
   s.feature.assign(values.size(), 0);
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) {
-        const Point p{double(x), double(y), double(z)};
-        const double inA = radius - detail::distance(p, a), inB = radius - detail::distance(p, b);
-        const double inNeck = neck - detail::distanceToSegment(p, a, b);
-        const double share = std::max({detail::coverage(inA), detail::coverage(inB), detail::coverage(inNeck)});
-        const std::size_t i = lwv::voxelIndex(dims, x, y, z);
-        values[i] = std::clamp(std::round(20.0 + noise(rng) + share * 1000.0), 0.0, 255.0);
-        if (values[i] == 255.0 && inNeck < 0.0) s.feature[i] = inA >= 0.0 ? 1 : inB >= 0.0 ? 2 : 0;
-      }
+  detail::forEachVoxel(dims, [&](const Point& p, std::size_t i) {
+    const double inA = radius - detail::distance(p, a), inB = radius - detail::distance(p, b);
+    const double inNeck = neck - detail::distanceToSegment(p, a, b);
+    const double share = std::max({detail::coverage(inA), detail::coverage(inB), detail::coverage(inNeck)});
+    values[i] = std::clamp(std::round(20.0 + noise(rng) + share * 1000.0), 0.0, 255.0);
+    if (values[i] == 255.0 && inNeck < 0.0) s.feature[i] = inA >= 0.0 ? 1 : inB >= 0.0 ? 2 : 0;
+  });
   s.volume = kernel::makeVolume(dims, lwv::ScalarType::UInt8, values);
   return s;
 }
@@ -124,16 +124,13 @@ inline FeatureScene nestedShells(std::uint32_t seed = 3, lwv::Dims dims = {40, 4
   FeatureScene s;
   std::vector<double> values(lwv::voxelCount(dims));
   s.feature.assign(values.size(), 0);
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) {
-        const double d = std::hypot(x - c, y - c, z - c);
-        const std::size_t i = lwv::voxelIndex(dims, x, y, z);
-        const int shell = d < r / 3 ? 1 : d < 2 * r / 3 ? 2 : d < r ? 3 : 0;
-        const double base[] = {0.0, 240.0, 160.0, 80.0};
-        values[i] = base[shell] + (shell == 0 ? static_cast<double>(rng() % 3) : 0.0);
-        s.feature[i] = static_cast<std::uint8_t>(shell);
-      }
+  detail::forEachVoxel(dims, [&](const detail::Point& p, std::size_t i) {
+    const double d = detail::distance(p, {c, c, c});
+    const int shell = d < r / 3 ? 1 : d < 2 * r / 3 ? 2 : d < r ? 3 : 0;
+    const double base[] = {0.0, 240.0, 160.0, 80.0};
+    values[i] = base[shell] + (shell == 0 ? static_cast<double>(rng() % 3) : 0.0);
+    s.feature[i] = static_cast<std::uint8_t>(shell);
+  });
   s.volume = kernel::makeVolume(dims, lwv::ScalarType::UInt8, values);
   return s;
 }
