@@ -12,6 +12,7 @@ add_executable(lwv
   commands/apply_command.cpp
   commands/bench_render.cpp
   commands/bench_inference.cpp
+  commands/bench_split.cpp
   commands/histogram2d_command.cpp
   commands/bench_susan.cpp
   commands/gallery_command.cpp

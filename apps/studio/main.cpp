@@ -1,5 +1,5 @@
 // lwv-studio [FILE] [--open FILE] [--load-session S.json] [--screenshot OUT.png] [--size WxH]
-//            [--renderer NAME] [--mode navigate|paint|sketch|annotate] [--no-recover]
+//            [--renderer NAME] [--mode navigate|paint|sketch|annotate|split] [--no-recover]
 // With --screenshot the window is rendered (offscreen works: QT_QPA_PLATFORM=offscreen) to a PNG
 // once the file is open and the session applied, and the program exits: 0, or 1 with one line on
 // stderr naming what failed.
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.", "OUT.png");
   const QCommandLineOption size("size", "Window size (default 1280x800).", "WxH");
   const QCommandLineOption renderer("renderer", "Renderer plugin to start with (default: cuda if it runs, else cpu).", "NAME");
-  const QCommandLineOption mode("mode", "Start in this mode: navigate, paint, sketch or annotate.", "MODE");
+  const QCommandLineOption mode("mode", "Start in this mode: navigate, paint, sketch, annotate or split.", "MODE");
   const QCommandLineOption noRecover("no-recover", "Do not offer autosaved work back.");
   parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover});
   parser.process(app);
@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
     else if (m == "paint") window.setMode(EditMode::Paint);
     else if (m == "sketch") window.setMode(EditMode::Sketch);
     else if (m == "annotate") window.setMode(EditMode::Annotate);
-    else return fail("--mode must be navigate, paint, sketch or annotate");
+    else if (m == "split") window.setMode(EditMode::Split);
+    else return fail("--mode must be navigate, paint, sketch, annotate or split");
   }
   window.show();
 

@@ -11,8 +11,9 @@
 #include <lwv/transfer_function.hpp>
 
 #include "editing/annotations.hpp"
-#include "styles/lit_sphere.hpp"
 #include "editing/branch_sets.hpp"
+#include "render/split_scene.hpp"
+#include "styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
 
@@ -51,6 +52,14 @@ class EditDocument {
   /// Mutable access to the styles and their light, recorded in the open edit.
   LitSphereAssignment& mutableLitSpheres();
 
+  /// The splits made so far, oldest first (the regions are the bundle's with these applied).
+  const SplitLog& splits() const { return splits_; }
+  /// Records a split in the open edit. The table grows by the new branch's row, a copy of the cut
+  /// branch's row and style; the new branch joins every set the cut one is in (selection, locks,
+  /// groups, drill-down levels, ghost view) and takes its lit-sphere style: the image is unchanged
+  /// until the user edits one side. Throws std::invalid_argument unless `split->to` is the next row.
+  void addSplit(std::shared_ptr<const BranchSplit> split);
+
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
   /// Returns the rows it changed (for the renderer).
@@ -71,6 +80,8 @@ class EditDocument {
     std::optional<BranchSets> setsBefore, setsAfter;
     std::optional<std::vector<Annotation>> annotationsBefore, annotationsAfter;
     std::optional<LitSphereAssignment> stylesBefore, stylesAfter;
+    std::optional<std::size_t> rowsBefore, rowsAfter;  ///< set when the edit added rows (a split)
+    std::optional<SplitLog> splitsBefore, splitsAfter;
   };
   void record(lwv::BranchId r);
   RowState stateOf(lwv::BranchId r) const;
@@ -81,6 +92,7 @@ class EditDocument {
   BranchSets sets_;
   std::vector<Annotation> annotations_;
   LitSphereAssignment litSpheres_;
+  SplitLog splits_;
   std::optional<Edit> open_;
   std::vector<Edit> undo_, redo_;
   std::vector<lwv::BranchId> changed_;

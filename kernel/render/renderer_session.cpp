@@ -22,20 +22,36 @@ auto RendererSession::guarded(const char* call, F&& f) {
 
 RendererSession::RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle,
                                  const std::uint8_t* property)
-    : name_(rendererName), bundle_(&bundle), hasProperty_(property != nullptr) {
+    : name_(rendererName), bundle_(&bundle), scene_(bundle), hasProperty_(property != nullptr) {
   renderer_ = host.create<lwv::PluginKind::Renderer>(rendererName);
   if (const PluginRecord* record = host.find(lwv::PluginKind::Renderer, rendererName)) abiMinor_ = record->abiMinor;
   const std::string why = guarded("unavailableReason", [&] { return renderer_->unavailableReason(); });
   if (!why.empty()) throw InputError("renderer '" + name_ + "'", "unavailable: " + why);
+  if (abiMinor_ >= 1) property_ = property;  // Scene::property is ABI 1.1
+  sendScene();
+}
+
+void RendererSession::sendScene() {
   lwv::Scene scene;
-  scene.volume = bundle.volume.view();
-  scene.labels = {bundle.volume.dims, bundle.labels.data()};
-  scene.branches = &bundle.branches;
-  if (abiMinor_ >= 1) scene.property = property;  // Scene::property is ABI 1.1
+  scene.volume = bundle_->volume.view();
+  scene.labels = scene_.labels();
+  scene.branches = &scene_.branches();
+  scene.property = property_;
   guarded("setScene", [&] {
     renderer_->setScene(scene);
     return 0;
   });
+}
+
+bool RendererSession::setSplits(const SplitLog& splits) {
+  try {
+    if (!scene_.sync(splits)) return false;
+  } catch (const std::invalid_argument& e) {
+    throw InputError("the splits", e.what());
+  }
+  sendScene();
+  resendStyles_ = !sentStyles_.empty();  // the rows changed: a styled scene is sent its styles again
+  return true;
 }
 
 void RendererSession::setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows) {
@@ -64,7 +80,7 @@ void RendererSession::setTransferFunction2D(const lwv::TransferFunction2D& funct
 }
 
 void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle>& styles, const lwv::Vec3& light) {
-  if (styles == sentStyles_ && light == sentLight_) return;
+  if (!resendStyles_ && styles == sentStyles_ && light == sentLight_) return;
   if (styles.empty() && sentStyles_.empty()) {
     sentLight_ = light;
     return;
@@ -72,7 +88,7 @@ void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle
   const std::string what = "renderer '" + name_ + "'";
   if (abiMinor_ < 1) throw InputError(what, "built against SDK ABI 1.0, which has no lit-sphere styles");
   std::vector<LitSphereStyle> distinct;
-  std::vector<std::int32_t> ofRow(bundle_->branches.size(), -1);
+  std::vector<std::int32_t> ofRow(scene_.branches().size(), -1);
   for (const auto& [branch, style] : styles) {
     if (branch >= ofRow.size()) continue;
     auto it = std::find(distinct.begin(), distinct.end(), style);
@@ -86,6 +102,7 @@ void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle
   });
   sentStyles_ = styles;
   sentLight_ = light;
+  resendStyles_ = false;
 }
 
 lwv::Image RendererSession::render(lwv::RenderStats* stats) {

@@ -11,6 +11,7 @@
 
 #include "bundle/bundle.hpp"
 #include "plugins/plugin_host.hpp"
+#include "render/split_scene.hpp"
 #include "styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
@@ -24,6 +25,14 @@ class RendererSession {
   /// property of 2-D transfer functions, or null.
   RendererSession(const PluginHost& host, const std::string& rendererName, const Bundle& bundle,
                   const std::uint8_t* property = nullptr);
+
+  /// Shows the bundle with these splits (the document's). When the regions changed, the renderer
+  /// receives the new scene, and then needs the whole table: returns true, and the caller sends it
+  /// with setTables(table). Throws InputError if the renderer fails.
+  bool setSplits(const SplitLog& splits);
+  /// The branches and labels drawn: the bundle's, with the splits applied.
+  const lwv::BranchList& branches() const { return scene_.branches(); }
+  lwv::LabelView labels() const { return scene_.labels(); }
 
   /// Sends the table; `changedRows` empty = all rows.
   void setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows = {});
@@ -49,13 +58,18 @@ class RendererSession {
   template <typename F>
   auto guarded(const char* call, F&& f);
 
+  void sendScene();
+
   std::string name_;
   std::shared_ptr<lwv::Renderer> renderer_;
   const Bundle* bundle_;
+  SplitScene scene_;
+  const std::uint8_t* property_ = nullptr;
   unsigned abiMinor_ = 0;
   SphereMapCache sphereMaps_;
   std::map<lwv::BranchId, LitSphereStyle> sentStyles_;
   lwv::Vec3 sentLight_{0, 0, 0};
+  bool resendStyles_ = false;
   bool hasProperty_ = false;
   lwv::Camera camera_;
   lwv::Viewport viewport_;

@@ -18,6 +18,7 @@
 #include "render/transfer_function_spec.hpp"
 #include "styles/style_json.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "splits/stroke_split.hpp"
 
 namespace lwv::kernel {
 
@@ -181,14 +182,20 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
     const std::string where = what + ": operation " + std::to_string(i);
     if (!op.is_object()) throw InputError(where, "not an object");
     const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate") +
-                      op.contains("view");
-    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command', 'annotate' or 'view'");
+                      op.contains("view") + op.contains("split");
+    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command', 'annotate', 'split' or 'view'");
     if (op.contains("view")) {
       if (op.size() != 1) throw InputError(where, "a view entry holds only 'view'");
       SessionOperation o;
       o.kind = SessionOperation::Kind::View;
       o.view = parseView(op["view"], where);
       current = o.view.viewport();
+      s.operations.push_back(o);
+    } else if (op.contains("split")) {
+      if (op.size() != 1) throw InputError(where, "a split entry holds only 'split' (its stroke)");
+      SessionOperation o;
+      o.kind = SessionOperation::Kind::Split;
+      o.points = parsePoints(op["split"], where, current);
       s.operations.push_back(o);
     } else if (op.contains("annotate")) {
       SessionOperation o;
@@ -289,7 +296,8 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
   if (name == "undo" || name == "redo") {
     const auto rows = name == "undo" ? doc.undo() : doc.redo();
     doc.takeChangedRows();
-    if (!rows.empty()) renderer.setTables(doc.table(), rows);
+    if (renderer.setSplits(doc.splits())) renderer.setTables(doc.table());  // the regions first: the rows follow them
+    else if (!rows.empty()) renderer.setTables(doc.table(), rows);
     return;
   }
   doc.beginEdit(name);
@@ -371,14 +379,13 @@ lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const 
   return camera;
 }
 
-ToolStroke::ToolStroke(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                       RendererSession& renderer)
+ToolStroke::ToolStroke(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer)
     : name_(op.name), document_(doc) {
   const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
   tool_ = host.create<lwv::PluginKind::Tool>(op.name);
   SeedOptions seeds;
   seeds.margin = op.brush;
-  context_ = std::make_unique<StrokeContext>(doc, branches, renderer, renderer.render(),
+  context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.render(),
                                              op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
                                              seeds);
   doc.beginEdit(op.name);
@@ -438,9 +445,24 @@ void ToolStroke::finish() {
 
 namespace {
 
-void applyOperationToDocument(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                              RendererSession& renderer, const std::string& where) {
+/// Cuts the branch under the stroke in two, as one undo step, and shows the new regions.
+void applySplit(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  auto split = splitUnderStroke(op.points, renderer, doc.table(), where + " (split)");
+  doc.beginEdit("split");
+  doc.addSplit(std::move(split));
+  doc.endEdit();
+  doc.takeChangedRows();
+  renderer.setSplits(doc.splits());
+  renderer.setTables(doc.table());
+}
+
+void applyOperationToDocument(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
+                              const std::string& where) {
+  const lwv::BranchList& branches = renderer.branches();
   switch (op.kind) {
+    case SessionOperation::Kind::Split:
+      applySplit(op, doc, renderer, where);
+      return;
     case SessionOperation::Kind::View:
       renderer.setView(sessionCamera(op.view, renderer.bundle().volume.dims, renderer.bundle().volume.spacing),
                        op.view.viewport(), renderer.settings());
@@ -466,7 +488,7 @@ void applyOperationToDocument(const SessionOperation& op, const PluginHost& host
       return;
     case SessionOperation::Kind::Tool:
       try {
-        ToolStroke stroke(op, host, doc, branches, renderer);
+        ToolStroke stroke(op, host, doc, renderer);
         for (const auto& p : op.points) stroke.add(p);
         stroke.finish();
       } catch (const InputError& e) {
@@ -478,9 +500,10 @@ void applyOperationToDocument(const SessionOperation& op, const PluginHost& host
 
 }  // namespace
 
-void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                    RendererSession& renderer, const std::string& where) {
-  applyOperationToDocument(op, host, doc, branches, renderer, where);
+void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
+                    const std::string& where) {
+  applyOperationToDocument(op, host, doc, renderer, where);
+  if (renderer.setSplits(doc.splits())) renderer.setTables(doc.table());  // (a path that changed the regions unseen)
   // Styles follow the document (a style or light command, undo, redo, a style transfer); the
   // renderer session sends them only when they changed.
   renderer.setLitSpheres(doc.litSpheres().styles, doc.litSpheres().light);
@@ -488,27 +511,31 @@ void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocu
 
 namespace {
 
-/// Branch ids a command names must exist in this bundle; checked before any operation applies
-/// (parseSession cannot: it knows no bundle). Out-of-range ids used to be skipped silently.
+/// Branch ids a command names must exist in this bundle, or be made by a split before it; checked
+/// before any operation applies (parseSession cannot: it knows no bundle). Out-of-range ids used to
+/// be skipped silently.
 void checkBranchIds(const Session& session, std::size_t branches, const std::string& prefix) {
+  std::size_t splits = 0;
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
     const auto& op = session.operations[i];
+    if (op.kind == SessionOperation::Kind::Split) ++branches, ++splits;  // (at most: a split that fails stops the session)
     for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination})
       if (!ids->empty() && *ids->rbegin() >= branches)
         throw InputError(prefix + "operation " + std::to_string(i),
                          "branch " + std::to_string(*ids->rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
-                             " branches, ids 0 to " + std::to_string(branches - 1) + ")");
+                             " branches" + (splits ? " with the session's splits before it" : "") + ", ids 0 to " +
+                             std::to_string(branches - 1) + ")");
   }
 }
 
 }  // namespace
 
-void runSession(const Session& session, const PluginHost& host, EditDocument& doc, const lwv::BranchList& branches,
-                RendererSession& renderer, const std::string& what) {
+void runSession(const Session& session, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
+                const std::string& what) {
   const std::string prefix = what.empty() ? "" : what + ": ";
   checkBranchIds(session, doc.table().rows(), prefix);
   for (std::size_t i = 0; i < session.operations.size(); ++i)
-    applyOperation(session.operations[i], host, doc, branches, renderer, prefix + "operation " + std::to_string(i));
+    applyOperation(session.operations[i], host, doc, renderer, prefix + "operation " + std::to_string(i));
 }
 
 namespace {
@@ -549,6 +576,9 @@ json operationJson(const SessionOperation& op) {
         j["branches"] = op.selectBranches;
         j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";
       }
+      break;
+    case SessionOperation::Kind::Split:
+      j["split"] = pointsJson(op.points);
       break;
     case SessionOperation::Kind::Annotate:
       j["annotate"] = pointsJson(op.points);

@@ -1,7 +1,8 @@
 // Scripted sessions (../shared/CLI.md): {"version":1,"operations":[...]}, each operation a tool
 // stroke in image pixels of the view, a sketch, a command (including "select", which the studio
 // records for clicks in its branch list), an annotation, or a view. An arrow sketch may carry the two
-// strokes of a style transfer: {"sketch":ARROW,"source":[[x,y],...],"destination":[[x,y],...]}. A tool operation may choose its
+// strokes of a style transfer: {"sketch":ARROW,"source":[[x,y],...],"destination":[[x,y],...]}. A split,
+// {"split":[[x,y],...]}, cuts the branch under its stroke in 3-D in two (splits/stroke_split.hpp). A tool operation may choose its
 // inference with "inference": "clusters" (default) or "relative-visibility". A session is checked whole before
 // anything is applied: an unknown operation, tool or parameter, a malformed entry or a stroke
 // outside the image is refused with the entry named, and nothing changes.
@@ -40,10 +41,10 @@ lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const 
 inline constexpr int kDefaultBrush = 12;  ///< pixels the seed region may grow around a stroke
 
 struct SessionOperation {
-  enum class Kind { Tool, Sketch, Command, Annotate, View };
+  enum class Kind { Tool, Sketch, Command, Annotate, View, Split };
   Kind kind = Kind::Command;
   std::string name;                       ///< tool or command name
-  std::vector<lwv::PixelPoint> points;    ///< tool and sketch strokes
+  std::vector<lwv::PixelPoint> points;    ///< tool, sketch, annotation and split strokes
   std::optional<lwv::Scope> scope;        ///< tools; default: group if a group exists, else local
   lwv::ParameterValues parameters;        ///< tools: checked against the tool's declared parameters
   int brush = kDefaultBrush;              ///< tools: "brush" in pixels, 1–200
@@ -79,17 +80,19 @@ Session parseSession(const std::string& json, const std::string& what, const Plu
 std::string writeSession(const Session& session);
 Session readSession(const std::filesystem::path& file, const PluginHost& host, const lwv::Viewport& view);
 
-/// Applies a checked session to the document, keeping the renderer's tables in step. A "view"
-/// entry sets the renderer's camera and viewport (its other settings stay). Branch ids the
-/// session names are checked against the document first (InputError, nothing applied). Errors
-/// name `what` (the session's file, when given) and the operation by its 0-based index in the file.
-void runSession(const Session& session, const PluginHost& host, EditDocument& document, const lwv::BranchList& branches,
-                RendererSession& renderer, const std::string& what = {});
+/// Applies a checked session to the document, keeping the renderer's tables and regions (the
+/// document's splits) in step. A "view" entry sets the renderer's camera and viewport (its other
+/// settings stay). Branch ids the session names are checked against the document first, counting
+/// the branches its splits add (InputError, nothing applied). Errors name `what` (the session's
+/// file, when given) and the operation by its 0-based index in the file.
+void runSession(const Session& session, const PluginHost& host, EditDocument& document, RendererSession& renderer,
+                const std::string& what = {});
 
 /// Applies one checked operation (each a single undo step); `where` names it in errors. Tool
-/// operations run through a ToolStroke, exactly as an interactive stroke does.
-void applyOperation(const SessionOperation& operation, const PluginHost& host, EditDocument& document,
-                    const lwv::BranchList& branches, RendererSession& renderer, const std::string& where);
+/// operations run through a ToolStroke, exactly as an interactive stroke does. The branches are
+/// the renderer's (the bundle's with the document's splits).
+void applyOperation(const SessionOperation& operation, const PluginHost& host, EditDocument& document, RendererSession& renderer,
+                    const std::string& where);
 
 /// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
 /// points): begin on construction, add() per point (time 0.01 s apart, as sessions replay them),
@@ -98,8 +101,7 @@ void applyOperation(const SessionOperation& operation, const PluginHost& host, E
 class ToolStroke {
  public:
   /// `operation` gives the tool, parameters, scope, inference mode and brush (its points are ignored).
-  ToolStroke(const SessionOperation& operation, const PluginHost& host, EditDocument& document, const lwv::BranchList& branches,
-             RendererSession& renderer);
+  ToolStroke(const SessionOperation& operation, const PluginHost& host, EditDocument& document, RendererSession& renderer);
   ~ToolStroke();
   ToolStroke(const ToolStroke&) = delete;
   ToolStroke& operator=(const ToolStroke&) = delete;

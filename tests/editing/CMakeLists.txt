@@ -4,3 +4,9 @@ target_compile_definitions(editing_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUG
 add_dependencies(editing_test lwv_renderer_cpu lwv_tool_colorize lwv_tool_eraser lwv_tool_brightness lwv_tool_silhouette
   lwv_tool_magic_wand)
 gtest_discover_tests(editing_test PROPERTIES LABELS editing DISCOVERY_TIMEOUT 60)
+
+add_executable(split_editing_test split_editing_test.cpp)
+target_link_libraries(split_editing_test PRIVATE lwv_test_support)
+target_compile_definitions(split_editing_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}")
+add_dependencies(split_editing_test lwv_renderer_cpu lwv_tool_colorize)
+gtest_discover_tests(split_editing_test PROPERTIES LABELS editing DISCOVERY_TIMEOUT 60)

@@ -47,7 +47,7 @@ class Editing : public ::testing::Test {
   double columnOf(double x) const { return x / 47.0 * view_.width; }
 
   void run(const std::string& json) {
-    runSession(parseSession(json, "session", host_, view_), host_, *document_, bundle_.branches, *renderer_);
+    runSession(parseSession(json, "session", host_, view_), host_, *document_, *renderer_);
   }
   std::string strokeOver(double x) const {
     const double c = columnOf(x), r = view_.height / 2.0;
@@ -334,7 +334,7 @@ TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
   runSession(parseSession(R"({"version":1,"operations":[{"tool":"colorize","color":[0.1,0.4,1],"strength":0.8,
       "points":[[165,150],[175,155],[185,160],[195,165],[205,167],[215,170]]}]})",
                           "session", host, view),
-             host, doc, bundle.branches, renderer);
+             host, doc, renderer);
   const auto after = renderer.render();
   std::size_t visible = 0, changed = 0;
   for (std::size_t i = 0; i < before.rgba.size(); i += 4) {

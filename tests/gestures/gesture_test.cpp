@@ -120,7 +120,7 @@ class Sketching : public Gestures {
   }
   void run(const std::string& operations) {
     runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_), host_, *document_,
-               bundle_.branches, *renderer_);
+               *renderer_);
   }
   const float* at(const lwv::Image& image, double x) const {
     return image.pixel(static_cast<std::uint32_t>(column(x)), view_.height / 2);

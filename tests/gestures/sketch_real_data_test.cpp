@@ -55,7 +55,7 @@ class NeghipSketching : public ::testing::Test {
   }
   void run(const std::string& operations) {
     runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_), host_, *document_,
-               bundle_->branches, *renderer_);
+               *renderer_);
   }
   // Mean straight alpha and colour over a 7×7 patch.
   static std::array<double, 4> patch(const lwv::Image& image, std::array<int, 2> at) {

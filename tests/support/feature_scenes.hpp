@@ -115,6 +115,26 @@ inline FeatureScene blobsTouchingAtANeck(std::uint32_t seed = 2, lwv::Dims dims 
   return s;
 }
 
+/// One straight saturated tube along x (radius `radius`, from x = 4 to x = dims[0] − 5, through
+/// the centre of the y–z section), background noise as above: a single branch that only a split can
+/// cut. Feature 1: the tube's voxels (centres inside its surface).
+inline FeatureScene saturatedTube(std::uint32_t seed = 4, lwv::Dims dims = {64, 32, 32}, double radius = 4.0) {
+  using detail::Point;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 6.0);
+  const Point a{4, (dims[1] - 1) / 2.0, (dims[2] - 1) / 2.0}, b{dims[0] - 5.0, (dims[1] - 1) / 2.0, (dims[2] - 1) / 2.0};
+  FeatureScene s;
+  std::vector<double> values(lwv::voxelCount(dims));
+  s.feature.assign(values.size(), 0);
+  detail::forEachVoxel(dims, [&](const Point& p, std::size_t i) {
+    const double inTube = radius - detail::distanceToSegment(p, a, b);
+    values[i] = std::clamp(std::round(20.0 + noise(rng) + detail::coverage(inTube) * 1000.0), 0.0, 255.0);
+    if (inTube >= 0.0) s.feature[i] = 1;
+  });
+  s.volume = kernel::makeVolume(dims, lwv::ScalarType::UInt8, values);
+  return s;
+}
+
 /// Nested shells of distinct densities (segmented data: few levels, every shell a plateau):
 /// a core of radius r/3 at 240, a shell to 2r/3 at 160, an outer shell to r at 80, background 0
 /// with a little noise. Features 1, 2, 3: core, middle shell, outer shell.

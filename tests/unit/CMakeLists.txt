@@ -24,3 +24,4 @@ target_compile_definitions(gallery_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUG
 add_dependencies(gallery_test lwv_renderer_cpu)
 lwv_unit_test(large_allocations_test lwv_huge_page_new)
 lwv_unit_test(plateau_test)
+lwv_unit_test(split_test)

@@ -1,4 +1,4 @@
-// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]  (also: bench render, inference, susan)
+// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]  (also: bench render, inference, susan, split)
 // Median seconds per preprocessing stage over K runs, and peak memory per voxel.
 #include <sys/resource.h>
 
@@ -12,6 +12,7 @@
 
 #include "commands/bench_inference.hpp"
 #include "commands/bench_render.hpp"
+#include "commands/bench_split.hpp"
 #include "commands/command.hpp"
 #include "commands/volume_options.hpp"
 #include "topology/topology.hpp"
@@ -56,10 +57,11 @@ Command addBenchCommand(CLI::App& app) {
   topology->add_flag("--json", o->json, "One JSON document on stdout");
   topology->add_option("--ties", o->ties, "Order of equal values: geometry (the default) or index")
       ->check(CLI::IsMember({"geometry", "index"}));
-  const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd);
-  return {cmd, [o, render, inference, susan, topology] {
+  const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd),
+               split = addBenchSplit(*cmd);
+  return {cmd, [o, render, inference, susan, split, topology] {
     if (!topology->parsed()) {
-      for (const Runner& r : {render, inference, susan})
+      for (const Runner& r : {render, inference, susan, split})
         if (const int rc = r(); rc >= 0) return rc;
       return 2;
     }

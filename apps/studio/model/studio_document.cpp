@@ -72,14 +72,18 @@ QString StudioDocument::rendererName() const { return renderer_ ? QString::fromS
 void StudioDocument::setRenderer(const QString& name) {
   if (!isOpen()) return;
   auto session = std::make_unique<kernel::RendererSession>(host_, name.toStdString(), *bundle_);
+  session->setSplits(edits_->splits());  // the same regions, rows and styles on the new renderer
   session->setTables(edits_->table());
+  session->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
   renderer_ = std::move(session);
   emit rendererChanged(rendererName());
   emit changed();
 }
 
 std::unique_ptr<kernel::RendererSession> StudioDocument::makeRenderer() const {
-  return std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
+  auto renderer = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
+  renderer->setSplits(edits_->splits());  // the regions the main view shows
+  return renderer;
 }
 
 void StudioDocument::setView(const kernel::SessionView& view) {
@@ -121,7 +125,7 @@ void StudioDocument::apply(const kernel::SessionOperation& operation) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   if (stroke_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
   syncView(1.0);
-  kernel::applyOperation(operation, host_, *edits_, bundle_->branches, *renderer_, "the operation");
+  kernel::applyOperation(operation, host_, *edits_, *renderer_, "the operation");
   record(operation);
   emit changed();
 }
@@ -130,7 +134,7 @@ void StudioDocument::beginToolStroke(const kernel::SessionOperation& tool) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   stroke_.reset();
   syncView(1.0);
-  stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, bundle_->branches, *renderer_);
+  stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, *renderer_);
   strokeOperation_ = tool;
 }
 
@@ -214,11 +218,11 @@ void StudioDocument::replaySession(const std::string& text, const QString& what)
   kernel::Session session = kernel::parseSession(text, what.toStdString(), host_, view_.viewport());
   // Replayed on a fresh document and renderer: the current ones stay untouched until it succeeds.
   auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle_));
-  auto renderer = makeRenderer();
+  auto renderer = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);  // the bundle's regions: no splits yet
   renderer->setTables(edits->table());
   renderer->setView(camera(), view_.viewport(), settings_);
   // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
-  kernel::runSession(session, host_, *edits, bundle_->branches, *renderer, what.toStdString());
+  kernel::runSession(session, host_, *edits, *renderer, what.toStdString());
   if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
     kernel::SessionOperation start;  // the view it replayed in, so that the saved session says so
     start.kind = kernel::SessionOperation::Kind::View;

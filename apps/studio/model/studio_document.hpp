@@ -38,6 +38,8 @@ class StudioDocument : public QObject {
   const kernel::Bundle& bundle() const { return *bundle_; }
   QString bundlePath() const { return bundlePath_; }
   const kernel::EditDocument& edits() const { return *edits_; }
+  /// The branches shown: the bundle's with the document's splits (the branch list, the TF plot).
+  const lwv::BranchList& branches() const { return renderer_->branches(); }
 
   QString rendererName() const;
   /// Switches renderer; throws InputError (naming the renderer and why) and keeps the old one.

@@ -44,7 +44,7 @@ void BranchPanel::refresh() {
     table_->setRowCount(0);
     return;
   }
-  const auto& branches = document_.bundle().branches;
+  const auto& branches = document_.branches();
   const auto& edits = document_.edits();
   const auto& sets = edits.sets();
   table_->setRowCount(static_cast<int>(branches.size()));

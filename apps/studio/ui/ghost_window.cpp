@@ -32,6 +32,7 @@ void GhostWindow::refresh() {
     return;
   }
   try {
+    renderer_->setSplits(document_.edits().splits());  // the main view's regions, before their rows
     renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
     renderer_->setLitSpheres(document_.edits().litSpheres().styles, document_.edits().litSpheres().light);
     const lwv::Camera camera = kernel::sessionCamera(view_, document_.bundle().volume.dims, document_.bundle().volume.spacing);

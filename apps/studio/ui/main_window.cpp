@@ -180,7 +180,8 @@ void MainWindow::buildMenus() {
   const std::pair<QString, EditMode> modes[] = {{tr("Navigate"), EditMode::Navigate},
                                                 {tr("Paint"), EditMode::Paint},
                                                 {tr("Sketch"), EditMode::Sketch},
-                                                {tr("Annotate"), EditMode::Annotate}};
+                                                {tr("Annotate"), EditMode::Annotate},
+                                                {tr("Split"), EditMode::Split}};
   int key = 1;
   for (const auto& [name, mode] : modes) {
     QAction* a = bar->addAction(name);

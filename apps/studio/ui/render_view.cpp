@@ -155,6 +155,7 @@ void RenderView::paintEvent(QPaintEvent*) {
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(QPen(QColor::fromRgbF(sketchColor_[0], sketchColor_[1], sketchColor_[2]), 2.5, Qt::SolidLine, Qt::RoundCap));
     if (mode_ == EditMode::Annotate || pendingTransfer_) p.setPen(QPen(QColor(255, 230, 80), 2.0, Qt::DashLine));
+    if (mode_ == EditMode::Split) p.setPen(QPen(QColor(240, 240, 240), 1.5, Qt::DashDotLine));  // a knife, not paint
     p.drawPath(path);
   }
   if (mode_ == EditMode::Paint && underMouse() && toolOperation_) {  // the brush: how far seeds may grow
@@ -209,7 +210,7 @@ void RenderView::mousePressEvent(QMouseEvent* e) {
     }
     return;
   }
-  drag_ = Drag::Sketch;  // sketch and annotate: collect the stroke, act when it ends
+  drag_ = Drag::Sketch;  // sketch, annotate and split: collect the stroke, act when it ends
   stroke_ = {e->position()};
 }
 
@@ -256,6 +257,7 @@ void RenderView::mouseReleaseEvent(QMouseEvent*) {
   } else if (was == Drag::Sketch) {
     drag_ = Drag::Sketch;  // keep drawing the stroke until it is handled
     if (mode_ == EditMode::Annotate) finishAnnotation();
+    else if (mode_ == EditMode::Split) finishSplit();
     else finishSketch();
     drag_ = Drag::None;
     stroke_.clear();
@@ -327,6 +329,15 @@ void RenderView::finishAnnotation() {
   op.points = points;
   op.text = text.toStdString();
   applyOrReport(op);
+}
+
+void RenderView::finishSplit() {
+  const auto points = strokePoints();
+  if (points.size() < 2) return;
+  kernel::SessionOperation op;
+  op.kind = kernel::SessionOperation::Kind::Split;
+  op.points = points;
+  applyOrReport(op);  // the new branch appears in the branch list; the image is unchanged until one side is edited
 }
 
 void RenderView::rotate(double degreesAzimuth, double degreesElevation) {

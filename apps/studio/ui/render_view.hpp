@@ -17,7 +17,7 @@
 
 namespace lwv::studio {
 
-enum class EditMode { Navigate, Paint, Sketch, Annotate };
+enum class EditMode { Navigate, Paint, Sketch, Annotate, Split };
 
 class RenderView : public QWidget {
   Q_OBJECT
@@ -65,6 +65,7 @@ class RenderView : public QWidget {
   void interacted();
   void finishSketch();
   void finishAnnotation();
+  void finishSplit();
   void applyOrReport(const kernel::SessionOperation& operation);
   void rotate(double degreesAzimuth, double degreesElevation);
   void pan(double dx, double dy);

@@ -21,7 +21,7 @@ void TransferFunctionPlot::paintEvent(QPaintEvent*) {
   }
   const lwv::BranchId branch = *sets->selection.begin();
   const auto& table = document_.edits().table();
-  const auto& info = document_.bundle().branches[branch];
+  const auto& info = document_.branches()[branch];
   const QRectF plot = QRectF(rect()).adjusted(8, 22, -8, -20);
   const QRectF strip(plot.left(), plot.bottom() + 4, plot.width(), 10);
   const double bins = static_cast<double>(table.bins());

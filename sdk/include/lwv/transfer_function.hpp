@@ -54,6 +54,14 @@ class TransferFunctionTable {
   Rgba* row(std::size_t r) { return entries_.data() + r * bins_; }
   const Rgba* row(std::size_t r) const { return entries_.data() + r * bins_; }
 
+  /// Grows or shrinks the table to `rows` branches (a split adds one, its undo removes it); new
+  /// rows are transparent black with the default style, the others keep their entries.
+  void resizeRows(std::size_t rows) {
+    rows_ = rows;
+    entries_.resize(rows_ * bins_);
+    styles_.resize(rows_);
+  }
+
   BranchStyle& style(std::size_t r) { return styles_[r]; }
   const BranchStyle& style(std::size_t r) const { return styles_[r]; }
 
