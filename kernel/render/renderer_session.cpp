@@ -28,15 +28,22 @@ RendererSession::RendererSession(const PluginHost& host, const std::string& rend
   const std::string why = guarded("unavailableReason", [&] { return renderer_->unavailableReason(); });
   if (!why.empty()) throw InputError("renderer '" + name_ + "'", "unavailable: " + why);
   if (abiMinor_ >= 1) property_ = property;  // Scene::property is ABI 1.1
-  sendScene();
+  sendScene(SceneChange::Everything);
 }
 
-void RendererSession::sendScene() {
+void RendererSession::sendScene(SceneChange change) {
   lwv::Scene scene;
   scene.volume = bundle_->volume.view();
   scene.labels = scene_.labels();
   scene.branches = &scene_.branches();
   scene.property = property_;
+  if (change == SceneChange::Labels) {  // ABI 1.2: the renderer keeps what it made of the values
+    guarded("updateLabels", [&] {
+      renderer_->updateLabels(scene);
+      return 0;
+    });
+    return;
+  }
   guarded("setScene", [&] {
     renderer_->setScene(scene);
     return 0;
@@ -49,7 +56,7 @@ bool RendererSession::setSplits(const SplitLog& splits) {
   } catch (const std::invalid_argument& e) {
     throw InputError("the splits", e.what());
   }
-  sendScene();
+  sendScene(abiMinor_ >= 2 ? SceneChange::Labels : SceneChange::Everything);
   resendStyles_ = !sentStyles_.empty();  // the rows changed: a styled scene is sent its styles again
   return true;
 }

@@ -58,7 +58,8 @@ class RendererSession {
   template <typename F>
   auto guarded(const char* call, F&& f);
 
-  void sendScene();
+  enum class SceneChange { Everything, Labels };
+  void sendScene(SceneChange change);
 
   std::string name_;
   std::shared_ptr<lwv::Renderer> renderer_;

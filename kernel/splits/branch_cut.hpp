@@ -4,15 +4,22 @@
 // transparent): the background a branch may also hold (the root's noise around a saturated tube)
 // is not what the user strokes across, and is never cut. The region is partitioned geodesically: a
 // breadth-first growth through it (6-neighbours, never through the knife) from the voxels beside
-// the knife, each side at once.
-// Where the knife cuts the region through, each side is what is connected to it; where it does not
-// (a stroke that stops inside the region) the sides meet halfway, at equal path length from the
-// knife, as a geodesic Voronoi partition does. Voxels connected to neither side stay unassigned.
+// the knife, both sides at once, level by level. Where the knife cuts the region through, one side
+// runs out of voxels first and is closed off; where it does not (a stroke that stops inside the
+// region) the sides meet halfway, at equal path length from the knife, as a geodesic Voronoi
+// partition does. Voxels connected to neither side stay with the branch.
+//
+// The side that moves to the new branch is the one closed off first (the smaller, in geodesic
+// extent), unless it holds the voxel to keep (the branch's extremum), and then the other. Growth
+// stops as soon as the moving side is known and complete: a small piece cut off a large branch
+// costs the piece, plus one pass over the grid.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include <lwv/volume.hpp>
@@ -27,7 +34,7 @@ using SideOf = std::function<int(std::uint64_t voxel)>;
 struct CutRegion {
   lwv::LabelView labels;
   lwv::BranchId branch = 0;
-  lwv::VolumeView volume;   ///< the values (needed only with bins)
+  lwv::VolumeView volume;   ///< the values (for the bins, and the value ranges of the result)
   std::vector<bool> bins;
 
   bool contains(std::uint64_t voxel) const {
@@ -40,13 +47,18 @@ struct CutRegion {
 };
 
 struct BranchCut {
-  std::vector<std::uint64_t> positive, negative;  ///< the two sides, ascending voxel indices
-  std::vector<std::uint64_t> unreached;           ///< the region's voxels connected to neither side
+  std::vector<std::uint64_t> moving;  ///< the side that becomes the new branch, ascending voxel indices
+  int movingSide = 0;                 ///< +1 or −1 (sideOf's sign); 0 when nothing moves
+  bool through = false;               ///< the knife closed a side off before the sides met
+  std::uint64_t kept = 0;             ///< the branch's voxels that stay (in the region or not)
+  double keptMin = std::numeric_limits<double>::infinity();  ///< their value range (volume units)
+  double keptMax = -std::numeric_limits<double>::infinity();
 };
 
 /// Cuts the region along `knife` (voxels of the region, any order, repeats allowed; others are
 /// ignored). Knife voxels go to their own side; `sideOf` is asked only about knife voxels and their
-/// 6-neighbours. Cost: one pass over the grid, and one over the region.
-BranchCut cutBranch(const CutRegion& region, const std::vector<std::uint64_t>& knife, const SideOf& sideOf);
+/// 6-neighbours. Nothing moves when either side is empty. `volume` must be set (ranges).
+BranchCut cutBranch(const CutRegion& region, const std::vector<std::uint64_t>& knife, const SideOf& sideOf,
+                    std::optional<std::uint64_t> keep = std::nullopt);
 
 }  // namespace lwv::kernel

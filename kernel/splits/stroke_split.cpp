@@ -200,24 +200,13 @@ struct ValueRange {
 
 /// The two branches' records: the new one spans the moved voxels (its extremum their extreme
 /// value in the cut branch's direction, its saddle the other end of their range); the cut one
-/// keeps its critical points and loses the moved voxels.
-void describe(BranchSplit& split, const lwv::VolumeView& volume, const lwv::LabelView& labels) {
-  ValueRange moved, kept;
+/// keeps its critical points and what did not move.
+void describe(BranchSplit& split, const lwv::VolumeView& volume, const BranchCut& cut) {
+  ValueRange moved;
   for (std::uint64_t v : split.voxels) moved.add(volume, v);
-  std::uint64_t keptCount = 0;
-  auto next = split.voxels.begin();  // ascending, as the pass below
-  for (std::uint64_t v = 0; v < labels.size(); ++v) {
-    if (labels.data[v] != split.from) continue;
-    if (next != split.voxels.end() && *next == v) {
-      ++next;
-      continue;
-    }
-    kept.add(volume, v);
-    ++keptCount;
-  }
   split.fromAfter = split.fromBefore;
-  split.fromAfter.voxels = keptCount;
-  split.fromAfter.minValue = kept.min, split.fromAfter.maxValue = kept.max;
+  split.fromAfter.voxels = cut.kept;
+  split.fromAfter.minValue = cut.keptMin, split.fromAfter.maxValue = cut.keptMax;
   lwv::BranchInfo& c = split.created;
   c.id = split.to;
   c.parent = split.from;
@@ -258,22 +247,17 @@ std::shared_ptr<const BranchSplit> splitUnderStroke(const std::vector<lwv::Pixel
     const auto p = project(v);
     return p.visible ? line.nearest(p.x, p.y, 2.0 * (halfWidth + spacing[0] + spacing[1] + spacing[2]) / p.pixelWorld).side : 1;
   };
-  BranchCut cut = cutBranch(region, knife, sideOf);
-  const std::string name = "branch " + std::to_string(hits.branch);
-  if (cut.positive.empty() || cut.negative.empty())
-    throw InputError(where, "the stroke does not cut " + name + " in two: stroke across it, from one side of it to the other");
-
+  const lwv::BranchInfo& cutBranchInfo = branches[hits.branch];
+  BranchCut cut = cutBranch(region, knife, sideOf, cutBranchInfo.extremum.index);  // the extremum stays with its branch
+  if (cut.moving.empty())
+    throw InputError(where, "the stroke does not cut branch " + std::to_string(hits.branch) +
+                                " in two: stroke across it, from one side of it to the other");
   auto split = std::make_shared<BranchSplit>();
   split->from = hits.branch;
   split->to = static_cast<lwv::BranchId>(branches.size());
-  split->fromBefore = branches[hits.branch];
-  const std::uint64_t extremum = split->fromBefore.extremum.index;
-  const bool positiveKeeps = std::binary_search(cut.positive.begin(), cut.positive.end(), extremum) ||
-                             (!std::binary_search(cut.negative.begin(), cut.negative.end(), extremum) &&
-                              cut.positive.size() >= cut.negative.size());
-  std::vector<std::uint64_t>& moving = positiveKeeps ? cut.negative : cut.positive;
-  split->voxels = std::move(moving);
-  describe(*split, bundle.volume.view(), labels);
+  split->fromBefore = cutBranchInfo;
+  split->voxels = std::move(cut.moving);
+  describe(*split, bundle.volume.view(), cut);
   return split;
 }
 

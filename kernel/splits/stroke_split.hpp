@@ -10,8 +10,8 @@
 //   region that is connected, within the surface, to the stroke's visible hits, so that a hidden
 //   part of the same branch behind it is not cut. Its voxels are those whose centre lies within
 //   0.6 of the largest voxel spacing of the surface (what a 6-connected path cannot step over).
-// - The sides: branch_cut's geodesic growth from the knife. The side holding the branch's
-//   extremum keeps its id; the other becomes the new branch, the next id.
+// - The sides: branch_cut's geodesic growth from the knife. The side it closes off first becomes
+//   the new branch, the next id, unless it holds the branch's extremum; the rest keeps the id.
 #pragma once
 
 #include <memory>

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <lwv/camera.hpp>
+
 #include "feature_scenes.hpp"
 #include "run_command.hpp"
 
@@ -134,4 +136,70 @@ TEST(CliRegions, TheRegionOptionsAreCheckedAndReported) {
         << "ids go by importance";
     EXPECT_GT(t["branches"][i]["hypervolume"].get<double>(), 0.0);
   }
+}
+
+TEST(CliRegions, ASplitCutsATubeTopologyKeepsWholeAndColorizeThenChangesOneSide) {
+  TempDir dir;
+  const auto scene = lwv::test::saturatedTube();
+  const auto& dims = scene.volume.dims;
+  const auto raw = dir / "tube_64x32x32_uint8.raw";
+  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
+  const std::string bundle = (dir / "tube.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
+  const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
+
+  // Strokes in the default camera of a 240×180 view: across the tube at x = 30, along it from 40 to 52.
+  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
+  const lwv::Viewport viewport{240, 180};
+  auto at = [&](double x, double y) {
+    double px = 0, py = 0;
+    lwv::projectToPixel(camera, viewport, {x, y, (dims[2] - 1) / 2.0}, px, py);
+    return nlohmann::json::array({px, py});
+  };
+  const double yc = (dims[1] - 1) / 2.0;
+  nlohmann::json across = nlohmann::json::array(), along = nlohmann::json::array();
+  for (double y = yc - 9; y <= yc + 9; y += 0.5) across.push_back(at(30, y));
+  for (double x = 40; x <= 52; x += 0.5) along.push_back(at(x, yc));
+  const nlohmann::json split{{"split", across}};
+  const nlohmann::json paint{{"tool", "colorize"}, {"color", {0, 0, 1}}, {"strength", 1}, {"points", along}};
+  writeFile(dir / "split.json", nlohmann::json{{"version", 1}, {"operations", {split}}}.dump());
+  writeFile(dir / "paint.json", nlohmann::json{{"version", 1}, {"operations", {split, paint}}}.dump());
+  writeFile(dir / "undone.json", nlohmann::json{{"version", 1}, {"operations", {split, {{"command", "undo"}}}}}.dump());
+  const std::string view = " --width 240 --height 180";
+  for (const char* name : {"split", "paint", "undone"}) {
+    const std::string n = name;
+    const auto r = runLwv("apply '" + bundle + "' --session '" + (dir / (n + ".json")).string() + "' -o '" + (dir / (n + ".png")).string() +
+                          "'" + view + " --dump-tf '" + (dir / (n + "-tf.json")).string() + "' --labels-out '" +
+                          (dir / (n + "-labels.raw")).string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  EXPECT_EQ(readLabels(dir / "undone-labels.raw", labels.size()), labels) << "undo gives the bundle's regions back";
+  const auto splitLabels = readLabels(dir / "split-labels.raw", labels.size());
+  EXPECT_EQ(readLabels(dir / "paint-labels.raw", labels.size()), splitLabels);
+  const auto changed = changedVoxels(scene.volume, splitLabels, nlohmann::json::parse(lwv::test::readFile(dir / "split-tf.json")),
+                                     nlohmann::json::parse(lwv::test::readFile(dir / "paint-tf.json")));
+  std::size_t near = 0, nearChanged = 0, far = 0, farChanged = 0;
+  for (std::size_t i = 0; i < changed.size(); ++i) {
+    if (scene.feature[i] != 1) continue;
+    const auto x = i % dims[0];
+    if (x >= 33) ++near, nearChanged += changed[i];
+    if (x <= 27) ++far, farChanged += changed[i];
+  }
+  EXPECT_GE(static_cast<double>(nearChanged), 0.9 * static_cast<double>(near)) << nearChanged << " of " << near;
+  EXPECT_LE(static_cast<double>(farChanged), 0.02 * static_cast<double>(far)) << farChanged << " of " << far;
+  // Without the split, the same stroke colours the whole tube: topology alone cannot tell the sides.
+  writeFile(dir / "whole.json", nlohmann::json{{"version", 1}, {"operations", {paint}}}.dump());
+  writeFile(dir / "none.json", R"({"version":1,"operations":[]})");
+  for (const char* name : {"whole", "none"})
+    ASSERT_EQ(runLwv("apply '" + bundle + "' --session '" + (dir / (std::string(name) + ".json")).string() + "' -o '" +
+                     (dir / (std::string(name) + ".png")).string() + "'" + view + " --dump-tf '" +
+                     (dir / (std::string(name) + "-tf.json")).string() + "'")
+                  .exitCode,
+              0);
+  const auto whole = changedVoxels(scene.volume, labels, nlohmann::json::parse(lwv::test::readFile(dir / "none-tf.json")),
+                                   nlohmann::json::parse(lwv::test::readFile(dir / "whole-tf.json")));
+  std::size_t wholeFar = 0;
+  for (std::size_t i = 0; i < whole.size(); ++i) wholeFar += scene.feature[i] == 1 && i % dims[0] <= 27 && whole[i];
+  EXPECT_GE(static_cast<double>(wholeFar), 0.9 * static_cast<double>(far)) << "the scene needs the split";
 }

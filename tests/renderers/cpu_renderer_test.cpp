@@ -405,3 +405,31 @@ TEST_F(CpuRenderer, ALitSphereStyleColoursBySurfaceOrientationAndMixesWithPhongB
   EXPECT_NEAR(plain[0], plain[1], 1e-4);
   EXPECT_THROW(renderer_->updateLitSpheres({halfMap({1, 0, 0}, {0, 1, 0})}, {1}), lwv::PluginError) << "map 1 does not exist";
 }
+
+TEST_F(CpuRenderer, NewLabelsRenderAsANewSceneWouldAndOpenTheBricksTheyFill) {
+  // A split (ABI 1.2 updateLabels) keeps the renderer's values and takes only the labels; the
+  // image must be the one of a renderer handed the new scene, bricks that were empty included.
+  const SplitScenes s = splitScenes();
+  for (const bool classified : {false, true}) {
+    lwv::RenderSettings settings;
+    settings.labelMode = classified ? lwv::LabelMode::Classified : lwv::LabelMode::Nearest;
+    const auto camera = lwv::framingCamera(s.before.volume.dims, s.before.volume.spacing, 25, 15, 1, false);
+    auto fresh = host_.create<lwv::PluginKind::Renderer>("cpu");
+    fresh->setScene(s.after.scene());
+    fresh->updateTransferFunctions(s.table, {});
+    fresh->setView(camera, {48, 40}, settings);
+    const auto expected = fresh->render(nullptr);
+    renderer_->setScene(s.before.scene());
+    renderer_->updateTransferFunctions(s.table, {});
+    renderer_->setView(camera, {48, 40}, settings);
+    const auto empty = renderer_->render(nullptr);
+    renderer_->updateLabels(s.after.scene());
+    renderer_->updateTransferFunctions(s.table, {});
+    const auto updated = renderer_->render(nullptr);
+    EXPECT_TRUE(updated.rgba == expected.rgba) << "classified=" << classified << " max diff " << maxAbsDifference(updated, expected);
+    EXPECT_GT(maxAbsDifference(updated, empty), 0.1) << "the slab shows";
+    renderer_->updateLabels(s.before.scene());  // and back (undo)
+    renderer_->updateTransferFunctions(s.table, {});
+    EXPECT_TRUE(renderer_->render(nullptr).rgba == empty.rgba);
+  }
+}

@@ -308,3 +308,20 @@ TEST_F(CudaRenderer, MatchesTheCpuRendererWithLitSphereStyles) {
       EXPECT_LE(std::sqrt(sum / a.rgba.size()), kRmse);
     }
 }
+
+TEST_F(CudaRenderer, NewLabelsRenderAsOnTheCpuRenderer) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  // A split (ABI 1.2 updateLabels): the device keeps the volume and takes the labels and bricks.
+  const SplitScenes s = splitScenes();
+  for (const bool classified : {false, true}) {
+    const auto st = settings(true, classified ? lwv::LabelMode::Classified : lwv::LabelMode::Nearest);
+    const auto camera = lwv::framingCamera(s.before.volume.dims, s.before.volume.spacing, 25, 15, 1, false);
+    render(*cuda_, s.before.scene(), s.table, camera, {48, 40}, st);
+    cuda_->updateLabels(s.after.scene());
+    cuda_->updateTransferFunctions(s.table, {});
+    const auto updated = cuda_->render(nullptr);
+    const auto expected = render(*cpu_, s.after.scene(), s.table, camera, {48, 40}, st);
+    EXPECT_LE(maxAbsDifference(updated, expected), kMaxAbs) << "classified=" << classified;
+    EXPECT_TRUE(allFinite(updated));
+  }
+}

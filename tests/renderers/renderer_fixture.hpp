@@ -64,6 +64,25 @@ inline SceneData threeBlobsWithProperty() {
 }
 
 /// A table whose every row is the constant (r, g, b, a).
+/// A split's scenes (ABI 1.2 Renderer::updateLabels): a ramp along x in four branches of 4 voxels'
+/// width, then the same volume with a slab (x 9..13) moved to a new, fifth branch. Only branch 4
+/// is visible in the table: every brick the slab touches was empty before the split.
+struct SplitScenes {
+  SceneData before, after;
+  lwv::TransferFunctionTable table;
+};
+inline SplitScenes splitScenes() {
+  SplitScenes s;
+  const auto ramp = [](double x, double y, double z) { return 0.2 + 0.02 * x + 0.01 * y + 0.005 * z; };
+  s.before = makeScene({24, 20, 18}, ramp, {1, 1, 1}, [](double x, double, double) { return static_cast<lwv::BranchId>(x / 6); });
+  s.after = makeScene({24, 20, 18}, ramp, {1, 1, 1}, [](double x, double y, double) {
+    return static_cast<lwv::BranchId>(x >= 9 && x <= 13 && y >= 4 ? 4 : x / 6);
+  });
+  s.table = lwv::TransferFunctionTable(5, 256);
+  for (std::size_t i = 0; i < s.table.bins(); ++i) s.table.at(4, i) = {0.9f, 0.3f, 0.1f, 0.3f};
+  return s;
+}
+
 inline lwv::TransferFunctionTable constantTable(std::size_t rows, lwv::Rgba c) {
   lwv::TransferFunctionTable t(rows, 256);
   for (std::size_t r = 0; r < rows; ++r)

@@ -40,17 +40,33 @@ std::vector<std::uint64_t> planeOf(const Grid& g, std::uint32_t x, lwv::BranchId
   return knife;
 }
 
+/// Values equal to the labels: the cut's value ranges have something to read.
+Volume valuesOf(const Grid& g) { return makeVolume(g.dims, lwv::ScalarType::UInt8, std::vector<double>(g.labels.begin(), g.labels.end())); }
+
+std::size_t countAt(const Grid& g, const std::vector<std::uint64_t>& voxels, std::uint32_t x0, std::uint32_t x1) {
+  return static_cast<std::size_t>(std::count_if(voxels.begin(), voxels.end(), [&](auto v) { return g.xyz(v)[0] >= x0 && g.xyz(v)[0] <= x1; }));
+}
+
 TEST(BranchCut, APlaneAcrossABarCutsItWhereTheKnifeIs) {
   const Grid g = bar();
   const auto knife = planeOf(g, 12, 1);
-  const auto cut = cutBranch({g.view(), 1, {}, {}}, knife, [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; });
+  auto side = [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; };
   // x 2..11 on one side, 12..29 (the knife on its own side) on the other: 10 and 18 columns of 16.
-  EXPECT_EQ(cut.negative.size(), 10u * 16u);
-  EXPECT_EQ(cut.positive.size(), 18u * 16u);
-  EXPECT_TRUE(cut.unreached.empty());
-  for (auto v : cut.negative) EXPECT_LT(g.xyz(v)[0], 12u);
-  EXPECT_TRUE(std::is_sorted(cut.positive.begin(), cut.positive.end()));
-  for (auto v : cut.positive) EXPECT_EQ(g.labels[v], 1);  // other branches are never touched
+  // The shorter side is closed off first and moves.
+  const auto values = valuesOf(g);
+  const auto cut = cutBranch({g.view(), 1, values.view(), {}}, knife, side);
+  EXPECT_EQ(cut.movingSide, -1);
+  EXPECT_TRUE(cut.through);
+  ASSERT_EQ(cut.moving.size(), 10u * 16u);
+  EXPECT_EQ(countAt(g, cut.moving, 2, 11), 10u * 16u);
+  EXPECT_TRUE(std::is_sorted(cut.moving.begin(), cut.moving.end()));
+  EXPECT_EQ(cut.kept, 18u * 16u);
+  // The voxel to keep (the branch's extremum) on the short side: the long side moves instead.
+  const auto kept = cutBranch({g.view(), 1, values.view(), {}}, knife, side, g.at(5, 3, 3));
+  EXPECT_EQ(kept.movingSide, 1);
+  ASSERT_EQ(kept.moving.size(), 18u * 16u);
+  EXPECT_EQ(countAt(g, kept.moving, 12, 29), 18u * 16u);
+  EXPECT_EQ(kept.kept, 10u * 16u);
 }
 
 TEST(BranchCut, AKnifeThatDoesNotCutThroughLetsTheSidesMeetHalfway) {
@@ -61,27 +77,32 @@ TEST(BranchCut, AKnifeThatDoesNotCutThroughLetsTheSidesMeetHalfway) {
   for (std::uint32_t x = 1; x <= 29; ++x) g.labels[g.at(x, 2, 1)] = g.labels[g.at(x, 12, 1)] = 1;
   for (std::uint32_t y = 2; y <= 12; ++y) g.labels[g.at(1, y, 1)] = g.labels[g.at(29, y, 1)] = 1;
   const std::vector<std::uint64_t> knife{g.at(15, 12, 1)};
-  const auto cut = cutBranch({g.view(), 1, {}, {}}, knife, [&](std::uint64_t v) { return g.xyz(v)[0] >= 15 ? 1 : -1; });
-  EXPECT_EQ(cut.positive.size() + cut.negative.size(), 29u * 2 + 9u * 2);
-  EXPECT_TRUE(cut.unreached.empty());
-  EXPECT_LE(std::max(cut.positive.size(), cut.negative.size()) - std::min(cut.positive.size(), cut.negative.size()), 2u);
-  EXPECT_TRUE(std::binary_search(cut.negative.begin(), cut.negative.end(), g.at(14, 12, 1)));
-  EXPECT_TRUE(std::binary_search(cut.negative.begin(), cut.negative.end(), g.at(1, 7, 1)));
-  EXPECT_TRUE(std::binary_search(cut.positive.begin(), cut.positive.end(), g.at(29, 7, 1)));
-  EXPECT_TRUE(std::binary_search(cut.positive.begin(), cut.positive.end(), g.at(15, 12, 1)));  // the knife: its own side
+  const auto values = valuesOf(g);
+  const auto cut = cutBranch({g.view(), 1, values.view(), {}}, knife, [&](std::uint64_t v) { return g.xyz(v)[0] >= 15 ? 1 : -1; });
+  const std::size_t ring = 29u * 2 + 9u * 2;
+  EXPECT_FALSE(cut.through);
+  EXPECT_EQ(cut.moving.size() + cut.kept, ring);
+  EXPECT_GE(cut.moving.size(), ring / 2 - 1);
+  EXPECT_LE(cut.moving.size(), ring / 2 + 1);
+  const bool left = cut.movingSide < 0;  // the moving half holds the side of the ring it started on
+  EXPECT_EQ(std::binary_search(cut.moving.begin(), cut.moving.end(), g.at(1, 7, 1)), left);
+  EXPECT_EQ(std::binary_search(cut.moving.begin(), cut.moving.end(), g.at(29, 7, 1)), !left);
 }
 
-TEST(BranchCut, PartsConnectedToNeitherSideStayUnreached) {
+TEST(BranchCut, PartsConnectedToNeitherSideStay) {
   Grid g = bar();
   g.labels[g.at(30, 7, 7)] = 1;  // a stray voxel of the branch, away from the bar
-  const auto cut = cutBranch({g.view(), 1, {}, {}}, planeOf(g, 12, 1), [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; });
-  ASSERT_EQ(cut.unreached.size(), 1u);
-  EXPECT_EQ(cut.unreached[0], g.at(30, 7, 7));
+  const auto values = valuesOf(g);
+  const auto cut = cutBranch({g.view(), 1, values.view(), {}}, planeOf(g, 12, 1), [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; });
+  EXPECT_EQ(cut.moving.size(), 10u * 16u);
+  EXPECT_EQ(cut.kept, 18u * 16u + 1u);
+  EXPECT_FALSE(std::binary_search(cut.moving.begin(), cut.moving.end(), g.at(30, 7, 7)));
 }
 
 TEST(BranchCut, OnlyTheRegionsValuesAreCut) {
   // Values rise along x; the region is the branch's voxels of normalized value ≥ 0.5 (its visible
-  // part): the bar's half with x ≥ 16. The rest of the branch is in no list: it is never moved.
+  // part): the bar's half with x ≥ 16. The rest of the branch never moves, and its values count in
+  // the range of what stays.
   const Grid g = bar();
   std::vector<double> values(g.labels.size());
   for (std::uint64_t v = 0; v < values.size(); ++v) values[v] = static_cast<double>(g.xyz(v)[0]);
@@ -89,18 +110,23 @@ TEST(BranchCut, OnlyTheRegionsValuesAreCut) {
   CutRegion region{g.view(), 1, volume.view(), std::vector<bool>(256, false)};
   for (std::size_t b = 128; b < 256; ++b) region.bins[b] = true;
   const auto cut = cutBranch(region, planeOf(g, 20, 1), [&](std::uint64_t v) { return g.xyz(v)[0] >= 20 ? 1 : -1; });
-  EXPECT_EQ(cut.negative.size(), 4u * 16u);   // x 16..19
-  EXPECT_EQ(cut.positive.size(), 10u * 16u);  // x 20..29
-  EXPECT_TRUE(cut.unreached.empty());
-  for (auto v : cut.negative) EXPECT_GE(g.xyz(v)[0], 16u);
+  ASSERT_EQ(cut.moving.size(), 4u * 16u);  // x 16..19, closed off first
+  EXPECT_EQ(countAt(g, cut.moving, 16, 19), 4u * 16u);
+  EXPECT_EQ(cut.kept, 24u * 16u);  // x 2..15 outside the region, 20..29 the other side
+  EXPECT_EQ(cut.keptMin, 2.0);
+  EXPECT_EQ(cut.keptMax, 29.0);
 }
 
-TEST(BranchCut, AnEmptyKnifeCutsNothing) {
+TEST(BranchCut, AnEmptyKnifeOrAnEmptySideCutsNothing) {
   const Grid g = bar();
-  const auto cut = cutBranch({g.view(), 1, {}, {}}, {}, [](std::uint64_t) { return 1; });
-  EXPECT_TRUE(cut.positive.empty());
-  EXPECT_TRUE(cut.negative.empty());
-  EXPECT_EQ(cut.unreached.size(), 28u * 16u);
+  const auto values = valuesOf(g);
+  const auto none = cutBranch({g.view(), 1, values.view(), {}}, {}, [](std::uint64_t) { return 1; });
+  EXPECT_TRUE(none.moving.empty());
+  EXPECT_EQ(none.movingSide, 0);
+  EXPECT_EQ(none.kept, 28u * 16u);
+  // A knife at the bar's end with everything on one side of it: no second side, nothing moves.
+  const auto oneSided = cutBranch({g.view(), 1, values.view(), {}}, planeOf(g, 2, 1), [](std::uint64_t) { return 1; });
+  EXPECT_TRUE(oneSided.moving.empty());
 }
 
 /// A bundle of the bar grid: labels and two branches, enough for a scene.
@@ -131,8 +157,9 @@ TEST(SplitScene, AppliesAndUnappliesSplitsExactly) {
   const Grid g = bar();
   SplitScene scene(bundle);
   EXPECT_EQ(scene.labels().data, bundle.labels.data());  // no copy until a split arrives
-  const auto cut = cutBranch({g.view(), 1, {}, {}}, planeOf(g, 12, 1), [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; });
-  const SplitLog one{splitOf(bundle, 1, 2, cut.negative)};
+  const auto values = valuesOf(g);
+  const auto cut = cutBranch({g.view(), 1, values.view(), {}}, planeOf(g, 12, 1), [&](std::uint64_t v) { return g.xyz(v)[0] >= 12 ? 1 : -1; });
+  const SplitLog one{splitOf(bundle, 1, 2, cut.moving)};
   EXPECT_TRUE(scene.sync(one));
   EXPECT_FALSE(scene.sync(one));
   ASSERT_EQ(scene.branches().size(), 3u);
@@ -141,7 +168,7 @@ TEST(SplitScene, AppliesAndUnappliesSplitsExactly) {
   EXPECT_EQ(scene.labels().data[g.at(20, 3, 3)], 1);
   // A second split of the new branch, then back to one split, then none: the bundle's labels.
   std::vector<std::uint64_t> x2to4;
-  for (auto v : cut.negative)
+  for (auto v : cut.moving)
     if (g.xyz(v)[0] <= 4) x2to4.push_back(v);
   auto second = splitOf(bundle, 1, 3, x2to4);
   second->from = 2;

@@ -7,6 +7,29 @@
 
 namespace lwv::rendering {
 
+void OccupancyGrid::branchesIn(const SampledVolume& v, std::int64_t bx, std::int64_t by, std::int64_t bz,
+                               std::vector<lwv::BranchId>& present, Brick* range) const {
+  present.clear();
+  // Cells [8k, 8k+8] plus one voxel either side: the support of trilinear and of the central
+  // differences used for shading samples inside the brick.
+  const std::int64_t x0 = std::max<std::int64_t>(bx * kBrick - 1, 0), x1 = std::min<std::int64_t>(bx * kBrick + kBrick + 1, v.dims[0] - 1);
+  const std::int64_t y0 = std::max<std::int64_t>(by * kBrick - 1, 0), y1 = std::min<std::int64_t>(by * kBrick + kBrick + 1, v.dims[1] - 1);
+  const std::int64_t z0 = std::max<std::int64_t>(bz * kBrick - 1, 0), z1 = std::min<std::int64_t>(bz * kBrick + kBrick + 1, v.dims[2] - 1);
+  for (std::int64_t z = z0; z <= z1; ++z)
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) {
+        const std::size_t i = v.index(x, y, z);
+        if (range) {
+          const float s = v.values[i];
+          range->lo = std::min(range->lo, s);
+          range->hi = std::max(range->hi, s);
+        }
+        const lwv::BranchId l = v.labels.empty() ? lwv::BranchId{0} : v.labels[i];
+        if (present.empty() || (present.back() != l && std::find(present.begin(), present.end(), l) == present.end()))
+          present.push_back(l);
+      }
+}
+
 void OccupancyGrid::build(const SampledVolume& v) {
   for (int a = 0; a < 3; ++a) bricks_[a] = std::max<std::int64_t>(1, (std::int64_t{v.dims[a]} - 1 + kBrick - 1) / kBrick);
   info_.assign(static_cast<std::size_t>(bricks_[0] * bricks_[1] * bricks_[2]), {});
@@ -20,23 +43,7 @@ void OccupancyGrid::build(const SampledVolume& v) {
       for (std::int64_t by = 0; by < bricks_[1]; ++by)
         for (std::int64_t bx = 0; bx < bricks_[0]; ++bx) {
           Brick& b = info_[static_cast<std::size_t>(bx + bricks_[0] * (by + bricks_[1] * bz))];
-          present.clear();
-          // Cells [8k, 8k+8] plus one voxel either side: the support of trilinear and of the
-          // central differences used for shading samples inside the brick.
-          const std::int64_t x0 = std::max<std::int64_t>(bx * kBrick - 1, 0), x1 = std::min<std::int64_t>(bx * kBrick + kBrick + 1, v.dims[0] - 1);
-          const std::int64_t y0 = std::max<std::int64_t>(by * kBrick - 1, 0), y1 = std::min<std::int64_t>(by * kBrick + kBrick + 1, v.dims[1] - 1);
-          const std::int64_t z0 = std::max<std::int64_t>(bz * kBrick - 1, 0), z1 = std::min<std::int64_t>(bz * kBrick + kBrick + 1, v.dims[2] - 1);
-          for (std::int64_t z = z0; z <= z1; ++z)
-            for (std::int64_t y = y0; y <= y1; ++y)
-              for (std::int64_t x = x0; x <= x1; ++x) {
-                const std::size_t i = v.index(x, y, z);
-                const float s = v.values[i];
-                b.lo = std::min(b.lo, s);
-                b.hi = std::max(b.hi, s);
-                const lwv::BranchId l = v.labels.empty() ? lwv::BranchId{0} : v.labels[i];
-                if (present.empty() || (present.back() != l && std::find(present.begin(), present.end(), l) == present.end()))
-                  present.push_back(l);
-              }
+          branchesIn(v, bx, by, bz, present, &b);
           b.firstBranch = static_cast<std::uint32_t>(list.size());
           b.branchCount = static_cast<std::uint32_t>(present.size());
           list.insert(list.end(), present.begin(), present.end());
@@ -53,6 +60,40 @@ void OccupancyGrid::build(const SampledVolume& v) {
   occupied_.assign(info_.size(), 1);
 }
 
+void OccupancyGrid::markChanged(std::int64_t x, std::int64_t y, std::int64_t z, std::vector<std::uint8_t>& dirty) const {
+  // Brick k's support spans voxels 8k − 1 … 8k + 9 on each axis.
+  auto span = [](std::int64_t c, std::int64_t count, std::int64_t& lo, std::int64_t& hi) {
+    lo = std::max<std::int64_t>(0, (c - kBrick - 1 + kBrick - 1) / kBrick);
+    hi = std::min<std::int64_t>(count - 1, (c + 1) / kBrick);
+  };
+  std::int64_t x0, x1, y0, y1, z0, z1;
+  span(x, bricks_[0], x0, x1), span(y, bricks_[1], y0, y1), span(z, bricks_[2], z0, z1);
+  for (std::int64_t bz = z0; bz <= z1; ++bz)
+    for (std::int64_t by = y0; by <= y1; ++by)
+      for (std::int64_t bx = x0; bx <= x1; ++bx) dirty[static_cast<std::size_t>(bx + bricks_[0] * (by + bricks_[1] * bz))] = 1;
+}
+
+void OccupancyGrid::relabel(const SampledVolume& v, const std::vector<std::uint8_t>& dirty) {
+  std::vector<lwv::BranchId> kept, present;
+  kept.reserve(branches_.size());
+  for (std::int64_t bz = 0; bz < bricks_[2]; ++bz)
+    for (std::int64_t by = 0; by < bricks_[1]; ++by)
+      for (std::int64_t bx = 0; bx < bricks_[0]; ++bx) {
+        const auto i = static_cast<std::size_t>(bx + bricks_[0] * (by + bricks_[1] * bz));
+        Brick& b = info_[i];
+        if (dirty[i]) {
+          branchesIn(v, bx, by, bz, present, nullptr);
+        } else {
+          present.assign(branches_.begin() + b.firstBranch, branches_.begin() + b.firstBranch + b.branchCount);
+        }
+        b.firstBranch = static_cast<std::uint32_t>(kept.size());
+        b.branchCount = static_cast<std::uint32_t>(present.size());
+        kept.insert(kept.end(), present.begin(), present.end());
+      }
+  branches_ = std::move(kept);
+  occupied_.assign(info_.size(), 1);
+}
+
 void OccupancyGrid::classify(const TableCopy& table) {
   if (info_.empty() || table.rows == 0) return;
   for (std::size_t i = 0; i < info_.size(); ++i) {
@@ -66,6 +107,24 @@ void OccupancyGrid::classify(const TableCopy& table) {
     }
     occupied_[i] = any ? 1 : 0;
   }
+}
+
+bool takeLabels(SampledVolume& volume, OccupancyGrid& occupancy, const lwv::LabelView& labels) {
+  if (!labels.data || labels.dims != volume.dims || volume.labels.size() != labels.size() || occupancy.empty()) return false;
+  const auto& bricks = occupancy.bricks();
+  std::vector<std::uint8_t> dirty(static_cast<std::size_t>(bricks[0] * bricks[1] * bricks[2]), 0);
+  const auto& d = volume.dims;
+  for (std::int64_t z = 0; z < d[2]; ++z)
+    for (std::int64_t y = 0; y < d[1]; ++y) {
+      const std::size_t row = volume.index(0, y, z);
+      lwv::BranchId* mine = volume.labels.data() + row;
+      const lwv::BranchId* theirs = labels.data + row;
+      if (std::equal(theirs, theirs + d[0], mine)) continue;
+      for (std::int64_t x = 0; x < d[0]; ++x)
+        if (mine[x] != theirs[x]) mine[x] = theirs[x], occupancy.markChanged(x, y, z, dirty);
+    }
+  occupancy.relabel(volume, dirty);
+  return true;
 }
 
 double OccupancyGrid::occupiedFraction() const {

@@ -37,6 +37,13 @@ void CpuRenderer::setScene(const lwv::Scene& scene) {
   if (table_.rows) occupancy_.classify(table_);
 }
 
+void CpuRenderer::updateLabels(const lwv::Scene& scene) {
+  // The values, gradients and cell maxima stay: only the labels and the bricks' branch lists change.
+  if (volume_.values.empty() || scene.volume.dims != volume_.dims || !rendering::takeLabels(volume_, occupancy_, scene.labels))
+    return setScene(scene);
+  if (table_.rows) occupancy_.classify(table_);
+}
+
 void CpuRenderer::updateTransferFunction2D(const lwv::TransferFunction2D& function) {
   if (!function.empty() && volume_.property.empty())
     throw lwv::PluginError("cpu renderer: the scene has no second property for 2-D transfer functions");

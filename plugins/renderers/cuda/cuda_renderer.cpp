@@ -32,6 +32,19 @@ void CudaRenderer::setScene(const lwv::Scene& scene) {
   }
 }
 
+void CudaRenderer::updateLabels(const lwv::Scene& scene) {
+  // The volume's texture and gradients stay on the device: only the labels travel again.
+  requireDevice();
+  if (!device_ || volume_.values.empty() || scene.volume.dims != volume_.dims ||
+      !rendering::takeLabels(volume_, occupancy_, scene.labels))
+    return setScene(scene);
+  device_->uploadLabels(volume_);
+  if (table_.rows) {
+    occupancy_.classify(table_);
+    device_->uploadOccupancy(occupancy_);
+  }
+}
+
 void CudaRenderer::updateTransferFunctions(const lwv::TransferFunctionTable& table,
                                            const std::vector<lwv::BranchId>& changedRows) {
   requireDevice();

@@ -16,6 +16,7 @@ class CudaRenderer : public lwv::Renderer {
  public:
   std::string unavailableReason() const override;
   void setScene(const lwv::Scene& scene) override;
+  void updateLabels(const lwv::Scene& scene) override;
   void updateTransferFunctions(const lwv::TransferFunctionTable& table,
                                const std::vector<lwv::BranchId>& changedRows) override;
   void setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) override;

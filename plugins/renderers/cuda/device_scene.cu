@@ -611,6 +611,12 @@ DeviceScene::~DeviceScene() {
   if (impl_->stop) cudaEventDestroy(impl_->stop);
 }
 
+void DeviceScene::uploadLabels(const rendering::SampledVolume& v) {
+  if (v.labels.empty() || !impl_->params.labels) throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
+  check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), v.labels.size() * sizeof(unsigned short), cudaMemcpyHostToDevice),
+        "uploading labels");
+}
+
 void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
   const std::size_t n = v.values.size();
   std::size_t freeBytes = 0, totalBytes = 0;

@@ -38,6 +38,8 @@ class DeviceScene {
   /// Uploads volume (as a float 3-D array, hardware trilinear) and labels. Throws PluginError,
   /// e.g. when the device lacks the memory.
   void uploadVolume(const rendering::SampledVolume& volume);
+  /// The labels again, same grid (a split): the volume's texture stays.
+  void uploadLabels(const rendering::SampledVolume& volume);
   /// Uploads precomputed gradients (float4 3-D array), or frees them when empty.
   void uploadGradients(const std::vector<float>& gradients);
   /// Uploads the listed rows of the styled table and its corrected opacities (all when empty or

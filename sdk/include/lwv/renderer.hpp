@@ -135,6 +135,12 @@ class Renderer {
     for (auto s : styleOfRow)
       if (s >= 0) throw PluginError("this renderer has no lit-sphere styles");
   }
+
+  /// ABI 1.2: the scene's labels and branches changed (a split, or its undo), its volume and
+  /// property did not: a renderer may keep what it derived from the values (its copy of them,
+  /// gradients, value ranges) and take only the labels. Same views' lifetime as setScene; the
+  /// table is sent again afterwards, as after setScene. The default replaces the whole scene.
+  virtual void updateLabels(const Scene& scene) { setScene(scene); }
 };
 
 }  // namespace lwv
