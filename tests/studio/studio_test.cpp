@@ -391,3 +391,22 @@ TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheCh
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_TRUE(table() == before);
 }
+
+TEST_F(Studio, ASplitStrokeAcrossALobeAddsABranchToTheListAndCtrlZTakesItBack) {
+  const auto [branch, where] = *lobes().begin();
+  const std::size_t branches = document().branches().size();
+  QTableWidget* list = window_->branchPanel()->table();
+  view()->setMode(EditMode::Split);
+  std::vector<QPoint> across;
+  for (int d = -25; d <= 25; ++d) across.emplace_back(where.x() + d / 4, where.y() + d);
+  drag(across);
+  ASSERT_EQ(document().branches().size(), branches + 1) << "the lobe under the stroke is cut in two";
+  EXPECT_EQ(table().rows(), branches + 1);
+  EXPECT_EQ(list->rowCount(), static_cast<int>(branches + 1));
+  EXPECT_EQ(document().branches().back().parent, branch);
+  EXPECT_NE(document().sessionText().find("\"split\""), std::string::npos) << "the session records it";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(document().branches().size(), branches);
+  EXPECT_EQ(table().rows(), branches);
+  EXPECT_EQ(list->rowCount(), static_cast<int>(branches));
+}
