@@ -10,7 +10,9 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <future>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -33,6 +35,11 @@ class FirstError {
     }
   }
   bool failed() const { return failed_.load(std::memory_order_relaxed); }
+  void capture(std::exception_ptr e) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!first_) first_ = std::move(e);
+    failed_.store(true, std::memory_order_relaxed);
+  }
   void rethrow() const {
     if (first_) std::rethrow_exception(first_);
   }
@@ -44,18 +51,38 @@ class FirstError {
 };
 
 /// Runs work(t) for t = 0 … threads − 1, t = 0 on the calling thread, and returns once all are
-/// done, rethrowing the first exception any of them threw (or the failure to start a thread).
+/// done, rethrowing the first exception any of them threw. The parts are independent: where the
+/// system refuses a thread (a process limit, std::system_error), the calling thread does the parts
+/// that did not start, after its own; any other failure to start one is rethrown.
 template <typename Work>
 void onThreads(unsigned threads, FirstError& error, Work&& work) {
   std::vector<std::thread> pool;
-  bool started = false;
-  error.run([&] {
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back([&error, &work, t] { error.run([&] { work(t); }); });
-    started = true;
-  });
-  if (started) error.run([&] { work(0u); });
+  unsigned started = 1;
+  bool failedToStart = false;
+  try {
+    for (; started < threads; ++started) pool.emplace_back([&error, &work, t = started] { error.run([&] { work(t); }); });
+  } catch (const std::system_error&) {
+  } catch (...) {
+    error.capture(std::current_exception());
+    failedToStart = true;
+  }
+  if (!failedToStart) {
+    error.run([&] { work(0u); });
+    for (unsigned t = started; t < threads; ++t) error.run([&] { work(t); });
+  }
   for (auto& thread : pool) thread.join();
   error.rethrow();
+}
+
+/// Starts f on a thread of its own, for a task that overlaps the caller's; where the system refuses
+/// the thread, f runs on the calling thread when its result is asked for (same result, later).
+template <typename F>
+auto alongside(F&& f) {
+  try {
+    return std::async(std::launch::async, f);
+  } catch (const std::system_error&) {
+    return std::async(std::launch::deferred, std::forward<F>(f));
+  }
 }
 
 /// Runs f(slab, begin, end) on `slabs` contiguous parts of [0, count), the calling thread

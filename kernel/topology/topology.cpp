@@ -10,6 +10,7 @@
 #include "topology/extrema.hpp"
 #include "topology/keys.hpp"
 #include "topology/merge_tree.hpp"
+#include "topology/parallel.hpp"
 #include "topology/monotone_paths.hpp"
 #include "topology/neighbourhood_scan.hpp"
 #include "topology/plateau_blobs.hpp"
@@ -76,8 +77,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   });
   // The two sweeps are independent: one per core.
   auto trees = stages.run("merge_trees", 0.3, [&] {
-    auto split = std::async(std::launch::async,
-                            [&] { return computeMergeTree(grid, candidates, extrema, order, scan.links, minimumOf, Sweep::Up); });
+    auto split = alongside([&] { return computeMergeTree(grid, candidates, extrema, order, scan.links, minimumOf, Sweep::Up); });
     MergeTree join = computeMergeTree(grid, candidates, extrema, order, scan.links, maximumOf, Sweep::Down);
     return std::make_pair(std::move(join), split.get());
   });
@@ -115,7 +115,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   const bool overlap = std::uint64_t{candidates.size()} * 4 < grid.size();
   auto decomposeBranches = [&] { return decompose(skeletonNodes, keys, maximumPairs, minimumPairs); };
   std::future<Decomposition> decomposition;
-  if (overlap) decomposition = std::async(std::launch::async, decomposeBranches);
+  if (overlap) decomposition = alongside(decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
     skeleton.segment =
         voxelSegments(grid, keys, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment}, rooted);

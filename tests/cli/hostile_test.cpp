@@ -331,3 +331,44 @@ TEST(CliHostileStrokes, AMillionPointStrokeCostsWhatItsPathDoes) {
   EXPECT_TRUE(readFile(dir / "dense.tf") == readFile(dir / "sparse.tf"));
   EXPECT_FALSE(readFile(dir / "sparse.tf").empty());
 }
+
+TEST(CliHostileThreads, ARefusedThreadLeavesItsWorkToTheOthersAndChangesNoResult) {
+  // The system refuses threads past a process limit (RLIMIT_NPROC counts threads). Root is exempt,
+  // so lwv runs as nobody, limited to the one task it is: every thread it asks for is refused.
+#ifdef LWV_SANITIZED
+  GTEST_SKIP() << "the sanitizers start threads of their own (LeakSanitizer at exit)";
+#endif
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root, to run lwv as another user under a process limit";
+  if (lwv::test::runCommand("command -v runuser && command -v prlimit").exitCode != 0) GTEST_SKIP() << "no runuser or prlimit (util-linux)";
+  if (lwv::test::runCommand("runuser -u nobody -- prlimit --nproc=1:1 sh -c 'true & wait'").exitCode == 0)
+    GTEST_SKIP() << "the process limit is not enforced here";
+  TempDir dir;
+  fs::permissions(dir.path(), fs::perms::all);
+  // Large enough that every parallel pass of the topology asks for its threads (64 Ki-voxel chunks).
+  std::string bytes;
+  for (int z = 0; z < 64; ++z)
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const double a = std::exp(-((x - 20) * (x - 20) + (y - 30) * (y - 30) + (z - 30) * (z - 30)) / 80.0);
+        const double b = std::exp(-((x - 44) * (x - 44) + (y - 34) * (y - 34) + (z - 32) * (z - 32)) / 60.0);
+        bytes.push_back(static_cast<char>(static_cast<unsigned char>(std::lround(200 * a + 150 * b + ((x * 7 + y * 13 + z * 5) % 3)))));
+      }
+  const fs::path volume = dir / "blobs_64x64x64_uint8.raw", bundle = dir / "all.lwv", limitedBundle = dir / "limited.lwv";
+  writeFile(volume, bytes);
+  ASSERT_EQ(runLwv("preprocess " + quoted(volume) + " -o " + quoted(bundle)).exitCode, 0);
+  ASSERT_EQ(runLwv("render " + quoted(bundle) + " --width 48 --height 40 -o " + quoted(dir / "all.png")).exitCode, 0);
+  auto asNobody = [&](const std::string& args) {
+    return lwv::test::runCommand("runuser -u nobody -- timeout 60 prlimit --nproc=1:1 '" LWV_EXE "' " + args);
+  };
+  const auto pre = asNobody("preprocess " + quoted(volume) + " -o " + quoted(limitedBundle));
+  ASSERT_EQ(pre.signal, 0);
+  ASSERT_EQ(pre.exitCode, 0) << pre.err;
+  const auto render = asNobody("render " + quoted(bundle) + " --width 48 --height 40 -o " + quoted(dir / "limited.png"));
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_EQ(readFile(dir / "limited.png"), readFile(dir / "all.png")) << "the same image on one thread";
+  const auto susan = asNobody("histogram2d " + quoted(bundle) + " --space is -o " + quoted(dir / "h.png"));
+  EXPECT_EQ(susan.exitCode, 0) << susan.err;
+  ASSERT_EQ(runLwv("labels " + quoted(bundle) + " -o " + quoted(dir / "all.raw")).exitCode, 0);
+  ASSERT_EQ(runLwv("labels " + quoted(limitedBundle) + " -o " + quoted(dir / "limited.raw")).exitCode, 0);
+  EXPECT_EQ(readFile(dir / "limited.raw"), readFile(dir / "all.raw")) << "the same regions on one thread";
+}

@@ -5,6 +5,7 @@
 #include <QStandardPaths>
 
 #include <filesystem>
+#include <system_error>
 
 #include "common/input_error.hpp"
 
@@ -65,6 +66,16 @@ void VolumeLoader::start(const LoadRequest& request) {
   join();
   cancel_ = false;
   running_ = true;
+  try {
+    startWorker(request);
+  } catch (const std::system_error& e) {  // the system refused the thread: say so, never abort
+    running_ = false;
+    const QString message = request.path + ": cannot start the background loading (" + QString::fromStdString(e.what()) + ")";
+    post(this, [this, message] { emit failed(message); });
+  }
+}
+
+void VolumeLoader::startWorker(const LoadRequest& request) {
   worker_ = std::thread([this, request] {
     const std::string path = request.path.toStdString();
     auto finish = [this](auto&& signal) {

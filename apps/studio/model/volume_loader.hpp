@@ -51,6 +51,7 @@ class VolumeLoader : public QObject {
 
  private:
   void join();
+  void startWorker(const LoadRequest& request);
   std::thread worker_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> running_{false};
