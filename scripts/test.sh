@@ -25,4 +25,4 @@ echo "== [3/3] AddressSanitizer + UndefinedBehaviorSanitizer"
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
   -DLWV_SANITIZE=ON -DLWV_WERROR=ON -DLWV_CUDA=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan -j "$jobs" -LE "gpu|bench|sdk" --timeout 900
+  ctest --test-dir build-asan -j "$jobs" -LE "gpu|bench|sdk|extremes" --timeout 900

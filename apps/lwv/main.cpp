@@ -54,8 +54,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // Bad usage, in one line as every error: the (sub)command, the reason, where its usage is.
+    std::string where = "lwv";
+    for (const CLI::App* level = &app; !level->get_subcommands().empty();) {
+      level = level->get_subcommands().front();
+      where += " " + level->get_name();
+    }
+    std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+    return 2;
   }
   lwv::kernel::logger()->set_level(verbose ? spdlog::level::debug : spdlog::level::warn);
   const lwv::cli::Command* parsed = nullptr;
