@@ -182,12 +182,36 @@ void propagateDepths(const Grid& grid, const T* data, T lowest, const std::vecto
     }
     offset[v] = best;
   };
-  for (std::uint32_t z = 0; z < dims[2]; ++z)
-    for (std::uint32_t y = 0; y < dims[1]; ++y)
-      for (std::uint32_t x = 0; x < dims[0]; ++x) visit(x, y, z, +1);
-  for (std::uint32_t z = dims[2]; z-- > 0;)
-    for (std::uint32_t y = dims[1]; y-- > 0;)
-      for (std::uint32_t x = dims[0]; x-- > 0;) visit(x, y, z, -1);
+  // Each pass as a wavefront over the cores: slices are handed out in pass order, and a slice's
+  // row may go once the slice before it has finished the rows up to the next one (its 9
+  // neighbours there). The voxels see exactly what a single raster pass gives them: the same
+  // depths on any number of threads, and with one (a thread the system refused) it is that pass.
+  const auto pass = [&](int sign) {
+    std::vector<std::atomic<std::uint32_t>> rowsDone(dims[2]);
+    std::atomic<std::uint32_t> nextSlice{0};
+    FirstError error;
+    onThreads(std::min<unsigned>(topologyThreads(), dims[2]), error, [&](unsigned) {
+      for (std::uint32_t s; (s = nextSlice.fetch_add(1, std::memory_order_relaxed)) < dims[2];) {
+        const std::uint32_t z = sign > 0 ? s : dims[2] - 1 - s;
+        for (std::uint32_t r = 0; r < dims[1]; ++r) {
+          if (s > 0) {
+            const std::uint32_t needed = std::min(r + 2, dims[1]);
+            for (std::uint32_t done; (done = rowsDone[s - 1].load(std::memory_order_acquire)) < needed;) rowsDone[s - 1].wait(done);
+          }
+          const std::uint32_t y = sign > 0 ? r : dims[1] - 1 - r;
+          if (sign > 0)
+            for (std::uint32_t x = 0; x < dims[0]; ++x) visit(x, y, z, +1);
+          else
+            for (std::uint32_t x = dims[0]; x-- > 0;) visit(x, y, z, -1);
+          rowsDone[s].store(r + 1, std::memory_order_release);
+          rowsDone[s].notify_all();
+        }
+      }
+    });
+    error.rethrow();
+  };
+  pass(+1);
+  pass(-1);
 }
 
 template <typename T>
