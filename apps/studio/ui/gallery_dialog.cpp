@@ -50,7 +50,6 @@ GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent) : QDialo
 }
 
 void GalleryDialog::renderThumbnails() {
-  const auto& bundle = document_.bundle();
   renderer_->setView(document_.camera(), {kThumbWidth, kThumbHeight}, document_.settings());
   caption_->setText(iteration_ == 0 ? tr("Six candidates, each with one of the histogram's peaks lowered: click the best to refine it")
                                     : tr("Iteration %1: six heights of bump %2 of the chosen candidate").arg(iteration_).arg(
@@ -58,7 +57,7 @@ void GalleryDialog::renderThumbnails() {
   for (std::size_t i = 0; i < buttons_.size(); ++i) {
     buttons_[i]->setVisible(i < candidates_.size());
     if (i >= candidates_.size()) continue;
-    renderer_->setTables(kernel::tableFrom(kernel::specOf(candidates_[i]), bundle.branches.size()));
+    renderer_->setTables(kernel::tableFrom(kernel::specOf(candidates_[i]), renderer_->branches().size()));  // (splits included)
     const auto result = kernel::renderProgressively(*renderer_, kStopRmse);
     buttons_[i]->setIcon(QIcon(QPixmap::fromImage(toQImage(result.image))));
     buttons_[i]->setText(tr("%1 · %2 frames").arg(i + 1).arg(result.frames));
