@@ -203,3 +203,48 @@ TEST(CliRegions, ASplitCutsATubeTopologyKeepsWholeAndColorizeThenChangesOneSide)
   for (std::size_t i = 0; i < whole.size(); ++i) wholeFar += scene.feature[i] == 1 && i % dims[0] <= 27 && whole[i];
   EXPECT_GE(static_cast<double>(wholeFar), 0.9 * static_cast<double>(far)) << "the scene needs the split";
 }
+
+TEST(CliRegions, AColorizeStrokeOnTheMiddleOfNestedShellsChangesThatShellAndNotTheOthers) {
+  // Segmented data: every shell a plateau, nested, one inside the other — one branch from the
+  // background to the core, so only the value ranges the stroke infers can tell the shells apart.
+  TempDir dir;
+  const auto scene = lwv::test::nestedShells();
+  const auto& dims = scene.volume.dims;
+  const auto raw = dir / "shells_40x40x40_uint8.raw";
+  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
+  const std::string bundle = (dir / "shells.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
+  const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
+  // A short stroke over the middle shell in the default 240×240 view (half a radius from the
+  // centre: the rays cross the outer shell, transparent under the default transfer function, and
+  // the middle one, not the core).
+  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
+  const double c = (dims[0] - 1) / 2.0, r = 17.0;
+  nlohmann::json points = nlohmann::json::array();
+  for (double y = c - 2; y <= c + 2; y += 0.5) {
+    double px = 0, py = 0;
+    lwv::projectToPixel(camera, {240, 240}, {c + 0.5 * r, y, c}, px, py);
+    points.push_back({px, py});
+  }
+  writeFile(dir / "none.json", R"({"version":1,"operations":[]})");
+  writeFile(dir / "stroke.json",
+            nlohmann::json{{"version", 1},
+                           {"operations", {{{"tool", "colorize"}, {"color", {1, 0, 0}}, {"strength", 1}, {"points", points}}}}}
+                .dump());
+  for (const char* name : {"none", "stroke"}) {
+    const auto res = runLwv("apply '" + bundle + "' --session '" + (dir / (std::string(name) + ".json")).string() + "' -o '" +
+                            (dir / (std::string(name) + ".png")).string() + "' --width 240 --height 240 --dump-tf '" +
+                            (dir / (std::string(name) + "-tf.json")).string() + "'");
+    ASSERT_EQ(res.exitCode, 0) << res.err;
+  }
+  const auto changed = changedVoxels(scene.volume, labels, nlohmann::json::parse(lwv::test::readFile(dir / "none-tf.json")),
+                                     nlohmann::json::parse(lwv::test::readFile(dir / "stroke-tf.json")));
+  std::size_t middle = 0, middleChanged = 0, others = 0, othersChanged = 0;
+  for (std::size_t i = 0; i < changed.size(); ++i) {
+    if (scene.feature[i] == 2) ++middle, middleChanged += changed[i];
+    if (scene.feature[i] == 1 || scene.feature[i] == 3) ++others, othersChanged += changed[i];
+  }
+  EXPECT_GE(static_cast<double>(middleChanged), 0.9 * static_cast<double>(middle)) << middleChanged << " of " << middle;
+  EXPECT_LE(static_cast<double>(othersChanged), 0.1 * static_cast<double>(others)) << othersChanged << " of " << others;
+}
