@@ -65,26 +65,41 @@ lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope)
   return inference;
 }
 
+StrokeContext::Painted& StrokeContext::painted(lwv::BranchId b) {
+  auto it = painted_.find(b);
+  if (it == painted_.end()) {
+    const lwv::Rgba* row = document_.table().row(b);
+    it = painted_.emplace(b, Painted{{row, row + document_.table().bins()}, std::vector<double>(document_.table().bins(), 0.0)}).first;
+  }
+  return it->second;
+}
+
 void StrokeContext::blendByRelativeVisibility(const lwv::Inference& where, const std::array<float, 3>& color,
                                               double opacity, double rate) {
   const bool recolour = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
   for (lwv::BranchId b : where.branches) {
     if (locked(b) || b >= document_.table().rows()) continue;
+    Painted& p = painted(b);
+    for (std::size_t i = 0; i < where.binWeights.size(); ++i) {  // the strongest of the stroke, either sign
+      const double w = rate * where.binWeights[i];
+      if (std::abs(w) > std::abs(p.weight[i])) p.weight[i] = w;
+    }
+    const std::vector<float> weights(p.weight.begin(), p.weight.end());
     lwv::Rgba* row = document_.row(b);
-    if (recolour) blendColorByRelativeVisibility(row, where.binWeights, color, rate);
+    std::copy(p.start.begin(), p.start.end(), row);
+    if (recolour) blendColorByRelativeVisibility(row, weights, color, 1.0);
     if (opacity >= 1.0) {
-      blendAlphaByRelativeVisibility(row, where.binWeights, rate);  // §4: emphasize what the region shows
+      blendAlphaByRelativeVisibility(row, weights, 1.0);  // §4: emphasize what the region shows
     } else if (opacity >= 0.0) {
-      for (std::size_t i = 0; i < where.binWeights.size(); ++i)  // fade what the region shows toward `opacity`
-        if (where.binWeights[i] > 0)
-          row[i].a = static_cast<float>(std::clamp(row[i].a + rate * where.binWeights[i] * (opacity - row[i].a), 0.0, 1.0));
+      for (std::size_t i = 0; i < weights.size(); ++i)  // fade what the region shows toward `opacity`
+        if (weights[i] > 0) row[i].a = static_cast<float>(std::clamp(row[i].a + weights[i] * (opacity - row[i].a), 0.0, 1.0));
     }
   }
   syncRenderer();
 }
 
 void StrokeContext::blend(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate) {
-  rate = std::clamp(rate, 0.0, 1.0);
+  rate = std::clamp(std::isfinite(rate) ? rate : 0.0, 0.0, 1.0);
   if (where.binWeights.size() == document_.table().bins()) return blendByRelativeVisibility(where, color, opacity, rate);
   const bool recolour = color[0] >= 0 && color[1] >= 0 && color[2] >= 0;
   const bool reopacity = opacity >= 0;
@@ -94,25 +109,29 @@ void StrokeContext::blend(const lwv::Inference& where, const std::array<float, 3
   for (std::size_t k = 0; k < where.branches.size(); ++k) {
     const lwv::BranchId b = where.branches[k];
     if (locked(b) || b >= document_.table().rows()) continue;
-    std::vector<double> weight(static_cast<std::size_t>(bins), 0.0);
+    Painted& p = painted(b);
+    bool grew = false;
     for (const auto& r : where.ranges[k]) {
       const long lo = static_cast<long>(std::floor(r.low * bins)), hi = static_cast<long>(std::ceil(r.high * bins)) - 1;
       for (long i = std::max(0L, lo - kFade); i <= std::min(bins - 1, hi + kFade); ++i) {
-        const double w = i < lo ? 1.0 - static_cast<double>(lo - i) / (kFade + 1)
-                                : (i > hi ? 1.0 - static_cast<double>(i - hi) / (kFade + 1) : 1.0);
-        weight[static_cast<std::size_t>(i)] = std::max(weight[static_cast<std::size_t>(i)], w);
+        const double w = rate * (i < lo ? 1.0 - static_cast<double>(lo - i) / (kFade + 1)
+                                        : (i > hi ? 1.0 - static_cast<double>(i - hi) / (kFade + 1) : 1.0));
+        double& strongest = p.weight[static_cast<std::size_t>(i)];
+        if (w > strongest) strongest = w, grew = true;
       }
     }
+    if (!grew) continue;  // nothing this stroke had not given already
     lwv::Rgba* row = document_.row(b);
     for (long i = 0; i < bins; ++i) {
-      const double t = rate * weight[static_cast<std::size_t>(i)];
+      const double t = p.weight[static_cast<std::size_t>(i)];
       if (t <= 0) continue;
+      const lwv::Rgba& s = p.start[static_cast<std::size_t>(i)];
       lwv::Rgba& e = row[i];
       if (recolour) {
-        const Rgb c = blendInLab({e.r, e.g, e.b}, target, t);
+        const Rgb c = blendInLab({s.r, s.g, s.b}, target, t);
         e.r = static_cast<float>(c[0]), e.g = static_cast<float>(c[1]), e.b = static_cast<float>(c[2]);
       }
-      if (reopacity) e.a = static_cast<float>(std::clamp(e.a + t * (std::min(opacity, 1.0) - e.a), 0.0, 1.0));
+      if (reopacity) e.a = static_cast<float>(std::clamp(s.a + t * (std::min(opacity, 1.0) - s.a), 0.0, 1.0));
     }
   }
   syncRenderer();

@@ -4,6 +4,8 @@
 // rows, so the next inference of the same stroke sees what the user sees.
 #pragma once
 
+#include <map>
+
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
@@ -33,6 +35,12 @@ bool farEnough(const lwv::PixelPoint& last, const lwv::PixelPoint& next, double 
 /// visibility histogram of the seeds' rays against the whole view (Luo, Maji & Dingliana).
 enum class InferenceMode { Clusters, RelativeVisibility };
 
+/// blend() is per stroke, as a brush's opacity is: within one stroke each entry moves toward the
+/// target by the largest weight any part of the stroke gave it (rate × the entry's weight in the
+/// inferred ranges), from where it stood when the stroke first touched its branch — never
+/// compounded by the number of points or paint steps. A strength of 0.3 moves what the stroke
+/// covers 30 % of the way, however long or densely sampled the stroke; a second stroke moves it
+/// further.
 class StrokeContext : public lwv::EditContext {
  public:
   /// `seeds.margin` is the brush: how far (pixels) around the stroke the seed region may grow.
@@ -52,8 +60,17 @@ class StrokeContext : public lwv::EditContext {
   void syncRenderer();
 
  private:
+  /// A branch this stroke has blended: its row when the stroke first touched it, and the largest
+  /// weight (signed, in relative-visibility mode) each bin has been given since.
+  struct Painted {
+    std::vector<lwv::Rgba> start;
+    std::vector<double> weight;
+  };
+  Painted& painted(lwv::BranchId b);
+
   EditDocument& document_;
   const lwv::BranchList& branches_;
+  std::map<lwv::BranchId, Painted> painted_;
   const std::vector<double>& globalHistogram();
   void blendByRelativeVisibility(const lwv::Inference& where, const std::array<float, 3>& color, double opacity, double rate);
 

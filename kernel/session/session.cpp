@@ -412,27 +412,39 @@ void ToolStroke::fail(const std::exception& e) {
 
 void ToolStroke::add(const lwv::PixelPoint& p) {
   if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
-  if (!points_.empty() && !farEnough(points_.back(), p)) {
+  if (!inputs_.empty() && !farEnough(inputs_.back(), p)) {
     pending_ = p;  // adds nothing the image can show, unless it is where the stroke ends
     return;
   }
   pending_.reset();
-  feed(p);
+  take(p);
+}
+
+void ToolStroke::take(const lwv::PixelPoint& p) {
+  inputs_.push_back(p);
+  for (const auto& q : path_.advance(p)) feed(q);  // a pixel apart along the path, however it was sampled
+}
+
+std::vector<lwv::PixelPoint> ToolStroke::points() const {
+  std::vector<lwv::PixelPoint> out = inputs_;
+  if (pending_ && !(pending_->x == inputs_.back().x && pending_->y == inputs_.back().y)) out.push_back(*pending_);
+  return out;
 }
 
 void ToolStroke::feed(const lwv::PixelPoint& p) {
   try {
-    tool_->addPoint(*context_, {p.x, p.y, 0.01 * static_cast<double>(points_.size()), 1.0});
+    tool_->addPoint(*context_, {p.x, p.y, 0.01 * static_cast<double>(fed_), 1.0});
   } catch (const std::exception& e) {
     fail(e);
   }
-  points_.push_back(p);
+  ++fed_;
 }
 
 void ToolStroke::finish() {
   if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
-  if (pending_ && !(pending_->x == points_.back().x && pending_->y == points_.back().y)) feed(*pending_);
+  if (pending_ && !(pending_->x == inputs_.back().x && pending_->y == inputs_.back().y)) take(*pending_);
   pending_.reset();
+  if (const auto end = path_.finish()) feed(*end);  // where the pen lifted
   try {
     tool_->end(*context_);
   } catch (const std::exception& e) {

@@ -19,6 +19,7 @@
 
 #include "editing/edit_document.hpp"
 #include "editing/stroke_context.hpp"
+#include "editing/stroke_path.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
@@ -95,9 +96,10 @@ void applyOperation(const SessionOperation& operation, const PluginHost& host, E
                     const std::string& where);
 
 /// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
-/// points): begin on construction, add() per point (time 0.01 s apart, as sessions replay them),
-/// finish() closes the undo step; destroying an unfinished stroke cancels it exactly. Points reach
-/// the tool at the image's resolution (resampleStroke's rule, applied as they come).
+/// points): begin on construction, add() per point, finish() closes the undo step; destroying an
+/// unfinished stroke cancels it exactly. The tool receives the stroke as a path: points a pixel
+/// apart along it (editing/stroke_path.hpp, 0.01 s apart in time), so that the same path sampled
+/// by 2 points or by 200 has the same effect, and its cost follows its length.
 class ToolStroke {
  public:
   /// `operation` gives the tool, parameters, scope, inference mode and brush (its points are ignored).
@@ -107,18 +109,23 @@ class ToolStroke {
   ToolStroke& operator=(const ToolStroke&) = delete;
   void add(const lwv::PixelPoint& point);
   void finish();
-  /// The points the tool received so far.
-  const std::vector<lwv::PixelPoint>& points() const { return points_; }
+  /// The stroke's points as given, those less than a pixel from the one before dropped
+  /// (resampleStroke's rule, so that a session written from them replays the same stroke), and the
+  /// point where it ends: what a session records of it.
+  std::vector<lwv::PixelPoint> points() const;
 
  private:
   void fail(const std::exception& e);
+  void take(const lwv::PixelPoint& point);
   void feed(const lwv::PixelPoint& point);
-  std::optional<lwv::PixelPoint> pending_;  ///< the latest point too close to be fed (fed by finish if last)
+  std::optional<lwv::PixelPoint> pending_;  ///< the latest point too close to be taken (taken by finish if last)
+  std::vector<lwv::PixelPoint> inputs_;
+  StrokePath path_;
+  std::size_t fed_ = 0;
   std::string name_;
   EditDocument& document_;
   std::shared_ptr<lwv::Tool> tool_;
   std::unique_ptr<StrokeContext> context_;
-  std::vector<lwv::PixelPoint> points_;
   bool open_ = false;
 };
 

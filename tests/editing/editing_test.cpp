@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "blob_scenes.hpp"
 #include "bundle/bundle.hpp"
@@ -464,4 +465,95 @@ TEST_F(Editing, StyleCommandsStyleTheSelectionRelightUndoAndTravelWithStyleTrans
                                  "s", host_, view_);
   EXPECT_EQ(writeSession(parseSession(writeSession(s), "w", host_, view_)), writeSession(s));
   EXPECT_FALSE(s.operations[1].litSphere) << "null removes";
+}
+
+namespace {
+
+/// The largest difference between two tables' entries (colour and opacity), and between styles' brightness.
+double tableDifference(const lwv::TransferFunctionTable& a, const lwv::TransferFunctionTable& b) {
+  double d = 0;
+  for (std::size_t r = 0; r < a.rows(); ++r) {
+    for (std::size_t i = 0; i < a.bins(); ++i) {
+      const auto &x = a.at(r, i), &y = b.at(r, i);
+      d = std::max({d, std::abs(double{x.r} - y.r), std::abs(double{x.g} - y.g), std::abs(double{x.b} - y.b), std::abs(double{x.a} - y.a)});
+    }
+    d = std::max(d, std::abs(double{a.style(r).brightness} - b.style(r).brightness));
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_F(Editing, AStrokeActsByItsPathNotByHowDenselyItWasSampled) {
+  // Issue 24: the same straight stroke given with 5 or 25 points made different tables (as large a
+  // difference as the change itself). A stroke is a path: 2, 5, 25 or 200 points along it agree.
+  const auto initial = document_->table();
+  auto strokeWith = [&](const std::string& tool, int points) {
+    document_ = std::make_unique<EditDocument>(initial);
+    renderer_->setTables(document_->table());
+    std::ostringstream json;  // (a stream: GCC 12 warns falsely on long string sums)
+    json << R"({"version":1,"operations":[{)" << tool << R"(,"points":[)";
+    for (int i = 0; i < points; ++i) json << (i ? "," : "") << "[" << columnOf(11 + 10.0 * i / (points - 1)) << "," << view_.height / 2.0 << "]";
+    json << "]}]}";
+    run(json.str());
+    return document_->table();
+  };
+  for (const std::string tool : {R"("tool":"colorize","color":[0.1,0.3,1],"strength":0.6)",
+                                 R"("tool":"brightness","mode":"darker","strength":0.8)",
+                                 R"("tool":"eraser","strength":0.5)"}) {
+    const auto two = strokeWith(tool, 2);
+    const double change = tableDifference(two, initial);
+    EXPECT_GT(change, 0.05) << tool << ": a stroke of two points acts";
+    for (int points : {5, 25, 200}) EXPECT_LE(tableDifference(strokeWith(tool, points), two), 0.01 * change) << tool << ", " << points << " points";
+  }
+}
+
+TEST_F(Editing, StrengthIsHowFarOneStrokeMovesWhatItCoversHoweverLongTheStroke) {
+  // brightness darker at 0.8 went from 1 to 0.04 over a stroke of 5 points: it compounded per
+  // paint step. Once per stroke now: 0.2 for a short stroke and for one five times as long.
+  const auto initial = document_->table();
+  for (const double length : {4.0, 20.0}) {
+    document_ = std::make_unique<EditDocument>(initial);
+    renderer_->setTables(document_->table());
+    std::ostringstream json;
+    json << R"({"version":1,"operations":[{"tool":"brightness","mode":"darker","strength":0.8,"points":[[)" << columnOf(24 - length / 4)
+         << "," << view_.height / 2.0 << "],[" << columnOf(24 + length / 4) << "," << view_.height / 2.0 << "]]}]}";
+    run(json.str());
+    std::size_t darkened = 0;
+    for (lwv::BranchId b = 0; b < document_->table().rows(); ++b) {
+      const float brightness = document_->table().style(b).brightness;
+      if (brightness == 1.f) continue;
+      ++darkened;
+      EXPECT_FLOAT_EQ(brightness, 0.2f) << "branch " << b << ", a stroke of " << length << " voxels";
+    }
+    EXPECT_GE(darkened, 1u);
+  }
+  // Colour likewise: the entries a short and a long colorize stroke both cover end up the same.
+  std::vector<lwv::TransferFunctionTable> painted;
+  for (const double length : {4.0, 20.0}) {
+    document_ = std::make_unique<EditDocument>(initial);
+    renderer_->setTables(document_->table());
+    std::ostringstream json;
+    json << R"({"version":1,"operations":[{"tool":"colorize","color":[0,0,1],"strength":0.5,"points":[[)" << columnOf(24 - length / 4) << ","
+         << view_.height / 2.0 << "],[" << columnOf(24 + length / 4) << "," << view_.height / 2.0 << "]]}]}";
+    run(json.str());
+    painted.push_back(document_->table());
+  }
+  // (Inside the value ranges both strokes inferred: away from the ranges' fading edges, where a
+  // short stroke's narrower range gives a bin less weight.)
+  auto changedByBoth = [&](std::size_t r, long i) {
+    if (i < 0 || i >= static_cast<long>(initial.bins())) return false;
+    const auto bin = static_cast<std::size_t>(i);
+    return !(painted[0].at(r, bin) == initial.at(r, bin)) && !(painted[1].at(r, bin) == initial.at(r, bin));
+  };
+  std::size_t both = 0;
+  for (std::size_t r = 0; r < initial.rows(); ++r)
+    for (std::size_t i = 0; i < initial.bins(); ++i) {
+      bool inside = true;
+      for (long k = -4; k <= 4; ++k) inside = inside && changedByBoth(r, static_cast<long>(i) + k);
+      if (!inside) continue;
+      ++both;
+      EXPECT_EQ(painted[0].at(r, i), painted[1].at(r, i)) << "branch " << r << " bin " << i;
+    }
+  EXPECT_GT(both, 10u);
 }

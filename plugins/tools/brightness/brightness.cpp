@@ -16,7 +16,7 @@ class Brightness : public lwv::PaintingTool {
     const double factor = text("mode", "brighter") == "darker" ? 1.0 - number("strength", 0.2) : 1.0 + number("strength", 0.2);
     for (lwv::BranchId b : where.branches) {
       lwv::BranchStyle style = context.table().style(b);
-      style.brightness = static_cast<float>(style.brightness * factor);
+      style.brightness = static_cast<float>(startStyle(context, b).brightness * factor);  // once per stroke
       context.setStyle(b, style);
     }
   }

@@ -18,7 +18,7 @@ class Silhouette : public lwv::PaintingTool {
     const double delta = (text("mode", "add") == "remove" ? -1.0 : 1.0) * number("strength", 0.3);
     for (lwv::BranchId b : where.branches) {
       lwv::BranchStyle style = context.table().style(b);
-      style.silhouette = static_cast<float>(std::clamp(style.silhouette + delta, 0.0, 1.0));
+      style.silhouette = static_cast<float>(std::clamp(startStyle(context, b).silhouette + delta, 0.0, 1.0));  // once per stroke
       context.setStyle(b, style);
     }
   }

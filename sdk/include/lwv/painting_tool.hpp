@@ -1,12 +1,17 @@
 // lwv SDK — a base class for painting tools: it gathers the stroke's points and, every few
 // points, asks the context for inference on the recent part of the stroke and calls paint() with
-// the result, so that an edit grows while the user paints (T'_b = T_b ⊕ λΔT_b per stroke sample,
-// Guo & Yuan §6.3). A tool that acts once per stroke (a selection) overrides finish() instead.
+// the result, so that an edit grows over what the stroke covers while the user paints (Guo & Yuan
+// §6.3). The kernel feeds the points a pixel apart along the stroke's path, and its blend() is per
+// stroke: strength is how far one stroke moves what it covers, however long or densely sampled the
+// stroke. A tool that sets styles does the same through startStyle(): the style a branch had when
+// this stroke first reached it. A tool that acts once per stroke (a selection) overrides finish().
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <lwv/tool.hpp>
 
@@ -19,6 +24,7 @@ class PaintingTool : public Tool {
     scope_ = scope;
     stroke_.points.clear();
     painted_ = 0;
+    startStyles_.clear();
   }
 
   void addPoint(EditContext& context, const StrokePoint& point) override {
@@ -55,11 +61,20 @@ class PaintingTool : public Tool {
   }
   Scope scope() const { return scope_; }
 
+  /// A branch's style when this stroke first reached it: a style tool sets start × its strength,
+  /// never compounding over the stroke's paint steps.
+  BranchStyle startStyle(const EditContext& context, BranchId branch) {
+    for (const auto& [b, style] : startStyles_)
+      if (b == branch) return style;
+    startStyles_.emplace_back(branch, context.table().style(branch));
+    return startStyles_.back().second;
+  }
+
   static ParameterSpec strengthParameter(double fallback) {
     ParameterSpec s;
     s.name = "strength";
     s.label = "Strength";
-    s.description = "The time-rate constant λ: how far each stroke sample moves the tables (0–1)";
+    s.description = "How far one stroke moves what it covers (0–1), however long the stroke";
     s.type = ParameterType::Number;
     s.minValue = 0.0;
     s.maxValue = 1.0;
@@ -91,6 +106,7 @@ class PaintingTool : public Tool {
   }
 
   ParameterValues parameters_;
+  std::vector<std::pair<BranchId, BranchStyle>> startStyles_;
   Scope scope_ = Scope::Local;
   Stroke stroke_;
   std::size_t painted_ = 0;
