@@ -410,3 +410,21 @@ TEST_F(Studio, ASplitStrokeAcrossALobeAddsABranchToTheListAndCtrlZTakesItBack) {
   EXPECT_EQ(table().rows(), branches);
   EXPECT_EQ(list->rowCount(), static_cast<int>(branches));
 }
+
+TEST_F(Studio, OpensWithTheCommandLinesDefaultViewAndHomeGoesBackToIt) {
+  // Issue 24: 30°/20° in the studio against 0°/0° in the CLI, so pixel positions read off one did
+  // not carry to the other. The camera is lwv render's default (../shared/CLI.md).
+  const auto& v = document().bundle().volume;
+  auto sameCamera = [&] {
+    const lwv::Camera a = document().camera(), b = lwv::framingCamera(v.dims, v.spacing, 0, 0, 1, false);
+    return a.azimuth == b.azimuth && a.elevation == b.elevation && a.distance == b.distance && a.target == b.target &&
+           a.orthographic == b.orthographic && a.fovY == b.fovY;
+  };
+  EXPECT_TRUE(sameCamera());
+  QTest::mousePress(view(), Qt::RightButton, {}, QPoint(100, 100));
+  QTest::mouseMove(view(), QPoint(160, 130));
+  QTest::mouseRelease(view(), Qt::RightButton, {}, QPoint(160, 130));
+  EXPECT_FALSE(sameCamera()) << "the drag turned the camera";
+  QTest::keyClick(window_.get(), Qt::Key_Home);
+  EXPECT_TRUE(sameCamera());
+}

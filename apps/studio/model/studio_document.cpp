@@ -43,9 +43,9 @@ std::unique_ptr<kernel::RendererSession> startRenderer(const kernel::PluginHost&
 
 }  // namespace
 
-StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) : QObject(parent), host_(host) {
-  view_.azimuth = 30, view_.elevation = 20;
-}
+// The view starts as the command line's (kernel::SessionView's defaults, ../shared/CLI.md): pixel
+// positions read off one carry to the other.
+StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) : QObject(parent), host_(host) {}
 
 StudioDocument::~StudioDocument() = default;
 

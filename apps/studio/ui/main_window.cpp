@@ -156,7 +156,8 @@ void MainWindow::buildMenus() {
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   add(viewMenu, tr("&Reset camera"), QKeySequence(tr("Home")), [this] {
     kernel::SessionView v = document_.view();
-    v.azimuth = 30, v.elevation = 20, v.zoom = 1, v.panX = v.panY = 0;
+    const kernel::SessionView start;  // the command line's default view
+    v.azimuth = start.azimuth, v.elevation = start.elevation, v.zoom = start.zoom, v.panX = start.panX, v.panY = start.panY;
     document_.setView(v);
     view_->refine();
   });
