@@ -18,6 +18,7 @@
 #include "render/transfer_function_spec.hpp"
 #include "styles/style_json.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "session/operation_report.hpp"
 #include "splits/stroke_split.hpp"
 
 namespace lwv::kernel {
@@ -543,11 +544,19 @@ void checkBranchIds(const Session& session, std::size_t branches, const std::str
 }  // namespace
 
 void runSession(const Session& session, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
-                const std::string& what) {
+                const std::string& what, std::vector<OperationReport>* report) {
   const std::string prefix = what.empty() ? "" : what + ": ";
   checkBranchIds(session, doc.table().rows(), prefix);
-  for (std::size_t i = 0; i < session.operations.size(); ++i)
+  lwv::Image image;  // with a report: the view after the operation before (one render per operation)
+  if (report) image = renderer.render();
+  for (std::size_t i = 0; i < session.operations.size(); ++i) {
+    std::optional<OperationBefore> before;
+    if (report) before = captureBefore(doc, std::move(image));
     applyOperation(session.operations[i], host, doc, renderer, prefix + "operation " + std::to_string(i));
+    if (!report) continue;
+    image = renderer.render();
+    report->push_back(reportOperation(i, session.operations[i], *before, doc, renderer, host, image));
+  }
 }
 
 namespace {

@@ -25,6 +25,8 @@
 
 namespace lwv::kernel {
 
+struct OperationReport;  // session/operation_report.hpp
+
 /// The camera of the operations after a {"view":{...}} entry (the studio records one whenever the
 /// user moved the camera or resized the view between two operations). Angles in degrees; pan in
 /// units of the volume's bounding-sphere radius, along the view's right and up axes.
@@ -86,8 +88,9 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 /// settings stay). Branch ids the session names are checked against the document first, counting
 /// the branches its splits add (InputError, nothing applied). Errors name `what` (the session's
 /// file, when given) and the operation by its 0-based index in the file.
+/// With `report`, each operation's OperationReport (session/operation_report.hpp) is appended.
 void runSession(const Session& session, const PluginHost& host, EditDocument& document, RendererSession& renderer,
-                const std::string& what = {});
+                const std::string& what = {}, std::vector<OperationReport>* report = nullptr);
 
 /// Applies one checked operation (each a single undo step); `where` names it in errors. Tool
 /// operations run through a ToolStroke, exactly as an interactive stroke does. The branches are

@@ -248,3 +248,62 @@ TEST(CliRegions, AColorizeStrokeOnTheMiddleOfNestedShellsChangesThatShellAndNotT
   EXPECT_GE(static_cast<double>(middleChanged), 0.9 * static_cast<double>(middle)) << middleChanged << " of " << middle;
   EXPECT_LE(static_cast<double>(othersChanged), 0.1 * static_cast<double>(others)) << othersChanged << " of " << others;
 }
+
+TEST(CliReport, ApplyReportsWhatEachOperationHitAndWhyNothingChanged) {
+  // Issue 24: strokes over the background exited 0 and changed nothing, silently; nobody could
+  // tell what an operation hit without diffing --dump-tf. The report says, operation by operation.
+  TempDir dir;
+  const auto scene = lwv::test::saturatedTube();
+  const auto& dims = scene.volume.dims;
+  const auto raw = dir / "tube_64x32x32_uint8.raw";
+  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
+  const std::string bundle = (dir / "tube.lwv").string();
+  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
+  auto at = [&](double x, double y) {
+    double px = 0, py = 0;
+    lwv::projectToPixel(camera, {240, 180}, {x, y, (dims[2] - 1) / 2.0}, px, py);
+    return nlohmann::json::array({px, py});
+  };
+  const double yc = (dims[1] - 1) / 2.0;
+  nlohmann::json along = nlohmann::json::array(), across = nlohmann::json::array();
+  for (double x = 20; x <= 44; x += 1) along.push_back(at(x, yc));
+  for (double y = yc - 9; y <= yc + 9; y += 1) across.push_back(at(30, y));
+  const nlohmann::json paint{{"tool", "colorize"}, {"color", {0, 0, 1}}, {"strength", 1}, {"points", along}};
+  const nlohmann::json operations = {
+      paint,
+      {{"tool", "colorize"}, {"color", {1, 0, 0}}, {"points", {{5, 5}, {30, 8}}}},  // the empty corner
+      {{"command", "undo"}},
+      {{"command", "undo"}},
+      {{"split", across}},
+      {{"command", "select-none"}},
+      {{"sketch", {{60, 150}, {90, 151}, {120, 150}}}, {"color", {1, 1, 0}}},  // a straight line: no gesture
+  };
+  writeFile(dir / "s.json", nlohmann::json{{"version", 1}, {"operations", operations}}.dump());
+  const auto r = runLwv("apply '" + bundle + "' --session '" + (dir / "s.json").string() + "' -o '" + (dir / "a.png").string() +
+                        "' --width 240 --height 180 --report '" + (dir / "r.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(lwv::test::readFile(dir / "r.json"))["operations"];
+  ASSERT_EQ(report.size(), operations.size());
+  for (std::size_t i = 0; i < report.size(); ++i) EXPECT_EQ(report[i]["index"], i);
+  // The stroke along the tube: its branch, the bins of the saturated values, pixels of the view.
+  EXPECT_EQ(report[0]["kind"], "colorize");
+  ASSERT_EQ(report[0]["branches"].size(), 1u);
+  ASSERT_FALSE(report[0]["bins"].empty());
+  EXPECT_GE(report[0]["bins"].back()[1].get<int>(), 250) << "up to the saturated top";
+  EXPECT_GT(report[0]["pixels"].get<int>(), 100);
+  EXPECT_EQ(report[0]["note"], "");
+  // Over nothing: no branch, and why.
+  EXPECT_TRUE(report[1]["branches"].empty());
+  EXPECT_EQ(report[1]["note"], "nothing visible under the stroke");
+  EXPECT_EQ(report[2]["branches"], report[0]["branches"]) << "the undo gives the painted branch back";
+  EXPECT_EQ(report[2]["pixels"], report[0]["pixels"]);
+  EXPECT_EQ(report[3]["note"], "nothing to undo");
+  EXPECT_EQ(report[4]["kind"], "split");
+  EXPECT_EQ(report[4]["branches"].size(), 2u);
+  EXPECT_NE(report[4]["note"].get<std::string>().find("cut branch"), std::string::npos);
+  EXPECT_EQ(report[4]["pixels"], 0) << "a split alone changes no pixel";
+  EXPECT_EQ(report[5]["note"], "changed nothing") << "nothing was selected";
+  EXPECT_EQ(report[6]["kind"], "colored-line");
+  EXPECT_NE(report[6]["note"].get<std::string>().find("not recognised as a gesture (best guess"), std::string::npos) << report[6]["note"];
+}

@@ -1,4 +1,5 @@
 // lwv apply BUNDLE --session S.json --out IMAGE.png [view flags] [render flags] [--dump-tf TF.json] [--labels-out L.raw]
+//           [--report R.json]
 #include <iostream>
 
 #include "bundle/bundle.hpp"
@@ -12,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
+#include "session/operation_report.hpp"
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
 
@@ -20,7 +22,7 @@ namespace lwv::cli {
 Command addApplyCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("apply", "Apply a scripted editing session to a bundle and render the result");
   struct Options {
-    std::string bundle, session, out, dumpTf, ghostOut, labelsOut;
+    std::string bundle, session, out, dumpTf, ghostOut, labelsOut, report;
     double ghostAzimuth = 0, ghostElevation = 0, ghostZoom = 1;
     ViewOptions view;
     RenderOptions render;
@@ -32,6 +34,8 @@ Command addApplyCommand(CLI::App& app) {
   cmd->add_option("--dump-tf", o->dumpTf, "Also write the final local transfer functions (deterministic JSON text)");
   cmd->add_option("--labels-out", o->labelsOut,
                   "Also write the labelled volume after the session's splits (uint16 branch ids, as lwv labels writes)");
+  cmd->add_option("--report", o->report,
+                  "Also write what each operation hit and changed: {\"operations\":[{\"index\",\"kind\",\"branches\",\"bins\",\"pixels\",\"note\"}]}");
   cmd->add_option("--ghost-out", o->ghostOut, "Also write the ghost view (opened by an arrow) as its own PNG");
   cmd->add_option("--ghost-azimuth", o->ghostAzimuth, "The ghost view's own camera: azimuth (degrees)")->check(within(kernel::ranges::kAzimuth));
   cmd->add_option("--ghost-elevation", o->ghostElevation, "... elevation (degrees)")->check(within(kernel::ranges::kElevation));
@@ -39,7 +43,7 @@ Command addApplyCommand(CLI::App& app) {
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {
-    for (const auto& output : {o->out, o->ghostOut, o->dumpTf, o->labelsOut}) kernel::refuseOutputOverInput(output, {o->bundle, o->session, o->render.tf});
+    for (const auto& output : {o->out, o->ghostOut, o->dumpTf, o->labelsOut, o->report}) kernel::refuseOutputOverInput(output, {o->bundle, o->session, o->render.tf});
     const kernel::Bundle bundle = kernel::readBundle(o->bundle);
     kernel::PluginHost host;
     host.loadFrom(kernel::defaultPluginFolders());
@@ -49,7 +53,8 @@ Command addApplyCommand(CLI::App& app) {
     kernel::RendererSession renderer(host, o->render.renderer, bundle);
     renderer.setTables(document.table());
     renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
-    kernel::runSession(session, host, document, renderer, o->session);
+    std::vector<kernel::OperationReport> report;
+    kernel::runSession(session, host, document, renderer, o->session, o->report.empty() ? nullptr : &report);
     lwv::Image main = renderer.render();  // in the session's last view, if it set one
     kernel::drawAnnotations(main, document.annotations(), renderer.camera(), renderer.viewport(), bundle.volume.spacing);
     lwv::Image ghost;
@@ -66,6 +71,7 @@ Command addApplyCommand(CLI::App& app) {
     outputs.add(o->out, kernel::encodePng(main, o->out));
     if (!o->ghostOut.empty()) outputs.add(o->ghostOut, kernel::encodePng(ghost, o->ghostOut));
     if (!o->dumpTf.empty()) outputs.add(o->dumpTf, kernel::dumpTables(document.table()));
+    if (!o->report.empty()) outputs.add(o->report, kernel::reportJson(report));
     if (!o->labelsOut.empty()) {
       const lwv::LabelView labels = renderer.labels();
       outputs.add(o->labelsOut, std::string_view(reinterpret_cast<const char*>(labels.data), labels.size() * sizeof(lwv::BranchId)));

@@ -1,0 +1,170 @@
+#include "session/operation_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "editing/stroke_context.hpp"
+#include "sketch/sketch_operations.hpp"
+
+namespace lwv::kernel {
+
+namespace {
+
+bool rowChanged(const lwv::TransferFunctionTable& a, const lwv::TransferFunctionTable& b, std::size_t r) {
+  if (!(a.style(r) == b.style(r))) return true;
+  return !std::equal(a.row(r), a.row(r) + a.bins(), b.row(r));
+}
+
+/// Branches whose membership of the selection, the locks or a group changed.
+std::set<lwv::BranchId> setChanges(const BranchSets& a, const BranchSets& b) {
+  std::set<lwv::BranchId> out;
+  auto differ = [&](const std::set<lwv::BranchId>& x, const std::set<lwv::BranchId>& y) {
+    std::set_symmetric_difference(x.begin(), x.end(), y.begin(), y.end(), std::inserter(out, out.end()));
+  };
+  differ(a.selection, b.selection);
+  differ(a.locks, b.locks);
+  std::set<lwv::BranchId> groupedA, groupedB;
+  for (const auto& g : a.groups) groupedA.insert(g.begin(), g.end());
+  for (const auto& g : b.groups) groupedB.insert(g.begin(), g.end());
+  if (a.groups != b.groups) differ(groupedA, groupedB);
+  if (a.groups != b.groups && groupedA == groupedB) out.insert(groupedA.begin(), groupedA.end());  // regrouped
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> changedBins(const lwv::TransferFunctionTable& before,
+                                                             const lwv::TransferFunctionTable& after) {
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;
+  const std::size_t rows = std::min(before.rows(), after.rows());
+  for (std::size_t i = 0; i < after.bins(); ++i) {
+    bool changed = false;
+    for (std::size_t r = 0; r < rows && !changed; ++r) changed = !(before.at(r, i) == after.at(r, i));
+    if (!changed) continue;
+    if (!ranges.empty() && ranges.back().second + 1 == i) ranges.back().second = i;
+    else ranges.emplace_back(i, i);
+  }
+  return ranges;
+}
+
+std::uint64_t changedPixels(const lwv::Image& a, const lwv::Image& b) {
+  if (a.width != b.width || a.height != b.height) return 0;
+  std::uint64_t n = 0;
+  for (std::size_t p = 0; p + 3 < a.rgba.size(); p += 4) {
+    bool changed = false;
+    for (int k = 0; k < 4; ++k) changed = changed || std::abs(a.rgba[p + k] - b.rgba[p + k]) > 1.f / 255.f;
+    n += changed;
+  }
+  return n;
+}
+
+std::string kindOf(const SessionOperation& op) {
+  switch (op.kind) {
+    case SessionOperation::Kind::Tool: return op.name;
+    case SessionOperation::Kind::Sketch: return !op.sourcePoints.empty() ? "style-transfer" : op.name.empty() ? "colored-line" : op.name;
+    case SessionOperation::Kind::Command: return op.name;
+    case SessionOperation::Kind::Annotate: return "annotate";
+    case SessionOperation::Kind::View: return "view";
+    case SessionOperation::Kind::Split: return "split";
+  }
+  return "unknown";
+}
+
+std::string score(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", s);
+  return buf;
+}
+
+/// Why a stroke changed nothing: what its rays see.
+std::string whyNothingUnderStroke(const SessionOperation& op, const EditDocument& document, RendererSession& renderer) {
+  std::vector<lwv::PixelPoint> pixels;
+  for (const auto& p : resampleStroke(op.points)) pixels.push_back({std::floor(p.x) + 0.5, std::floor(p.y) + 0.5});
+  std::set<lwv::BranchId> seen;
+  for (const auto& t : renderer.trace(pixels))
+    for (const auto& s : t.samples)
+      if (s.visibility > 1e-4f) seen.insert(s.branch);
+  if (seen.empty()) return "nothing visible under the stroke";
+  std::string locked;
+  bool allLocked = true;
+  for (auto b : seen) {
+    if (document.sets().locks.count(b)) locked += (locked.empty() ? "" : ", ") + std::to_string(b);
+    else allLocked = false;
+  }
+  if (allLocked) return "only locked branches under the stroke (" + locked + ")";
+  return "the stroke changed nothing: what it covers already looks so";
+}
+
+std::string noteOf(const SessionOperation& op, const OperationReport& r, const OperationBefore& before, const EditDocument& document,
+                   RendererSession& renderer, const PluginHost& host) {
+  const bool changed = !r.branches.empty() || document.annotations().size() != before.annotations;
+  switch (op.kind) {
+    case SessionOperation::Kind::View: return "the camera of the operations after it";
+    case SessionOperation::Kind::Annotate: return changed ? "anchored at the most visible sample under the stroke" : "";
+    case SessionOperation::Kind::Split: {
+      if (document.splits().size() <= before.splits) return "nothing was cut";
+      const auto& s = *document.splits().back();
+      return "cut branch " + std::to_string(s.from) + " in two: " + std::to_string(s.voxels.size()) + " of its voxels are branch " +
+             std::to_string(s.to) + " now";
+    }
+    case SessionOperation::Kind::Command:
+      if (changed) return "";
+      if (op.name == "undo") return "nothing to undo";
+      if (op.name == "redo") return "nothing to redo";
+      return "changed nothing";
+    case SessionOperation::Kind::Sketch:
+      if (op.name.empty() && op.sourcePoints.empty()) {
+        const Recognition best = recognizeSketch(host, strokeThrough(op.points), "the sketch", 0.0);
+        const std::string guess = best.gesture.empty() ? "none" : best.gesture + ", score " + score(best.confidence);
+        return "not recognised as a gesture (best guess: " + guess + ", below " + score(kGestureThreshold) + "): drawn as a colored line" +
+               (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
+      }
+      if (!op.sourcePoints.empty()) return changed ? "" : whyNothingUnderStroke(op, document, renderer);
+      return "recognised as " + op.name + (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
+    case SessionOperation::Kind::Tool:
+      return changed ? "" : whyNothingUnderStroke(op, document, renderer);
+  }
+  return "";
+}
+
+}  // namespace
+
+OperationBefore captureBefore(const EditDocument& document, lwv::Image image) {
+  return {document.table(), document.sets(), document.splits().size(), document.annotations().size(), std::move(image)};
+}
+
+OperationReport reportOperation(std::size_t index, const SessionOperation& op, const OperationBefore& before,
+                                const EditDocument& document, RendererSession& renderer, const PluginHost& host,
+                                const lwv::Image& after) {
+  OperationReport r;
+  r.index = index;
+  r.kind = kindOf(op);
+  const auto& table = document.table();
+  std::set<lwv::BranchId> branches = setChanges(before.sets, document.sets());
+  for (std::size_t b = 0; b < std::min(before.table.rows(), table.rows()); ++b)
+    if (rowChanged(before.table, table, b)) branches.insert(static_cast<lwv::BranchId>(b));
+  for (std::size_t b = before.table.rows(); b < table.rows(); ++b) branches.insert(static_cast<lwv::BranchId>(b));  // made by a split
+  for (std::size_t b = table.rows(); b < before.table.rows(); ++b) branches.insert(static_cast<lwv::BranchId>(b));  // an undone split's
+  if (document.splits().size() > before.splits) branches.insert(document.splits().back()->from);
+  r.branches.assign(branches.begin(), branches.end());
+  r.bins = changedBins(before.table, table);
+  if (op.kind != SessionOperation::Kind::View) r.pixels = changedPixels(before.image, after);
+  r.note = noteOf(op, r, before, document, renderer, host);
+  return r;
+}
+
+std::string reportJson(const std::vector<OperationReport>& operations) {
+  std::string out = "{\"operations\":[\n";
+  for (std::size_t i = 0; i < operations.size(); ++i) {
+    const auto& r = operations[i];
+    nlohmann::json bins = nlohmann::json::array();
+    for (const auto& [lo, hi] : r.bins) bins.push_back({lo, hi});
+    const nlohmann::json j{{"index", r.index}, {"kind", r.kind}, {"branches", r.branches}, {"bins", bins}, {"pixels", r.pixels}, {"note", r.note}};
+    out += "  " + j.dump() + (i + 1 < operations.size() ? ",\n" : "\n");
+  }
+  return out + "]}\n";
+}
+
+}  // namespace lwv::kernel
