@@ -8,7 +8,7 @@
 #include <cmath>
 #include <future>
 #include <map>
-#include <regex>
+#include <cctype>
 #include <sstream>
 
 #include "run_command.hpp"
@@ -35,30 +35,49 @@ struct NumericOption {
   int count = 1;
 };
 
-std::vector<std::string> subcommandsOf(const std::string& path) {
-  const auto help = runLwv(path + " --help").out;
+// (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.)
+std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
-  const auto block = help.find("Subcommands:");
-  if (block == std::string::npos) return out;
-  std::istringstream lines(help.substr(block));
-  std::string line;
-  std::getline(lines, line);
-  const std::regex entry(R"(^  ([a-z0-9-]+)\s)");
-  std::smatch m;
-  while (std::getline(lines, line))
-    if (std::regex_search(line, m, entry)) out.push_back(m[1]);
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
 }
 
+bool isName(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; }
+
+std::vector<std::string> subcommandsOf(const std::string& path) {
+  std::vector<std::string> out;
+  bool inBlock = false;
+  for (const auto& line : lines(runLwv(path + " --help").out)) {
+    if (line.rfind("Subcommands:", 0) == 0) {
+      inBlock = true;
+      continue;
+    }
+    if (!inBlock || line.size() < 3 || line.compare(0, 2, "  ") != 0 || line[2] == ' ') continue;
+    std::size_t end = 2;
+    while (end < line.size() && isName(line[end])) ++end;
+    out.push_back(line.substr(2, end - 2));
+  }
+  return out;
+}
+
+/// "  -o,--out TEXT …", "  --width UINT:UINT in [1 - 16384]", "  --spacing FLOAT x 3": the numeric ones.
 std::vector<NumericOption> numericOptionsOf(const std::string& path) {
-  const auto help = runLwv(path + " --help").out;
   std::vector<NumericOption> out;
-  const std::regex option(R"(^\s+(?:-\w,)?(--[a-z0-9-]+) (?:UINT|INT|FLOAT|NUMBER)\S*(?:[^\n]*? x (\d+))?)");
-  std::istringstream lines(help);
-  std::string line;
-  std::smatch m;
-  while (std::getline(lines, line))
-    if (std::regex_search(line, m, option)) out.push_back({m[1], m[2].matched ? std::stoi(m[2]) : 1});
+  for (const auto& line : lines(runLwv(path + " --help").out)) {
+    std::istringstream words(line);
+    std::string flags, type;
+    if (!(words >> flags >> type)) continue;
+    const auto dashes = flags.find("--");
+    if (dashes == std::string::npos || flags[0] != '-') continue;
+    const std::string name = flags.substr(dashes);
+    const std::string base = type.substr(0, type.find(':'));
+    if (base != "UINT" && base != "INT" && base != "FLOAT" && base != "NUMBER") continue;
+    int count = 1;
+    if (const auto x = line.find(" x ", line.find(type)); x != std::string::npos && x + 3 < line.size() && std::isdigit(static_cast<unsigned char>(line[x + 3])))
+      count = std::stoi(line.substr(x + 3));
+    out.push_back({name, count});
+  }
   return out;
 }
 
@@ -90,9 +109,17 @@ std::map<std::string, std::string> baseCommandLines(const fs::path& volume, cons
 
 /// The base command line with `option` set to `value` (replacing a value the base gives it).
 std::string withOption(const std::string& base, const NumericOption& option, const std::string& value) {
-  std::string args = base;
-  const std::regex given(" " + option.name + "( [^ -][^ ]*){" + std::to_string(option.count) + "}");
-  args = std::regex_replace(args, given, "");
+  std::vector<std::string> words;
+  std::istringstream in(base);
+  for (std::string w; in >> w;) words.push_back(w);  // (the bases hold no quoted spaces)
+  std::string args;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (words[i] == option.name) {
+      i += static_cast<std::size_t>(option.count);
+      continue;
+    }
+    args += (args.empty() ? "" : " ") + words[i];
+  }
   args += " " + option.name;
   for (int k = 0; k < option.count; ++k) args += " " + value;
   return args;
@@ -144,7 +171,9 @@ TEST(CliOptionExtremes, EveryNumericOptionAtItsExtremesExitsZeroOneOrTwoAndNever
         OptionRun r;
         r.out = dir / ("run" + std::to_string(runs.size()));
         r.value = value;
-        r.args = path + " " + std::regex_replace(withOption(base->second, option, value), std::regex("OUT"), r.out.string());
+        std::string args = withOption(base->second, option, value);
+        for (std::size_t at; (at = args.find("OUT")) != std::string::npos;) args.replace(at, 3, r.out.string());
+        r.args = path + " " + args;
         runs.push_back(r);
       }
     }
