@@ -10,6 +10,7 @@
 #include "render/transfer_function_spec.hpp"
 #include "session/session.hpp"
 #include "editing/annotations.hpp"
+#include "sketch/ghost_camera.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "sketch/straighten.hpp"
 #include "stroke_generator.hpp"
@@ -291,4 +292,29 @@ TEST(Straightening, CutsLoopsOutAndLeavesAStraightStrokeStraight) {
   lwv::Stroke still{{{5, 5, 0, 1}, {5, 5, 1, 1}}};
   EXPECT_EQ(straightenStroke(still).points.size(), 2u) << "zero length: as it is";
   EXPECT_TRUE(straightenStroke(lwv::Stroke{}).points.empty());
+}
+
+TEST_F(Sketching, TheGhostViewFramesItsBranchesSoThatItsZoomAndPanAreAboutThem) {
+  // Issue 24: the ghost view aimed at the volume's centre, not at the selection: --ghost-zoom 5
+  // gave an all-black image. It frames the bounding box of its branches' voxels now.
+  run(R"({"tool":"magic-wand","points":[[)" + std::to_string(column(8)) + ",64],[" + std::to_string(column(8) + 2) +
+      R"(,65]]},{"sketch":[)" + sketchOver("arrow", 24, 0.6) + "]}");
+  ASSERT_EQ(document_->sets().ghostView.size(), 1u);
+  renderer_->setTables(ghostViewTable(*document_, "ghost"));
+  const lwv::Viewport vp{96, 96};
+  auto centreAlpha = [&](const lwv::Camera& camera) {
+    renderer_->setView(camera, vp, {});
+    return renderer_->render().pixel(48, 48)[3];
+  };
+  SessionView ghost;
+  ghost.zoom = 5;
+  const auto [lo, hi] = boundingBoxOf(renderer_->labels(), document_->sets().ghostView);
+  EXPECT_NEAR(0.5 * (lo[0] + hi[0]), 8.0, 2.5) << "the first blob's box";
+  EXPECT_GT(centreAlpha(ghostCamera(renderer_->labels(), document_->sets().ghostView, bundle_.volume.spacing, ghost)), 0.3f);
+  EXPECT_EQ(centreAlpha(lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 5, false)), 0.f)
+      << "the whole volume's framing looks at the middle blob, not in the ghost view";
+  ghost.panX = 0.9;
+  EXPECT_LT(centreAlpha(ghostCamera(renderer_->labels(), document_->sets().ghostView, bundle_.volume.spacing, ghost)), 0.05f)
+      << "a pan of most of a radius moves the blob off the centre";
+  renderer_->setTables(document_->table());
 }

@@ -15,6 +15,7 @@
 #include "render/renderer_session.hpp"
 #include "session/operation_report.hpp"
 #include "session/session.hpp"
+#include "sketch/ghost_camera.hpp"
 #include "sketch/sketch_operations.hpp"
 
 namespace lwv::cli {
@@ -24,6 +25,7 @@ Command addApplyCommand(CLI::App& app) {
   struct Options {
     std::string bundle, session, out, dumpTf, ghostOut, labelsOut, report;
     double ghostAzimuth = 0, ghostElevation = 0, ghostZoom = 1;
+    std::vector<double> ghostPan{0, 0};
     ViewOptions view;
     RenderOptions render;
   };
@@ -39,7 +41,11 @@ Command addApplyCommand(CLI::App& app) {
   cmd->add_option("--ghost-out", o->ghostOut, "Also write the ghost view (opened by an arrow) as its own PNG");
   cmd->add_option("--ghost-azimuth", o->ghostAzimuth, "The ghost view's own camera: azimuth (degrees)")->check(within(kernel::ranges::kAzimuth));
   cmd->add_option("--ghost-elevation", o->ghostElevation, "... elevation (degrees)")->check(within(kernel::ranges::kElevation));
-  cmd->add_option("--ghost-zoom", o->ghostZoom, "... zoom")->check(within(kernel::ranges::kZoom));
+  cmd->add_option("--ghost-zoom", o->ghostZoom, "... zoom (1 frames the ghost view's branches)")->check(within(kernel::ranges::kZoom));
+  cmd->add_option("--ghost-pan", o->ghostPan, "... pan X,Y (in radii of the branches' bounding sphere, along the view's right and up)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(within(kernel::ranges::kPan));
   o->view.addTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {
@@ -60,12 +66,15 @@ Command addApplyCommand(CLI::App& app) {
     lwv::Image ghost;
     if (!o->ghostOut.empty()) {  // the ghost view: its own camera, only its branches
       renderer.setTables(kernel::ghostViewTable(document, o->ghostOut));
-      ViewOptions ghostView = o->view;
+      kernel::SessionView ghostView;  // framing the ghost view's branches, not the whole volume
+      ghostView.width = o->view.width, ghostView.height = o->view.height, ghostView.orthographic = o->view.ortho;
       ghostView.azimuth = o->ghostAzimuth, ghostView.elevation = o->ghostElevation, ghostView.zoom = o->ghostZoom;
-      renderer.setView(ghostView.camera(bundle.volume), ghostView.viewport(), o->render.settings());
+      ghostView.panX = o->ghostPan[0], ghostView.panY = o->ghostPan[1];
+      const lwv::Camera ghostCamera =
+          kernel::ghostCamera(renderer.labels(), document.sets().ghostView, bundle.volume.spacing, ghostView);
+      renderer.setView(ghostCamera, ghostView.viewport(), o->render.settings());
       ghost = renderer.render();
-      kernel::drawAnnotations(ghost, document.annotations(), ghostView.camera(bundle.volume), ghostView.viewport(),
-                              bundle.volume.spacing);
+      kernel::drawAnnotations(ghost, document.annotations(), ghostCamera, ghostView.viewport(), bundle.volume.spacing);
     }
     kernel::OutputBatch outputs;  // all or none: no image is left behind when --dump-tf fails
     outputs.add(o->out, kernel::encodePng(main, o->out));

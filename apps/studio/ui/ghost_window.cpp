@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "model/view_navigation.hpp"
+#include "sketch/ghost_camera.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "ui/image_convert.hpp"
 
@@ -18,7 +19,8 @@ namespace lwv::studio {
 GhostWindow::GhostWindow(StudioDocument& document, QWidget* parent) : QWidget(parent, Qt::Window), document_(document) {
   setWindowTitle(tr("Ghost view"));
   setObjectName("ghost-view");
-  view_ = document.view();
+  view_ = document.view();  // the main view's angles; zoom and pan about the ghost view's branches
+  view_.zoom = 1, view_.panX = view_.panY = 0;
   view_.width = 480, view_.height = 360;
   resize(480, 360);
   renderer_ = document.makeRenderer();
@@ -35,7 +37,8 @@ void GhostWindow::refresh() {
     renderer_->setSplits(document_.edits().splits());  // the main view's regions, before their rows
     renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
     renderer_->setLitSpheres(document_.edits().litSpheres().styles, document_.edits().litSpheres().light);
-    const lwv::Camera camera = kernel::sessionCamera(view_, document_.bundle().volume.dims, document_.bundle().volume.spacing);
+    const lwv::Camera camera =  // framing the ghost view's branches (their voxels' bounding box)
+        kernel::ghostCamera(renderer_->labels(), document_.edits().sets().ghostView, document_.bundle().volume.spacing, view_);
     renderer_->setView(camera, view_.viewport(), document_.settings());
     lwv::Image image = renderer_->render();
     kernel::drawAnnotations(image, document_.edits().annotations(), camera, view_.viewport(), document_.bundle().volume.spacing);
