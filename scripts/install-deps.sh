@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   qt6-base-dev libgl-dev
+  libfreetype-dev fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do

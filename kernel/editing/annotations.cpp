@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 #include "image/bitmap_font.hpp"
+#include "image/text_raster.hpp"
 
 namespace lwv::kernel {
 
@@ -26,11 +29,21 @@ void drawAnnotations(lwv::Image& image, const std::vector<Annotation>& annotatio
     double px = 0, py = 0;
     if (!lwv::projectToPixel(camera, viewport, world, px, py)) continue;
     const int x = static_cast<int>(std::floor(px)), y = static_cast<int>(std::floor(py));
-    for (int d = -3; d <= 3; ++d) {
+    // The label: 2 % of the image's height (at least 12 px), up and to the right of the anchor
+    // (to the left where it would leave the image), on a halo, joined to the anchor by a leader.
+    TextStyle style;
+    style.ink = ink;
+    style.pixelHeight = std::max(12.0, 0.02 * image.height);
+    const int gap = static_cast<int>(std::lround(1.5 * style.pixelHeight));
+    const TextExtent extent = measureText(a.text, style);
+    const bool left = x + gap + extent.width >= static_cast<int>(image.width);
+    const int labelX = left ? x - gap - extent.width : x + gap, baseline = std::max(extent.ascent + 2, y - gap);
+    drawLine(image, x, y, left ? labelX + extent.width : labelX, baseline + extent.descent, style);
+    drawTextRaster(image, labelX, baseline, a.text, style);
+    for (int d = -3; d <= 3; ++d) {  // the anchor's cross, over the leader
       paint(image, x + d, y, ink);
       paint(image, x, y + d, ink);
     }
-    drawText(image, x + 5, y - 3, a.text, ink);
   }
 }
 

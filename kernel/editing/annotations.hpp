@@ -24,8 +24,9 @@ std::optional<lwv::Vec3> anchorUnder(const std::vector<lwv::RayTrace>& traces);
 /// The colour annotations are drawn in (linear RGB): a strong red, readable on bone and on white.
 inline constexpr std::array<float, 3> kAnnotationInk{0.85f, 0.05f, 0.05f};
 
-/// Draws each annotation — a small cross and its text beside it — where its position appears in
-/// the view (annotations behind a perspective camera are skipped).
+/// Draws each annotation where its position appears in the view (annotations behind a perspective
+/// camera are skipped): a small cross at the anchor and its text (any UTF-8, FreeType, 2 % of the
+/// image's height and at least 12 px, on a white halo) up and to its right, with a leader line.
 void drawAnnotations(lwv::Image& image, const std::vector<Annotation>& annotations, const lwv::Camera& camera,
                      const lwv::Viewport& viewport, const std::array<double, 3>& spacing);
 
