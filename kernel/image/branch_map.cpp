@@ -1,5 +1,11 @@
 #include "image/branch_map.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "image/text_raster.hpp"
+
 #include <cmath>
 #include <map>
 
@@ -45,6 +51,40 @@ lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* domi
     }
   }
   return image;
+}
+
+void drawBranchMapLegend(lwv::Image& map, const std::vector<std::uint16_t>& dominant, std::size_t rows) {
+  std::map<std::uint16_t, std::size_t> pixels;
+  std::size_t shown = 0;
+  for (auto b : dominant)
+    if (b != 0xFFFF) ++pixels[b], ++shown;
+  if (shown == 0) return;
+  std::vector<std::pair<std::uint16_t, std::size_t>> order(pixels.begin(), pixels.end());
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  TextStyle style;
+  style.pixelHeight = std::max(12.0, 0.02 * map.height);
+  style.ink = {0.05f, 0.05f, 0.05f};
+  const int line = static_cast<int>(std::lround(1.4 * style.pixelHeight)), swatch = static_cast<int>(std::lround(style.pixelHeight));
+  int y = line;
+  auto row = [&](const std::string& text, const std::array<float, 3>* colour) {
+    if (colour)
+      for (int dy = -swatch + 2; dy <= 2; ++dy)
+        for (int dx = 0; dx < swatch; ++dx)
+          if (dx + 6 < static_cast<int>(map.width) && y + dy >= 0 && y + dy < static_cast<int>(map.height)) {
+            float* p = map.pixel(static_cast<std::uint32_t>(dx + 6), static_cast<std::uint32_t>(y + dy));
+            p[0] = (*colour)[0], p[1] = (*colour)[1], p[2] = (*colour)[2], p[3] = 1.f;
+          }
+    drawTextRaster(map, 6 + swatch + 6, y, text, style);
+    y += line;
+  };
+  for (std::size_t i = 0; i < order.size() && i < rows; ++i) {
+    char text[64];
+    std::snprintf(text, sizeof text, "branch %u · %.1f %%", static_cast<unsigned>(order[i].first),
+                  100.0 * static_cast<double>(order[i].second) / static_cast<double>(shown));
+    const auto colour = branchColor(order[i].first);
+    row(text, &colour);
+  }
+  if (order.size() > rows) row("+ " + std::to_string(order.size() - rows) + " more", nullptr);
 }
 
 }  // namespace lwv::kernel

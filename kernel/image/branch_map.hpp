@@ -16,4 +16,8 @@ std::array<float, 3> branchColor(lwv::BranchId branch);
 /// `dominant`, when given, receives the branch per pixel (row-major; 0xFFFF where nothing shows).
 lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* dominant = nullptr);
 
+/// The map's legend, in its top-left corner: a swatch of each branch's colour with its id and its
+/// share of the shown pixels, the `rows` branches that show most, largest first (then "+ K more").
+void drawBranchMapLegend(lwv::Image& map, const std::vector<std::uint16_t>& dominant, std::size_t rows = 12);
+
 }  // namespace lwv::kernel

@@ -5,6 +5,7 @@
 #include <lwv/camera.hpp>
 
 #include "editing/annotations.hpp"
+#include "image/branch_map.hpp"
 #include "image/text_raster.hpp"
 
 using namespace lwv::kernel;
@@ -68,4 +69,30 @@ TEST(TextRaster, AnyUtf8TextHasGlyphsAndTheHeightFollowsTheImage) {
   EXPECT_GT(large.width, 2 * small.width);
   // A malformed UTF-8 byte becomes a replacement character, never a crash.
   EXPECT_GT(measureText(std::string("a\xff" "b\xe2\x82"), style).width, 0);
+}
+
+TEST(TextRaster, TheBranchMapHasALegendOfItsLargestBranches) {
+  // Issue 24: the branch map had no legend: nobody could tell which colour was which branch.
+  lwv::Image map;
+  map.width = 300, map.height = 200;
+  map.rgba.assign(300 * 200 * 4, 0.f);
+  std::vector<std::uint16_t> dominant(300 * 200, 0xFFFF);
+  for (std::size_t i = 0; i < 6000; ++i) dominant[i] = 7;
+  for (std::size_t i = 6000; i < 15000; ++i) dominant[i] = 3;
+  for (std::size_t k = 0; k < 20; ++k) dominant[20000 + k] = static_cast<std::uint16_t>(100 + k);  // many small ones
+  drawBranchMapLegend(map, dominant, 4);
+  const int line = static_cast<int>(std::lround(1.4 * 12)), swatch = 12;
+  auto swatchAt = [&](int row) { return map.pixel(6 + swatch / 2, static_cast<std::uint32_t>(line * (row + 1) - swatch / 2)); };
+  const auto first = branchColor(3), second = branchColor(7);  // by their share of the shown pixels
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_FLOAT_EQ(swatchAt(0)[k], first[static_cast<std::size_t>(k)]);
+    EXPECT_FLOAT_EQ(swatchAt(1)[k], second[static_cast<std::size_t>(k)]);
+  }
+  int dark = 0;  // the rows' text, dark on its halo
+  for (std::uint32_t y = 0; y < static_cast<std::uint32_t>(6 * line); ++y)
+    for (std::uint32_t x = 6 + swatch + 6; x < 200; ++x) {
+      const float* p = map.pixel(x, y);
+      dark += p[3] > 0.9f && p[0] < 0.3f && p[1] < 0.3f && p[2] < 0.3f;
+    }
+  EXPECT_GT(dark, 100);
 }

@@ -82,7 +82,8 @@ Command addRenderCommand(CLI::App& app) {
     outputs.add(o->out, kernel::encodePng(image, o->out));
     if (!o->branchMap.empty() || !o->branchMapJson.empty()) {
       std::vector<std::uint16_t> dominant;
-      const lwv::Image map = kernel::branchMap(session, &dominant);
+      lwv::Image map = kernel::branchMap(session, &dominant);
+      kernel::drawBranchMapLegend(map, dominant);  // which colour is which branch
       if (!o->branchMap.empty()) outputs.add(o->branchMap, kernel::encodePng(map, o->branchMap));
       if (!o->branchMapJson.empty()) outputs.add(o->branchMapJson, branchIdsJson(map.width, map.height, dominant));
     }
