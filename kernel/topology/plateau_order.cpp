@@ -186,6 +186,7 @@ void propagateDepths(const Grid& grid, const T* data, T lowest, const std::vecto
   // row may go once the slice before it has finished the rows up to the next one (its 9
   // neighbours there). The voxels see exactly what a single raster pass gives them: the same
   // depths on any number of threads, and with one (a thread the system refused) it is that pass.
+  // (visit() allocates nothing and cannot throw: a slice left unfinished would stall the next.)
   const auto pass = [&](int sign) {
     std::vector<std::atomic<std::uint32_t>> rowsDone(dims[2]);
     std::atomic<std::uint32_t> nextSlice{0};
