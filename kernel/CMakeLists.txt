@@ -10,6 +10,14 @@ add_library(lwv_kernel STATIC
   io/gzip.cpp
   io/nrrd_header.cpp
   io/volume_reader.cpp
+  io/volume_format.cpp
+  io/real_values.cpp
+  io/nifti_reader.cpp
+  io/metaimage_reader.cpp
+  io/vti_reader.cpp
+  io/dicom/slice_geometry.cpp
+  io/dicom/dicom_series.cpp
+  io/isolated_process.cpp
   io/bounded_read.cpp
   io/atomic_file.cpp
   io/checksum.cpp
@@ -37,6 +45,20 @@ add_library(lwv_kernel STATIC
 )
 target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
+
+# The format libraries (docs/decisions.md, issue 25), each included by one reader's .cpp only:
+# GDCM for DICOM, the NIfTI C library, MetaIO (ITK's build of it) for MetaImage (VTK XML: part c). Their
+# headers are system headers, so that lwv's warnings-as-errors do not judge them.
+find_package(GDCM REQUIRED)
+# (Debian's NIFTIConfig.cmake names /usr/lib/ paths where the libraries are not: found by hand.)
+find_path(LWV_NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(LWV_NIFTI_LIBRARY NAMES nifti2 REQUIRED)
+find_library(LWV_ZNZ_LIBRARY NAMES znz REQUIRED)
+find_path(LWV_METAIO_INCLUDE_DIR metaImage.h PATH_SUFFIXES ITK-5.2 ITK-5.3 ITK-5.4 REQUIRED)
+find_library(LWV_METAIO_LIBRARY NAMES ITKMetaIO-5.2 ITKMetaIO-5.3 ITKMetaIO-5.4 REQUIRED)
+
+target_include_directories(lwv_kernel SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${LWV_NIFTI_INCLUDE_DIR} ${LWV_METAIO_INCLUDE_DIR})
+target_link_libraries(lwv_kernel PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY})
 
 # The apps' operator new (memory/huge_page_new.cpp): an object library, so that only the
 # executables that link it replace operator new.

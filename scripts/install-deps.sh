@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages lwv builds and tests with. Idempotent: installs only what is
-# missing, so a second run costs one dpkg query per package.
+# missing, so a second run costs one dpkg query per package. The format libraries (issue 25):
+# GDCM (DICOM), the NIfTI C library, ITK's MetaIO (MetaImage; the ITK package is the one that
+# ships it), expat (VTK XML); pydicom writes the DICOM series of the tests.
 set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config git
@@ -11,6 +13,8 @@ packages=(
   clang-14 libclang-rt-14-dev
   qt6-base-dev libgl-dev
   libfreetype-dev fonts-dejavu-core
+  libgdcm-dev libnifti2-dev libinsighttoolkit5-dev libexpat1-dev
+  python3-pydicom python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

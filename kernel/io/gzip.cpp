@@ -69,4 +69,11 @@ std::vector<std::byte> inflateFile(const std::filesystem::path& file, std::uint6
   return out;
 }
 
+void checkInflatable(std::uint64_t compressedBytes, std::uint64_t expectedBytes, const std::string& what) {
+  constexpr std::uint64_t kMaxRatio = 1032;
+  if (expectedBytes / kMaxRatio > compressedBytes + 64)
+    throw InputError(what, "truncated: " + std::to_string(compressedBytes) + " compressed bytes cannot hold the " +
+                               std::to_string(expectedBytes) + " bytes the header promises");
+}
+
 }  // namespace lwv::kernel

@@ -16,4 +16,10 @@ namespace lwv::kernel {
 std::vector<std::byte> inflateFile(const std::filesystem::path& file, std::uint64_t offset,
                                    std::uint64_t expectedBytes, const std::string& what);
 
+/// deflate's largest ratio is 1032:1 (258 bytes per 2 bits of a maximal match), so a compressed
+/// payload of `compressedBytes` cannot hold more than about 1032 × that. Throws InputError naming
+/// `what` when a header promises more: the promise is refused before anything of its size is
+/// allocated.
+void checkInflatable(std::uint64_t compressedBytes, std::uint64_t expectedBytes, const std::string& what);
+
 }  // namespace lwv::kernel

@@ -6,9 +6,14 @@
 
 #include "common/input_error.hpp"
 #include "io/byte_order.hpp"
+#include "io/dicom/dicom_series.hpp"
 #include "io/gzip.hpp"
+#include "io/metaimage_reader.hpp"
+#include "io/nifti_reader.hpp"
 #include "io/nrrd_header.hpp"
 #include "io/raw_name.hpp"
+#include "io/volume_format.hpp"
+#include "io/vti_reader.hpp"
 
 namespace lwv::kernel {
 
@@ -59,7 +64,9 @@ Volume readRaw(const fs::path& file, const VolumeReadOptions& options, const std
   const RawNameInfo fromName = parseRawName(file.filename().string());
   const auto dims = options.dims ? options.dims : fromName.dims;
   const auto type = options.type ? options.type : fromName.type;
-  if (!dims) throw InputError(what, "dims unknown: give --dims X Y Z or name the file like vol_64x64x64_uint8.raw");
+  if (!dims)
+    throw InputError(what, std::string("dims unknown: not a format read from its header (") + readableFormats() +
+                               "); as raw, give --dims X Y Z or name the file like vol_64x64x64_uint8.raw");
   if (!type) throw InputError(what, "type unknown: give --type uint8|uint16|int16|float32 or put it in the name");
   const std::uint64_t expected = checkedVoxelCount(*dims, what) * lwv::bytesPerVoxel(*type);
   const std::uint64_t size = fileSize(file, what);
@@ -137,14 +144,40 @@ Volume readNrrd(const fs::path& file, const VolumeReadOptions& options, const st
   return assemble(h.dims, h.type, h.spacing, std::move(bytes), h.bigEndian, options, what);
 }
 
+/// The formats read by a library, whose readers hand back the voxels, spacing and orientation:
+/// the spacing override and the range are applied here, once for all.
+Volume finalized(Volume v, const VolumeReadOptions& options, const std::string& what) {
+  if (options.spacing) v.spacing = *options.spacing;
+  checkSpacing(v.spacing, what);
+  finalizeVolume(v, options.nonFinite, what);
+  return v;
+}
+
+/// Flags that only one format reads, refused for the others rather than ignored.
+void checkFlagsFit(VolumeFormat format, const VolumeReadOptions& options, const std::string& what) {
+  if (options.series && format != VolumeFormat::Dicom) throw InputError(what, "--series is for DICOM folders");
+  if (options.frame && format != VolumeFormat::Nifti) throw InputError(what, "--frame is for 4-D NIfTI files");
+}
+
 }  // namespace
 
 Volume readVolume(const fs::path& file, const VolumeReadOptions& options) {
   const std::string what = file.string();
-  const std::string name = file.filename().string();
-  fileSize(file, what);  // a missing file is reported as such, before anything about its format
-  if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) return readNrrd(file, options, what);
-  return readRaw(file, options, what, endsWith(name, ".gz"));
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw InputError(what, "no such file");
+  // A missing file is reported as such, before anything about its format.
+  const VolumeFormat format = detectVolumeFormat(file, what);
+  checkFlagsFit(format, options, what);
+  if (format != VolumeFormat::Dicom) fileSize(file, what);
+  switch (format) {
+    case VolumeFormat::Nrrd: return readNrrd(file, options, what);
+    case VolumeFormat::Dicom: return finalized(dicom::readDicom(file, options, what), options, what);
+    case VolumeFormat::Nifti: return finalized(readNifti(file, options, what), options, what);
+    case VolumeFormat::MetaImage: return finalized(readMetaImage(file, options, what), options, what);
+    case VolumeFormat::Vti: return finalized(readVti(file, options, what), options, what);
+    case VolumeFormat::Raw: break;
+  }
+  return readRaw(file, options, what, endsWith(file.filename().string(), ".gz"));
 }
 
 }  // namespace lwv::kernel

@@ -16,6 +16,19 @@ namespace lwv::kernel {
 /// Volume::nonFinite. Reject: refuse the volume.
 enum class NonFinitePolicy { Replace, Reject };
 
+/// Where the grid lies in the patient's (or the world's) space, as the file said: world point of
+/// voxel (i, j, k) = origin + direction · (i·sx, j·sy, k·sz). Patient space is DICOM's LPS (+x
+/// towards the patient's left, +y posterior, +z superior), also ITK's and MetaImage's; NIfTI's
+/// RAS is turned into it. The voxels keep the file's own index order: this only says how it lies.
+struct Orientation {
+  std::array<double, 3> origin{0.0, 0.0, 0.0};
+  /// Column-major 3×3: column a is the unit direction of index axis a.
+  std::array<double, 9> direction{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  bool patient = false;  ///< the file gave a patient orientation (DICOM, NIfTI with a q/sform, …)
+
+  std::array<double, 3> axis(int a) const { return {direction[3 * a], direction[3 * a + 1], direction[3 * a + 2]}; }
+};
+
 /// The largest grid the kernel accepts: 2^40 voxels (and 2^31 − 1 per axis).
 inline constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 40;
 
@@ -27,6 +40,7 @@ struct Volume {
   double minValue = 0.0;         ///< finite range
   double maxValue = 0.0;
   std::uint64_t nonFinite = 0;   ///< NaN/Inf voxels found in the file (then replaced)
+  Orientation orientation;       ///< from the file's header where it had one (else the identity)
 
   std::size_t size() const { return lwv::voxelCount(dims); }
   lwv::VolumeView view() const;

@@ -1,6 +1,7 @@
 // The volume flags every command that reads a volume shares (CLI.md "Volume flags").
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct VolumeOptions {
   std::vector<double> spacing;
   bool bigEndian = false;
   std::string nonFinite = "replace";
+  std::string series;               ///< DICOM: SeriesInstanceUID ("" = the largest)
+  std::optional<std::uint64_t> frame;  ///< NIfTI: frame of a 4-D file
 
   /// Adds VOLUME and the volume flags to a subcommand.
   void addTo(CLI::App& command);

@@ -1,0 +1,496 @@
+// The format readers against files written by the formats' own libraries (MetaIO, the NIfTI C
+// library) and by pydicom (tests/formats/write_dicom_series.py): grids, spacing, real units,
+// orientation, and every refusal the issue names, with its reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include <metaImage.h>
+#include <nifti2_io.h>
+
+#include "common/input_error.hpp"
+#include "io/dicom/dicom_series.hpp"
+#include "io/dicom/slice_geometry.hpp"
+#include "io/volume_reader.hpp"
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+
+using lwv::kernel::InputError;
+using lwv::kernel::readVolume;
+using lwv::kernel::Volume;
+using lwv::kernel::VolumeReadOptions;
+using lwv::test::TempDir;
+namespace fs = std::filesystem;
+namespace dicom = lwv::kernel::dicom;
+
+namespace {
+
+std::string errorOf(const fs::path& p, const VolumeReadOptions& o = {}) {
+  try {
+    readVolume(p, o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_ERROR_CONTAINS(call, text)                        \
+  do {                                                           \
+    const std::string message = (call);                          \
+    EXPECT_NE(message.find(text), std::string::npos) << message; \
+  } while (0)
+
+/// A known volume: distinct values with a sign, x fastest.
+std::vector<std::int16_t> knownValues(const lwv::Dims& d) {
+  std::vector<std::int16_t> v(lwv::voxelCount(d));
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<std::int16_t>(static_cast<int>((i * 37) % 1000) - 300);
+  return v;
+}
+
+std::vector<double> valuesOf(const Volume& v) {
+  std::vector<double> out(v.size());
+  const auto view = v.view();
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = view.valueAt(i);
+  return out;
+}
+
+// ---- MetaImage (MetaIO's own writer) ----
+
+void writeMetaImage(const fs::path& header, const char* dataFile, bool compressed, const lwv::Dims& d,
+                    std::vector<std::int16_t> values) {
+  MetaImage image(static_cast<int>(d[0]), static_cast<int>(d[1]), static_cast<int>(d[2]), 0.5, 0.75, 2.0, MET_SHORT,
+                  1, values.data());
+  image.CompressedData(compressed);
+  const double matrix[9] = {0, 1, 0, -1, 0, 0, 0, 0, 1};  // rows: the directions of the index axes
+  image.TransformMatrix(matrix);
+  const double offset[3] = {10, -20, 30};
+  image.Offset(offset);
+  ASSERT_TRUE(image.Write(header.c_str(), dataFile));
+}
+
+TEST(MetaImageReader, ReadsMhaAndMhdCompressedOrNot) {
+  TempDir dir;
+  const lwv::Dims d{5, 4, 3};
+  const auto values = knownValues(d);
+  writeMetaImage(dir / "a.mha", nullptr, false, d, values);
+  writeMetaImage(dir / "b.mha", nullptr, true, d, values);
+  writeMetaImage(dir / "c.mhd", "c.raw", false, d, values);
+  writeMetaImage(dir / "d.mhd", "d.zraw", true, d, values);
+  for (const char* name : {"a.mha", "b.mha", "c.mhd", "d.mhd"}) {
+    SCOPED_TRACE(name);
+    const Volume v = readVolume(dir / name);
+    EXPECT_EQ(v.dims, d);
+    EXPECT_EQ(v.type, lwv::ScalarType::Int16);
+    EXPECT_EQ(v.spacing, (std::array<double, 3>{0.5, 0.75, 2.0}));
+    EXPECT_EQ(valuesOf(v), std::vector<double>(values.begin(), values.end()));
+    EXPECT_TRUE(v.orientation.patient);
+    EXPECT_EQ(v.orientation.axis(0), (std::array<double, 3>{0, 1, 0}));
+    EXPECT_EQ(v.orientation.axis(1), (std::array<double, 3>{-1, 0, 0}));
+    EXPECT_EQ(v.orientation.origin, (std::array<double, 3>{10, -20, 30}));
+  }
+}
+
+TEST(MetaImageReader, RefusesBadHeadersWithTheReason) {
+  TempDir dir;
+  lwv::test::writeFile(dir / "nodims.mha", "ObjectType = Image\nNDims = 3\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "nodims.mha"), "nodims.mha: ");
+  EXPECT_EQ(errorOf(dir / "nodims.mha").find("dims unknown"), std::string::npos);
+  lwv::test::writeFile(dir / "short.mha", "ObjectType = Image\nNDims = 3\nDimSize = 100 100 100\nElementType = "
+                                          "MET_UCHAR\nElementDataFile = LOCAL\nabc");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "short.mha"), "truncated");
+  lwv::test::writeFile(dir / "huge.mha", "ObjectType = Image\nNDims = 3\nDimSize = 100000 100000 100000\n"
+                                         "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "huge.mha"), "exceeds the limit");
+  lwv::test::writeFile(dir / "rgb.mha", "ObjectType = Image\nNDims = 3\nDimSize = 1 1 1\nElementNumberOfChannels = "
+                                        "3\nElementType = MET_UCHAR\nElementDataFile = LOCAL\nabc");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "rgb.mha"), "3 channels");
+  lwv::test::writeFile(dir / "nodata.mhd", "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\n"
+                                           "ElementType = MET_UCHAR\nElementDataFile = gone.raw\n");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "nodata.mhd"), "gone.raw is missing");
+  // MetaIO loops forever on a negative NDims (found by tests/fuzz): its process is stopped.
+  lwv::test::writeFile(dir / "loops.mha", "ObjectType = Image\nNDims =-3\nDimSize = 2 2 2\nElementType = MET_SHORT\n"
+                                          "ElementDataFile = LOCAL\n");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "loops.mha"), "not a readable MetaImage header");
+}
+
+// ---- NIfTI (the NIfTI library's own writer) ----
+
+void writeNifti(const fs::path& file, const lwv::Dims& d, std::int64_t frames, double slope, double intercept) {
+  const std::int64_t dims[8] = {frames > 1 ? 4 : 3, d[0], d[1], d[2], frames, 1, 1, 1};
+  nifti_image* nim = nifti_make_new_nim(dims, DT_INT16, 1);
+  ASSERT_NE(nim, nullptr);
+  const auto values = knownValues(d);
+  for (std::int64_t f = 0; f < frames; ++f)
+    for (std::size_t i = 0; i < values.size(); ++i)
+      static_cast<std::int16_t*>(nim->data)[f * static_cast<std::int64_t>(values.size()) + static_cast<std::int64_t>(i)] =
+          static_cast<std::int16_t>(values[i] + f);
+  nim->dx = nim->pixdim[1] = 1.5;
+  nim->dy = nim->pixdim[2] = 2.0;
+  nim->dz = nim->pixdim[3] = 3.0;
+  nim->scl_slope = slope;
+  nim->scl_inter = intercept;
+  // sform: RAS axes x → −y (posterior→… ) to test the turn into LPS: i along R→L flipped.
+  nim->sform_code = 1;
+  nim->sto_xyz = nifti_dmat44{};
+  nim->sto_xyz.m[0][0] = -1.5;  // i towards the left (RAS −x): LPS +x
+  nim->sto_xyz.m[1][1] = 2.0;   // j anterior (RAS +y): LPS −y
+  nim->sto_xyz.m[2][2] = 3.0;   // k superior
+  nim->sto_xyz.m[0][3] = 90;
+  nim->sto_xyz.m[1][3] = -126;
+  nim->sto_xyz.m[2][3] = -72;
+  nim->sto_xyz.m[3][3] = 1;
+  ASSERT_EQ(nifti_set_filenames(nim, file.c_str(), 0, 1), 0);
+  nifti_image_write(nim);
+  nifti_image_free(nim);
+}
+
+TEST(NiftiReader, ReadsNiiGzAndPairsWithScaling) {
+  TempDir dir;
+  const lwv::Dims d{6, 5, 4};
+  const auto values = knownValues(d);
+  writeNifti(dir / "plain.nii", d, 1, 0.0, 0.0);
+  writeNifti(dir / "scaled.nii.gz", d, 1, 2.0, -1024.0);
+  writeNifti(dir / "pair.hdr", d, 1, 0.5, 0.0);
+  const Volume plain = readVolume(dir / "plain.nii");
+  EXPECT_EQ(plain.dims, d);
+  EXPECT_EQ(plain.type, lwv::ScalarType::Int16);
+  EXPECT_EQ(plain.spacing, (std::array<double, 3>{1.5, 2.0, 3.0}));
+  EXPECT_EQ(valuesOf(plain), std::vector<double>(values.begin(), values.end()));
+  EXPECT_TRUE(plain.orientation.patient);
+  EXPECT_EQ(plain.orientation.axis(0), (std::array<double, 3>{1, 0, 0}));   // RAS −x = LPS +x
+  EXPECT_EQ(plain.orientation.axis(1), (std::array<double, 3>{0, -1, 0}));  // RAS +y = LPS −y
+  EXPECT_EQ(plain.orientation.origin, (std::array<double, 3>{-90, 126, -72}));
+
+  const Volume scaled = readVolume(dir / "scaled.nii.gz");
+  EXPECT_EQ(scaled.type, lwv::ScalarType::Int16);  // integer scaling that fits stays int16
+  for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(scaled.view().valueAt(i), 2.0 * values[i] - 1024.0);
+  const Volume pair = readVolume(dir / "pair.img");
+  EXPECT_EQ(pair.type, lwv::ScalarType::Float32);  // 0.5 · x needs a float
+  EXPECT_EQ(pair.view().valueAt(1), 0.5 * values[1]);
+}
+
+TEST(NiftiReader, FourDimensionalFilesNeedAFrame) {
+  TempDir dir;
+  const lwv::Dims d{3, 3, 2};
+  writeNifti(dir / "fmri.nii", d, 4, 0.0, 0.0);
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "fmri.nii"), "4-D image of 4 frames: choose one with --frame 0..3");
+  VolumeReadOptions o;
+  o.frame = 2;
+  const Volume v = readVolume(dir / "fmri.nii", o);
+  EXPECT_EQ(v.view().valueAt(0), knownValues(d)[0] + 2);
+  o.frame = 4;
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "fmri.nii", o), "past its 4 frames");
+}
+
+TEST(NiftiReader, RefusesBadFilesWithTheReason) {
+  TempDir dir;
+  lwv::test::writeFile(dir / "junk.nii", std::string(400, 'x'));
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "junk.nii"), "not a readable NIfTI");
+  writeNifti(dir / "cut.nii", {20, 20, 20}, 1, 0, 0);
+  fs::resize_file(dir / "cut.nii", 2000);
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "cut.nii"), "truncated");
+}
+
+TEST(NiftiReader, ReadsTheSharedMniTemplate) {
+  const fs::path file = fs::path(LWV_SHARED_DATA_DIR) / "avg152T1_RL_nifti.nii.gz";
+  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  const Volume v = readVolume(file);
+  EXPECT_EQ(v.dims, (lwv::Dims{91, 109, 91}));
+  EXPECT_EQ(v.spacing, (std::array<double, 3>{2, 2, 2}));
+  EXPECT_TRUE(v.orientation.patient);
+}
+
+// ---- DICOM geometry alone ----
+
+std::vector<dicom::SliceHeader> axialSlices(int n, double step) {
+  std::vector<dicom::SliceHeader> s(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    s[static_cast<std::size_t>(k)].position = {-10, -20, 5 + step * k};
+    s[static_cast<std::size_t>(k)].rows = 4;
+    s[static_cast<std::size_t>(k)].columns = 3;
+    s[static_cast<std::size_t>(k)].pixelSpacing = {0.8, 0.7};
+  }
+  return s;
+}
+
+std::string geometryError(const std::vector<dicom::SliceHeader>& s) {
+  try {
+    dicom::arrangeSlices(s, "S");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DicomSliceGeometry, SortsByPositionAlongTheNormal) {
+  auto s = axialSlices(5, -2.5);  // positions decreasing in file order
+  std::swap(s[1], s[3]);
+  const auto g = dicom::arrangeSlices(s, "S");
+  EXPECT_EQ(g.order, (std::vector<std::size_t>{4, 1, 2, 3, 0}));
+  EXPECT_EQ(g.dims, (lwv::Dims{3, 4, 5}));
+  EXPECT_DOUBLE_EQ(g.spacing[0], 0.7);
+  EXPECT_DOUBLE_EQ(g.spacing[1], 0.8);
+  EXPECT_DOUBLE_EQ(g.spacing[2], 2.5);
+  EXPECT_EQ(g.orientation.origin, (std::array<double, 3>{-10, -20, -5}));
+}
+
+TEST(DicomSliceGeometry, RefusesIrregularSeriesWithTheReason) {
+  auto missing = axialSlices(6, 2.0);
+  missing.erase(missing.begin() + 3);
+  EXPECT_ERROR_CONTAINS(geometryError(missing), "missing slices");
+  auto unequal = axialSlices(6, 2.0);
+  unequal[3].position[2] += 0.3;
+  EXPECT_ERROR_CONTAINS(geometryError(unequal), "unequal slice spacing");
+  auto tilted = axialSlices(6, 2.0);
+  for (std::size_t k = 0; k < tilted.size(); ++k) tilted[k].position[1] += 0.5 * static_cast<double>(k);
+  EXPECT_ERROR_CONTAINS(geometryError(tilted), "gantry tilt");
+  auto mixed = axialSlices(6, 2.0);
+  mixed[2].orientation = {1, 0, 0, 0, 0.995, 0.0998749};
+  EXPECT_ERROR_CONTAINS(geometryError(mixed), "mixed orientations");
+  auto twice = axialSlices(4, 2.0);
+  twice.push_back(twice[1]);
+  EXPECT_ERROR_CONTAINS(geometryError(twice), "same position");
+  auto sizes = axialSlices(3, 2.0);
+  sizes[1].rows = 5;
+  EXPECT_ERROR_CONTAINS(geometryError(sizes), "different sizes");
+  auto tiny = axialSlices(3, 2.0);
+  tiny[1].position[2] += 0.001;  // a scanner's rounding: within the tolerance
+  EXPECT_EQ(geometryError(tiny), "");
+}
+
+// ---- DICOM series written by pydicom ----
+
+constexpr const char* kPython = "/usr/bin/python3";
+
+using Series = nlohmann::json;
+
+/// Writes `series` (write_dicom_series.py's spec of each) into dir/dcm, and each one's real
+/// values as UID.raw (float64); `stray` adds two files that are not DICOM.
+void writeDicom(const TempDir& dir, const std::vector<Series>& series, bool stray = false) {
+  const nlohmann::json spec{{"stray", stray}, {"series", series}};
+  lwv::test::writeFile(dir / "spec.json", spec.dump());
+  const auto r = lwv::test::runCommand(std::string(kPython) + " '" LWV_FORMATS_DIR "/write_dicom_series.py' '" +
+                                       (dir / "dcm").string() + "' '" + (dir / "spec.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+}
+
+std::vector<double> expectedValues(const TempDir& dir, const std::string& uid) {
+  const std::string bytes = lwv::test::readFile(dir / "dcm" / (uid + ".raw"));
+  std::vector<double> v(bytes.size() / 8);
+  std::memcpy(v.data(), bytes.data(), v.size() * 8);
+  return v;
+}
+
+bool havePydicom() {
+  return lwv::test::runCommand(std::string(kPython) + " -c 'import pydicom, numpy'").exitCode == 0;
+}
+
+#define REQUIRE_PYDICOM() \
+  if (!havePydicom()) GTEST_SKIP() << "python3-pydicom is not installed (scripts/install-deps.sh)"
+
+TEST(DicomReader, ShuffledNamesAndReversedPositionsReadBackInHounsfieldUnits) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  const std::string uid = "1.2.826.0.1.3680043.2.1125.25.1";
+  writeDicom(dir,
+             {Series{{"uid", uid}, {"description", "CT head"}, {"dims", {12, 10, 7}}, {"signed", true},
+                     {"intercept", -1024}, {"slope", 1}, {"reverse", true}, {"shuffle", true},
+                     {"pixel_spacing", {0.8, 0.7}}, {"slice", 2.5}}},
+             true);
+  const Volume v = readVolume(dir / "dcm");
+  EXPECT_EQ(v.dims, (lwv::Dims{12, 10, 7}));
+  EXPECT_EQ(v.type, lwv::ScalarType::Int16);
+  EXPECT_DOUBLE_EQ(v.spacing[0], 0.7);
+  EXPECT_DOUBLE_EQ(v.spacing[1], 0.8);
+  EXPECT_DOUBLE_EQ(v.spacing[2], 2.5);
+  EXPECT_EQ(valuesOf(v), expectedValues(dir, uid));
+  EXPECT_LT(v.minValue, -1024);  // signed stored values, shifted by the intercept
+  EXPECT_TRUE(v.orientation.patient);
+  EXPECT_EQ(v.orientation.origin, (std::array<double, 3>{-100, -120, 40}));
+}
+
+TEST(DicomReader, EightAndTwelveBitUnsignedAndRleCompressed) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.3.25.8"}, {"dims", {9, 8, 5}}, {"bits", 8}, {"folder", "a"}},
+                   Series{{"uid", "1.2.3.25.12"}, {"dims", {9, 8, 5}}, {"bits_stored", 12}, {"intercept", -1024},
+                          {"folder", "b"}},
+                   Series{{"uid", "1.2.3.25.16"}, {"dims", {9, 8, 5}}, {"signed", true}, {"rle", true}, {"slope", 2},
+                          {"folder", "c"}}});
+  const Volume u8 = readVolume(dir / "dcm" / "a");
+  EXPECT_EQ(u8.type, lwv::ScalarType::UInt8);
+  EXPECT_EQ(valuesOf(u8), expectedValues(dir, "1.2.3.25.8"));
+  const Volume u12 = readVolume(dir / "dcm" / "b");
+  EXPECT_EQ(u12.type, lwv::ScalarType::Int16);
+  EXPECT_EQ(valuesOf(u12), expectedValues(dir, "1.2.3.25.12"));
+  const Volume rle = readVolume(dir / "dcm" / "c");
+  EXPECT_EQ(valuesOf(rle), expectedValues(dir, "1.2.3.25.16"));
+}
+
+TEST(DicomReader, TwoSeriesInOneFolderOpenTheLargestUnlessOneIsNamed) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir,
+             {Series{{"uid", "1.2.3.25.100"}, {"description", "scout"}, {"dims", {6, 6, 3}}, {"bits", 8}},
+              Series{{"uid", "1.2.3.25.200"}, {"description", "thin"}, {"dims", {10, 9, 8}}, {"shuffle", true}}},
+             true);
+  const auto folder = dicom::scanDicom(dir / "dcm", "dcm");
+  ASSERT_EQ(folder.series.size(), 2u);
+  EXPECT_EQ(folder.series[0].uid, "1.2.3.25.200");
+  EXPECT_EQ(folder.series[0].description, "thin");
+  EXPECT_EQ(folder.skippedFiles, 4u);  // README.txt, DICOMDIR.bak and the script's two .raw files
+  EXPECT_EQ(readVolume(dir / "dcm").dims, (lwv::Dims{10, 9, 8}));
+  VolumeReadOptions o;
+  o.series = "1.2.3.25.100";
+  EXPECT_EQ(readVolume(dir / "dcm", o).dims, (lwv::Dims{6, 6, 3}));
+  o.series = "9.9";
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm", o), "no series 9.9 here (series: 1.2.3.25.200, 1.2.3.25.100)");
+  // One file of the small series opens that series.
+  const fs::path scoutFile = dir / "dcm" / "3.25.100_0001.dcm";
+  ASSERT_TRUE(fs::exists(scoutFile));
+  EXPECT_EQ(readVolume(scoutFile).dims, (lwv::Dims{6, 6, 3}));
+}
+
+TEST(DicomReader, RefusesMissingSlicesTiltAndMixedOrientations) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.25.1"}, {"dims", {6, 6, 6}}, {"drop", {3}}, {"folder", "missing"}},
+                   Series{{"uid", "1.2.25.2"}, {"dims", {6, 6, 6}}, {"tilt_mm", 0.6}, {"folder", "tilt"}},
+                   Series{{"uid", "1.2.25.3"}, {"dims", {6, 6, 6}}, {"mixed_orientation_at", 3}, {"folder", "mixed"}},
+                   Series{{"uid", "1.2.25.4"}, {"dims", {6, 6, 6}}, {"jitter", {{"index", 2}, {"mm", 0.4}}},
+                          {"folder", "unequal"}}});
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm" / "missing"), "missing slices");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm" / "tilt"), "gantry tilt");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm" / "mixed"), "mixed orientations");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm" / "unequal"), "unequal slice spacing");
+  TempDir empty;
+  lwv::test::writeFile(empty / "notes.txt", "hello");
+  EXPECT_ERROR_CONTAINS(errorOf(empty.path()), "no DICOM images in the folder (1 other files skipped)");
+}
+
+TEST(DicomReader, AFileTheLibraryAbortsOnIsSkippedNotACrash) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.25.9"}, {"dims", {6, 5, 4}}}});
+  // A file meta header cut short: Debian's GDCM asserts on it (found by tests/fuzz).
+  const std::string whole = lwv::test::readFile(dir / "dcm" / "1.2.25.9_0000.dcm");
+  ASSERT_GT(whole.size(), 160u);
+  lwv::test::writeFile(dir / "dcm" / "cut.dcm", whole.substr(0, 150));
+  const auto folder = dicom::scanDicom(dir / "dcm", "dcm");
+  EXPECT_EQ(folder.malformedFiles, 1u);
+  EXPECT_EQ(readVolume(dir / "dcm").dims, (lwv::Dims{6, 5, 4}));
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "dcm" / "cut.dcm"), "the DICOM library failed on this file");
+}
+
+// ---- names ----
+
+TEST(VolumeFormat, UnsupportedFormatsAreNamedAsSuch) {
+  TempDir dir;
+  lwv::test::writeFile(dir / "stack.tif", "II*\0");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "stack.tif"), "unsupported format: TIFF");
+  lwv::test::writeFile(dir / "mesh.vtk", "# vtk DataFile");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "mesh.vtk"), "unsupported format: legacy VTK");
+  lwv::test::writeFile(dir / "a.mha", "x");
+  VolumeReadOptions o;
+  o.series = "1.2";
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "a.mha", o), "--series is for DICOM folders");
+}
+
+}  // namespace
+
+// ---- through the command line: lwv info and preprocess ----
+
+namespace {
+
+using lwv::test::runLwv;
+
+int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void expectBadInput(const std::string& args, const std::string& reason) {
+  const auto r = runLwv(args);
+  EXPECT_EQ(r.signal, 0) << args;
+  EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(reason), std::string::npos) << args << "\n" << r.err;
+}
+
+/// The same volume as raw, named so that lwv reads its grid and type from the name.
+fs::path writeRawTwin(const TempDir& dir, const Volume& v, const std::string& stem) {
+  const fs::path raw = dir / (stem + "_" + std::to_string(v.dims[0]) + "x" + std::to_string(v.dims[1]) + "x" +
+                              std::to_string(v.dims[2]) + "_" + lwv::toString(v.type) + ".raw");
+  lwv::test::writeFile(raw, std::string(reinterpret_cast<const char*>(v.bytes.data()), v.bytes.size()));
+  return raw;
+}
+
+/// `lwv labels` of `volume` preprocessed with the given flags.
+std::string labelsOf(const TempDir& dir, const fs::path& volume, const std::string& name) {
+  const auto bundle = dir / (name + ".lwv"), labels = dir / (name + ".labels");
+  const auto p = runLwv("preprocess '" + volume.string() + "' --branches 8 -o '" + bundle.string() + "'");
+  EXPECT_EQ(p.exitCode, 0) << p.err;
+  const auto l = runLwv("labels '" + bundle.string() + "' -o '" + labels.string() + "'");
+  EXPECT_EQ(l.exitCode, 0) << l.err;
+  return lwv::test::readFile(labels);
+}
+
+}  // namespace
+
+TEST(FormatsCli, InfoOfAMetaImageNoLongerSaysDimsUnknown) {
+  TempDir dir;
+  const lwv::Dims d{5, 4, 3};
+  writeMetaImage(dir / "LIDC2.mha", nullptr, true, d, knownValues(d));
+  const auto r = runLwv("info '" + (dir / "LIDC2.mha").string() + "' --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("dims unknown"), std::string::npos);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["dims"], nlohmann::json({5, 4, 3}));
+  EXPECT_EQ(j["type"], "int16");
+  lwv::test::writeFile(dir / "broken.mha", "NDims = 3\nDimSize = 4 4\n");
+  expectBadInput("info '" + (dir / "broken.mha").string() + "'", "not a readable MetaImage header");
+  lwv::test::writeFile(dir / "stack.tiff", "II*");
+  expectBadInput("info '" + (dir / "stack.tiff").string() + "'", "unsupported format: TIFF");
+}
+
+TEST(FormatsCli, InfoOfADicomFolderListsItsSeries) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir,
+             {Series{{"uid", "1.2.3.25.100"}, {"description", "scout"}, {"dims", {6, 6, 3}}, {"bits", 8}},
+              Series{{"uid", "1.2.3.25.200"}, {"description", "thin"}, {"dims", {10, 9, 8}}, {"signed", true},
+                     {"intercept", -1024}, {"shuffle", true}, {"reverse", true}}},
+             true);
+  const std::string folder = (dir / "dcm").string();
+  const auto r = runLwv("info '" + folder + "' --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;  // a folder is no longer "not a regular file"
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["dims"], nlohmann::json({10, 9, 8}));
+  EXPECT_EQ(j["series_read"], "1.2.3.25.200");
+  ASSERT_EQ(j["series"].size(), 2u);
+  EXPECT_EQ(j["series"][0]["uid"], "1.2.3.25.200");
+  EXPECT_EQ(j["series"][0]["description"], "thin");
+  EXPECT_EQ(j["series"][1]["dims"], nlohmann::json({6, 6, 3}));
+  const auto text = runLwv("info '" + folder + "' --series 1.2.3.25.100");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("* 1.2.3.25.100  \"scout\""), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("dims      6 x 6 x 3"), std::string::npos) << text.out;
+  expectBadInput("info '" + folder + "' --series 7.7", "no series 7.7 here");
+  expectBadInput("info '" + (dir / "spec.json").string() + "' --series 7.7", "--series is for DICOM folders");
+}
+
+TEST(FormatsCli, LabelsOfDicomAndNiftiEqualThoseOfTheSameVolumeAsRaw) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.25.77"}, {"dims", {20, 18, 14}}, {"signed", true}, {"intercept", -1024},
+                          {"shuffle", true}, {"reverse", true}}});
+  const Volume fromDicom = readVolume(dir / "dcm");
+  const fs::path raw = writeRawTwin(dir, fromDicom, "dicom");
+  const std::string labels = labelsOf(dir, raw, "raw");
+  ASSERT_FALSE(labels.empty());
+  EXPECT_EQ(labelsOf(dir, dir / "dcm", "dicom"), labels);
+
+  writeNifti(dir / "same.nii.gz", {20, 18, 14}, 1, 0.0, 0.0);
+  const Volume fromNifti = readVolume(dir / "same.nii.gz");
+  const fs::path niftiRaw = writeRawTwin(dir, fromNifti, "nifti");
+  EXPECT_EQ(labelsOf(dir, dir / "same.nii.gz", "nifti"), labelsOf(dir, niftiRaw, "nifti-raw"));
+}
