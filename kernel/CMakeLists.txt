@@ -47,7 +47,7 @@ target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
 
 # The format libraries (docs/decisions.md, issue 25), each included by one reader's .cpp only:
-# GDCM for DICOM, the NIfTI C library, MetaIO (ITK's build of it) for MetaImage (VTK XML: part c). Their
+# GDCM for DICOM, the NIfTI C library, MetaIO (ITK's build of it) for MetaImage, expat for VTK XML. Their
 # headers are system headers, so that lwv's warnings-as-errors do not judge them.
 find_package(GDCM REQUIRED)
 # (Debian's NIFTIConfig.cmake names /usr/lib/ paths where the libraries are not: found by hand.)
@@ -56,9 +56,10 @@ find_library(LWV_NIFTI_LIBRARY NAMES nifti2 REQUIRED)
 find_library(LWV_ZNZ_LIBRARY NAMES znz REQUIRED)
 find_path(LWV_METAIO_INCLUDE_DIR metaImage.h PATH_SUFFIXES ITK-5.2 ITK-5.3 ITK-5.4 REQUIRED)
 find_library(LWV_METAIO_LIBRARY NAMES ITKMetaIO-5.2 ITKMetaIO-5.3 ITKMetaIO-5.4 REQUIRED)
+find_package(EXPAT REQUIRED)
 
 target_include_directories(lwv_kernel SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${LWV_NIFTI_INCLUDE_DIR} ${LWV_METAIO_INCLUDE_DIR})
-target_link_libraries(lwv_kernel PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY})
+target_link_libraries(lwv_kernel PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY} EXPAT::EXPAT)
 
 # The apps' operator new (memory/huge_page_new.cpp): an object library, so that only the
 # executables that link it replace operator new.

@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include <metaImage.h>
 #include <nifti2_io.h>
@@ -399,6 +402,154 @@ TEST(VolumeFormat, UnsupportedFormatsAreNamedAsSuch) {
 }
 
 }  // namespace
+
+// ---- VTK image data (.vti), written here after the VTK file format's description ----
+
+namespace {
+
+std::string base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t v = (std::uint32_t(std::uint8_t(bytes[i])) << 16) | (std::uint32_t(std::uint8_t(bytes[i + 1])) << 8) |
+                            std::uint8_t(bytes[i + 2]);
+    for (int k = 3; k >= 0; --k) out += kAlphabet[(v >> (6 * k)) & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const std::uint32_t v = (std::uint32_t(std::uint8_t(bytes[i])) << 16) | (std::uint32_t(std::uint8_t(bytes[i + 1])) << 8);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+struct VtiSpec {
+  std::string format = "appended";  ///< ascii | binary | appended
+  std::string encoding = "raw";     ///< appended: raw | base64
+  bool compressed = false;
+  bool header64 = false;
+  bool bigEndian = false;
+  std::size_t blockSize = 64;  ///< bytes per compressed block (small: several blocks)
+};
+
+std::string wordBytes(std::uint64_t v, const VtiSpec& s) {
+  std::string out(s.header64 ? 8 : 4, '\0');
+  for (std::size_t b = 0; b < out.size(); ++b) out[s.bigEndian ? out.size() - 1 - b : b] = char((v >> (8 * b)) & 0xff);
+  return out;
+}
+
+/// The header and the data of one array: [size][data], or VTK's compressed blocks.
+std::pair<std::string, std::string> framed(const std::string& data, const VtiSpec& s) {
+  if (!s.compressed) return {wordBytes(data.size(), s), data};
+  std::vector<std::string> blocks;
+  for (std::size_t at = 0; at < data.size(); at += s.blockSize) {
+    const std::string block = data.substr(at, s.blockSize);
+    uLongf size = compressBound(static_cast<uLong>(block.size()));
+    std::string z(size, '\0');
+    compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(block.data()), block.size());
+    z.resize(size);
+    blocks.push_back(z);
+  }
+  const std::size_t last = data.size() % s.blockSize;
+  std::string header = wordBytes(blocks.size(), s) + wordBytes(s.blockSize, s) + wordBytes(last, s);
+  std::string body;
+  for (const auto& b : blocks) header += wordBytes(b.size(), s), body += b;
+  return {header, body};
+}
+
+void writeVti(const fs::path& file, const lwv::Dims& d, std::vector<std::int16_t> values, const VtiSpec& s) {
+  std::string data(values.size() * 2, '\0');
+  std::memcpy(data.data(), values.data(), data.size());
+  if (s.bigEndian)
+    for (std::size_t i = 0; i < data.size(); i += 2) std::swap(data[i], data[i + 1]);
+  std::ostringstream xml;
+  xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\""
+      << (s.bigEndian ? "BigEndian" : "LittleEndian") << "\" header_type=\"" << (s.header64 ? "UInt64" : "UInt32") << "\""
+      << (s.compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n"
+      << "  <ImageData WholeExtent=\"2 " << d[0] + 1 << " 0 " << d[1] - 1 << " 0 " << d[2] - 1
+      << "\" Origin=\"10 20 30\" Spacing=\"0.5 0.75 2\" Direction=\"0 -1 0 1 0 0 0 0 1\">\n"
+      << "    <Piece Extent=\"2 " << d[0] + 1 << " 0 " << d[1] - 1 << " 0 " << d[2] - 1 << "\">\n"
+      << "      <PointData Scalars=\"density\">\n"
+      << "        <DataArray type=\"Float32\" Name=\"other\" format=\"ascii\">1 2 3</DataArray>\n"
+      << "        <DataArray type=\"Int16\" Name=\"density\" format=\"" << s.format << "\""
+      << (s.format == "appended" ? " offset=\"0\"" : "") << ">";
+  const auto [header, body] = framed(data, s);
+  if (s.format == "ascii") {
+    for (auto v : values) xml << v << ' ';
+  } else if (s.format == "binary") {
+    xml << (s.compressed ? base64(header) + base64(body) : base64(header + body));
+  }
+  xml << "</DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n";
+  if (s.format == "appended") {
+    xml << "  <AppendedData encoding=\"" << s.encoding << "\">\n   _";
+    if (s.encoding == "base64") xml << (s.compressed ? base64(header) + base64(body) : base64(header + body));
+    else xml << header << body;
+    xml << "\n  </AppendedData>\n";
+  }
+  xml << "</VTKFile>\n";
+  lwv::test::writeFile(file, xml.str());
+}
+
+}  // namespace
+
+TEST(VtiReader, ReadsEveryEncodingAndCompression) {
+  TempDir dir;
+  const lwv::Dims d{7, 5, 3};
+  const auto values = knownValues(d);
+  std::vector<std::pair<std::string, VtiSpec>> cases{
+      {"ascii", {"ascii"}},
+      {"binary", {"binary"}},
+      {"binary-zlib", {"binary", "raw", true}},
+      {"appended-raw", {"appended"}},
+      {"appended-raw-zlib-64", {"appended", "raw", true, true}},
+      {"appended-base64", {"appended", "base64"}},
+      {"appended-base64-zlib", {"appended", "base64", true}},
+      {"big-endian-zlib", {"appended", "raw", true, false, true}},
+  };
+  for (const auto& [name, spec] : cases) {
+    SCOPED_TRACE(name);
+    writeVti(dir / (name + ".vti"), d, values, spec);
+    const Volume v = readVolume(dir / (name + ".vti"));
+    EXPECT_EQ(v.dims, d);
+    EXPECT_EQ(v.type, lwv::ScalarType::Int16);
+    EXPECT_EQ(v.spacing, (std::array<double, 3>{0.5, 0.75, 2.0}));
+    EXPECT_EQ(valuesOf(v), std::vector<double>(values.begin(), values.end()));
+    EXPECT_EQ(v.orientation.axis(0), (std::array<double, 3>{0, 1, 0}));  // Direction's first column
+    EXPECT_EQ(v.orientation.axis(1), (std::array<double, 3>{-1, 0, 0}));
+    // The extent starts at x = 2: the first voxel lies 2 · 0.5 along the first axis from Origin.
+    EXPECT_EQ(v.orientation.origin, (std::array<double, 3>{10, 21, 30}));
+  }
+}
+
+TEST(VtiReader, RefusesBadFilesWithTheReason) {
+  TempDir dir;
+  const lwv::Dims d{4, 4, 4};
+  writeVti(dir / "cut.vti", d, knownValues(d), {"appended"});
+  const std::string whole = lwv::test::readFile(dir / "cut.vti");
+  lwv::test::writeFile(dir / "cut.vti", whole.substr(0, whole.size() - 100));
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "cut.vti"), "truncated");
+  lwv::test::writeFile(dir / "bad.vti", "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 1 0 1\">");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "bad.vti"), "not well-formed XML");
+  lwv::test::writeFile(dir / "poly.vti", "<VTKFile type=\"PolyData\"></VTKFile>");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "poly.vti"), "lwv reads ImageData");
+  lwv::test::writeFile(dir / "rgb.vti", "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 0 0 0 0 0\"><Piece>"
+                                        "<PointData><DataArray type=\"UInt8\" NumberOfComponents=\"3\" format=\"ascii\">"
+                                        "1 2 3</DataArray></PointData></Piece></ImageData></VTKFile>");
+  EXPECT_ERROR_CONTAINS(errorOf(dir / "rgb.vti"), "3 components");
+  lwv::test::writeFile(dir / "huge.vti", "<VTKFile type=\"ImageData\" compressor=\"vtkZLibDataCompressor\"><ImageData "
+                                         "WholeExtent=\"0 9999 0 9999 0 999\"><Piece><PointData><DataArray type=\"UInt8\" "
+                                         "format=\"binary\">AAAAAAAAAAAAAAAA</DataArray></PointData></Piece></ImageData>"
+                                         "</VTKFile>");
+  EXPECT_NE(errorOf(dir / "huge.vti"), "");
+}
 
 // ---- through the command line: lwv info and preprocess ----
 

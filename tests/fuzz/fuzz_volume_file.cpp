@@ -1,4 +1,4 @@
-// Fuzzes the readers of the formats read through libraries (MetaImage, NIfTI) and lwv's checks
+// Fuzzes the readers of the formats read through libraries (MetaImage, NIfTI, VTK image data) and lwv's checks
 // between a library's header and the allocation it implies: the first byte picks the file's
 // name, the rest is the file. (DICOM files are not fuzzed here: GDCM runs in a child process,
 // io/isolated_process.hpp, whose crashes and allocations the fuzzer would count as its own
@@ -34,7 +34,7 @@ const std::filesystem::path& scratchFolder() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  static constexpr std::array<const char*, 3> kNames{"v.mha", "v.nii", "v.nii.gz"};
+  static constexpr std::array<const char*, 4> kNames{"v.mha", "v.nii", "v.nii.gz", "v.vti"};
   const auto file = scratchFolder() / kNames[data[0] % kNames.size()];
   {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
