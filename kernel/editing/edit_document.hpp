@@ -61,6 +61,8 @@ class EditDocument {
   void addSplit(std::shared_ptr<const BranchSplit> split);
 
   bool canUndo() const { return !undo_.empty(); }
+  std::size_t undoSteps() const { return undo_.size(); }
+  std::size_t redoSteps() const { return redo_.size(); }
   bool canRedo() const { return !redo_.empty(); }
   /// Returns the rows it changed (for the renderer).
   std::vector<lwv::BranchId> undo();

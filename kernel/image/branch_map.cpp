@@ -1,13 +1,11 @@
 #include "image/branch_map.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "image/text_raster.hpp"
-
-#include <cmath>
-#include <map>
 
 namespace lwv::kernel {
 

@@ -51,12 +51,20 @@ void RendererSession::sendScene(SceneChange change) {
 }
 
 bool RendererSession::setSplits(const SplitLog& splits) {
+  const SplitLog previous = scene_.applied();
   try {
-    if (!scene_.sync(splits)) return false;
+    if (!scene_.sync(splits) && !sceneStale_) return false;
   } catch (const std::invalid_argument& e) {
     throw InputError("the splits", e.what());
   }
-  sendScene(abiMinor_ >= 2 ? SceneChange::Labels : SceneChange::Everything);
+  try {
+    sendScene(sceneStale_ ? SceneChange::Everything : abiMinor_ >= 2 ? SceneChange::Labels : SceneChange::Everything);
+  } catch (...) {  // the renderer did not take them: the regions stay as they were, and are sent whole next time
+    scene_.sync(previous);
+    sceneStale_ = true;
+    throw;
+  }
+  sceneStale_ = false;
   resendStyles_ = !sentStyles_.empty();  // the rows changed: a styled scene is sent its styles again
   return true;
 }

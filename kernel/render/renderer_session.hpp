@@ -71,6 +71,7 @@ class RendererSession {
   std::map<lwv::BranchId, LitSphereStyle> sentStyles_;
   lwv::Vec3 sentLight_{0, 0, 0};
   bool resendStyles_ = false;
+  bool sceneStale_ = false;  ///< a scene the renderer failed to take: send it whole next time
   bool hasProperty_ = false;
   lwv::Camera camera_;
   lwv::Viewport viewport_;

@@ -24,6 +24,8 @@ void SplitScene::check(const BranchSplit& split, const std::vector<lwv::BranchId
 void SplitScene::apply(const BranchSplit& split) {
   if (labels_.empty()) labels_ = bundle_->labels;
   check(split, labels_, branches_.size());
+  branches_.reserve(branches_.size() + 1);  // (what can fail, before any voxel changes)
+  applied_.reserve(applied_.size() + 1);
   for (std::uint64_t v : split.voxels) labels_[v] = split.to;
   branches_[split.from] = split.fromAfter;
   branches_.push_back(split.created);

@@ -19,14 +19,21 @@ bool rowChanged(const lwv::TransferFunctionTable& a, const lwv::TransferFunction
   return !std::equal(a.row(r), a.row(r) + a.bins(), b.row(r));
 }
 
-/// Branches whose membership of the selection, the locks or a group changed.
+/// Branches whose membership of a set changed: selection, locks, groups, drill-down, ghost view.
 std::set<lwv::BranchId> setChanges(const BranchSets& a, const BranchSets& b) {
   std::set<lwv::BranchId> out;
   auto differ = [&](const std::set<lwv::BranchId>& x, const std::set<lwv::BranchId>& y) {
     std::set_symmetric_difference(x.begin(), x.end(), y.begin(), y.end(), std::inserter(out, out.end()));
   };
+  auto unionOf = [](const std::vector<std::set<lwv::BranchId>>& sets) {
+    std::set<lwv::BranchId> all;
+    for (const auto& s : sets) all.insert(s.begin(), s.end());
+    return all;
+  };
   differ(a.selection, b.selection);
   differ(a.locks, b.locks);
+  differ(a.ghostView, b.ghostView);
+  if (a.drillDown != b.drillDown) differ(unionOf(a.drillDown), unionOf(b.drillDown));
   std::set<lwv::BranchId> groupedA, groupedB;
   for (const auto& g : a.groups) groupedA.insert(g.begin(), g.end());
   for (const auto& g : b.groups) groupedB.insert(g.begin(), g.end());
@@ -99,21 +106,23 @@ std::string whyNothingUnderStroke(const SessionOperation& op, const EditDocument
 
 std::string noteOf(const SessionOperation& op, const OperationReport& r, const OperationBefore& before, const EditDocument& document,
                    RendererSession& renderer, const PluginHost& host) {
-  const bool changed = !r.branches.empty() || document.annotations().size() != before.annotations;
+  const bool changed = !r.branches.empty() || document.annotations() != before.annotations || !(document.litSpheres() == before.litSpheres) ||
+                       !(document.sets() == before.sets) || document.splits() != before.splits;
   switch (op.kind) {
     case SessionOperation::Kind::View: return "the camera of the operations after it";
     case SessionOperation::Kind::Annotate: return changed ? "anchored at the most visible sample under the stroke" : "";
     case SessionOperation::Kind::Split: {
-      if (document.splits().size() <= before.splits) return "nothing was cut";
+      if (document.splits().size() <= before.splits.size()) return "nothing was cut";
       const auto& s = *document.splits().back();
       return "cut branch " + std::to_string(s.from) + " in two: " + std::to_string(s.voxels.size()) + " of its voxels are branch " +
              std::to_string(s.to) + " now";
     }
     case SessionOperation::Kind::Command:
-      if (changed) return "";
-      if (op.name == "undo") return "nothing to undo";
-      if (op.name == "redo") return "nothing to redo";
-      return "changed nothing";
+      if (op.name == "undo" || op.name == "redo") {  // by the stacks: an undone step may change nothing this report sees
+        const bool moved = op.name == "undo" ? document.undoSteps() < before.undoSteps : document.undoSteps() > before.undoSteps;
+        return moved ? "" : op.name == "undo" ? "nothing to undo" : "nothing to redo";
+      }
+      return changed ? "" : "changed nothing";
     case SessionOperation::Kind::Sketch:
       if (op.name.empty() && op.sourcePoints.empty()) {
         const Recognition best = recognizeSketch(host, strokeThrough(op.points), "the sketch", 0.0);
@@ -132,7 +141,8 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
 }  // namespace
 
 OperationBefore captureBefore(const EditDocument& document, lwv::Image image) {
-  return {document.table(), document.sets(), document.splits().size(), document.annotations().size(), std::move(image)};
+  return {document.table(), document.sets(), document.splits(), document.annotations(), document.litSpheres(), document.undoSteps(),
+          std::move(image)};
 }
 
 OperationReport reportOperation(std::size_t index, const SessionOperation& op, const OperationBefore& before,
@@ -147,7 +157,8 @@ OperationReport reportOperation(std::size_t index, const SessionOperation& op, c
     if (rowChanged(before.table, table, b)) branches.insert(static_cast<lwv::BranchId>(b));
   for (std::size_t b = before.table.rows(); b < table.rows(); ++b) branches.insert(static_cast<lwv::BranchId>(b));  // made by a split
   for (std::size_t b = table.rows(); b < before.table.rows(); ++b) branches.insert(static_cast<lwv::BranchId>(b));  // an undone split's
-  if (document.splits().size() > before.splits) branches.insert(document.splits().back()->from);
+  if (document.splits().size() > before.splits.size()) branches.insert(document.splits().back()->from);
+  if (document.splits().size() < before.splits.size()) branches.insert(before.splits.back()->from);  // an undone split: both
   r.branches.assign(branches.begin(), branches.end());
   r.bins = changedBins(before.table, table);
   if (op.kind != SessionOperation::Kind::View) r.pixels = changedPixels(before.image, after);

@@ -33,8 +33,10 @@ struct OperationReport {
 struct OperationBefore {
   lwv::TransferFunctionTable table;
   BranchSets sets;
-  std::size_t splits = 0;
-  std::size_t annotations = 0;
+  SplitLog splits;
+  std::vector<Annotation> annotations;
+  LitSphereAssignment litSpheres;
+  std::size_t undoSteps = 0;
   lwv::Image image;
 };
 

@@ -463,10 +463,21 @@ void applySplit(const SessionOperation& op, EditDocument& doc, RendererSession& 
   auto split = splitUnderStroke(op.points, renderer, doc.table(), where + " (split)");
   doc.beginEdit("split");
   doc.addSplit(std::move(split));
-  doc.endEdit();
   doc.takeChangedRows();
-  renderer.setSplits(doc.splits());
-  renderer.setTables(doc.table());
+  try {  // shown before it becomes an undo step: a renderer that fails leaves no split behind
+    renderer.setSplits(doc.splits());
+    renderer.setTables(doc.table());
+  } catch (...) {
+    doc.cancelEdit();
+    doc.takeChangedRows();
+    try {  // the renderer back to the document's regions and rows, as far as it will go
+      renderer.setSplits(doc.splits());
+      renderer.setTables(doc.table());
+    } catch (...) {
+    }
+    throw;
+  }
+  doc.endEdit();
 }
 
 void applyOperationToDocument(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer,

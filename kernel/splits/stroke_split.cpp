@@ -35,16 +35,24 @@ class StrokeLine {
   };
 
   /// The nearest segment among those within about `radius` pixels (all of them when none is).
+  /// Near a perspective camera's eye a voxel spans thousands of pixels: where the cells to look at
+  /// outnumber the segments, the segments are looked at instead.
   Nearest nearest(double x, double y, double radius) const {
     Nearest best;
-    const auto r = static_cast<std::int64_t>(std::ceil(radius / kCell));
+    const double cells = std::ceil(std::min(radius, 1e7) / kCell);
+    const std::size_t segments = points_.size() > 1 ? points_.size() - 1 : 0;
+    if ((2 * cells + 1) * (2 * cells + 1) > static_cast<double>(segments) || !(std::abs(x) < 1e9 && std::abs(y) < 1e9)) {
+      for (std::size_t s = 0; s < segments; ++s) consider(s, x, y, best);
+      return best;
+    }
+    const auto r = static_cast<std::int64_t>(cells);
     const std::int64_t cx = cellOf(x), cy = cellOf(y);
     for (std::int64_t i = cx - r; i <= cx + r; ++i)
       for (std::int64_t j = cy - r; j <= cy + r; ++j)
         if (const auto it = cells_.find(key(i, j)); it != cells_.end())
           for (std::size_t s : it->second) consider(s, x, y, best);
     if (std::isinf(best.distance))
-      for (std::size_t s = 0; s + 1 < points_.size(); ++s) consider(s, x, y, best);
+      for (std::size_t s = 0; s < segments; ++s) consider(s, x, y, best);
     return best;
   }
 

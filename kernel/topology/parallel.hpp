@@ -29,9 +29,7 @@ class FirstError {
     try {
       f();
     } catch (...) {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (!first_) first_ = std::current_exception();
-      failed_.store(true, std::memory_order_relaxed);
+      capture(std::current_exception());
     }
   }
   bool failed() const { return failed_.load(std::memory_order_relaxed); }
@@ -53,7 +51,8 @@ class FirstError {
 /// Runs work(t) for t = 0 … threads − 1, t = 0 on the calling thread, and returns once all are
 /// done, rethrowing the first exception any of them threw. The parts are independent: where the
 /// system refuses a thread (a process limit, std::system_error), the calling thread does the parts
-/// that did not start, after its own; any other failure to start one is rethrown.
+/// that did not start, after its own; any other failure to start one is rethrown. So a part must
+/// never wait for a fixed number of others (a barrier): it takes its work from a shared counter.
 template <typename Work>
 void onThreads(unsigned threads, FirstError& error, Work&& work) {
   std::vector<std::thread> pool;

@@ -278,6 +278,9 @@ TEST(CliReport, ApplyReportsWhatEachOperationHitAndWhyNothingChanged) {
       {{"split", across}},
       {{"command", "select-none"}},
       {{"sketch", {{60, 150}, {90, 151}, {120, 150}}}, {"color", {1, 1, 0}}},  // a straight line: no gesture
+      {{"command", "undo"}},                                                   // the split
+      {{"command", "light"}, {"direction", {1, 0, 1}}},
+      {{"command", "undo"}},                                                   // the light: no table row changes
   };
   writeFile(dir / "s.json", nlohmann::json{{"version", 1}, {"operations", operations}}.dump());
   const auto r = runLwv("apply '" + bundle + "' --session '" + (dir / "s.json").string() + "' -o '" + (dir / "a.png").string() +
@@ -304,6 +307,9 @@ TEST(CliReport, ApplyReportsWhatEachOperationHitAndWhyNothingChanged) {
   EXPECT_NE(report[4]["note"].get<std::string>().find("cut branch"), std::string::npos);
   EXPECT_EQ(report[4]["pixels"], 0) << "a split alone changes no pixel";
   EXPECT_EQ(report[5]["note"], "changed nothing") << "nothing was selected";
+  EXPECT_EQ(report[7]["branches"], report[4]["branches"]) << "undoing a split gives both branches";
+  EXPECT_EQ(report[7]["note"], "");
+  EXPECT_EQ(report[9]["note"], "") << "an undone light is something undone, though no row changed";
   EXPECT_EQ(report[6]["kind"], "colored-line");
   EXPECT_NE(report[6]["note"].get<std::string>().find("not recognised as a gesture (best guess"), std::string::npos) << report[6]["note"];
 }

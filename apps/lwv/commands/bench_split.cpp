@@ -62,8 +62,9 @@ Runner addBenchSplit(CLI::App& bench) {
     session.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
     const double w = o->view.width, h = o->view.height;
     std::vector<double> ends = o->stroke.empty() ? std::vector<double>{w / 2, h / 3, w / 2, 2 * h / 3} : o->stroke;
-    for (double v : ends)
-      if (!std::isfinite(v) || v < 0 || v >= std::max(w, h)) throw kernel::InputError("--stroke", "its ends must lie in the image");
+    for (std::size_t k = 0; k < 4; ++k)
+      if (!std::isfinite(ends[k]) || ends[k] < 0 || ends[k] >= (k % 2 ? h : w))
+        throw kernel::InputError("--stroke", "its ends must lie in the " + std::to_string(o->view.width) + "x" + std::to_string(o->view.height) + " image");
     std::vector<lwv::PixelPoint> stroke;
     const int steps = static_cast<int>(std::ceil(std::hypot(ends[2] - ends[0], ends[3] - ends[1])));
     for (int i = 0; i <= steps; ++i) {
@@ -76,8 +77,10 @@ Runner addBenchSplit(CLI::App& bench) {
       const auto start = std::chrono::steady_clock::now();
       split = kernel::splitUnderStroke(stroke, session, table, "the stroke");
       cutMs.push_back(msSince(start));
-      auto grown = table;
+      auto grown = table;  // the table a split makes: the new row a copy of the cut branch's
       grown.resizeRows(table.rows() + 1);
+      std::copy(table.row(split->from), table.row(split->from) + table.bins(), grown.row(split->to));
+      grown.style(split->to) = table.style(split->from);
       const auto t1 = std::chrono::steady_clock::now();
       session.setSplits({split});
       session.setTables(grown);

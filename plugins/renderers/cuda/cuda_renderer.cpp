@@ -38,7 +38,12 @@ void CudaRenderer::updateLabels(const lwv::Scene& scene) {
   if (!device_ || volume_.values.empty() || scene.volume.dims != volume_.dims ||
       !rendering::takeLabels(volume_, occupancy_, scene.labels))
     return setScene(scene);
-  device_->uploadLabels(volume_);
+  try {
+    device_->uploadLabels(volume_);
+  } catch (...) {
+    volume_.values.clear();  // host and device differ now: the next scene goes whole (setScene)
+    throw;
+  }
   if (table_.rows) {
     occupancy_.classify(table_);
     device_->uploadOccupancy(occupancy_);

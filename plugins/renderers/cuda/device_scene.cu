@@ -613,7 +613,7 @@ DeviceScene::~DeviceScene() {
 
 void DeviceScene::uploadLabels(const rendering::SampledVolume& v) {
   if (v.labels.empty() || !impl_->params.labels) throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
-  check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), v.labels.size() * sizeof(unsigned short), cudaMemcpyHostToDevice),
+  check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), v.labels.size() * sizeof(lwv::BranchId), cudaMemcpyHostToDevice),
         "uploading labels");
 }
 

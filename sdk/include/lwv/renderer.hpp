@@ -139,7 +139,9 @@ class Renderer {
   /// ABI 1.2: the scene's labels and branches changed (a split, or its undo), its volume and
   /// property did not: a renderer may keep what it derived from the values (its copy of them,
   /// gradients, value ranges) and take only the labels. Same views' lifetime as setScene; the
-  /// table is sent again afterwards, as after setScene. The default replaces the whole scene.
+  /// table is sent again afterwards, as after setScene — until then a label may name a row the old
+  /// table lacks (a split's new branch): clamp row lookups, as for any table shorter than the
+  /// labels. The default replaces the whole scene.
   virtual void updateLabels(const Scene& scene) { setScene(scene); }
 };
 
