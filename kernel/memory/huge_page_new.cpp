@@ -43,6 +43,19 @@ void* operator new(std::size_t bytes) {
 
 void* operator new[](std::size_t bytes) { return ::operator new(bytes); }
 
+// The nothrow forms too (std::stable_sort's temporary buffer takes one): every block these
+// deletes free must come from the allocation above, or a sanitizer sees new/free mismatched.
+void* operator new(std::size_t bytes, const std::nothrow_t&) noexcept {
+  try {
+    return ::operator new(bytes);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t bytes, const std::nothrow_t& tag) noexcept { return ::operator new(bytes, tag); }
+void operator delete(void* block, const std::nothrow_t&) noexcept { std::free(block); }
+void operator delete[](void* block, const std::nothrow_t&) noexcept { std::free(block); }
+
 void operator delete(void* block) noexcept { std::free(block); }
 void operator delete(void* block, std::size_t) noexcept { std::free(block); }
 void operator delete[](void* block) noexcept { std::free(block); }
