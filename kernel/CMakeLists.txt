@@ -5,6 +5,7 @@ add_library(lwv_kernel STATIC
   common/log.cpp
   common/number_ranges.cpp
   volume/volume.cpp
+  volume/patient_axes.cpp
   io/raw_name.cpp
   io/byte_order.cpp
   io/gzip.cpp

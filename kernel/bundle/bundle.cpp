@@ -59,6 +59,10 @@ nlohmann::json metadataOf(const Bundle& b) {
           {"spacing", v.spacing},
           {"range", {v.minValue, v.maxValue}},
           {"nonfinite", v.nonFinite},
+          {"orientation",
+           {{"origin", v.orientation.origin},
+            {"direction", v.orientation.direction},
+            {"patient", v.orientation.patient}}},
           {"source", b.source},
           {"params",
            {{"branches", b.params.branches},
@@ -296,6 +300,12 @@ Bundle readBundle(const fs::path& file) {
     b.ties = tiesOf(meta.at("params"));
     b.criticalNodes = meta.at("critical_nodes").get<std::uint64_t>();
     b.volume.nonFinite = meta.at("nonfinite").get<std::uint64_t>();
+    if (meta.contains("orientation")) {  // since issue 25; older bundles: the grid's own axes
+      const auto& o = meta.at("orientation");
+      b.volume.orientation.origin = o.at("origin").get<std::array<double, 3>>();
+      b.volume.orientation.direction = o.at("direction").get<std::array<double, 9>>();
+      b.volume.orientation.patient = o.at("patient").get<bool>();
+    }
     b.decomposition.noiseFloor = meta.value("noise_floor", 0.0);  // version 1: none
   } catch (const nlohmann::json::exception& e) {
     throw InputError(what, std::string("corrupt metadata: ") + e.what());

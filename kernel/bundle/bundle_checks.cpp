@@ -18,6 +18,13 @@ std::string branchName(std::size_t i) { return "branch " + std::to_string(i); }
 void checkMetadata(const Bundle& b, const std::string& what) {
   for (double s : b.volume.spacing)
     if (!(std::isfinite(s) && s > 0)) corrupt(what, "the voxel spacing must be finite and positive");
+  for (double x : b.volume.orientation.origin)
+    if (!std::isfinite(x)) corrupt(what, "the orientation's origin must be finite");
+  for (int a = 0; a < 3; ++a) {
+    const auto d = b.volume.orientation.axis(a);
+    const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(std::abs(length - 1.0) < 1e-3)) corrupt(what, "the orientation's directions must be unit vectors");
+  }
   if (!ranges::kPersistence.contains(b.params.persistence)) corrupt(what, "the persistence parameter is not " + ranges::kPersistence.describe());
   if (b.params.branches > 65535) corrupt(what, "more than 65535 branches asked for");
   if (!ranges::kMinBlobDepth.contains(b.params.minBlobDepth)) corrupt(what, "the min blob depth is not " + ranges::kMinBlobDepth.describe());

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include <lwv/camera.hpp>
 #include <metaImage.h>
 #include <nifti2_io.h>
 
@@ -17,6 +18,8 @@
 #include "io/dicom/dicom_series.hpp"
 #include "io/dicom/slice_geometry.hpp"
 #include "io/volume_reader.hpp"
+#include "bundle/bundle.hpp"
+#include "volume/patient_axes.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
@@ -644,4 +647,58 @@ TEST(FormatsCli, LabelsOfDicomAndNiftiEqualThoseOfTheSameVolumeAsRaw) {
   const Volume fromNifti = readVolume(dir / "same.nii.gz");
   const fs::path niftiRaw = writeRawTwin(dir, fromNifti, "nifti");
   EXPECT_EQ(labelsOf(dir, dir / "same.nii.gz", "nifti"), labelsOf(dir, niftiRaw, "nifti-raw"));
+}
+
+// ---- orientation: view presets and lwv info ----
+
+namespace {
+
+using lwv::operator*;  // Vec3 is a std::array: its operators are not found by argument lookup
+using lwv::operator+;
+
+/// A rotation from three angles (degrees), for orientations of any acquisition.
+lwv::kernel::Orientation rotated(double a, double b, double c) {
+  const double ra = a * lwv::kDegToRad, rb = b * lwv::kDegToRad, rc = c * lwv::kDegToRad;
+  const lwv::Vec3 x{std::cos(ra) * std::cos(rb), std::sin(ra) * std::cos(rb), std::sin(rb)};
+  const lwv::Vec3 helper{-std::sin(ra), std::cos(ra), 0};
+  const lwv::Vec3 y0 = lwv::normalized(lwv::cross(lwv::cross(x, helper), x));
+  const lwv::Vec3 z0 = lwv::cross(x, y0);
+  const lwv::Vec3 y = std::cos(rc) * y0 + std::sin(rc) * z0;
+  const lwv::Vec3 z = lwv::cross(x, y);
+  lwv::kernel::Orientation o;
+  o.direction = {x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]};
+  o.patient = true;
+  return o;
+}
+
+
+}  // namespace
+
+TEST(PatientAxes, OrientationCodesNameWhereTheIndexAxesPoint) {
+  EXPECT_EQ(lwv::kernel::orientationCode(rotated(0, 0, 0)), "LPS");
+  lwv::kernel::Orientation ras = rotated(0, 0, 0);
+  ras.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  EXPECT_EQ(lwv::kernel::orientationCode(ras), "RAS");
+  EXPECT_EQ(lwv::kernel::orientationCode(lwv::kernel::Orientation{}), "");
+}
+
+TEST(FormatsCli, OrientationIsPrintedAndKeptInTheBundle) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.25.31"}, {"dims", {16, 14, 10}}, {"signed", true}, {"intercept", -1024},
+                          {"orientation", {0, 1, 0, 0, 0, -1}}, {"reverse", true}}});  // a sagittal series
+  const std::string folder = (dir / "dcm").string();
+  const auto info = runLwv("info '" + folder + "' --json");
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["orientation"], "PIR");  // along a row: posterior; down a column: inferior; slices: right
+  EXPECT_EQ(j["direction"][0], nlohmann::json({0.0, 1.0, 0.0}));
+  EXPECT_EQ(j["origin"], nlohmann::json({-100.0, -120.0, 40.0}));
+  const auto bundle = dir / "sag.lwv";
+  ASSERT_EQ(runLwv("preprocess '" + folder + "' --branches 4 -o '" + bundle.string() + "'").exitCode, 0);
+  const auto kept = lwv::kernel::readBundle(bundle).volume.orientation;
+  const auto read = readVolume(dir / "dcm").orientation;
+  EXPECT_TRUE(kept.patient);
+  EXPECT_EQ(kept.origin, read.origin);
+  EXPECT_EQ(kept.direction, read.direction);
 }

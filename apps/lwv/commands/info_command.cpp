@@ -9,6 +9,7 @@
 #include "commands/volume_options.hpp"
 #include "io/dicom/dicom_series.hpp"
 #include "io/volume_format.hpp"
+#include "volume/patient_axes.hpp"
 
 namespace lwv::cli {
 
@@ -61,6 +62,12 @@ Command addInfoCommand(CLI::App& app) {
                          {"spacing", v.spacing},
                          {"range", {v.minValue, v.maxValue}},
                          {"nonfinite", v.nonFinite}};
+      // Where the grid lies: the first voxel's centre and each index axis' unit direction (LPS
+      // patient space where the file gave one: "orientation" is then its code, e.g. "LPS").
+      const auto& o = v.orientation;
+      out["origin"] = o.origin;
+      out["direction"] = {o.axis(0), o.axis(1), o.axis(2)};
+      out["orientation"] = o.patient ? nlohmann::json(kernel::orientationCode(o)) : nlohmann::json(nullptr);
       if (dicomFolder) {
         nlohmann::json list = nlohmann::json::array();
         for (const auto& s : dicomFolder->series) list.push_back(seriesJson(s));
@@ -78,6 +85,15 @@ Command addInfoCommand(CLI::App& app) {
                 << "  spacing   " << v.spacing[0] << " " << v.spacing[1] << " " << v.spacing[2] << "\n"
                 << "  range     " << v.minValue << " .. " << v.maxValue << "\n"
                 << "  nonfinite " << v.nonFinite << "\n";
+      const auto& o = v.orientation;
+      std::cout << "  origin    " << o.origin[0] << " " << o.origin[1] << " " << o.origin[2] << "\n"
+                << "  axes      ";
+      for (int a = 0; a < 3; ++a) {
+        const auto d = o.axis(a);
+        std::cout << (a ? "  " : "") << "(" << d[0] << " " << d[1] << " " << d[2] << ")";
+      }
+      std::cout << "\n  patient   " << (o.patient ? kernel::orientationCode(o) + " (index axes towards)" : "unknown")
+                << "\n";
     }
     return 0;
   }};

@@ -110,8 +110,12 @@ SeriesGeometry arrangeSlices(std::span<const SliceHeader> slices, const std::str
   for (const SliceHeader& s : slices) checkSlice(s, what);
   checkSameFrame(slices, what);
   const SliceHeader& first = slices.front();
-  const Vec row{first.orientation[0], first.orientation[1], first.orientation[2]};
-  const Vec column{first.orientation[3], first.orientation[4], first.orientation[5]};
+  Vec row{first.orientation[0], first.orientation[1], first.orientation[2]};
+  Vec column{first.orientation[3], first.orientation[4], first.orientation[5]};
+  for (Vec* v : {&row, &column}) {  // written to a few decimals: unit length within 1e-3 only
+    const double n = norm(*v);
+    for (double& x : *v) x /= n;
+  }
   Vec normal = cross(row, column);
   const double length = norm(normal);
   for (double& x : normal) x /= length;
