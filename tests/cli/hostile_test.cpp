@@ -15,6 +15,7 @@
 #include "run_command.hpp"
 
 using lwv::test::readFile;
+using lwv::test::quoted;
 using lwv::test::runLwv;
 using lwv::test::TempDir;
 using lwv::test::writeFile;
@@ -22,13 +23,6 @@ using lwv::test::writeFile;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string quoted(const fs::path& p) {  // (appended, not "'" + ...: GCC 12 warns falsely on that)
-  std::string out(1, '\'');
-  out += p.string();
-  out += '\'';
-  return out;
-}
 
 /// Two smooth blobs on 12³ voxels: a volume that preprocesses in a blink.
 fs::path writeBlobs(const TempDir& dir) {

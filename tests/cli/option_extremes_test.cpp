@@ -14,6 +14,7 @@
 #include "run_command.hpp"
 
 using lwv::test::runCommand;
+using lwv::test::quoted;
 using lwv::test::runLwv;
 using lwv::test::TempDir;
 using lwv::test::writeFile;
@@ -21,13 +22,6 @@ using lwv::test::writeFile;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string quoted(const fs::path& p) {  // (appended, not "'" + ...: GCC 12 warns falsely on that)
-  std::string out(1, '\'');
-  out += p.string();
-  out += '\'';
-  return out;
-}
 
 /// A subcommand's numeric option: its name and how many values it takes.
 struct NumericOption {

@@ -46,6 +46,23 @@ std::vector<bool> changedVoxels(const lwv::kernel::Volume& volume, const std::ve
   return changed;
 }
 
+/// Writes the scene's volume as NAME_XxYxZ_uint8.raw and preprocesses it; returns the bundle.
+std::string preprocessScene(const TempDir& dir, const lwv::test::FeatureScene& scene, const std::string& name) {
+  const auto& d = scene.volume.dims;
+  const auto raw = dir / (name + "_" + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) + "_uint8.raw");
+  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
+  const std::string bundle = (dir / (name + ".lwv")).string();
+  EXPECT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  return bundle;
+}
+
+/// The pixel where an index-space point appears in the command line's default camera, as [x,y].
+nlohmann::json pixelOf(const lwv::Dims& dims, const lwv::Viewport& viewport, const lwv::Vec3& point) {
+  double px = 0, py = 0;
+  lwv::projectToPixel(lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false), viewport, point, px, py);
+  return nlohmann::json::array({px, py});
+}
+
 }  // namespace
 
 TEST(CliRegions, AColorizeStrokeOnASaturatedBallChangesTheBallAndNotTheTreeItSitsOn) {
@@ -142,21 +159,12 @@ TEST(CliRegions, ASplitCutsATubeTopologyKeepsWholeAndColorizeThenChangesOneSide)
   TempDir dir;
   const auto scene = lwv::test::saturatedTube();
   const auto& dims = scene.volume.dims;
-  const auto raw = dir / "tube_64x32x32_uint8.raw";
-  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
-  const std::string bundle = (dir / "tube.lwv").string();
-  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  const std::string bundle = preprocessScene(dir, scene, "tube");
   ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
   const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
 
   // Strokes in the default camera of a 240×180 view: across the tube at x = 30, along it from 40 to 52.
-  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
-  const lwv::Viewport viewport{240, 180};
-  auto at = [&](double x, double y) {
-    double px = 0, py = 0;
-    lwv::projectToPixel(camera, viewport, {x, y, (dims[2] - 1) / 2.0}, px, py);
-    return nlohmann::json::array({px, py});
-  };
+  auto at = [&](double x, double y) { return pixelOf(dims, {240, 180}, {x, y, (dims[2] - 1) / 2.0}); };
   const double yc = (dims[1] - 1) / 2.0;
   nlohmann::json across = nlohmann::json::array(), along = nlohmann::json::array();
   for (double y = yc - 9; y <= yc + 9; y += 0.5) across.push_back(at(30, y));
@@ -210,23 +218,15 @@ TEST(CliRegions, AColorizeStrokeOnTheMiddleOfNestedShellsChangesThatShellAndNotT
   TempDir dir;
   const auto scene = lwv::test::nestedShells();
   const auto& dims = scene.volume.dims;
-  const auto raw = dir / "shells_40x40x40_uint8.raw";
-  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
-  const std::string bundle = (dir / "shells.lwv").string();
-  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
+  const std::string bundle = preprocessScene(dir, scene, "shells");
   ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
   const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
   // A short stroke over the middle shell in the default 240×240 view (half a radius from the
   // centre: the rays cross the outer shell, transparent under the default transfer function, and
   // the middle one, not the core).
-  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
   const double c = (dims[0] - 1) / 2.0, r = 17.0;
   nlohmann::json points = nlohmann::json::array();
-  for (double y = c - 2; y <= c + 2; y += 0.5) {
-    double px = 0, py = 0;
-    lwv::projectToPixel(camera, {240, 240}, {c + 0.5 * r, y, c}, px, py);
-    points.push_back({px, py});
-  }
+  for (double y = c - 2; y <= c + 2; y += 0.5) points.push_back(pixelOf(dims, {240, 240}, {c + 0.5 * r, y, c}));
   writeFile(dir / "none.json", R"({"version":1,"operations":[]})");
   writeFile(dir / "stroke.json",
             nlohmann::json{{"version", 1},
@@ -255,16 +255,8 @@ TEST(CliReport, ApplyReportsWhatEachOperationHitAndWhyNothingChanged) {
   TempDir dir;
   const auto scene = lwv::test::saturatedTube();
   const auto& dims = scene.volume.dims;
-  const auto raw = dir / "tube_64x32x32_uint8.raw";
-  writeBytes(raw, scene.volume.bytes.data(), scene.volume.bytes.size());
-  const std::string bundle = (dir / "tube.lwv").string();
-  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' -o '" + bundle + "'").exitCode, 0);
-  const lwv::Camera camera = lwv::framingCamera(dims, {1, 1, 1}, 0, 0, 1, false);
-  auto at = [&](double x, double y) {
-    double px = 0, py = 0;
-    lwv::projectToPixel(camera, {240, 180}, {x, y, (dims[2] - 1) / 2.0}, px, py);
-    return nlohmann::json::array({px, py});
-  };
+  const std::string bundle = preprocessScene(dir, scene, "tube");
+  auto at = [&](double x, double y) { return pixelOf(dims, {240, 180}, {x, y, (dims[2] - 1) / 2.0}); };
   const double yc = (dims[1] - 1) / 2.0;
   nlohmann::json along = nlohmann::json::array(), across = nlohmann::json::array();
   for (double x = 20; x <= 44; x += 1) along.push_back(at(x, yc));

@@ -30,6 +30,15 @@ inline CommandResult runCommand(const std::string& commandLine) {
   return r;
 }
 
+/// A path in single quotes, for a shell command line. (Appended, not "'" + ...: GCC 12 warns
+/// falsely on that.)
+inline std::string quoted(const std::filesystem::path& p) {
+  std::string out(1, '\'');
+  out += p.string();
+  out += '\'';
+  return out;
+}
+
 /// The lwv executable with arguments.
 inline CommandResult runLwv(const std::string& arguments, const std::string& environment = "") {
   return runCommand(environment + (environment.empty() ? "" : " ") + "'" LWV_EXE "' " + arguments);

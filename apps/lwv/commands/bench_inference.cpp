@@ -9,6 +9,7 @@
 
 #include "bench_inference.hpp"
 #include "bundle/bundle.hpp"
+#include "commands/bench_timing.hpp"
 #include "commands/render_options.hpp"
 #include "editing/branch_sets.hpp"
 #include "inference/feature_inference.hpp"
@@ -17,19 +18,6 @@
 #include "render/renderer_session.hpp"
 
 namespace lwv::cli {
-
-namespace {
-
-double msSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 Runner addBenchInference(CLI::App& bench) {
   auto* cmd = bench.add_subcommand("inference", "Feature inference for a 200-pixel stroke");
@@ -86,8 +74,8 @@ Runner addBenchInference(CLI::App& bench) {
                              {"seeds", seedCount},
                              {"samples", samples},
                              {"working_branch", working},
-                             {"median_ms", {{"graph_cut", median(seedsMs)}, {"trace", median(traceMs)},
-                                            {"infer", median(inferMs)}, {"total", median(totalMs)}}}};
+                             {"median_ms", {{"graph_cut", upperMedian(seedsMs)}, {"trace", upperMedian(traceMs)},
+                                            {"infer", upperMedian(inferMs)}, {"total", upperMedian(totalMs)}}}};
     std::cout << (o->json ? out.dump() : out.dump(2)) << "\n";
     return 0;
   };

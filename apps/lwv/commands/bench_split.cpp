@@ -12,6 +12,7 @@
 
 #include "bench_split.hpp"
 #include "bundle/bundle.hpp"
+#include "commands/bench_timing.hpp"
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "plugins/plugin_host.hpp"
@@ -20,19 +21,6 @@
 #include "splits/stroke_split.hpp"
 
 namespace lwv::cli {
-
-namespace {
-
-double msSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 Runner addBenchSplit(CLI::App& bench) {
   auto* cmd = bench.add_subcommand("split", "A split stroke across the image centre: cut, show, undo");
@@ -100,8 +88,8 @@ Runner addBenchSplit(CLI::App& bench) {
                              {"branch", split->from},
                              {"branch_voxels", split->fromBefore.voxels},
                              {"moved_voxels", split->voxels.size()},
-                             {"median_ms", {{"cut", median(cutMs)}, {"show", median(showMs)}, {"total", median(totalMs)},
-                                            {"undo", median(undoMs)}}}};
+                             {"median_ms", {{"cut", upperMedian(cutMs)}, {"show", upperMedian(showMs)}, {"total", upperMedian(totalMs)},
+                                            {"undo", upperMedian(undoMs)}}}};
     std::cout << (o->json ? out.dump() : out.dump(2)) << "\n";
     return 0;
   };
