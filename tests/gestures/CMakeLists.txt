@@ -11,3 +11,10 @@ target_compile_definitions(sketch_real_data_test PRIVATE LWV_BUILD_PLUGIN_DIR="$
 add_dependencies(sketch_real_data_test lwv_gesture_pigtail lwv_gesture_drill_down lwv_gesture_roll_up lwv_gesture_arrow
   lwv_renderer_cpu lwv_tool_colorize)
 gtest_discover_tests(sketch_real_data_test PROPERTIES LABELS gestures DISCOVERY_TIMEOUT 60)
+
+add_executable(hand_strokes_test hand_strokes_test.cpp)
+target_link_libraries(hand_strokes_test PRIVATE lwv_test_support)
+target_compile_definitions(hand_strokes_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}"
+  LWV_HAND_STROKES="${CMAKE_CURRENT_SOURCE_DIR}/data/hand_strokes.txt")
+add_dependencies(hand_strokes_test lwv_gesture_pigtail lwv_gesture_drill_down lwv_gesture_roll_up lwv_gesture_arrow)
+gtest_discover_tests(hand_strokes_test PROPERTIES LABELS gestures DISCOVERY_TIMEOUT 60)

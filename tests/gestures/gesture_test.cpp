@@ -318,3 +318,91 @@ TEST_F(Sketching, TheGhostViewFramesItsBranchesSoThatItsZoomAndPanAreAboutThem) 
       << "a pan of most of a radius moves the blob off the centre";
   renderer_->setTables(document_->table());
 }
+
+namespace {
+
+// Strokes through corner points, one point a pixel: the boundaries of each gesture's definition,
+// drawn exactly (the hand-drawn set in hand_strokes_test.cpp covers the variation).
+lwv::Stroke through(const std::vector<std::pair<double, double>>& corners) {
+  lwv::Stroke s;
+  s.points.push_back({corners[0].first, corners[0].second, 0, 1});
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    const auto [x0, y0] = corners[i - 1];
+    const auto [x1, y1] = corners[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(x1 - x0, y1 - y0))));
+    for (int k = 1; k <= n; ++k) s.points.push_back({x0 + (x1 - x0) * k / n, y0 + (y1 - y0) * k / n, 0, 1});
+  }
+  return s;
+}
+
+// A line along +x with a loop of `radius` at x = 0 (a circle drawn above the line from its bottom).
+lwv::Stroke lineWithLoop(double radius) {
+  std::vector<std::pair<double, double>> c{{-100, 0}, {0, 0}};
+  const double pi = 3.14159265358979;
+  for (int k = 1; k <= 48; ++k) c.emplace_back(0.2 * radius * k / 48 + radius * std::sin(2 * pi * k / 48), -radius * (1 - std::cos(2 * pi * k / 48)));
+  c.emplace_back(100, 0);
+  return through(c);
+}
+
+// A V (or Λ for tip = -1) with arms of `lengthA`, `lengthB` at `halfOpening` from the bisector,
+// which leans `lean` from vertical (radians); `bow`: each arm bulges by that share of its length.
+lwv::Stroke chevron(double lengthA, double lengthB, double halfOpening, double lean, double bow = 0, int tip = 1) {
+  const double pi = 3.14159265358979;
+  std::vector<std::pair<double, double>> c;
+  auto arm = [&](double length, double side, bool toTip) {
+    const double dir = lean + side * halfOpening;  // from straight up (V) / down (Λ)
+    const double ex = length * std::sin(dir), ey = -tip * length * std::cos(dir);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = toTip ? 1 - k / 20.0 : k / 20.0;
+      const double off = bow * length * std::sin(pi * t);  // bulge perpendicular to the arm
+      c.emplace_back(200 + t * ex + off * std::cos(dir) * side, 150 + t * ey + off * std::sin(dir) * side * tip);
+    }
+  };
+  arm(lengthA, -1, true);
+  arm(lengthB, +1, false);
+  return through(c);
+}
+
+}  // namespace
+
+TEST_F(Gestures, APigtailsLoopIsATenthToMostOfTheStrokeWithStrokeOnBothSidesAndArea) {
+  EXPECT_EQ(recognise(lineWithLoop(25)), "pigtail");
+  EXPECT_EQ(recognise(lineWithLoop(2)), "") << "a loop of 12 px in a 200-px line is a jitter knot";
+  // Out 60 px, back over itself 1 px off, across the line and on: it crosses itself, but the
+  // loop it closes is a sliver.
+  EXPECT_EQ(recognise(through({{-20, 0}, {60, 0}, {20, 1}, {20, -1}, {100, -1}})), "") << "a retraced stretch encloses nothing";
+  // A closed arrow head crosses the shaft at its end: a loop with stroke on one side only.
+  EXPECT_EQ(recognise(through({{0, 0}, {200, 0}, {170, -20}, {170, 20}, {205, -3}})), "arrow");
+  EXPECT_EQ(recognise(through({{0, 0}, {200, 0}, {170, -20}, {170, 20}, {205, -3}, {210, -8}})), "arrow");
+}
+
+TEST_F(Gestures, AChevronHasStraightArmsOfSimilarLengthRisingFromASharpTip) {
+  const double deg = 3.14159265358979 / 180;
+  EXPECT_EQ(recognise(chevron(100, 100, 25 * deg, 0)), "drill-down");
+  EXPECT_EQ(recognise(chevron(100, 100, 25 * deg, 0, 0, -1)), "roll-up");
+  EXPECT_EQ(recognise(chevron(60, 100, 25 * deg, 10 * deg)), "drill-down") << "uneven arms, 3:5";
+  EXPECT_EQ(recognise(chevron(40, 100, 40 * deg, 10 * deg)), "") << "a checkmark: the first stroke under half the second";
+  EXPECT_EQ(recognise(chevron(100, 100, 5 * deg, 55 * deg)), "") << "a narrow V leaning 55°: not upright within 45°";
+  EXPECT_EQ(recognise(chevron(100, 100, 60 * deg, 0)), "") << "arms 120° apart: no sharp turn";
+  EXPECT_EQ(recognise(chevron(100, 70, 45 * deg, 40 * deg)), "") << "an L leaning 40°: its foot runs 85° off vertical";
+  EXPECT_EQ(recognise(chevron(100, 100, 20 * deg, 0, 0.1)), "drill-down") << "arms bowed by a tenth";
+  EXPECT_EQ(recognise(chevron(100, 100, 20 * deg, 0, 0.35)), "") << "arms bowed by a third: no V";
+}
+
+TEST_F(Gestures, AnArrowHasAStraightShaftAndAHeadOfBarbsFoldedBack) {
+  // Issue 24: a 140-px shaft with 15-px barbs was not recognised.
+  EXPECT_EQ(recognise(through({{0, 0}, {140, 0}, {127, -7.5}, {140, 0}, {127, 7.5}})), "arrow") << "two barbs, out and back";
+  EXPECT_EQ(recognise(through({{0, 0}, {140, 0}, {127, -7.5}, {127, 7.5}, {140, 0}})), "arrow") << "a closed head";
+  EXPECT_EQ(recognise(through({{0, 0}, {140, 0}, {127, -7.5}})), "arrow") << "a single barb";
+  EXPECT_EQ(recognise(through({{0, 0}, {200, 0}, {196, -2}})), "") << "a 4-px pen-up hook is no head";
+  EXPECT_EQ(recognise(through({{0, 0}, {150, 0}, {150, 60}})), "") << "an L: its foot turns 90°";
+  EXPECT_EQ(recognise(through({{0, 0}, {150, 0}, {134.5, 58}})), "") << "a turn of 105°: the end is 75° off the reversed shaft";
+  EXPECT_EQ(recognise(through({{0, 0}, {150, 0}, {120, 1}})), "") << "the end drawn back along the shaft";
+  std::vector<std::pair<double, double>> bowed;
+  for (int i = 0; i <= 30; ++i) bowed.emplace_back(5.0 * i, 0.00356 * (5.0 * i) * (150 - 5.0 * i));  // sagitta 20 px
+  bowed.emplace_back(125, 20);
+  EXPECT_EQ(recognise(through(bowed)), "") << "a bowed shaft";
+  for (auto& [x, y] : bowed) y *= 0.15;
+  bowed.back() = {125, -15};
+  EXPECT_EQ(recognise(through(bowed)), "arrow") << "a shaft bowed by 3 px";
+}

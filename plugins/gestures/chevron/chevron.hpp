@@ -1,6 +1,6 @@
-// Chevrons: two straight strokes meeting at a sharp turn. "V" (down, then up) is drill-down,
-// "Λ" (up, then down) is roll-up. Scale, speed and jitter do not matter; the opening must point
-// up (V) or down (Λ) within ±45°.
+// Chevrons: two straight strokes of similar length meeting at a sharp turn. "V" (down, then up)
+// is drill-down, "Λ" (up, then down) is roll-up. Scale, speed and jitter do not matter; the
+// opening must point up (V) or down (Λ) within ±45°, and both arms rise (V) or fall (Λ).
 #pragma once
 
 #include <cmath>
@@ -28,8 +28,17 @@ inline GestureResult recognizeChevron(const Stroke& stroke, int tipDirection) {
     return r;
   }
   const double a = geometry::distance(p.front(), p[tip]), b = geometry::distance(p[tip], p.back());
-  if (!(a > 0 && b > 0) || std::min(a, b) / std::max(a, b) < 0.35) {
+  // Arms of similar length: the shorter at least half the longer. A checkmark's first stroke is
+  // well under half its second.
+  if (!(a > 0 && b > 0) || std::min(a, b) / std::max(a, b) < 0.5) {
     r.reason = "the two strokes differ too much in length";
+    return r;
+  }
+  // Both arms rise from the tip (V; both fall for Λ): each within 65° of vertical. An L's foot
+  // runs across, 80–100° from its upright.
+  const double kArmFromVertical = std::cos(65.0 * 3.14159265358979 / 180);
+  if (-tipDirection * (p.front().y - p[tip].y) / a < kArmFromVertical || -tipDirection * (p.back().y - p[tip].y) / b < kArmFromVertical) {
+    r.reason = "an arm runs across, not up";
     return r;
   }
   const double straight = std::max(geometry::bend(p, 0, tip), geometry::bend(p, tip, p.size() - 1));

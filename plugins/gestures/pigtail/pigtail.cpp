@@ -32,8 +32,9 @@ class Pigtail : public lwv::GestureRecognizer {
         const double loop = total * static_cast<double>(j - i) / static_cast<double>(p.size() - 1);
         const double share = loop / total;
         if (share < 0.1) continue;  // a jitter knot, not a loop
-        // A pigtail's loop has stroke on both sides; a knot at an end does not.
-        if (i < p.size() / 20 || j + p.size() / 20 >= p.size()) continue;
+        // A pigtail's loop has stroke on both sides, each at least a tenth of the stroke: an
+        // arrow's closed head, or a circle drawn a little past its start, closes a loop at an end.
+        if (i < p.size() / 10 || j + p.size() / 10 >= p.size()) continue;
         // And it encloses area: a circle has area/perimeter² = 1/4π ≈ 0.08; a stroke retraced over
         // itself (an arrow's barb drawn out and back) crosses itself but encloses almost nothing.
         double area = 0;
@@ -43,7 +44,7 @@ class Pigtail : public lwv::GestureRecognizer {
           area += a.x * b.y - b.x * a.y;
         }
         if (std::abs(area) / 2 < 0.02 * loop * loop) continue;
-        r.confidence = share > 0.9 ? 0.6 : 0.95;  // an all-loop stroke is a circle more than a pigtail
+        r.confidence = 0.95;  // (an all-loop stroke, a circle, has no tails: refused above)
         return r;
       }
     r.reason = "the stroke does not cross itself";
