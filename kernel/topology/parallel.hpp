@@ -18,7 +18,16 @@
 
 namespace lwv::kernel::topology {
 
-inline unsigned topologyThreads() { return std::clamp(std::thread::hardware_concurrency(), 1u, 16u); }
+/// At most how many threads the passes use (16 unless set: `lwv bench topology --threads N`
+/// measures the speed-up from 1 to 16). Process-wide: set it before a computation, not during one.
+inline std::atomic<unsigned>& topologyThreadLimit() {
+  static std::atomic<unsigned> limit{16};
+  return limit;
+}
+
+inline unsigned topologyThreads() {
+  return std::clamp(std::thread::hardware_concurrency(), 1u, std::clamp(topologyThreadLimit().load(), 1u, 16u));
+}
 
 /// The first exception that the parts of one parallel pass threw, handed to the caller after
 /// the pass; the other parts run to their end (or stop early, where a pass asks `failed`).
@@ -74,9 +83,11 @@ void onThreads(unsigned threads, FirstError& error, Work&& work) {
 }
 
 /// Starts f on a thread of its own, for a task that overlaps the caller's; where the system refuses
-/// the thread, f runs on the calling thread when its result is asked for (same result, later).
+/// the thread, or where the passes are limited to one thread, f runs on the calling thread when
+/// its result is asked for (same result, later).
 template <typename F>
 auto alongside(F&& f) {
+  if (topologyThreads() == 1) return std::async(std::launch::deferred, std::forward<F>(f));
   try {
     return std::async(std::launch::async, f);
   } catch (const std::system_error&) {

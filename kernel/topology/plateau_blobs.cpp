@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "topology/keys.hpp"
+#include "topology/parallel.hpp"
 
 namespace lwv::kernel::topology {
 
@@ -138,15 +139,25 @@ void growPlateauBlobs(Decomposition& d, const Grid& grid, const std::vector<std:
   }
   if (!any) return;
   const auto branchOf = [&](Vertex v) { return d.segmentBranch[voxelSegment[v]]; };
-  // Every voxel of a blob's own region is a centre, its depth the radius of its ball.
-  std::vector<Vertex> centre(grid.size(), kNoVertex), queue;
-  for (Vertex v = 0; v < grid.size(); ++v) {
-    const std::uint32_t b = branchOf(v);
-    if (isBlob[b] && volume.valueAt(v) == volume.valueAt(d.branches[b].saddle)) {
-      centre[v] = v;
-      queue.push_back(v);
-    }
-  }
+  // Which segments a blob owns: one look per segment instead of two per voxel.
+  std::vector<char> blobSegment(d.segmentBranch.size());
+  for (std::size_t s = 0; s < blobSegment.size(); ++s) blobSegment[s] = isBlob[d.segmentBranch[s]];
+  // Every voxel of a blob's own region is a centre, its depth the radius of its ball. Found on
+  // all cores, each slab's in index order, then taken in slab order: the same queue as one pass.
+  struct Reach {
+    Vertex voxel, centre;
+  };
+  const unsigned slabs = topologyThreads();
+  std::vector<std::vector<Reach>> slabCentres(slabs);
+  forEachSlab(grid.size(), slabs, [&](unsigned slab, std::uint64_t begin, std::uint64_t end) {
+    for (auto v = static_cast<Vertex>(begin); v < end; ++v)
+      if (blobSegment[voxelSegment[v]] && volume.valueAt(v) == volume.valueAt(d.branches[branchOf(v)].saddle))
+        slabCentres[slab].push_back({v, v});
+  });
+  std::vector<Reach> queue;
+  for (const auto& centres : slabCentres) queue.insert(queue.end(), centres.begin(), centres.end());
+  std::vector<bool> reached(grid.size(), false);
+  for (const Reach& r : queue) reached[r.voxel] = true;
   const lwv::Dims& dims = grid.dims();
   const auto coordinate = [&](Vertex v, int axis) {
     return axis == 0 ? v % dims[0] : axis == 1 ? v / dims[0] % dims[1] : v / dims[0] / dims[1];
@@ -162,16 +173,17 @@ void growPlateauBlobs(Decomposition& d, const Grid& grid, const std::vector<std:
     return d2 <= radius * radius;
   };
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Vertex v = queue[head], c = centre[v];
-    grid.forEachNeighbor(v, [&](Vertex u) {
-      if (centre[u] != kNoVertex || volume.valueAt(u) != volume.valueAt(v) || isBlob[branchOf(u)]) return;
-      if (!insideBallOf(u, c)) return;
-      centre[u] = c;
-      queue.push_back(u);
+    const Reach at = queue[head];
+    grid.forEachNeighbor(at.voxel, [&](Vertex u) {
+      if (reached[u] || volume.valueAt(u) != volume.valueAt(at.voxel) || isBlob[branchOf(u)]) return;
+      if (!insideBallOf(u, at.centre)) return;
+      reached[u] = true;
+      queue.push_back({u, at.centre});
     });
   }
-  for (Vertex v = 0; v < grid.size(); ++v)
-    if (centre[v] != kNoVertex && centre[v] != v) d.grown.push_back({v, branchOf(v), branchOf(centre[v])});
+  for (const Reach& r : queue)
+    if (r.centre != r.voxel) d.grown.push_back({r.voxel, branchOf(r.voxel), branchOf(r.centre)});
+  std::sort(d.grown.begin(), d.grown.end(), [](const GrownVoxel& a, const GrownVoxel& b) { return a.voxel < b.voxel; });
 }
 
 }  // namespace lwv::kernel::topology

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <type_traits>
 
 #include "topology/parallel.hpp"
@@ -26,10 +27,22 @@ double PlateauOrder::depthOf(std::uint32_t key) const {
 
 namespace {
 
-// What a voxel's neighbours hold. kFaceLower: a lower one across a face — the plateau's boundary
-// that depth is measured from (the triangulation's diagonal neighbours would put it closer along
-// one diagonal than along the others).
-constexpr std::uint8_t kLower = 1, kEqual = 2, kUpper = 4, kFaceLower = 8;
+// What a voxel is to the depth passes. Boundary: of a plateau and with a lower neighbour across a
+// face (the triangulation's diagonal neighbours would put the boundary closer along one diagonal
+// than along the others) — depth 0. Interior: of a plateau with no lower face neighbour, and not
+// of the lowest value (whose plateaus, a clipped background often most of the grid, have nothing
+// below them). Outside: every other voxel.
+enum Role : std::uint8_t { kOutside = 0, kBoundary = 1, kInterior = 2 };
+
+// Every voxel's role, and per row (y + z·ny) the span [begin, end) of x that holds its interior
+// voxels: the depth passes skip the rest (most rows of a scan cross no plateau's interior).
+struct PlateauRoles {
+  struct Span {
+    std::uint32_t begin = 0, end = 0;
+  };
+  std::vector<std::uint8_t> role;
+  std::vector<Span> interior;
+};
 
 // The dense rank of every value (0 for the lowest) and how many bits the ranks need.
 template <typename T>
@@ -61,30 +74,31 @@ struct ValueRanks {
   }
 };
 
-// acc[x] |= the kind of other[x] beside self[x], for x < n: a loop without aliasing, in SIMD.
+// acc[x] |= kEqual where other[x] equals self[x], and |= faceLower where it is below it (0 for
+// the diagonal neighbours): a loop without aliasing, in SIMD.
+constexpr std::uint8_t kEqual = 1, kFaceLower = 2;
 template <typename T>
 void accumulateKinds(std::uint8_t* __restrict acc, const T* __restrict self, const T* __restrict other, std::size_t n,
-                     std::uint8_t lower) {
+                     std::uint8_t faceLower) {
   for (std::size_t x = 0; x < n; ++x) {
     const T a = self[x], b = other[x];
-    acc[x] |= static_cast<std::uint8_t>((b < a ? lower : 0) | (b == a ? kEqual : 0) | (b > a ? kUpper : 0));
+    acc[x] |= static_cast<std::uint8_t>((b < a ? faceLower : 0) | (b == a ? kEqual : 0));
   }
 }
 
-// Which kinds of value each voxel's neighbours hold (both cores); counts the plateau voxels.
-// Interior rows compare one neighbour at a time along the whole row (loops the compiler turns
-// into SIMD); the grid's border voxels go through the grid's neighbour walk.
+// Every voxel's Role (both cores); counts the plateau voxels (those with a neighbour of their
+// value). Interior rows compare one neighbour at a time along the whole row (loops the compiler
+// turns into SIMD); the grid's border voxels go through the grid's neighbour walk.
 template <typename T>
-std::vector<std::uint8_t> neighbourKinds(const Grid& grid, const T* data, std::uint64_t& plateauVoxels) {
+PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64_t& plateauVoxels) {
   const lwv::Dims& dims = grid.dims();
-  std::vector<std::uint8_t> kinds(grid.size(), 0);
+  PlateauRoles roles;
+  roles.role.resize(grid.size());
+  roles.interior.resize(std::size_t{dims[1]} * dims[2]);
   const auto& deltas = Grid::neighborDeltas();
-  std::array<std::uint8_t, 14> lowerBits;  // across a face, a lower neighbour is also kFaceLower
+  std::array<std::uint8_t, 14> faceLower;
   for (int k = 0; k < 14; ++k)
-    lowerBits[k] = std::abs(deltas[k][0]) + std::abs(deltas[k][1]) + std::abs(deltas[k][2]) == 1 ? kLower | kFaceLower : kLower;
-  const auto kindOf = [&](int k, T other, T self) -> std::uint8_t {
-    return other < self ? lowerBits[k] : other == self ? kEqual : kUpper;
-  };
+    faceLower[k] = std::abs(deltas[k][0]) + std::abs(deltas[k][1]) + std::abs(deltas[k][2]) == 1 ? kFaceLower : 0;
   std::atomic<std::uint64_t> plateaus{0};
   forEachSlab(dims[2], topologyThreads(), [&](unsigned, std::uint64_t zBegin, std::uint64_t zEnd) {
     std::uint64_t count = 0;
@@ -92,101 +106,143 @@ std::vector<std::uint8_t> neighbourKinds(const Grid& grid, const T* data, std::u
     for (auto z = static_cast<std::uint32_t>(zBegin); z < zEnd; ++z)
       for (std::uint32_t y = 0; y < dims[1]; ++y) {
         const Vertex row = (z * dims[1] + y) * dims[0];
-        std::uint8_t* out = kinds.data() + row;
+        // Into a buffer of the slab's own: stores through `out` might alias the voxels.
+        std::uint8_t* __restrict acc = rowKinds.data();
+        std::fill(acc, acc + dims[0], std::uint8_t{0});
         const bool interiorRow = dims[0] > 2 && y > 0 && z > 0 && y + 1 < dims[1] && z + 1 < dims[2];
-        if (interiorRow) {
-          // Into a buffer of the slab's own: stores through `out` might alias the voxels.
-          std::uint8_t* __restrict acc = rowKinds.data();
-          std::fill(acc, acc + dims[0], std::uint8_t{0});
-          const T* __restrict self = data + row;
-          for (int k = 0; k < 14; ++k) accumulateKinds(acc + 1, self + 1, self + 1 + grid.offset(k), dims[0] - 2, lowerBits[k]);
-          std::copy(acc, acc + dims[0], out);
-        }
+        const T* __restrict self = data + row;
+        if (interiorRow)
+          for (int k = 0; k < 14; ++k) accumulateKinds(acc + 1, self + 1, self + 1 + grid.offset(k), dims[0] - 2, faceLower[k]);
         for (std::uint32_t x = 0; x < dims[0]; ++x) {
           if (interiorRow && x == 1) x = dims[0] - 1;  // the row's interior is done
           const Vertex v = row + x;
-          grid.forEachNeighborIndexed(v, [&](int k, Vertex u) { out[x] |= kindOf(k, data[u], data[v]); });
+          grid.forEachNeighborIndexed(v, [&](int k, Vertex u) {
+            acc[x] |= static_cast<std::uint8_t>((data[u] < data[v] ? faceLower[k] : 0) | (data[u] == data[v] ? kEqual : 0));
+          });
         }
-        for (std::uint32_t x = 0; x < dims[0]; ++x) count += (out[x] & kEqual) != 0;
+        std::uint8_t* out = roles.role.data() + row;
+        PlateauRoles::Span& span = roles.interior[std::size_t{z} * dims[1] + y];
+        span.begin = dims[0];
+        for (std::uint32_t x = 0; x < dims[0]; ++x) {
+          const std::uint8_t kind = acc[x];
+          count += kind & kEqual;
+          out[x] = !(kind & kEqual) ? kOutside : (kind & kFaceLower) ? kBoundary : self[x] == lowest ? kOutside : kInterior;
+          if (out[x] == kInterior) span = {std::min(span.begin, x), x + 1};
+        }
+        if (span.end == 0) span.begin = 0;
       }
     plateaus += count;
   });
   plateauVoxels = plateaus;
-  return kinds;
+  return roles;
 }
 
-// The vector from a voxel to the boundary voxel nearest to it, in voxel steps.
-struct Offset {
-  std::int16_t x = 0, y = 0, z = 0;
+// Depth inside plateaus as a chamfer distance (Borgefors 1984): each voxel of a plateau takes the
+// smallest of its same-valued neighbours' depths plus the world length of the step to them, in
+// two raster passes over the 26-neighbourhood's halves. It approximates the distance along the
+// plateau to its boundary within the 3×3×3 chamfer's error (at most 8 % of it, off the axes and
+// diagonals), with small integers: a pass is a handful of row loops in SIMD over bytes (values of
+// at most 8 bits, depths in eighths) or 16-bit words (sixteenths), instead of a vector per voxel.
+template <typename D>
+struct ChamferDepths {
+  static constexpr unsigned kUnreached = std::numeric_limits<D>::max();  // no boundary reaches it
+  static constexpr unsigned kDeepest = kUnreached - 1;                    // depths saturate here
+  double unit = 1.0;                                                     // world length of depth 1
+  std::unique_ptr<D[]> depth;
 };
-constexpr std::int16_t kUnreached = std::numeric_limits<std::int16_t>::min();
 
-// The depth of every voxel of a plateau with lower values beside it (a maximum's or a ramp's):
-// the distance along the plateau to the nearest voxel of it with a lower neighbour across a face
-// (its boundary). Two raster passes of vector propagation (Danielsson 1980, in 3-D with the
-// 26-neighbourhood's halves): each voxel keeps the vector from its nearest boundary voxel found
-// so far, taken from the neighbours of the same value that its pass has already visited —
-// approximate by a fraction of a voxel, in two sweeps of the memory instead of a queue.
-// Plateaus with nothing lower beside them (minima: the background) are not reached: they keep
-// the index order, which orders them well enough and spares a flood of the largest plateau.
-// Fills `offset` (x = kUnreached where not reached).
-template <typename T>
-void propagateDepths(const Grid& grid, const T* data, T lowest, const std::vector<std::uint8_t>& kinds,
-                     const std::array<double, 3>& spacing, std::vector<Offset>& offset) {
-  const lwv::Dims& dims = grid.dims();
-  const auto length2 = [&](int x, int y, int z) {
-    const double a = x * spacing[0], b = y * spacing[1], c = z * spacing[2];
-    return a * a + b * b + c * c;
-  };
-  // The 13 neighbours before a voxel in index order (the forward pass's); the backward pass
-  // uses their mirror images.
-  std::vector<std::array<int, 3>> before;
+// A step to one of the 13 neighbours that a forward pass has already visited: (dx, dy, dz) with
+// dz < 0, or dz = 0 and dy < 0, or dz = dy = 0 and dx < 0; the backward pass mirrors them.
+struct ChamferStep {
+  int dx, dy, dz;
+  unsigned weight;  // its world length in depth units (≥ 1)
+};
+
+std::vector<ChamferStep> chamferSteps(const std::array<double, 3>& spacing, double unit) {
+  std::vector<ChamferStep> steps;
   for (int dz = -1; dz <= 0; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        if (dz < 0 || (dy < 0) || (dy == 0 && dx < 0)) before.push_back({dx, dy, dz});
-  for (Vertex v = 0; v < grid.size(); ++v)
-    if ((kinds[v] & kEqual) && (kinds[v] & kFaceLower)) offset[v] = {0, 0, 0};
-  std::array<std::int64_t, 13> linear;
-  for (std::size_t i = 0; i < before.size(); ++i)
-    linear[i] = before[i][0] + std::int64_t{dims[0]} * (before[i][1] + std::int64_t{dims[1]} * before[i][2]);
-  const auto visit = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z, int sign) {
-    const Vertex v = (z * dims[1] + y) * dims[0] + x;
-    const std::uint8_t kind = kinds[v];
-    // The lowest value's plateaus (a clipped background, often most of the grid) have nothing
-    // below them: never reached, skipped without a look at their neighbours.
-    if (!(kind & kEqual) || (kind & kFaceLower) || data[v] == lowest) return;
-    const bool interior = x > 0 && y > 0 && z > 0 && x + 1 < dims[0] && y + 1 < dims[1] && z + 1 < dims[2];
-    Offset best = offset[v];
-    double bestLength = best.x == kUnreached ? std::numeric_limits<double>::infinity() : length2(best.x, best.y, best.z);
-    const T value = data[v];
-    for (std::size_t i = 0; i < before.size(); ++i) {
-      const auto& d = before[i];
-      Vertex u;
-      if (interior) {
-        u = static_cast<Vertex>(std::int64_t{v} + sign * linear[i]);
-      } else {
-        const std::int64_t nx = std::int64_t{x} + sign * d[0], ny = std::int64_t{y} + sign * d[1], nz = std::int64_t{z} + sign * d[2];
-        if (nx < 0 || ny < 0 || nz < 0 || nx >= dims[0] || ny >= dims[1] || nz >= dims[2]) continue;
-        u = static_cast<Vertex>((nz * dims[1] + ny) * dims[0] + nx);
-      }
-      if (data[u] != value) continue;  // before the offset: most neighbours in noise differ, and bytes are cheap
-      const Offset o = offset[u];
-      if (o.x == kUnreached) continue;
-      const int cx = o.x - sign * d[0], cy = o.y - sign * d[1], cz = o.z - sign * d[2];
-      const double l = length2(cx, cy, cz);
-      if (l < bestLength) {
-        bestLength = l;
-        best = {static_cast<std::int16_t>(cx), static_cast<std::int16_t>(cy), static_cast<std::int16_t>(cz)};
-      }
-    }
-    offset[v] = best;
-  };
-  // Each pass as a wavefront over the cores: slices are handed out in pass order, and a slice's
-  // row may go once the slice before it has finished the rows up to the next one (its 9
-  // neighbours there). The voxels see exactly what a single raster pass gives them: the same
-  // depths on any number of threads, and with one (a thread the system refused) it is that pass.
-  // (visit() allocates nothing and cannot throw: a slice left unfinished would stall the next.)
+        if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) {
+          const double length = std::hypot(dx * spacing[0], dy * spacing[1], dz * spacing[2]);
+          steps.push_back({dx, dy, dz, static_cast<unsigned>(std::max(1l, std::lround(length / unit)))});
+        }
+  return steps;
+}
+
+// depth[x] = min(depth[x], from[x] + weight) for the interior voxels x < n whose value equals
+// the neighbour's: one step of a pass along a whole row, with no dependency between voxels.
+template <typename T, typename D>
+void relaxAlongRow(D* __restrict depth, const D* __restrict from, const T* __restrict value, const T* __restrict neighbour,
+                   const std::uint8_t* __restrict role, std::size_t n, unsigned weight) {
+  using Depths = ChamferDepths<D>;
+  for (std::size_t x = 0; x < n; ++x) {  // without branches: the compiler's SIMD needs none
+    const unsigned source = from[x], current = depth[x];
+    const unsigned stepped = std::min(source + weight, Depths::kDeepest);
+    const unsigned reached = source == Depths::kUnreached ? Depths::kUnreached : stepped;
+    const bool joins = (role[x] == kInterior) & (neighbour[x] == value[x]);
+    depth[x] = static_cast<D>(joins ? std::min(reached, current) : current);
+  }
+}
+
+// One pass over row (y, z): the neighbours in the rows it has already finished, a row at a time,
+// then the one before each voxel in its own row (a chain along the row, in pass order).
+template <typename T, typename D>
+void relaxRow(const Grid& grid, const T* data, const PlateauRoles& roles, const std::vector<ChamferStep>& steps,
+              ChamferDepths<D>& depths, std::uint32_t y, std::uint32_t z, int sign) {
+  using Depths = ChamferDepths<D>;
+  const lwv::Dims& dims = grid.dims();
+  const PlateauRoles::Span span = roles.interior[std::size_t{z} * dims[1] + y];
+  if (span.begin == span.end) return;
+  const std::int64_t row = (std::int64_t{z} * dims[1] + y) * dims[0];
+  D* depth = depths.depth.get();
+  const std::uint8_t* role = roles.role.data();
+  for (const ChamferStep& step : steps) {
+    const std::int64_t ny = std::int64_t{y} + sign * step.dy, nz = std::int64_t{z} + sign * step.dz;
+    if ((step.dy == 0 && step.dz == 0) || ny < 0 || nz < 0 || ny >= dims[1] || nz >= dims[2]) continue;
+    const int dx = sign * step.dx;
+    // x in the span whose neighbour x + dx is in the grid.
+    const std::size_t first = std::max<std::int64_t>(span.begin, dx < 0 ? 1 : 0);
+    const std::size_t last = std::min<std::int64_t>(span.end, dx > 0 ? dims[0] - 1 : dims[0]);
+    if (first >= last) continue;
+    const std::int64_t neighbourRow = (nz * dims[1] + ny) * dims[0] + dx;
+    relaxAlongRow(depth + row + first, depth + neighbourRow + first, data + row + first, data + neighbourRow + first,
+                  role + row + first, last - first, step.weight);
+  }
+  const unsigned weight = steps.back().weight;  // (−1, 0, 0): along the row
+  for (std::uint32_t i = 0; i < span.end - span.begin; ++i) {
+    const std::int64_t v = row + (sign > 0 ? span.begin + i : span.end - 1 - i), u = v - sign;
+    if (u < row || u >= row + dims[0]) continue;
+    const unsigned source = depth[u];
+    if (role[v] != kInterior || data[u] != data[v] || source == Depths::kUnreached) continue;
+    depth[v] = static_cast<D>(std::min<unsigned>(depth[v], std::min(source + weight, Depths::kDeepest)));
+  }
+}
+
+// Depth 0 on the plateaus' boundaries, unreached elsewhere: where the passes start (on both cores,
+// which also share the first touch of the array's pages).
+template <typename D>
+void startDepths(const PlateauRoles& roles, ChamferDepths<D>& depths) {
+  const std::size_t n = roles.role.size();
+  depths.depth.reset(new D[n]);  // uninitialised: every voxel is written here
+  forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    const std::uint8_t* __restrict role = roles.role.data();
+    D* __restrict depth = depths.depth.get();
+    for (std::size_t v = begin; v < end; ++v)
+      depth[v] = static_cast<D>(role[v] == kBoundary ? 0u : ChamferDepths<D>::kUnreached);
+  });
+}
+
+// The two passes, each as a wavefront over the cores: slices are handed out in pass order, and a
+// slice's row may go once the slice before it has finished the rows up to the next one (its 9
+// neighbours there). The voxels see exactly what a single raster pass gives them: the same depths
+// on any number of threads, and with one (a thread the system refused) it is that pass. (The
+// rows' work allocates nothing and cannot throw: a slice left unfinished would stall the next.)
+template <typename T, typename D>
+void propagateDepths(const Grid& grid, const T* data, const PlateauRoles& roles,
+                     const std::array<double, 3>& spacing, ChamferDepths<D>& depths) {
+  const lwv::Dims& dims = grid.dims();
+  const std::vector<ChamferStep> steps = chamferSteps(spacing, depths.unit);
   const auto pass = [&](int sign) {
     std::vector<std::atomic<std::uint32_t>> rowsDone(dims[2]);
     std::atomic<std::uint32_t> nextSlice{0};
@@ -199,11 +255,7 @@ void propagateDepths(const Grid& grid, const T* data, T lowest, const std::vecto
             const std::uint32_t needed = std::min(r + 2, dims[1]);
             for (std::uint32_t done; (done = rowsDone[s - 1].load(std::memory_order_acquire)) < needed;) rowsDone[s - 1].wait(done);
           }
-          const std::uint32_t y = sign > 0 ? r : dims[1] - 1 - r;
-          if (sign > 0)
-            for (std::uint32_t x = 0; x < dims[0]; ++x) visit(x, y, z, +1);
-          else
-            for (std::uint32_t x = dims[0]; x-- > 0;) visit(x, y, z, -1);
+          relaxRow(grid, data, roles, steps, depths, sign > 0 ? r : dims[1] - 1 - r, z, sign);
           rowsDone[s].store(r + 1, std::memory_order_release);
           rowsDone[s].notify_all();
         }
@@ -215,13 +267,48 @@ void propagateDepths(const Grid& grid, const T* data, T lowest, const std::vecto
   pass(-1);
 }
 
+// The keys of a volume whose values take at most 24 bits: rank << placeBits | place, the place
+// from the voxel's chamfer depth (D: bytes in eighths of the smallest spacing for 16-bit keys,
+// else words in sixteenths).
+template <typename T, typename D, typename Key>
+void fillKeys(const Grid& grid, const T* data, const ValueRanks<T>& ranks, const std::array<double, 3>& spacing,
+              const PlateauRoles& roles, double unit, PlateauOrder& result, std::vector<Key>& keys) {
+  using Depths = ChamferDepths<D>;
+  ChamferDepths<D> depths;
+  depths.unit = unit;
+  startDepths(roles, depths);
+  propagateDepths(grid, data, roles, spacing, depths);
+  const std::uint32_t half = 1u << (result.placeBits - 1);
+  const double stepsPerUnit = unit / result.depthPerStep;
+  keys.resize(grid.size());
+  forEachSlab(grid.size(), topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    const D* __restrict depth = depths.depth.get();
+    Key* __restrict key = keys.data();
+    // Unreached voxels (minimum plateaus, voxels of no plateau) keep the index order: half − 1.
+    if (stepsPerUnit == 1.0)  // a depth unit is a step of the place: integers only (SIMD for bytes)
+      for (std::size_t v = begin; v < end; ++v) {
+        const unsigned d = depth[v];
+        const std::uint32_t place = d == Depths::kUnreached ? half - 1 : half + std::min(half - 1, d);
+        key[v] = static_cast<Key>((ranks(data[v]) << result.placeBits) | place);
+      }
+    else
+      for (std::size_t v = begin; v < end; ++v) {
+        const unsigned d = depth[v];
+        const std::uint32_t place =
+            d == Depths::kUnreached ? half - 1
+                                    : half + static_cast<std::uint32_t>(std::min<double>(half - 1, std::lround(d * stepsPerUnit)));
+        key[v] = static_cast<Key>((ranks(data[v]) << result.placeBits) | place);
+      }
+  });
+}
+
 template <typename T>
 PlateauOrder order(const Grid& grid, const lwv::VolumeView& volume, const std::array<double, 3>& spacing) {
   const T* data = static_cast<const T*>(volume.data);
   PlateauOrder result;
   const std::uint64_t n = grid.size();
   if (n == 0) return result;
-  std::vector<std::uint8_t> kinds = neighbourKinds(grid, data, result.plateauVoxels);
+  const PlateauRoles roles = plateauRoles(grid, data, static_cast<T>(volume.minValue), result.plateauVoxels);
   if (result.plateauVoxels == 0) return result;
   // Floats rank their values by a sort of them all: worth it only where ties are common
   // (clipped or quantised data), not for the odd equal pair of a simulation's field.
@@ -238,27 +325,8 @@ PlateauOrder order(const Grid& grid, const lwv::VolumeView& volume, const std::a
   const double smallest = std::min({spacing[0], spacing[1], spacing[2]});
   const double diagonal = std::hypot(dims[0] * spacing[0], dims[1] * spacing[1], dims[2] * spacing[2]);
   result.depthPerStep = narrow ? smallest / 8.0 : std::max(smallest / 16.0, diagonal / (half - 1));
-
-  std::vector<Offset> offset(n, Offset{kUnreached, 0, 0});
-  propagateDepths(grid, data, static_cast<T>(volume.minValue), kinds, spacing, offset);
-  std::vector<std::uint8_t>().swap(kinds);
-
-  const auto fill = [&](auto& keys) {
-    keys.resize(n);
-    forEachSlab(n, topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
-      for (auto v = static_cast<Vertex>(begin); v < end; ++v) {
-        std::uint32_t place = half - 1;  // minimum plateaus and voxels of no plateau: by index
-        if (offset[v].x != kUnreached) {
-          const double x = offset[v].x * spacing[0], y = offset[v].y * spacing[1], z = offset[v].z * spacing[2];
-          place = half + static_cast<std::uint32_t>(
-                             std::min<double>(half - 1, std::lround(std::sqrt(x * x + y * y + z * z) / result.depthPerStep)));
-        }
-        keys[v] = static_cast<std::remove_reference_t<decltype(keys[v])>>((ranks(data[v]) << result.placeBits) | place);
-      }
-    });
-  };
-  if (narrow) fill(result.keys16);
-  else fill(result.keys);
+  if (narrow) fillKeys<T, std::uint8_t>(grid, data, ranks, spacing, roles, smallest / 8.0, result, result.keys16);
+  else fillKeys<T, std::uint16_t>(grid, data, ranks, spacing, roles, smallest / 16.0, result, result.keys);
   return result;
 }
 

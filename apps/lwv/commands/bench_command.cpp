@@ -1,4 +1,4 @@
-// lwv bench topology VOLUME [volume flags] [--repeat K] [--json]  (also: bench render, inference, susan, split)
+// lwv bench topology VOLUME [volume flags] [--repeat K] [--ties T] [--threads N] [--json]  (also: bench render, inference, susan, split)
 // Median seconds per preprocessing stage over K runs, and peak memory per voxel.
 #include <sys/resource.h>
 
@@ -15,6 +15,7 @@
 #include "commands/bench_split.hpp"
 #include "commands/command.hpp"
 #include "commands/volume_options.hpp"
+#include "topology/parallel.hpp"
 #include "topology/topology.hpp"
 
 namespace lwv::cli {
@@ -50,6 +51,7 @@ Command addBenchCommand(CLI::App& app) {
     int repeat = 5;
     bool json = false;
     std::string ties = "geometry";
+    unsigned threads = 16;
   };
   auto o = std::make_shared<Options>();
   o->volume.addTo(*topology);
@@ -57,6 +59,8 @@ Command addBenchCommand(CLI::App& app) {
   topology->add_flag("--json", o->json, "One JSON document on stdout");
   topology->add_option("--ties", o->ties, "Order of equal values: geometry (the default) or index")
       ->check(CLI::IsMember({"geometry", "index"}));
+  topology->add_option("--threads", o->threads, "At most this many threads (default 16; never more than the cores)")
+      ->check(CLI::Range(1, 16));
   const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd),
                split = addBenchSplit(*cmd);
   return {cmd, [o, render, inference, susan, split, topology] {
@@ -66,6 +70,7 @@ Command addBenchCommand(CLI::App& app) {
       return 2;
     }
     const kernel::Volume volume = o->volume.read();
+    kernel::topology::topologyThreadLimit() = o->threads;
     const std::uint64_t baseline = residentBytes();
     std::map<std::string, std::vector<double>> stages;
     std::vector<std::string> stageOrder;
@@ -92,6 +97,7 @@ Command addBenchCommand(CLI::App& app) {
                              {"voxels", volume.size()},
                              {"repeat", o->repeat},
                              {"ties", o->ties},
+                             {"threads", kernel::topology::topologyThreads()},
                              {"median_seconds", medians},
                              {"median_total_seconds", median(totals)},
                              {"peak_bytes_per_voxel", peakPerVoxel},
