@@ -19,6 +19,7 @@
 #include "io/dicom/slice_geometry.hpp"
 #include "io/volume_reader.hpp"
 #include "bundle/bundle.hpp"
+#include "render/view_presets.hpp"
 #include "volume/patient_axes.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
@@ -671,8 +672,48 @@ lwv::kernel::Orientation rotated(double a, double b, double c) {
   return o;
 }
 
+lwv::Vec3 inWorld(const lwv::kernel::Orientation& o, const lwv::Vec3& patient) {
+  return {lwv::dot(o.axis(0), patient), lwv::dot(o.axis(1), patient), lwv::dot(o.axis(2), patient)};
+}
+
 
 }  // namespace
+
+TEST(ViewPresets, EachPresetLooksFromItsSideWithTheHeadUpWhateverTheIndexOrder) {
+  using lwv::kernel::ViewPreset;
+  const lwv::Vec3 L{1, 0, 0}, P{0, 1, 0}, S{0, 0, 1};
+  struct Expected {
+    ViewPreset preset;
+    lwv::Vec3 forward, up;  // patient space
+  };
+  const Expected expected[] = {{ViewPreset::Anterior, P, S},          {ViewPreset::Posterior, -1.0 * P, S},
+                               {ViewPreset::Left, -1.0 * L, S},       {ViewPreset::Right, L, S},
+                               {ViewPreset::Superior, -1.0 * S, -1.0 * P}, {ViewPreset::Inferior, S, -1.0 * P}};
+  std::vector<lwv::kernel::Orientation> orientations{rotated(0, 0, 0), rotated(180, 0, 0), rotated(90, 0, 90),
+                                                     rotated(0, 90, 0), rotated(33, -47, 121), rotated(-10, 5, 200)};
+  for (double a = -170; a < 180; a += 37)
+    for (double b = -80; b < 90; b += 41) orientations.push_back(rotated(a, b, a * 0.7 - b));
+  for (const auto& o : orientations)
+    for (const Expected& e : expected) {
+      const auto angles = lwv::kernel::presetAngles(o, e.preset, "test");
+      lwv::Camera c;
+      c.azimuth = angles.azimuth;
+      c.elevation = angles.elevation;
+      c.roll = angles.roll;
+      const lwv::CameraBasis basis = lwv::basisOf(c);
+      const lwv::Vec3 f = inWorld(o, e.forward), u = inWorld(o, e.up);
+      for (int i = 0; i < 3; ++i) {
+        ASSERT_NEAR(basis.forward[i], f[i], 1e-9) << lwv::kernel::toString(e.preset);
+        ASSERT_NEAR(basis.up[i], u[i], 1e-9) << lwv::kernel::toString(e.preset);
+      }
+      EXPECT_GE(angles.elevation, -90.0);
+      EXPECT_LE(angles.elevation, 90.0);
+    }
+  // The default camera is unchanged: no roll, +y up at elevation 0.
+  EXPECT_EQ(lwv::basisOf(lwv::Camera{}).up, (lwv::Vec3{0, 1, 0}));
+  lwv::kernel::Orientation none;
+  EXPECT_THROW(lwv::kernel::presetAngles(none, ViewPreset::Anterior, "raw"), InputError);
+}
 
 TEST(PatientAxes, OrientationCodesNameWhereTheIndexAxesPoint) {
   EXPECT_EQ(lwv::kernel::orientationCode(rotated(0, 0, 0)), "LPS");
@@ -701,4 +742,24 @@ TEST(FormatsCli, OrientationIsPrintedAndKeptInTheBundle) {
   EXPECT_TRUE(kept.patient);
   EXPECT_EQ(kept.origin, read.origin);
   EXPECT_EQ(kept.direction, read.direction);
+}
+
+TEST(FormatsCli, ViewPresetsTurnTheCameraFromTheBundlesOrientation) {
+  REQUIRE_PYDICOM();
+  TempDir dir;
+  writeDicom(dir, {Series{{"uid", "1.2.25.32"}, {"dims", {16, 14, 10}}, {"orientation", {0, 1, 0, 0, 0, -1}}}});
+  const auto bundle = dir / "sag.lwv";
+  ASSERT_EQ(runLwv("preprocess '" + (dir / "dcm").string() + "' --branches 4 -o '" + bundle.string() + "'").exitCode, 0);
+  for (const char* view : {"anterior", "left", "superior"}) {
+    const auto r = runLwv("render '" + bundle.string() + "' --view " + view + " --width 48 --height 40 -o '" +
+                          (dir / (std::string(view) + ".png")).string() + "'");
+    EXPECT_EQ(r.exitCode, 0) << view << ": " << r.err;
+  }
+  EXPECT_EQ(runLwv("render '" + bundle.string() + "' --view anterior --azimuth 10 -o '" + (dir / "x.png").string() + "'")
+                .exitCode,
+            2);
+  const fs::path raw = writeRawTwin(dir, readVolume(dir / "dcm"), "plain");
+  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' --branches 4 -o '" + (dir / "raw.lwv").string() + "'").exitCode, 0);
+  expectBadInput("render '" + (dir / "raw.lwv").string() + "' --view anterior -o '" + (dir / "y.png").string() + "'",
+                 "no patient orientation");
 }

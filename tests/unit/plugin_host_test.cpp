@@ -60,7 +60,7 @@ TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
       {"not_a_library", "not a loadable library"},
       {"no_entry", "no 'lwv_plugin' entry"},
       {"wrong_abi_major", "built for SDK ABI 99.0"},
-      {"newer_abi_minor", "built for SDK ABI 1.3, this lwv accepts 1.0 to 1.2"},
+      {"newer_abi_minor", "built for SDK ABI 1.4, this lwv accepts 1.0 to 1.3"},
       {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
       {"throwing_factory", "factory threw: cannot initialise the fixture"},
       {"null_factory", "no factory"},

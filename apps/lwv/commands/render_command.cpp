@@ -45,6 +45,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("BUNDLE", o->bundle, "A bundle made by lwv preprocess")->required();
   cmd->add_option("-o,--out", o->out, "PNG to write (alpha = accumulated opacity)")->required();
   o->view.addTo(*cmd);
+  o->view.addPresetTo(*cmd);
   o->render.addTo(*cmd);
   cmd->add_option("--frames", o->frames, "Render this many frames (the median time is reported)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--stats", o->stats, "Timing and sample counts as one JSON document on stdout");
@@ -70,7 +71,7 @@ Command addRenderCommand(CLI::App& app) {
     kernel::RendererSession session(host, o->render.renderer, bundle, property.values.empty() ? nullptr : property.values.data());
     session.setTables(kernel::tableFrom(spec, bundle.branches.size()));
     if (!o->tf2d.empty()) session.setTransferFunction2D(widgets.function);
-    session.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
+    session.setView(o->view.camera(bundle.volume, o->bundle), o->view.viewport(), o->render.settings());
     std::vector<double> ms;
     lwv::RenderStats stats;
     lwv::Image image;

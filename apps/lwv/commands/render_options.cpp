@@ -1,6 +1,7 @@
 #include "commands/render_options.hpp"
 
 #include "commands/number_options.hpp"
+#include "render/view_presets.hpp"
 
 namespace lwv::cli {
 
@@ -13,8 +14,21 @@ void ViewOptions::addTo(CLI::App& c) {
   c.add_flag("--ortho", ortho, "Orthographic projection (default perspective)");
 }
 
-lwv::Camera ViewOptions::camera(const kernel::Volume& v) const {
-  return lwv::framingCamera(v.dims, v.spacing, azimuth, elevation, zoom, ortho);
+void ViewOptions::addPresetTo(CLI::App& c) {
+  c.add_option("--view", preset,
+               "Show the patient from this side, upright (from the volume's patient orientation; replaces "
+               "--azimuth/--elevation)")
+      ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}))
+      ->excludes("--azimuth")
+      ->excludes("--elevation");
+}
+
+lwv::Camera ViewOptions::camera(const kernel::Volume& v, const std::string& source) const {
+  if (preset.empty()) return lwv::framingCamera(v.dims, v.spacing, azimuth, elevation, zoom, ortho);
+  const auto angles = kernel::presetAngles(v.orientation, *kernel::parseViewPreset(preset), source);
+  lwv::Camera c = lwv::framingCamera(v.dims, v.spacing, angles.azimuth, angles.elevation, zoom, ortho);
+  c.roll = angles.roll;
+  return c;
 }
 
 void RenderOptions::addTo(CLI::App& c) {

@@ -4,7 +4,10 @@
 // to the last voxel centre. The camera orbits a target:
 //  * azimuth 0, elevation 0 looks along −z at the x–y plane with +y up;
 //  * azimuth (degrees) turns the eye about +y (positive: the eye moves toward +x);
-//  * elevation (degrees) turns it about the camera's right axis (positive: the eye moves up).
+//  * elevation (degrees) turns it about the camera's right axis (positive: the eye moves up);
+//  * roll (degrees, ABI 1.3) then turns the image's right and up axes about the view direction
+//    (positive: up turns towards the unrolled right axis). 0 keeps +y up at elevation 0; the view
+//    presets of a patient orientation need it (a lateral view of an axial CT has superior up).
 // Images: origin at the top-left pixel, pixel centres at +0.5.
 // All functions here are pure and header-only so that every renderer, and the kernel's feature
 // inference, computes bit-identical rays from the same numbers.
@@ -42,6 +45,7 @@ struct Camera {
   bool orthographic = false;
   double fovY = 30.0;          ///< perspective: full vertical field of view, (0, 180)
   double orthoHalfHeight = 1.0;  ///< orthographic: half the view's height in world units, > 0
+  double roll = 0.0;           ///< degrees about the view direction (ABI 1.3; appended, so 1.2 plugins read the rest)
 };
 
 /// Output image size in pixels.
@@ -63,8 +67,16 @@ inline CameraBasis basisOf(const Camera& c) {
   CameraBasis b;
   b.eye = c.target + c.distance * toEye;
   b.forward = -1.0 * toEye;
-  b.right = {std::cos(az), 0.0, -std::sin(az)};  // independent of elevation: never degenerate
-  b.up = cross(b.right, b.forward);
+  const Vec3 right{std::cos(az), 0.0, -std::sin(az)};  // independent of elevation: never degenerate
+  const Vec3 up = cross(right, b.forward);
+  if (c.roll == 0.0) {
+    b.right = right;
+    b.up = up;
+  } else {  // rotated about the forward axis
+    const double r = c.roll * kDegToRad, cr = std::cos(r), sr = std::sin(r);
+    b.right = cr * right - sr * up;
+    b.up = cr * up + sr * right;
+  }
   return b;
 }
 

@@ -1,0 +1,30 @@
+// View presets from a volume's patient orientation (--view anterior|posterior|left|right|
+// superior|inferior): the camera angles that show the patient from that side, upright —
+// superior up for the four side views, anterior up seen from above or below — whatever the
+// file's index order. The voxels stay in that order; only the camera turns.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "volume/patient_axes.hpp"
+#include "volume/volume.hpp"
+
+namespace lwv::kernel {
+
+enum class ViewPreset { Anterior, Posterior, Left, Right, Superior, Inferior };
+
+/// "anterior" → Anterior, …; nullopt for anything else.
+std::optional<ViewPreset> parseViewPreset(std::string_view name);
+const char* toString(ViewPreset preset);
+
+struct PresetAngles {
+  double azimuth = 0, elevation = 0, roll = 0;  ///< degrees, as lwv::Camera takes them
+};
+
+/// The angles of `preset` for a volume of `orientation`. Throws InputError naming `what` when the
+/// volume has no patient orientation (raw, NRRD, VTI: nothing says where anterior is).
+PresetAngles presetAngles(const Orientation& orientation, ViewPreset preset, const std::string& what);
+
+}  // namespace lwv::kernel
