@@ -77,6 +77,11 @@ void RendererSession::setTables(const lwv::TransferFunctionTable& table, const s
 }
 
 void RendererSession::setView(const lwv::Camera& camera, const lwv::Viewport& viewport, const lwv::RenderSettings& settings) {
+  // Camera::roll was appended in ABI 1.3: an older renderer reads the rest of the camera and
+  // would draw a rolled view unrolled, so it is refused rather than shown wrong.
+  if (camera.roll != 0.0 && abiMinor_ < 3)
+    throw InputError("renderer '" + name_ + "'", "built against SDK ABI 1." + std::to_string(abiMinor_) +
+                                                     ", which has no camera roll (the view presets need ABI 1.3)");
   guarded("setView", [&] {
     renderer_->setView(camera, viewport, settings);
     return 0;

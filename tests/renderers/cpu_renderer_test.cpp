@@ -433,3 +433,23 @@ TEST_F(CpuRenderer, NewLabelsRenderAsANewSceneWouldAndOpenTheBricksTheyFill) {
     EXPECT_TRUE(renderer_->render(nullptr).rgba == empty.rgba);
   }
 }
+
+// Camera::roll (ABI 1.3, the view presets): a quarter roll shows the unrolled image turned a
+// quarter, through the renderer's own rays — shaded (the headlight turns with the view) and not.
+TEST_F(CpuRenderer, ARolledCameraShowsTheViewTurnedAboutItsDirection) {
+  const SceneData s = lopsidedBlob();
+  const auto table = constantTable(1, {1, 0.6f, 0.2f, 0.08f});
+  for (bool ortho : {false, true})
+    for (bool shading : {false, true}) {
+      lwv::RenderSettings st = unshaded();
+      st.shading = shading;
+      lwv::Camera camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 25, 15, 1.2, ortho);
+      const auto unrolled = render(s, table, camera, {40, 40}, st);
+      camera.roll = 90;
+      const auto rolled = render(s, table, camera, {40, 40}, st);
+      EXPECT_LT(maxAbsDifference(rolled, quarterTurn(unrolled)), 1e-4) << "ortho " << ortho << ", shading " << shading;
+      EXPECT_GT(maxAbsDifference(rolled, unrolled), 0.05) << "the scene is lopsided: rolling must show";
+      camera.roll = 0;
+      EXPECT_EQ(render(s, table, camera, {40, 40}, st).rgba, unrolled.rgba) << "roll 0 is the view of ABI 1.2";
+    }
+}

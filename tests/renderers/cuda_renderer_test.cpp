@@ -325,3 +325,22 @@ TEST_F(CudaRenderer, NewLabelsRenderAsOnTheCpuRenderer) {
     EXPECT_TRUE(allFinite(updated));
   }
 }
+
+// Camera::roll (ABI 1.3): the device's rays turn with the camera as the CPU reference's do.
+TEST_F(CudaRenderer, ARolledCameraMatchesTheCpuRenderer) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  const SceneData s = lopsidedBlob();
+  const auto table = constantTable(1, {1, 0.6f, 0.2f, 0.08f});
+  for (double roll : {90.0, -37.0, 180.0}) {
+    lwv::Camera camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 25, 15, 1.2, false);
+    camera.roll = roll;
+    expectParity(s.scene(), table, camera, {40, 40}, settings(true), "roll " + std::to_string(roll));
+    if (roll == 90.0) {
+      camera.roll = 0;
+      const auto unrolled = render(*cuda_, s.scene(), table, camera, {40, 40}, settings(false));
+      camera.roll = 90;
+      const auto rolled = render(*cuda_, s.scene(), table, camera, {40, 40}, settings(false));
+      EXPECT_LT(maxAbsDifference(rolled, quarterTurn(unrolled)), kMaxAbs) << "a quarter roll turns the device's image";
+    }
+  }
+}

@@ -115,6 +115,26 @@ inline double maxAbsDifference(const lwv::Image& a, const lwv::Image& b) {
   return m;
 }
 
+/// A square image turned a quarter turn counter-clockwise: what a camera with roll +90° shows
+/// of the view the unrolled camera gave as `unrolled` (its right axis is the unrolled down, its up
+/// the unrolled right, so pixel (i, j) sees what (n−1−j, i) saw).
+inline lwv::Image quarterTurn(const lwv::Image& unrolled) {
+  const std::uint32_t n = unrolled.width;
+  lwv::Image turned(n, n);
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (int c = 0; c < 4; ++c) turned.pixel(i, j)[c] = unrolled.pixel(n - 1 - j, i)[c];
+  return turned;
+}
+
+/// An asymmetric scene (a blob off the centre in every axis on a ramp) and a view of it at an
+/// angle: a rolled image that came out unrolled, mirrored or turned the wrong way differs.
+inline SceneData lopsidedBlob() {
+  return makeScene({21, 19, 17}, [](double x, double y, double z) {
+    return 0.3 * x / 20 + std::exp(-((x - 5) * (x - 5) + (y - 13) * (y - 13) + (z - 6) * (z - 6)) / 8.0);
+  });
+}
+
 inline bool allFinite(const lwv::Image& image) {
   for (float c : image.rgba)
     if (!std::isfinite(c) || c < 0.f || c > 1.f) return false;

@@ -3,8 +3,10 @@
 
 #include <cstdlib>
 
+#include "bundle/bundle.hpp"
 #include "common/input_error.hpp"
 #include "plugins/plugin_host.hpp"
+#include "render/renderer_session.hpp"
 
 using lwv::PluginKind;
 using lwv::kernel::PluginHost;
@@ -92,7 +94,7 @@ TEST(PluginHost, LoadingAFolderRecordsEveryFileOnceAndGoesOn) {
   host.loadFrom({LWV_FIXTURE_PLUGIN_DIR});  // again: nothing new
   int ok = 0, failed = 0;
   for (const auto& r : host.records()) (r.ok ? ok : failed)++;
-  EXPECT_EQ(ok, 1);  // fixture-good (one of the two files that claim the name)
+  EXPECT_EQ(ok, 2);  // fixture-good (one of the two files that claim the name) and fixture-abi-1-2
   EXPECT_EQ(failed, 9);
 }
 
@@ -147,4 +149,29 @@ TEST(PluginHost, DefaultFoldersIncludeThePluginPathEntries) {
   EXPECT_EQ(a, 1);
   EXPECT_EQ(b, 1);
   EXPECT_EQ(folders.front().filename(), "plugins");  // the executable's ../lib/lwv/plugins first
+}
+
+// ABI 1.3 appended Camera::roll. A renderer of an older minor still loads and renders every
+// unrolled view; a rolled one (the --view presets) is refused with the reason, since it would
+// read the camera without its roll and draw the view turned.
+TEST(PluginHost, ARendererOfAnOlderMinorIsRefusedOnlyTheRollItCannotRead) {
+  PluginHost host;
+  const auto& record = host.loadFile(fixture("abi_1_2_renderer"));
+  ASSERT_TRUE(record.ok) << record.error;
+  EXPECT_EQ(record.abi, std::to_string(LWV_SDK_ABI_MAJOR) + ".2");
+  const std::vector<double> values{0, 1, 2, 3, 4, 5, 6, 7};
+  const auto bundle = lwv::kernel::makeBundle(lwv::kernel::makeVolume({2, 2, 2}, lwv::ScalarType::Float32, values), "cube", {});
+  lwv::kernel::RendererSession session(host, "fixture-abi-1-2", bundle);
+  lwv::Camera camera = lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 10, 1, false);
+  EXPECT_NO_THROW(session.setView(camera, {8, 6}, {}));
+  EXPECT_EQ(session.render().width, 8u);
+  camera.roll = 90;
+  try {
+    session.setView(camera, {8, 6}, {});
+    FAIL() << "a rolled camera reached a renderer of ABI 1.2";
+  } catch (const lwv::kernel::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("renderer 'fixture-abi-1-2': built against SDK ABI 1.2, which has no camera roll"),
+              std::string::npos)
+        << e.what();
+  }
 }
