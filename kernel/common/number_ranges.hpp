@@ -26,6 +26,7 @@ inline constexpr NumberRange kPersistence{"persistence", 0.0, 1.0};  ///< fracti
 inline constexpr NumberRange kZoom{"zoom", 1e-3, 1e3};               ///< 1 frames the volume
 inline constexpr NumberRange kAzimuth{"azimuth", -1e6, 1e6};         ///< degrees; any turn, but finite
 inline constexpr NumberRange kElevation{"elevation", -90.0, 90.0};   ///< degrees
+inline constexpr NumberRange kRoll{"roll", -1e6, 1e6};               ///< degrees about the view direction
 inline constexpr NumberRange kPan{"pan", -1e6, 1e6};                 ///< bounding-sphere radii
 inline constexpr NumberRange kStep{"step", 1e-3, 64.0};              ///< voxels
 inline constexpr NumberRange kEarlyTermination{"ert", 0.0, 1.0};     ///< accumulated opacity

@@ -142,7 +142,7 @@ SessionView parseView(const json& v, const std::string& where) {
     } else if (key == "ortho") {
       if (!value.is_boolean()) throw InputError(where, "view 'ortho' must be true or false");
       view.orthographic = value.get<bool>();
-    } else if (key == "azimuth" || key == "elevation" || key == "zoom" || key == "pan") {
+    } else if (key == "azimuth" || key == "elevation" || key == "roll" || key == "zoom" || key == "pan") {
       // The ranges of the CLI's view flags (common/number_ranges.hpp), so that a session replays
       // exactly the views the command line accepts.
       const std::string name = "view '" + key + "'";
@@ -154,8 +154,11 @@ SessionView parseView(const json& v, const std::string& where) {
         if (!value.is_array() || value.size() != 2) throw InputError(where, "view 'pan' must be [x,y]");
         view.panX = number(value[0], ranges::kPan), view.panY = number(value[1], ranges::kPan);
       } else {
-        double& field = key == "azimuth" ? view.azimuth : key == "elevation" ? view.elevation : view.zoom;
-        field = number(value, key == "azimuth" ? ranges::kAzimuth : key == "elevation" ? ranges::kElevation : ranges::kZoom);
+        double& field = key == "azimuth" ? view.azimuth : key == "elevation" ? view.elevation : key == "roll" ? view.roll : view.zoom;
+        field = number(value, key == "azimuth"     ? ranges::kAzimuth
+                              : key == "elevation" ? ranges::kElevation
+                              : key == "roll"      ? ranges::kRoll
+                                                   : ranges::kZoom);
       }
     } else {
       throw InputError(where, "unknown field '" + key + "' of a view");
@@ -372,6 +375,7 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
 
 lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const std::array<double, 3>& spacing) {
   lwv::Camera camera = lwv::framingCamera(dims, spacing, view.azimuth, view.elevation, view.zoom, view.orthographic);
+  camera.roll = view.roll;
   const lwv::Vec3 extent = lwv::boxExtent(dims, spacing);
   double radius = 0.5 * std::sqrt(lwv::dot(extent, extent));
   if (!(radius > 0.0)) radius = 1.0;
@@ -592,6 +596,7 @@ json operationJson(const SessionOperation& op) {
       j["view"] = {{"width", op.view.width},         {"height", op.view.height}, {"azimuth", op.view.azimuth},
                    {"elevation", op.view.elevation}, {"zoom", op.view.zoom},     {"pan", {op.view.panX, op.view.panY}},
                    {"ortho", op.view.orthographic}};
+      if (op.view.roll != 0) j["view"]["roll"] = op.view.roll;  // only the presets roll: other views stay as they were written
       break;
     case SessionOperation::Kind::Command:
       j["command"] = op.name;

@@ -33,12 +33,14 @@ struct OperationReport;  // session/operation_report.hpp
 struct SessionView {
   std::uint32_t width = 800, height = 600;
   double azimuth = 0, elevation = 0, zoom = 1, panX = 0, panY = 0;
+  double roll = 0;  ///< degrees about the view direction (lwv::Camera::roll): the view presets' upright
   bool orthographic = false;
   lwv::Viewport viewport() const { return {width, height}; }
   bool operator==(const SessionView&) const = default;
 };
 
-/// The camera of a session view for a volume: framingCamera, then the pan.
+/// The camera of a session view for a volume: framingCamera, the roll, then the pan (along the
+/// rolled image axes, so that a pan moves the picture the same way in any preset).
 lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const std::array<double, 3>& spacing);
 
 inline constexpr int kDefaultBrush = 12;  ///< pixels the seed region may grow around a stroke

@@ -349,7 +349,7 @@ TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
 
 TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
   const std::string json = R"({"version":1,"operations":[
-    {"view":{"width":192,"height":64,"azimuth":10,"elevation":-5,"zoom":1.5,"pan":[0.1,-0.2],"ortho":true}},
+    {"view":{"width":192,"height":64,"azimuth":10,"elevation":-5,"roll":-90,"zoom":1.5,"pan":[0.1,-0.2],"ortho":true}},
     {"tool":"colorize","points":[[10,20],[12,21.5]],"color":[0.1,0.2,0.3],"strength":0.7,"scope":"global","brush":30},
     {"tool":"eraser","points":[[10,20]],"mode":"increase","inference":"relative-visibility"},
     {"sketch":[[1,1],[50,40]],"color":[0,1,0]},
@@ -362,6 +362,7 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
   ASSERT_EQ(first.operations.size(), 9u);
   EXPECT_EQ(first.operations[1].brush, 30);
   EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
+  EXPECT_DOUBLE_EQ(first.operations[0].view.roll, -90);
   const std::string written = writeSession(first);
   const Session second = parseSession(written, "written", host_, {10, 10});
   EXPECT_EQ(writeSession(second), written);
@@ -383,6 +384,22 @@ TEST_F(Editing, AViewEntryMovesTheCameraForTheStrokesAfterIt) {
   EXPECT_FALSE(same(at(before, 40), at(after, 40))) << "blob C, under the centre of the panned view, changed";
   EXPECT_GT(at(after, 40)[2], at(after, 40)[0]) << "and turned blue";
   EXPECT_TRUE(same(at(before, 24), at(after, 24))) << "blob B did not";
+}
+
+TEST_F(Editing, ARolledViewEntryTurnsTheImageTheStrokesAfterItAreIn) {
+  // Rolled half a turn, the image is upside down: a stroke where blob A shows unrolled lands on
+  // blob C. The view frames the box (bounding radius 25.5, so 76.5 units across half the width).
+  const double radius = 0.5 * std::sqrt(47.0 * 47 + 15 * 15 + 15 * 15);
+  const double column = 96 - (40.0 - 23.5) / (3 * radius) * 96;
+  const auto before = renderer_->render();
+  run(R"({"version":1,"operations":[{"view":{"width":192,"height":64,"ortho":true,"roll":180}},)"
+      R"({"tool":"colorize","points":[[)" + std::to_string(column - 1) + ",31],[" + std::to_string(column + 1) + R"(,33]],"color":[0,0,1],"strength":1}]})");
+  EXPECT_DOUBLE_EQ(renderer_->camera().roll, 180.0);
+  renderer_->setView(camera_, view_, {});
+  const auto after = renderer_->render();
+  EXPECT_FALSE(same(at(before, 40), at(after, 40))) << "blob C, under the stroke in the rolled view, changed";
+  EXPECT_TRUE(same(at(before, 8), at(after, 8))) << "blob A, under it unrolled, did not";
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"view":{"roll":"up"}}]})"), InputError);
 }
 
 TEST_F(Editing, AWiderBrushLetsTheSeedRegionReachFurther) {

@@ -560,6 +560,7 @@ TEST(VtiReader, RefusesBadFilesWithTheReason) {
 namespace {
 
 using lwv::test::runLwv;
+using lwv::test::quoted;
 
 int lineCount(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -749,17 +750,25 @@ TEST(FormatsCli, ViewPresetsTurnTheCameraFromTheBundlesOrientation) {
   TempDir dir;
   writeDicom(dir, {Series{{"uid", "1.2.25.32"}, {"dims", {16, 14, 10}}, {"orientation", {0, 1, 0, 0, 0, -1}}}});
   const auto bundle = dir / "sag.lwv";
-  ASSERT_EQ(runLwv("preprocess '" + (dir / "dcm").string() + "' --branches 4 -o '" + bundle.string() + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("preprocess " + quoted(dir / "dcm") + " --branches 4 -o " + quoted(bundle)).exitCode, 0);
+  const std::string size = " --width 48 --height 40 -o ";
+  std::ostringstream empty;
+  empty << R"({"version":1,"operations":[]})";
+  const fs::path session = dir / "empty.json";
+  lwv::test::writeFile(session, empty.str());
   for (const char* view : {"anterior", "left", "superior"}) {
-    const auto r = runLwv("render '" + bundle.string() + "' --view " + view + " --width 48 --height 40 -o '" +
-                          (dir / (std::string(view) + ".png")).string() + "'");
+    const fs::path rendered = dir / (std::string(view) + ".png"), applied = dir / (std::string(view) + "-apply.png");
+    const auto r = runLwv("render " + quoted(bundle) + " --view " + view + size + quoted(rendered));
     EXPECT_EQ(r.exitCode, 0) << view << ": " << r.err;
+    // lwv apply takes the same presets, so that a session's strokes can be drawn in them.
+    const auto a = runLwv("apply " + quoted(bundle) + " --session " + quoted(session) + " --view " + view + size + quoted(applied));
+    EXPECT_EQ(a.exitCode, 0) << view << ": " << a.err;
+    EXPECT_EQ(lwv::test::readFile(rendered), lwv::test::readFile(applied)) << view;
   }
-  EXPECT_EQ(runLwv("render '" + bundle.string() + "' --view anterior --azimuth 10 -o '" + (dir / "x.png").string() + "'")
-                .exitCode,
-            2);
+  EXPECT_NE(lwv::test::readFile(dir / "anterior.png"), lwv::test::readFile(dir / "left.png"));
+  EXPECT_EQ(runLwv("render " + quoted(bundle) + " --view anterior --azimuth 10 -o " + quoted(dir / "x.png")).exitCode, 2);
+  EXPECT_EQ(runLwv("render " + quoted(bundle) + " --view sideways -o " + quoted(dir / "x.png")).exitCode, 2);
   const fs::path raw = writeRawTwin(dir, readVolume(dir / "dcm"), "plain");
-  ASSERT_EQ(runLwv("preprocess '" + raw.string() + "' --branches 4 -o '" + (dir / "raw.lwv").string() + "'").exitCode, 0);
-  expectBadInput("render '" + (dir / "raw.lwv").string() + "' --view anterior -o '" + (dir / "y.png").string() + "'",
-                 "no patient orientation");
+  ASSERT_EQ(runLwv("preprocess " + quoted(raw) + " --branches 4 -o " + quoted(dir / "raw.lwv")).exitCode, 0);
+  expectBadInput("render " + quoted(dir / "raw.lwv") + " --view anterior -o " + quoted(dir / "y.png"), "no patient orientation");
 }

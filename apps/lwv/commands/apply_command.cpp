@@ -47,6 +47,7 @@ Command addApplyCommand(CLI::App& app) {
       ->expected(2)
       ->check(within(kernel::ranges::kPan));
   o->view.addTo(*cmd);
+  o->view.addPresetTo(*cmd);
   o->render.addTo(*cmd);
   return {cmd, [o] {
     for (const auto& output : {o->out, o->ghostOut, o->dumpTf, o->labelsOut, o->report}) kernel::refuseOutputOverInput(output, {o->bundle, o->session, o->render.tf});
@@ -58,7 +59,7 @@ Command addApplyCommand(CLI::App& app) {
     kernel::EditDocument document(kernel::tableFrom(spec, bundle.branches.size()));
     kernel::RendererSession renderer(host, o->render.renderer, bundle);
     renderer.setTables(document.table());
-    renderer.setView(o->view.camera(bundle.volume), o->view.viewport(), o->render.settings());
+    renderer.setView(o->view.camera(bundle.volume, o->bundle), o->view.viewport(), o->render.settings());
     std::vector<kernel::OperationReport> report;
     kernel::runSession(session, host, document, renderer, o->session, o->report.empty() ? nullptr : &report);
     lwv::Image main = renderer.render();  // in the session's last view, if it set one

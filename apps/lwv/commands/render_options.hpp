@@ -18,11 +18,11 @@ struct ViewOptions {
   std::uint32_t width = 800, height = 600;
   double azimuth = 0.0, elevation = 0.0, zoom = 1.0;
   bool ortho = false;
-  std::string preset;  ///< --view (render only): anterior, posterior, left, right, superior, inferior
+  std::string preset;  ///< --view (render, apply): anterior, posterior, left, right, superior, inferior
 
   void addTo(CLI::App& command);
-  /// --view, for commands whose whole view comes from the command line (render): sessions and
-  /// the studio's views have no roll yet, so apply does not take it.
+  /// --view, for the commands that render a bundle (render, apply): the preset's azimuth,
+  /// elevation and roll replace --azimuth/--elevation (a session's own view entries may roll too).
   void addPresetTo(CLI::App& command);
   /// `source` names the bundle in the error of a preset for a volume without a patient orientation.
   lwv::Camera camera(const kernel::Volume& volume, const std::string& source = "") const;
