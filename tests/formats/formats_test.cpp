@@ -15,6 +15,7 @@
 #include <nifti2_io.h>
 
 #include "common/input_error.hpp"
+#include "dicom_transcode.hpp"
 #include "io/dicom/dicom_series.hpp"
 #include "io/dicom/slice_geometry.hpp"
 #include "io/volume_reader.hpp"
@@ -334,6 +335,44 @@ TEST(DicomReader, EightAndTwelveBitUnsignedAndRleCompressed) {
   EXPECT_EQ(valuesOf(u12), expectedValues(dir, "1.2.3.25.12"));
   const Volume rle = readVolume(dir / "dcm" / "c");
   EXPECT_EQ(valuesOf(rle), expectedValues(dir, "1.2.3.25.16"));
+}
+
+// Compressed transfer syntaxes the library decodes: every file of an uncompressed series
+// re-encoded by GDCM's encoders reads back to the same voxels, for 8-bit unsigned, 12-bit
+// and 16-bit signed (rescaled) pixels. (At least 32×24 pixels: Debian's OpenJPEG crashes encoding
+// a JPEG 2000 image of 9×8.)
+TEST(DicomReader, JpegLosslessJpeg2000JpegLsAndRleReadBackToTheUncompressedVoxels) {
+  REQUIRE_PYDICOM();
+  using lwv::test::DicomCompression;
+  TempDir dir;
+  const std::vector<std::pair<std::string, Series>> kinds{
+      {"u8", Series{{"uid", "1.2.25.40.8"}, {"dims", {32, 24, 4}}, {"bits", 8}, {"folder", "u8"}}},
+      {"u12", Series{{"uid", "1.2.25.40.12"}, {"dims", {32, 24, 4}}, {"bits_stored", 12}, {"intercept", -1024}, {"folder", "u12"}}},
+      {"s16", Series{{"uid", "1.2.25.40.16"}, {"dims", {32, 24, 4}}, {"signed", true}, {"slope", 2}, {"intercept", -1024},
+                     {"shuffle", true}, {"folder", "s16"}}}};
+  std::vector<Series> specs;
+  for (const auto& [name, spec] : kinds) specs.push_back(spec);
+  writeDicom(dir, specs);
+  for (const auto& [name, spec] : kinds) {
+    const fs::path plain = dir / "dcm" / name;
+    const Volume uncompressed = readVolume(plain);
+    ASSERT_EQ(valuesOf(uncompressed), expectedValues(dir, spec["uid"].get<std::string>())) << name;
+    for (const auto c : {DicomCompression::JpegLossless, DicomCompression::Jpeg2000Lossless, DicomCompression::JpegLsLossless,
+                         DicomCompression::Rle}) {
+      const fs::path folder = dir / (name + "-" + std::to_string(static_cast<int>(c)));
+      fs::create_directories(folder);
+      for (const auto& entry : fs::directory_iterator(plain)) {
+        const fs::path out = folder / entry.path().filename();
+        ASSERT_EQ(lwv::test::transcodeDicom(entry.path(), out, c), "") << name << ", " << toString(c);
+        ASSERT_NE(lwv::test::readFile(out).find(lwv::test::transferSyntaxUid(c)), std::string::npos)
+            << name << ": the file is not " << toString(c);
+      }
+      const Volume decoded = readVolume(folder);
+      EXPECT_EQ(decoded.dims, uncompressed.dims) << name << ", " << toString(c);
+      EXPECT_EQ(decoded.type, uncompressed.type) << name << ", " << toString(c);
+      EXPECT_EQ(valuesOf(decoded), valuesOf(uncompressed)) << name << ", " << toString(c);
+    }
+  }
 }
 
 TEST(DicomReader, TwoSeriesInOneFolderOpenTheLargestUnlessOneIsNamed) {
