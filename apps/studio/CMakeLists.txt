@@ -16,6 +16,7 @@ add_library(lwv_studio STATIC
   ui/raw_volume_dialog.cpp
   ui/render_view.cpp
   ui/selection_outline.cpp
+  ui/series_dialog.cpp
   ui/tf_plot.cpp
   ui/tool_palette.cpp
 )

@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription("Local WYSIWYG volume visualization: paint and sketch on the rendered volume");
   parser.addHelpOption();
-  parser.addPositionalArgument("FILE", "a volume (.raw, .raw.gz, .nrrd, .nhdr) or a bundle (.lwv)", "[FILE]");
+  parser.addPositionalArgument("FILE",
+                               "a volume (raw, NRRD, NIfTI, MetaImage, VTK image data, a DICOM file or folder) or a bundle (.lwv)",
+                               "[FILE]");
   const QCommandLineOption open("open", "Open FILE at start.", "FILE");
   // (Not --session: QApplication takes -session/--session for desktop session management.)
   const QCommandLineOption session("load-session", "Replay this session after opening.", "S.json");
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
     std::optional<lwv::kernel::VolumeReadOptions> raw;
     const auto named = lwv::kernel::parseRawName(QFileInfo(file).fileName().toStdString());
     if (named.dims && named.type) raw = lwv::kernel::VolumeReadOptions{};  // the name says it all: no dialog
+    else if (batch && QFileInfo(file).isDir()) raw = lwv::kernel::VolumeReadOptions{};  // as lwv does: the largest series
     else if (batch && lwv::studio::isRawFile(file)) return fail(file + ": the name gives no grid and type (e.g. name_64x64x64_uint8.raw)");
     window.openFile(file, raw);
     if (batch || parser.isSet(session)) {

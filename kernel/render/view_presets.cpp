@@ -66,8 +66,10 @@ PresetAngles presetAngles(const Orientation& orientation, ViewPreset preset, con
                                ": the volume has no patient orientation (its file gave none, as raw, NRRD and VTI "
                                "files do not; the default view shows the grid's axes)");
   const Look look = lookOf(preset);
-  const lwv::Vec3 f = toWorld(orientation, look.forward);
-  const lwv::Vec3 u = toWorld(orientation, look.up);
+  return cameraAngles(toWorld(orientation, look.forward), toWorld(orientation, look.up));
+}
+
+PresetAngles cameraAngles(const lwv::Vec3& f, const lwv::Vec3& u) {
   // lwv::basisOf: the eye sits at −forward = (sin az cos el, sin el, cos az cos el); at the
   // poles (|forward_y| = 1) any azimuth does, and roll turns up into place.
   PresetAngles a;

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include <lwv/camera.hpp>
+
 #include "volume/patient_axes.hpp"
 #include "volume/volume.hpp"
 
@@ -26,5 +28,9 @@ struct PresetAngles {
 /// The angles of `preset` for a volume of `orientation`. Throws InputError naming `what` when the
 /// volume has no patient orientation (raw, NRRD, VTI: nothing says where anterior is).
 PresetAngles presetAngles(const Orientation& orientation, ViewPreset preset, const std::string& what);
+
+/// The angles of the camera that looks along `forward` with `up` at the top of the image (world
+/// space, unit length, orthogonal): elevation in [−90, 90], azimuth 0 at the poles.
+PresetAngles cameraAngles(const lwv::Vec3& forward, const lwv::Vec3& up);
 
 }  // namespace lwv::kernel

@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -25,13 +26,17 @@
 #include "bundle/bundle.hpp"
 #include "editing/style_transfer.hpp"
 #include "io/volume_reader.hpp"
+#include "model/view_navigation.hpp"
+#include "render/view_presets.hpp"
 #include "run_command.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
 #include "ui/main_window.hpp"
+#include "ui/raw_volume_dialog.hpp"
 #include "ui/selection_outline.hpp"
+#include "ui/series_dialog.hpp"
 #include "ui/tool_palette.hpp"
 
 using namespace lwv::studio;
@@ -427,4 +432,196 @@ TEST_F(Studio, OpensWithTheCommandLinesDefaultViewAndHomeGoesBackToIt) {
   EXPECT_FALSE(sameCamera()) << "the drag turned the camera";
   QTest::keyClick(window_.get(), Qt::Key_Home);
   EXPECT_TRUE(sameCamera());
+}
+
+// ---- issue 25: patient-orientation presets, DICOM folders, drops, unsupported formats ----
+
+namespace {
+
+/// neghip with a sagittal patient orientation (index x along P, y along I, z along R), as a
+/// sagittal DICOM series has: the presets turn and roll the camera.
+std::filesystem::path sagittalBundle(const lwv::test::TempDir& dir) {
+  lwv::kernel::Volume v = lwv::kernel::readVolume(kNeghip);
+  v.orientation.direction = {0, 1, 0, 0, 0, -1, -1, 0, 0};
+  v.orientation.patient = true;
+  const auto path = dir / "sagittal.lwv";
+  lwv::kernel::writeBundle(lwv::kernel::makeBundle(std::move(v), "sagittal", {8, 0.0, lwv::kernel::topology::Measure::Volume}), path);
+  return path;
+}
+
+void expectSameBasis(const lwv::Camera& a, const lwv::Camera& b, const std::string& what) {
+  const lwv::CameraBasis x = lwv::basisOf(a), y = lwv::basisOf(b);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(x.eye[i], y.eye[i], 1e-9) << what;
+    EXPECT_NEAR(x.forward[i], y.forward[i], 1e-12) << what;
+    EXPECT_NEAR(x.up[i], y.up[i], 1e-12) << what;
+  }
+}
+
+/// Runs `act` on the next modal dialog (the series or raw dialog an open asks with), once shown.
+void onNextDialog(std::function<void(QDialog*)> act) {
+  QTimer::singleShot(0, [act] {
+    for (int tries = 0; tries < 200 && !QApplication::activeModalWidget(); ++tries) QTest::qWait(10);
+    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    if (dialog) act(dialog);
+  });
+}
+
+constexpr const char* kPython = "/usr/bin/python3";
+
+bool havePydicom() { return lwv::test::runCommand(std::string(kPython) + " -c 'import pydicom, numpy'").exitCode == 0; }
+
+/// Two series written by pydicom (tests/formats/write_dicom_series.py) into dir/dcm: "thin"
+/// 20×18×12 (the largest) and "scout" 16×14×6.
+void writeTwoSeries(const lwv::test::TempDir& dir) {
+  lwv::test::writeFile(dir / "spec.json",
+                       R"({"stray":true,"series":[{"uid":"1.2.25.60.1","description":"scout","dims":[16,14,6],"bits":8},)"
+                       R"({"uid":"1.2.25.60.2","description":"thin","dims":[20,18,12],"signed":true,"intercept":-1024}]})");
+  const auto r = lwv::test::runCommand(std::string(kPython) + " " + lwv::test::quoted(LWV_DICOM_WRITER) + " " +
+                                       lwv::test::quoted(dir / "dcm") + " " + lwv::test::quoted(dir / "spec.json"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+}
+
+}  // namespace
+
+TEST_F(Studio, TheViewMenusPresetsShowThePatientFromEachSideAsLwvRenderDoes) {
+  ASSERT_EQ(window_->presetActions().size(), 6);
+  for (QAction* a : window_->presetActions()) {
+    EXPECT_FALSE(a->isEnabled()) << "neghip (raw) has no patient orientation";
+    EXPECT_TRUE(a->toolTip().contains("no patient orientation")) << a->toolTip().toStdString();
+  }
+  lwv::test::TempDir dir;
+  window_->openFile(QString::fromStdString(sagittalBundle(dir).string()));
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  const auto& v = document().bundle().volume;
+  const lwv::kernel::ViewPreset order[] = {lwv::kernel::ViewPreset::Anterior, lwv::kernel::ViewPreset::Posterior,
+                                           lwv::kernel::ViewPreset::Left,     lwv::kernel::ViewPreset::Right,
+                                           lwv::kernel::ViewPreset::Superior, lwv::kernel::ViewPreset::Inferior};
+  for (int i = 0; i < 6; ++i) {
+    QAction* a = window_->presetActions()[i];
+    ASSERT_TRUE(a->isEnabled());
+    EXPECT_EQ(a->objectName().toStdString(), std::string("view:") + lwv::kernel::toString(order[i]));
+    // From a turned and zoomed view: the preset frames the volume as lwv render --view does.
+    document().setView(zoomed(orbited(document().view(), 40, 10), 2.0));
+    QTest::keyClick(window_.get(), static_cast<Qt::Key>(Qt::Key_1 + i), Qt::ControlModifier);  // Ctrl+1 … Ctrl+6
+    const auto angles = lwv::kernel::presetAngles(v.orientation, order[i], "sagittal");
+    lwv::Camera expected = lwv::framingCamera(v.dims, v.spacing, angles.azimuth, angles.elevation, 1, false);
+    expected.roll = angles.roll;
+    expectSameBasis(document().camera(), expected, a->objectName().toStdString());
+  }
+  window_->presetActions()[2]->trigger();  // left: superior (−y of the grid) at the top of the image
+  EXPECT_NE(document().view().roll, 0.0) << "a lateral view of this grid needs the roll";
+  const lwv::CameraBasis left = lwv::basisOf(document().camera());
+  EXPECT_NEAR(left.up[1], -1.0, 1e-12);
+  QTest::keyClick(window_.get(), Qt::Key_Home);
+  EXPECT_EQ(document().view().roll, 0.0) << "Home is the command line's default view again";
+}
+
+TEST(StudioNavigation, DraggingARolledViewTurnsItAboutTheImagesOwnAxes) {
+  // A preset's roll: a horizontal drag turns about the image's up axis (the head turns, the top
+  // stays on top), a vertical one about its right axis.
+  lwv::kernel::SessionView v;
+  v.azimuth = -90, v.elevation = 0, v.roll = 90;
+  auto basis = [](const lwv::kernel::SessionView& s) {
+    lwv::Camera c;
+    c.azimuth = s.azimuth, c.elevation = s.elevation, c.roll = s.roll;
+    return lwv::basisOf(c);
+  };
+  const lwv::CameraBasis before = basis(v);
+  const lwv::CameraBasis across = basis(orbited(v, 10, 0));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(across.up[i], before.up[i], 1e-9) << "the top stays on top";
+  EXPECT_NEAR(lwv::dot(across.forward, before.forward), std::cos(10 * lwv::kDegToRad), 1e-9);
+  const lwv::CameraBasis down = basis(orbited(v, 0, 10));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(down.right[i], before.right[i], 1e-9) << "a vertical drag keeps the right axis";
+  EXPECT_NEAR(lwv::dot(down.forward, before.forward), std::cos(10 * lwv::kDegToRad), 1e-9);
+  // Unrolled views orbit as before (a turntable about +y).
+  lwv::kernel::SessionView plain;
+  const auto turned = orbited(plain, 10, 5);
+  EXPECT_EQ(turned.azimuth, 10.0);
+  EXPECT_EQ(turned.elevation, 5.0);
+  EXPECT_EQ(turned.roll, 0.0);
+}
+
+TEST_F(Studio, AFolderOfSeveralDicomSeriesAsksWhichOneAndOpensTheChoice) {
+  if (!havePydicom()) GTEST_SKIP() << "python3-pydicom is not installed (scripts/install-deps.sh)";
+  lwv::test::TempDir dir;
+  writeTwoSeries(dir);
+  const QString folder = QString::fromStdString((dir / "dcm").string());
+  int rows = -1;
+  std::string preselected;
+  onNextDialog([&](QDialog* d) {
+    auto* series = qobject_cast<SeriesDialog*>(d);
+    if (!series) return d->reject();
+    rows = series->table()->rowCount();
+    preselected = series->chosenUid();
+    series->table()->selectRow(1);  // the scout
+    series->accept();
+  });
+  window_->openFile(folder);
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(rows, 2);
+  EXPECT_EQ(preselected, "1.2.25.60.2") << "the largest, as lwv info reads without --series";
+  EXPECT_EQ(document().bundle().volume.dims, (lwv::Dims{16, 14, 6}));
+  EXPECT_TRUE(document().bundlePath().contains("dcm-series-1.2.25.60.1")) << document().bundlePath().toStdString();
+  EXPECT_TRUE(window_->presetActions()[0]->isEnabled()) << "DICOM gives the patient orientation";
+  // Cancelling the chooser opens nothing and keeps the open document.
+  onNextDialog([](QDialog* d) { d->reject(); });
+  window_->openFile(folder);
+  EXPECT_EQ(document().bundle().volume.dims, (lwv::Dims{16, 14, 6}));
+}
+
+TEST_F(Studio, DroppingAFileOrAFolderOnTheWindowOpensIt) {
+  auto drop = [this](const QList<QUrl>& urls) {
+    QMimeData mime;
+    mime.setUrls(urls);
+    QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &enter);
+    if (!enter.isAccepted()) return false;
+    QDropEvent dropped(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &dropped);
+    return true;
+  };
+  lwv::test::TempDir dir;
+  const auto sagittal = sagittalBundle(dir);
+  EXPECT_FALSE(drop({QUrl::fromLocalFile(QString::fromStdString(sagittal.string())), QUrl::fromLocalFile(bundlePath())}))
+      << "two files at once are not taken";
+  EXPECT_FALSE(drop({QUrl("https://example.org/volume.nii")})) << "nor a remote one";
+  ASSERT_TRUE(drop({QUrl::fromLocalFile(QString::fromStdString(sagittal.string()))}));
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundlePath().toStdString(), std::filesystem::absolute(sagittal).string());
+  if (!havePydicom()) GTEST_SKIP() << "python3-pydicom is not installed: the folder drop is not tried";
+  onNextDialog([](QDialog* d) { d->accept(); });  // the chooser's choice: the largest
+  writeTwoSeries(dir);
+  ASSERT_TRUE(drop({QUrl::fromLocalFile(QString::fromStdString((dir / "dcm").string()))}));
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundle().volume.dims, (lwv::Dims{20, 18, 12}));
+}
+
+TEST_F(Studio, AnUnsupportedFormatIsNamedAsSuchAndAFileOfNoKnownFormatAsksForItsGrid) {
+  lwv::test::TempDir dir;
+  const auto tif = dir / "stack.tif";
+  lwv::test::writeFile(tif, std::string("II*\0", 4));
+  const QString before = document().bundlePath();
+  window_->openFile(QString::fromStdString(tif.string()));
+  EXPECT_FALSE(window_->waitForLoad());
+  const std::string error = window_->lastError().toStdString();
+  EXPECT_NE(error.find("unsupported format: TIFF"), std::string::npos) << error;
+  EXPECT_EQ(error.find(tif.string()), error.rfind(tif.string())) << "the path once: " << error;
+  EXPECT_EQ(document().bundlePath(), before);
+  // A name of no format lwv knows is read as raw: the studio asks for the grid (the command line's
+  // "give --dims" would mean nothing here).
+  lwv::test::writeFile(dir / "volume.dat", std::string(64, '\1'));
+  bool askedForTheGrid = false;
+  onNextDialog([&](QDialog* d) {
+    askedForTheGrid = qobject_cast<RawVolumeDialog*>(d) != nullptr;
+    d->reject();
+  });
+  window_->openFile(QString::fromStdString((dir / "volume.dat").string()));
+  EXPECT_TRUE(askedForTheGrid);
+  // The batch studio says it in one line, as lwv does.
+  const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " ";
+  const auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + tif.string() + " --screenshot " + (dir / "shot.png").string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.rfind("lwv-studio: " + tif.string() + ": unsupported format: TIFF (lwv reads ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "common/input_error.hpp"
+#include "io/volume_format.hpp"
 
 namespace lwv::studio {
 
@@ -30,12 +31,21 @@ void post(VolumeLoader* loader, F&& f) {
 bool isBundleFile(const QString& path) { return path.endsWith(".lwv", Qt::CaseInsensitive); }
 
 bool isRawFile(const QString& path) {
-  return path.endsWith(".raw", Qt::CaseInsensitive) || path.endsWith(".raw.gz", Qt::CaseInsensitive);
+  const std::filesystem::path file = path.toStdString();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))  // not there (yet): by its name
+    return path.endsWith(".raw", Qt::CaseInsensitive) || path.endsWith(".raw.gz", Qt::CaseInsensitive);
+  try {
+    return kernel::detectVolumeFormat(file, path.toStdString()) == kernel::VolumeFormat::Raw;
+  } catch (const kernel::InputError&) {
+    return false;  // a format lwv does not read: the loader says which
+  }
 }
 
-QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify) {
+QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify,
+                         const std::optional<std::string>& series) {
   const QFileInfo volume(volumePath);
-  const QString name = volume.fileName() +
+  const QString name = volume.fileName() + (series ? "-series-" + QString::fromStdString(*series) : QString()) +
                        (simplify == kernel::topology::SimplifyParams{}
                             ? QString()
                             : QString("-b%1-%2").arg(simplify.branches).arg(kernel::topology::toString(simplify.measure))) +
@@ -91,7 +101,7 @@ void VolumeLoader::startWorker(const LoadRequest& request) {
         finish([this, bundle, request] { emit loaded(bundle, request.path, false); });
         return;
       }
-      const QString cache = cachedBundlePath(request.path, request.simplify);
+      const QString cache = cachedBundlePath(request.path, request.simplify, request.options.series);
       const QFileInfo cacheInfo(cache), volumeInfo(request.path);
       if (cacheInfo.exists() && cacheInfo.lastModified() >= volumeInfo.lastModified()) {
         try {

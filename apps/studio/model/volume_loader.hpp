@@ -9,6 +9,8 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "bundle/bundle.hpp"
@@ -23,12 +25,16 @@ struct LoadRequest {
 };
 
 bool isBundleFile(const QString& path);
-/// A headerless raw file (.raw, .raw.gz): the studio asks for its dims and type.
+/// A file lwv reads as headerless raw (.raw, .raw.gz, or a name of no format lwv knows): the
+/// studio asks for its dims and type. A format lwv names but does not read (.tif, .vtk, …) is
+/// not raw: opening it says "unsupported format" rather than asking for a grid.
 bool isRawFile(const QString& path);
 
 /// The cached bundle's path for a volume: <volume>.lwv beside it when the folder is writable,
-/// else in $LWV_STUDIO_CACHE_DIR or the platform cache folder.
-QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify);
+/// else in $LWV_STUDIO_CACHE_DIR or the platform cache folder. A DICOM series chosen among
+/// several of a folder has its own (<folder>-series-<UID>.lwv).
+QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify,
+                         const std::optional<std::string>& series = std::nullopt);
 
 class VolumeLoader : public QObject {
   Q_OBJECT

@@ -3,6 +3,8 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QDockWidget>
 #include <QEventLoop>
 #include <QFile>
@@ -11,6 +13,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressDialog>
 #include <QStatusBar>
 #include <QToolBar>
@@ -18,11 +21,14 @@
 #include "common/input_error.hpp"
 #include "image/png_writer.hpp"
 #include "io/bounded_read.hpp"
+#include "io/dicom/dicom_series.hpp"
+#include "model/view_navigation.hpp"
 #include "ui/annotation_panel.hpp"
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
+#include "ui/series_dialog.hpp"
 #include "ui/tf_plot.hpp"
 #include "ui/tool_palette.hpp"
 
@@ -33,6 +39,7 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   view_ = new RenderView(document_, this);
   view_->setObjectName("render-view");
   setCentralWidget(view_);
+  setAcceptDrops(true);
   buildDocks();
   buildMenus();
   rendererLabel_ = new QLabel(this);
@@ -94,9 +101,7 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   connect(&loader_, &VolumeLoader::failed, this, [this](const QString& message) {
     loading_ = false;
     closeProgress();
-    lastError_ = message;
-    showMessage(message);
-    if (offerRecovery_) QMessageBox::warning(this, tr("Cannot open"), message);
+    failOpening(message);
   });
   connect(&loader_, &VolumeLoader::cancelled, this, [this] {
     loading_ = false;
@@ -135,6 +140,7 @@ void MainWindow::buildMenus() {
   };
   QMenu* file = menuBar()->addMenu(tr("&File"));
   add(file, tr("&Open…"), QKeySequence::Open, [this] { chooseFileToOpen(); }, false);
+  add(file, tr("Open &DICOM folder…"), QKeySequence(tr("Ctrl+Shift+D")), [this] { chooseFolderToOpen(); }, false);
   add(file, tr("&Load session…"), QKeySequence(tr("Ctrl+Shift+O")), [this] { loadSessionFile(); });
   save_ = add(file, tr("&Save session"), QKeySequence::Save, [this] { saveSession(false); });
   add(file, tr("Save session &as…"), QKeySequence::SaveAs, [this] { saveSession(true); });
@@ -157,10 +163,24 @@ void MainWindow::buildMenus() {
   add(viewMenu, tr("&Reset camera"), QKeySequence(tr("Home")), [this] {
     kernel::SessionView v = document_.view();
     const kernel::SessionView start;  // the command line's default view
-    v.azimuth = start.azimuth, v.elevation = start.elevation, v.zoom = start.zoom, v.panX = start.panX, v.panY = start.panY;
+    v.azimuth = start.azimuth, v.elevation = start.elevation, v.roll = start.roll, v.zoom = start.zoom, v.panX = start.panX,
+    v.panY = start.panY;
     document_.setView(v);
     view_->refine();
   });
+  // The patient-orientation presets of lwv render --view: the same camera for the same bundle.
+  QMenu* from = viewMenu->addMenu(tr("View &from"));
+  const std::pair<QString, kernel::ViewPreset> presets[] = {
+      {tr("&Anterior"), kernel::ViewPreset::Anterior}, {tr("&Posterior"), kernel::ViewPreset::Posterior},
+      {tr("&Left"), kernel::ViewPreset::Left},         {tr("&Right"), kernel::ViewPreset::Right},
+      {tr("&Superior"), kernel::ViewPreset::Superior}, {tr("&Inferior"), kernel::ViewPreset::Inferior}};
+  int digit = 1;
+  for (const auto& [label, preset] : presets) {
+    const kernel::ViewPreset p = preset;
+    QAction* a = add(from, label, QKeySequence(QString("Ctrl+%1").arg(digit++)), [this, p] { showPreset(p); });
+    a->setObjectName(QString("view:") + kernel::toString(p));
+    presets_ << a;
+  }
   QAction* ortho = add(viewMenu, tr("&Orthographic"), QKeySequence(tr("O")), [this](bool on) {
     kernel::SessionView v = document_.view();
     v.orthographic = on;
@@ -250,6 +270,13 @@ void MainWindow::command(const std::string& name) {
 void MainWindow::updateActions() {
   const bool open = document_.isOpen();
   for (QAction* a : needsVolume_) a->setEnabled(open && !loading_);
+  const bool patient = open && document_.bundle().volume.orientation.patient;
+  for (QAction* a : presets_) {
+    a->setEnabled(patient && !loading_);
+    a->setToolTip(!open || patient ? QString()
+                                   : tr("The volume has no patient orientation: raw, NRRD and VTK image data files give "
+                                        "none (DICOM, NIfTI and MetaImage do)"));
+  }
   if (open) {
     undo_->setEnabled(document_.edits().canUndo());
     redo_->setEnabled(document_.edits().canRedo());
@@ -266,25 +293,58 @@ void MainWindow::closeProgress() {
 
 void MainWindow::chooseFileToOpen() {
   if (!maybeSave()) return;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a volume or a bundle"), QString(),
-                                                    tr("Volumes and bundles (*.lwv *.raw *.raw.gz *.nrrd *.nhdr);;All files (*)"));
+  // DICOM files often have no extension: "All files" lists them; one file opens its series.
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open a volume or a bundle"), QString(),
+      tr("Volumes and bundles (*.lwv *.raw *.raw.gz *.nrrd *.nhdr *.dcm *.dicom *.ima *.nii *.nii.gz *.hdr *.img *.mha *.mhd "
+         "*.vti);;All files (*)"));
   if (!path.isEmpty()) openFile(path);
 }
 
-void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadOptions> rawOptions) {
+void MainWindow::chooseFolderToOpen() {
+  if (!maybeSave()) return;
+  const QString path = QFileDialog::getExistingDirectory(this, tr("Open a folder of DICOM files"));
+  if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::failOpening(const QString& message) {
+  lastError_ = message;
+  showMessage(message);
+  if (offerRecovery_) QMessageBox::warning(this, tr("Cannot open"), message);
+}
+
+bool MainWindow::chooseSeries(const QString& path, kernel::VolumeReadOptions& options) {
+  kernel::dicom::DicomFolder folder;
+  try {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    folder = kernel::dicom::scanDicom(path.toStdString(), path.toStdString());
+    QApplication::restoreOverrideCursor();
+  } catch (const kernel::InputError& e) {
+    QApplication::restoreOverrideCursor();
+    failOpening(QString::fromStdString(e.what()));
+    return false;
+  }
+  if (folder.series.size() < 2) return true;
+  SeriesDialog dialog(folder, this);
+  if (dialog.exec() != QDialog::Accepted) return false;
+  options.series = dialog.chosenUid();
+  return true;
+}
+
+void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadOptions> options) {
   LoadRequest request;
   request.path = path;
-  if (isRawFile(path)) {
-    if (rawOptions) {
-      request.options = *rawOptions;
-    } else {
-      RawVolumeDialog dialog(path, this);
-      if (dialog.exec() != QDialog::Accepted) return;
-      request.options = dialog.options();
-    }
+  lastError_.clear();
+  if (options) {
+    request.options = *options;
+  } else if (QFileInfo(path).isDir()) {
+    if (!chooseSeries(path, request.options)) return;
+  } else if (isRawFile(path)) {
+    RawVolumeDialog dialog(path, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    request.options = dialog.options();
   }
   openingPath_ = path;
-  lastError_.clear();
   loading_ = true;
   updateActions();
   if (!progress_) {
@@ -383,6 +443,42 @@ void MainWindow::exportPng() {
   } catch (const kernel::InputError& e) {
     QMessageBox::warning(this, tr("Cannot export"), QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::showPreset(kernel::ViewPreset preset) {
+  if (!document_.isOpen()) return;
+  try {
+    const auto angles = kernel::presetAngles(document_.bundle().volume.orientation, preset, document_.bundlePath().toStdString());
+    document_.setView(presetView(document_.view(), angles));
+    view_->refine();
+  } catch (const kernel::InputError& e) {
+    showMessage(QString::fromStdString(e.what()));
+  }
+}
+
+namespace {
+
+/// The one local file or folder a drag carries, or "" (several, none, or not local).
+QString droppedPath(const QMimeData* mime) {
+  if (!mime || !mime->hasUrls() || mime->urls().size() != 1 || !mime->urls().front().isLocalFile()) return {};
+  return mime->urls().front().toLocalFile();
+}
+
+}  // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!droppedPath(event->mimeData()).isEmpty() && !loading_) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = droppedPath(event->mimeData());
+  if (path.isEmpty() || loading_) {
+    showMessage(tr("Drop one file or folder to open it"));
+    return;
+  }
+  event->acceptProposedAction();
+  if (!maybeSave()) return;
+  openFile(path);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

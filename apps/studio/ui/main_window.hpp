@@ -8,6 +8,7 @@
 #include <QMainWindow>
 
 #include "model/studio_document.hpp"
+#include "render/view_presets.hpp"
 #include "model/volume_loader.hpp"
 #include "ui/render_view.hpp"
 
@@ -28,9 +29,10 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(const kernel::PluginHost& host, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Opens a bundle or a volume (raw files ask for their grid unless `rawOptions` is given).
-  /// Loading runs in the background; waitForLoad blocks until it ends.
-  void openFile(const QString& path, std::optional<kernel::VolumeReadOptions> rawOptions = std::nullopt);
+  /// Opens a bundle or a volume: a file, or a folder of DICOM files. Raw files ask for their grid
+  /// and a folder of several series for the series unless `options` gives them (dims and type,
+  /// series). Loading runs in the background; waitForLoad blocks until it ends.
+  void openFile(const QString& path, std::optional<kernel::VolumeReadOptions> options = std::nullopt);
   /// True when a file is open at the end (false: failed or cancelled, see lastError()).
   bool waitForLoad();
   QString lastError() const { return lastError_; }
@@ -47,15 +49,26 @@ class MainWindow : public QMainWindow {
   ToolPalette* palette() const { return palette_; }
   BranchPanel* branchPanel() const { return branches_; }
   GhostWindow* ghostWindow() const { return ghost_; }
+  /// View ▸ View from: anterior, posterior, left, right, superior, inferior (kernel::ViewPreset order).
+  const QList<QAction*>& presetActions() const { return presets_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  /// A file or a folder dropped on the window opens as File ▸ Open would open it.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildMenus();
   void buildDocks();
   void command(const std::string& name);
   void chooseFileToOpen();
+  void chooseFolderToOpen();
+  /// Sets `options.series` for the DICOM folder `path`, asking when it holds several series.
+  /// False when cancelled, or when the folder holds no DICOM image (said as a failed open is).
+  bool chooseSeries(const QString& path, kernel::VolumeReadOptions& options);
+  void failOpening(const QString& message);
+  void showPreset(kernel::ViewPreset preset);
   void loadSessionFile();
   bool saveSession(bool askForPath);
   bool maybeSave();
@@ -76,7 +89,7 @@ class MainWindow : public QMainWindow {
   QMenu* rendererMenu_ = nullptr;
   QActionGroup* modes_ = nullptr;
   QAction *undo_ = nullptr, *redo_ = nullptr, *save_ = nullptr;
-  QList<QAction*> needsVolume_;
+  QList<QAction*> needsVolume_, presets_;
   QLabel *rendererLabel_, *frameLabel_, *gestureLabel_;
   QString lastError_, preferredRenderer_, openingPath_;
   bool loading_ = false, offerRecovery_ = true;
