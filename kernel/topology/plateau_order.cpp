@@ -74,21 +74,40 @@ struct ValueRanks {
   }
 };
 
-// acc[x] |= kEqual where other[x] equals self[x], and |= faceLower where it is below it (0 for
-// the diagonal neighbours): a loop without aliasing, in SIMD.
+// A voxel's role from what its neighbours hold: one of its value, one lower across a face.
+inline std::uint8_t roleOf(bool equal, bool faceLower, bool lowest) {
+  return equal ? (faceLower ? kBoundary : lowest ? kOutside : kInterior) : kOutside;
+}
+
+// acc[x] |= kEqual where other[x] equals self[x], and, across a face, |= kFaceLower where it is
+// below it: loops without aliasing, one neighbour at a time along a row, in SIMD.
 constexpr std::uint8_t kEqual = 1, kFaceLower = 2;
 template <typename T>
-void accumulateKinds(std::uint8_t* __restrict acc, const T* __restrict self, const T* __restrict other, std::size_t n,
-                     std::uint8_t faceLower) {
+void compareAcrossFace(std::uint8_t* __restrict acc, const T* __restrict self, const T* __restrict other, std::size_t n) {
+  for (std::size_t x = 0; x < n; ++x)
+    acc[x] |= static_cast<std::uint8_t>((other[x] < self[x] ? kFaceLower : 0) | (other[x] == self[x] ? kEqual : 0));
+}
+template <typename T>
+void compareAcrossDiagonal(std::uint8_t* __restrict acc, const T* __restrict self, const T* __restrict other, std::size_t n) {
+  for (std::size_t x = 0; x < n; ++x) acc[x] |= static_cast<std::uint8_t>(other[x] == self[x] ? kEqual : 0);
+}
+
+// role[x] from what acc[x] says its neighbours hold; returns how many have one of their value.
+template <typename T>
+std::uint32_t rolesOfRow(std::uint8_t* __restrict role, const std::uint8_t* __restrict acc, const T* __restrict self,
+                         T lowest, std::size_t n) {
+  std::uint32_t equals = 0;
   for (std::size_t x = 0; x < n; ++x) {
-    const T a = self[x], b = other[x];
-    acc[x] |= static_cast<std::uint8_t>((b < a ? faceLower : 0) | (b == a ? kEqual : 0));
+    const bool equal = acc[x] & kEqual;
+    role[x] = roleOf(equal, acc[x] & kFaceLower, self[x] == lowest);
+    equals += equal;
   }
+  return equals;
 }
 
 // Every voxel's Role (both cores); counts the plateau voxels (those with a neighbour of their
-// value). Interior rows compare one neighbour at a time along the whole row (loops the compiler
-// turns into SIMD); the grid's border voxels go through the grid's neighbour walk.
+// value). Interior rows go through rolesAlongRow; the grid's border voxels through the grid's
+// neighbour walk.
 template <typename T>
 PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64_t& plateauVoxels) {
   const lwv::Dims& dims = grid.dims();
@@ -96,9 +115,13 @@ PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64
   roles.role.resize(grid.size());
   roles.interior.resize(std::size_t{dims[1]} * dims[2]);
   const auto& deltas = Grid::neighborDeltas();
-  std::array<std::uint8_t, 14> faceLower;
-  for (int k = 0; k < 14; ++k)
-    faceLower[k] = std::abs(deltas[k][0]) + std::abs(deltas[k][1]) + std::abs(deltas[k][2]) == 1 ? kFaceLower : 0;
+  std::array<bool, 14> isFace;
+  std::array<std::int64_t, 6> face;
+  std::array<std::int64_t, 8> diagonal;
+  for (int k = 0, f = 0, d = 0; k < 14; ++k) {
+    isFace[k] = std::abs(deltas[k][0]) + std::abs(deltas[k][1]) + std::abs(deltas[k][2]) == 1;
+    (isFace[k] ? face[f++] : diagonal[d++]) = grid.offset(k);
+  }
   std::atomic<std::uint64_t> plateaus{0};
   forEachSlab(dims[2], topologyThreads(), [&](unsigned, std::uint64_t zBegin, std::uint64_t zEnd) {
     std::uint64_t count = 0;
@@ -106,30 +129,33 @@ PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64
     for (auto z = static_cast<std::uint32_t>(zBegin); z < zEnd; ++z)
       for (std::uint32_t y = 0; y < dims[1]; ++y) {
         const Vertex row = (z * dims[1] + y) * dims[0];
-        // Into a buffer of the slab's own: stores through `out` might alias the voxels.
+        // Into a buffer of the slab's own: stores through `role` might alias the voxels.
         std::uint8_t* __restrict acc = rowKinds.data();
         std::fill(acc, acc + dims[0], std::uint8_t{0});
         const bool interiorRow = dims[0] > 2 && y > 0 && z > 0 && y + 1 < dims[1] && z + 1 < dims[2];
-        const T* __restrict self = data + row;
-        if (interiorRow)
-          for (int k = 0; k < 14; ++k) accumulateKinds(acc + 1, self + 1, self + 1 + grid.offset(k), dims[0] - 2, faceLower[k]);
+        const T* self = data + row;
+        if (interiorRow) {
+          for (const std::int64_t o : face) compareAcrossFace(acc + 1, self + 1, self + 1 + o, dims[0] - 2);
+          for (const std::int64_t o : diagonal) compareAcrossDiagonal(acc + 1, self + 1, self + 1 + o, dims[0] - 2);
+        }
         for (std::uint32_t x = 0; x < dims[0]; ++x) {
           if (interiorRow && x == 1) x = dims[0] - 1;  // the row's interior is done
           const Vertex v = row + x;
           grid.forEachNeighborIndexed(v, [&](int k, Vertex u) {
-            acc[x] |= static_cast<std::uint8_t>((data[u] < data[v] ? faceLower[k] : 0) | (data[u] == data[v] ? kEqual : 0));
+            acc[x] |= static_cast<std::uint8_t>((isFace[k] && data[u] < data[v] ? kFaceLower : 0) | (data[u] == data[v] ? kEqual : 0));
           });
         }
-        std::uint8_t* out = roles.role.data() + row;
+        std::uint8_t* role = roles.role.data() + row;
+        count += rolesOfRow(role, acc, self, lowest, dims[0]);
         PlateauRoles::Span& span = roles.interior[std::size_t{z} * dims[1] + y];
-        span.begin = dims[0];
-        for (std::uint32_t x = 0; x < dims[0]; ++x) {
-          const std::uint8_t kind = acc[x];
-          count += kind & kEqual;
-          out[x] = !(kind & kEqual) ? kOutside : (kind & kFaceLower) ? kBoundary : self[x] == lowest ? kOutside : kInterior;
-          if (out[x] == kInterior) span = {std::min(span.begin, x), x + 1};
+        const std::uint8_t interior = kInterior;
+        std::uint8_t* const end = role + dims[0];
+        std::uint8_t* const first = std::find(role, end, interior);
+        if (first != end) {
+          const auto last = std::find(std::make_reverse_iterator(end), std::make_reverse_iterator(first), interior);
+          span.begin = static_cast<std::uint32_t>(first - role);
+          span.end = static_cast<std::uint32_t>(last.base() - role);
         }
-        if (span.end == 0) span.begin = 0;
       }
     plateaus += count;
   });
@@ -158,14 +184,15 @@ struct ChamferStep {
   unsigned weight;  // its world length in depth units (≥ 1)
 };
 
-std::vector<ChamferStep> chamferSteps(const std::array<double, 3>& spacing, double unit) {
+// Weights of at most `deepest` (a longer step saturates the depth at once).
+std::vector<ChamferStep> chamferSteps(const std::array<double, 3>& spacing, double unit, long deepest) {
   std::vector<ChamferStep> steps;
   for (int dz = -1; dz <= 0; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) {
           const double length = std::hypot(dx * spacing[0], dy * spacing[1], dz * spacing[2]);
-          steps.push_back({dx, dy, dz, static_cast<unsigned>(std::max(1l, std::lround(length / unit)))});
+          steps.push_back({dx, dy, dz, static_cast<unsigned>(std::clamp(std::lround(length / unit), 1l, deepest))});
         }
   return steps;
 }
@@ -176,12 +203,16 @@ template <typename T, typename D>
 void relaxAlongRow(D* __restrict depth, const D* __restrict from, const T* __restrict value, const T* __restrict neighbour,
                    const std::uint8_t* __restrict role, std::size_t n, unsigned weight) {
   using Depths = ChamferDepths<D>;
-  for (std::size_t x = 0; x < n; ++x) {  // without branches: the compiler's SIMD needs none
-    const unsigned source = from[x], current = depth[x];
-    const unsigned stepped = std::min(source + weight, Depths::kDeepest);
-    const unsigned reached = source == Depths::kUnreached ? Depths::kUnreached : stepped;
-    const bool joins = (role[x] == kInterior) & (neighbour[x] == value[x]);
-    depth[x] = static_cast<D>(joins ? std::min(reached, current) : current);
+  // In D's own width (16 lanes of bytes) and without branches, as masks: the compiler's SIMD
+  // needs that. An unreached source (all ones) stays unreached.
+  const D w = static_cast<D>(weight), deepest = static_cast<D>(Depths::kDeepest), unreached = static_cast<D>(Depths::kUnreached);
+  for (std::size_t x = 0; x < n; ++x) {
+    const D source = from[x], current = depth[x];
+    D sum = static_cast<D>(source + w);
+    sum = sum < source ? unreached : sum;  // saturating
+    const D reached = static_cast<D>(std::min(sum, deepest) | static_cast<D>(-static_cast<int>(source == unreached)));
+    const D joins = static_cast<D>(-static_cast<int>((role[x] == kInterior) & (neighbour[x] == value[x])));
+    depth[x] = static_cast<D>((std::min(reached, current) & joins) | (current & static_cast<D>(~joins)));
   }
 }
 
@@ -242,7 +273,7 @@ template <typename T, typename D>
 void propagateDepths(const Grid& grid, const T* data, const PlateauRoles& roles,
                      const std::array<double, 3>& spacing, ChamferDepths<D>& depths) {
   const lwv::Dims& dims = grid.dims();
-  const std::vector<ChamferStep> steps = chamferSteps(spacing, depths.unit);
+  const std::vector<ChamferStep> steps = chamferSteps(spacing, depths.unit, ChamferDepths<D>::kDeepest);
   const auto pass = [&](int sign) {
     std::vector<std::atomic<std::uint32_t>> rowsDone(dims[2]);
     std::atomic<std::uint32_t> nextSlice{0};
