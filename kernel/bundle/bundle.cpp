@@ -12,6 +12,7 @@
 #include "io/checksum.hpp"
 #include "common/number_ranges.hpp"
 #include "io/atomic_file.hpp"
+#include "io/volume_format.hpp"
 
 namespace lwv::kernel {
 
@@ -103,16 +104,41 @@ struct Sections {
   std::map<std::string, std::string> payload;
 };
 
+/// A volume given where a bundle belongs is the usual mistake (lwv render scan.nii): the refusal
+/// names what the file is, by its name or its kind as lwv info would read it, and the way on.
+[[noreturn]] void refuseNonBundle(const fs::path& file, const std::string& what) {
+  std::string kind;
+  try {
+    switch (detectVolumeFormat(file, what)) {
+      case VolumeFormat::Dicom: kind = fs::is_directory(file) ? "a DICOM folder" : "a DICOM file"; break;
+      case VolumeFormat::Nrrd: kind = "an NRRD volume"; break;
+      case VolumeFormat::Nifti: kind = "a NIfTI volume"; break;
+      case VolumeFormat::MetaImage: kind = "a MetaImage volume"; break;
+      case VolumeFormat::Vti: kind = "a VTK image data volume"; break;
+      case VolumeFormat::Raw: {
+        const std::string name = file.filename().string();
+        if (name.ends_with(".raw") || name.ends_with(".raw.gz")) kind = "a raw volume";
+        break;
+      }
+    }
+  } catch (const InputError&) {
+    // A format lwv does not read: nothing more to say than that it is no bundle.
+  }
+  if (kind.empty()) throw InputError(what, "not an lwv bundle");
+  throw InputError(what, kind + ", not an lwv bundle (make one with lwv preprocess)");
+}
+
 Sections readSections(const fs::path& file, const std::string& what) {
   Sections s;
   std::error_code ec;
   if (!fs::exists(file, ec)) throw InputError(what, "no such file");
+  if (fs::is_directory(file, ec)) refuseNonBundle(file, what);
   const std::uint64_t size = fs::file_size(file, ec);
   if (ec) throw InputError(what, "cannot read: " + ec.message());
   std::ifstream in(file, std::ios::binary);
   char magic[8] = {};
   in.read(magic, sizeof magic);
-  if (in.gcount() != 8 || std::memcmp(magic, kMagic, 8) != 0) throw InputError(what, "not an lwv bundle");
+  if (in.gcount() != 8 || std::memcmp(magic, kMagic, 8) != 0) refuseNonBundle(file, what);
   std::uint32_t count = 0;
   std::uint32_t& version = s.version;
   in.read(reinterpret_cast<char*>(&version), 4);

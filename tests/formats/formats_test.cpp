@@ -647,6 +647,32 @@ TEST(FormatsCli, InfoOfAMetaImageNoLongerSaysDimsUnknown) {
   expectBadInput("info '" + (dir / "stack.tiff").string() + "'", "unsupported format: TIFF");
 }
 
+// "Everywhere": the volume commands name a format lwv does not read, and the bundle commands
+// name a volume given in a bundle's place (once "not an lwv bundle", or for a folder "cannot
+// read: Is a directory").
+TEST(FormatsCli, EveryCommandNamesWhatItWasGivenWhenItCannotUseIt) {
+  TempDir dir;
+  lwv::test::writeFile(dir / "stack.tif", std::string("II*\0", 4));
+  for (const std::string command : {"info", "preprocess", "bench topology"}) {
+    const std::string output = command == "preprocess" ? " -o " + quoted(dir / "x.lwv") : "";
+    expectBadInput(command + " " + quoted(dir / "stack.tif") + output, "stack.tif: unsupported format: TIFF (lwv reads raw, NRRD, DICOM");
+  }
+  const lwv::Dims d{5, 4, 3};
+  writeMetaImage(dir / "ct.mha", nullptr, false, d, knownValues(d));
+  writeNifti(dir / "brain.nii.gz", {6, 5, 4}, 1, 0.0, 0.0);
+  fs::create_directories(dir / "series");
+  const std::pair<fs::path, std::string> volumes[] = {
+      {dir / "ct.mha", "ct.mha: a MetaImage volume, not an lwv bundle (make one with lwv preprocess)"},
+      {dir / "brain.nii.gz", "brain.nii.gz: a NIfTI volume, not an lwv bundle (make one with lwv preprocess)"},
+      {dir / "series", "series: a DICOM folder, not an lwv bundle (make one with lwv preprocess)"},
+      {fs::path(LWV_PROJECT_DATA_DIR) / "neghip_64x64x64_uint8.raw.gz", "a raw volume, not an lwv bundle"},
+      {dir / "stack.tif", "stack.tif: not an lwv bundle"}};
+  for (const auto& [volume, reason] : volumes) {
+    expectBadInput("render " + quoted(volume) + " -o " + quoted(dir / "x.png"), reason);
+    expectBadInput("topology " + quoted(volume), reason);
+  }
+}
+
 TEST(FormatsCli, InfoOfADicomFolderListsItsSeries) {
   REQUIRE_PYDICOM();
   TempDir dir;
