@@ -68,9 +68,12 @@ std::optional<lwv::ScalarType> nrrdType(const std::string& t) {
   return it == names.end() ? std::nullopt : std::optional{it->second};
 }
 
-// "(1,0,0) (0,1,0) (0,0,1)" → the three vectors' lengths; "none" is not allowed for a spatial axis.
-std::optional<std::array<double, 3>> directionLengths(std::string_view value) {
-  std::array<double, 3> lengths{};
+using Vectors = std::array<std::array<double, 3>, 3>;
+
+// "(1,0,0) (0,1,0) (0,0,1)" → the three vectors (missing components 0); "none" is not allowed
+// for a spatial axis.
+std::optional<Vectors> directionVectors(std::string_view value) {
+  Vectors vectors{};
   int axis = 0;
   std::size_t i = 0;
   while (axis < 3) {
@@ -79,22 +82,51 @@ std::optional<std::array<double, 3>> directionLengths(std::string_view value) {
     const auto close = value.find(')', open);
     if (close == std::string_view::npos) return std::nullopt;
     std::string_view inner = value.substr(open + 1, close - open - 1);
-    double sum = 0;
     int count = 0;
     while (!inner.empty()) {
       const auto comma = inner.find(',');
       const auto c = toDouble(trim(inner.substr(0, comma)));
-      if (!c) return std::nullopt;
-      sum += *c * *c;
-      ++count;
+      if (!c || count == 3) return std::nullopt;
+      vectors[axis][count++] = *c;
       if (comma == std::string_view::npos) break;
       inner.remove_prefix(comma + 1);
     }
-    if (count < 1 || count > 3) return std::nullopt;
-    lengths[axis++] = std::sqrt(sum);
+    if (count < 1) return std::nullopt;
+    ++axis;
     i = close + 1;
   }
-  return lengths;
+  return vectors;
+}
+
+double lengthOf(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+/// The signs that turn a vector of the patient space `space` names into LPS; nullopt for a space
+/// that names no patient axes (scanner-xyz, 3D-right-handed, …).
+std::optional<std::array<double, 3>> toLps(const std::string& space) {
+  static const std::map<std::string, std::array<double, 3>> spaces{
+      {"right-anterior-superior", {-1, -1, 1}}, {"ras", {-1, -1, 1}},
+      {"left-anterior-superior", {1, -1, 1}},   {"las", {1, -1, 1}},
+      {"left-posterior-superior", {1, 1, 1}},   {"lps", {1, 1, 1}}};
+  const auto it = spaces.find(space);
+  return it == spaces.end() ? std::nullopt : std::optional{it->second};
+}
+
+/// "space origin: (x,y,z)"; the origin of the grid where absent.
+std::optional<std::array<double, 3>> originOf(const std::string* value) {
+  if (!value) return std::array<double, 3>{0, 0, 0};
+  const auto open = value->find('('), close = value->find(')');
+  if (open == std::string::npos || close == std::string::npos || close < open) return std::nullopt;
+  std::array<double, 3> origin{};
+  std::string_view inner = std::string_view(*value).substr(open + 1, close - open - 1);
+  for (int count = 0; count < 3; ++count) {
+    const auto comma = inner.find(',');
+    if ((comma == std::string_view::npos) != (count == 2)) return std::nullopt;  // exactly three
+    const auto c = toDouble(trim(inner.substr(0, comma)));
+    if (!c) return std::nullopt;
+    origin[count] = *c;
+    if (comma != std::string_view::npos) inner.remove_prefix(comma + 1);
+  }
+  return origin;
 }
 
 struct Fields {
@@ -170,11 +202,41 @@ void parseSpacing(const Fields& f, NrrdHeader& h, const std::string& what) {
       h.spacing[a] = *v;
     }
   } else if (const auto* d = optionalField(f, "space directions")) {
-    const auto lengths = directionLengths(*d);
-    if (!lengths) throw InputError(what, "malformed NRRD 'space directions'");
-    h.spacing = *lengths;
+    const auto vectors = directionVectors(*d);
+    if (!vectors) throw InputError(what, "malformed NRRD 'space directions'");
+    for (int a = 0; a < 3; ++a) h.spacing[a] = lengthOf((*vectors)[a]);
   }
   checkSpacing(h.spacing, what);
+}
+
+/// The patient orientation, where the header gives one: an orientation the header only hints
+/// at (no space, an unknown one, sheared axes) is left out, never guessed, and never refuses
+/// the voxels, which read as before.
+void parseOrientation(const Fields& f, NrrdHeader& h) {
+  const std::string* space = optionalField(f, "space");
+  const std::string* directions = optionalField(f, "space directions");
+  if (!space || !directions) return;
+  const auto signs = toLps(lower(*space));
+  const auto vectors = directionVectors(*directions);
+  const auto origin = originOf(optionalField(f, "space origin"));
+  if (!signs || !vectors || !origin) return;
+  Orientation o;
+  for (int a = 0; a < 3; ++a) {
+    const double length = lengthOf((*vectors)[a]);
+    if (!(length > 0.0) || !std::isfinite(length)) return;
+    for (int r = 0; r < 3; ++r) o.direction[3 * a + r] = (*signs)[r] * (*vectors)[a][r] / length;
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) {
+      double d = 0;
+      for (int r = 0; r < 3; ++r) d += o.direction[3 * a + r] * o.direction[3 * b + r];
+      if (std::abs(d) > 1e-4) return;  // sheared: no patient axes to show the patient by
+    }
+  for (int r = 0; r < 3; ++r) o.origin[r] = (*signs)[r] * (*origin)[r];
+  for (double x : o.origin)
+    if (!std::isfinite(x)) return;
+  o.patient = true;
+  h.orientation = o;
 }
 
 void parseEncoding(const Fields& f, NrrdHeader& h, const std::string& what) {
@@ -219,6 +281,7 @@ NrrdHeader parseNrrdHeader(std::string_view text, const std::string& what) {
   h.type = *type;
   parseSizes(f, h, what);
   parseSpacing(f, h, what);
+  parseOrientation(f, h);
   parseEncoding(f, h, what);
   parseSkips(f, h, what);
   const std::string* file = optionalField(f, "data file");

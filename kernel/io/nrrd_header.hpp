@@ -1,6 +1,7 @@
 // The NRRD header (http://teem.sourceforge.net/nrrd/format.html), as far as lwv reads it:
 // 3-D scalar volumes of type uint8, uint16, int16 or float32, raw or gzip encoded, attached
-// (.nrrd) or detached (.nhdr with "data file").
+// (.nrrd) or detached (.nhdr with "data file"), and the orientation of a patient space ("space:
+// right-anterior-superior" and its kin, "space directions", "space origin") as Slicer writes it.
 #pragma once
 
 #include <array>
@@ -10,6 +11,8 @@
 #include <string_view>
 
 #include <lwv/volume.hpp>
+
+#include "volume/volume.hpp"
 
 namespace lwv::kernel {
 
@@ -26,6 +29,10 @@ struct NrrdHeader {
   std::int64_t byteSkip = 0;   ///< −1: the data are the last bytes of the file (raw only)
   std::size_t headerBytes = 0; ///< bytes up to and including the blank line
   bool terminated = false;     ///< a blank line ended the header (required before attached data)
+  /// In LPS, as every reader gives it: from "space directions" (normalized) and "space origin"
+  /// where "space" names a patient space (RAS, LAS, LPS, long or short); patient false otherwise
+  /// (no space, "scanner-xyz", "3D-right-handed", or directions that are not orthogonal).
+  Orientation orientation;
 };
 
 /// Parses the header at the start of `text` (the file's first bytes; the header ends at the

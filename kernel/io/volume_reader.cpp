@@ -141,7 +141,9 @@ Volume readNrrd(const fs::path& file, const VolumeReadOptions& options, const st
       throw InputError(dataWhat, "has " + std::to_string(size - offset - expected) + " bytes after the volume's data");
     bytes = readBytes(dataFile, offset, expected, dataWhat);
   }
-  return assemble(h.dims, h.type, h.spacing, std::move(bytes), h.bigEndian, options, what);
+  Volume v = assemble(h.dims, h.type, h.spacing, std::move(bytes), h.bigEndian, options, what);
+  v.orientation = h.orientation;
+  return v;
 }
 
 /// The formats read by a library, whose readers hand back the voxels, spacing and orientation:

@@ -63,8 +63,8 @@ const char* toString(ViewPreset preset) {
 PresetAngles presetAngles(const Orientation& orientation, ViewPreset preset, const std::string& what) {
   if (!orientation.patient)
     throw InputError(what, std::string("--view ") + toString(preset) +
-                               ": the volume has no patient orientation (its file gave none, as raw, NRRD and VTI "
-                               "files do not; the default view shows the grid's axes)");
+                               ": the volume has no patient orientation (its file gave none, as raw and VTI files and "
+                               "NRRD files without a patient space do not; the default view shows the grid's axes)");
   const Look look = lookOf(preset);
   return cameraAngles(toWorld(orientation, look.forward), toWorld(orientation, look.up));
 }

@@ -26,7 +26,8 @@ struct PresetAngles {
 };
 
 /// The angles of `preset` for a volume of `orientation`. Throws InputError naming `what` when the
-/// volume has no patient orientation (raw, NRRD, VTI: nothing says where anterior is).
+/// volume has no patient orientation (raw, VTI, NRRD without a patient space: nothing says
+/// where anterior is).
 PresetAngles presetAngles(const Orientation& orientation, ViewPreset preset, const std::string& what);
 
 /// The angles of the camera that looks along `forward` with `up` at the top of the image (world

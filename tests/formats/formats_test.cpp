@@ -810,6 +810,27 @@ TEST(FormatsCli, OrientationIsPrintedAndKeptInTheBundle) {
   EXPECT_EQ(kept.direction, read.direction);
 }
 
+// A NRRD from Slicer ("space: right-anterior-superior") has a patient orientation too: lwv
+// info names it and the presets show the head from its sides as for the same grid from DICOM.
+TEST(FormatsCli, ANrrdInAPatientSpaceHasItsOrientationAndThePresets) {
+  TempDir dir;
+  const lwv::Dims d{12, 10, 8};
+  const auto values = knownValues(d);
+  std::ostringstream header;
+  header << "NRRD0004\ntype: short\ndimension: 3\nspace: right-anterior-superior\nsizes: 12 10 8\n"
+            "space directions: (-0.5,0,0) (0,-0.5,0) (0,0,2)\nendian: little\nencoding: raw\n"
+            "space origin: (60,70,-10)\n\n";
+  lwv::test::writeFile(dir / "head.nrrd", header.str() + std::string(reinterpret_cast<const char*>(values.data()), values.size() * 2));
+  const auto info = runLwv("info " + quoted(dir / "head.nrrd") + " --json");
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["orientation"], "LPS") << "RAS directions (−x, −y) are LPS's axes";
+  EXPECT_EQ(j["origin"], nlohmann::json({-60.0, -70.0, -10.0}));
+  ASSERT_EQ(runLwv("preprocess " + quoted(dir / "head.nrrd") + " --branches 4 -o " + quoted(dir / "head.lwv")).exitCode, 0);
+  const auto r = runLwv("render " + quoted(dir / "head.lwv") + " --view left --width 32 --height 24 -o " + quoted(dir / "left.png"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 TEST(FormatsCli, ViewPresetsTurnTheCameraFromTheBundlesOrientation) {
   REQUIRE_PYDICOM();
   TempDir dir;

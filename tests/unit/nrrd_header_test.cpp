@@ -91,3 +91,33 @@ TEST(NrrdHeader, MalformedHeadersAreRefusedWithTheReason) {
             std::string::npos);
   EXPECT_NE(errorOf(kTooth.substr(0, kTooth.size() - 1) + "data file: LIST\n").find("multi-file"), std::string::npos);
 }
+
+// Issue 25: the patient orientation of a NRRD (Slicer writes "space", "space directions" and
+// "space origin"), in LPS as every reader gives it, so that the view presets work on it.
+TEST(NrrdHeader, APatientSpaceGivesTheOrientationInLps) {
+  const auto lps = parseNrrdHeader(kTooth, "h").orientation;
+  EXPECT_TRUE(lps.patient);
+  EXPECT_EQ(lps.direction, (std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  for (const char* ras : {"space: right-anterior-superior", "space: RAS"}) {
+    const auto h = parseNrrdHeader(
+        replaced(replaced(replaced(kTooth, "space: left-posterior-superior", ras), "(1,0,0) (0,1,0) (0,0,1)", "(0,3,4) (2,0,0) (0,-1.2,0.9)"),
+                 "space origin: (0,0,0)", "space origin: (10, -20.5, 30)"),
+        "h");
+    EXPECT_TRUE(h.orientation.patient) << ras;
+    const std::array<double, 9> expected{-0.0, -0.6, 0.8, -1, -0.0, 0, -0.0, 0.8, 0.6};
+    for (int i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(h.orientation.direction[i], expected[i]) << ras << " " << i;
+    EXPECT_EQ(h.orientation.origin, (std::array<double, 3>{-10, 20.5, 30}));
+    EXPECT_DOUBLE_EQ(h.spacing[0], 5.0) << "the spacing is the directions' lengths still";
+  }
+  const auto las = parseNrrdHeader(replaced(kTooth, "left-posterior-superior", "left-anterior-superior"), "h").orientation;
+  EXPECT_EQ(las.direction, (std::array<double, 9>{1, 0, 0, 0, -1, 0, 0, 0, 1}));
+  // No patient axes, or axes that do not make a frame: no orientation, and the voxels read as before.
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"space: left-posterior-superior", "space: scanner-xyz"},
+                                 {"space: left-posterior-superior\n", ""},
+                                 {"(1,0,0) (0,1,0) (0,0,1)", "(1,0,0) (1,1,0) (0,0,1)"},
+                                 {"space origin: (0,0,0)", "space origin: (0,0)"}}) {
+    const auto h = parseNrrdHeader(replaced(kTooth, from, to), "h");
+    EXPECT_FALSE(h.orientation.patient) << to;
+    EXPECT_EQ(h.dims, (lwv::Dims{103, 94, 161}));
+  }
+}

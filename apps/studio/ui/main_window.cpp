@@ -274,8 +274,8 @@ void MainWindow::updateActions() {
   for (QAction* a : presets_) {
     a->setEnabled(patient && !loading_);
     a->setToolTip(!open || patient ? QString()
-                                   : tr("The volume has no patient orientation: raw, NRRD and VTK image data files give "
-                                        "none (DICOM, NIfTI and MetaImage do)"));
+                                   : tr("The volume has no patient orientation: raw and VTK image data files give none, "
+                                        "nor NRRD files without a patient space (DICOM, NIfTI and MetaImage do)"));
   }
   if (open) {
     undo_->setEnabled(document_.edits().canUndo());
