@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 
 #include "topology/keys.hpp"
 #include "topology/parallel.hpp"
@@ -18,21 +20,64 @@ struct PlateauReader {
   const lwv::VolumeView& volume;
   std::uint64_t at(Vertex v) const { return orderKey(order.key(v), v); }
   double depth(Vertex v) const { return order.depthOf(order.key(v)); }
+  // Equal values have equal ranks in the refined keys: one array read (a cache miss per vertex,
+  // the cost of this pass, where the branches' vertices lie all over the grid), not two.
+  bool sameValue(Vertex a, Vertex b) const { return order.key(a) >> order.placeBits == order.key(b) >> order.placeBits; }
   double value(Vertex v) const { return volume.valueAt(v); }
 };
 
-// The branches' segments and children, kept current while blobs are swapped off.
-struct Ownership {
-  std::vector<std::vector<std::uint32_t>> segments, children;
+// Lists per branch, as one flat array (a counting sort: no allocation per branch, of which there
+// may be a hundred thousand) until a swap gives a branch a list of its own.
+class ListsPerBranch {
+ public:
+  // items[i] belongs to branch ownerOf(i), for i < count.
+  template <typename OwnerOf>
+  ListsPerBranch(std::size_t branches, std::size_t count, OwnerOf&& ownerOf) : start_(branches + 1, 0), own_(branches), replaced_(branches, 0) {
+    for (std::size_t i = 0; i < count; ++i)
+      if (const std::uint32_t b = ownerOf(i); b != kNone) ++start_[b + 1];
+    for (std::size_t b = 0; b < branches; ++b) start_[b + 1] += start_[b];
+    items_.resize(start_[branches]);
+    std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < count; ++i)
+      if (const std::uint32_t b = ownerOf(i); b != kNone) items_[next[b]++] = static_cast<std::uint32_t>(i);
+  }
+  std::span<const std::uint32_t> of(std::uint32_t b) const {
+    if (replaced_[b]) return own_[b];
+    return {items_.data() + start_[b], items_.data() + start_[b + 1]};
+  }
+  void set(std::uint32_t b, std::vector<std::uint32_t> list) {
+    own_[b] = std::move(list);
+    replaced_[b] = 1;
+  }
+
+ private:
+  std::vector<std::uint32_t> start_, items_;
+  std::vector<std::vector<std::uint32_t>> own_;
+  std::vector<char> replaced_;  // the branches whose list is own_[b] (perhaps emptied)
+};
+
+// The branches' segments and children, kept current while blobs are swapped off. The segments
+// (a list of every arc and node) only once a first blob is found: most scans have none.
+class Ownership {
+ public:
+  explicit Ownership(const Decomposition& d)
+      : children(d.branches.size(), d.branches.size(), [&](std::size_t b) { return b == 0 ? kNone : d.branches[b].parent; }),
+        top(d.branches.size()),
+        d_(d) {
+    for (std::uint32_t b = 0; b < d.branches.size(); ++b) top[b] = d.branches[b].extremum;
+  }
+  ListsPerBranch& segments() {
+    if (!segments_)
+      segments_.emplace(d_.branches.size(), d_.segmentBranch.size(), [&](std::size_t s) { return d_.segmentBranch[s]; });
+    return *segments_;
+  }
+
+  ListsPerBranch children;
   std::vector<Vertex> top;  // each branch's highest vertex (the root's may differ from its extremum)
 
-  explicit Ownership(const Decomposition& d) : segments(d.branches.size()), children(d.branches.size()), top(d.branches.size()) {
-    for (std::uint32_t s = 0; s < d.segmentBranch.size(); ++s) segments[d.segmentBranch[s]].push_back(s);
-    for (std::uint32_t b = 0; b < d.branches.size(); ++b) {
-      top[b] = d.branches[b].extremum;
-      if (b != 0) children[d.branches[b].parent].push_back(b);
-    }
-  }
+ private:
+  const Decomposition& d_;
+  std::optional<ListsPerBranch> segments_;
 };
 
 // The rival whose saddle is the branch's neck: a maximum of the same plateau hanging on it, at
@@ -40,12 +85,12 @@ struct Ownership {
 std::uint32_t neckRival(const Decomposition& d, const Ownership& own, const PlateauReader& r, std::uint32_t b,
                         double minDepth) {
   const Vertex top = own.top[b];
-  const double value = r.value(top), deepest = r.depth(top) - minDepth;
-  if (r.depth(top) < minDepth) return kNone;
+  const double topDepth = r.depth(top), deepest = topDepth - minDepth;
+  if (topDepth < minDepth) return kNone;
   std::uint32_t best = kNone;
-  for (const std::uint32_t c : own.children[b]) {
+  for (const std::uint32_t c : own.children.of(b)) {
     const FullBranch& child = d.branches[c];
-    if (child.kind != lwv::BranchKind::Max || r.value(child.extremum) != value || r.value(child.saddle) != value) continue;
+    if (child.kind != lwv::BranchKind::Max || !r.sameValue(child.extremum, top) || !r.sameValue(child.saddle, top)) continue;
     if (r.depth(child.saddle) > deepest) continue;
     if (best == kNone || r.at(child.saddle) > r.at(d.branches[best].saddle)) best = c;
   }
@@ -61,22 +106,24 @@ void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>
     return s < arcCount ? r.at(nodes[arcs[s].lower]) >= neck : r.at(nodes[s - arcCount]) > neck;
   };
   std::vector<std::uint32_t> up, stay;
-  for (const std::uint32_t s : own.segments[b]) (above(s) ? up : stay).push_back(s);
+  for (const std::uint32_t s : own.segments().of(b)) (above(s) ? up : stay).push_back(s);
+  const std::span<const std::uint32_t> rivalSegments = own.segments().of(rival);
   for (const std::uint32_t s : up) d.segmentBranch[s] = rival;
-  for (const std::uint32_t s : own.segments[rival]) d.segmentBranch[s] = b;
-  stay.insert(stay.end(), own.segments[rival].begin(), own.segments[rival].end());
-  own.segments[b] = std::move(stay);
-  own.segments[rival] = std::move(up);
+  for (const std::uint32_t s : rivalSegments) d.segmentBranch[s] = b;
+  stay.insert(stay.end(), rivalSegments.begin(), rivalSegments.end());
+  own.segments().set(b, std::move(stay));
+  own.segments().set(rival, std::move(up));
 
   std::vector<std::uint32_t> upKids, stayKids;
-  for (const std::uint32_t c : own.children[b])
+  for (const std::uint32_t c : own.children.of(b))
     if (c != rival) (r.at(d.branches[c].saddle) > neck ? upKids : stayKids).push_back(c);
+  const std::span<const std::uint32_t> rivalKids = own.children.of(rival);
   for (const std::uint32_t c : upKids) d.branches[c].parent = rival;
-  for (const std::uint32_t c : own.children[rival]) d.branches[c].parent = b;
-  stayKids.insert(stayKids.end(), own.children[rival].begin(), own.children[rival].end());
+  for (const std::uint32_t c : rivalKids) d.branches[c].parent = b;
+  stayKids.insert(stayKids.end(), rivalKids.begin(), rivalKids.end());
   stayKids.push_back(rival);
-  own.children[b] = std::move(stayKids);
-  own.children[rival] = std::move(upKids);
+  own.children.set(b, std::move(stayKids));
+  own.children.set(rival, std::move(upKids));
 
   const Vertex blobTop = own.top[b];
   own.top[b] = own.top[rival];
@@ -89,7 +136,7 @@ void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>
 
 void fillDepths(Decomposition& d, const PlateauReader& r) {
   for (FullBranch& b : d.branches)
-    b.depth = r.order.refined() && r.value(b.extremum) == r.value(b.saddle)
+    b.depth = r.order.refined() && r.sameValue(b.extremum, b.saddle)
                   ? std::abs(r.depth(b.extremum) - r.depth(b.saddle))
                   : 0.0;
 }
