@@ -23,6 +23,17 @@ std::array<float, 3> branchColor(lwv::BranchId branch) {
   }
 }
 
+std::uint16_t dominantBranch(const lwv::RayTrace& trace) {
+  std::map<lwv::BranchId, float> visibility;
+  float alpha = 0.f;
+  for (const auto& s : trace.samples) visibility[s.branch] += s.visibility, alpha += s.visibility;
+  if (visibility.empty() || !(alpha > 0.f)) return 0xFFFF;
+  auto best = visibility.begin();
+  for (auto it = visibility.begin(); it != visibility.end(); ++it)
+    if (it->second > best->second) best = it;
+  return static_cast<std::uint16_t>(best->first);
+}
+
 lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* dominant) {
   const lwv::Viewport vp = renderer.viewport();
   lwv::Image image;
@@ -34,18 +45,15 @@ lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* domi
     for (std::uint32_t x = 0; x < vp.width; ++x) row[x] = {x + 0.5, y + 0.5};
     const auto traces = renderer.trace(row);
     for (std::uint32_t x = 0; x < vp.width && x < traces.size(); ++x) {
-      std::map<lwv::BranchId, float> visibility;
+      const std::uint16_t branch = dominantBranch(traces[x]);
+      if (branch == 0xFFFF) continue;
       float alpha = 0.f;
-      for (const auto& s : traces[x].samples) visibility[s.branch] += s.visibility, alpha += s.visibility;
-      if (visibility.empty() || !(alpha > 0.f)) continue;
-      auto best = visibility.begin();
-      for (auto it = visibility.begin(); it != visibility.end(); ++it)
-        if (it->second > best->second) best = it;
-      const auto c = branchColor(best->first);
+      for (const auto& s : traces[x].samples) alpha += s.visibility;
+      const auto c = branchColor(branch);
       float* px = &image.rgba[(static_cast<std::size_t>(y) * vp.width + x) * 4];
       alpha = std::min(alpha, 1.f);
       px[0] = c[0] * alpha, px[1] = c[1] * alpha, px[2] = c[2] * alpha, px[3] = alpha;  // premultiplied
-      if (dominant) (*dominant)[static_cast<std::size_t>(y) * vp.width + x] = static_cast<std::uint16_t>(best->first);
+      if (dominant) (*dominant)[static_cast<std::size_t>(y) * vp.width + x] = branch;
     }
   }
   return image;

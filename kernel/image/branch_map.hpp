@@ -12,6 +12,9 @@ namespace lwv::kernel {
 /// A distinct, stable colour per branch id (golden-ratio hues), straight RGB in [0,1].
 std::array<float, 3> branchColor(lwv::BranchId branch);
 
+/// The branch whose samples contribute most to a traced pixel; 0xFFFF where nothing shows.
+std::uint16_t dominantBranch(const lwv::RayTrace& trace);
+
 /// The dominant branch of every pixel of the renderer's current view (traced row by row).
 /// `dominant`, when given, receives the branch per pixel (row-major; 0xFFFF where nothing shows).
 lwv::Image branchMap(RendererSession& renderer, std::vector<std::uint16_t>* dominant = nullptr);

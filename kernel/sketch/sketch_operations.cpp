@@ -5,6 +5,7 @@
 #include "common/input_error.hpp"
 #include "editing/stroke_context.hpp"
 #include "editing/style_transfer.hpp"
+#include "sketch/loop_target.hpp"
 #include "sketch/straighten.hpp"
 
 namespace lwv::kernel {
@@ -111,6 +112,23 @@ std::set<lwv::BranchId> featureOrGroupUnder(const EditDocument& doc, StrokeConte
   return {under.workingBranch};
 }
 
+// What a pigtail removes: the feature its loop marks (loop_target.hpp), with the rest of its
+// group, never a locked branch. A pigtail whose loop shows nothing acts under its straightened
+// shaft, as the paper's hybrid strokes do.
+std::set<lwv::BranchId> pigtailTargets(const EditDocument& doc, StrokeContext& context, RendererSession& renderer,
+                                       const lwv::Stroke& drawn, const lwv::Stroke& shaft) {
+  const BranchSets& sets = doc.sets();
+  if (const auto marked = branchMarkedByLoop(renderer, largestLoop(drawn), sets.locks)) {
+    std::set<lwv::BranchId> targets{marked->branch};
+    if (const auto* group = sets.groupOf(marked->branch))
+      for (lwv::BranchId b : *group)
+        if (!sets.locks.count(b)) targets.insert(b);
+    return targets;
+  }
+  const auto under = context.infer(shaft, lwv::Scope::Local);
+  return {under.branches.begin(), under.branches.end()};
+}
+
 }  // namespace
 
 void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& doc,
@@ -139,11 +157,10 @@ void applySketch(const Recognition& recognised, const std::array<float, 3>& colo
     } else if (rec.gesture == "arrow") {
       openGhostView(doc, selectionOrFeatureUnder(doc, context, rec.positional, what + ": arrow"));
     } else if (rec.gesture == "pigtail") {
-      // The branches under it become fully transparent — the whole branch, not just the value
+      // The marked branches become fully transparent — the whole branch, not just the value
       // range seen, so that no shell of the feature is left; colours stay for a later eraser
       // stroke that brings them back.
-      const auto under = context.infer(rec.positional, lwv::Scope::Local);
-      for (lwv::BranchId b : under.branches) {
+      for (lwv::BranchId b : pigtailTargets(doc, context, renderer, recognised.positional, rec.positional)) {
         lwv::Rgba* row = doc.row(b);
         for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i].a = 0.f;
       }

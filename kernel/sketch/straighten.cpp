@@ -1,6 +1,7 @@
 #include "sketch/straighten.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <lwv/stroke_geometry.hpp>
@@ -52,7 +53,34 @@ std::vector<Point> movingAverage(const std::vector<Point>& p, std::size_t halfWi
   return out;
 }
 
+// Twice the signed area of a closed polygon (shoelace).
+double twiceArea(const std::vector<Point>& polygon) {
+  double sum = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point& a = polygon[i];
+    const Point& b = polygon[(i + 1) % polygon.size()];
+    sum += a.x * b.y - b.x * a.y;
+  }
+  return sum;
+}
+
 }  // namespace
+
+std::vector<Point> largestLoop(const lwv::Stroke& stroke, std::size_t samples) {
+  if (stroke.points.size() < 4) return {};
+  const auto p = lwv::geometry::resample(stroke, std::max<std::size_t>(samples, 16));
+  std::vector<Point> best;
+  double bestArea = 0;
+  for (std::size_t i = 0; i + 1 < p.size(); ++i)
+    for (std::size_t j = i + 2; j + 1 < p.size(); ++j) {
+      if (!lwv::geometry::segmentsCross(p[i], p[i + 1], p[j], p[j + 1])) continue;
+      std::vector<Point> loop{crossing(p[i], p[i + 1], p[j], p[j + 1])};
+      loop.insert(loop.end(), p.begin() + static_cast<std::ptrdiff_t>(i) + 1, p.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+      const double area = std::abs(twiceArea(loop));
+      if (area > bestArea) bestArea = area, best = std::move(loop);
+    }
+  return best;
+}
 
 lwv::Stroke straightenStroke(const lwv::Stroke& stroke, std::size_t samples, double smoothing) {
   if (stroke.points.size() < 2 || samples < 2) return stroke;

@@ -215,18 +215,18 @@ TEST_F(Sketching, AColoredLineColoursTheFeatureUnderIt) {
 
 namespace {
 
-// A pigtail standing over blob B whose loop swings out over blob C: its shaft (x ≈ 190–196)
-// is where the user means; the loop is only the gesture's shape.
-std::string wideLoopPigtail() {
-  const std::vector<std::pair<double, double>> corners{{196, 10}, {196, 50}, {330, 40}, {340, 64}, {330, 88}, {190, 45}, {196, 118}};
+// A pigtail whose loop circles blob C (centre x ≈ 327 px) and whose tail runs on to the left,
+// straight across blob B (x ≈ 196): a lead-in, a spiral of radius 36–44 px around C, then the tail.
+std::string pigtailAroundCWithItsTailAcrossB() {
   lwv::Stroke s;
-  for (std::size_t i = 0; i + 1 < corners.size(); ++i)
-    for (int k = 0; k < 40; ++k) {
-      const double t = k / 40.0;
-      s.points.push_back({corners[i].first + t * (corners[i + 1].first - corners[i].first),
-                          corners[i].second + t * (corners[i + 1].second - corners[i].second), 0, 1});
-    }
-  s.points.push_back({corners.back().first, corners.back().second, 0, 1});
+  const auto add = [&](double x, double y) { s.points.push_back({x, y, 0, 1}); };
+  for (int k = 0; k < 10; ++k) add(380 - 1.7 * k, 40 + 2.4 * k);
+  for (int k = 0; k <= 120; ++k) {
+    const double t = (2 * M_PI + 0.5) * k / 120.0, r = 36 + 8 * t / (2 * M_PI);
+    add(327 + r * std::cos(t), 64 + r * std::sin(t));
+  }
+  const auto end = s.points.back();
+  for (int k = 1; k <= 60; ++k) add(end.x + (150 - end.x) * k / 60.0, end.y + (64 - end.y) * k / 60.0);
   std::string points;
   for (const auto& p : s.points) points += (points.empty() ? "[" : ",[") + std::to_string(p.x) + "," + std::to_string(p.y) + "]";
   return points;
@@ -234,12 +234,17 @@ std::string wideLoopPigtail() {
 
 }  // namespace
 
-TEST_F(Sketching, APigtailActsWhereItsStraightenedShaftIsNotWhereItsLoopSwings) {
+TEST_F(Sketching, APigtailRemovesWhatItsLoopCirclesNotWhatItsTailCrosses) {
   const auto before = renderer_->render();
-  run(R"({"sketch":[)" + wideLoopPigtail() + "]}");
+  ASSERT_GT(at(before, 40)[3], 0.3f);
+  ASSERT_GT(at(before, 24)[3], 0.3f);
+  const std::string stroke = pigtailAroundCWithItsTailAcrossB();
+  const auto parsed = parseSession(R"({"version":1,"operations":[{"sketch":[)" + stroke + "]}]}", "session", host_, view_);
+  ASSERT_EQ(recognise(strokeThrough(parsed.operations.at(0).points)), "pigtail");
+  run(R"({"sketch":[)" + stroke + "]}");
   const auto after = renderer_->render();
-  EXPECT_LT(at(after, 24)[3], 0.02f) << "blob B, under the shaft, vanished";
-  EXPECT_EQ(at(after, 40)[3], at(before, 40)[3]) << "blob C, under the loop only, stays";
+  EXPECT_LT(at(after, 40)[3], 0.02f) << "blob C, inside the loop, vanished";
+  EXPECT_EQ(at(after, 24)[3], at(before, 24)[3]) << "blob B, under the tail only, stays";
   EXPECT_EQ(at(after, 8)[3], at(before, 8)[3]);
 }
 
@@ -268,6 +273,30 @@ TEST_F(Sketching, AnArrowWithSourceAndDestinationStrokesTransfersTheColourStyle)
   EXPECT_THROW(run(R"({"sketch":[)" + sketchOver("arrow", 24, 0.6) + R"(],"source":[[62,60],[66,62]]})"), InputError)
       << "both strokes are needed";
   (void)table;
+}
+
+TEST(Straightening, TheLargestLoopIsTheClosedPathBetweenTwoCrossingSegments) {
+  // Right along y = 0, up, left, then down through the first segment at (5, 0): a 5 × 10 loop.
+  lwv::Stroke s;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {10, 0}, {10, 10}, {5, 10}, {5, -5}})
+    s.points.push_back({x, y, 0, 1});
+  const auto loop = largestLoop(s, 256);
+  ASSERT_GE(loop.size(), 4u);
+  double twiceArea = 0, minX = 1e9, maxX = -1e9, minY = 1e9, maxY = -1e9;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const auto& a = loop[i];
+    const auto& b = loop[(i + 1) % loop.size()];
+    twiceArea += a.x * b.y - b.x * a.y;
+    minX = std::min(minX, a.x), maxX = std::max(maxX, a.x), minY = std::min(minY, a.y), maxY = std::max(maxY, a.y);
+  }
+  EXPECT_NEAR(std::abs(twiceArea) / 2, 50.0, 1.0);
+  EXPECT_NEAR(minX, 5.0, 0.2);
+  EXPECT_NEAR(maxX, 10.0, 0.01);
+  EXPECT_NEAR(minY, 0.0, 0.01);
+  EXPECT_NEAR(maxY, 10.0, 0.01);
+  lwv::Stroke straight;
+  for (int k = 0; k < 10; ++k) straight.points.push_back({double(k), 2.0 * k, 0, 1});
+  EXPECT_TRUE(largestLoop(straight).empty());
 }
 
 TEST(Straightening, CutsLoopsOutAndLeavesAStraightStrokeStraight) {
