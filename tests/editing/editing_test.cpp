@@ -574,3 +574,151 @@ TEST_F(Editing, StrengthIsHowFarOneStrokeMovesWhatItCoversHoweverLongTheStroke) 
     }
   EXPECT_GT(both, 10u);
 }
+
+// ---- Issue 22: the editing model's behaviours, each against an independent reason ----
+
+namespace {
+
+// Rows of the table equal, entry for entry and style for style (a locked row must be byte-identical).
+bool sameRow(const lwv::TransferFunctionTable& a, const lwv::TransferFunctionTable& b, lwv::BranchId r) {
+  for (std::size_t i = 0; i < a.bins(); ++i) {
+    const auto &x = a.at(r, i), &y = b.at(r, i);
+    if (x.r != y.r || x.g != y.g || x.b != y.b || x.a != y.a) return false;
+  }
+  return a.style(r) == b.style(r);
+}
+
+class EditingModel : public Editing {
+ protected:
+  // The branch of the blob centred at x, read from the labels (not from a tool).
+  lwv::BranchId blob(double x) const {
+    return bundle_.labels[lwv::voxelIndex(bundle_.volume.dims, static_cast<std::uint32_t>(x), 7, 7)];
+  }
+  std::string select(std::initializer_list<double> blobs) const {
+    std::ostringstream out;
+    out << R"({"command":"select","branches":[)";
+    for (double x : blobs) out << (x == *blobs.begin() ? "" : ",") << blob(x);
+    out << "]}";
+    return out.str();
+  }
+  std::string colorize(double x, const std::string& extra = "") const { return tool("colorize", x, R"("color":[0,0,1],"strength":0.9)" + extra); }
+  // {"tool":NAME,PARAMETERS,"points":a stroke over the blob at x}
+  std::string tool(const std::string& name, double x, const std::string& parameters) const {
+    std::ostringstream out;
+    out << R"({"tool":")" << name << "\"," << parameters << R"(,"points":)" << strokeOver(x) << "}";
+    return out.str();
+  }
+  void runOps(const std::string& ops) { run(R"({"version":1,"operations":[)" + ops + "]}"); }
+};
+
+}  // namespace
+
+TEST(ColorLab, HalfWayIsTheMidpointInLabNotInRgb) {
+  // Black and white: L* 0 and 100, so half-way is L* = 50, a* = b* = 0: Y = ((50 + 16) / 116)³ =
+  // 0.184187 on every channel (a linear-RGB blend would give 0.5).
+  const Rgb grey = blendInLab({0, 0, 0}, {1, 1, 1}, 0.5);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(grey[k], 0.184187, 2e-4) << k;
+  const Rgb quarter = blendInLab({0, 0, 0}, {1, 1, 1}, 0.25);  // L* = 25: Y = (41/116)³ = 0.044154
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(quarter[k], 0.044154, 2e-4) << k;
+  // Red, published D65 value L*a*b* = (53.2408, 80.0925, 67.2032).
+  const Rgb red = linearRgbToLab({1, 0, 0});
+  EXPECT_NEAR(red[0], 53.2408, 0.01);
+  EXPECT_NEAR(red[1], 80.0925, 0.02);
+  EXPECT_NEAR(red[2], 67.2032, 0.02);
+  // (0.8, 0.2, 0.1) is L*a*b* (63.3748, 38.5614, 37.2879), (0.1, 0.3, 0.6) is (59.8090, −3.5329,
+  // −33.9775); their mean (61.5919, 17.5142, 1.6552) is linear RGB (0.457761, 0.253158, 0.289267)
+  // — worked through the sRGB matrix and the CIE 15 formulas by hand (a script, not this code);
+  // an RGB blend gives (0.45, 0.25, 0.35).
+  const Rgb mid = blendInLab({0.8, 0.2, 0.1}, {0.1, 0.3, 0.6}, 0.5);
+  EXPECT_NEAR(mid[0], 0.457761, 1e-4);
+  EXPECT_NEAR(mid[1], 0.253158, 1e-4);
+  EXPECT_NEAR(mid[2], 0.289267, 1e-4);
+}
+
+TEST(EditDocument, ANewEditAfterUndoLeavesNothingToRedo) {
+  EditDocument doc(tableFrom(rampSpec(), 2));
+  doc.beginEdit("first");
+  doc.row(0)[10].a = 0.9f;
+  doc.endEdit();
+  doc.undo();
+  ASSERT_TRUE(doc.canRedo());
+  doc.beginEdit("second");
+  doc.row(1)[20].a = 0.4f;
+  doc.endEdit();
+  const auto afterSecond = doc.table();
+  EXPECT_FALSE(doc.canRedo()) << "the first edit's branch of history is gone";
+  EXPECT_TRUE(doc.redo().empty());
+  EXPECT_TRUE(doc.table() == afterSecond);
+  EXPECT_NE(doc.table().at(0, 10).a, 0.9f) << "redo did not bring the undone edit back";
+}
+
+TEST_F(EditingModel, GroupScopeAndTheAutomaticScopeReachTheWholeGroupAndUngroupEndsIt) {
+  const auto original = document_->table();
+  runOps(select({8, 40}) + R"(,{"command":"group"},{"command":"select-none"},)" + colorize(8, R"(,"scope":"group")"));
+  EXPECT_FALSE(sameRow(document_->table(), original, blob(8)));
+  EXPECT_FALSE(sameRow(document_->table(), original, blob(40))) << "C is in A's group";
+  EXPECT_TRUE(sameRow(document_->table(), original, blob(24)));
+  const auto grouped = document_->table();
+  runOps(R"({"command":"undo"})");
+  runOps(colorize(8));  // no scope given: groups exist, so the group
+  EXPECT_TRUE(document_->table() == grouped) << "the automatic scope is the group when there are groups";
+  runOps(R"({"command":"undo"},)" + select({8}) + R"(,{"command":"ungroup"},{"command":"select-none"},)" + colorize(8));
+  EXPECT_TRUE(document_->sets().groups.empty());
+  EXPECT_FALSE(sameRow(document_->table(), original, blob(8)));
+  EXPECT_TRUE(sameRow(document_->table(), original, blob(40))) << "ungrouped: local again";
+}
+
+TEST_F(EditingModel, LockedRowsAreByteIdenticalUnderEveryEditAndUnlockReleasesThem) {
+  runOps(select({24}) + R"(,{"command":"lock"},{"command":"select-none"})");
+  const auto locked = document_->table();
+  const auto litBefore = document_->litSpheres();
+  runOps(colorize(8, R"(,"scope":"global")"));
+  EXPECT_TRUE(sameRow(document_->table(), locked, blob(24))) << "a global stroke";
+  EXPECT_FALSE(sameRow(document_->table(), locked, blob(40))) << "the global stroke reached the unlocked";
+  const auto afterGlobal = document_->table();
+  runOps(colorize(24));
+  EXPECT_TRUE(document_->table() == afterGlobal) << "a stroke right over the locked blob: it is no working branch";
+  const auto beforeTransfer = document_->table();
+  std::ostringstream transfer;
+  transfer << R"({"command":"style-transfer","from":[)" << blob(8) << R"(],"to":[)" << blob(24) << "]}";
+  runOps(transfer.str());
+  EXPECT_TRUE(sameRow(document_->table(), beforeTransfer, blob(24))) << "style transfer onto a locked branch";
+  runOps(select({24, 40}) + R"(,{"command":"style","style":{"color":[0,0,1]}})");
+  EXPECT_EQ(document_->litSpheres().styles.count(blob(24)), litBefore.styles.count(blob(24))) << "no style on a locked branch";
+  EXPECT_EQ(document_->litSpheres().styles.count(blob(40)), 1u);
+  runOps(select({24}) + R"(,{"command":"unlock"},{"command":"select-none"},)" + colorize(24));
+  EXPECT_TRUE(document_->sets().locks.empty());
+  EXPECT_FALSE(sameRow(document_->table(), locked, blob(24))) << "unlocked, the stroke reaches it";
+}
+
+TEST_F(EditingModel, TheMagicWandCreatesExtendsAndRemoves) {
+  auto wand = [&](double x, const std::string& mode) { runOps(tool("magic-wand", x, "\"mode\":\"" + mode + "\"")); };
+  wand(8, "create");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{blob(8)}));
+  wand(40, "extend");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{blob(8), blob(40)}));
+  wand(8, "remove");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{blob(40)}));
+  wand(24, "create");
+  EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{blob(24)})) << "create replaces";
+}
+
+TEST_F(EditingModel, EraserIncreaseBrightnessBrighterAndSilhouetteRemoveGoTheirWay) {
+  const auto original = document_->table();
+  runOps(tool("eraser", 24, R"("mode":"increase","strength":1.0)"));
+  const auto& t = document_->table();
+  int raised = 0;
+  for (std::size_t i = 0; i < t.bins(); ++i) {
+    EXPECT_GE(t.at(blob(24), i).a, original.at(blob(24), i).a) << "bin " << i;
+    raised += t.at(blob(24), i).a > original.at(blob(24), i).a;
+  }
+  EXPECT_GT(raised, 0);
+  EXPECT_TRUE(sameRow(t, original, blob(8)));
+  // Strength is per stroke, from the start style (docs/decisions.md, issue 24 item 1).
+  runOps(tool("brightness", 8, R"("mode":"brighter","strength":0.3)"));
+  EXPECT_FLOAT_EQ(document_->table().style(blob(8)).brightness, 1.3f);
+  runOps(tool("silhouette", 40, R"("mode":"add","strength":0.5)") + "," + tool("silhouette", 40, R"("mode":"remove","strength":0.2)"));
+  EXPECT_NEAR(document_->table().style(blob(40)).silhouette, 0.3f, 1e-6);
+  runOps(tool("silhouette", 40, R"("mode":"remove","strength":1.0)"));
+  EXPECT_EQ(document_->table().style(blob(40)).silhouette, 0.f) << "clamped at none";
+}
