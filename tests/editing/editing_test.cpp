@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "blob_scenes.hpp"
 #include "bundle/bundle.hpp"
 #include "common/input_error.hpp"
@@ -314,6 +316,16 @@ TEST(StyleTransfer, ImposesTheSourcesStatisticsAndStaysStableAtTheExtremes) {
       EXPECT_NEAR(dst.deviation[k], src.deviation[k], 2e-3) << k;
     }
   }
+  // By hand, not through colourStatistics: the source's red is 0.2 + 0.6 v (v = b/255, equal
+  // weights 0.5), the destination's 0.5 + 0.1 v — the same ramp at a sixth of the spread, so
+  // matching mean and deviation gives back 0.2 + 0.6 v bin for bin. Its green and blue have no
+  // spread: they take the source's means, 0.1 and 0.9 − 0.5 · 0.5 = 0.65.
+  for (std::size_t b = 0; b < 256; ++b) {
+    const auto& e = doc.table().at(1, b);
+    EXPECT_NEAR(e.r, 0.2 + 0.6 * b / 255.0, 1e-5) << b;
+    EXPECT_NEAR(e.g, 0.1, 1e-6) << b;
+    EXPECT_NEAR(e.b, 0.65, 1e-5) << b;
+  }
   for (std::size_t b = 0; b < 256; ++b) {
     const auto& e = doc.table().at(2, b);
     EXPECT_TRUE(std::isfinite(e.r) && std::isfinite(e.g) && std::isfinite(e.b));
@@ -347,26 +359,53 @@ TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
   EXPECT_LT(changed, visible * 8 / 10) << "the root did not";
 }
 
+namespace {
+
+bool sameJson(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) <= 1e-6;
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || !sameJson(it.value(), b[it.key()])) return false;
+    return true;
+  }
+  if (a.is_array()) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!sameJson(a[i], b[i])) return false;
+    return true;
+  }
+  return a == b;
+}
+
+}  // namespace
+
 TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
   const std::string json = R"({"version":1,"operations":[
     {"view":{"width":192,"height":64,"azimuth":10,"elevation":-5,"roll":-90,"zoom":1.5,"pan":[0.1,-0.2],"ortho":true}},
     {"tool":"colorize","points":[[10,20],[12,21.5]],"color":[0.1,0.2,0.3],"strength":0.7,"scope":"global","brush":30},
-    {"tool":"eraser","points":[[10,20]],"mode":"increase","inference":"relative-visibility"},
+    {"tool":"magic-wand","points":[[4,5],[6,7]],"mode":"extend","scope":"group"},
+    {"command":"group"},{"command":"ungroup"},{"command":"lock"},{"command":"unlock"},{"command":"redo"},
+    {"tool":"eraser","points":[[10,20]],"mode":"increase","strength":0.4,"inference":"relative-visibility"},
     {"sketch":[[1,1],[50,40]],"color":[0,1,0]},
     {"annotate":[[3,4]],"text":"a \"quoted\" note"},
     {"command":"style-transfer","from":[0,2],"to":[1]},
     {"command":"undo"},
-    {"command":"select","branches":[2,0],"mode":"add"},
+    {"command":"select","branches":[0,2],"mode":"add"},
     {"command":"set-tf","points":[[0,0,0,0,0],[0.5,1,0.5,0.25,0.75],[1,1,1,1,1]]}]})";
   const Session first = parseSession(json, "session", host_, {10, 10});
-  ASSERT_EQ(first.operations.size(), 9u);
+  ASSERT_EQ(first.operations.size(), 15u);
   EXPECT_EQ(first.operations[1].brush, 30);
+  EXPECT_TRUE(first.operations[2].scope == lwv::Scope::Group);
   EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
   EXPECT_DOUBLE_EQ(first.operations[0].view.roll, -90);
   const std::string written = writeSession(first);
+  // Against the input: the same JSON values (a writer that drops or alters a field fails here,
+  // even if it reads its own output back the same).
+  // Colours are floats in the document: numbers agree to 1e-6.
+  EXPECT_TRUE(sameJson(nlohmann::json::parse(written), nlohmann::json::parse(json))) << written;
   const Session second = parseSession(written, "written", host_, {10, 10});
   EXPECT_EQ(writeSession(second), written);
-  EXPECT_EQ(second.operations[4].text, "a \"quoted\" note");
+  EXPECT_EQ(second.operations[10].text, "a \"quoted\" note");
   const std::array<float, 3> colour{0.1f, 0.2f, 0.3f};
   using Colour = std::array<float, 3>;
   EXPECT_TRUE(std::get<Colour>(second.operations[1].parameters.at("color")) == colour);
