@@ -659,6 +659,10 @@ TEST(ColorLab, HalfWayIsTheMidpointInLabNotInRgb) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(grey[k], 0.184187, 2e-4) << k;
   const Rgb quarter = blendInLab({0, 0, 0}, {1, 1, 1}, 0.25);  // L* = 25: Y = (41/116)³ = 0.044154
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(quarter[k], 0.044154, 2e-4) << k;
+  // Near black the CIE formula is linear: Y = 0.005 (under 216/24389) gives L* = 24389/27 · 0.005 =
+  // 4.5165; Y = 0.01 (over it) gives 116 · 0.01^(1/3) − 16 = 8.9914.
+  EXPECT_NEAR(linearRgbToLab({0.005, 0.005, 0.005})[0], 4.5165, 0.002);
+  EXPECT_NEAR(linearRgbToLab({0.01, 0.01, 0.01})[0], 8.9914, 0.002);
   // Red, published D65 value L*a*b* = (53.2408, 80.0925, 67.2032).
   const Rgb red = linearRgbToLab({1, 0, 0});
   EXPECT_NEAR(red[0], 53.2408, 0.01);
