@@ -6,7 +6,7 @@
 #
 # Usage: scripts/mutate.sh [-b BUILD] [-L LABEL_REGEX] [-R TEST_REGEX] [-n PER_FILE] [-s SEED]
 #                          [-t TARGETS] FILE...
-#        scripts/mutate.sh ... -e 'FILE|OLD TEXT|NEW TEXT'   (one hand-made mutant; repeatable)
+#        scripts/mutate.sh ... -e 'FILE@@OLD TEXT@@NEW TEXT'   (one hand-made mutant; repeatable)
 #   -n: mutants sampled per file (default 10; builds are slow); -s: the sample's seed (default 22)
 #   -t: ninja targets to rebuild (default: all); -L/-R: passed to ctest (default -L editing)
 # Prints one line per mutant (KILLED / SURVIVED / NO-BUILD, file:line, the change) and a score.
@@ -71,10 +71,11 @@ import sys
 path, line, col, old, new = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5]
 lines = open(path, encoding="utf-8").read().split("\n")
 text = lines[line - 1]
-at = text.find(old, col) if old.strip() != text.strip() else 0
+at = text.find(old, col)
 if at < 0:
     sys.exit(1)
-lines[line - 1] = text[:at] + new + text[at + len(old):] if old.strip() != text.strip() else ""
+# An empty NEW for a whole statement drops the line.
+lines[line - 1] = "" if not new and old.strip() == text.strip() else text[:at] + new + text[at + len(old):]
 open(path, "w", encoding="utf-8").write("\n".join(lines))
 EOF
 }
@@ -101,7 +102,8 @@ run_mutant() {  # FILE LINE COL OLD NEW
 }
 
 for e in "${explicit[@]}"; do
-  IFS='|' read -r file old new <<<"$e"
+  file=${e%%@@*} rest=${e#*@@}
+  old=${rest%%@@*} new=${rest#*@@}
   line=$(grep -nF -- "$old" "$file" | head -1 | cut -d: -f1)
   [[ -z $line ]] && { echo "not found in $file: $old"; continue; }
   col=$(python3 -c 'import sys; print(open(sys.argv[1]).read().split("\n")[int(sys.argv[2])-1].find(sys.argv[3]))' "$file" "$line" "$old")
