@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -104,6 +105,19 @@ std::string whyNothingUnderStroke(const SessionOperation& op, const EditDocument
   return "the stroke changed nothing: what it covers already looks so";
 }
 
+// How much of what the view showed a removal took away; half or more is a large removal, which
+// the studio asks about before it acts.
+std::string removalShare(const OperationReport& r, const OperationBefore& before) {
+  std::uint64_t shown = 0;
+  for (std::size_t p = 3; p < before.image.rgba.size(); p += 4) shown += before.image.rgba[p] > 1.f / 255.f;
+  if (shown == 0) return "it removed what its loop circles";
+  const double share = std::min(1.0, static_cast<double>(r.pixels) / static_cast<double>(shown));
+  char text[160];
+  std::snprintf(text, sizeof text, "it removed what its loop circles: %.0f %% of what the view showed%s", 100 * share,
+                share >= kLargeRemovalShare ? " (a large removal: the studio asks before it)" : "");
+  return text;
+}
+
 std::string noteOf(const SessionOperation& op, const OperationReport& r, const OperationBefore& before, const EditDocument& document,
                    RendererSession& renderer, const PluginHost& host) {
   const bool changed = !r.branches.empty() || document.annotations() != before.annotations || !(document.litSpheres() == before.litSpheres) ||
@@ -131,6 +145,7 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
                (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
       }
       if (!op.sourcePoints.empty()) return changed ? "" : whyNothingUnderStroke(op, document, renderer);
+      if (op.name == "pigtail" && changed) return "recognised as pigtail; " + removalShare(r, before);
       return "recognised as " + op.name + (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
     case SessionOperation::Kind::Tool:
       return changed ? "" : whyNothingUnderStroke(op, document, renderer);
@@ -164,6 +179,19 @@ OperationReport reportOperation(std::size_t index, const SessionOperation& op, c
   if (op.kind != SessionOperation::Kind::View) r.pixels = changedPixels(before.image, after);
   r.note = noteOf(op, r, before, document, renderer, host);
   return r;
+}
+
+std::string reportLine(const OperationReport& r) {
+  std::ostringstream line;
+  line << r.kind << ": ";
+  if (r.branches.empty()) {
+    line << "changed nothing";
+  } else {
+    line << (r.branches.size() == 1 ? "branch " : "branches ");
+    for (std::size_t i = 0; i < r.branches.size(); ++i) line << (i ? ", " : "") << r.branches[i];
+  }
+  if (!r.note.empty()) line << " (" << r.note << ")";
+  return line.str();
 }
 
 std::string reportJson(const std::vector<OperationReport>& operations) {

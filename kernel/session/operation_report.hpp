@@ -29,6 +29,10 @@ struct OperationReport {
   std::string note;
 };
 
+/// A removal that takes away at least this share of what the view showed is large: the studio
+/// asks before it, the report says so.
+inline constexpr double kLargeRemovalShare = 0.5;
+
 /// The document and image before an operation, to report on it afterwards.
 struct OperationBefore {
   lwv::TransferFunctionTable table;
@@ -48,6 +52,10 @@ OperationBefore captureBefore(const EditDocument& document, lwv::Image image);
 OperationReport reportOperation(std::size_t index, const SessionOperation& operation, const OperationBefore& before,
                                 const EditDocument& document, RendererSession& renderer, const PluginHost& host,
                                 const lwv::Image& after);
+
+/// The report of one operation as one line of text (the studio's status bar): its kind, the
+/// branches it changed or "changed nothing", and its note.
+std::string reportLine(const OperationReport& report);
 
 /// The report as JSON text (one operation per line).
 std::string reportJson(const std::vector<OperationReport>& operations);

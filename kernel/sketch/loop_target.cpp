@@ -63,17 +63,20 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
   if (in.pixels.empty()) return std::nullopt;
   const double viewArea = static_cast<double>(vp.width) * vp.height;
   const Footprint view = footprintOn(renderer, 0, 0, vp.width, vp.height, stepFor(viewArea, 16384), [](double, double) { return true; });
+  // The score: how much of what the loop shows the branch fills, times how much of the branch
+  // lies in the loop. A small vessel circled whole (all of it inside) beats the tree the loop
+  // overlaps (a sliver of it); a loop around a whole volume marks the volume, not a lobe in it.
   std::optional<LoopTarget> best;
-  double bestInside = 0;
+  double bestScore = 0;
   for (const auto& [branch, pixels] : in.pixels) {
     // A speck the loop grazes (a tenth of what shows inside) is not what it marks.
     if (excluded.count(branch) || pixels < 0.1 * in.shown) continue;
     const auto total = view.pixels.find(branch);
     const double footprint = std::max(pixels, total == view.pixels.end() ? 0.0 : total->second);
-    const double enclosed = std::min(1.0, pixels / footprint);
-    if (!best || enclosed > best->enclosed + 1e-9 || (std::abs(enclosed - best->enclosed) <= 1e-9 && pixels > bestInside)) {
+    const double enclosed = std::min(1.0, pixels / footprint), score = pixels * enclosed;
+    if (!best || score > bestScore) {
       best = LoopTarget{branch, enclosed, view.shown > 0 ? footprint / view.shown : 1.0};
-      bestInside = pixels;
+      bestScore = score;
     }
   }
   return best;

@@ -1,9 +1,10 @@
 // What a pigtail's loop marks. A person circles the feature to remove and lets the tail trail
 // off, across whatever lies beside it; so the loop, not the tail, says which feature is meant
 // (a loop around a small vessel whose tail touched the main tree removed the whole tree while the
-// shaft decided). The marked feature is the branch whose visible footprint lies most inside the
-// loop: a small feature circled whole beats a large one the loop only overlaps, and a loop drawn
-// inside one large feature marks that feature, the only one it shows.
+// shaft decided). The marked feature is the branch that fills most of what the loop shows and
+// lies most inside it (the product of the two shares): a small feature circled whole beats a
+// large one the loop only overlaps, a loop around a whole volume marks the volume rather than a
+// lobe within it, and a loop drawn inside one large feature marks that feature.
 #pragma once
 
 #include <cstdint>

@@ -118,7 +118,7 @@ std::set<lwv::BranchId> featureOrGroupUnder(const EditDocument& doc, StrokeConte
 std::set<lwv::BranchId> pigtailTargets(const EditDocument& doc, StrokeContext& context, RendererSession& renderer,
                                        const lwv::Stroke& drawn, const lwv::Stroke& shaft) {
   const BranchSets& sets = doc.sets();
-  if (const auto marked = branchMarkedByLoop(renderer, largestLoop(drawn), sets.locks)) {
+  if (const auto marked = pigtailLoopTarget(doc, renderer, drawn)) {
     std::set<lwv::BranchId> targets{marked->branch};
     if (const auto* group = sets.groupOf(marked->branch))
       for (lwv::BranchId b : *group)
@@ -130,6 +130,10 @@ std::set<lwv::BranchId> pigtailTargets(const EditDocument& doc, StrokeContext& c
 }
 
 }  // namespace
+
+std::optional<LoopTarget> pigtailLoopTarget(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn) {
+  return branchMarkedByLoop(renderer, largestLoop(drawn), document.sets().locks);
+}
 
 void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& doc,
                               const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {

@@ -12,6 +12,7 @@
 #include <lwv/stroke.hpp>
 
 #include "editing/edit_document.hpp"
+#include "sketch/loop_target.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
@@ -33,6 +34,11 @@ lwv::Stroke strokeThrough(const std::vector<lwv::PixelPoint>& points);
 /// distinct points, a non-finite coordinate, more than 1 000 000 points.
 Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what,
                             double threshold = kGestureThreshold);
+
+/// What a pigtail drawn as `drawn` would remove, before it acts (the studio highlights it and
+/// asks before a large removal): the branch its loop marks, never a locked one; none where the
+/// loop shows nothing (the pigtail then acts under its straightened shaft).
+std::optional<LoopTarget> pigtailLoopTarget(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn);
 
 /// Applies a recognised sketch as one undo step. A gesture's positional stroke is straightened
 /// first (straightenStroke: hybrid strokes, Fig. 6d). Arrow (a ghost view of the selection, or of the

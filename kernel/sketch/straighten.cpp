@@ -71,14 +71,26 @@ std::vector<Point> largestLoop(const lwv::Stroke& stroke, std::size_t samples) {
   const auto p = lwv::geometry::resample(stroke, std::max<std::size_t>(samples, 16));
   std::vector<Point> best;
   double bestArea = 0;
+  const auto consider = [&](std::vector<Point> loop) {
+    const double area = std::abs(twiceArea(loop));
+    if (area > bestArea) bestArea = area, best = std::move(loop);
+  };
   for (std::size_t i = 0; i + 1 < p.size(); ++i)
     for (std::size_t j = i + 2; j + 1 < p.size(); ++j) {
       if (!lwv::geometry::segmentsCross(p[i], p[i + 1], p[j], p[j + 1])) continue;
       std::vector<Point> loop{crossing(p[i], p[i + 1], p[j], p[j + 1])};
       loop.insert(loop.end(), p.begin() + static_cast<std::ptrdiff_t>(i) + 1, p.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-      const double area = std::abs(twiceArea(loop));
-      if (area > bestArea) bestArea = area, best = std::move(loop);
+      consider(std::move(loop));
     }
+  if (!best.empty()) return best;
+  // A loop that closes by touching rather than crossing (the recognizer's resampling saw a crossing
+  // that this one misses, or the hand met its path exactly): two points a tenth of the stroke
+  // apart along it and within a step and a half of each other.
+  const double spacing = lwv::geometry::length(p) / static_cast<double>(p.size() - 1);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + p.size() / 10; j < p.size(); ++j)
+      if (lwv::geometry::distance(p[i], p[j]) <= 1.5 * spacing)
+        consider({p.begin() + static_cast<std::ptrdiff_t>(i), p.begin() + static_cast<std::ptrdiff_t>(j) + 1});
   return best;
 }
 

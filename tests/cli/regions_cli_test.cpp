@@ -4,8 +4,10 @@
 // stroke is placed through `lwv render --branch-map-json`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -304,4 +306,46 @@ TEST(CliReport, ApplyReportsWhatEachOperationHitAndWhyNothingChanged) {
   EXPECT_EQ(report[9]["note"], "") << "an undone light is something undone, though no row changed";
   EXPECT_EQ(report[6]["kind"], "colored-line");
   EXPECT_NE(report[6]["note"].get<std::string>().find("not recognised as a gesture (best guess"), std::string::npos) << report[6]["note"];
+}
+
+// Issue 24: a pigtail whose loop circles the aneurism (the ball) and whose tail runs on across the
+// vessel tree removes the ball, not the tree its tail touches; the report says what it removed.
+TEST(CliRegions, APigtailAroundTheBallRemovesTheBallNotTheTreeItsTailCrosses) {
+  TempDir dir;
+  const auto scene = lwv::test::saturatedTubeTreeWithBall();
+  const auto& dims = scene.volume.dims;
+  const std::string bundle = preprocessScene(dir, scene, "tree");
+  ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
+  const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
+  const auto mostCommonLabel = [&](int feature) {
+    std::map<std::uint16_t, std::size_t> count;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (scene.feature[i] == feature) ++count[labels[i]];
+    return std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  };
+  const std::uint16_t ball = mostCommonLabel(1), tree = mostCommonLabel(2);
+  ASSERT_NE(ball, tree) << "the ball is a region of its own (issue 20)";
+
+  // In voxels at the ball's depth: a lead-in from the right, a spiral of radius 10–12 around the
+  // ball's centre (36, 36) crossing it, then the tail down-left across the trunk and a branch.
+  const double z = dims[2] / 2.0 - 4.0 + 2.5 + 7.0 * 0.7;
+  auto at = [&](double x, double y) { return pixelOf(dims, {240, 180}, {x, y, z}); };
+  nlohmann::json stroke = nlohmann::json::array();
+  for (int k = 0; k <= 20; ++k) stroke.push_back(at(66 - k, 36));
+  for (int k = 0; k <= 120; ++k) {
+    const double t = (2 * M_PI + 0.6) * k / 120.0, r = 10 + 2 * t / (2 * M_PI);
+    stroke.push_back(at(36 + r * std::cos(t), 36 + r * std::sin(t)));
+  }
+  const double ex = 36 + 12.2 * std::cos(0.6), ey = 36 + 12.2 * std::sin(0.6);
+  for (int k = 1; k <= 40; ++k) stroke.push_back(at(ex + (8 - ex) * k / 40.0, ey + (60 - ey) * k / 40.0));
+  writeFile(dir / "s.json", nlohmann::json{{"version", 1}, {"operations", {{{"sketch", stroke}}}}}.dump());
+  const auto r = runLwv("apply '" + bundle + "' --session '" + (dir / "s.json").string() + "' -o '" + (dir / "a.png").string() +
+                        "' --width 240 --height 180 --report '" + (dir / "r.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(lwv::test::readFile(dir / "r.json"))["operations"];
+  ASSERT_EQ(report.size(), 1u);
+  EXPECT_EQ(report[0]["kind"], "pigtail") << report[0]["note"];
+  EXPECT_EQ(report[0]["branches"], nlohmann::json::array({ball})) << "the ball only; the tree is branch " << tree;
+  EXPECT_NE(report[0]["note"].get<std::string>().find("removed what its loop circles"), std::string::npos) << report[0]["note"];
+  EXPECT_EQ(report[0]["note"].get<std::string>().find("large removal"), std::string::npos) << report[0]["note"];
 }

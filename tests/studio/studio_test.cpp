@@ -175,6 +175,59 @@ TEST_F(Studio, APigtailSketchedOverALobeIsNamedAndRemovesIt) {
   for (std::size_t i = 0; i < table().bins(); ++i) ASSERT_EQ(table().at(branch, i).a, 0.f) << "bin " << i;
 }
 
+TEST_F(Studio, APigtailSaysWhatItRemovedAndAsksBeforeRemovingWhatFillsMostOfTheView) {
+  view()->setMode(EditMode::Sketch);
+  QStringList asked;
+  bool answer = false;
+  view()->setConfirmation([&](const QString& question) {
+    asked << question;
+    return answer;
+  });
+  QSignalSpy messages(view(), &RenderView::message);
+  // A small loop on one lobe: no question; the status bar names the branch removed.
+  const auto [lobe, where] = *lobes().begin();
+  drag(shape("pigtail", where, 0.5));
+  EXPECT_TRUE(asked.isEmpty()) << "a lobe is not most of the view";
+  ASSERT_GE(messages.count(), 1);
+  EXPECT_TRUE(messages.last().at(0).toString().startsWith(QString("pigtail: branch %1 (recognised as pigtail").arg(lobe)))
+      << messages.last().at(0).toString().toStdString();
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+
+  // A loop around the whole volume marks what fills most of the view: asked first.
+  // A lead-in, a loop of radius R around the view's centre that crosses it, and a tail.
+  const double cx = view()->width() / 2.0, cy = view()->height() / 2.0, r = 0.42 * std::min(cx, cy) * 2;
+  const double u = r / 12, line = std::min(0.15 * 2 * M_PI * r, cx - 3 * u - 4);
+  std::vector<QPoint> wide;
+  const auto add = [&](double x, double y) {
+    const QPoint q(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)));
+    if (wide.empty() || wide.back() != q) wide.push_back(q);
+  };
+  for (int i = 0; i <= 100; ++i) add(cx - 3 * u - line + line * i / 100, cy + r);
+  for (int i = 0; i <= 400; ++i) {
+    const double a = -M_PI / 2 + 2 * M_PI * i / 400.0;
+    add(cx - 3 * u + r * std::cos(a) + 6 * u * i / 400.0, cy - r * std::sin(a));
+  }
+  for (int i = 0; i <= 100; ++i) add(cx + 3 * u + line * i / 100, cy + r);
+  std::vector<lwv::PixelPoint> points;
+  for (const QPoint& p : wide) points.push_back({p.x() + 0.5, p.y() + 0.5});
+  const auto target = document().pigtailTarget(points);
+  ASSERT_TRUE(target.has_value());
+  ASSERT_GE(target->viewShare, 0.5) << "branch " << target->branch << " fills " << target->viewShare << " of the view";
+  const auto before = table();
+  QSignalSpy named(view(), &RenderView::gestureRecognized);
+  drag(wide);
+  ASSERT_EQ(named.count(), 1);
+  ASSERT_EQ(named.takeFirst().at(0).toString(), "pigtail");
+  ASSERT_EQ(asked.size(), 1) << messages.last().at(0).toString().toStdString();
+  EXPECT_TRUE(asked.first().contains(QString("branch %1").arg(target->branch))) << asked.first().toStdString();
+  EXPECT_TRUE(table() == before) << "no: nothing removed";
+  EXPECT_TRUE(messages.last().at(0).toString().startsWith("Pigtail cancelled"));
+  answer = true;
+  drag(wide);
+  ASSERT_EQ(asked.size(), 2);
+  for (std::size_t i = 0; i < table().bins(); ++i) ASSERT_EQ(table().at(target->branch, i).a, 0.f) << "yes: removed; bin " << i;
+}
+
 TEST_F(Studio, AnArrowWithNothingSelectedWaitsForSourceAndDestinationThenTransfersTheStyle) {
   const auto found = lobes();
   ASSERT_GE(found.size(), 2u);

@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/bounded_read.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "sketch/sketch_operations.hpp"
 
 namespace lwv::studio {
 
@@ -121,13 +122,21 @@ std::vector<lwv::RayTrace> StudioDocument::trace(const std::vector<lwv::PixelPoi
   return renderer_->trace(pixels);
 }
 
-void StudioDocument::apply(const kernel::SessionOperation& operation) {
+kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& operation) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   if (stroke_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
   syncView(1.0);
+  const kernel::OperationBefore before = kernel::captureBefore(*edits_, {});
   kernel::applyOperation(operation, host_, *edits_, *renderer_, "the operation");
   record(operation);
   emit changed();
+  return kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
+}
+
+std::optional<kernel::LoopTarget> StudioDocument::pigtailTarget(const std::vector<lwv::PixelPoint>& points) {
+  if (!isOpen()) return std::nullopt;
+  syncView(1.0);
+  return kernel::pigtailLoopTarget(*edits_, *renderer_, kernel::strokeThrough(points));
 }
 
 void StudioDocument::beginToolStroke(const kernel::SessionOperation& tool) {

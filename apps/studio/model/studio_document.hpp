@@ -18,7 +18,9 @@
 #include "editing/edit_document.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
+#include "session/operation_report.hpp"
 #include "session/session.hpp"
+#include "sketch/loop_target.hpp"
 
 namespace lwv::studio {
 
@@ -59,8 +61,12 @@ class StudioDocument : public QObject {
   /// The rays under pixels of the current view, at full quality.
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
-  /// Applies one operation as one undo step and records it. Throws InputError with nothing changed.
-  void apply(const kernel::SessionOperation& operation);
+  /// Applies one operation as one undo step and records it; returns what it changed (the
+  /// report of `lwv apply --report`, without the changed pixels: no image is rendered for it).
+  /// Throws InputError with nothing changed.
+  kernel::OperationReport apply(const kernel::SessionOperation& operation);
+  /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
+  std::optional<kernel::LoopTarget> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 
   /// Interactive painting: a tool stroke fed point by point while the user drags.
   void beginToolStroke(const kernel::SessionOperation& tool);

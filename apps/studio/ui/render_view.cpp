@@ -1,7 +1,10 @@
 #include "ui/render_view.hpp"
 
+#include <QMessageBox>
+
 #include <QInputDialog>
 #include <QKeyEvent>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -274,10 +277,28 @@ std::vector<lwv::PixelPoint> RenderView::strokePoints() const {
 
 void RenderView::applyOrReport(const kernel::SessionOperation& operation) {
   try {
-    document_.apply(operation);
+    emit message(QString::fromStdString(kernel::reportLine(document_.apply(operation))));
   } catch (const kernel::InputError& e) {
     emit message(QString::fromStdString(e.what()));
   }
+}
+
+// Before a pigtail acts: what it will remove is outlined, and a removal of a branch that fills
+// half the view or more is asked about. False: the user said no.
+bool RenderView::confirmPigtail(const std::vector<lwv::PixelPoint>& points) {
+  const auto target = document_.pigtailTarget(points);
+  if (!target || target->viewShare < kernel::kLargeRemovalShare) return true;
+  outline_ = selectionOutline(document_, {target->branch});
+  if (!antsTimer_.isActive()) antsTimer_.start();
+  repaint();
+  const QString question = tr("The pigtail removes branch %1, which fills %2 % of the view. Remove it?")
+                               .arg(target->branch)
+                               .arg(std::lround(100 * target->viewShare));
+  const bool yes = confirm_ ? confirm_(question)
+                            : QMessageBox::question(this, tr("Remove a large feature?"), question) == QMessageBox::Yes;
+  refine();  // the selection's outline again
+  if (!yes) emit message(tr("Pigtail cancelled: branch %1 stays").arg(target->branch));
+  return yes;
 }
 
 void RenderView::finishSketch() {
@@ -297,7 +318,9 @@ void RenderView::finishSketch() {
   kernel::SessionOperation op;
   op.kind = kernel::SessionOperation::Kind::Sketch;
   op.color = sketchColor_;
+  op.name = recognition.gesture;  // as a parsed session has it (the report reads it)
   if (pendingTransfer_ == 2) {
+    op.name = "arrow";
     op.points = arrow_, op.sourcePoints = source_, op.destinationPoints = points;
     pendingTransfer_ = 0;
     label_ = tr("style transfer");
@@ -315,6 +338,7 @@ void RenderView::finishSketch() {
     update();
     return;
   }
+  if (recognition.gesture == "pigtail" && !confirmPigtail(points)) return;
   op.points = points;
   applyOrReport(op);
 }

@@ -33,6 +33,9 @@ class RenderView : public QWidget {
   void setSketchColor(const std::array<float, 3>& color) { sketchColor_ = color; }
   /// Asks for an annotation's text (default: a dialog); an empty answer cancels.
   void setTextProvider(std::function<QString()> provider) { textProvider_ = std::move(provider); }
+  /// Asks whether to go on with a large removal, the branch to remove outlined meanwhile
+  /// (default: a dialog); false cancels it.
+  void setConfirmation(std::function<bool(const QString&)> confirm) { confirm_ = std::move(confirm); }
 
   /// Renders now at full quality and updates the outline (screenshots, tests).
   void refine();
@@ -67,6 +70,7 @@ class RenderView : public QWidget {
   void finishAnnotation();
   void finishSplit();
   void applyOrReport(const kernel::SessionOperation& operation);
+  bool confirmPigtail(const std::vector<lwv::PixelPoint>& points);
   void rotate(double degreesAzimuth, double degreesElevation);
   void pan(double dx, double dy);
   void zoomBy(double factor);
@@ -77,6 +81,7 @@ class RenderView : public QWidget {
   EditMode mode_ = EditMode::Paint;
   std::function<kernel::SessionOperation()> toolOperation_;
   std::function<QString()> textProvider_;
+  std::function<bool(const QString&)> confirm_;
   std::array<float, 3> sketchColor_{1.f, 0.3f, 0.1f};
 
   QImage image_;  // straight RGBA, the renderer's image
