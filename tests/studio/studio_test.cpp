@@ -12,6 +12,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QDialogButtonBox>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -677,4 +678,54 @@ TEST_F(Studio, AnUnsupportedFormatIsNamedAsSuchAndAFileOfNoKnownFormatAsksForIts
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.err.rfind("lwv-studio: " + tif.string() + ": unsupported format: TIFF (lwv reads ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(StudioSeriesDialog, ListsEverySeriesPreselectsTheLargestReadableAndRefusesABrokenOne) {
+  lwv::kernel::dicom::DicomFolder folder;
+  folder.folder = "/scans/ct";
+  folder.skippedFiles = 2;
+  lwv::kernel::dicom::DicomSeries broken, thin, scout;
+  broken.uid = "1.2.3", broken.description = "tilted", broken.modality = "CT", broken.problem = "gantry tilt";
+  broken.files.resize(40);
+  thin.uid = "1.2.4", thin.description = "thin", thin.modality = "CT", thin.dims = {512, 512, 300};
+  thin.files.resize(300);
+  scout.uid = "1.2.5", scout.modality = "CT", scout.dims = {512, 512, 3};
+  scout.files.resize(3);
+  folder.series = {broken, thin, scout};  // as scanDicom orders them when the broken one came first
+  SeriesDialog dialog(folder);
+  ASSERT_EQ(dialog.table()->rowCount(), 3);
+  EXPECT_EQ(dialog.chosenUid(), "1.2.4") << "the largest series that can be read";
+  EXPECT_EQ(dialog.table()->item(1, 2)->text().toStdString(), "512 × 512 × 300");
+  EXPECT_EQ(dialog.table()->item(1, 3)->text().toStdString(), "300");
+  EXPECT_TRUE(dialog.table()->item(0, 0)->text().contains("cannot be opened: gantry tilt"));
+  EXPECT_TRUE(dialog.table()->item(2, 0)->text().contains("no description"));
+  QPushButton* open = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Open);
+  EXPECT_TRUE(open->isEnabled());
+  dialog.table()->selectRow(0);
+  EXPECT_FALSE(open->isEnabled()) << "a series that cannot be read cannot be chosen";
+  dialog.table()->selectRow(2);
+  EXPECT_TRUE(open->isEnabled());
+  EXPECT_EQ(dialog.chosenUid(), "1.2.5");
+}
+
+TEST_F(Studio, AStrokeInAPresetIsSavedWithItsRollAndReplaysInLwvApplyToTheSameTables) {
+  lwv::test::TempDir dir;
+  const auto sagittal = sagittalBundle(dir);
+  window_->openFile(QString::fromStdString(sagittal.string()));
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  window_->presetActions()[2]->trigger();  // left: rolled
+  ASSERT_NE(document().view().roll, 0.0);
+  view()->refine();
+  const auto found = lobes();
+  ASSERT_FALSE(found.empty());
+  paintBlue(found.begin()->second);
+  const auto session = dir / "preset.json";
+  document().saveSession(QString::fromStdString(session.string()));
+  EXPECT_NE(lwv::test::readFile(session).find("\"roll\""), std::string::npos) << "the view entry keeps the roll";
+  const auto dump = dir / "preset-tf.json";
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " apply " + lwv::test::quoted(sagittal) + " --session " +
+                                       lwv::test::quoted(session) + " -o " + lwv::test::quoted(dir / "preset.png") +
+                                       " --dump-tf " + lwv::test::quoted(dump));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(table())) << "the stroke lands where it did in the studio";
 }
