@@ -729,3 +729,9 @@ TEST_F(Studio, AStrokeInAPresetIsSavedWithItsRollAndReplaysInLwvApplyToTheSameTa
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(table())) << "the stroke lands where it did in the studio";
 }
+
+TEST(StudioCache, ASeriesUidFromAHostileFileStaysInTheCachesFileName) {
+  const QString path = cachedBundlePath("/scans/dcm", {}, std::string("1.2/../../etc/x"));
+  EXPECT_EQ(QFileInfo(path).fileName().toStdString(), "dcm-series-1.2_.._.._etc_x.lwv");
+  EXPECT_EQ(cachedBundlePath("/scans/dcm", {}, std::string("1.2.840.5")).endsWith("dcm-series-1.2.840.5.lwv"), true);
+}

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 
+#include <cctype>
 #include <filesystem>
 #include <system_error>
 
@@ -42,10 +43,22 @@ bool isRawFile(const QString& path) {
   }
 }
 
+namespace {
+
+/// A SeriesInstanceUID as part of a file name: a UID is digits and dots, but one read from a
+/// hostile file may hold anything ("../../x"), so all else becomes '_'.
+QString fileNamePart(const std::string& uid) {
+  QString out;
+  for (const char c : uid) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? QChar(c) : QChar('_');
+  return out;
+}
+
+}  // namespace
+
 QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify,
                          const std::optional<std::string>& series) {
   const QFileInfo volume(volumePath);
-  const QString name = volume.fileName() + (series ? "-series-" + QString::fromStdString(*series) : QString()) +
+  const QString name = volume.fileName() + (series ? "-series-" + fileNamePart(*series) : QString()) +
                        (simplify == kernel::topology::SimplifyParams{}
                             ? QString()
                             : QString("-b%1-%2").arg(simplify.branches).arg(kernel::topology::toString(simplify.measure))) +
