@@ -134,11 +134,37 @@ void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>
   blob.persistence = std::abs(r.value(blobTop) - r.value(blob.saddle));
 }
 
+// The keys of vertexOf(0 … n−1), vertices all over the grid, each read a few reads after a
+// prefetch of it: the cache misses overlap instead of coming one after the other (a hundred
+// thousand branches' extrema and saddles cost 20 ms read one by one).
+template <typename VertexOf>
+std::vector<std::uint32_t> keysOf(const PlateauOrder& order, std::size_t n, VertexOf&& vertexOf) {
+  constexpr std::size_t kAhead = 16;
+  std::vector<std::uint32_t> keys(n);
+  const auto prefetch = [&](Vertex v) {
+    if (order.keys16.empty()) __builtin_prefetch(order.keys.data() + v);
+    else __builtin_prefetch(order.keys16.data() + v);
+  };
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(vertexOf(i));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) prefetch(vertexOf(i + kAhead));
+    keys[i] = order.key(vertexOf(i));
+  }
+  return keys;
+}
+
 void fillDepths(Decomposition& d, const PlateauReader& r) {
-  for (FullBranch& b : d.branches)
-    b.depth = r.order.refined() && r.sameValue(b.extremum, b.saddle)
-                  ? std::abs(r.depth(b.extremum) - r.depth(b.saddle))
-                  : 0.0;
+  if (!r.order.refined()) {
+    for (FullBranch& b : d.branches) b.depth = 0.0;
+    return;
+  }
+  const auto extremum = keysOf(r.order, d.branches.size(), [&](std::size_t b) { return d.branches[b].extremum; });
+  const auto saddle = keysOf(r.order, d.branches.size(), [&](std::size_t b) { return d.branches[b].saddle; });
+  const unsigned bits = r.order.placeBits;
+  for (std::size_t b = 0; b < d.branches.size(); ++b)
+    d.branches[b].depth = extremum[b] >> bits == saddle[b] >> bits
+                              ? std::abs(r.order.depthOf(extremum[b]) - r.order.depthOf(saddle[b]))
+                              : 0.0;
 }
 
 }  // namespace
@@ -150,10 +176,17 @@ std::uint32_t separatePlateauBlobs(Decomposition& d, const std::vector<SkeletonA
     fillDepths(d, r);
     return 0;
   }
-  Ownership own(d);
+  // Only a branch whose top lies at least minDepth deep can have a neck (neckRival): most have
+  // none, and the work starts from the others.
+  const auto topKeys = keysOf(order, d.branches.size(), [&](std::size_t b) { return d.branches[b].extremum; });
   std::vector<std::uint32_t> work;
   for (std::uint32_t b = 0; b < d.branches.size(); ++b)
-    if (b == 0 || d.branches[b].kind == lwv::BranchKind::Max) work.push_back(b);
+    if ((b == 0 || d.branches[b].kind == lwv::BranchKind::Max) && order.depthOf(topKeys[b]) >= minDepth) work.push_back(b);
+  if (work.empty()) {
+    fillDepths(d, r);
+    return 0;
+  }
+  Ownership own(d);
   std::uint32_t separated = 0;
   // Each swap gives a branch a shallower top, so the work ends; the bound guards the proof.
   const std::size_t bound = 4 * d.branches.size() + 16;

@@ -40,7 +40,7 @@ struct PlateauRoles {
   struct Span {
     std::uint32_t begin = 0, end = 0;
   };
-  std::vector<std::uint8_t> role;
+  UninitializedVector<std::uint8_t> role;  // written whole by plateauRoles
   std::vector<Span> interior;
 };
 
@@ -303,7 +303,7 @@ void propagateDepths(const Grid& grid, const T* data, const PlateauRoles& roles,
 // else words in sixteenths).
 template <typename T, typename D, typename Key>
 void fillKeys(const Grid& grid, const T* data, const ValueRanks<T>& ranks, const std::array<double, 3>& spacing,
-              const PlateauRoles& roles, double unit, PlateauOrder& result, std::vector<Key>& keys) {
+              const PlateauRoles& roles, double unit, PlateauOrder& result, UninitializedVector<Key>& keys) {
   using Depths = ChamferDepths<D>;
   ChamferDepths<D> depths;
   depths.unit = unit;

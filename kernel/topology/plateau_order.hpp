@@ -27,6 +27,7 @@
 
 #include <lwv/volume.hpp>
 
+#include "memory/uninitialized_vector.hpp"
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {
@@ -40,8 +41,8 @@ enum class Ties : std::uint8_t {
 const char* toString(Ties ties);
 
 struct PlateauOrder {
-  std::vector<std::uint32_t> keys;    ///< per voxel, for values of more than 8 bits
-  std::vector<std::uint16_t> keys16;  ///< per voxel, for values of at most 8 bits
+  UninitializedVector<std::uint32_t> keys;    ///< per voxel, for values of more than 8 bits
+  UninitializedVector<std::uint16_t> keys16;  ///< per voxel, for values of at most 8 bits
   // (both empty: no plateau, or no bits to spare below the values)
   unsigned placeBits = 0;           ///< the low bits of a key that hold the place in its plateau
   double depthPerStep = 0.0;        ///< world units of depth per step of the place

@@ -1,7 +1,9 @@
 #include "topology/regions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "topology/keys.hpp"
 #include "topology/parallel.hpp"
@@ -11,13 +13,35 @@ namespace lwv::kernel::topology {
 namespace {
 
 // The voxels of one segment that one slab saw, and their lowest and highest value.
+// Integer values sum exactly in 64 bits (2^32 voxels of 16 bits fit) and compare as integers: a
+// chain of integer adds per voxel instead of a chain of floating-point ones (4 times the latency).
+template <typename T>
+using ValueSum = std::conditional_t<std::is_floating_point_v<T>, double, std::int64_t>;
+
 template <typename T>
 struct SegmentRange {
   std::uint32_t voxels = 0;
   T lo = std::numeric_limits<T>::max();
   T hi = std::numeric_limits<T>::lowest();
-  double sum = 0.0;          // of the values, for the hypervolume
+  ValueSum<T> sum = 0;          // of the values, for the hypervolume
   std::uint32_t prominent = 0;  // voxels beyond the segment's thresholds
+};
+
+// The thresholds of prominence in the values' own type: v < below ⇔ v < lowest, v > above ⇔
+// v > highest (for integers: the ceiling and the floor; ±infinity: never).
+template <typename T>
+struct Thresholds {
+  ValueSum<T> lowest, highest;
+  Thresholds(double below, double above) {
+    if constexpr (std::is_floating_point_v<T>) {
+      lowest = below, highest = above;
+    } else {
+      constexpr double kFar = 4.0e18;  // beyond every value, inside int64
+      lowest = static_cast<std::int64_t>(std::clamp(std::ceil(below), -kFar, kFar));
+      highest = static_cast<std::int64_t>(std::clamp(std::floor(above), -kFar, kFar));
+    }
+  }
+  bool prominent(T v) const { return static_cast<ValueSum<T>>(v) < lowest || static_cast<ValueSum<T>>(v) > highest; }
 };
 
 // A voxel of a segment is prominent if its value lies outside [below, above] (its branch's saddle
@@ -40,7 +64,7 @@ std::vector<std::vector<SegmentRange<T>>> segmentRanges(const std::vector<std::u
     if (begin == end) return;
     SegmentRange<T> run;
     std::uint32_t current = voxelSegment[begin];
-    double below = prominence.below[current], above = prominence.above[current];
+    Thresholds<T> thresholds(prominence.below[current], prominence.above[current]);
     const auto flush = [&] {
       SegmentRange<T>& r = ranges[current];
       r.voxels += run.voxels;
@@ -55,14 +79,14 @@ std::vector<std::vector<SegmentRange<T>>> segmentRanges(const std::vector<std::u
         flush();
         current = s;
         run = SegmentRange<T>();
-        below = prominence.below[s], above = prominence.above[s];
+        thresholds = Thresholds<T>(prominence.below[s], prominence.above[s]);
       }
       const T v = values[i];
       ++run.voxels;
       run.lo = std::min(run.lo, v);
       run.hi = std::max(run.hi, v);
-      run.sum += static_cast<double>(v);
-      run.prominent += static_cast<double>(v) < below || static_cast<double>(v) > above;
+      run.sum += static_cast<ValueSum<T>>(v);
+      run.prominent += thresholds.prominent(v);
     }
     flush();
   });
@@ -111,7 +135,7 @@ void gather(Decomposition& d, std::vector<SkeletonArc>& arcs, const std::vector<
       region.lo = region.voxels ? std::min(region.lo, lo) : lo;
       region.hi = region.voxels ? std::max(region.hi, hi) : hi;
       region.voxels += r.voxels;
-      region.sum += r.sum;
+      region.sum += static_cast<double>(r.sum);
       region.prominent += r.prominent;
     }
   for (std::size_t b = 0; b < regions.size(); ++b) {
