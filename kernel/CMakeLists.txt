@@ -74,7 +74,7 @@ find_package(Freetype REQUIRED)  # annotation text (image/text_raster.cpp)
 target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp bundle/bundle.cpp render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp
   bundle/bundle_checks.cpp bundle/susan_cache.cpp image/png_writer.cpp image/plot.cpp image/branch_map.cpp image/bitmap_font.cpp image/text_raster.cpp editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp
   inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp session/session.cpp session/operation_report.cpp
-  sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp splits/branch_cut.cpp splits/stroke_split.cpp gallery/design_gallery.cpp styles/lit_sphere.cpp styles/style_json.cpp)
+  sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp splits/branch_cut.cpp splits/stroke_split.cpp gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp styles/lit_sphere.cpp styles/style_json.cpp)
 target_link_libraries(lwv_kernel PUBLIC PNG::PNG)
 target_link_libraries(lwv_kernel PRIVATE Freetype::Freetype)
 target_link_libraries(lwv_kernel PRIVATE nlohmann_json::nlohmann_json)

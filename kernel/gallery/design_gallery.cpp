@@ -19,6 +19,31 @@ constexpr std::array<std::array<float, 3>, 6> kColors{{{0.90f, 0.30f, 0.20f},
 
 }  // namespace
 
+double opacityPerVoxel(double height, double thickness) {
+  const double h = std::clamp(height, 0.0, 1.0);
+  if (h >= 1.0) return 1.0;
+  return 1.0 - std::pow(1.0 - h, 1.0 / std::max(1.0, thickness));
+}
+
+std::vector<std::array<float, 3>> distinctColors(std::size_t count) {
+  std::vector<std::array<float, 3>> out(kColors.begin(), kColors.begin() + static_cast<long>(std::min(count, kColors.size())));
+  // Beyond six: hues by the golden angle, so neighbours in the list stay far apart on the wheel.
+  for (std::size_t i = out.size(); i < count; ++i) {
+    const double hue = std::fmod(0.13 + 0.618034 * static_cast<double>(i), 1.0) * 6.0;
+    const double f = hue - std::floor(hue);
+    const float hi = 0.95f, lo = 0.25f, up = static_cast<float>(lo + (hi - lo) * f), down = static_cast<float>(hi - (hi - lo) * f);
+    switch (static_cast<int>(hue)) {
+      case 0: out.push_back({hi, up, lo}); break;
+      case 1: out.push_back({down, hi, lo}); break;
+      case 2: out.push_back({lo, hi, up}); break;
+      case 3: out.push_back({lo, down, hi}); break;
+      case 4: out.push_back({up, lo, hi}); break;
+      default: out.push_back({hi, lo, down}); break;
+    }
+  }
+  return out;
+}
+
 std::vector<double> histogramPeaks(const lwv::VolumeView& volume, const GalleryOptions& options) {
   constexpr int kBins = 256;
   const std::vector<std::uint64_t> counts = valueHistogram(volume, kBins);
@@ -64,8 +89,9 @@ TransferFunctionSpec specOf(const std::vector<GalleryBump>& unsorted, const Gall
   if (bumps.empty() || bumps.front().center - half > 0) add(0.0, bumps.empty() ? std::array<float, 3>{0, 0, 0} : bumps.front().color, 0.0);
   for (const auto& b : bumps) {
     add(b.center - half, b.color, 0.0);
-    add(b.center - top, b.color, b.height);
-    add(b.center + top, b.color, b.height);
+    const double alpha = opacityPerVoxel(b.height, b.thickness);
+    add(b.center - top, b.color, alpha);
+    add(b.center + top, b.color, alpha);
     add(b.center + half, b.color, 0.0);
   }
   if (bumps.empty() || bumps.back().center + half < 1) add(1.0, bumps.empty() ? std::array<float, 3>{0, 0, 0} : bumps.back().color, 0.0);
@@ -92,6 +118,18 @@ std::vector<std::vector<GalleryBump>> refineCandidates(const std::vector<Gallery
     out.push_back(std::move(c));
   }
   return out;
+}
+
+double imageRmse(const lwv::Image& a, const lwv::Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.empty()) return 1.0;
+  double sum = 0;
+  const std::size_t n = static_cast<std::size_t>(a.width) * a.height;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double d = a.rgba[i * 4 + c] - b.rgba[i * 4 + c];
+      sum += d * d;
+    }
+  return std::sqrt(sum / static_cast<double>(3 * n));
 }
 
 double greyRmse(const lwv::Image& a, const lwv::Image& b) {

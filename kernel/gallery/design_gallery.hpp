@@ -19,9 +19,17 @@ namespace lwv::kernel {
 
 struct GalleryBump {
   double center = 0;  ///< normalized value, [0,1]
-  double height = 1;  ///< opacity, [0,1]
+  double height = 1;  ///< opacity accumulated through `thickness` voxels of the material, [0,1]
   std::array<float, 3> color{1, 1, 1};
+  /// The material's typical path length in voxels (≥ 1): the TF's opacity per voxel is
+  /// 1 − (1 − height)^(1/thickness), so a height means the same on thin and thick materials.
+  /// 1 (the VPT paper's bumps): the height is the opacity per voxel.
+  double thickness = 1;
+  bool background = false;  ///< the peak that fills the grid's border (starts transparent)
 };
+
+/// The opacity per voxel of path length that accumulates `height` over `thickness` voxels.
+double opacityPerVoxel(double height, double thickness);
 
 struct GalleryOptions {
   std::size_t peaks = 6;
@@ -35,6 +43,10 @@ struct GalleryOptions {
 /// weights 1-2-1; a peak within minSeparation of a higher one is suppressed.
 std::vector<double> histogramPeaks(const lwv::VolumeView& volume, const GalleryOptions& options = {});
 
+/// `count` colours of distinct hues (the first six as the VPT gallery's), saturated and light
+/// enough to read over black.
+std::vector<std::array<float, 3>> distinctColors(std::size_t count);
+
 /// Bumps at the peaks, each in its own colour, at full height.
 std::vector<GalleryBump> bumpsAt(const std::vector<double>& peaks);
 
@@ -47,6 +59,10 @@ std::vector<std::vector<GalleryBump>> firstCandidates(const std::vector<GalleryB
 /// A refinement: six candidates of `chosen` with bump `bump`'s height 1, 1 − step, …, 1 − 5·step.
 std::vector<std::vector<GalleryBump>> refineCandidates(const std::vector<GalleryBump>& chosen, std::size_t bump,
                                                        const GalleryOptions& options = {});
+
+/// Root mean square difference of two images' premultiplied RGB (over black), all three channels,
+/// in [0,1]. Images of different sizes: 1.
+double imageRmse(const lwv::Image& a, const lwv::Image& b);
 
 /// Root mean square difference of two images' grey values (Rec. 709 luma of premultiplied RGB
 /// over black), in [0,1]. Images of different sizes: 1.

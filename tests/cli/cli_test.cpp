@@ -285,7 +285,7 @@ TEST(CliGallery, WritesSixCandidatesAndRefinesAChosenOne) {
   TempDir dir;
   const std::string bundle = (dir / "tooth.lwv").string(), first = (dir / "g0").string(), second = (dir / "g1").string();
   ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
-  auto r = runLwv("gallery '" + bundle + "' -o '" + first + "' --width 64 --height 48");
+  auto r = runLwv("gallery '" + bundle + "' -o '" + first + "' --width 64 --height 48 --method vpt");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto summary = nlohmann::json::parse(lwv::test::readFile(dir / "g0" / "gallery.json"));
   EXPECT_EQ(summary["iteration"], 0);
@@ -310,6 +310,32 @@ TEST(CliGallery, WritesSixCandidatesAndRefinesAChosenOne) {
   EXPECT_DOUBLE_EQ(last["gallery"]["bumps"][2]["height"].get<double>(), 0.3) << "the chosen candidate's other bumps stay";
   writeFile(dir / "junk.json", "{\"points\":[[0,0,0,0,0]]}");
   expectBadInput("gallery '" + bundle + "' -o '" + second + "' --from '" + (dir / "junk.json").string() + "'", "not a gallery candidate");
+  EXPECT_EQ(runLwv("gallery '" + bundle + "' -o '" + second + "' --method paper").exitCode, 2) << "reveal or vpt";
+}
+
+TEST(CliGallery, TheRevealDefaultGivesDistinctCandidatesWithTheBackgroundTransparentAndAContactSheet) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), out = (dir / "g").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 4 -o '" + bundle + "'").exitCode, 0);
+  const auto r = runLwv("gallery '" + bundle + "' -o '" + out + "' --width 64 --height 48");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto summary = nlohmann::json::parse(lwv::test::readFile(dir / "g" / "gallery.json"));
+  EXPECT_EQ(summary["method"], "reveal");
+  ASSERT_EQ(summary["candidates"].size(), 6u);
+  EXPECT_EQ(summary["distinct"], 6) << "pairwise image RMSE > 0.01";
+  int backgrounds = 0;
+  for (const auto& b : summary["bumps"])
+    if (b["background"].get<bool>()) {
+      ++backgrounds;
+      EXPECT_DOUBLE_EQ(b["height"].get<double>(), 0.0) << "starts transparent";
+    }
+  EXPECT_EQ(backgrounds, 1) << "what surrounds the tooth fills the border";
+  for (const auto& c : summary["candidates"]) EXPECT_NE(c["shows"], "flat");
+  EXPECT_EQ(lwv::test::readFile(dir / "g" / "gallery.png").substr(1, 3), "PNG");
+  const auto tf = nlohmann::json::parse(lwv::test::readFile(dir / "g" / "candidate-0.json"));
+  for (const auto& b : tf["gallery"]["bumps"]) EXPECT_GE(b["thickness"].get<double>(), 1.0);
+  writeFile(dir / "thin.json", R"({"gallery":{"iteration":0,"bumps":[{"center":0.5,"height":1,"color":[1,1,1],"thickness":0}]}})");
+  expectBadInput("gallery '" + bundle + "' -o '" + out + "' --from '" + (dir / "thin.json").string() + "'", "thickness");
 }
 
 TEST(CliStyle, WritesASphereMapTransparentOutsideTheDiscAndRefusesBadStyles) {

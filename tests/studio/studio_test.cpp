@@ -435,7 +435,14 @@ TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
 }
 
 TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheChoice) {
-  GalleryDialog gallery(document());
+  GalleryDialog reveal(document());
+  ASSERT_FALSE(reveal.candidates().empty());
+  for (const auto& candidate : reveal.candidates())
+    for (const auto& bump : candidate)
+      if (bump.background) {
+        EXPECT_DOUBLE_EQ(bump.height, 0.0) << "the background starts transparent";
+      }
+  GalleryDialog gallery(document(), nullptr, lwv::kernel::GalleryMethod::Vpt);
   ASSERT_EQ(gallery.candidates().size(), 6u);
   for (int i = 0; i < 6; ++i) EXPECT_FALSE(gallery.button(i)->icon().isNull()) << "thumbnail " << i;
   QTest::mouseClick(gallery.button(2), Qt::LeftButton);

@@ -155,4 +155,24 @@ inline FeatureScene nestedShells(std::uint32_t seed = 3, lwv::Dims dims = {40, 4
   return s;
 }
 
+/// Nested shells of `levels` materials (the background included): the background at 0 with a
+/// little noise, then shells of equal thickness out to radius r, their values rising evenly inwards
+/// to 240 (the core). Feature k (1 … levels − 1): the k-th shell from the outside.
+inline FeatureScene nestedShellsOf(int levels, std::uint32_t seed = 3, lwv::Dims dims = {48, 48, 48}, double r = 22.0) {
+  std::mt19937 rng(seed);
+  const double c = (dims[0] - 1) / 2.0;
+  const int shells = levels - 1;
+  FeatureScene s;
+  std::vector<double> values(lwv::voxelCount(dims));
+  s.feature.assign(values.size(), 0);
+  detail::forEachVoxel(dims, [&](const detail::Point& p, std::size_t i) {
+    const double d = detail::distance(p, {c, c, c});
+    const int shell = d >= r ? 0 : 1 + std::min(shells - 1, static_cast<int>((r - d) / (r / shells)));
+    values[i] = shell == 0 ? static_cast<double>(rng() % 3) : 240.0 * shell / shells;
+    s.feature[i] = static_cast<std::uint8_t>(shell);
+  });
+  s.volume = kernel::makeVolume(dims, lwv::ScalarType::UInt8, values);
+  return s;
+}
+
 }  // namespace lwv::test

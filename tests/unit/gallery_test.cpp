@@ -5,7 +5,10 @@
 #include <cmath>
 
 #include "blob_scenes.hpp"
+#include "feature_scenes.hpp"
 #include "gallery/design_gallery.hpp"
+#include "gallery/materials.hpp"
+#include "gallery/reveal.hpp"
 #include "plugins/plugin_host.hpp"
 
 using namespace lwv::kernel;
@@ -78,4 +81,140 @@ TEST(Gallery, ProgressiveRenderingStopsWhenTwoFramesAgree) {
   EXPECT_EQ(strict.frames, 4) << "never below 1e-12: all levels";
   EXPECT_EQ(renderer.settings().step, lwv::RenderSettings{}.step) << "the renderer's own settings come back";
   EXPECT_DOUBLE_EQ(greyRmse(strict.image, strict.image), 0.0);
+}
+
+namespace {
+
+struct Rendered {
+  std::vector<std::vector<GalleryBump>> candidates;
+  std::vector<lwv::Image> images;
+  lwv::Image box;
+};
+
+Rendered renderGallery(const Bundle& bundle, GalleryMethod method) {
+  PluginHost host;
+  host.loadFrom({LWV_BUILD_PLUGIN_DIR});
+  RendererSession renderer(host, "cpu", bundle);
+  renderer.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false), {64, 48}, {});
+  Rendered out;
+  out.candidates = firstIteration(method, bundle.volume.view(), renderer).candidates;
+  out.box = boxSilhouette(renderer);
+  for (const auto& c : out.candidates) {
+    renderer.setTables(tableFrom(specOf(c), bundle.branches.size()));
+    out.images.push_back(renderer.render());
+  }
+  return out;
+}
+
+// The candidate's one revealed bump.
+std::size_t revealedBump(const std::vector<GalleryBump>& candidate) {
+  std::size_t found = candidate.size();
+  for (std::size_t k = 0; k < candidate.size(); ++k)
+    if (candidate[k].height == kRevealHeight) found = found == candidate.size() ? k : candidate.size() + 1;
+  return found;
+}
+
+// The bump whose colour points the way of the colour at the image's centre (3 × 3 pixels), where
+// the ray through the shells' centre meets each shell.
+std::size_t dominantBump(const lwv::Image& image, const std::vector<GalleryBump>& bumps) {
+  std::array<double, 3> mean{};
+  for (std::uint32_t y = image.height / 2 - 1; y <= image.height / 2 + 1; ++y)
+    for (std::uint32_t x = image.width / 2 - 1; x <= image.width / 2 + 1; ++x)
+      for (std::size_t c = 0; c < 3; ++c) mean[c] += image.pixel(x, y)[c];
+  std::size_t best = 0;
+  double bestCos = -2;
+  for (std::size_t k = 0; k < bumps.size(); ++k) {
+    if (bumps[k].background) continue;
+    const auto& col = bumps[k].color;
+    const double dot = mean[0] * col[0] + mean[1] * col[1] + mean[2] * col[2];
+    const double cosine = dot / (std::hypot(mean[0], mean[1], mean[2]) * std::hypot(col[0], col[1], col[2]) + 1e-12);
+    if (cosine > bestCos) bestCos = cosine, best = k;
+  }
+  return best;
+}
+
+lwv::kernel::Bundle bundleOf(lwv::test::FeatureScene scene) {
+  return makeBundle(std::move(scene.volume), "scene", {4, 0.0, topology::Measure::Persistence});
+}
+
+}  // namespace
+
+TEST(Gallery, OpacityPerVoxelAccumulatesTheHeightThroughTheThickness) {
+  EXPECT_DOUBLE_EQ(opacityPerVoxel(0.3, 1), 0.3) << "thickness 1: the VPT paper's opacity";
+  EXPECT_NEAR(1 - std::pow(1 - opacityPerVoxel(0.9, 8), 8), 0.9, 1e-12);
+  EXPECT_DOUBLE_EQ(opacityPerVoxel(1, 8), 1.0);
+  EXPECT_DOUBLE_EQ(opacityPerVoxel(0, 8), 0.0);
+  const auto colors = distinctColors(9);
+  for (std::size_t i = 0; i < colors.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(colors[i], colors[j]);
+}
+
+TEST(Gallery, TheBorderFindsTheBackgroundAndThicknessIsTheMaterialsPathLength) {
+  const auto shells = lwv::test::nestedShellsOf(8);
+  const auto background = borderBackground(shells.volume.view());
+  ASSERT_TRUE(background.found);
+  EXPECT_LT(background.hi, 0.02) << "the noise at 0..2";
+  const auto bumps = materialBumps(shells.volume.view());
+  ASSERT_EQ(bumps.size(), 8u) << "the background and seven shells";
+  EXPECT_TRUE(bumps[0].background);
+  EXPECT_DOUBLE_EQ(bumps[0].height, 0.0) << "the background starts transparent";
+  for (std::size_t k = 1; k < 8; ++k) {
+    EXPECT_FALSE(bumps[k].background);
+    EXPECT_NEAR(bumps[k].center, static_cast<double>(k) / 7, 1.0 / 256) << "normalized over 0..240";
+    EXPECT_GT(bumps[k].thickness, 1.2) << "a shell 22/7 voxels thick";
+    EXPECT_LT(bumps[k].thickness, 5.0);
+  }
+}
+
+TEST(Gallery, VptLeavesNestedShellsAlikeTheRevealGalleryGivesSixDistinctShells) {
+  const Bundle bundle = bundleOf(lwv::test::nestedShellsOf(8));
+  const auto vpt = renderGallery(bundle, GalleryMethod::Vpt);
+  EXPECT_LT(distinctImages(vpt.images), 6u) << "the defect issue 26 quotes: the outer shell opaque in all of them";
+  const auto reveal = renderGallery(bundle, GalleryMethod::Reveal);
+  ASSERT_EQ(reveal.candidates.size(), 6u);
+  EXPECT_EQ(distinctImages(reveal.images), 6u);
+  std::vector<std::size_t> shown;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::size_t revealed = revealedBump(reveal.candidates[i]);
+    ASSERT_LT(revealed, reveal.candidates[i].size()) << "candidate " << i << " reveals one shell";
+    EXPECT_EQ(dominantBump(reveal.images[i], reveal.candidates[i]), revealed) << "candidate " << i << " shows the shell it reveals";
+    EXPECT_EQ(contentOf(reveal.images[i], reveal.box), ImageContent::Structure) << "candidate " << i;
+    shown.push_back(revealed);
+  }
+  std::sort(shown.begin(), shown.end());
+  EXPECT_EQ(std::unique(shown.begin(), shown.end()), shown.end()) << "six different shells";
+}
+
+TEST(Gallery, ADominantBackgroundGivesNoFlatBox) {
+  const Bundle bundle = bundleOf(lwv::test::saturatedTubeTreeWithBall(1, {48, 48, 32}, 2.0, 5.0, 20));
+  const auto vpt = renderGallery(bundle, GalleryMethod::Vpt);
+  EXPECT_GE(std::count_if(vpt.images.begin(), vpt.images.end(), [&](const auto& im) { return contentOf(im, vpt.box) == ImageContent::Flat; }), 1)
+      << "the defect: the VPT gallery's background bump fills the box";
+  const auto reveal = renderGallery(bundle, GalleryMethod::Reveal);
+  ASSERT_FALSE(reveal.candidates.empty());
+  for (std::size_t i = 0; i < reveal.images.size(); ++i) {
+    EXPECT_NE(contentOf(reveal.images[i], reveal.box), ImageContent::Flat) << "candidate " << i;
+    EXPECT_NE(contentOf(reveal.images[i], reveal.box), ImageContent::Empty) << "candidate " << i;
+  }
+  EXPECT_EQ(distinctImages(reveal.images), reveal.images.size());
+}
+
+TEST(Gallery, ContentTellsEmptyFlatAndStructure) {
+  lwv::Image empty(40, 30), box(40, 30), ramp(40, 30);
+  for (std::uint32_t y = 5; y < 25; ++y)
+    for (std::uint32_t x = 5; x < 35; ++x) {
+      float* b = box.pixel(x, y);
+      b[0] = b[1] = b[2] = x < 20 ? 0.5f : 0.3f, b[3] = 1;
+      float* r = ramp.pixel(x, y);
+      r[0] = r[1] = r[2] = static_cast<float>(x) / 40.f, r[3] = 1;
+    }
+  EXPECT_EQ(contentOf(empty, box), ImageContent::Empty);
+  EXPECT_EQ(contentOf(box, box), ImageContent::Flat) << "two faces of a box";
+  EXPECT_EQ(contentOf(box, lwv::Image{}), ImageContent::Flat) << "the box unknown";
+  EXPECT_EQ(contentOf(ramp, box), ImageContent::Structure);
+  lwv::Image disc(40, 30);  // one flat colour, but a shape inside the box: structure
+  for (std::uint32_t y = 0; y < 30; ++y)
+    for (std::uint32_t x = 0; x < 40; ++x)
+      if ((x - 20.0) * (x - 20.0) + (y - 15.0) * (y - 15.0) < 64) disc.pixel(x, y)[0] = disc.pixel(x, y)[3] = 1;
+  EXPECT_EQ(contentOf(disc, box), ImageContent::Structure);
 }

@@ -20,7 +20,8 @@ constexpr double kStopRmse = 0.004;
 
 }  // namespace
 
-GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent) : QDialog(parent), document_(document) {
+GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent, kernel::GalleryMethod method)
+    : QDialog(parent), document_(document) {
   setWindowTitle(tr("Design gallery"));
   setObjectName("gallery");
   auto* layout = new QVBoxLayout(this);
@@ -45,13 +46,14 @@ GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent) : QDialo
   layout->addWidget(box);
 
   renderer_ = document_.makeRenderer();
-  candidates_ = kernel::firstCandidates(kernel::bumpsAt(kernel::histogramPeaks(document_.bundle().volume.view())));
+  renderer_->setView(document_.camera(), {kThumbWidth, kThumbHeight}, document_.settings());
+  candidates_ = kernel::firstIteration(method, document_.bundle().volume.view(), *renderer_).candidates;
   renderThumbnails();
 }
 
 void GalleryDialog::renderThumbnails() {
   renderer_->setView(document_.camera(), {kThumbWidth, kThumbHeight}, document_.settings());
-  caption_->setText(iteration_ == 0 ? tr("Six candidates, each with one of the histogram's peaks lowered: click the best to refine it")
+  caption_->setText(iteration_ == 0 ? tr("Six candidates, each showing something the others do not: click the best to refine it")
                                     : tr("Iteration %1: six heights of bump %2 of the chosen candidate").arg(iteration_).arg(
                                           (iteration_ - 1) % std::max<int>(1, static_cast<int>(chosen_.size())) + 1));
   for (std::size_t i = 0; i < buttons_.size(); ++i) {

@@ -1,4 +1,5 @@
-// The design gallery in the studio: six candidate transfer functions from the histogram's peaks,
+// The design gallery in the studio: six candidate transfer functions from the histogram's peaks
+// (by default each revealing one material, the background transparent: gallery/reveal.hpp),
 // rendered progressively as thumbnails in the current view; a click on one iterates (six heights
 // of the next bump of the chosen candidate); Apply gives every unlocked branch the chosen one
 // (a "set-tf" operation: undoable, recorded in the session).
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "gallery/design_gallery.hpp"
+#include "gallery/reveal.hpp"
 #include "model/studio_document.hpp"
 
 class QLabel;
@@ -21,7 +23,8 @@ class GalleryDialog : public QDialog {
   Q_OBJECT
 
  public:
-  explicit GalleryDialog(StudioDocument& document, QWidget* parent = nullptr);
+  /// `method`: reveal (each candidate one material, chosen for diverse images) or the VPT paper's.
+  explicit GalleryDialog(StudioDocument& document, QWidget* parent = nullptr, kernel::GalleryMethod method = kernel::GalleryMethod::Reveal);
 
   /// Refines candidate `index` (as a click does).
   void choose(int index);
