@@ -1,4 +1,5 @@
 // The CPU reference renderer, loaded as a plugin, on scenes with known answers.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -452,4 +453,42 @@ TEST_F(CpuRenderer, ARolledCameraShowsTheViewTurnedAboutItsDirection) {
       camera.roll = 0;
       EXPECT_EQ(render(s, table, camera, {40, 40}, st).rgba, unrolled.rgba) << "roll 0 is the view of ABI 1.2";
     }
+}
+
+// Issue 24: a silhouette is an outline on the feature's contour, not bands across it. A ball of
+// one material whose 8-bit values step up by one level every 7 voxels inside (the stair-steps of
+// quantised data), with a surface of one voxel's partial volume: with silhouette 1 the rim darkens
+// strongly and the inside, where the gradient is only the steps', stays as without.
+TEST_F(CpuRenderer, ASilhouetteOutlinesTheContourAndDrawsNoBandsAcrossTheFeature) {
+  constexpr double kRadius = 14, kCentre = 19.5;
+  const SceneData s = makeScene({40, 40, 40}, [&](double x, double y, double z) {
+    const double r = std::sqrt((x - kCentre) * (x - kCentre) + (y - kCentre) * (y - kCentre) + (z - kCentre) * (z - kCentre));
+    const double inside = std::clamp(kRadius - r + 0.5, 0.0, 1.0);
+    return inside * (180.0 + std::floor(x / 7.0)) / 255.0;
+  }, {1, 1, 1}, [](double, double, double) { return lwv::BranchId{1}; });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t b = 100; b < 256; ++b) t.at(r, b) = {0.9f, 0.9f, 0.9f, 0.08f};
+  const lwv::Viewport vp{80, 80};
+  const auto camera = orthoFitWidth(s.volume, vp);
+  lwv::RenderSettings shaded;
+  shaded.earlyTermination = 2.0;
+  const auto plain = render(s, t, camera, vp, shaded);
+  t.style(1).silhouette = 1.f;
+  renderer_->updateTransferFunctions(t, {1});
+  const auto outlined = renderer_->render(nullptr);
+  const auto luminance = [](const float* p) { return (p[0] + p[1] + p[2]) / 3.f; };
+  const double pixelsPerVoxel = vp.width / 39.0, cx = kCentre * pixelsPerVoxel, radius = kRadius * pixelsPerVoxel;
+  double insideWorst = 0, rimPlain = 0, rimOutlined = 0;
+  int rimPixels = 0;
+  for (std::uint32_t y = 0; y < vp.height; ++y)
+    for (std::uint32_t x = 0; x < vp.width; ++x) {
+      const double r = std::hypot(x + 0.5 - cx, y + 0.5 - cx) / radius;
+      const float a = luminance(plain.pixel(x, y)), b = luminance(outlined.pixel(x, y));
+      if (r < 0.6) insideWorst = std::max(insideWorst, static_cast<double>(std::abs(a - b)));
+      if (r > 0.88 && r < 0.97) rimPlain += a, rimOutlined += b, ++rimPixels;
+    }
+  ASSERT_GT(rimPixels, 50);
+  EXPECT_LE(insideWorst, 0.02) << "no bands across the ball where only the quantisation's steps have a gradient";
+  EXPECT_LE(rimOutlined, 0.6 * rimPlain) << "the rim is darkened: " << rimOutlined / rimPixels << " against " << rimPlain / rimPixels;
 }

@@ -350,7 +350,7 @@ class RayMarcher {
   }
 
   // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
-  [[gnu::always_inline]] static void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) {
+  [[gnu::always_inline]] void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) const {
     Real ndotv = (n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2]) / length;
     ndotv = std::min<Real>(1, std::abs(ndotv));
     using M = lwv::ShadingModel;
@@ -365,7 +365,7 @@ class RayMarcher {
       c.b = std::min<Real>(1, c.b * diffuse + specular);
       return;
     }
-    const Real edge = (1 - ndotv) * (1 - ndotv);
+    const Real edge = M::silhouetteEdge<Real>(ndotv, length * static_cast<Real>(voxel_));
     const Real darken = 1 - silhouette * edge;
     c.r = std::min<Real>(1, (c.r * diffuse + specular) * darken);
     c.g = std::min<Real>(1, (c.g * diffuse + specular) * darken);

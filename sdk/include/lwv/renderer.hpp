@@ -57,10 +57,38 @@ struct RenderStats {
 };
 
 /// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).
+// Compiled for the host and, in a CUDA renderer, for the device: one formula for both.
+#if defined(__CUDACC__)
+#define LWV_HOST_DEVICE __host__ __device__
+#else
+#define LWV_HOST_DEVICE
+#endif
+
 struct ShadingModel {
   static constexpr double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 32.0;
-  /// Silhouette term: e = (1 − |n·v|)^2; colour × (1 − s·e), opacity × (1 + 2·s·e), clamped to 1.
+  /// Silhouette term e = silhouetteEdge(|n·v|, |∇f| per voxel); colour × (1 − s·e), opacity ×
+  /// (1 + 2·s·e), clamped to 1.
   static constexpr double silhouetteOpacityGain = 2.0;
+  /// The rim: e rises (smoothstep) from 0 where |n·v| = rimStart to 1 where |n·v| = rimFull.
+  static constexpr double silhouetteRimStart = 0.6, silhouetteRimFull = 0.15;
+  /// The feature's boundary: e is scaled from 0 where the normalized value changes by boundaryStart
+  /// per voxel to 1 where it changes by boundaryFull. Inside a feature the gradient is the
+  /// stair-step of the data's quantisation (1/255 per voxel or so) or noise: no silhouette there,
+  /// where (1 − |n·v|)² alone drew bands across the feature.
+  static constexpr double silhouetteBoundaryStart = 0.02, silhouetteBoundaryFull = 0.1;
+
+  template <typename Real>
+  static LWV_HOST_DEVICE Real silhouetteEdge(Real ndotv, Real gradientPerVoxel) {
+    const Real rim = clamp01((static_cast<Real>(silhouetteRimStart) - ndotv) /
+                             static_cast<Real>(silhouetteRimStart - silhouetteRimFull));
+    const Real boundary = clamp01((gradientPerVoxel - static_cast<Real>(silhouetteBoundaryStart)) /
+                                  static_cast<Real>(silhouetteBoundaryFull - silhouetteBoundaryStart));
+    return rim * rim * (3 - 2 * rim) * boundary;
+  }
+  template <typename Real>
+  static LWV_HOST_DEVICE Real clamp01(Real x) {
+    return x < 0 ? Real(0) : x > 1 ? Real(1) : x;
+  }
   /// A ghosted branch keeps this fraction of its opacity at ghost factor 1.
   static constexpr double ghostOpacityAtFull = 0.1;
   /// Gradients shorter than this (normalized value per world unit) give no normal: unshaded.
