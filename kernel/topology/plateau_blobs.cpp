@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <span>
 
 #include "topology/keys.hpp"
@@ -25,6 +24,25 @@ struct PlateauReader {
   bool sameValue(Vertex a, Vertex b) const { return order.key(a) >> order.placeBits == order.key(b) >> order.placeBits; }
   double value(Vertex v) const { return volume.valueAt(v); }
 };
+
+// The keys of vertexOf(0 … n−1), vertices all over the grid, each read a few reads after a
+// prefetch of it: the cache misses overlap instead of coming one after the other (a hundred
+// thousand branches' extrema and saddles cost 20 ms read one by one).
+template <typename VertexOf>
+std::vector<std::uint32_t> keysOf(const PlateauOrder& order, std::size_t n, VertexOf&& vertexOf) {
+  constexpr std::size_t kAhead = 16;
+  std::vector<std::uint32_t> keys(n);
+  const auto prefetch = [&](Vertex v) {
+    if (order.keys16.empty()) __builtin_prefetch(order.keys.data() + v);
+    else __builtin_prefetch(order.keys16.data() + v);
+  };
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(vertexOf(i));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) prefetch(vertexOf(i + kAhead));
+    keys[i] = order.key(vertexOf(i));
+  }
+  return keys;
+}
 
 // Lists per branch, as one flat array (a counting sort: no allocation per branch, of which there
 // may be a hundred thousand) until a swap gives a branch a list of its own.
@@ -56,28 +74,31 @@ class ListsPerBranch {
   std::vector<char> replaced_;  // the branches whose list is own_[b] (perhaps emptied)
 };
 
-// The branches' segments and children, kept current while blobs are swapped off. The segments
-// (a list of every arc and node) only once a first blob is found: most scans have none.
+// The branches' children and tops, kept current while blobs are swapped off (their segments are
+// d.segmentBranch itself).
 class Ownership {
  public:
   explicit Ownership(const Decomposition& d)
       : children(d.branches.size(), d.branches.size(), [&](std::size_t b) { return b == 0 ? kNone : d.branches[b].parent; }),
-        top(d.branches.size()),
-        d_(d) {
+        top(d.branches.size()) {
     for (std::uint32_t b = 0; b < d.branches.size(); ++b) top[b] = d.branches[b].extremum;
   }
-  ListsPerBranch& segments() {
-    if (!segments_)
-      segments_.emplace(d_.branches.size(), d_.segmentBranch.size(), [&](std::size_t s) { return d_.segmentBranch[s]; });
-    return *segments_;
+  /// Where each node lies in the total order (orderKey), read once with prefetches, on the first
+  /// swap: a swap at the root's neck looks at the lower node of most of the skeleton's arcs.
+  const std::vector<std::uint64_t>& nodeOrder(const PlateauOrder& order, const std::vector<Vertex>& nodes) {
+    if (nodeOrder_.empty() && !nodes.empty()) {
+      const auto keys = keysOf(order, nodes.size(), [&](std::size_t k) { return nodes[k]; });
+      nodeOrder_.resize(nodes.size());
+      for (std::size_t k = 0; k < nodes.size(); ++k) nodeOrder_[k] = orderKey(keys[k], nodes[k]);
+    }
+    return nodeOrder_;
   }
 
   ListsPerBranch children;
   std::vector<Vertex> top;  // each branch's highest vertex (the root's may differ from its extremum)
 
  private:
-  const Decomposition& d_;
-  std::optional<ListsPerBranch> segments_;
+  std::vector<std::uint64_t> nodeOrder_;
 };
 
 // The rival whose saddle is the branch's neck: a maximum of the same plateau hanging on it, at
@@ -102,17 +123,15 @@ void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>
                 const PlateauReader& r, std::uint32_t b, std::uint32_t rival) {
   const auto arcCount = static_cast<std::uint32_t>(arcs.size());
   const std::uint64_t neck = r.at(d.branches[rival].saddle);
-  const auto above = [&](std::uint32_t s) {
-    return s < arcCount ? r.at(nodes[arcs[s].lower]) >= neck : r.at(nodes[s - arcCount]) > neck;
-  };
-  std::vector<std::uint32_t> up, stay;
-  for (const std::uint32_t s : own.segments().of(b)) (above(s) ? up : stay).push_back(s);
-  const std::span<const std::uint32_t> rivalSegments = own.segments().of(rival);
-  for (const std::uint32_t s : up) d.segmentBranch[s] = rival;
-  for (const std::uint32_t s : rivalSegments) d.segmentBranch[s] = b;
-  stay.insert(stay.end(), rivalSegments.begin(), rivalSegments.end());
-  own.segments().set(b, std::move(stay));
-  own.segments().set(rival, std::move(up));
+  const std::vector<std::uint64_t>& at = own.nodeOrder(r.order, nodes);
+  const auto above = [&](std::uint32_t s) { return s < arcCount ? at[arcs[s].lower] >= neck : at[s - arcCount] > neck; };
+  // One sequential pass over the segments' owners (no list per branch to keep: a first swap built
+  // them for every branch, and every swap at the root partitioned its list of most segments).
+  for (std::uint32_t s = 0; s < d.segmentBranch.size(); ++s) {
+    const std::uint32_t owner = d.segmentBranch[s];
+    if (owner == b && above(s)) d.segmentBranch[s] = rival;
+    else if (owner == rival) d.segmentBranch[s] = b;
+  }
 
   std::vector<std::uint32_t> upKids, stayKids;
   for (const std::uint32_t c : own.children.of(b))
@@ -132,25 +151,6 @@ void swapAtNeck(Decomposition& d, Ownership& own, const std::vector<SkeletonArc>
   FullBranch& blob = d.branches[rival];
   blob.extremum = blobTop;
   blob.persistence = std::abs(r.value(blobTop) - r.value(blob.saddle));
-}
-
-// The keys of vertexOf(0 … n−1), vertices all over the grid, each read a few reads after a
-// prefetch of it: the cache misses overlap instead of coming one after the other (a hundred
-// thousand branches' extrema and saddles cost 20 ms read one by one).
-template <typename VertexOf>
-std::vector<std::uint32_t> keysOf(const PlateauOrder& order, std::size_t n, VertexOf&& vertexOf) {
-  constexpr std::size_t kAhead = 16;
-  std::vector<std::uint32_t> keys(n);
-  const auto prefetch = [&](Vertex v) {
-    if (order.keys16.empty()) __builtin_prefetch(order.keys.data() + v);
-    else __builtin_prefetch(order.keys16.data() + v);
-  };
-  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(vertexOf(i));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + kAhead < n) prefetch(vertexOf(i + kAhead));
-    keys[i] = order.key(vertexOf(i));
-  }
-  return keys;
 }
 
 void fillDepths(Decomposition& d, const PlateauReader& r) {
