@@ -283,21 +283,24 @@ void RenderView::applyOrReport(const kernel::SessionOperation& operation) {
   }
 }
 
-// Before a pigtail acts: what it will remove is outlined, and a removal of a branch that fills
-// half the view or more is asked about. False: the user said no.
+// Before a pigtail acts, what it will remove is outlined (one frame at least), and a removal of a
+// branch that fills half the view or more is asked about. False: the user said no.
 bool RenderView::confirmPigtail(const std::vector<lwv::PixelPoint>& points) {
   const auto target = document_.pigtailTarget(points);
-  if (!target || target->viewShare < kernel::kLargeRemovalShare) return true;
+  if (!target) return true;
   outline_ = selectionOutline(document_, {target->branch});
   if (!antsTimer_.isActive()) antsTimer_.start();
   repaint();
+  if (target->viewShare < kernel::kLargeRemovalShare) return true;  // the frame after shows it gone
   const QString question = tr("The pigtail removes branch %1, which fills %2 % of the view. Remove it?")
                                .arg(target->branch)
                                .arg(std::lround(100 * target->viewShare));
   const bool yes = confirm_ ? confirm_(question)
                             : QMessageBox::question(this, tr("Remove a large feature?"), question) == QMessageBox::Yes;
-  refine();  // the selection's outline again
-  if (!yes) emit message(tr("Pigtail cancelled: branch %1 stays").arg(target->branch));
+  if (!yes) {
+    refine();  // the selection's outline again
+    emit message(tr("Pigtail cancelled: branch %1 stays").arg(target->branch));
+  }
   return yes;
 }
 
