@@ -43,6 +43,7 @@ add_library(lwv_kernel STATIC
   topology/topology.cpp
   features/susan.cpp
   features/histogram2d.cpp
+  features/background.cpp
 )
 target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)

@@ -141,6 +141,8 @@ SusanField computeSusan(const Volume& volume, const SusanParams& params, unsigne
   return field;
 }
 
+int susanReach(double radius) { return reachOf(susanMask(radius)); }
+
 double susanResponseAt(const Volume& volume, const SusanParams& params, std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   checkParams(params);
   const auto mask = susanMask(params.radius);

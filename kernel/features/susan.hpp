@@ -32,6 +32,10 @@ struct SusanField {
 /// The mask's offsets (dx, dy, dz) with dx² + dy² + dz² < δ², the nucleus included.
 std::vector<std::array<int, 3>> susanMask(double radius);
 
+/// How far the mask reaches along an axis (3 for δ = 4): voxels nearer the grid's faces than this
+/// are border voxels, their mask leaves the grid.
+int susanReach(double radius);
+
 /// Computes the field on `threads` threads (0 = one per core). Throws InputError for bad params.
 SusanField computeSusan(const Volume& volume, const SusanParams& params, unsigned threads = 0);
 

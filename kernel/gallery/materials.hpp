@@ -8,19 +8,10 @@
 
 #include <lwv/volume.hpp>
 
+#include "features/background.hpp"
 #include "gallery/design_gallery.hpp"
 
 namespace lwv::kernel {
-
-/// The value interval (normalized) that holds most of the grid's border voxels, when they have one.
-struct BackgroundRange {
-  bool found = false;
-  double mode = 0;     ///< the border voxels' most common value (bin centre)
-  double lo = 0, hi = 0;  ///< the narrowest interval around the mode with `kBackgroundShare` of them
-};
-
-/// The border voxels' interval: found where 90% of them lie within a quarter of the value range.
-BackgroundRange borderBackground(const lwv::VolumeView& volume);
 
 /// The mean path length through each bump's voxels (those whose value lies within the bump):
 /// 2 · volume / surface (a slab of thickness t gives t), from face counts between voxel classes,

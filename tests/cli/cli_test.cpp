@@ -270,7 +270,9 @@ TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldBesideTheBundl
   std::uint64_t total = 0;
   for (const auto& row : j["counts"])
     for (const auto& c : row) total += c.get<std::uint64_t>();
-  EXPECT_EQ(total, 103u * 94u * 161u) << "every voxel counted once";
+  EXPECT_EQ(total + j["excluded"]["border"].get<std::uint64_t>(), 103u * 94u * 161u) << "every voxel counted once or left out";
+  EXPECT_EQ(j["excluded"]["border"].get<std::uint64_t>(), 103u * 94u * 161u - 101u * 92u * 159u) << "δ = 2: one voxel deep";
+  EXPECT_TRUE(j["background_columns"].is_array());
   EXPECT_EQ(std::filesystem::file_size(bundle), before) << "the bundle is only read (issue 21)";
   EXPECT_TRUE(std::filesystem::exists(bundle + ".susan")) << "the SUSAN field is cached beside the bundle";
   EXPECT_EQ(lwv::test::readFile(png).substr(1, 3), "PNG");
@@ -278,6 +280,11 @@ TEST(CliHistogram2d, WritesTheIsAndIgmSpacesAndCachesTheSusanFieldBesideTheBundl
   ASSERT_EQ(igm.exitCode, 0) << igm.err;
   EXPECT_EQ(nlohmann::json::parse(igm.out)["y"], "gradient");
   EXPECT_EQ(runLwv("histogram2d '" + bundle + "' --space xyz -o '" + png + "'").exitCode, 2);
+  const auto one = runLwv("histogram2d '" + bundle + "' --space igm -o '" + png + "' --json --branches 1");
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_GT(nlohmann::json::parse(one.out)["excluded"]["outside_branches"].get<std::uint64_t>(), 0u);
+  expectBadInput("histogram2d '" + bundle + "' --space igm -o '" + png + "' --branches 9", "no branch 9");
+  EXPECT_EQ(runLwv("histogram2d '" + bundle + "' --space igm -o '" + png + "' --branches x").exitCode, 2);
   expectBadInput("histogram2d '" + (dir / "none.lwv").string() + "' --space is -o x.png", "no such file");
 }
 

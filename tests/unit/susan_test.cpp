@@ -135,7 +135,57 @@ TEST(Histogram2D, CountsEveryVoxelOnceWithZeroResponseInRowZero) {
   EXPECT_GT(g.yMax, 0.0);
   const auto image = histogramImage(h);
   EXPECT_EQ(image.width, 256u);
-  EXPECT_FLOAT_EQ(image.pixel(0, 255)[0], 1.f) << "row 0 at the bottom; the fullest bin is white";
+  EXPECT_FLOAT_EQ(image.pixel(255, 255)[0], 1.f) << "row 0 at the bottom; the fullest bin outside the background is white";
+  ASSERT_TRUE(h.isBackground(0)) << "the outside fills the grid's border";
+  EXPECT_LT(image.pixel(0, 255)[0], image.pixel(0, 255)[2]) << "the background's columns are tinted";
+}
+
+TEST(Histogram2D, TheBorderVoxelsLeaveTheIsSpaceAndTheBackgroundDoesNotSetTheScale) {
+  const Volume volume = sphere(24, 6);
+  const SusanField field = computeSusan(volume, {2.0, 10.0, 0.75});
+  const int reach = susanReach(2.0);
+  EXPECT_EQ(reach, 1) << "δ = 2: offsets with |d| < 2 reach one voxel";
+  EXPECT_EQ(susanReach(4.0), 3);
+  const auto all = histogram2d(volume, susanFeature(field), FeatureSpace::IntensitySusan);
+  HistogramMask inside;
+  inside.borderReach = reach;
+  const auto h = histogram2d(volume, susanFeature(field), FeatureSpace::IntensitySusan, inside);
+  std::uint64_t topAll = 0, top = 0, total = 0;
+  for (int c = 0; c < 256; ++c) topAll += all.at(255, c), top += h.at(255, c);
+  for (auto n : h.counts) total += n;
+  EXPECT_GE(topAll, 24u * 24 * 24 - 22u * 22 * 22) << "the defect: the border voxels fill the top row";
+  EXPECT_EQ(top, 0u) << "no border voxel left, and nothing inside has the largest response";
+  EXPECT_EQ(h.excludedBorder, 24u * 24 * 24 - 22u * 22 * 22);
+  EXPECT_EQ(total + h.excludedBorder, volume.size());
+  const auto plot = histogramPlot(h, "SUSAN response");
+  EXPECT_GT(plot.width, 256u);
+  EXPECT_GT(plot.height, 256u);
+  int dark = 0;  // ticks and numbers under the axis
+  for (std::uint32_t y = plot.height - 50; y < plot.height; ++y)
+    for (std::uint32_t x = 0; x < plot.width; ++x) dark += plot.pixel(x, y)[0] < 0.5f ? 1 : 0;
+  EXPECT_GT(dark, 100);
+}
+
+TEST(Histogram2D, ABinOfOneVoxelShowsAndBranchesMask) {
+  // A big background and a few voxels of one other value: the few still read on black.
+  std::vector<double> values(20 * 20 * 20, 10.0);
+  for (int i = 0; i < 5; ++i) values[static_cast<std::size_t>(4000 + i)] = 200.0;
+  const Volume volume = makeVolume({20, 20, 20}, lwv::ScalarType::UInt8, values);
+  const auto g = gradientMagnitude(volume);
+  const auto h = histogram2d(volume, g, FeatureSpace::IntensityGradient);
+  const auto image = histogramImage(h);
+  float brightest = 0;
+  for (std::uint32_t y = 0; y < 256; ++y) brightest = std::max(brightest, image.pixel(255, y)[0]);
+  EXPECT_FLOAT_EQ(brightest, 1.f) << "the fullest bin outside the background, not the background, is white";
+  std::vector<lwv::BranchId> labels(values.size(), 0);
+  for (int i = 0; i < 5; ++i) labels[static_cast<std::size_t>(4000 + i)] = 1;
+  HistogramMask one;
+  one.labels = &labels, one.branches = {1};
+  const auto masked = histogram2d(volume, g, FeatureSpace::IntensityGradient, one);
+  std::uint64_t total = 0;
+  for (auto n : masked.counts) total += n;
+  EXPECT_EQ(total, 5u);
+  EXPECT_EQ(masked.excludedBranches, values.size() - 5);
 }
 
 TEST(Histogram2D, TheSusanFieldRoundTripsThroughTheBundle) {
