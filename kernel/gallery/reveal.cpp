@@ -86,7 +86,7 @@ ImageContent contentOf(const lwv::Image& image, const lwv::Image& box) {
   return static_cast<double>(inThree) >= 0.9 * static_cast<double>(filledCells) ? ImageContent::Flat : ImageContent::Structure;
 }
 
-std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>& materials, std::size_t count) {
+std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>& materials, std::size_t count, bool extended) {
   std::vector<std::size_t> shown;  // the materials that are not the background
   for (std::size_t i = 0; i < materials.size(); ++i)
     if (!materials[i].background) shown.push_back(i);
@@ -98,9 +98,9 @@ std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>&
   };
   std::vector<std::vector<GalleryBump>> pool;
   for (std::size_t i : shown) pool.push_back(revealing({i}));
-  if (pool.size() >= count) return pool;  // one material per candidate reads best
+  if (pool.size() >= count && !extended) return pool;  // one material per candidate reads best
   for (std::size_t k = 0; k + 1 < shown.size(); ++k) pool.push_back(revealing({shown[k], shown[k + 1]}));
-  for (std::size_t i = 0; i < materials.size() && pool.size() < count; ++i)
+  for (std::size_t i = 0; i < materials.size() && (pool.size() < count || extended); ++i)
     if (materials[i].background)
       for (double h : {0.15, 0.4, 0.9}) {
         auto c = revealing({});
@@ -131,6 +131,19 @@ std::vector<std::size_t> chooseDiverse(const std::vector<lwv::Image>& previews, 
   return chosen;
 }
 
+namespace {
+
+// Whether the chosen previews differ pairwise by a margin over kDistinctRmse (previews are coarser
+// than the thumbnails: the margin keeps thumbnails apart too).
+bool allApart(const std::vector<lwv::Image>& previews, const std::vector<std::size_t>& chosen) {
+  for (std::size_t a = 0; a < chosen.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (imageRmse(previews[chosen[a]], previews[chosen[b]]) <= 1.5 * kDistinctRmse) return false;
+  return true;
+}
+
+}  // namespace
+
 FirstIteration firstIteration(GalleryMethod method, const lwv::VolumeView& volume, RendererSession& renderer, const GalleryOptions& options) {
   FirstIteration out;
   if (method == GalleryMethod::Vpt) {
@@ -139,7 +152,8 @@ FirstIteration firstIteration(GalleryMethod method, const lwv::VolumeView& volum
     return out;
   }
   out.bumps = materialBumps(volume, options);
-  auto pool = revealPool(out.bumps, options.peaks);
+  auto pool = revealPool(out.bumps, options.peaks, false);
+  if (pool.size() <= options.peaks) pool = revealPool(out.bumps, options.peaks, true);
   if (pool.size() <= options.peaks) {
     out.candidates = std::move(pool);
     return out;
@@ -152,12 +166,23 @@ FirstIteration firstIteration(GalleryMethod method, const lwv::VolumeView& volum
   renderer.setView(camera, viewport, quick);
   const lwv::Image box = boxSilhouette(renderer);
   std::vector<lwv::Image> previews;
-  for (const auto& candidate : pool) {
-    renderer.setTables(tableFrom(specOf(candidate, options), renderer.branches().size()));
-    previews.push_back(renderer.render());
+  auto preview = [&](const std::vector<std::vector<GalleryBump>>& candidates) {
+    for (std::size_t i = previews.size(); i < candidates.size(); ++i) {
+      renderer.setTables(tableFrom(specOf(candidates[i], options), renderer.branches().size()));
+      previews.push_back(renderer.render());
+    }
+  };
+  preview(pool);
+  auto chosen = chooseDiverse(previews, box, options.peaks);
+  if (!allApart(previews, chosen)) {
+    // Single materials too few to differ (tiny ones show only the faint rest): pairs join.
+    const auto extended = revealPool(out.bumps, options.peaks, true);
+    pool.insert(pool.end(), extended.begin() + static_cast<long>(pool.size()), extended.end());
+    preview(pool);
+    chosen = chooseDiverse(previews, box, options.peaks);
   }
   renderer.setView(camera, viewport, base);
-  for (std::size_t i : chooseDiverse(previews, box, options.peaks)) out.candidates.push_back(pool[i]);
+  for (std::size_t i : chosen) out.candidates.push_back(pool[i]);
   return out;
 }
 

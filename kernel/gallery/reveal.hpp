@@ -40,8 +40,9 @@ lwv::Image boxSilhouette(RendererSession& renderer);
 const char* toString(ImageContent content);
 
 /// The pool: one candidate per non-background material revealed; where those are fewer than
-/// `count`, each pair of neighbours too, then the background at heights 0.15, 0.4, 0.9.
-std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>& materials, std::size_t count);
+/// `count`, or `extended`, each pair of neighbours too, then the background at heights 0.15, 0.4,
+/// 0.9. (The extended pool starts with the plain one.)
+std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>& materials, std::size_t count, bool extended = false);
 
 /// Indices (ascending) of up to `count` images chosen for structure and diversity: those showing
 /// structure before the others, each next one the farthest from those chosen; images closer than
@@ -49,7 +50,8 @@ std::vector<std::vector<GalleryBump>> revealPool(const std::vector<GalleryBump>&
 std::vector<std::size_t> chooseDiverse(const std::vector<lwv::Image>& previews, const lwv::Image& box, std::size_t count);
 
 /// The first iteration of either method with the renderer's current view. Reveal renders the
-/// pool as quick previews (half the image, a one-voxel step) to choose from.
+/// pool as quick previews (half the image, a one-voxel step) to choose from; where the six chosen
+/// single materials do not all differ by 1.5 × kDistinctRmse, from the extended pool.
 struct FirstIteration {
   std::vector<GalleryBump> bumps;                   ///< the materials (all at their base heights)
   std::vector<std::vector<GalleryBump>> candidates;
