@@ -1,5 +1,5 @@
-// lwv-studio [FILE] [--open FILE] [--load-session S.json] [--screenshot OUT.png] [--size WxH]
-//            [--renderer NAME] [--mode navigate|paint|sketch|annotate|split] [--no-recover]
+// lwv-studio [FILE] [--open FILE] [--spacing SX SY SZ] [--load-session S.json] [--screenshot OUT.png]
+//            [--size WxH] [--renderer NAME] [--mode navigate|paint|sketch|annotate|split] [--no-recover]
 // With --screenshot the window is rendered (offscreen works: QT_QPA_PLATFORM=offscreen) to a PNG
 // once the file is open and the session applied, and the program exits: 0, or 1 with one line on
 // stderr naming what failed.
@@ -10,6 +10,11 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <string>
 #include <cstdio>
 #include <cstring>
 
@@ -34,6 +39,39 @@ int fail(const QString& message) {
   return 1;
 }
 
+// --spacing SX SY SZ, as lwv takes it: three values, which Qt's parser (one value per option)
+// cannot take, so they are taken out of argv before it runs. Exit 2 (usage) when malformed.
+struct SpacingArgument {
+  std::optional<std::array<double, 3>> spacing;
+  std::string error;
+};
+
+SpacingArgument takeSpacing(int& argc, char** argv) {
+  SpacingArgument out;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--spacing") != 0) continue;
+    if (i + 3 >= argc) {
+      out.error = "--spacing needs three numbers: SX SY SZ";
+      return out;
+    }
+    std::array<double, 3> s{};
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      s[static_cast<std::size_t>(k)] = std::strtod(argv[i + 1 + k], &end);
+      if (end == argv[i + 1 + k] || *end != '\0' || !std::isfinite(s[static_cast<std::size_t>(k)]) ||
+          !(s[static_cast<std::size_t>(k)] > 0) || s[static_cast<std::size_t>(k)] > 1e6) {
+        out.error = std::string("--spacing: '") + argv[i + 1 + k] + "' is not a finite number in (0, 1e6]";
+        return out;
+      }
+    }
+    out.spacing = s;
+    for (int j = i; j + 4 <= argc; ++j) argv[j] = argv[j + 4];  // argv[argc] (null) moves down too
+    argc -= 4;
+    return out;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,6 +82,11 @@ int main(int argc, char** argv) {
   // CLI's is, so Qt's own notes (XDG_RUNTIME_DIR, the offscreen platform's limits) are dropped.
   if (std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--screenshot") == 0; }))
     qInstallMessageHandler(dropQtNotes);
+  const SpacingArgument spacing = takeSpacing(argc, argv);
+  if (!spacing.error.empty()) {
+    std::fprintf(stderr, "lwv-studio: %s\n", lwv::kernel::printableLine(spacing.error).c_str());
+    return 2;
+  }
   QApplication app(argc, argv);
   QApplication::setApplicationName("lwv-studio");
   QApplication::setOrganizationName("lwv");
@@ -61,7 +104,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption renderer("renderer", "Renderer plugin to start with (default: cuda if it runs, else cpu).", "NAME");
   const QCommandLineOption mode("mode", "Start in this mode: navigate, paint, sketch, annotate or split.", "MODE");
   const QCommandLineOption noRecover("no-recover", "Do not offer autosaved work back.");
-  parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover});
+  // (Taken out of argv before this parser runs: it takes three values. Listed for --help.)
+  const QCommandLineOption spacingHelp("spacing", "Voxel spacing SX SY SZ, three values (overrides the file's).", "SX SY SZ");
+  parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover, spacingHelp});
   parser.process(app);
 
   QString file = parser.value(open);
@@ -74,6 +119,7 @@ int main(int argc, char** argv) {
   lwv::studio::MainWindow window(host);
   window.setOfferRecovery(!batch && !parser.isSet(noRecover));
   window.setPreferredRenderer(parser.value(renderer));
+  window.setSpacingOverride(spacing.spacing);
   if (parser.isSet(size)) {
     // Bounded above too: a window of 100000x100000 asks for a 40 GB frame and crashed the studio.
     const QStringList wh = parser.value(size).split('x');
@@ -98,7 +144,7 @@ int main(int argc, char** argv) {
   if (!file.isEmpty()) {
     std::optional<lwv::kernel::VolumeReadOptions> raw;
     const auto named = lwv::kernel::parseRawName(QFileInfo(file).fileName().toStdString());
-    if (named.dims && named.type) raw = lwv::kernel::VolumeReadOptions{};  // the name says it all: no dialog
+    if (named.dims && named.type) raw = lwv::kernel::VolumeReadOptions{};  // the name says it all: no dialog (spacing: --spacing)
     else if (batch && QFileInfo(file).isDir()) raw = lwv::kernel::VolumeReadOptions{};  // as lwv does: the largest series
     else if (batch && lwv::studio::isRawFile(file)) return fail(file + ": the name gives no grid and type (e.g. name_64x64x64_uint8.raw)");
     window.openFile(file, raw);

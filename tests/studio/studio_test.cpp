@@ -13,6 +13,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QDialogButtonBox>
+#include <QDockWidget>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -741,4 +742,65 @@ TEST(StudioCache, ASeriesUidFromAHostileFileStaysInTheCachesFileName) {
   const QString path = cachedBundlePath("/scans/dcm", {}, std::string("1.2/../../etc/x"));
   EXPECT_EQ(QFileInfo(path).fileName().toStdString(), "dcm-series-1.2_.._.._etc_x.lwv");
   EXPECT_EQ(cachedBundlePath("/scans/dcm", {}, std::string("1.2.840.5")).endsWith("dcm-series-1.2.840.5.lwv"), true);
+}
+
+// Issue 27 item 4: editor basics.
+TEST_F(Studio, NavigateIsTheDefaultModeSoAStrayClickEditsNothing) {
+  MainWindow fresh(host_);
+  EXPECT_EQ(fresh.renderView()->mode(), EditMode::Navigate);
+  EXPECT_EQ(view()->mode(), EditMode::Navigate) << "the fixture's window, opened without --mode";
+  const auto before = table();
+  const auto [branch, where] = *lobes().begin();
+  QTest::mouseClick(view(), Qt::LeftButton, {}, where);
+  EXPECT_TRUE(table() == before) << "a click on lobe " << branch << " in the default mode";
+  EXPECT_FALSE(window_->isWindowModified());
+}
+
+TEST_F(Studio, ASpacingFromTheCommandLineIsTheOpenedVolumesAndTheRawDialogKeepsEveryDigit) {
+  window_->setSpacingOverride(std::array<double, 3>{0.5, 0.5, 1.40625});
+  window_->openFile(QString::fromStdString(kNeghip.string()), lwv::kernel::VolumeReadOptions{});  // named: no dialog
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundle().volume.spacing, (std::array<double, 3>{0.5, 0.5, 1.40625}));
+  RawVolumeDialog dialog("volume.raw", std::array<double, 3>{1.0, 1.0, 1.40625});
+  EXPECT_EQ(dialog.options().spacing->at(2), 1.40625) << "4 decimals made it 1.4062";
+}
+
+TEST_F(Studio, HelpListsTheShortcutsAndViewPanelsBringsAClosedPanelBack) {
+  const auto rows = window_->keyboardShortcuts();
+  const auto has = [&](const QString& action, const QString& keys) {
+    for (const auto& [a, k] : rows)
+      if (a == action && k == keys) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("Undo", QKeySequence(QKeySequence::fromString("Ctrl+Z")).toString(QKeySequence::NativeText)));
+  EXPECT_TRUE(has("Keyboard shortcuts", "F12"));
+  EXPECT_TRUE(has("Navigate", "F1")) << "the modes' toolbar too";
+  EXPECT_TRUE(has("Zoom in / out", "+ / − or the mouse wheel")) << "and the view's own keys";
+  QDockWidget* branches = nullptr;
+  for (auto* d : window_->findChildren<QDockWidget*>())
+    if (d->windowTitle() == "Branches") branches = d;
+  ASSERT_NE(branches, nullptr);
+  branches->close();
+  ASSERT_FALSE(branches->isVisible());
+  QMenu* panels = window_->menuBar()->findChild<QMenu*>("panels");
+  ASSERT_NE(panels, nullptr);
+  QAction* toggle = nullptr;
+  for (QAction* a : panels->actions())
+    if (a->text() == "Branches") toggle = a;
+  ASSERT_NE(toggle, nullptr);
+  toggle->trigger();
+  EXPECT_TRUE(branches->isVisible());
+}
+
+TEST(StudioCommandLine, SpacingTakesThreePositiveNumbersOrIsAUsageError) {
+  lwv::test::TempDir dir;
+  const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " timeout 120 ";
+  const std::string shot = " --screenshot " + (dir / "shot.png").string();
+  auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + kNeghip.string() + " --spacing 1 1 1.40625" + shot);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  for (const std::string bad : {"1 1", "1 0 1", "1 nan 1", "1 1 x", "1 1 -2", "1 1 1e9"}) {
+    r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + kNeghip.string() + shot + " --spacing " + bad);
+    EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("lwv-studio: --spacing"), std::string::npos) << r.err;
+  }
 }

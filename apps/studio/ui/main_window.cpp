@@ -5,6 +5,7 @@
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QEventLoop>
 #include <QFile>
@@ -15,8 +16,13 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressDialog>
+#include <QSet>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QToolBar>
+#include <QVBoxLayout>
+
+#include <functional>
 
 #include "common/input_error.hpp"
 #include "image/png_writer.hpp"
@@ -120,6 +126,7 @@ void MainWindow::buildDocks() {
     d->setObjectName(title);
     d->setWidget(w);
     addDockWidget(area, d);
+    docks_ << d;
     return d;
   };
   palette_ = new ToolPalette(document_.host(), this);
@@ -194,6 +201,13 @@ void MainWindow::buildMenus() {
   });
   rendererMenu_ = viewMenu->addMenu(tr("Re&nderer"));
   fillRendererMenu();
+  // A closed panel comes back from here (before, only from a toolbar's context menu).
+  QMenu* panels = viewMenu->addMenu(tr("&Panels"));
+  panels->setObjectName("panels");
+  for (QDockWidget* d : docks_) panels->addAction(d->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  add(help, tr("&Keyboard shortcuts"), QKeySequence(tr("F12")), [this] { showShortcuts(); }, false)->setObjectName("help:shortcuts");
 
   QToolBar* bar = addToolBar(tr("Modes"));
   bar->setObjectName("modes");
@@ -220,6 +234,50 @@ void MainWindow::buildMenus() {
   bar->addSeparator();
   bar->addAction(undo_);
   bar->addAction(redo_);
+}
+
+QList<QPair<QString, QString>> MainWindow::keyboardShortcuts() const {
+  QList<QPair<QString, QString>> rows;
+  QSet<QAction*> seen;
+  const auto addAction = [&](QAction* a) {
+    if (seen.contains(a) || a->shortcut().isEmpty()) return;
+    seen.insert(a);
+    rows.append({a->text().remove('&').remove(QStringLiteral("…")), a->shortcut().toString(QKeySequence::NativeText)});
+  };
+  std::function<void(const QList<QAction*>&)> walk = [&](const QList<QAction*>& actions) {
+    for (QAction* a : actions) {
+      if (a->menu()) walk(a->menu()->actions());
+      else addAction(a);
+    }
+  };
+  walk(menuBar()->actions());
+  for (QToolBar* bar : findChildren<QToolBar*>()) walk(bar->actions());
+  for (const auto& [what, keys] : RenderView::viewKeys()) rows.append({what, keys});
+  return rows;
+}
+
+void MainWindow::showShortcuts() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Keyboard shortcuts"));
+  auto* table = new QTableWidget(&dialog);
+  table->setObjectName("shortcuts");
+  const auto rows = keyboardShortcuts();
+  table->setColumnCount(2);
+  table->setRowCount(static_cast<int>(rows.size()));
+  table->setHorizontalHeaderLabels({tr("Action"), tr("Keys")});
+  for (int r = 0; r < rows.size(); ++r) {
+    table->setItem(r, 0, new QTableWidgetItem(rows[r].first));
+    table->setItem(r, 1, new QTableWidgetItem(rows[r].second));
+  }
+  table->resizeColumnsToContents();
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  auto* layout = new QVBoxLayout(&dialog);
+  layout->addWidget(table);
+  auto* close = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+  connect(close, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(close);
+  dialog.resize(520, 560);
+  dialog.exec();
 }
 
 void MainWindow::setMode(EditMode mode) {
@@ -340,10 +398,11 @@ void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadO
   } else if (QFileInfo(path).isDir()) {
     if (!chooseSeries(path, request.options)) return;
   } else if (isRawFile(path)) {
-    RawVolumeDialog dialog(path, this);
+    RawVolumeDialog dialog(path, spacingOverride_, this);
     if (dialog.exec() != QDialog::Accepted) return;
     request.options = dialog.options();
   }
+  if (spacingOverride_) request.options.spacing = spacingOverride_;
   openingPath_ = path;
   loading_ = true;
   updateActions();

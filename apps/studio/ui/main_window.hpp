@@ -1,11 +1,17 @@
 // The studio's main window: the render view in the middle; docks for the tool palette, the branch
 // list, the selected branch's transfer function and the annotations; File / Edit / View menus; a
 // toolbar with the modes and the triggering tools (group, ungroup, lock, unlock); a status bar with
-// the renderer, ms per frame and samples. Unsaved work is never lost silently: closing asks, and
+// the renderer, ms per frame and samples; View ▸ Panels brings closed docks back and Help ▸
+// Keyboard shortcuts lists every shortcut. Unsaved work is never lost silently: closing asks, and
 // every operation is autosaved so a crash can be recovered on the next open.
 #pragma once
 
+#include <QList>
 #include <QMainWindow>
+#include <QPair>
+
+#include <array>
+#include <optional>
 
 #include "model/studio_document.hpp"
 #include "render/view_presets.hpp"
@@ -13,6 +19,7 @@
 #include "ui/render_view.hpp"
 
 class QActionGroup;
+class QDockWidget;
 class QLabel;
 class QProgressDialog;
 
@@ -40,6 +47,12 @@ class MainWindow : public QMainWindow {
   void setOfferRecovery(bool offer) { offerRecovery_ = offer; }
   /// The renderer a newly opened file starts with (empty: CUDA if it runs here, else CPU).
   void setPreferredRenderer(const QString& name) { preferredRenderer_ = name; }
+
+  /// The spacing every file opened from now on takes instead of its own (lwv-studio --spacing);
+  /// a raw file's dialog starts at it.
+  void setSpacingOverride(std::optional<std::array<double, 3>> spacing) { spacingOverride_ = spacing; }
+  /// Help ▸ Keyboard shortcuts: every menu and toolbar action that has one, and the view's keys.
+  QList<QPair<QString, QString>> keyboardShortcuts() const;
 
   /// Switches the view's mode and the toolbar with it.
   void setMode(EditMode mode);
@@ -78,6 +91,7 @@ class MainWindow : public QMainWindow {
   void showMessage(const QString& text);
   void closeProgress();
   void fillRendererMenu();
+  void showShortcuts();
 
   StudioDocument document_;
   VolumeLoader loader_;
@@ -93,6 +107,8 @@ class MainWindow : public QMainWindow {
   QLabel *rendererLabel_, *frameLabel_, *gestureLabel_;
   QString lastError_, preferredRenderer_, openingPath_;
   bool loading_ = false, offerRecovery_ = true;
+  std::optional<std::array<double, 3>> spacingOverride_;
+  QList<QDockWidget*> docks_;
 };
 
 }  // namespace lwv::studio

@@ -20,7 +20,8 @@ const char* const kTypes[] = {"uint8", "uint16", "int16", "float32"};
 
 }  // namespace
 
-RawVolumeDialog::RawVolumeDialog(const QString& path, QWidget* parent) : QDialog(parent) {
+RawVolumeDialog::RawVolumeDialog(const QString& path, std::optional<std::array<double, 3>> spacing, QWidget* parent)
+    : QDialog(parent) {
   setWindowTitle(tr("Raw volume: %1").arg(QFileInfo(path).fileName()));
   const auto known = kernel::parseRawName(QFileInfo(path).fileName().toStdString());
   auto* form = new QFormLayout(this);
@@ -37,8 +38,9 @@ RawVolumeDialog::RawVolumeDialog(const QString& path, QWidget* parent) : QDialog
     dimsRow->addWidget(dims_[k]);
     spacing_[k] = new QDoubleSpinBox(this);
     spacing_[k]->setRange(1e-6, 1e6);
-    spacing_[k]->setDecimals(4);
-    spacing_[k]->setValue(1.0);
+    spacing_[k]->setDecimals(8);  // 1.40625 mm stays 1.40625 (4 decimals made it 1.4062)
+    spacing_[k]->setValue(spacing ? (*spacing)[static_cast<std::size_t>(k)] : 1.0);
+    spacing_[k]->setObjectName(QString("spacing%1").arg(k));
     spacingRow->addWidget(spacing_[k]);
   }
   form->addRow(tr("Grid X × Y × Z"), dimsRow);

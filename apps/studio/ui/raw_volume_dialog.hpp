@@ -4,6 +4,9 @@
 
 #include <QDialog>
 
+#include <array>
+#include <optional>
+
 #include "io/volume_reader.hpp"
 
 class QCheckBox;
@@ -17,7 +20,8 @@ class RawVolumeDialog : public QDialog {
   Q_OBJECT
 
  public:
-  RawVolumeDialog(const QString& path, QWidget* parent = nullptr);
+  /// `spacing`: what the spacing fields start at (lwv-studio --spacing), else 1, 1, 1.
+  RawVolumeDialog(const QString& path, std::optional<std::array<double, 3>> spacing = std::nullopt, QWidget* parent = nullptr);
   kernel::VolumeReadOptions options() const;
 
  private:

@@ -387,6 +387,13 @@ void RenderView::wheelEvent(QWheelEvent* e) {
   zoomBy(std::pow(1.1, e->angleDelta().y() / 120.0));
 }
 
+std::vector<std::pair<QString, QString>> RenderView::viewKeys() {
+  return {{tr("Rotate the camera 5°"), tr("Left, Right, Up, Down (in the view)")},
+          {tr("Zoom in / out"), tr("+ / − or the mouse wheel")},
+          {tr("Rotate / pan the camera"), tr("Drag / Shift+drag in Navigate mode (F1)")},
+          {tr("Cancel a pending style transfer or stroke"), tr("Esc")}};
+}
+
 void RenderView::keyPressEvent(QKeyEvent* e) {
   if (!document_.isOpen()) return QWidget::keyPressEvent(e);
   switch (e->key()) {

@@ -41,6 +41,8 @@ class RenderView : public QWidget {
   void refine();
   /// The last image shown, composited over the view's background.
   QImage frame();
+  /// The keys the view itself answers (not menu shortcuts): for Help ▸ Keyboard shortcuts.
+  static std::vector<std::pair<QString, QString>> viewKeys();
   /// Cancels a pending style transfer or a stroke in progress.
   void cancelPending();
   bool styleTransferPending() const { return pendingTransfer_ != 0; }
@@ -78,7 +80,7 @@ class RenderView : public QWidget {
   std::vector<lwv::PixelPoint> strokePoints() const;
 
   StudioDocument& document_;
-  EditMode mode_ = EditMode::Paint;
+  EditMode mode_ = EditMode::Navigate;  // a stray click must not edit: painting is chosen
   std::function<kernel::SessionOperation()> toolOperation_;
   std::function<QString()> textProvider_;
   std::function<bool(const QString&)> confirm_;
