@@ -48,26 +48,37 @@ struct SpacingArgument {
 
 SpacingArgument takeSpacing(int& argc, char** argv) {
   SpacingArgument out;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--spacing") != 0) continue;
+  for (int i = 1; i < argc;) {
+    if (std::strncmp(argv[i], "--spacing=", 10) == 0) {
+      out.error = "--spacing takes three values: --spacing SX SY SZ";
+      return out;
+    }
+    if (std::strcmp(argv[i], "--spacing") != 0) {
+      ++i;
+      continue;
+    }
+    if (out.spacing) {
+      out.error = "--spacing is given twice";
+      return out;
+    }
     if (i + 3 >= argc) {
       out.error = "--spacing needs three numbers: SX SY SZ";
       return out;
     }
     std::array<double, 3> s{};
     for (int k = 0; k < 3; ++k) {
+      const char* text = argv[i + 1 + k];
       char* end = nullptr;
-      s[static_cast<std::size_t>(k)] = std::strtod(argv[i + 1 + k], &end);
-      if (end == argv[i + 1 + k] || *end != '\0' || !std::isfinite(s[static_cast<std::size_t>(k)]) ||
-          !(s[static_cast<std::size_t>(k)] > 0) || s[static_cast<std::size_t>(k)] > 1e6) {
-        out.error = std::string("--spacing: '") + argv[i + 1 + k] + "' is not a finite number in (0, 1e6]";
+      const double v = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !std::isfinite(v) || !(v > 0) || v > 1e6) {
+        out.error = std::string("--spacing: '") + text + "' is not a finite number in (0, 1e6]";
         return out;
       }
+      s[static_cast<std::size_t>(k)] = v;
     }
     out.spacing = s;
     for (int j = i; j + 4 <= argc; ++j) argv[j] = argv[j + 4];  // argv[argc] (null) moves down too
     argc -= 4;
-    return out;
   }
   return out;
 }
@@ -108,6 +119,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption spacingHelp("spacing", "Voxel spacing SX SY SZ, three values (overrides the file's).", "SX SY SZ");
   parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover, spacingHelp});
   parser.process(app);
+  if (parser.isSet(spacingHelp)) {  // a form takeSpacing does not take (it took every "--spacing SX SY SZ")
+    std::fprintf(stderr, "lwv-studio: --spacing takes three values: --spacing SX SY SZ\n");
+    return 2;
+  }
 
   QString file = parser.value(open);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();

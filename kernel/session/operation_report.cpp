@@ -106,14 +106,16 @@ std::string whyNothingUnderStroke(const SessionOperation& op, const EditDocument
 }
 
 // How much of what the view showed a removal took away; half or more is a large removal, which
-// the studio asks about before it acts.
+// the studio asks about before it acts (it judges by the removed branches' footprint, sampled:
+// the two can differ by a little near the half). Empty without the image before (the studio's
+// status bar).
 std::string removalShare(const OperationReport& r, const OperationBefore& before) {
   std::uint64_t shown = 0;
   for (std::size_t p = 3; p < before.image.rgba.size(); p += 4) shown += before.image.rgba[p] > 1.f / 255.f;
-  if (shown == 0) return "it removed what its loop circles";
+  if (shown == 0) return "";
   const double share = std::min(1.0, static_cast<double>(r.pixels) / static_cast<double>(shown));
   char text[160];
-  std::snprintf(text, sizeof text, "it removed what its loop circles: %.0f %% of what the view showed%s", 100 * share,
+  std::snprintf(text, sizeof text, "; it removed %.0f %% of what the view showed%s", 100 * share,
                 share >= kLargeRemovalShare ? " (a large removal: the studio asks before it)" : "");
   return text;
 }
@@ -145,7 +147,7 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
                (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
       }
       if (!op.sourcePoints.empty()) return changed ? "" : whyNothingUnderStroke(op, document, renderer);
-      if (op.name == "pigtail" && changed) return "recognised as pigtail; " + removalShare(r, before);
+      if (op.name == "pigtail" && changed) return "recognised as pigtail" + removalShare(r, before);
       return "recognised as " + op.name + (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
     case SessionOperation::Kind::Tool:
       return changed ? "" : whyNothingUnderStroke(op, document, renderer);

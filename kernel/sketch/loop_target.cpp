@@ -58,8 +58,12 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
   for (const Point& p : loop) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   x0 = std::max(0.0, x0), y0 = std::max(0.0, y0), x1 = std::min<double>(vp.width, x1), y1 = std::min<double>(vp.height, y1);
   if (!(x1 > x0 && y1 > y0)) return std::nullopt;
-  const Footprint in = footprintOn(renderer, x0, y0, x1, y1, stepFor((x1 - x0) * (y1 - y0), 4096),
-                                   [&](double x, double y) { return inside(loop, x, y); });
+  Footprint in = footprintOn(renderer, x0, y0, x1, y1, stepFor((x1 - x0) * (y1 - y0), 4096),
+                             [&](double x, double y) { return inside(loop, x, y); });
+  // What the loop shows that it could mark: a locked branch filling the loop must not push the
+  // others under the speck floor (the shaft would decide again).
+  for (lwv::BranchId b : excluded)
+    if (const auto it = in.pixels.find(b); it != in.pixels.end()) in.shown -= it->second, in.pixels.erase(it);
   if (in.pixels.empty()) return std::nullopt;
   const double viewArea = static_cast<double>(vp.width) * vp.height;
   const Footprint view = footprintOn(renderer, 0, 0, vp.width, vp.height, stepFor(viewArea, 16384), [](double, double) { return true; });
@@ -70,15 +74,17 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
   double bestScore = 0;
   for (const auto& [branch, pixels] : in.pixels) {
     // A speck the loop grazes (a tenth of what shows inside) is not what it marks.
-    if (excluded.count(branch) || pixels < 0.1 * in.shown) continue;
+    if (pixels < 0.1 * in.shown) continue;
     const auto total = view.pixels.find(branch);
     const double footprint = std::max(pixels, total == view.pixels.end() ? 0.0 : total->second);
     const double enclosed = std::min(1.0, pixels / footprint), score = pixels * enclosed;
     if (!best || score > bestScore) {
-      best = LoopTarget{branch, enclosed, view.shown > 0 ? footprint / view.shown : 1.0};
+      best = LoopTarget{branch, enclosed, view.shown > 0 ? footprint / view.shown : 1.0, {}};
       bestScore = score;
     }
   }
+  if (best)
+    for (const auto& [branch, pixels] : view.pixels) best->viewShares[branch] = view.shown > 0 ? pixels / view.shown : 0.0;
   return best;
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <set>
 #include <vector>
@@ -23,10 +24,11 @@ struct LoopTarget {
   lwv::BranchId branch = 0;
   double enclosed = 0;      ///< the share of the branch's visible footprint inside the loop
   double viewShare = 0;     ///< the share of the view's shown pixels that the branch fills
+  std::map<lwv::BranchId, double> viewShares;  ///< the same for every branch the view shows
 };
 
 /// The branch the loop (a closed polygon in pixels) marks, among those that show inside it and
-/// are not in `excluded` (locked ones); none if nothing shows inside it.
+/// are not in `excluded` (locked ones); none if none of those shows inside it.
 std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const std::vector<lwv::geometry::Point>& loop,
                                              const std::set<lwv::BranchId>& excluded);
 

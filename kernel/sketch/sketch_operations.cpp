@@ -113,26 +113,30 @@ std::set<lwv::BranchId> featureOrGroupUnder(const EditDocument& doc, StrokeConte
 }
 
 // What a pigtail removes: the feature its loop marks (loop_target.hpp), with the rest of its
-// group, never a locked branch. A pigtail whose loop shows nothing acts under its straightened
+// group, never a locked branch. A pigtail whose loop marks nothing acts under its straightened
 // shaft, as the paper's hybrid strokes do.
 std::set<lwv::BranchId> pigtailTargets(const EditDocument& doc, StrokeContext& context, RendererSession& renderer,
                                        const lwv::Stroke& drawn, const lwv::Stroke& shaft) {
-  const BranchSets& sets = doc.sets();
-  if (const auto marked = pigtailLoopTarget(doc, renderer, drawn)) {
-    std::set<lwv::BranchId> targets{marked->branch};
-    if (const auto* group = sets.groupOf(marked->branch))
-      for (lwv::BranchId b : *group)
-        if (!sets.locks.count(b)) targets.insert(b);
-    return targets;
-  }
+  if (const auto removal = pigtailRemoval(doc, renderer, drawn)) return removal->branches;
   const auto under = context.infer(shaft, lwv::Scope::Local);
   return {under.branches.begin(), under.branches.end()};
 }
 
 }  // namespace
 
-std::optional<LoopTarget> pigtailLoopTarget(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn) {
-  return branchMarkedByLoop(renderer, largestLoop(drawn), document.sets().locks);
+std::optional<PigtailRemoval> pigtailRemoval(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn) {
+  const BranchSets& sets = document.sets();
+  const auto marked = branchMarkedByLoop(renderer, largestLoop(drawn), sets.locks);
+  if (!marked) return std::nullopt;
+  PigtailRemoval removal;
+  removal.marked = marked->branch;
+  removal.branches.insert(marked->branch);
+  if (const auto* group = sets.groupOf(marked->branch))
+    for (lwv::BranchId b : *group)
+      if (!sets.locks.count(b)) removal.branches.insert(b);
+  for (lwv::BranchId b : removal.branches)
+    if (const auto it = marked->viewShares.find(b); it != marked->viewShares.end()) removal.viewShare += it->second;
+  return removal;
 }
 
 void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& doc,

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <array>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,10 +37,18 @@ lwv::Stroke strokeThrough(const std::vector<lwv::PixelPoint>& points);
 Recognition recognizeSketch(const PluginHost& host, const lwv::Stroke& stroke, const std::string& what,
                             double threshold = kGestureThreshold);
 
-/// What a pigtail drawn as `drawn` would remove, before it acts (the studio highlights it and
-/// asks before a large removal): the branch its loop marks, never a locked one; none where the
-/// loop shows nothing (the pigtail then acts under its straightened shaft).
-std::optional<LoopTarget> pigtailLoopTarget(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn);
+/// What a pigtail removes when its loop marks a feature: that branch with the rest of its group
+/// (never a locked one), and the share of the view's shown pixels they fill together.
+struct PigtailRemoval {
+  lwv::BranchId marked = 0;
+  std::set<lwv::BranchId> branches;
+  double viewShare = 0;
+};
+
+/// What a pigtail drawn as `drawn` would remove, before it acts (the studio outlines it and asks
+/// before a large removal); none where its loop marks nothing (the pigtail then acts under its
+/// straightened shaft).
+std::optional<PigtailRemoval> pigtailRemoval(const EditDocument& document, RendererSession& renderer, const lwv::Stroke& drawn);
 
 /// Applies a recognised sketch as one undo step. A gesture's positional stroke is straightened
 /// first (straightenStroke: hybrid strokes, Fig. 6d). Arrow (a ghost view of the selection, or of the

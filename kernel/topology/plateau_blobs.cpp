@@ -184,6 +184,7 @@ std::uint32_t separatePlateauBlobs(Decomposition& d, const std::vector<SkeletonA
     if ((b == 0 || d.branches[b].kind == lwv::BranchKind::Max) && order.depthOf(topKeys[b]) >= minDepth) work.push_back(b);
   if (work.empty()) {
     fillDepths(d, r);
+    d.branches[0].depth = 0.0;  // the root spans the range
     return 0;
   }
   Ownership own(d);

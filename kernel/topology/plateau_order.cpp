@@ -106,7 +106,8 @@ std::uint32_t rolesOfRow(std::uint8_t* __restrict role, const std::uint8_t* __re
 }
 
 // Every voxel's Role (both cores); counts the plateau voxels (those with a neighbour of their
-// value). Interior rows go through rolesAlongRow; the grid's border voxels through the grid's
+// value). Interior rows compare one neighbour at a time along the row (compareAcrossFace,
+// compareAcrossDiagonal), then rolesOfRow; the grid's border voxels go through the grid's
 // neighbour walk.
 template <typename T>
 PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64_t& plateauVoxels) {
@@ -165,9 +166,11 @@ PlateauRoles plateauRoles(const Grid& grid, const T* data, T lowest, std::uint64
 
 // Depth inside plateaus as a chamfer distance (Borgefors 1984): each voxel of a plateau takes the
 // smallest of its same-valued neighbours' depths plus the world length of the step to them, in
-// two raster passes over the 26-neighbourhood's halves. It approximates the distance along the
-// plateau to its boundary within the 3×3×3 chamfer's error (at most 8 % of it, off the axes and
-// diagonals), with small integers: a pass is a handful of row loops in SIMD over bytes (values of
+// two raster passes over the 26-neighbourhood's halves. Where the shortest way to the boundary
+// turns back on itself at most once (blobs, tubes, necks: what the depth is for) it approximates
+// the distance along the plateau within the 3×3×3 chamfer's error (at most 8 % of it, off the axes
+// and diagonals); a winding corridor's far legs may stay unreached, as they did with the vector
+// propagation before (then they keep the index order). With small integers: a pass is a handful of row loops in SIMD over bytes (values of
 // at most 8 bits, depths in eighths) or 16-bit words (sixteenths), instead of a vector per voxel.
 template <typename D>
 struct ChamferDepths {
@@ -237,8 +240,9 @@ void relaxRow(const Grid& grid, const T* data, const PlateauRoles& roles, const 
     const std::size_t last = std::min<std::int64_t>(span.end, dx > 0 ? dims[0] - 1 : dims[0]);
     if (first >= last) continue;
     const std::int64_t neighbourRow = (nz * dims[1] + ny) * dims[0] + dx;
-    relaxAlongRow(depth + row + first, depth + neighbourRow + first, data + row + first, data + neighbourRow + first,
-                  role + row + first, last - first, step.weight);
+    // (Offsets summed first: neighbourRow alone may be −1, before the grid's first voxel.)
+    const std::int64_t at = row + static_cast<std::int64_t>(first), from = neighbourRow + static_cast<std::int64_t>(first);
+    relaxAlongRow(depth + at, depth + from, data + at, data + from, role + at, last - first, step.weight);
   }
   const unsigned weight = steps.back().weight;  // (−1, 0, 0): along the row
   for (std::uint32_t i = 0; i < span.end - span.begin; ++i) {

@@ -346,6 +346,6 @@ TEST(CliRegions, APigtailAroundTheBallRemovesTheBallNotTheTreeItsTailCrosses) {
   ASSERT_EQ(report.size(), 1u);
   EXPECT_EQ(report[0]["kind"], "pigtail") << report[0]["note"];
   EXPECT_EQ(report[0]["branches"], nlohmann::json::array({ball})) << "the ball only; the tree is branch " << tree;
-  EXPECT_NE(report[0]["note"].get<std::string>().find("removed what its loop circles"), std::string::npos) << report[0]["note"];
+  EXPECT_NE(report[0]["note"].get<std::string>().find("% of what the view showed"), std::string::npos) << report[0]["note"];
   EXPECT_EQ(report[0]["note"].get<std::string>().find("large removal"), std::string::npos) << report[0]["note"];
 }

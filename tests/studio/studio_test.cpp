@@ -214,20 +214,20 @@ TEST_F(Studio, APigtailSaysWhatItRemovedAndAsksBeforeRemovingWhatFillsMostOfTheV
   for (const QPoint& p : wide) points.push_back({p.x() + 0.5, p.y() + 0.5});
   const auto target = document().pigtailTarget(points);
   ASSERT_TRUE(target.has_value());
-  ASSERT_GE(target->viewShare, 0.5) << "branch " << target->branch << " fills " << target->viewShare << " of the view";
+  ASSERT_GE(target->viewShare, 0.5) << "branch " << target->marked << " fills " << target->viewShare << " of the view";
   const auto before = table();
   QSignalSpy named(view(), &RenderView::gestureRecognized);
   drag(wide);
   ASSERT_EQ(named.count(), 1);
   ASSERT_EQ(named.takeFirst().at(0).toString(), "pigtail");
   ASSERT_EQ(asked.size(), 1) << messages.last().at(0).toString().toStdString();
-  EXPECT_TRUE(asked.first().contains(QString("branch %1").arg(target->branch))) << asked.first().toStdString();
+  EXPECT_TRUE(asked.first().contains(QString("branch %1").arg(target->marked))) << asked.first().toStdString();
   EXPECT_TRUE(table() == before) << "no: nothing removed";
   EXPECT_TRUE(messages.last().at(0).toString().startsWith("Pigtail cancelled"));
   answer = true;
   drag(wide);
   ASSERT_EQ(asked.size(), 2);
-  for (std::size_t i = 0; i < table().bins(); ++i) ASSERT_EQ(table().at(target->branch, i).a, 0.f) << "yes: removed; bin " << i;
+  for (std::size_t i = 0; i < table().bins(); ++i) ASSERT_EQ(table().at(target->marked, i).a, 0.f) << "yes: removed; bin " << i;
 }
 
 TEST_F(Studio, AnArrowWithNothingSelectedWaitsForSourceAndDestinationThenTransfersTheStyle) {
@@ -757,10 +757,21 @@ TEST_F(Studio, NavigateIsTheDefaultModeSoAStrayClickEditsNothing) {
 }
 
 TEST_F(Studio, ASpacingFromTheCommandLineIsTheOpenedVolumesAndTheRawDialogKeepsEveryDigit) {
-  window_->setSpacingOverride(std::array<double, 3>{0.5, 0.5, 1.40625});
-  window_->openFile(QString::fromStdString(kNeghip.string()), lwv::kernel::VolumeReadOptions{});  // named: no dialog
+  lwv::test::TempDir dir;  // the bundle is cached beside the volume: not in the repository's data
+  const auto copy = dir / kNeghip.filename();
+  std::filesystem::copy_file(kNeghip, copy);
+  const QString path = QString::fromStdString(copy.string());
+  window_->openFile(path, lwv::kernel::VolumeReadOptions{});  // named: no dialog
   ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
-  EXPECT_EQ(document().bundle().volume.spacing, (std::array<double, 3>{0.5, 0.5, 1.40625}));
+  EXPECT_EQ(document().bundle().volume.spacing, (std::array<double, 3>{1, 1, 1}));
+  window_->setSpacingOverride(std::array<double, 3>{0.5, 0.5, 1.40625});
+  window_->openFile(path, lwv::kernel::VolumeReadOptions{});
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundle().volume.spacing, (std::array<double, 3>{0.5, 0.5, 1.40625})) << "not the bundle cached without it";
+  window_->setSpacingOverride(std::nullopt);
+  window_->openFile(path, lwv::kernel::VolumeReadOptions{});
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  EXPECT_EQ(document().bundle().volume.spacing, (std::array<double, 3>{1, 1, 1})) << "nor the other way round";
   RawVolumeDialog dialog("volume.raw", std::array<double, 3>{1.0, 1.0, 1.40625});
   EXPECT_EQ(dialog.options().spacing->at(2), 1.40625) << "4 decimals made it 1.4062";
 }
@@ -796,10 +807,12 @@ TEST(StudioCommandLine, SpacingTakesThreePositiveNumbersOrIsAUsageError) {
   lwv::test::TempDir dir;
   const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " timeout 120 ";
   const std::string shot = " --screenshot " + (dir / "shot.png").string();
-  auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + kNeghip.string() + " --spacing 1 1 1.40625" + shot);
+  const auto copy = dir / kNeghip.filename();  // the bundle is cached beside the volume: not in the repository's data
+  std::filesystem::copy_file(kNeghip, copy);
+  auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + copy.string() + " --spacing 1 1 1.40625" + shot);
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  for (const std::string bad : {"1 1", "1 0 1", "1 nan 1", "1 1 x", "1 1 -2", "1 1 1e9"}) {
-    r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + kNeghip.string() + shot + " --spacing " + bad);
+  for (const std::string bad : {"1 1", "1 0 1", "1 nan 1", "1 1 x", "1 1 -2", "1 1 1e9", "1 1 1 --spacing 2 2 2", "=1"}) {
+    r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + copy.string() + shot + (bad[0] == '=' ? " --spacing" : " --spacing ") + bad);
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("lwv-studio: --spacing"), std::string::npos) << r.err;
   }

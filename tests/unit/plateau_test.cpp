@@ -3,12 +3,14 @@
 // whose features are known voxel by voxel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "bundle/bundle.hpp"
 #include "feature_scenes.hpp"
 #include "topology/neighbourhood_scan.hpp"
+#include "topology/parallel.hpp"
 #include "topology/plateau_order.hpp"
 #include "topology/topology.hpp"
 
@@ -96,6 +98,44 @@ TEST(PlateauOrder, RefinedKeysScanInLanesAsOneAtATime) {
     EXPECT_EQ(many.candidates, one.candidates);
     EXPECT_EQ(many.links, one.links);
   }
+}
+
+// The depth passes run as a wavefront over the cores: every thread count must give the keys one
+// raster pass gives, on bytes and on 16-bit values, and on grids one or two voxels wide.
+TEST(PlateauOrder, TheKeysAreTheSameOnOneThreadAndOnMany) {
+  const auto scene = lwv::test::saturatedTubeTreeWithBall(4, {40, 36, 30}, 2.5, 6.0, 10);
+  std::vector<double> wide(scene.volume.size());
+  for (std::size_t i = 0; i < wide.size(); ++i) wide[i] = scene.volume.view().valueAt(i) * 200.0;
+  std::vector<Volume> volumes{scene.volume, makeVolume(scene.volume.dims, lwv::ScalarType::UInt16, wide)};
+  for (const lwv::Dims thin : {lwv::Dims{1, 20, 20}, lwv::Dims{2, 20, 20}, lwv::Dims{20, 2, 20}}) {
+    std::vector<double> v(lwv::voxelCount(thin));  // a plateau of 200 in the middle, ramps around it along the long axes
+    for (std::uint32_t z = 0; z < thin[2]; ++z)
+      for (std::uint32_t y = 0; y < thin[1]; ++y)
+        for (std::uint32_t x = 0; x < thin[0]; ++x) {
+          const std::array<std::uint32_t, 3> c{x, y, z};
+          double fromBorder = 1e9;
+          for (int a = 0; a < 3; ++a)
+            if (thin[a] > 2) fromBorder = std::min({fromBorder, c[a] + 1.0, thin[a] - c[a] * 1.0});
+          v[lwv::voxelIndex(thin, x, y, z)] = std::min(200.0, 40.0 * fromBorder);
+        }
+    volumes.push_back(makeVolume(thin, lwv::ScalarType::UInt8, v));
+  }
+  const unsigned before = topologyThreadLimit();
+  for (const Volume& v : volumes) {
+    const Grid grid(v.dims);
+    topologyThreadLimit() = 1;
+    const PlateauOrder one = orderPlateaus(grid, v.view(), v.spacing);
+    topologyThreadLimit() = 16;
+    const PlateauOrder many = orderPlateaus(grid, v.view(), v.spacing);
+    ASSERT_TRUE(one.refined()) << v.dims[0] << "×" << v.dims[1] << "×" << v.dims[2];
+    EXPECT_TRUE(std::equal(one.keys.begin(), one.keys.end(), many.keys.begin(), many.keys.end()));
+    EXPECT_TRUE(std::equal(one.keys16.begin(), one.keys16.end(), many.keys16.begin(), many.keys16.end()));
+    // And the plateau's middle lies deeper than its rim: the passes reached it.
+    double deepest = 0;
+    for (Vertex i = 0; i < v.size(); ++i) deepest = std::max(deepest, one.depthOf(one.key(i)));
+    EXPECT_GT(deepest, 0.0);
+  }
+  topologyThreadLimit() = before;
 }
 
 // The angiography's failure: vessels and aneurism both saturated, one plateau. By index the ball

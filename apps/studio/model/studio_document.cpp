@@ -133,10 +133,10 @@ kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& op
   return kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
 }
 
-std::optional<kernel::LoopTarget> StudioDocument::pigtailTarget(const std::vector<lwv::PixelPoint>& points) {
+std::optional<kernel::PigtailRemoval> StudioDocument::pigtailTarget(const std::vector<lwv::PixelPoint>& points) {
   if (!isOpen()) return std::nullopt;
   syncView(1.0);
-  return kernel::pigtailLoopTarget(*edits_, *renderer_, kernel::strokeThrough(points));
+  return kernel::pigtailRemoval(*edits_, *renderer_, kernel::strokeThrough(points));
 }
 
 void StudioDocument::beginToolStroke(const kernel::SessionOperation& tool) {

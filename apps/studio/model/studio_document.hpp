@@ -20,7 +20,7 @@
 #include "render/renderer_session.hpp"
 #include "session/operation_report.hpp"
 #include "session/session.hpp"
-#include "sketch/loop_target.hpp"
+#include "sketch/sketch_operations.hpp"
 
 namespace lwv::studio {
 
@@ -66,7 +66,7 @@ class StudioDocument : public QObject {
   /// Throws InputError with nothing changed.
   kernel::OperationReport apply(const kernel::SessionOperation& operation);
   /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
-  std::optional<kernel::LoopTarget> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
+  std::optional<kernel::PigtailRemoval> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 
   /// Interactive painting: a tool stroke fed point by point while the user drags.
   void beginToolStroke(const kernel::SessionOperation& tool);

@@ -56,9 +56,15 @@ QString fileNamePart(const std::string& uid) {
 }  // namespace
 
 QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify,
-                         const std::optional<std::string>& series) {
+                         const std::optional<std::string>& series, const kernel::VolumeReadOptions& read) {
   const QFileInfo volume(volumePath);
-  const QString name = volume.fileName() + (series ? "-series-" + fileNamePart(*series) : QString()) +
+  QString given;
+  if (read.dims) given += QString("-grid-%1x%2x%3").arg((*read.dims)[0]).arg((*read.dims)[1]).arg((*read.dims)[2]);
+  if (read.type) given += QString("-") + lwv::toString(*read.type);
+  if (read.bigEndian) given += "-be";
+  if (read.spacing)
+    given += QString("-spacing-%1-%2-%3").arg((*read.spacing)[0], 0, 'g', 17).arg((*read.spacing)[1], 0, 'g', 17).arg((*read.spacing)[2], 0, 'g', 17);
+  const QString name = volume.fileName() + (series ? "-series-" + fileNamePart(*series) : QString()) + given +
                        (simplify == kernel::topology::SimplifyParams{}
                             ? QString()
                             : QString("-b%1-%2").arg(simplify.branches).arg(kernel::topology::toString(simplify.measure))) +
@@ -114,12 +120,13 @@ void VolumeLoader::startWorker(const LoadRequest& request) {
         finish([this, bundle, request] { emit loaded(bundle, request.path, false); });
         return;
       }
-      const QString cache = cachedBundlePath(request.path, request.simplify, request.options.series);
+      const QString cache = cachedBundlePath(request.path, request.simplify, request.options.series, request.options);
       const QFileInfo cacheInfo(cache), volumeInfo(request.path);
       if (cacheInfo.exists() && cacheInfo.lastModified() >= volumeInfo.lastModified()) {
         try {
           auto cached = std::make_shared<const kernel::Bundle>(kernel::readBundle(cache.toStdString()));
-          if (cached->source == volumeInfo.fileName().toStdString() && sameParameters(cached->params, request.simplify)) {
+          if (cached->source == volumeInfo.fileName().toStdString() && sameParameters(cached->params, request.simplify) &&
+              (!request.options.spacing || cached->volume.spacing == *request.options.spacing)) {
             finish([this, cached, cache] { emit loaded(cached, cache, true); });
             return;
           }

@@ -32,9 +32,11 @@ bool isRawFile(const QString& path);
 
 /// The cached bundle's path for a volume: <volume>.lwv beside it when the folder is writable,
 /// else in $LWV_STUDIO_CACHE_DIR or the platform cache folder. A DICOM series chosen among
-/// several of a folder has its own (<folder>-series-<UID>.lwv).
+/// several of a folder has its own (<folder>-series-<UID>.lwv), and so does a volume read with a
+/// spacing, grid or type the user gave (lwv-studio --spacing, the raw dialog): a bundle made one
+/// way is never reused for another.
 QString cachedBundlePath(const QString& volumePath, const kernel::topology::SimplifyParams& simplify,
-                         const std::optional<std::string>& series = std::nullopt);
+                         const std::optional<std::string>& series = std::nullopt, const kernel::VolumeReadOptions& read = {});
 
 class VolumeLoader : public QObject {
   Q_OBJECT

@@ -393,6 +393,7 @@ void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadO
   LoadRequest request;
   request.path = path;
   lastError_.clear();
+  bool asked = false;  // the raw dialog's spacing is what the user typed (it started at the override)
   if (options) {
     request.options = *options;
   } else if (QFileInfo(path).isDir()) {
@@ -401,8 +402,9 @@ void MainWindow::openFile(const QString& path, std::optional<kernel::VolumeReadO
     RawVolumeDialog dialog(path, spacingOverride_, this);
     if (dialog.exec() != QDialog::Accepted) return;
     request.options = dialog.options();
+    asked = true;
   }
-  if (spacingOverride_) request.options.spacing = spacingOverride_;
+  if (spacingOverride_ && !asked && !request.options.spacing) request.options.spacing = spacingOverride_;
   openingPath_ = path;
   loading_ = true;
   updateActions();

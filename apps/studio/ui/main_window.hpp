@@ -48,8 +48,9 @@ class MainWindow : public QMainWindow {
   /// The renderer a newly opened file starts with (empty: CUDA if it runs here, else CPU).
   void setPreferredRenderer(const QString& name) { preferredRenderer_ = name; }
 
-  /// The spacing every file opened from now on takes instead of its own (lwv-studio --spacing);
-  /// a raw file's dialog starts at it.
+  /// The spacing every volume opened from now on takes instead of its own (lwv-studio --spacing);
+  /// a raw file's dialog starts at it (what the user types there wins). A bundle (.lwv) keeps the
+  /// spacing it was made with.
   void setSpacingOverride(std::optional<std::array<double, 3>> spacing) { spacingOverride_ = spacing; }
   /// Help ▸ Keyboard shortcuts: every menu and toolbar action that has one, and the view's keys.
   QList<QPair<QString, QString>> keyboardShortcuts() const;

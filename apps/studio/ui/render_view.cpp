@@ -4,7 +4,6 @@
 
 #include <QInputDialog>
 #include <QKeyEvent>
-#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -286,20 +285,22 @@ void RenderView::applyOrReport(const kernel::SessionOperation& operation) {
 // Before a pigtail acts, what it will remove is outlined (one frame at least), and a removal of a
 // branch that fills half the view or more is asked about. False: the user said no.
 bool RenderView::confirmPigtail(const std::vector<lwv::PixelPoint>& points) {
-  const auto target = document_.pigtailTarget(points);
-  if (!target) return true;
-  outline_ = selectionOutline(document_, {target->branch});
+  const auto removal = document_.pigtailTarget(points);
+  if (!removal) return true;  // the shaft decides: what it covers is what the stroke covered
+  outline_ = selectionOutline(document_, removal->branches);
   if (!antsTimer_.isActive()) antsTimer_.start();
   repaint();
-  if (target->viewShare < kernel::kLargeRemovalShare) return true;  // the frame after shows it gone
-  const QString question = tr("The pigtail removes branch %1, which fills %2 % of the view. Remove it?")
-                               .arg(target->branch)
-                               .arg(std::lround(100 * target->viewShare));
+  if (removal->viewShare < kernel::kLargeRemovalShare) return true;  // the frame after shows it gone
+  QStringList ids;
+  for (lwv::BranchId b : removal->branches) ids << QString::number(b);
+  const QString what = removal->branches.size() == 1 ? tr("branch %1").arg(ids.front()) : tr("branches %1").arg(ids.join(", "));
+  const QString question =
+      tr("The pigtail removes %1, which fills %2 % of the view. Remove it?").arg(what).arg(std::lround(100 * removal->viewShare));
   const bool yes = confirm_ ? confirm_(question)
                             : QMessageBox::question(this, tr("Remove a large feature?"), question) == QMessageBox::Yes;
   if (!yes) {
     refine();  // the selection's outline again
-    emit message(tr("Pigtail cancelled: branch %1 stays").arg(target->branch));
+    emit message(tr("Pigtail cancelled: %1 stays").arg(what));
   }
   return yes;
 }
