@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <type_traits>
+#include <vector>
 
 #include "common/input_error.hpp"
 #include "topology/parallel.hpp"
@@ -88,24 +90,62 @@ struct LabelledRegions {
 
 }  // namespace
 
+namespace {
+
+// The median of the nonzero |v(x+1) − v(x)| over about 2^20 pairs along x, evenly strided over the
+// volume (the pair after p: the same strides, without a division per pair). Integers count their
+// differences in a histogram (a 1 M-element nth_element cost more than the rest of the stage).
+template <typename T>
+double medianStep(const T* data, const lwv::Dims& d, std::uint64_t pairs) {
+  const std::uint64_t stride = std::max<std::uint64_t>(1, pairs >> 20), width = d[0] - 1;
+  const std::uint64_t rowStep = stride / width, xStep = stride % width;
+  constexpr bool kCounted = std::is_integral_v<T>;
+  std::vector<std::uint32_t> counts(kCounted ? 65536 : 0);
+  std::vector<double> differences;
+  if (!kCounted) differences.reserve(static_cast<std::size_t>(pairs / stride + 1));
+  std::uint64_t nonzero = 0;
+  for (std::uint64_t p = 0, row = 0, x = 0; p < pairs; p += stride) {
+    const std::size_t i = static_cast<std::size_t>(row * d[0] + x);
+    if constexpr (kCounted) {
+      const auto difference = static_cast<std::uint32_t>(std::abs(static_cast<std::int32_t>(data[i + 1]) - static_cast<std::int32_t>(data[i])));
+      counts[difference]++;
+      nonzero += difference != 0;
+    } else {
+      const double difference = std::abs(static_cast<double>(data[i + 1]) - static_cast<double>(data[i]));
+      if (difference > 0.0) differences.push_back(difference);
+    }
+    row += rowStep, x += xStep;
+    if (x >= width) x -= width, ++row;
+  }
+  if constexpr (kCounted) {
+    if (nonzero == 0) return 0.0;
+    // The element at index nonzero / 2 of the sorted nonzero differences (what nth_element gave).
+    std::uint64_t seen = 0;
+    for (std::uint32_t v = 1; v < counts.size(); ++v)
+      if ((seen += counts[v]) > nonzero / 2) return v;
+    return 0.0;
+  } else {
+    if (differences.empty()) return 0.0;
+    auto middle = differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2);
+    std::nth_element(differences.begin(), middle, differences.end());
+    return *middle;
+  }
+}
+
+}  // namespace
+
 double noiseLevel(const lwv::VolumeView& volume) {
   const lwv::Dims& d = volume.dims;
   const std::uint64_t pairs = std::uint64_t{d[0] > 1 ? d[0] - 1 : 0} * d[1] * d[2];
   if (pairs == 0) return 0.0;
-  // At most about 2^20 pairs, evenly strided over the volume.
-  const std::uint64_t stride = std::max<std::uint64_t>(1, pairs >> 20);
-  std::vector<double> differences;
-  differences.reserve(static_cast<std::size_t>(pairs / stride + 1));
-  for (std::uint64_t p = 0; p < pairs; p += stride) {
-    const std::uint64_t row = p / (d[0] - 1), x = p % (d[0] - 1);
-    const std::size_t i = static_cast<std::size_t>(row * d[0] + x);
-    const double difference = std::abs(volume.valueAt(i + 1) - volume.valueAt(i));
-    if (difference > 0.0) differences.push_back(difference);
+  double median = 0.0;
+  switch (volume.type) {
+    case lwv::ScalarType::UInt8: median = medianStep(static_cast<const std::uint8_t*>(volume.data), d, pairs); break;
+    case lwv::ScalarType::UInt16: median = medianStep(static_cast<const std::uint16_t*>(volume.data), d, pairs); break;
+    case lwv::ScalarType::Int16: median = medianStep(static_cast<const std::int16_t*>(volume.data), d, pairs); break;
+    case lwv::ScalarType::Float32: median = medianStep(static_cast<const float*>(volume.data), d, pairs); break;
   }
-  if (differences.empty()) return 0.0;
-  auto middle = differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2);
-  std::nth_element(differences.begin(), middle, differences.end());
-  return 1.4826 * *middle / std::sqrt(2.0);
+  return 1.4826 * median / std::sqrt(2.0);
 }
 
 Simplification simplify(const Decomposition& d, const SimplifyParams& params, const lwv::VolumeView& volume) {
