@@ -83,8 +83,10 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
       bestScore = score;
     }
   }
-  if (best)
+  if (best) {
     for (const auto& [branch, pixels] : view.pixels) best->viewShares[branch] = view.shown > 0 ? pixels / view.shown : 0.0;
+    best->viewShares[best->branch] = best->viewShare;  // at least what shows inside the loop (the grids differ)
+  }
   return best;
 }
 
