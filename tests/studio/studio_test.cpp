@@ -371,10 +371,23 @@ TEST_F(Studio, ACancelledOpenKeepsTheOpenDocument) {
   EXPECT_FALSE(window_->waitForLoad());
   EXPECT_NE(window_->lastError().toStdString().find("does-not-exist"), std::string::npos) << window_->lastError().toStdString();
   EXPECT_EQ(document().bundlePath(), before) << "a failed open leaves the document as it was";
+  // Issue 27: and fully usable: the menus a load disabled are enabled again (Save, Export, Load
+  // session, the edits), after a failed and after a cancelled open alike.
+  const auto expectUsable = [&](const char* after) {
+    for (const char* name : {"Save session", "Export PNG…", "Load session…", "Group selection", "Select none"}) {
+      QAction* found = nullptr;
+      for (QAction* a : window_->findChildren<QAction*>())
+        if (a->text().remove('&') == name) found = a;
+      ASSERT_NE(found, nullptr) << name;
+      EXPECT_TRUE(found->isEnabled()) << name << " after " << after;
+    }
+  };
+  expectUsable("a failed open");
   window_->openFile(bundlePath());
   if (auto* progress = window_->findChild<QProgressDialog*>()) progress->cancel();
   window_->waitForLoad();
   EXPECT_EQ(document().bundlePath(), before);
+  expectUsable("a cancelled open");
 }
 
 TEST(StudioCommandLine, ScreenshotWritesTheWindowAndBadFilesFailWithOneLine) {

@@ -96,6 +96,7 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
             } catch (const kernel::InputError& e) {
               lastError_ = QString::fromStdString(e.what());
               showMessage(lastError_);
+              updateActions();
               return;
             }
             setWindowTitle(tr("lwv-studio — %1[*]").arg(QFileInfo(openingPath_).fileName()));
@@ -104,14 +105,18 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
             updateActions();
             if (offerRecovery_) offerRecovery();
           });
+  // A failed or cancelled open leaves the document that was open fully usable: the actions the
+  // load disabled come back (they stayed off, and Save, Export and most of Edit with them).
   connect(&loader_, &VolumeLoader::failed, this, [this](const QString& message) {
     loading_ = false;
     closeProgress();
+    updateActions();
     failOpening(message);
   });
   connect(&loader_, &VolumeLoader::cancelled, this, [this] {
     loading_ = false;
     closeProgress();
+    updateActions();
     lastError_ = tr("cancelled");
     showMessage(tr("Opening %1 cancelled").arg(openingPath_));
   });
