@@ -71,7 +71,7 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
   // lies in the loop. A small vessel circled whole (all of it inside) beats the tree the loop
   // overlaps (a sliver of it); a loop around a whole volume marks the volume, not a lobe in it.
   std::optional<LoopTarget> best;
-  double bestScore = 0;
+  double bestScore = 0, bestFootprint = 0;
   for (const auto& [branch, pixels] : in.pixels) {
     // A speck the loop grazes (a tenth of what shows inside) is not what it marks.
     if (pixels < 0.1 * in.shown) continue;
@@ -79,13 +79,13 @@ std::optional<LoopTarget> branchMarkedByLoop(RendererSession& renderer, const st
     const double footprint = std::max(pixels, total == view.pixels.end() ? 0.0 : total->second);
     const double enclosed = std::min(1.0, pixels / footprint), score = pixels * enclosed;
     if (!best || score > bestScore) {
-      best = LoopTarget{branch, enclosed, view.shown > 0 ? footprint / view.shown : 1.0, {}};
-      bestScore = score;
+      best = LoopTarget{branch, enclosed, {}};
+      bestScore = score, bestFootprint = footprint;
     }
   }
   if (best) {
     for (const auto& [branch, pixels] : view.pixels) best->viewShares[branch] = view.shown > 0 ? pixels / view.shown : 0.0;
-    best->viewShares[best->branch] = best->viewShare;  // at least what shows inside the loop (the grids differ)
+    best->viewShares[best->branch] = view.shown > 0 ? bestFootprint / view.shown : 1.0;
   }
   return best;
 }

@@ -22,9 +22,10 @@ namespace lwv::kernel {
 
 struct LoopTarget {
   lwv::BranchId branch = 0;
-  double enclosed = 0;      ///< the share of the branch's visible footprint inside the loop
-  double viewShare = 0;     ///< the share of the view's shown pixels that the branch fills
-  std::map<lwv::BranchId, double> viewShares;  ///< the same for every branch the view shows
+  double enclosed = 0;  ///< the share of the branch's visible footprint inside the loop
+  /// The share of the view's shown pixels each branch fills (the marked one: at least what shows
+  /// inside the loop, the two grids differ).
+  std::map<lwv::BranchId, double> viewShares;
 };
 
 /// The branch the loop (a closed polygon in pixels) marks, among those that show inside it and

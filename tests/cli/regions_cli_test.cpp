@@ -35,6 +35,14 @@ std::vector<std::uint16_t> readLabels(const std::filesystem::path& file, std::si
   return labels;
 }
 
+// The label that most voxels of feature f carry.
+std::uint16_t mainLabel(const std::vector<std::uint16_t>& labels, const std::vector<std::uint8_t>& feature, int f) {
+  std::map<std::uint16_t, std::size_t> count;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (feature[i] == f) ++count[labels[i]];
+  return std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+}
+
 // Per voxel: whether its branch's table entry at its value differs between two dumps.
 std::vector<bool> changedVoxels(const lwv::kernel::Volume& volume, const std::vector<std::uint16_t>& labels,
                                 const nlohmann::json& before, const nlohmann::json& after) {
@@ -78,12 +86,7 @@ TEST(CliRegions, AColorizeStrokeOnASaturatedBallChangesTheBallAndNotTheTreeItSit
   ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
   const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
 
-  // The ball's branch: the label most of its voxels carry.
-  std::map<std::uint16_t, std::size_t> ballLabels;
-  for (std::size_t i = 0; i < labels.size(); ++i)
-    if (scene.feature[i] == 1) ++ballLabels[labels[i]];
-  const auto ball =
-      std::max_element(ballLabels.begin(), ballLabels.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+  const auto ball = mainLabel(labels, scene.feature, 1);  // the ball's branch
 
   // A short stroke across the middle of the ball's pixels in the default view.
   const std::string view = " --width 240 --height 240";
@@ -317,13 +320,7 @@ TEST(CliRegions, APigtailAroundTheBallRemovesTheBallNotTheTreeItsTailCrosses) {
   const std::string bundle = preprocessScene(dir, scene, "tree");
   ASSERT_EQ(runLwv("labels '" + bundle + "' -o '" + (dir / "labels.raw").string() + "'").exitCode, 0);
   const auto labels = readLabels(dir / "labels.raw", lwv::voxelCount(dims));
-  const auto mostCommonLabel = [&](int feature) {
-    std::map<std::uint16_t, std::size_t> count;
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      if (scene.feature[i] == feature) ++count[labels[i]];
-    return std::max_element(count.begin(), count.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
-  };
-  const std::uint16_t ball = mostCommonLabel(1), tree = mostCommonLabel(2);
+  const std::uint16_t ball = mainLabel(labels, scene.feature, 1), tree = mainLabel(labels, scene.feature, 2);
   ASSERT_NE(ball, tree) << "the ball is a region of its own (issue 20)";
 
   // In voxels at the ball's depth: a lead-in from the right, a spiral of radius 10–12 around the

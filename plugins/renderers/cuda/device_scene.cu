@@ -254,7 +254,7 @@ __device__ void shade(const DeviceParams& p, const float q[3], const double dir[
   float power = ndotv;
   for (int i = 0; i < 5; ++i) power *= power;  // shininess 32
   const float specular = static_cast<float>(M::specular) * power;
-  const float edge = M::silhouetteEdge<float>(ndotv, length * p.voxel);
+  const float edge = silhouette > 0 ? M::silhouetteEdge<float>(ndotv, length * p.voxel) : 0.f;  // most samples have none
   const float darken = 1 - silhouette * edge;
   r = fminf(1.f, (r * diffuse + specular) * darken);
   g = fminf(1.f, (g * diffuse + specular) * darken);

@@ -58,10 +58,12 @@ struct RenderStats {
 
 /// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).
 // Compiled for the host and, in a CUDA renderer, for the device: one formula for both.
+#ifndef LWV_HOST_DEVICE
 #if defined(__CUDACC__)
 #define LWV_HOST_DEVICE __host__ __device__
 #else
 #define LWV_HOST_DEVICE
+#endif
 #endif
 
 struct ShadingModel {
