@@ -24,6 +24,7 @@
 #include "volume/patient_axes.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
+#include "volume_errors.hpp"
 
 using lwv::kernel::InputError;
 using lwv::kernel::readVolume;
@@ -35,20 +36,7 @@ namespace dicom = lwv::kernel::dicom;
 
 namespace {
 
-std::string errorOf(const fs::path& p, const VolumeReadOptions& o = {}) {
-  try {
-    readVolume(p, o);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_ERROR_CONTAINS(call, text)                        \
-  do {                                                           \
-    const std::string message = (call);                          \
-    EXPECT_NE(message.find(text), std::string::npos) << message; \
-  } while (0)
+using lwv::test::errorOf;
 
 /// A known volume: distinct values with a sign, x fastest.
 std::vector<std::int16_t> knownValues(const lwv::Dims& d) {

@@ -9,6 +9,7 @@
 #include "common/input_error.hpp"
 #include "io/volume_reader.hpp"
 #include "temp_dir.hpp"
+#include "volume_errors.hpp"
 
 using lwv::kernel::InputError;
 using lwv::kernel::readVolume;
@@ -42,20 +43,7 @@ std::string bytesOf(const std::vector<T>& values, bool bigEndian = false) {
   return s;
 }
 
-std::string errorOf(const std::filesystem::path& p, VolumeReadOptions o = {}) {
-  try {
-    readVolume(p, o);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-#define EXPECT_ERROR_CONTAINS(call, text)                           \
-  do {                                                              \
-    const std::string message = (call);                             \
-    EXPECT_NE(message.find(text), std::string::npos) << message;    \
-  } while (0)
+using lwv::test::errorOf;
 
 }  // namespace
 
