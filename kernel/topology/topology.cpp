@@ -133,6 +133,9 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   t.decomposition.noiseFloor = options.noiseSigmas * noiseLevel(view);
   stages.run("regions", 0.95, [&] {
     computeRegions(t.decomposition, skeleton.arcs, skeleton.segment, view, minDepth);
+    return 0;
+  });
+  stages.run("blob_growth", 0.97, [&] {
     growPlateauBlobs(t.decomposition, grid, skeleton.segment, t.plateaus, view, volume.spacing, minDepth);
     return 0;
   });
