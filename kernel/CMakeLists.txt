@@ -46,7 +46,9 @@ add_library(lwv_kernel STATIC
   features/background.cpp
 )
 target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings)
+target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings Boost::headers)
+# Boost.DLL reads std::filesystem paths (program_location: the plugin folder beside the executable).
+target_compile_definitions(lwv_kernel PRIVATE BOOST_DLL_USE_STD_FS)
 
 # The format libraries (docs/decisions.md, issue 25), each included by one reader's .cpp only:
 # GDCM for DICOM, the NIfTI C library, MetaIO (ITK's build of it) for MetaImage, expat for VTK XML. Their
@@ -72,7 +74,7 @@ target_link_libraries(lwv_huge_page_new PRIVATE lwv_warnings)
 # The rest of the kernel (in the fuzz build too: the bundle and session fuzzers reach it).
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)  # annotation text (image/text_raster.cpp)
-target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp bundle/bundle.cpp render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp
+target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp plugins/shared_library.cpp bundle/bundle.cpp render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp
   bundle/bundle_checks.cpp bundle/susan_cache.cpp image/png_writer.cpp image/plot.cpp image/branch_map.cpp image/bitmap_font.cpp image/text_raster.cpp editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp
   inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp session/session.cpp session/operation_report.cpp
   sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp splits/branch_cut.cpp splits/stroke_split.cpp gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp styles/lit_sphere.cpp styles/style_json.cpp)

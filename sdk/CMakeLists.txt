@@ -6,8 +6,6 @@ target_include_directories(lwv_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(lwv_sdk INTERFACE cxx_std_20)
-target_link_libraries(lwv_sdk INTERFACE Boost::headers)
-target_compile_definitions(lwv_sdk INTERFACE BOOST_DLL_USE_STD_FS)
 set_target_properties(lwv_sdk PROPERTIES EXPORT_NAME sdk)
 
 include(lwvPlugin)

@@ -1,7 +1,5 @@
 #include "plugins/plugin_host.hpp"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -9,10 +7,10 @@
 #include <sstream>
 
 #include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
 
 #include "common/input_error.hpp"
 #include "common/log.hpp"
+#include "plugins/shared_library.hpp"
 
 #ifndef LWV_INSTALL_PLUGIN_DIR
 #define LWV_INSTALL_PLUGIN_DIR ""
@@ -23,14 +21,16 @@ namespace lwv::kernel {
 namespace fs = std::filesystem;
 
 struct PluginHost::Loaded {
-  std::shared_ptr<boost::dll::shared_library> library;
+  std::shared_ptr<SharedLibrary> library;
   const lwv::PluginDescriptor* descriptor = nullptr;
   std::size_t record = 0;
 };
 
 namespace {
 
-constexpr const char* kEntrySymbol = "lwv_plugin";
+// The entry of plugins built against SDK ABI 1.3 or older: a Boost.DLL alias, that is an exported
+// variable holding the entry function's address.
+constexpr const char* kAliasedEntrySymbol = "lwv_plugin";
 
 bool validKind(lwv::PluginKind k) {
   return k == lwv::PluginKind::Renderer || k == lwv::PluginKind::Tool || k == lwv::PluginKind::Gesture;
@@ -68,21 +68,18 @@ std::string refuseMetadata(const lwv::PluginDescriptor& d) {
   return {};
 }
 
-// dlerror()'s reason why `file` cannot be loaded (without the file name it repeats), or empty.
-// Boost.DLL's exception text wraps the same reason in much noise, so ask the loader directly.
-std::string dlopenError(const fs::path& file) {
-  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle) {
-    ::dlclose(handle);
-    return {};
-  }
-  std::string why = ::dlerror();
-  const std::string prefix = file.string() + ": ";
-  if (why.rfind(prefix, 0) == 0) why.erase(0, prefix.size());
-  return why;
-}
-
 }  // namespace
+
+const char* toString(PluginState state) {
+  switch (state) {
+    case PluginState::Found: return "found";
+    case PluginState::Opened: return "opened";
+    case PluginState::Described: return "described";
+    case PluginState::Accepted: return "accepted";
+    case PluginState::Ready: return "ready";
+  }
+  return "unknown";
+}
 
 PluginHost::PluginHost() = default;
 PluginHost::~PluginHost() = default;
@@ -109,64 +106,79 @@ const PluginRecord& PluginHost::loadFile(const fs::path& file) {
 
   PluginRecord record;
   record.file = canonical;
-  auto fail = [&](const std::string& reason) -> const PluginRecord& {
-    record.ok = false;
-    record.error = reason;
-    logger()->warn("plugin {}: {}; skipped", canonical.string(), reason);
-    records_.push_back(std::move(record));
-    return records_.back();
-  };
-
-  if (auto why = dlopenError(canonical); !why.empty()) return fail("not a loadable library: " + why);
-  auto library = std::make_shared<boost::dll::shared_library>();
-  try {
-    library->load(canonical, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-  } catch (const std::exception& e) {
-    return fail(std::string("not a loadable library (") + e.what() + ")");
-  }
-  if (!library->has(kEntrySymbol)) return fail("no 'lwv_plugin' entry: not an lwv plugin (declare it with LWV_PLUGIN)");
-
-  const lwv::PluginDescriptor* d = nullptr;
-  try {
-    d = library->get_alias<lwv::PluginEntry>(kEntrySymbol)();
-  } catch (const std::exception& e) {
-    return fail(std::string("entry failed: ") + e.what());
-  } catch (...) {
-    return fail("entry failed with an unknown exception");
-  }
-  if (!d) return fail("entry returned no descriptor");
-  record.abi = abiString(d->abiMajor, d->abiMinor);
-  record.abiMinor = d->abiMinor;
-  if (auto why = refuseAbi(*d); !why.empty()) return fail(why);  // unloads: nothing else was read
-  if (auto why = refuseMetadata(*d); !why.empty()) return fail(why);
-  record.kind = d->kind;
-  record.name = d->name;
-  record.version = d->version;
-  record.description = d->description ? d->description : "";
-  if (const PluginRecord* other = find(d->kind, record.name))
-    return fail(std::string("another ") + lwv::toString(d->kind) + " plugin named '" + record.name +
-                "' is already loaded from " + other->file.string());
-
-  // Create one object now so a broken factory is reported at load, not at first use.
-  try {
-    void* probe = d->create();
-    if (!probe) return fail("factory returned no object");
-    destroyProbe(d->kind, probe);
-  } catch (const std::exception& e) {
-    return fail(std::string("factory threw: ") + e.what());
-  } catch (...) {
-    return fail("factory threw an unknown exception");
-  }
-
-  record.ok = true;
-  records_.push_back(std::move(record));
   auto loaded = std::make_unique<Loaded>();
-  loaded->library = std::move(library);
-  loaded->descriptor = d;
+  if (const std::string why = check(record, *loaded); !why.empty()) {
+    record.error = why;
+    logger()->warn("plugin {}: {}; skipped", canonical.string(), why);
+    records_.push_back(std::move(record));
+    return records_.back();  // `loaded` closes the library: nothing it returned is kept
+  }
+  records_.push_back(std::move(record));
   loaded->record = records_.size() - 1;
+  logger()->debug("plugin {}: loaded {} '{}'", canonical.string(), lwv::toString(*records_.back().kind), records_.back().name);
   loaded_.push_back(std::move(loaded));
-  logger()->debug("plugin {}: loaded {} '{}'", canonical.string(), lwv::toString(d->kind), records_.back().name);
   return records_.back();
+}
+
+std::string PluginHost::check(PluginRecord& record, Loaded& loaded) const {
+  std::string reason;
+  if (!(loaded.library = SharedLibrary::open(record.file, reason))) return "not a loadable library: " + reason;
+  record.state = PluginState::Opened;
+  if (auto why = describe(record, loaded); !why.empty()) return why;
+  record.state = PluginState::Described;
+  if (auto why = accept(record, *loaded.descriptor); !why.empty()) return why;
+  record.state = PluginState::Accepted;
+  if (auto why = probe(*loaded.descriptor); !why.empty()) return why;
+  record.state = PluginState::Ready;
+  return {};
+}
+
+std::string PluginHost::describe(PluginRecord& record, Loaded& loaded) const {
+  lwv::PluginEntry* entry = nullptr;
+  if (void* function = loaded.library->symbol(lwv::kPluginEntrySymbol)) {
+    entry = reinterpret_cast<lwv::PluginEntry*>(function);
+  } else if (void* alias = loaded.library->symbol(kAliasedEntrySymbol)) {
+    entry = reinterpret_cast<lwv::PluginEntry*>(*static_cast<const void* const*>(alias));
+  }
+  if (!entry) return "exports no lwv_plugin_entry: not an lwv plugin (declare it with LWV_PLUGIN)";
+  try {
+    loaded.descriptor = entry();
+  } catch (const std::exception& e) {
+    return std::string("entry failed: ") + e.what();
+  } catch (...) {
+    return "entry failed with an unknown exception";
+  }
+  if (!loaded.descriptor) return "entry returned no descriptor";
+  record.abi = abiString(loaded.descriptor->abiMajor, loaded.descriptor->abiMinor);
+  record.abiMinor = loaded.descriptor->abiMinor;
+  return {};
+}
+
+std::string PluginHost::accept(PluginRecord& record, const lwv::PluginDescriptor& d) const {
+  if (auto why = refuseAbi(d); !why.empty()) return why;  // nothing past the stable prefix was read
+  if (auto why = refuseMetadata(d); !why.empty()) return why;
+  record.kind = d.kind;
+  record.name = d.name;
+  record.version = d.version;
+  record.description = d.description ? d.description : "";
+  if (const PluginRecord* other = find(d.kind, record.name))
+    return std::string("another ") + lwv::toString(d.kind) + " plugin named '" + record.name +
+           "' is already loaded from " + other->file.string();
+  return {};
+}
+
+// One object made now, so that a broken factory is reported at load, not at first use.
+std::string PluginHost::probe(const lwv::PluginDescriptor& d) const {
+  try {
+    void* object = d.create();
+    if (!object) return "factory returned no object";
+    destroyProbe(d.kind, object);
+  } catch (const std::exception& e) {
+    return std::string("factory threw: ") + e.what();
+  } catch (...) {
+    return "factory threw an unknown exception";
+  }
+  return {};
 }
 
 void PluginHost::destroyProbe(lwv::PluginKind kind, void* object) const {
@@ -180,13 +192,13 @@ void PluginHost::destroyProbe(lwv::PluginKind kind, void* object) const {
 std::vector<std::string> PluginHost::names(lwv::PluginKind kind) const {
   std::vector<std::string> out;
   for (const auto& r : records_)
-    if (r.ok && r.kind == kind) out.push_back(r.name);
+    if (r.ok() && r.kind == kind) out.push_back(r.name);
   return out;
 }
 
 const PluginRecord* PluginHost::find(lwv::PluginKind kind, const std::string& name) const {
   for (const auto& r : records_)
-    if (r.ok && r.kind == kind && r.name == name) return &r;
+    if (r.ok() && r.kind == kind && r.name == name) return &r;
   return nullptr;
 }
 

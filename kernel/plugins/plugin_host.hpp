@@ -1,9 +1,9 @@
-// The plugin host: finds plugin libraries, loads them with Boost.DLL, checks their ABI before
-// anything else, and registers them by kind and name.
+// The plugin host: finds plugin libraries, opens each once, checks its ABI before anything else,
+// and registers it by kind and name.
 //
-// A library that cannot be used — not a library, no `lwv_plugin` entry, another ABI, a factory
-// that throws — is logged once (file and reason) and recorded with status Error; the host goes
-// on. Objects created through the host keep their library loaded for as long as they live.
+// A library that cannot be used — not a library, no entry, another ABI, a factory that throws —
+// is logged once (file and reason) and recorded with the state it reached; the host goes on.
+// Objects created through the host keep their library loaded for as long as they live.
 #pragma once
 
 #include <filesystem>
@@ -16,11 +16,25 @@
 
 namespace lwv::kernel {
 
+/// How far the host got with a plugin file, in the order of its checks (after Qt Creator's
+/// PluginSpec states). A refused file keeps the state it reached and the reason it went no further.
+enum class PluginState {
+  Found,      ///< a file in a plugin folder; the loader has not yet mapped it
+  Opened,     ///< mapped, with its symbols bound; its entry not yet asked
+  Described,  ///< its entry returned a descriptor; the ABI and metadata not yet checked
+  Accepted,   ///< ABI, metadata and name accepted; its factory not yet tried
+  Ready,      ///< one object made and destroyed: usable
+};
+
+/// "found", "opened", "described", "accepted", "ready".
+const char* toString(PluginState state);
+
 /// What the host knows of one plugin file, loaded or not.
 struct PluginRecord {
   std::filesystem::path file;
-  bool ok = false;
-  std::string error;  ///< the reason when !ok
+  PluginState state = PluginState::Found;
+  std::string error;  ///< the reason it went no further, empty when ready
+  bool ok() const { return state == PluginState::Ready; }
   // Known once the descriptor could be read (empty otherwise):
   std::optional<lwv::PluginKind> kind;
   std::string name;
@@ -65,6 +79,13 @@ class PluginHost {
   struct Loaded;
   std::pair<void*, std::shared_ptr<void>> createRaw(lwv::PluginKind kind, const std::string& name) const;
   void destroyProbe(lwv::PluginKind kind, void* object) const;
+
+  // The checks of loadFile, in order (check runs the others): each fills the record and moves it
+  // on to the next state, or says why the file stops where it is.
+  std::string check(PluginRecord& record, Loaded& loaded) const;
+  std::string describe(PluginRecord& record, Loaded& loaded) const;
+  std::string accept(PluginRecord& record, const lwv::PluginDescriptor& d) const;
+  std::string probe(const lwv::PluginDescriptor& d) const;
 
   std::vector<PluginRecord> records_;
   std::vector<std::unique_ptr<Loaded>> loaded_;  // parallel to the usable records

@@ -98,6 +98,13 @@ TEST(CliPlugins, ListsEveryFixtureWithStatusAndReason) {
   EXPECT_NE(broken["error"].get<std::string>().find("not a loadable library"), std::string::npos);
   EXPECT_EQ(byFile["fixture_wrong_abi_major.so"]["abi"], "99.0");
   EXPECT_EQ(byFile["fixture_no_entry.so"]["status"], "error");
+  // How far each got: the loader, the entry, the ABI, the factory.
+  EXPECT_EQ(broken["state"], "found");
+  EXPECT_EQ(byFile["fixture_no_entry.so"]["state"], "opened");
+  EXPECT_EQ(byFile["fixture_wrong_abi_major.so"]["state"], "described");
+  EXPECT_EQ(byFile["fixture_throwing_factory.so"]["state"], "accepted");
+  EXPECT_EQ(byFile["fixture_abi_1_2_renderer.so"]["state"], "ready");
+  EXPECT_EQ(byFile["fixture_legacy_alias.so"]["state"], "ready");
   int ok = 0;
   for (const auto& [file, p] : byFile) {
     EXPECT_TRUE(p.contains("file") && p.contains("kind") && p.contains("name") && p.contains("version") &&

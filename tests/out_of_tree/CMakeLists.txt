@@ -12,3 +12,8 @@ add_test(NAME out_of_tree_plugin
     -DCXX=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_tree.cmake)
 set_tests_properties(out_of_tree_plugin PROPERTIES LABELS "e2e;sdk" TIMEOUT 600 FIXTURES_SETUP out_of_tree_tool)
+
+add_test(NAME sdk_headers_need_only_the_standard_library
+  COMMAND ${CMAKE_COMMAND} -DSDK_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/sdk/include
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sdk_includes.cmake)
+set_tests_properties(sdk_headers_need_only_the_standard_library PROPERTIES LABELS "unit;sdk")

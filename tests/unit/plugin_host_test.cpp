@@ -45,7 +45,7 @@ class NullContext : public lwv::EditContext {
 TEST(PluginHost, LoadsAValidPluginAndReadsItsMetadata) {
   PluginHost host;
   const auto& r = host.loadFile(fixture("good_tool"));
-  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.ok()) << r.error;
   ASSERT_TRUE(r.kind);
   EXPECT_EQ(*r.kind, PluginKind::Tool);
   EXPECT_EQ(r.name, "fixture-good");
@@ -60,7 +60,7 @@ TEST(PluginHost, LoadsAValidPluginAndReadsItsMetadata) {
 TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
   const std::pair<const char*, const char*> cases[] = {
       {"not_a_library", "not a loadable library"},
-      {"no_entry", "no 'lwv_plugin' entry"},
+      {"no_entry", "exports no lwv_plugin_entry: not an lwv plugin"},
       {"wrong_abi_major", "built for SDK ABI 99.0"},
       {"newer_abi_minor", "built for SDK ABI 1.4, this lwv accepts 1.0 to 1.3"},
       {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
@@ -71,19 +71,58 @@ TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
   PluginHost host;
   for (const auto& [file, reason] : cases) {
     const auto& r = host.loadFile(fixture(file));
-    EXPECT_FALSE(r.ok) << file;
+    EXPECT_FALSE(r.ok()) << file;
     EXPECT_NE(r.error.find(reason), std::string::npos) << file << ": " << r.error;
   }
   // The host went on: a good plugin still loads after all of them.
-  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok);
+  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok());
   EXPECT_EQ(host.records().size(), std::size(cases) + 1);
+}
+
+// Each refused file keeps the state it reached (Qt Creator's plugin spec states, for lwv's checks).
+TEST(PluginHost, ARefusedPluginKeepsTheStateItReached) {
+  using lwv::kernel::PluginState;
+  const std::pair<const char*, PluginState> cases[] = {
+      {"not_a_library", PluginState::Found},       {"no_entry", PluginState::Opened},
+      {"wrong_abi_major", PluginState::Described}, {"wrong_cxx_abi", PluginState::Described},
+      {"bad_name", PluginState::Described},        {"throwing_factory", PluginState::Accepted},
+      {"good_tool", PluginState::Ready},           {"duplicate_name", PluginState::Described},
+  };
+  PluginHost host;
+  for (const auto& [file, state] : cases) {
+    const auto& r = host.loadFile(fixture(file));
+    EXPECT_EQ(r.state, state) << file << ": " << lwv::kernel::toString(r.state) << ", " << r.error;
+    EXPECT_EQ(r.ok(), state == PluginState::Ready) << file;
+    EXPECT_EQ(r.error.empty(), state == PluginState::Ready) << file;
+  }
+}
+
+TEST(PluginHost, OpensAPluginFileOnce) {
+  unsetenv("LWV_FIXTURE_GOOD_TOOL_LOADS");
+  {
+    PluginHost host;
+    ASSERT_TRUE(host.loadFile(fixture("good_tool")).ok());
+    host.create<PluginKind::Tool>("fixture-good");
+  }
+  const char* loads = std::getenv("LWV_FIXTURE_GOOD_TOOL_LOADS");
+  ASSERT_NE(loads, nullptr);
+  EXPECT_STREQ(loads, "1");
+}
+
+// Plugins built against SDK ABI 1.3 or older exported their entry as a Boost.DLL alias.
+TEST(PluginHost, LoadsAPluginWhoseEntryIsTheOldBoostAlias) {
+  PluginHost host;
+  const auto& r = host.loadFile(fixture("legacy_alias"));
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(r.name, "fixture-legacy-alias");
+  EXPECT_EQ(host.create<PluginKind::Gesture>("fixture-legacy-alias")->info().label, "Quiet");
 }
 
 TEST(PluginHost, ASecondPluginWithTheSameKindAndNameIsRefused) {
   PluginHost host;
-  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok);
+  EXPECT_TRUE(host.loadFile(fixture("good_tool")).ok());
   const auto& twin = host.loadFile(fixture("duplicate_name"));
-  EXPECT_FALSE(twin.ok);
+  EXPECT_FALSE(twin.ok());
   EXPECT_NE(twin.error.find("already loaded from"), std::string::npos) << twin.error;
   EXPECT_EQ(host.create<PluginKind::Tool>("fixture-good")->info().label, "Counting tool");
 }
@@ -93,8 +132,8 @@ TEST(PluginHost, LoadingAFolderRecordsEveryFileOnceAndGoesOn) {
   host.loadFrom({LWV_FIXTURE_PLUGIN_DIR, "/nonexistent/folder"});
   host.loadFrom({LWV_FIXTURE_PLUGIN_DIR});  // again: nothing new
   int ok = 0, failed = 0;
-  for (const auto& r : host.records()) (r.ok ? ok : failed)++;
-  EXPECT_EQ(ok, 2);  // fixture-good (one of the two files that claim the name) and fixture-abi-1-2
+  for (const auto& r : host.records()) (r.ok() ? ok : failed)++;
+  EXPECT_EQ(ok, 3);  // fixture-good (one of the two files that claim the name), -abi-1-2, -legacy-alias
   EXPECT_EQ(failed, 9);
 }
 
@@ -157,7 +196,7 @@ TEST(PluginHost, DefaultFoldersIncludeThePluginPathEntries) {
 TEST(PluginHost, ARendererOfAnOlderMinorIsRefusedOnlyTheRollItCannotRead) {
   PluginHost host;
   const auto& record = host.loadFile(fixture("abi_1_2_renderer"));
-  ASSERT_TRUE(record.ok) << record.error;
+  ASSERT_TRUE(record.ok()) << record.error;
   EXPECT_EQ(record.abi, std::to_string(LWV_SDK_ABI_MAJOR) + ".2");
   const std::vector<double> values{0, 1, 2, 3, 4, 5, 6, 7};
   const auto bundle = lwv::kernel::makeBundle(lwv::kernel::makeVolume({2, 2, 2}, lwv::ScalarType::Float32, values), "cube", {});

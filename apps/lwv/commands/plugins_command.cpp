@@ -13,7 +13,7 @@ namespace {
 
 // For a loaded renderer: why it cannot run here (empty when it can). Asked through a fresh object.
 std::string unavailableReason(const kernel::PluginHost& host, const kernel::PluginRecord& r) {
-  if (!r.ok || r.kind != lwv::PluginKind::Renderer) return {};
+  if (!r.ok() || r.kind != lwv::PluginKind::Renderer) return {};
   try {
     return host.create<lwv::PluginKind::Renderer>(r.name)->unavailableReason();
   } catch (const std::exception& e) {
@@ -29,9 +29,10 @@ nlohmann::json toJson(const kernel::PluginRecord& r, const std::string& unavaila
           {"version", orNull(r.version)},
           {"abi", orNull(r.abi)},
           {"description", orNull(r.description)},
-          {"status", r.ok ? "ok" : "error"},
-          {"error", r.ok ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
-          {"available", r.ok && unavailable.empty()},
+          {"status", r.ok() ? "ok" : "error"},
+          {"state", kernel::toString(r.state)},
+          {"error", r.ok() ? nlohmann::json(nullptr) : nlohmann::json(r.error)},
+          {"available", r.ok() && unavailable.empty()},
           {"unavailable", unavailable.empty() ? nlohmann::json(nullptr) : nlohmann::json(unavailable)}};
 }
 
@@ -53,8 +54,8 @@ Command addPluginsCommand(CLI::App& app) {
     for (const auto& r : host.records()) {
       std::cout << std::left << std::setw(9) << (r.kind ? lwv::toString(*r.kind) : "?") << std::setw(14)
                 << (r.name.empty() ? "?" : r.name) << std::setw(8) << (r.version.empty() ? "-" : r.version)
-                << (r.ok ? "ok    " : "error ") << r.file.string();
-      if (!r.ok) std::cout << "\n         " << r.error;
+                << std::setw(10) << kernel::toString(r.state) << r.file.string();
+      if (!r.ok()) std::cout << "\n         error: " << r.error;
       if (const auto why = unavailableReason(host, r); !why.empty()) std::cout << "\n         unavailable: " << why;
       std::cout << "\n";
     }

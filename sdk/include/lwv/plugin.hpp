@@ -1,9 +1,11 @@
 // lwv SDK — declaring a plugin.
 //
-// Every plugin library exports exactly one entry, the Boost.DLL alias `lwv_plugin`: a function
-// returning a pointer to a static PluginDescriptor. The host reads the descriptor's stable
-// prefix (ABI numbers, C++ library tag) before anything else and unloads a plugin it refuses;
-// only then does it read the rest and call `create`.
+// Every plugin library exports exactly one entry, the plain C function `lwv_plugin_entry`,
+// returning a pointer to a static PluginDescriptor: no library beyond the C++ standard one is
+// needed to write or to load a plugin. The host reads the descriptor's stable prefix (ABI
+// numbers, C++ library tag) before anything else and unloads a plugin it refuses; only then does
+// it read the rest and call `create`. (Plugins built against SDK ABI 1.3 or older exported the
+// same function through a Boost.DLL alias named `lwv_plugin`; the host still reads those.)
 //
 //   #include <lwv/plugin.hpp>
 //   class Desaturate : public lwv::Tool { ... };
@@ -16,8 +18,6 @@
 #include <cstdint>
 
 #include <type_traits>
-
-#include <boost/dll/alias.hpp>
 
 #include <lwv/error.hpp>
 #include <lwv/gesture.hpp>
@@ -61,7 +61,21 @@ struct PluginDescriptor {
 
 using PluginEntry = const PluginDescriptor*();
 
+/// The name of the entry every plugin library exports.
+inline constexpr const char* kPluginEntrySymbol = "lwv_plugin_entry";
+
 }  // namespace lwv
+
+#if defined(__GNUC__) || defined(__clang__)
+#define LWV_PLUGIN_EXPORT __attribute__((visibility("default")))
+#else
+#define LWV_PLUGIN_EXPORT
+#endif
+
+/// Exports FUNCTION, a `const lwv::PluginDescriptor* ()`, as the library's entry. LWV_PLUGIN
+/// does this; use it directly only for a descriptor of your own making (the host's fixtures).
+#define LWV_PLUGIN_ENTRY(FUNCTION)                                                              \
+  extern "C" LWV_PLUGIN_EXPORT const ::lwv::PluginDescriptor* lwv_plugin_entry() { return FUNCTION(); }
 
 /// Declares the plugin of this library. Use once, at namespace scope, in one source file.
 #define LWV_PLUGIN(KIND, CLASS, NAME, VERSION, DESCRIPTION)                                     \
@@ -77,4 +91,4 @@ using PluginEntry = const PluginDescriptor*();
                                                   DESCRIPTION,       &create};                  \
   inline const ::lwv::PluginDescriptor* entry() { return &descriptor; }                         \
   }                                                                                             \
-  BOOST_DLL_ALIAS(lwv_plugin_detail::entry, lwv_plugin)
+  LWV_PLUGIN_ENTRY(lwv_plugin_detail::entry)

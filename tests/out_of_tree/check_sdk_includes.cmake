@@ -1,0 +1,25 @@
+# The SDK's headers need nothing but the C++ standard library and each other: every #include in
+# sdk/include names <lwv/...> or a standard header (<name>, without a dot or a slash). A header
+# that pulls in Boost, Eigen or any other library makes every plugin author install it.
+# cmake -DSDK_INCLUDE_DIR=... -P check_sdk_includes.cmake
+file(GLOB_RECURSE headers "${SDK_INCLUDE_DIR}/*.hpp" "${SDK_INCLUDE_DIR}/*.h")
+if(NOT headers)
+  message(FATAL_ERROR "no SDK headers under ${SDK_INCLUDE_DIR}")
+endif()
+set(bad "")
+foreach(header IN LISTS headers)
+  file(STRINGS "${header}" includes REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*" "" target "${line}")
+    if(target MATCHES "^<lwv/[a-z0-9_/]+\\.hpp>" OR target MATCHES "^<[a-z_0-9]+>")
+      continue()
+    endif()
+    file(RELATIVE_PATH name "${SDK_INCLUDE_DIR}" "${header}")
+    string(APPEND bad "\n  ${name}: ${line}")
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "SDK headers include more than the standard library and lwv/:${bad}")
+endif()
+list(LENGTH headers count)
+message(STATUS "${count} SDK headers include only the standard library and lwv/")
