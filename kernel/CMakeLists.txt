@@ -1,54 +1,70 @@
-# The kernel: plugin host, volume and bundle I/O, and (with later issues) topology, the editing
-# model and feature inference. A static library linked into the apps and the tests; plugins never
-# link it.
-add_library(lwv_kernel STATIC
-  common/log.cpp
-  common/number_ranges.cpp
-  volume/volume.cpp
-  volume/patient_axes.cpp
-  io/raw_name.cpp
-  io/byte_order.cpp
-  io/gzip.cpp
-  io/nrrd_header.cpp
-  io/volume_reader.cpp
-  io/volume_format.cpp
-  io/real_values.cpp
-  io/nifti_reader.cpp
-  io/metaimage_reader.cpp
-  io/vti_reader.cpp
-  io/dicom/slice_geometry.cpp
-  io/dicom/dicom_series.cpp
-  io/isolated_process.cpp
-  io/bounded_read.cpp
-  io/atomic_file.cpp
-  io/checksum.cpp
+# The kernel: plugin host, volume and bundle I/O, topology, the editing model, feature inference
+# and sessions. Static libraries linked into the apps and the tests; plugins never link them.
+#
+# One library per layer (kernel/layers.txt, docs/architecture.md): lwv_core, lwv_topology, …,
+# lwv_session, each linking only the layer below it, so that an include that goes up fails to
+# link as well as the layering check. lwv_kernel is all of them. A new source goes into
+# LWV_KERNEL_SOURCES; its folder decides its layer.
+set(LWV_KERNEL_SOURCES
+  common/log.cpp common/number_ranges.cpp
   memory/large_allocations.cpp
-  topology/grid.cpp
-  topology/vertex_order.cpp
-  topology/plateau_order.cpp
-  topology/plateau_blobs.cpp
-  topology/link.cpp
-  topology/candidates.cpp
-  topology/extrema.cpp
-  topology/neighbourhood_scan.cpp
-  topology/monotone_paths.cpp
-  topology/voxel_segments.cpp
-  topology/merge_tree.cpp
-  topology/contour_tree.cpp
-  topology/skeleton.cpp
-  topology/rooted_skeleton.cpp
-  topology/branch_decomposition.cpp
-  topology/regions.cpp
-  topology/simplification.cpp
-  topology/topology.cpp
-  features/susan.cpp
-  features/histogram2d.cpp
-  features/background.cpp
+  volume/volume.cpp volume/patient_axes.cpp
+  io/raw_name.cpp io/byte_order.cpp io/gzip.cpp io/nrrd_header.cpp io/volume_reader.cpp io/volume_format.cpp io/real_values.cpp io/nifti_reader.cpp io/metaimage_reader.cpp io/vti_reader.cpp io/dicom/slice_geometry.cpp io/dicom/dicom_series.cpp io/isolated_process.cpp io/bounded_read.cpp io/atomic_file.cpp io/checksum.cpp
+  image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp
+  topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
+  features/susan.cpp features/histogram2d.cpp features/background.cpp
+  bundle/bundle.cpp bundle/bundle_checks.cpp bundle/susan_cache.cpp
+  plugins/plugin_host.cpp plugins/shared_library.cpp
+  styles/lit_sphere.cpp styles/style_json.cpp
+  render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp render/branch_map.cpp render/session_view.cpp
+  inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp
+  editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp
+  splits/branch_cut.cpp splits/stroke_split.cpp
+  sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp
+  gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp
+  session/session.cpp session/operation_report.cpp
 )
-target_include_directories(lwv_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lwv_kernel PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads PRIVATE lwv_warnings Boost::headers)
-# Boost.DLL reads std::filesystem paths (program_location: the plugin folder beside the executable).
-target_compile_definitions(lwv_kernel PRIVATE BOOST_DLL_USE_STD_FS)
+
+# The layers, lowest first, and their folders: LWV_KERNEL_LAYERS and LWV_LAYER_<layer>_FOLDERS.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/layers.txt layer_lines REGEX "^[a-z]+:")
+set(LWV_KERNEL_LAYERS "")
+foreach(line IN LISTS layer_lines)
+  string(REGEX MATCH "^([a-z]+):(.*)$" _ "${line}")
+  set(layer ${CMAKE_MATCH_1})
+  separate_arguments(folders UNIX_COMMAND "${CMAKE_MATCH_2}")
+  list(APPEND LWV_KERNEL_LAYERS ${layer})
+  set(LWV_LAYER_${layer}_FOLDERS ${folders})
+endforeach()
+
+set(below "")
+set(placed "")
+foreach(layer IN LISTS LWV_KERNEL_LAYERS)
+  set(layer_sources "")
+  foreach(folder IN LISTS LWV_LAYER_${layer}_FOLDERS)
+    foreach(source IN LISTS LWV_KERNEL_SOURCES)
+      if(source MATCHES "^${folder}/")
+        list(APPEND layer_sources ${source})
+      endif()
+    endforeach()
+  endforeach()
+  list(APPEND placed ${layer_sources})
+  add_library(lwv_${layer} STATIC ${layer_sources})
+  target_include_directories(lwv_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  # The same settings for every layer: one compile line for every kernel file, as before the split.
+  target_link_libraries(lwv_${layer} PUBLIC lwv_sdk spdlog::spdlog ZLIB::ZLIB Threads::Threads ${below}
+                        PRIVATE lwv_warnings Boost::headers nlohmann_json::nlohmann_json)
+  # Boost.DLL reads std::filesystem paths (program_location: the plugin folder beside the executable).
+  target_compile_definitions(lwv_${layer} PRIVATE BOOST_DLL_USE_STD_FS
+    LWV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${LWV_PLUGIN_INSTALL_DIR}")
+  set(below lwv_${layer})
+endforeach()
+foreach(source IN LISTS LWV_KERNEL_SOURCES)
+  if(NOT source IN_LIST placed)
+    message(FATAL_ERROR "kernel/${source}: its folder is in no layer of kernel/layers.txt")
+  endif()
+endforeach()
+add_library(lwv_kernel INTERFACE)
+target_link_libraries(lwv_kernel INTERFACE ${below})
 
 # The format libraries (docs/decisions.md, issue 25), each included by one reader's .cpp only:
 # GDCM for DICOM, the NIfTI C library, MetaIO (ITK's build of it) for MetaImage, expat for VTK XML. Their
@@ -62,8 +78,8 @@ find_path(LWV_METAIO_INCLUDE_DIR metaImage.h PATH_SUFFIXES ITK-5.2 ITK-5.3 ITK-5
 find_library(LWV_METAIO_LIBRARY NAMES ITKMetaIO-5.2 ITKMetaIO-5.3 ITKMetaIO-5.4 REQUIRED)
 find_package(EXPAT REQUIRED)
 
-target_include_directories(lwv_kernel SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${LWV_NIFTI_INCLUDE_DIR} ${LWV_METAIO_INCLUDE_DIR})
-target_link_libraries(lwv_kernel PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY} EXPAT::EXPAT)
+target_include_directories(lwv_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${LWV_NIFTI_INCLUDE_DIR} ${LWV_METAIO_INCLUDE_DIR})
+target_link_libraries(lwv_core PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY} EXPAT::EXPAT)
 
 # The apps' operator new (memory/huge_page_new.cpp): an object library, so that only the
 # executables that link it replace operator new.
@@ -71,16 +87,7 @@ add_library(lwv_huge_page_new OBJECT memory/huge_page_new.cpp)
 target_include_directories(lwv_huge_page_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_huge_page_new PRIVATE lwv_warnings)
 
-# The rest of the kernel (in the fuzz build too: the bundle and session fuzzers reach it).
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)  # annotation text (image/text_raster.cpp)
-target_sources(lwv_kernel PRIVATE plugins/plugin_host.cpp plugins/shared_library.cpp bundle/bundle.cpp render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp
-  bundle/bundle_checks.cpp bundle/susan_cache.cpp image/png_writer.cpp image/plot.cpp image/branch_map.cpp image/bitmap_font.cpp image/text_raster.cpp editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp
-  inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp session/session.cpp session/operation_report.cpp
-  sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp splits/branch_cut.cpp splits/stroke_split.cpp gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp styles/lit_sphere.cpp styles/style_json.cpp)
-target_link_libraries(lwv_kernel PUBLIC PNG::PNG)
-target_link_libraries(lwv_kernel PRIVATE Freetype::Freetype)
-target_link_libraries(lwv_kernel PRIVATE nlohmann_json::nlohmann_json)
-target_link_libraries(lwv_kernel PUBLIC ${CMAKE_DL_LIBS})
-target_compile_definitions(lwv_kernel PRIVATE
-  LWV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${LWV_PLUGIN_INSTALL_DIR}")
+target_link_libraries(lwv_core PUBLIC PNG::PNG PRIVATE Freetype::Freetype)  # image/
+target_link_libraries(lwv_render PUBLIC ${CMAKE_DL_LIBS})  # plugins/

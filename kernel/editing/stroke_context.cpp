@@ -59,7 +59,7 @@ lwv::Inference StrokeContext::infer(const lwv::Stroke& stroke, lwv::Scope scope)
   const auto seeds = seedPixels(image_, smoothStroke(points), seeds_);
   if (seeds.empty()) return {};
   const auto traces = renderer_.trace(seeds);
-  lwv::Inference inference = inferFeatures(traces, document_.sets(), scope, document_.table().rows());
+  lwv::Inference inference = inferFeatures(traces, {document_.sets().locks, document_.sets().groups}, scope, document_.table().rows());
   if (mode_ == InferenceMode::RelativeVisibility && !inference.empty())
     inference.binWeights = relativeVisibility(visibilityHistogram(traces, document_.table().bins()), globalHistogram());
   return inference;

@@ -34,7 +34,17 @@ std::vector<lwv::ValueRange> clusterValues(const std::vector<std::pair<float, fl
   return out;
 }
 
-lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchSets& sets, lwv::Scope scope,
+namespace {
+
+const std::set<lwv::BranchId>* groupOf(const BranchRules& rules, lwv::BranchId b) {
+  for (const auto& g : rules.groups)
+    if (g.count(b)) return &g;
+  return nullptr;
+}
+
+}  // namespace
+
+lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchRules& rules, lwv::Scope scope,
                              std::size_t branchCount) {
   lwv::Inference result;
   std::vector<double> visibility(branchCount, 0.0);
@@ -43,7 +53,7 @@ lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const Bra
       if (s.branch < branchCount) visibility[s.branch] += s.visibility;
   int working = -1;
   for (std::size_t b = 0; b < branchCount; ++b)
-    if (!sets.locks.count(static_cast<lwv::BranchId>(b)) && visibility[b] > 0 && (working < 0 || visibility[b] > visibility[working]))
+    if (!rules.locks.count(static_cast<lwv::BranchId>(b)) && visibility[b] > 0 && (working < 0 || visibility[b] > visibility[working]))
       working = static_cast<int>(b);
   if (working < 0) return result;
   result.workingBranch = static_cast<lwv::BranchId>(working);
@@ -51,12 +61,12 @@ lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const Bra
   std::vector<lwv::BranchId> set;
   if (scope == lwv::Scope::Global) {
     for (std::size_t b = 0; b < branchCount; ++b) set.push_back(static_cast<lwv::BranchId>(b));
-  } else if (const auto* group = scope == lwv::Scope::Group ? sets.groupOf(result.workingBranch) : nullptr) {
+  } else if (const auto* group = scope == lwv::Scope::Group ? groupOf(rules, result.workingBranch) : nullptr) {
     set.assign(group->begin(), group->end());
   } else {
     set.push_back(result.workingBranch);
   }
-  std::erase_if(set, [&](lwv::BranchId b) { return sets.locks.count(b) > 0; });
+  std::erase_if(set, [&](lwv::BranchId b) { return rules.locks.count(b) > 0; });
 
   // The samples of B, clustered together: the value ranges the stroke is about.
   std::vector<bool> inSet(branchCount, false);

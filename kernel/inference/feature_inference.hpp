@@ -3,17 +3,24 @@
 // and the value ranges where B's visible samples cluster.
 #pragma once
 
+#include <set>
 #include <vector>
 
 #include <lwv/image.hpp>
 #include <lwv/tool.hpp>
 
-#include "editing/branch_sets.hpp"
-
 namespace lwv::kernel {
 
-/// `branchCount` rows in the table. Samples of locked branches still count for nothing.
-lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchSets& sets, lwv::Scope scope,
+/// What the inference needs of the editing model's branch sets (editing/branch_sets.hpp, a layer
+/// above): the locked branches, whose samples count for nothing, and the groups that a stroke of
+/// Group scope widens its working branch to.
+struct BranchRules {
+  const std::set<lwv::BranchId>& locks;
+  const std::vector<std::set<lwv::BranchId>>& groups;
+};
+
+/// `branchCount` rows in the table.
+lwv::Inference inferFeatures(const std::vector<lwv::RayTrace>& traces, const BranchRules& rules, lwv::Scope scope,
                              std::size_t branchCount);
 
 /// Visibility-weighted clusters of normalized scalars: regions of a 64-bin weighted histogram grown

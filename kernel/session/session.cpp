@@ -373,17 +373,6 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
 
 }  // namespace
 
-lwv::Camera sessionCamera(const SessionView& view, const lwv::Dims& dims, const std::array<double, 3>& spacing) {
-  lwv::Camera camera = lwv::framingCamera(dims, spacing, view.azimuth, view.elevation, view.zoom, view.orthographic);
-  camera.roll = view.roll;
-  const lwv::Vec3 extent = lwv::boxExtent(dims, spacing);
-  double radius = 0.5 * std::sqrt(lwv::dot(extent, extent));
-  if (!(radius > 0.0)) radius = 1.0;
-  const lwv::CameraBasis basis = lwv::basisOf(camera);
-  camera.target = camera.target + (view.panX * radius) * basis.right + (view.panY * radius) * basis.up;
-  return camera;
-}
-
 ToolStroke::ToolStroke(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer)
     : name_(op.name), document_(doc) {
   const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);

@@ -10,7 +10,7 @@
 #include <lwv/camera.hpp>
 #include <lwv/volume.hpp>
 
-#include "session/session.hpp"
+#include "render/session_view.hpp"
 
 namespace lwv::kernel {
 

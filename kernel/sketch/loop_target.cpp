@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "image/branch_map.hpp"
+#include "render/branch_map.hpp"
 
 namespace lwv::kernel {
 

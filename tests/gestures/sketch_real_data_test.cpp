@@ -12,7 +12,7 @@
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "editing/style_transfer.hpp"
-#include "image/branch_map.hpp"
+#include "render/branch_map.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/session.hpp"

@@ -5,7 +5,7 @@
 #include <lwv/camera.hpp>
 
 #include "editing/annotations.hpp"
-#include "image/branch_map.hpp"
+#include "render/branch_map.hpp"
 #include "image/text_raster.hpp"
 
 using namespace lwv::kernel;

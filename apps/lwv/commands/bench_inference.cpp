@@ -58,7 +58,7 @@ Runner addBenchInference(CLI::App& bench) {
       const auto traces = session.trace(seeds);
       traceMs.push_back(msSince(t1));
       const auto t2 = std::chrono::steady_clock::now();
-      const auto inference = kernel::inferFeatures(traces, sets, lwv::Scope::Local, bundle.branches.size());
+      const auto inference = kernel::inferFeatures(traces, {sets.locks, sets.groups}, lwv::Scope::Local, bundle.branches.size());
       inferMs.push_back(msSince(t2));
       totalMs.push_back(msSince(start));
       seedCount = seeds.size();

@@ -11,7 +11,7 @@
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "features/histogram2d.hpp"
-#include "image/branch_map.hpp"
+#include "render/branch_map.hpp"
 #include "render/transfer_function_2d_spec.hpp"
 #include "image/png_writer.hpp"
 #include "io/atomic_file.hpp"

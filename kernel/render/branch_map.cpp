@@ -1,4 +1,4 @@
-#include "image/branch_map.hpp"
+#include "render/branch_map.hpp"
 
 #include <algorithm>
 #include <cmath>

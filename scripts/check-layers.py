@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""Fails on an include in kernel/ that goes up a layer (kernel/layers.txt, docs/architecture.md).
+
+A kernel file may include its own folder and any folder listed before it in kernel/layers.txt;
+every folder of kernel/ must be listed there. Prints one line per offending include and exits 1.
+Usage: scripts/check-layers.py [KERNEL_DIR]
+"""
+import pathlib
+import re
+import sys
+
+INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/')
+
+
+def read_layers(kernel):
+    """The folders in order, and each one's layer."""
+    order, layer_of = [], {}
+    for line in (kernel / "layers.txt").read_text().splitlines():
+        if line.startswith("#") or ":" not in line:
+            continue
+        layer, folders = line.split(":", 1)
+        for folder in folders.split():
+            order.append(folder)
+            layer_of[folder] = layer.strip()
+    return order, layer_of
+
+
+def main():
+    kernel = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent / "kernel")
+    order, layer_of = read_layers(kernel)
+    rank = {folder: i for i, folder in enumerate(order)}
+    problems = []
+    for folder in sorted(p.name for p in kernel.iterdir() if p.is_dir()):
+        if folder not in rank:
+            problems.append(f"kernel/{folder}/: in no layer of kernel/layers.txt")
+    for source in sorted(kernel.rglob("*")):
+        if source.suffix not in (".hpp", ".cpp", ".h", ".cu", ".cuh"):
+            continue
+        own = source.relative_to(kernel).parts[0]
+        if own not in rank:
+            continue
+        for number, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
+            match = INCLUDE.match(line)
+            if not match or match.group(1) not in rank:
+                continue
+            target = match.group(1)
+            if rank[target] > rank[own]:
+                problems.append(
+                    f"kernel/{source.relative_to(kernel)}:{number}: {own}/ ({layer_of[own]}) includes {target}/ "
+                    f"({layer_of[target]}), which comes after it")
+    for problem in problems:
+        print(problem)
+    if problems:
+        print(f"{len(problems)} include(s) against the layers of kernel/layers.txt")
+        return 1
+    print(f"kernel/: {len(order)} folders in {len(set(layer_of.values()))} layers, no include goes up")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
