@@ -113,7 +113,16 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   // past 40 bytes per voxel, and the decomposition waits. "branches" is the time it takes after
   // the voxels are placed.
   const bool overlap = std::uint64_t{candidates.size()} * 4 < grid.size();
-  auto decomposeBranches = [&] { return decompose(skeletonNodes, keys, maximumPairs, minimumPairs); };
+  const double smallestSpacing = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
+  const double minDepth = options.minBlobDepth * smallestSpacing;
+  // The plateau blobs' separation (issue 20) needs the branches and the skeleton, not the voxels
+  // either, so it runs there too: on the chest it was a tenth of the whole, on one core while
+  // the other waited.
+  auto decomposeBranches = [&] {
+    Decomposition d = decompose(skeletonNodes, keys, maximumPairs, minimumPairs);
+    separatePlateauBlobs(d, skeleton.arcs, nodeVertices, t.plateaus, view, minDepth);
+    return d;
+  };
   std::future<Decomposition> decomposition;
   if (overlap) decomposition = alongside(decomposeBranches);
   stages.run("voxel_arcs", 0.65, [&] {
@@ -125,11 +134,6 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   std::vector<std::uint8_t>().swap(scan.step);
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
   skeleton.nodes = std::move(nodeVertices);
-  const double smallestSpacing = std::min({volume.spacing[0], volume.spacing[1], volume.spacing[2]});
-  const double minDepth = options.minBlobDepth * smallestSpacing;
-  stages.run("blobs", 0.93, [&] {
-    return separatePlateauBlobs(t.decomposition, skeleton.arcs, skeleton.nodes, t.plateaus, view, minDepth);
-  });
   t.decomposition.noiseFloor = options.noiseSigmas * noiseLevel(view);
   stages.run("regions", 0.95, [&] {
     computeRegions(t.decomposition, skeleton.arcs, skeleton.segment, view, minDepth);
