@@ -24,7 +24,7 @@ inline std::uint32_t priority(std::uint32_t c) { return c * 0x9E3779B1u; }
 class Sweeper {
  public:
   Sweeper(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema, const std::vector<std::uint32_t>& links,
-          const std::vector<std::uint32_t>& pathEnd, bool down)
+          std::span<const std::uint32_t> pathEnd, bool down)
       : candidates_(candidates), numberOf_(extrema.numberOf),
         extrema_(down ? extrema.maxima : static_cast<std::uint32_t>(extrema.minima.size())), links_(links),
         pathEnd_(pathEnd), down_(down) {
@@ -142,7 +142,7 @@ class Sweeper {
   const std::vector<std::uint32_t>& numberOf_;
   const std::uint32_t extrema_;  // of the sweep's kind
   const std::vector<std::uint32_t>& links_;
-  const std::vector<std::uint32_t>& pathEnd_;
+  std::span<const std::uint32_t> pathEnd_;
   const std::array<std::uint8_t, 1u << 14>& link_ = linkConnectedTable();
   bool down_;
   std::array<std::int64_t, 14> offsets_;
@@ -159,7 +159,7 @@ class Sweeper {
 
 MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema,
                            const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
-                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep) {
+                           std::span<const std::uint32_t> pathEnd, Sweep sweep) {
   Sweeper sweeper(grid, candidates, extrema, links, pathEnd, sweep == Sweep::Down);
   return sweep == Sweep::Down ? sweeper.run(order.rbegin(), order.rend()) : sweeper.run(order.begin(), order.end());
 }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "topology/candidates.hpp"
@@ -44,6 +45,6 @@ enum class Sweep { Down, Up };
 /// downward for Up (the split tree and the minimum–saddle pairs).
 MergeTree computeMergeTree(const Grid& grid, const CandidateSet& candidates, const Extrema& extrema,
                            const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>& links,
-                           const std::vector<std::uint32_t>& pathEnd, Sweep sweep);
+                           std::span<const std::uint32_t> pathEnd, Sweep sweep);
 
 }  // namespace lwv::kernel::topology

@@ -1,5 +1,6 @@
 #include "topology/monotone_paths.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <stdexcept>
@@ -17,7 +18,7 @@ constexpr std::uint32_t kUnknown = 0xFFFFFFFFu;
 class Walker {
  public:
   Walker(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates,
-         const Extrema& extrema, int shift, std::vector<std::uint32_t>& end)
+         const Extrema& extrema, int shift, PathEnds& end)
       : step_(step.data()), candidates_(candidates), numberOf_(extrema.numberOf.data()), shift_(shift), end_(end.data()) {
     for (int k = 0; k < 14; ++k) offsets_[static_cast<std::size_t>(k)] = grid.offset(k);
     offsets_[kNoNeighbour] = 0;
@@ -84,7 +85,15 @@ class Walker {
 
 MonotonePathEnds monotonePathEnds(const Grid& grid, const std::vector<std::uint8_t>& step, const CandidateSet& candidates,
                                   const Extrema& extrema) {
-  MonotonePathEnds ends{std::vector<std::uint32_t>(grid.size(), kUnknown), std::vector<std::uint32_t>(grid.size(), kUnknown)};
+  // Both arrays marked unknown on all cores (a fill of 8 bytes a voxel on one core, page faults
+  // and all, cost a sixth of the walks that follow).
+  MonotonePathEnds ends;
+  ends.maximumOf.resize(grid.size());
+  ends.minimumOf.resize(grid.size());
+  forEachSlab(grid.size(), topologyThreads(), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+    std::fill(ends.maximumOf.begin() + static_cast<std::ptrdiff_t>(begin), ends.maximumOf.begin() + static_cast<std::ptrdiff_t>(end), kUnknown);
+    std::fill(ends.minimumOf.begin() + static_cast<std::ptrdiff_t>(begin), ends.minimumOf.begin() + static_cast<std::ptrdiff_t>(end), kUnknown);
+  });
   const Walker up(grid, step, candidates, extrema, 0, ends.maximumOf),
       down(grid, step, candidates, extrema, 4, ends.minimumOf);
   // The result does not depend on which thread walks a path first, so the threads share the

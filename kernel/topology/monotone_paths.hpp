@@ -7,15 +7,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "memory/uninitialized_vector.hpp"
 #include "topology/candidates.hpp"
 #include "topology/extrema.hpp"
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {
 
+/// Per vertex, a number (extrema.hpp); filled on every core, not first by one.
+using PathEnds = UninitializedVector<std::uint32_t>;
+
 struct MonotonePathEnds {
-  std::vector<std::uint32_t> maximumOf;  ///< per vertex: number (extrema.hpp) of the maximum its path up reaches
-  std::vector<std::uint32_t> minimumOf;  ///< per vertex: number of the minimum its path down reaches
+  PathEnds maximumOf;  ///< per vertex: number (extrema.hpp) of the maximum its path up reaches
+  PathEnds minimumOf;  ///< per vertex: number of the minimum its path down reaches
 };
 
 /// `step` as in neighbourhood_scan.hpp. Both cores; each vertex is walked over twice per

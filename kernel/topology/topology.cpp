@@ -59,7 +59,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   // Named vectors, not a structured binding: lambdas below capture them (clang 14 cannot
   // capture bindings).
   Extrema extrema;
-  std::vector<std::uint32_t> maximumOf, minimumOf;
+  PathEnds maximumOf, minimumOf;
   stages.run("paths", 0.15, [&] {
     extrema = findExtrema(scan.links);
     MonotonePathEnds ends = monotonePathEnds(grid, scan.step, candidates, extrema);
@@ -83,7 +83,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   });
   std::vector<std::uint32_t>().swap(order);
   std::vector<std::uint32_t>().swap(scan.links);
-  std::vector<std::uint32_t>().swap(maximumOf);
+  PathEnds().swap(maximumOf);
   std::vector<std::uint32_t>().swap(extrema.numberOf);  // the placement needs only the minima
   std::vector<PersistencePair> maximumPairs = std::move(trees.first.pairs);
   std::vector<PersistencePair> minimumPairs = std::move(trees.second.pairs);
@@ -130,7 +130,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
         voxelSegments(grid, keys, scan.step, minimumOf, {candidates, extrema, skeleton, candidateSegment}, rooted);
     return 0;
   });
-  std::vector<std::uint32_t>().swap(minimumOf);
+  PathEnds().swap(minimumOf);
   std::vector<std::uint8_t>().swap(scan.step);
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
   skeleton.nodes = std::move(nodeVertices);

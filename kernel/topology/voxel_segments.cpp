@@ -245,7 +245,7 @@ std::vector<std::uint32_t> minimumNodes(const CandidateContourTree& ct, const De
 // Places the voxels that are not candidates; `segment` holds the candidates' segments already.
 class Placement {
  public:
-  Placement(const Grid& grid, const std::vector<std::uint8_t>& step, const std::vector<std::uint32_t>& minimumOf,
+  Placement(const Grid& grid, const std::vector<std::uint8_t>& step, std::span<const std::uint32_t> minimumOf,
             const CandidateContourTree& ct, const Descent& descent, std::vector<std::uint32_t>& segment)
       : grid_(grid), step_(step), minimumOf_(minimumOf), descent_(descent),
         lowerEnds_(lowerEnds(ct.skeleton, descent)), minimumNodes_(minimumNodes(ct, descent)),
@@ -335,7 +335,7 @@ class Placement {
 
   const Grid& grid_;
   const std::vector<std::uint8_t>& step_;
-  const std::vector<std::uint32_t>& minimumOf_;
+  std::span<const std::uint32_t> minimumOf_;
   const Descent& descent_;
   const std::vector<ArcEnd> lowerEnds_;
   const std::vector<std::uint32_t> minimumNodes_;  // per minimum (extrema.hpp): its preorder number
@@ -348,7 +348,7 @@ class Placement {
 
 std::vector<std::uint32_t> voxelSegments(const Grid& grid, const OrderKeys& volume,
                                          const std::vector<std::uint8_t>& step,
-                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
+                                         std::span<const std::uint32_t> minimumOf, const CandidateContourTree& ct,
                                          RootedSkeleton& rooted) {
   const CandidateSet& candidates = ct.candidates;
   std::vector<std::uint32_t> segment;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <lwv/volume.hpp>
@@ -36,7 +37,7 @@ struct CandidateContourTree {
 /// is only read, and may be read by another thread meanwhile). Both cores.
 std::vector<std::uint32_t> voxelSegments(const Grid& grid, const OrderKeys& volume,
                                          const std::vector<std::uint8_t>& step,
-                                         const std::vector<std::uint32_t>& minimumOf, const CandidateContourTree& ct,
+                                         std::span<const std::uint32_t> minimumOf, const CandidateContourTree& ct,
                                          RootedSkeleton& rooted);
 
 }  // namespace lwv::kernel::topology
