@@ -7,6 +7,8 @@ endif()
 
 add_library(lwv_studio STATIC
   model/studio_document.cpp
+  model/stroke_queue.cpp
+  model/render_worker.cpp
   model/volume_loader.cpp
   ui/annotation_panel.cpp
   ui/branch_panel.cpp

@@ -132,6 +132,14 @@ lwv::Image RendererSession::render(lwv::RenderStats* stats) {
   return image;
 }
 
+void RendererSession::setCancelFlag(const std::atomic<bool>* cancel) {
+  if (abiMinor_ < 4) return;  // Renderer::setCancelFlag is ABI 1.4: an older vtable has no such slot
+  guarded("setCancelFlag", [&] {
+    renderer_->setCancelFlag(cancel);
+    return 0;
+  });
+}
+
 std::vector<lwv::RayTrace> RendererSession::trace(const std::vector<lwv::PixelPoint>& pixels) {
   return guarded("trace", [&] { return renderer_->trace(pixels); });
 }

@@ -2,6 +2,7 @@
 // every exception a plugin throws is caught here and becomes one InputError naming the renderer.
 #pragma once
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <string>
@@ -44,7 +45,12 @@ class RendererSession {
   /// and handed to the renderer. Nothing is sent while the assignment is as last time; an empty
   /// one is sent only if styles were set before. Throws InputError like setTransferFunction2D.
   void setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle>& styles, const lwv::Vec3& light);
+  /// Renders the current view. With a cancel flag set (setCancelFlag) and raised meanwhile, the
+  /// image may come back empty (0×0): the frame was cancelled.
   lwv::Image render(lwv::RenderStats* stats = nullptr);
+  /// The flag render() watches (checked per tile or slab by renderers of SDK ABI ≥ 1.4; older
+  /// ones finish every frame); null: none. It must outlive the session or be reset first.
+  void setCancelFlag(const std::atomic<bool>* cancel);
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
   const std::string& name() const { return name_; }

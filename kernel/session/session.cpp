@@ -548,12 +548,14 @@ void checkBranchIds(const Session& session, std::size_t branches, const std::str
 }  // namespace
 
 void runSession(const Session& session, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
-                const std::string& what, std::vector<OperationReport>* report) {
+                const std::string& what, std::vector<OperationReport>* report,
+                const std::function<void(std::size_t, std::size_t)>& beforeOperation) {
   const std::string prefix = what.empty() ? "" : what + ": ";
   checkBranchIds(session, doc.table().rows(), prefix);
   lwv::Image image;  // with a report: the view after the operation before (one render per operation)
   if (report) image = renderer.render();
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
+    if (beforeOperation) beforeOperation(i, session.operations.size());
     std::optional<OperationBefore> before;
     if (report) before = captureBefore(doc, std::move(image));
     applyOperation(session.operations[i], host, doc, renderer, prefix + "operation " + std::to_string(i));

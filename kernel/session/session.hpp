@@ -8,6 +8,7 @@
 // outside the image is refused with the entry named, and nothing changes.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -76,8 +77,11 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 /// the branches its splits add (InputError, nothing applied). Errors name `what` (the session's
 /// file, when given) and the operation by its 0-based index in the file.
 /// With `report`, each operation's OperationReport (session/operation_report.hpp) is appended.
+/// `beforeOperation(i, count)`, when given, is called before each operation (progress for a
+/// window; it may throw to stop the replay, which then leaves the document part-way).
 void runSession(const Session& session, const PluginHost& host, EditDocument& document, RendererSession& renderer,
-                const std::string& what = {}, std::vector<OperationReport>* report = nullptr);
+                const std::string& what = {}, std::vector<OperationReport>* report = nullptr,
+                const std::function<void(std::size_t, std::size_t)>& beforeOperation = {});
 
 /// Applies one checked operation (each a single undo step); `where` names it in errors. Tool
 /// operations run through a ToolStroke, exactly as an interactive stroke does. The branches are

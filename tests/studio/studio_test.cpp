@@ -112,6 +112,7 @@ class Studio : public ::testing::Test {
     QTest::mousePress(view(), Qt::LeftButton, modifiers, points.front());
     for (std::size_t i = 1; i < points.size(); ++i) QTest::mouseMove(view(), points[i]);
     QTest::mouseRelease(view(), Qt::LeftButton, modifiers, points.back());
+    document().settle();  // a paint stroke runs on the stroke worker: what the user waits for
   }
   static std::vector<QPoint> line(QPoint centre, int halfLength = 6) {
     std::vector<QPoint> out;

@@ -46,20 +46,32 @@ std::unique_ptr<kernel::RendererSession> startRenderer(const kernel::PluginHost&
 
 // The view starts as the command line's (kernel::SessionView's defaults, ../shared/CLI.md): pixel
 // positions read off one carry to the other.
-StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) : QObject(parent), host_(host) {}
+StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) : QObject(parent), host_(host) {
+  strokes_ = std::make_unique<StrokeQueue>(StrokeQueue::Handlers{
+      [this](const kernel::SessionOperation& tool) { runStrokeBegin(tool); },
+      [this](const StrokeQueue::Points& points) { runStrokeAdd(points); },
+      [this] { runStrokeFinish(); },
+      [this] { runStrokeCancel(); },
+  });
+}
 
-StudioDocument::~StudioDocument() = default;
+StudioDocument::~StudioDocument() { strokes_.reset(); }  // its worker uses the rest
 
 void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, const QString& renderer) {
   auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle));
   auto session = startRenderer(host_, *bundle, renderer.toStdString());
   session->setTables(edits->table());
-  stroke_.reset();
-  bundle_ = std::move(bundle);
+  if (strokeOpen_) cancelToolStroke();
+  settle();
+  {
+    std::lock_guard lock(engine_);  // (signals are emitted after: their slots may wait for a frame)
+    stroke_.reset();
+    bundle_ = std::move(bundle);
+    edits_ = std::move(edits);
+    renderer_ = std::move(session);
+  }
   bundlePath_ = QFileInfo(bundlePath).absoluteFilePath();
   sessionPath_.clear();
-  edits_ = std::move(edits);
-  renderer_ = std::move(session);
   session_ = {};
   recordedView_.reset();
   setModified(false);
@@ -72,16 +84,21 @@ QString StudioDocument::rendererName() const { return renderer_ ? QString::fromS
 
 void StudioDocument::setRenderer(const QString& name) {
   if (!isOpen()) return;
+  settle();
   auto session = std::make_unique<kernel::RendererSession>(host_, name.toStdString(), *bundle_);
   session->setSplits(edits_->splits());  // the same regions, rows and styles on the new renderer
   session->setTables(edits_->table());
   session->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
-  renderer_ = std::move(session);
+  {
+    std::lock_guard lock(engine_);
+    renderer_ = std::move(session);
+  }
   emit rendererChanged(rendererName());
   emit changed();
 }
 
 std::unique_ptr<kernel::RendererSession> StudioDocument::makeRenderer() const {
+  // (GUI thread: only the GUI thread changes the splits, under the lock; reading them needs none.)
   auto renderer = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
   renderer->setSplits(edits_->splits());  // the regions the main view shows
   return renderer;
@@ -102,83 +119,194 @@ void StudioDocument::setSettings(const lwv::RenderSettings& settings) {
   emit viewChanged();
 }
 
-void StudioDocument::syncView(double imageScale) {
-  lwv::RenderSettings s = settings_;
+// (Engine lock held.)
+void StudioDocument::syncViewOf(const kernel::SessionView& view, const lwv::RenderSettings& settings, double imageScale) {
+  lwv::RenderSettings s = settings;
   s.imageScale = imageScale;
-  renderer_->setView(camera(), view_.viewport(), s);
+  renderer_->setView(kernel::sessionCamera(view, bundle_->volume.dims, bundle_->volume.spacing), view.viewport(), s);
 }
+
+void StudioDocument::syncView(double imageScale) { syncViewOf(view_, settings_, imageScale); }
 
 lwv::Image StudioDocument::render(double imageScale, lwv::RenderStats* stats) {
   if (!isOpen()) return {};
+  FrameRequest request;
+  request.view = view_;
+  request.settings = settings_;
+  request.settings.imageScale = imageScale;
+  return renderFrame(request, nullptr, stats);
+}
+
+lwv::Image StudioDocument::renderFrame(const FrameRequest& request, const std::atomic<bool>* cancel, lwv::RenderStats* stats) {
+  std::lock_guard lock(engine_);
+  if (!renderer_) return {};
   // While a stroke paints, its rays must keep the sampling of the image it started on.
-  syncView(stroke_ ? 1.0 : imageScale);
-  lwv::Image image = renderer_->render(stats);
-  kernel::drawAnnotations(image, edits_->annotations(), camera(), view_.viewport(), bundle_->volume.spacing);
+  syncViewOf(request.view, request.settings, stroke_ ? 1.0 : request.settings.imageScale);
+  renderer_->setCancelFlag(cancel);
+  lwv::Image image;
+  try {
+    image = renderer_->render(stats);
+  } catch (...) {
+    renderer_->setCancelFlag(nullptr);
+    throw;
+  }
+  renderer_->setCancelFlag(nullptr);
+  if (image.width == 0) return image;  // cancelled
+  const lwv::Camera camera = kernel::sessionCamera(request.view, bundle_->volume.dims, bundle_->volume.spacing);
+  kernel::drawAnnotations(image, edits_->annotations(), camera, request.view.viewport(), bundle_->volume.spacing);
   return image;
 }
 
 std::vector<lwv::RayTrace> StudioDocument::trace(const std::vector<lwv::PixelPoint>& pixels) {
+  settle();
+  std::lock_guard lock(engine_);
   syncView(1.0);
   return renderer_->trace(pixels);
 }
 
 kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& operation) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
-  if (stroke_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
+  settle();
+  if (strokeOpen_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
+  std::unique_lock lock(engine_);
   syncView(1.0);
   const kernel::OperationBefore before = kernel::captureBefore(*edits_, {});
   kernel::applyOperation(operation, host_, *edits_, *renderer_, "the operation");
   record(operation);
+  auto report = kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
+  lock.unlock();  // the views render again on their workers
   emit changed();
-  return kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
+  return report;
 }
 
 std::optional<kernel::PigtailRemoval> StudioDocument::pigtailTarget(const std::vector<lwv::PixelPoint>& points) {
   if (!isOpen()) return std::nullopt;
+  settle();
+  std::lock_guard lock(engine_);
   syncView(1.0);
   return kernel::pigtailRemoval(*edits_, *renderer_, kernel::strokeThrough(points));
 }
 
 void StudioDocument::beginToolStroke(const kernel::SessionOperation& tool) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
-  stroke_.reset();
-  syncView(1.0);
-  stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, *renderer_);
-  strokeOperation_ = tool;
+  if (strokeOpen_) {  // a stroke not yet ended (a press without its release): it goes first
+    cancelToolStroke();
+    settle();
+  }
+  strokeOpen_ = true;
+  strokeView_ = view_, strokeSettings_ = settings_;  // read by the worker, after this
+  strokes_->begin(tool);
 }
 
 void StudioDocument::addToolPoint(const lwv::PixelPoint& point) {
-  if (!stroke_) return;
-  try {
-    stroke_->add(point);
-  } catch (...) {
-    stroke_.reset();  // the stroke cancelled itself: the document is as before it began
-    emit changed();
-    throw;
-  }
-  emit changed();
+  if (strokeOpen_) strokes_->add(point);
 }
 
 void StudioDocument::finishToolStroke() {
+  if (strokeOpen_) strokes_->finish();
+}
+
+void StudioDocument::cancelToolStroke() {
+  if (strokeOpen_) strokes_->cancel();
+}
+
+void StudioDocument::settle() {
+  strokes_->waitUntilIdle();
+  takeStrokeOutcomes();
+}
+
+// The stroke worker's side. Each job holds the engine lock while it runs: render workers wait for
+// it, and it for them. An error ends the stroke (ToolStroke restored the document); the jobs after
+// it until the next begin find no stroke and do nothing.
+
+void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
+  std::lock_guard lock(engine_);
+  stroke_.reset();
+  strokeOperation_ = tool;
+  try {
+    syncViewOf(strokeView_, strokeSettings_, 1.0);  // strokes start on a full-quality frame
+    stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, *renderer_);
+  } catch (const std::exception& e) {
+    stroke_.reset();
+    post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
+  }
+}
+
+void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
+  std::lock_guard lock(engine_);
+  if (!stroke_) return;
+  try {
+    syncViewOf(strokeView_, strokeSettings_, 1.0);  // a frame may have set another view meanwhile
+    for (const auto& p : points) stroke_->add(p);
+  } catch (const std::exception& e) {
+    stroke_.reset();  // the stroke cancelled itself: the document is as before it began
+    post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
+    return;
+  }
+  post({StrokeOutcome::Kind::Progress, {}, {}});
+}
+
+void StudioDocument::runStrokeFinish() {
+  std::lock_guard lock(engine_);
   if (!stroke_) return;
   kernel::SessionOperation op = strokeOperation_;
   op.points = stroke_->points();
   try {
+    syncViewOf(strokeView_, strokeSettings_, 1.0);
     stroke_->finish();
-  } catch (...) {
+  } catch (const std::exception& e) {
     stroke_.reset();
-    emit changed();
-    throw;
+    post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
+    return;
   }
   stroke_.reset();
-  if (!op.points.empty()) record(op);
-  emit changed();
+  post({StrokeOutcome::Kind::Finished, {}, op});
 }
 
-void StudioDocument::cancelToolStroke() {
+void StudioDocument::runStrokeCancel() {
+  std::lock_guard lock(engine_);
   if (!stroke_) return;
   stroke_.reset();  // ToolStroke's destructor restores the document exactly
-  emit changed();
+  post({StrokeOutcome::Kind::Cancelled, {}, {}});
+}
+
+void StudioDocument::post(StrokeOutcome outcome) {
+  {
+    std::lock_guard lock(outcomesMutex_);
+    outcomes_.push_back(std::move(outcome));
+  }
+  QMetaObject::invokeMethod(this, &StudioDocument::takeStrokeOutcomes, Qt::QueuedConnection);
+}
+
+// GUI thread: the worker's results, in order. Taken out first, so that a slot that reads the
+// document (and settles again) finds nothing left to take twice.
+void StudioDocument::takeStrokeOutcomes() {
+  std::vector<StrokeOutcome> outcomes;
+  {
+    std::lock_guard lock(outcomesMutex_);
+    outcomes.swap(outcomes_);
+  }
+  for (auto& outcome : outcomes) {
+    switch (outcome.kind) {
+      case StrokeOutcome::Kind::Progress:
+        emit strokeProgressed();
+        break;
+      case StrokeOutcome::Kind::Failed:
+        strokeOpen_ = false;
+        emit strokeFailed(outcome.message);
+        emit changed();
+        break;
+      case StrokeOutcome::Kind::Cancelled:
+        strokeOpen_ = false;
+        emit changed();
+        break;
+      case StrokeOutcome::Kind::Finished:
+        strokeOpen_ = false;
+        if (!outcome.operation.points.empty()) record(outcome.operation);
+        emit changed();
+        break;
+    }
+  }
 }
 
 void StudioDocument::record(const kernel::SessionOperation& operation) {
@@ -210,6 +338,7 @@ void writeAtomically(const QString& path, const std::string& text) { kernel::wri
 }  // namespace
 
 void StudioDocument::saveSession(const QString& path) {
+  settle();  // a stroke still on the worker is part of what is saved
   writeAtomically(path, sessionText());
   sessionPath_ = path;
   setModified(false);
@@ -223,25 +352,45 @@ void StudioDocument::loadSession(const QString& path) {
 }
 
 void StudioDocument::replaySession(const std::string& text, const QString& what) {
+  adoptReplay(replayJob(text, what)({}));
+}
+
+std::function<StudioDocument::Replay(const std::function<void(std::size_t, std::size_t)>&)> StudioDocument::replayJob(
+    const std::string& text, const QString& what) const {
   if (!isOpen()) throw kernel::InputError(what.toStdString(), "open a volume before loading a session");
-  kernel::Session session = kernel::parseSession(text, what.toStdString(), host_, view_.viewport());
-  // Replayed on a fresh document and renderer: the current ones stay untouched until it succeeds.
-  auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle_));
-  auto renderer = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);  // the bundle's regions: no splits yet
-  renderer->setTables(edits->table());
-  renderer->setView(camera(), view_.viewport(), settings_);
-  // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
-  kernel::runSession(session, host_, *edits, *renderer, what.toStdString());
-  if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
-    kernel::SessionOperation start;  // the view it replayed in, so that the saved session says so
-    start.kind = kernel::SessionOperation::Kind::View;
-    start.view = view_;
-    session.operations.insert(session.operations.begin(), start);
+  // What the job needs, copied now: it runs while the user may move the camera or open another file.
+  return [&host = host_, bundle = bundle_, rendererName = renderer_->name(), view = view_, settings = settings_, text,
+          what = what.toStdString()](const std::function<void(std::size_t, std::size_t)>& beforeOperation) {
+    kernel::Session session = kernel::parseSession(text, what, host, view.viewport());
+    // Replayed on a fresh document and renderer: the current ones stay untouched until it succeeds.
+    Replay replay;
+    replay.edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle));
+    replay.renderer = std::make_unique<kernel::RendererSession>(host, rendererName, *bundle);  // the bundle's regions: no splits yet
+    replay.renderer->setTables(replay.edits->table());
+    replay.renderer->setView(kernel::sessionCamera(view, bundle->volume.dims, bundle->volume.spacing), view.viewport(), settings);
+    // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
+    kernel::runSession(session, host, *replay.edits, *replay.renderer, what, nullptr, beforeOperation);
+    if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
+      kernel::SessionOperation start;  // the view it replayed in, so that the saved session says so
+      start.kind = kernel::SessionOperation::Kind::View;
+      start.view = view;
+      session.operations.insert(session.operations.begin(), start);
+    }
+    replay.session = std::move(session);
+    return replay;
+  };
+}
+
+void StudioDocument::adoptReplay(Replay replay) {
+  if (strokeOpen_) cancelToolStroke();
+  settle();
+  {
+    std::lock_guard lock(engine_);
+    stroke_.reset();
+    edits_ = std::move(replay.edits);
+    renderer_ = std::move(replay.renderer);
   }
-  stroke_.reset();
-  edits_ = std::move(edits);
-  renderer_ = std::move(renderer);
-  session_ = std::move(session);
+  session_ = std::move(replay.session);
   for (const auto& op : session_.operations)
     if (op.kind == kernel::SessionOperation::Kind::View) recordedView_ = op.view;
   kernel::SessionView v = *recordedView_;

@@ -2,13 +2,22 @@
 // the session that records every operation (with a view entry whenever the camera moved between
 // two), so that saving writes a session `lwv apply` replays to the same tables. Every operation
 // goes through the kernel's session code (applyOperation / ToolStroke), the same path as `lwv
-// apply`. GUI thread only.
+// apply`.
+//
+// Threads: the public functions are for the GUI thread; renderFrame is for render workers, and a
+// paint stroke runs on the stroke queue's worker. The edit state and the renderer are changed only
+// under the engine lock; the GUI thread reads them (edits(), branches()) once the stroke queue
+// has run everything handed to it (settle(), which edits() does first), render workers under the
+// lock. So a panel never reads a table a stroke is writing.
 #pragma once
 
 #include <QObject>
 #include <QString>
 
+#include <atomic>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include <lwv/image.hpp>
@@ -21,6 +30,8 @@
 #include "session/operation_report.hpp"
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "model/render_worker.hpp"
+#include "model/stroke_queue.hpp"
 
 namespace lwv::studio {
 
@@ -39,7 +50,11 @@ class StudioDocument : public QObject {
   void open(std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, const QString& renderer = {});
   const kernel::Bundle& bundle() const { return *bundle_; }
   QString bundlePath() const { return bundlePath_; }
-  const kernel::EditDocument& edits() const { return *edits_; }
+  /// The edit state, once a paint stroke handed to the worker has been applied (settle()).
+  const kernel::EditDocument& edits() {
+    settle();
+    return *edits_;
+  }
   /// The branches shown: the bundle's with the document's splits (the branch list, the TF plot).
   const lwv::BranchList& branches() const { return renderer_->branches(); }
 
@@ -56,8 +71,12 @@ class StudioDocument : public QObject {
   void setSettings(const lwv::RenderSettings& settings);
 
   /// Renders the current view at `imageScale` of its size (coarse while the user drags the
-  /// camera); annotations drawn. The image keeps the renderer's premultiplied RGBA.
+  /// camera); annotations drawn. The image keeps the renderer's premultiplied RGBA. Waits for the
+  /// engine (a frame in flight): for exports; views render through renderFrame on their worker.
   lwv::Image render(double imageScale = 1.0, lwv::RenderStats* stats = nullptr);
+  /// A render worker's frame (any thread): the request's view and settings, under the engine
+  /// lock, stopping early (an empty image) once `cancel` is raised. Throws InputError.
+  lwv::Image renderFrame(const FrameRequest& request, const std::atomic<bool>* cancel, lwv::RenderStats* stats);
   /// The rays under pixels of the current view, at full quality.
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
 
@@ -68,12 +87,20 @@ class StudioDocument : public QObject {
   /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
   std::optional<kernel::PigtailRemoval> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 
-  /// Interactive painting: a tool stroke fed point by point while the user drags.
+  /// Interactive painting: a tool stroke fed point by point while the user drags. Each call
+  /// returns at once: the stroke runs on the stroke queue's worker, the points that came while
+  /// it was busy in one batch (strokeProgressed after each). An error ends the stroke with the
+  /// document as before it (strokeFailed); finishing records it (changed).
   void beginToolStroke(const kernel::SessionOperation& tool);
   void addToolPoint(const lwv::PixelPoint& point);
   void finishToolStroke();
   void cancelToolStroke();
-  bool toolStrokeInProgress() const { return stroke_ != nullptr; }
+  bool toolStrokeInProgress() const { return strokeOpen_; }
+  /// Waits for the stroke worker to run what it was handed and takes its results (records a
+  /// finished stroke, reports a failed one). Every reader and writer of the edit state calls it.
+  void settle();
+  /// How many batches the stroke worker took the points of the strokes in (tests).
+  std::size_t strokeBatches() { return strokes_->batches(); }
 
   /// The session so far: {"version":1,"bundle":PATH,"operations":[...]}.
   std::string sessionText() const;
@@ -84,6 +111,21 @@ class StudioDocument : public QObject {
   void loadSession(const QString& path);
   /// Replays a session text (the same as loadSession; for recovery).
   void replaySession(const std::string& text, const QString& what);
+
+  /// A session replayed on a fresh document and renderer, not yet shown (prepareReplay).
+  struct Replay {
+    std::unique_ptr<kernel::EditDocument> edits;
+    std::unique_ptr<kernel::RendererSession> renderer;
+    kernel::Session session;
+  };
+  /// Replays `text` on a fresh document: the slow part of loadSession and replaySession, safe to
+  /// run on a worker thread (it reads only the bundle, the plugins and the view given), the open
+  /// document untouched. `beforeOperation(i, count)` is called before each operation and may throw
+  /// to stop. Throws InputError naming `what`.
+  std::function<Replay(const std::function<void(std::size_t, std::size_t)>& beforeOperation)> replayJob(
+      const std::string& text, const QString& what) const;
+  /// Shows a replay made by replayJob (GUI thread): it becomes the document, unsaved.
+  void adoptReplay(Replay replay);
   bool isModified() const { return modified_; }
   QString sessionPath() const { return sessionPath_; }
 
@@ -99,25 +141,49 @@ class StudioDocument : public QObject {
   void viewChanged();
   void modifiedChanged(bool modified);
   void rendererChanged(const QString& name);
+  /// A batch of a paint stroke's points was applied (the views render again; panels wait for changed).
+  void strokeProgressed();
+  /// The stroke stopped with this error; the document is as before it began.
+  void strokeFailed(const QString& message);
 
  private:
   void syncView(double imageScale);
   void record(const kernel::SessionOperation& operation);
   void autosave();
   void setModified(bool modified);
+  void syncViewOf(const kernel::SessionView& view, const lwv::RenderSettings& settings, double imageScale);
+  // The stroke worker's side (engine lock held inside) and what it hands back to the GUI thread.
+  void runStrokeBegin(const kernel::SessionOperation& tool);
+  void runStrokeAdd(const StrokeQueue::Points& points);
+  void runStrokeFinish();
+  void runStrokeCancel();
+  struct StrokeOutcome {
+    enum class Kind { Progress, Failed, Finished, Cancelled } kind;
+    QString message;                   // Failed
+    kernel::SessionOperation operation;  // Finished: what the session records
+  };
+  void post(StrokeOutcome outcome);
+  void takeStrokeOutcomes();
 
   const kernel::PluginHost& host_;
   std::shared_ptr<const kernel::Bundle> bundle_;
   QString bundlePath_, sessionPath_;
   std::unique_ptr<kernel::EditDocument> edits_;
   std::unique_ptr<kernel::RendererSession> renderer_;
-  std::unique_ptr<kernel::ToolStroke> stroke_;
+  std::unique_ptr<kernel::ToolStroke> stroke_;  // the stroke worker's, under the engine lock
   kernel::SessionOperation strokeOperation_;
+  kernel::SessionView strokeView_;  // the view a stroke began in: its rays keep that sampling
+  lwv::RenderSettings strokeSettings_;
+  bool strokeOpen_ = false;         // GUI side: begun, its outcome not taken yet
   kernel::SessionView view_;
   lwv::RenderSettings settings_;
   kernel::Session session_;
   std::optional<kernel::SessionView> recordedView_;
   bool modified_ = false;
+  std::mutex engine_;  // edits_, renderer_, stroke_ and the renderer's view
+  std::mutex outcomesMutex_;
+  std::vector<StrokeOutcome> outcomes_;
+  std::unique_ptr<StrokeQueue> strokes_;  // last: its worker stops before the rest goes
 };
 
 }  // namespace lwv::studio

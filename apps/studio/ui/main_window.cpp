@@ -123,7 +123,8 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   updateActions();
 }
 
-MainWindow::~MainWindow() = default;
+// The view's worker renders from the document, a member destroyed before the child widgets.
+MainWindow::~MainWindow() { view_->stopRendering(); }
 
 void MainWindow::buildDocks() {
   auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
@@ -490,6 +491,7 @@ bool MainWindow::saveSession(bool askForPath) {
 }
 
 bool MainWindow::maybeSave() {
+  if (document_.isOpen()) document_.settle();  // a stroke still on the worker counts as unsaved work
   if (!document_.isOpen() || !document_.isModified()) return true;
   const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("Save the session before closing it?"),
                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
@@ -550,6 +552,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
     loader_.cancel();
+    view_->stopRendering();  // the frame in flight is cancelled; the worker thread ends
     event->accept();
   } else {
     event->ignore();

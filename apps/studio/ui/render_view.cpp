@@ -27,12 +27,18 @@ constexpr double kTargetInteractiveMs = 40.0;  // coarse frames aim at this whil
 }  // namespace
 
 RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(parent), document_(document) {
+  worker_ = std::make_unique<RenderWorker>(
+      [&document](const FrameRequest& request, const std::atomic<bool>& cancel, lwv::RenderStats& stats) {
+        return document.renderFrame(request, &cancel, &stats);
+      });
+  connect(worker_.get(), &RenderWorker::frameReady, this, &RenderView::showFrame);
+  connect(worker_.get(), &RenderWorker::failed, this, [this](quint64, const QString& text) { emit message(text); });
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
   setMinimumSize(64, 64);
   refineTimer_.setSingleShot(true);
   refineTimer_.setInterval(250);
-  connect(&refineTimer_, &QTimer::timeout, this, &RenderView::refine);
+  connect(&refineTimer_, &QTimer::timeout, this, &RenderView::refineSoon);
   antsTimer_.setInterval(120);
   connect(&antsTimer_, &QTimer::timeout, this, [this] {
     antsOffset_ = (antsOffset_ + 1) % 8;
@@ -47,12 +53,22 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
   textProvider_ = [this] { return QInputDialog::getText(this, tr("Annotation"), tr("Text:")); };
   connect(&document_, &StudioDocument::changed, this, [this] {
     fullFrameValid_ = false;
-    requestRender(1.0);
+    requestRender(1.0, false);
     refineTimer_.start();  // the outline follows the selection once the view is still
   });
   connect(&document_, &StudioDocument::viewChanged, this, [this] {
     fullFrameValid_ = false;
-    requestRender(pendingScale_);
+    requestRender(pendingScale_, pendingScale_ < 1.0);
+  });
+  // Each batch of a stroke's points: a frame that is let finish (the next batch's frame waits),
+  // so that the painting shows while the hand moves on.
+  connect(&document_, &StudioDocument::strokeProgressed, this, [this] {
+    fullFrameValid_ = false;
+    requestRender(1.0, true);
+  });
+  connect(&document_, &StudioDocument::strokeFailed, this, [this](const QString& text) {
+    if (drag_ == Drag::Paint) drag_ = Drag::None;
+    emit message(text);
   });
   connect(&document_, &StudioDocument::opened, this, [this] {
     kernel::SessionView v = document_.view();
@@ -82,35 +98,54 @@ void RenderView::cancelPending() {
 
 QImage RenderView::frame() { return grab().toImage(); }
 
-void RenderView::requestRender(double imageScale) {
-  pendingScale_ = imageScale;
-  if (renderQueued_) return;
-  renderQueued_ = true;
-  QTimer::singleShot(0, this, [this] {  // coalesces the requests of one event-loop turn
-    if (renderQueued_) renderNow();       // (refine() may have rendered meanwhile)
-  });
+void RenderView::stopRendering() {
+  stopped_ = true;
+  worker_->stop();
 }
 
-void RenderView::renderNow() {
-  renderQueued_ = false;
-  if (!document_.isOpen()) return;
-  lwv::RenderStats stats;
-  try {
-    image_ = toQImage(document_.render(pendingScale_, &stats));
-  } catch (const kernel::InputError& e) {
-    emit message(QString::fromStdString(e.what()));
-    return;
-  }
-  if (pendingScale_ >= 1.0) lastFullMs_ = stats.milliseconds;
-  fullFrameValid_ = pendingScale_ >= 1.0;
-  emit frameRendered(stats.milliseconds, stats.samples, pendingScale_);
+// The request carries the view and settings of now: the worker renders them whatever the GUI does next.
+quint64 RenderView::requestRender(double imageScale, bool interactive) {
+  pendingScale_ = imageScale;
+  if (!document_.isOpen() || stopped_) return 0;
+  FrameRequest request;
+  request.view = document_.view();
+  request.settings = document_.settings();
+  request.settings.imageScale = document_.toolStrokeInProgress() ? 1.0 : imageScale;
+  request.interactive = interactive;
+  return lastRequestId_ = worker_->request(request);
+}
+
+void RenderView::showFrame(quint64 id, const QImage& image, double milliseconds, quint64 samples, double imageScale) {
+  if (id <= shownId_) return;  // a newer frame is already on screen
+  shownId_ = id;
+  image_ = image;
+  if (imageScale >= 1.0) lastFullMs_ = milliseconds;
+  // Only the newest request's full frame shows the current view and tables.
+  fullFrameValid_ = imageScale >= 1.0 && id == lastRequestId_;
+  emit frameRendered(milliseconds, samples, imageScale);
+  if (id == refineId_) updateOutline();
   update();
 }
 
+// The view is still: a full frame on the worker, then the outline.
+void RenderView::refineSoon() {
+  if (!document_.isOpen() || stopped_) return;
+  if (fullFrameValid_) return updateOutline();
+  refineId_ = requestRender(1.0, false);
+}
+
 void RenderView::refine() {
-  if (!document_.isOpen()) return;
+  if (!document_.isOpen() || stopped_) return;
   pendingScale_ = 1.0;
-  if (!fullFrameValid_ || renderQueued_) renderNow();  // the last full frame still shows this view and these tables
+  if (!fullFrameValid_) {  // the last full frame still shows this view and these tables
+    const quint64 id = refineId_ = requestRender(1.0, false);
+    const auto frame = worker_->waitUntilIdle();
+    if (frame && frame->id == id) showFrame(frame->id, frame->image, frame->stats.milliseconds, frame->stats.samples, frame->imageScale);
+  }
+  updateOutline();
+}
+
+void RenderView::updateOutline() {
   try {
     outline_ = selectionOutline(document_, document_.edits().sets().selection);
   } catch (const kernel::InputError& e) {
@@ -126,7 +161,7 @@ void RenderView::interacted() {
   // Coarse while moving: the image scale at which a frame takes about kTargetInteractiveMs.
   const double scale = lastFullMs_ > 0 ? std::clamp(std::sqrt(kTargetInteractiveMs / lastFullMs_), 0.25, 1.0) : 0.5;
   outline_.clear();
-  requestRender(scale);
+  requestRender(scale, true);
   refineTimer_.start();
 }
 
@@ -150,6 +185,13 @@ void RenderView::paintEvent(QPaintEvent*) {
     p.drawLines(outline_.data(), static_cast<int>(outline_.size()));
     p.setPen(black);
     p.drawLines(outline_.data(), static_cast<int>(outline_.size()));
+  }
+  if (drag_ == Drag::Paint && hand_.points().size() > 1) {  // the stroke's trace, as the hand drew it
+    QPainterPath path(QPointF(hand_.points().front().x, hand_.points().front().y));
+    for (const auto& q : hand_.points()) path.lineTo(q.x, q.y);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(255, 255, 255, 110), 1.5, Qt::SolidLine, Qt::RoundCap));
+    p.drawPath(path);
   }
   if (stroke_.size() > 1 && (drag_ == Drag::Sketch)) {
     QPainterPath path(stroke_.front());
@@ -200,16 +242,18 @@ void RenderView::mousePressEvent(QMouseEvent* e) {
     return;
   }
   if (e->button() != Qt::LeftButton) return;
+  hand_.start({e->position().x(), e->position().y(), e->timestamp()});
   if (mode_ == EditMode::Paint) {
     if (!toolOperation_) return emit message(tr("Choose a tool in the palette first"));
     try {
-      document_.beginToolStroke(toolOperation_());
+      document_.beginToolStroke(toolOperation_());  // returns at once: the stroke runs on a worker
       drag_ = Drag::Paint;
       document_.addToolPoint({e->position().x(), e->position().y()});
     } catch (const kernel::InputError& err) {
       drag_ = Drag::None;
       emit message(QString::fromStdString(err.what()));
     }
+    update();
     return;
   }
   drag_ = Drag::Sketch;  // sketch, annotate and split: collect the stroke, act when it ends
@@ -219,6 +263,7 @@ void RenderView::mousePressEvent(QMouseEvent* e) {
 void RenderView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF d = e->position() - last_;
   cursor_ = e->position();
+  if (drag_ == Drag::Paint || drag_ == Drag::Sketch) hand_.add({e->position().x(), e->position().y(), e->timestamp()});
   switch (drag_) {
     case Drag::Rotate:
       rotate(-0.4 * d.x(), 0.4 * d.y());
@@ -226,15 +271,8 @@ void RenderView::mouseMoveEvent(QMouseEvent* e) {
     case Drag::Pan:
       pan(d.x(), d.y());
       break;
-    case Drag::Paint:
-      if (inside(e->position())) {
-        try {
-          document_.addToolPoint({e->position().x(), e->position().y()});
-        } catch (const kernel::InputError& err) {
-          drag_ = Drag::None;
-          emit message(QString::fromStdString(err.what()));
-        }
-      }
+    case Drag::Paint:  // handed over, nothing computed here: the stroke queue takes it
+      if (inside(e->position())) document_.addToolPoint({e->position().x(), e->position().y()});
       break;
     case Drag::Sketch:
       if (inside(e->position())) stroke_.push_back(e->position());
@@ -251,11 +289,7 @@ void RenderView::mouseReleaseEvent(QMouseEvent*) {
   drag_ = Drag::None;
   setCursor(mode_ == EditMode::Navigate ? Qt::OpenHandCursor : Qt::CrossCursor);
   if (was == Drag::Paint) {
-    try {
-      document_.finishToolStroke();
-    } catch (const kernel::InputError& err) {
-      emit message(QString::fromStdString(err.what()));
-    }
+    document_.finishToolStroke();  // recorded when the worker is done (StudioDocument::changed)
   } else if (was == Drag::Sketch) {
     drag_ = Drag::Sketch;  // keep drawing the stroke until it is handled
     if (mode_ == EditMode::Annotate) finishAnnotation();

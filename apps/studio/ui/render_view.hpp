@@ -4,6 +4,11 @@
 // recognised when the stroke ends; an arrow drawn with nothing selected waits for two more strokes,
 // source then destination, for a style transfer) and annotations. Coarse while the camera moves,
 // refined when still; the selection is outlined with marching ants.
+//
+// Nothing slow runs on the GUI thread while the hand moves: frames are rendered by the view's
+// RenderWorker (the newest request wins), a paint stroke's points go to the document's stroke
+// queue, and every move is recorded, with its timestamp, the moment it arrives (handPath()): the
+// brush and the stroke's trace follow the hand whatever the renderer is doing.
 #pragma once
 
 #include <QImage>
@@ -13,6 +18,8 @@
 #include <functional>
 #include <vector>
 
+#include "model/hand_path.hpp"
+#include "model/render_worker.hpp"
 #include "model/studio_document.hpp"
 
 namespace lwv::studio {
@@ -37,8 +44,16 @@ class RenderView : public QWidget {
   /// (default: a dialog); false cancels it.
   void setConfirmation(std::function<bool(const QString&)> confirm) { confirm_ = std::move(confirm); }
 
-  /// Renders now at full quality and updates the outline (screenshots, tests).
+  /// Renders now at full quality and updates the outline, waiting for the frame (screenshots,
+  /// tests, a preset's first view); the view itself refines on its worker (refineSoon).
   void refine();
+  /// The moves of the last paint or sketch stroke, as they arrived (positions and timestamps).
+  const HandPath& handPath() const { return hand_; }
+  /// Where the brush is drawn: the last position the mouse was seen at.
+  QPointF brushCentre() const { return cursor_; }
+  /// Stops the render worker (the window closes): the frame in flight is cancelled, none follows.
+  void stopRendering();
+  RenderWorker& renderWorker() { return *worker_; }
   /// The last image shown, composited over the view's background.
   QImage frame();
   /// The keys the view itself answers (not menu shortcuts): for Help ▸ Keyboard shortcuts.
@@ -65,8 +80,11 @@ class RenderView : public QWidget {
 
  private:
   enum class Drag { None, Rotate, Pan, Paint, Sketch };
-  void requestRender(double imageScale);
-  void renderNow();
+  /// Asks the worker for a frame of the current view; returns its id (0: none, nothing open).
+  quint64 requestRender(double imageScale, bool interactive);
+  void refineSoon();
+  void showFrame(quint64 id, const QImage& image, double milliseconds, quint64 samples, double imageScale);
+  void updateOutline();
   void interacted();
   void finishSketch();
   void finishAnnotation();
@@ -89,8 +107,13 @@ class RenderView : public QWidget {
   QImage image_;  // straight RGBA, the renderer's image
   double pendingScale_ = 1.0;
   double lastFullMs_ = 0.0;
-  bool renderQueued_ = false;
   bool fullFrameValid_ = false;  // the image is a full-quality frame of the current view and tables
+  std::unique_ptr<RenderWorker> worker_;
+  quint64 shownId_ = 0;       // the newest frame shown: older ones arriving later are dropped
+  quint64 refineId_ = 0;      // the full frame refineSoon asked for: its arrival brings the outline
+  quint64 lastRequestId_ = 0; // the newest request: only its full frame is the current view
+  bool stopped_ = false;
+  HandPath hand_;
   QTimer refineTimer_, antsTimer_, labelTimer_;
 
   Drag drag_ = Drag::None;

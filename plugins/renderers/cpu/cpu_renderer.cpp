@@ -127,6 +127,7 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
   auto work = [&] {
     std::uint64_t samples = 0;
     for (std::uint32_t tile; (tile = nextTile++) < tiles;) {
+      if (cancelled()) break;  // a newer frame was asked for: this one is dropped
       const std::uint32_t x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
       for (std::uint32_t y = y0; y < std::min(y0 + kTile, vp.height); ++y) {
         const std::uint32_t x1 = std::min(x0 + kTile, vp.width);
@@ -144,6 +145,7 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
     totalSamples += samples;
   };
   rendering::onWorkers(threadCount(), work);
+  if (cancelled()) return {};
   stats.rays = std::uint64_t{vp.width} * vp.height;
   stats.samples = totalSamples;
   return image;
@@ -156,6 +158,7 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
   lwv::RenderStats s;
   const lwv::Viewport vp = scaledViewport(viewport_, settings_);
   lwv::Image image = settings_.referenceQuality ? renderAt<double>(vp, s) : renderAt<float>(vp, s);
+  if (image.width == 0) return {};  // cancelled
   if (vp.width != viewport_.width || vp.height != viewport_.height) image = upscale(image, viewport_);
   s.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (stats) *stats = s;

@@ -27,6 +27,7 @@ class CpuRenderer : public lwv::Renderer {
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels) override;
   void updateTransferFunction2D(const lwv::TransferFunction2D& function) override;
   void updateLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) override;
+  void setCancelFlag(const std::atomic<bool>* cancel) override { cancel_ = cancel; }
 
  private:
   template <typename Real>
@@ -34,6 +35,7 @@ class CpuRenderer : public lwv::Renderer {
   template <typename Real>
   std::vector<lwv::RayTrace> traceAt(const std::vector<lwv::PixelPoint>& pixels) const;
   unsigned threadCount() const;
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   void prepareCorrection();
   void prepareGradients();
 
@@ -46,6 +48,7 @@ class CpuRenderer : public lwv::Renderer {
   lwv::Camera camera_;
   lwv::Viewport viewport_;
   lwv::RenderSettings settings_;
+  const std::atomic<bool>* cancel_ = nullptr;  // render() stops at the next tile once it reads true
 };
 
 }  // namespace lwv::cpu

@@ -5,11 +5,13 @@
 // the sampling of its images. It owns its memory (host or device) and never sees the editing
 // model.
 //
-// Threading: the kernel calls a renderer from one thread at a time; a renderer may use threads
-// internally. Errors: calls throw lwv::PluginError (or another std::exception).
+// Threading: the kernel calls a renderer from one thread at a time (not always the same one: the
+// studio renders on worker threads); a renderer may use threads internally. Only the cancel flag
+// (ABI 1.4) is written by another thread while a call runs. Errors: calls throw lwv::PluginError (or another std::exception).
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -173,6 +175,13 @@ class Renderer {
   /// table lacks (a split's new branch): clamp row lookups, as for any table shorter than the
   /// labels. The default replaces the whole scene.
   virtual void updateLabels(const Scene& scene) { setScene(scene); }
+
+  /// ABI 1.4: cooperative cancel. While `cancel` is set (non-null), render() reads it between
+  /// tiles (or slabs, or kernel launches: the renderer's unit of work) and, once it reads true,
+  /// stops and returns an empty image (0×0) — the caller asked for a newer frame and drops this
+  /// one. trace() is never cancelled. The flag outlives the calls; null turns cancelling off. The
+  /// default ignores it: the frame runs to its end, as before ABI 1.4.
+  virtual void setCancelFlag(const std::atomic<bool>* cancel) { (void)cancel; }
 };
 
 }  // namespace lwv

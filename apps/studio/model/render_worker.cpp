@@ -1,0 +1,79 @@
+#include "model/render_worker.hpp"
+
+#include "common/input_error.hpp"
+#include "ui/image_convert.hpp"
+
+namespace lwv::studio {
+
+RenderWorker::RenderWorker(RenderFunction render, QObject* parent)
+    : QObject(parent), render_(std::move(render)), worker_([this] { run(); }) {}
+
+RenderWorker::~RenderWorker() { stop(); }
+
+quint64 RenderWorker::request(FrameRequest request) {
+  std::lock_guard lock(mutex_);
+  request.id = nextId_++;
+  pending_ = request;  // a request still waiting is stale now: dropped unrendered
+  if (inFlight_ && !inFlight_->interactive) cancel_ = true;
+  wake_.notify_one();
+  return request.id;
+}
+
+void RenderWorker::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stop_) return;
+    stop_ = true;
+    pending_.reset();
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+std::optional<Frame> RenderWorker::waitUntilIdle() {
+  std::unique_lock lock(mutex_);
+  drained_.wait(lock, [this] { return stop_ || (!pending_ && !inFlight_); });
+  return last_;
+}
+
+void RenderWorker::run() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stop_ || pending_; });
+    if (stop_) break;
+    inFlight_ = std::move(pending_);
+    pending_.reset();
+    cancel_ = false;
+    const FrameRequest request = *inFlight_;
+    lock.unlock();
+    renderOne(request);
+    lock.lock();
+    inFlight_.reset();
+    if (!pending_) drained_.notify_all();
+  }
+  drained_.notify_all();
+}
+
+void RenderWorker::renderOne(const FrameRequest& request) {
+  lwv::RenderStats stats;
+  lwv::Image image;
+  try {
+    image = render_(request, cancel_, stats);
+  } catch (const kernel::InputError& e) {
+    emit failed(request.id, QString::fromStdString(e.what()));
+    return;
+  }
+  if (image.width == 0) {  // cancelled: a newer frame is on its way
+    ++cancelled_;
+    return;
+  }
+  Frame frame{request.id, toQImage(image), stats, request.settings.imageScale};
+  {
+    std::lock_guard lock(mutex_);
+    last_ = frame;
+  }
+  emit frameReady(frame.id, frame.image, stats.milliseconds, stats.samples, frame.imageScale);
+}
+
+}  // namespace lwv::studio
