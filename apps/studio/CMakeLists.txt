@@ -9,6 +9,7 @@ add_library(lwv_studio STATIC
   model/studio_document.cpp
   model/stroke_queue.cpp
   model/render_worker.cpp
+  model/replay_task.cpp
   model/volume_loader.cpp
   ui/annotation_panel.cpp
   ui/branch_panel.cpp

@@ -5,11 +5,12 @@ if(NOT TARGET lwv_studio)
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
-add_executable(studio_test studio_test.cpp studio_main.cpp)
+add_executable(studio_test studio_test.cpp studio_workers_test.cpp studio_main.cpp)
 target_link_libraries(studio_test PRIVATE lwv_studio Qt6::Test lwv_test_support)
 target_compile_definitions(studio_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}"
+  LWV_SLOW_RENDERER_DIR="${PROJECT_BINARY_DIR}/tests/fixtures/plugins/slow"
   LWV_STUDIO_EXE="$<TARGET_FILE:lwv-studio>" LWV_DICOM_WRITER="${PROJECT_SOURCE_DIR}/tests/formats/write_dicom_series.py" LWV_OUT_OF_TREE_TOOL_DIR="${PROJECT_BINARY_DIR}/tests/out_of_tree/work/tool-build")
-add_dependencies(studio_test lwv lwv-studio lwv_renderer_cpu lwv_tool_colorize lwv_tool_eraser lwv_tool_brightness
+add_dependencies(studio_test lwv lwv-studio lwv_renderer_cpu fixture_slow_renderer lwv_tool_colorize lwv_tool_eraser lwv_tool_brightness
   lwv_tool_silhouette lwv_tool_magic_wand lwv_gesture_pigtail lwv_gesture_drill_down lwv_gesture_roll_up lwv_gesture_arrow)
 # (gtest_discover_tests takes one value per property in CMake 3.25: one label, one variable.)
 set(studio_env "QT_QPA_PLATFORM=offscreen")

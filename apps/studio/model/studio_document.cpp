@@ -347,6 +347,10 @@ void StudioDocument::saveSession(const QString& path) {
 
 void StudioDocument::loadSession(const QString& path) {
   replaySession(kernel::readBoundedFile(path.toStdString()), path);  // a regular file of bounded size: a FIFO never hangs
+  markSaved(path);
+}
+
+void StudioDocument::markSaved(const QString& path) {
   sessionPath_ = path;
   setModified(false);
 }

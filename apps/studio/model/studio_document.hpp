@@ -127,6 +127,8 @@ class StudioDocument : public QObject {
   /// Shows a replay made by replayJob (GUI thread): it becomes the document, unsaved.
   void adoptReplay(Replay replay);
   bool isModified() const { return modified_; }
+  /// The document is the session file `path` (just loaded): saved, Save writes there.
+  void markSaved(const QString& path);
   QString sessionPath() const { return sessionPath_; }
 
   /// Where the session is written after every operation, so a crash loses nothing:

@@ -452,10 +452,13 @@ void MainWindow::offerRecovery() {
                                                 .arg(document_.autosavePath()),
                                             QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
   if (answer == QMessageBox::Discard) document_.discardAutosave();
-  if (answer != QMessageBox::Yes) return;
+  if (answer == QMessageBox::Yes) recover(text);
+}
+
+void MainWindow::recover(const std::string& text) {
   try {
-    document_.replaySession(text, document_.autosavePath());
-    showMessage(tr("Recovered the autosaved session"));
+    startReplay(document_.replayJob(text, document_.autosavePath()), tr("the autosaved session"),
+                [this] { showMessage(tr("Recovered the autosaved session")); });
   } catch (const kernel::InputError& e) {
     QMessageBox::warning(this, tr("Recovery failed"), QString::fromStdString(e.what()));
   }
@@ -464,13 +467,60 @@ void MainWindow::offerRecovery() {
 void MainWindow::loadSessionFile() {
   if (!maybeSave()) return;
   const QString path = QFileDialog::getOpenFileName(this, tr("Load a session"), QString(), tr("Sessions (*.json)"));
-  if (path.isEmpty()) return;
+  if (!path.isEmpty()) loadSession(path);
+}
+
+void MainWindow::loadSession(const QString& path) {
   try {
-    document_.loadSession(path);
-    showMessage(tr("Loaded %1").arg(path));
+    // (A regular file of bounded size, read here: a FIFO never hangs the worker.)
+    const std::string text = kernel::readBoundedFile(path.toStdString());
+    startReplay(document_.replayJob(text, path), path, [this, path] {
+      document_.markSaved(path);
+      showMessage(tr("Loaded %1").arg(path));
+    });
   } catch (const kernel::InputError& e) {
     QMessageBox::warning(this, tr("Cannot load the session"), QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::startReplay(ReplayTask::Job job, const QString& what, std::function<void()> done) {
+  if (replay_.running()) return showMessage(tr("A session is still being replayed"));
+  replayProgress_ = new QProgressDialog(tr("Replaying %1…").arg(what), tr("Cancel"), 0, 1, this);
+  replayProgress_->setWindowTitle(tr("Loading the session"));
+  replayProgress_->setWindowModality(Qt::WindowModal);  // no edits meanwhile: they would be lost
+  replayProgress_->setMinimumDuration(0);
+  replayProgress_->setAutoClose(false);
+  replayProgress_->setAutoReset(false);
+  connect(replayProgress_, &QProgressDialog::canceled, &replay_, &ReplayTask::cancel);
+  auto finish = [this] {
+    replay_.disconnect(this);
+    if (replayProgress_) replayProgress_->deleteLater();  // deleted, not hidden (see closeProgress)
+    replayProgress_ = nullptr;
+    updateActions();
+  };
+  connect(&replay_, &ReplayTask::progress, this, [this, what](int doneOps, int count) {
+    if (!replayProgress_) return;
+    replayProgress_->setMaximum(count);
+    replayProgress_->setValue(doneOps);
+    replayProgress_->setLabelText(tr("Replaying %1: operation %2 of %3").arg(what).arg(doneOps + 1).arg(count));
+  });
+  connect(&replay_, &ReplayTask::succeeded, this, [this, finish, done] {
+    finish();
+    document_.adoptReplay(replay_.takeResult());
+    done();
+  });
+  connect(&replay_, &ReplayTask::failed, this, [this, finish](const QString& message) {
+    finish();
+    lastError_ = message;
+    if (offerRecovery_) QMessageBox::warning(this, tr("Cannot load the session"), message);
+    else showMessage(message);
+  });
+  connect(&replay_, &ReplayTask::cancelled, this, [this, finish, what] {
+    finish();
+    showMessage(tr("Replaying %1 cancelled: nothing changed").arg(what));
+  });
+  replay_.start(std::move(job));
+  replayProgress_->show();
 }
 
 bool MainWindow::saveSession(bool askForPath) {

@@ -15,6 +15,7 @@
 
 #include "model/studio_document.hpp"
 #include "render/view_presets.hpp"
+#include "model/replay_task.hpp"
 #include "model/volume_loader.hpp"
 #include "ui/render_view.hpp"
 
@@ -63,6 +64,13 @@ class MainWindow : public QMainWindow {
   ToolPalette* palette() const { return palette_; }
   BranchPanel* branchPanel() const { return branches_; }
   GhostWindow* ghostWindow() const { return ghost_; }
+  /// Replays the session file on a worker with a progress dialog and Cancel (File ▸ Load session
+  /// after its file dialog); the window stays live, and the document changes only when the whole
+  /// session replayed. Returns at once.
+  void loadSession(const QString& path);
+  /// Replays autosaved work the same way (the answer Yes to the recovery question).
+  void recover(const std::string& text);
+  ReplayTask& replayTask() { return replay_; }
   /// View ▸ View from: anterior, posterior, left, right, superior, inferior (kernel::ViewPreset order).
   const QList<QAction*>& presetActions() const { return presets_; }
 
@@ -88,6 +96,9 @@ class MainWindow : public QMainWindow {
   bool maybeSave();
   void exportPng();
   void offerRecovery();
+  /// Runs `job` on the replay task with a progress dialog; `done` runs once the replay became the
+  /// document. `what` names it in messages.
+  void startReplay(ReplayTask::Job job, const QString& what, std::function<void()> done);
   void updateActions();
   void showMessage(const QString& text);
   void closeProgress();
@@ -96,6 +107,8 @@ class MainWindow : public QMainWindow {
 
   StudioDocument document_;
   VolumeLoader loader_;
+  ReplayTask replay_;
+  QProgressDialog* replayProgress_ = nullptr;
   RenderView* view_;
   ToolPalette* palette_ = nullptr;
   BranchPanel* branches_ = nullptr;

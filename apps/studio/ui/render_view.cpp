@@ -136,6 +136,7 @@ void RenderView::refineSoon() {
 
 void RenderView::refine() {
   if (!document_.isOpen() || stopped_) return;
+  refineTimer_.stop();  // refined now: nothing left for the timer
   pendingScale_ = 1.0;
   if (!fullFrameValid_) {  // the last full frame still shows this view and these tables
     const quint64 id = refineId_ = requestRender(1.0, false);

@@ -54,6 +54,8 @@ class RenderView : public QWidget {
   /// Stops the render worker (the window closes): the frame in flight is cancelled, none follows.
   void stopRendering();
   RenderWorker& renderWorker() { return *worker_; }
+  /// The id of the frame on screen (RenderWorker::request's).
+  quint64 shownFrameId() const { return shownId_; }
   /// The last image shown, composited over the view's background.
   QImage frame();
   /// The keys the view itself answers (not menu shortcuts): for Help ▸ Keyboard shortcuts.
