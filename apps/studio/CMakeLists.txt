@@ -6,6 +6,7 @@ if(NOT Qt6_FOUND)
 endif()
 
 add_library(lwv_studio STATIC
+  bench/latency_bench.cpp
   model/studio_document.cpp
   model/stroke_queue.cpp
   model/render_worker.cpp

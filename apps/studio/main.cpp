@@ -1,5 +1,8 @@
 // lwv-studio [FILE] [--open FILE] [--spacing SX SY SZ] [--load-session S.json] [--screenshot OUT.png]
-//            [--size WxH] [--renderer NAME] [--mode navigate|paint|sketch|annotate|split] [--no-recover]
+//            [--bench-latency] [--size WxH] [--renderer NAME] [--mode navigate|paint|sketch|annotate|split]
+//            [--no-recover]
+// With --bench-latency (offscreen unless a platform is named) the editor's latencies are measured
+// on the opened file and printed as one JSON document (bench/latency_bench.hpp); exit 0.
 // With --screenshot the window is rendered (offscreen works: QT_QPA_PLATFORM=offscreen) to a PNG
 // once the file is open and the session applied, and the program exits: 0, or 1 with one line on
 // stderr naming what failed.
@@ -23,6 +26,7 @@
 #include "io/raw_name.hpp"
 #include "memory/large_allocations.hpp"
 #include "plugins/plugin_host.hpp"
+#include "bench/latency_bench.hpp"
 #include "ui/main_window.hpp"
 #include "ui/tool_palette.hpp"
 
@@ -91,8 +95,11 @@ int main(int argc, char** argv) {
   lwv::kernel::memory::configureLargeAllocations();
   // With --screenshot the studio is a batch command: its stderr is one line on failure, as the
   // CLI's is, so Qt's own notes (XDG_RUNTIME_DIR, the offscreen platform's limits) are dropped.
-  if (std::any_of(argv + 1, argv + argc, [](const char* a) { return std::strcmp(a, "--screenshot") == 0; }))
-    qInstallMessageHandler(dropQtNotes);
+  const auto given = [&](const char* option) {
+    return std::any_of(argv + 1, argv + argc, [option](const char* a) { return std::strcmp(a, option) == 0; });
+  };
+  if (given("--screenshot") || given("--bench-latency")) qInstallMessageHandler(dropQtNotes);
+  if (given("--bench-latency") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   const SpacingArgument spacing = takeSpacing(argc, argv);
   if (!spacing.error.empty()) {
     std::fprintf(stderr, "lwv-studio: %s\n", lwv::kernel::printableLine(spacing.error).c_str());
@@ -115,9 +122,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption renderer("renderer", "Renderer plugin to start with (default: cuda if it runs, else cpu).", "NAME");
   const QCommandLineOption mode("mode", "Start in this mode: navigate, paint, sketch, annotate or split.", "MODE");
   const QCommandLineOption noRecover("no-recover", "Do not offer autosaved work back.");
+  const QCommandLineOption benchLatency("bench-latency",
+                                        "Measure the editor's latencies on FILE (a camera orbit, a paint stroke), print them as JSON and exit.");
   // (Taken out of argv before this parser runs: it takes three values. Listed for --help.)
   const QCommandLineOption spacingHelp("spacing", "Voxel spacing SX SY SZ, three values (overrides the file's).", "SX SY SZ");
-  parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover, spacingHelp});
+  parser.addOptions({open, session, screenshot, size, renderer, mode, noRecover, spacingHelp, benchLatency});
   parser.process(app);
   if (parser.isSet(spacingHelp)) {  // a form takeSpacing does not take (it took every "--spacing SX SY SZ")
     std::fprintf(stderr, "lwv-studio: --spacing takes three values: --spacing SX SY SZ\n");
@@ -126,8 +135,9 @@ int main(int argc, char** argv) {
 
   QString file = parser.value(open);
   if (file.isEmpty() && !parser.positionalArguments().isEmpty()) file = parser.positionalArguments().front();
-  const bool batch = parser.isSet(screenshot);
-  if (batch && file.isEmpty()) return fail("--screenshot needs a file to open");
+  const bool bench = parser.isSet(benchLatency);
+  const bool batch = parser.isSet(screenshot) || bench;
+  if (batch && file.isEmpty()) return fail(bench ? "--bench-latency needs a file to open" : "--screenshot needs a file to open");
 
   lwv::kernel::PluginHost host;
   host.loadFrom(lwv::kernel::defaultPluginFolders());
@@ -176,6 +186,12 @@ int main(int argc, char** argv) {
         }
       }
     }
+  }
+  if (bench) {
+    const lwv::studio::LatencyFigures figures = lwv::studio::measureLatency(window);
+    std::printf("%s\n", figures.json().c_str());
+    window.document().discardAutosave();
+    return 0;
   }
   if (batch) {
     QApplication::processEvents();

@@ -161,15 +161,17 @@ TEST_F(StudioWorkers, ACameraMoveDuringAFrameCancelsItAndTheNewViewIsShown) {
   clearCalls();
   const std::size_t cancelledBefore = view()->renderWorker().cancelledFrames();
   const auto first = orbited(document().view(), 30, 0), second = orbited(document().view(), 60, 10);
-  document().setView(first);  // a full frame, on the worker
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !calls().empty(); }, 30000)) << "the first frame started";
+  document().setView(first);  // a coarse frame, then the full one, on the worker
+  ASSERT_TRUE(QTest::qWaitFor([&] { return calls().size() >= 3; }, 30000)) << "the first view's full frame started";
   document().setView(second);  // while the first one sleeps in its slabs
   const auto last = view()->renderWorker().waitUntilIdle();
   QCoreApplication::processEvents();  // the finished frame's queued delivery
   ASSERT_TRUE(last.has_value());
   EXPECT_EQ(view()->renderWorker().cancelledFrames(), cancelledBefore + 1) << "the first view's frame was dropped in flight";
-  EXPECT_EQ(calls(), (std::vector<std::string>{"render worker begin", "render worker cancelled", "render worker begin",
-                                               "render worker done"}));
+  EXPECT_EQ(calls(), (std::vector<std::string>{"render worker begin", "render worker done",        // first: coarse
+                                               "render worker begin", "render worker cancelled",   // first: full
+                                               "render worker begin", "render worker done",        // second: coarse
+                                               "render worker begin", "render worker done"}));     // second: full
   EXPECT_EQ(view()->shownFrameId(), last->id) << "the frame on screen is the newest";
   slow(0);
   ASSERT_TRUE(document().view() == second);
@@ -181,13 +183,14 @@ TEST_F(StudioWorkers, ClosingTheWindowDuringAFrameCancelsItAndStopsTheWorker) {
   slow(2000);
   clearCalls();
   document().setView(orbited(document().view(), 45, 0));
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !calls().empty(); }, 30000)) << "the frame started";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return calls().size() >= 3; }, 30000)) << "the full frame started (after the coarse one)";
   ASSERT_TRUE(window_->close());
   view()->renderWorker().waitUntilIdle();  // returns: the worker stopped
-  EXPECT_EQ(calls(), (std::vector<std::string>{"render worker begin", "render worker cancelled"}))
+  EXPECT_EQ(calls(), (std::vector<std::string>{"render worker begin", "render worker done", "render worker begin",
+                                               "render worker cancelled"}))
       << "the frame in flight stopped at its next slab";
   document().setView(orbited(document().view(), 90, 0));  // a closed window renders nothing more
-  EXPECT_EQ(calls().size(), 2u);
+  EXPECT_EQ(calls().size(), 4u);
 }
 
 // Item 2: File ▸ Load session replays on a worker with progress; Cancel leaves the document as it was.

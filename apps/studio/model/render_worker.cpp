@@ -46,13 +46,30 @@ void RenderWorker::run() {
     pending_.reset();
     cancel_ = false;
     const FrameRequest request = *inFlight_;
+    if (request.coarseScale > 0) inFlight_->interactive = true;  // its coarse stage is let finish
     lock.unlock();
-    renderOne(request);
+    if (request.coarseScale > 0) renderProgressively(request);
+    else renderOne(request);
     lock.lock();
     inFlight_.reset();
     if (!pending_) drained_.notify_all();
   }
   drained_.notify_all();
+}
+
+void RenderWorker::renderProgressively(const FrameRequest& request) {
+  FrameRequest coarse = request;
+  coarse.settings.imageScale = request.coarseScale;
+  coarse.settings.step *= 2;
+  renderOne(coarse);
+  FrameRequest full = request;
+  full.coarseScale = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (pending_ || stop_) return;  // superseded: the newer request starts over
+    inFlight_->interactive = request.interactive;  // the full stage may be cancelled
+  }
+  renderOne(full);
 }
 
 void RenderWorker::renderOne(const FrameRequest& request) {

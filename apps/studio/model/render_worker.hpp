@@ -3,7 +3,8 @@
 // ones are dropped unrendered), and a full-quality frame in flight is cancelled (the renderer
 // SDK's cooperative cancel, checked per tile or slab) as soon as a newer request comes. A coarse
 // frame in flight is let finish: while the camera moves, each finished coarse frame is the motion
-// the user sees. Finished frames come back to the GUI thread through frameReady.
+// the user sees. A progressive request gives a coarse frame first (the first image within tens of
+// milliseconds), then the full one. Finished frames come back to the GUI thread through frameReady.
 #pragma once
 
 #include <QImage>
@@ -29,6 +30,9 @@ struct FrameRequest {
   kernel::SessionView view;
   lwv::RenderSettings settings;
   bool interactive = false;  ///< a coarse frame while the camera moves: not cancelled by the next request
+  /// > 0: progressive — first a coarse frame at this image scale and twice the step (let finish,
+  /// like an interactive one), then, unless a newer request came meanwhile, the full frame.
+  double coarseScale = 0;
 };
 
 /// A finished frame: the image (straight RGBA for display) and how it was made.
@@ -70,6 +74,7 @@ class RenderWorker : public QObject {
  private:
   void run();
   void renderOne(const FrameRequest& request);
+  void renderProgressively(const FrameRequest& request);
 
   RenderFunction render_;
   std::mutex mutex_;

@@ -140,8 +140,9 @@ lwv::Image StudioDocument::render(double imageScale, lwv::RenderStats* stats) {
 lwv::Image StudioDocument::renderFrame(const FrameRequest& request, const std::atomic<bool>* cancel, lwv::RenderStats* stats) {
   std::lock_guard lock(engine_);
   if (!renderer_) return {};
-  // While a stroke paints, its rays must keep the sampling of the image it started on.
-  syncViewOf(request.view, request.settings, stroke_ ? 1.0 : request.settings.imageScale);
+  // (A stroke's own rays keep the sampling of the image it began on: the stroke worker sets its
+  // view again before each batch, so the views may show coarse frames meanwhile.)
+  syncViewOf(request.view, request.settings, request.settings.imageScale);
   renderer_->setCancelFlag(cancel);
   lwv::Image image;
   try {
@@ -223,6 +224,7 @@ void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
   std::lock_guard lock(engine_);
   stroke_.reset();
   strokeOperation_ = tool;
+  strokePointsApplied_ = 0;
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);  // strokes start on a full-quality frame
     stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, *renderer_);
@@ -238,12 +240,13 @@ void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);  // a frame may have set another view meanwhile
     for (const auto& p : points) stroke_->add(p);
+    strokePointsApplied_ += points.size();
   } catch (const std::exception& e) {
     stroke_.reset();  // the stroke cancelled itself: the document is as before it began
     post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
     return;
   }
-  post({StrokeOutcome::Kind::Progress, {}, {}});
+  post({StrokeOutcome::Kind::Progress, {}, {}, strokePointsApplied_});
 }
 
 void StudioDocument::runStrokeFinish() {
@@ -289,7 +292,7 @@ void StudioDocument::takeStrokeOutcomes() {
   for (auto& outcome : outcomes) {
     switch (outcome.kind) {
       case StrokeOutcome::Kind::Progress:
-        emit strokeProgressed();
+        emit strokeProgressed(static_cast<int>(outcome.pointsApplied));
         break;
       case StrokeOutcome::Kind::Failed:
         strokeOpen_ = false;

@@ -143,8 +143,9 @@ class StudioDocument : public QObject {
   void viewChanged();
   void modifiedChanged(bool modified);
   void rendererChanged(const QString& name);
-  /// A batch of a paint stroke's points was applied (the views render again; panels wait for changed).
-  void strokeProgressed();
+  /// A batch of a paint stroke's points was applied, `pointsApplied` of the stroke so far (the
+  /// views render again; panels wait for changed).
+  void strokeProgressed(int pointsApplied);
   /// The stroke stopped with this error; the document is as before it began.
   void strokeFailed(const QString& message);
 
@@ -163,6 +164,7 @@ class StudioDocument : public QObject {
     enum class Kind { Progress, Failed, Finished, Cancelled } kind;
     QString message;                   // Failed
     kernel::SessionOperation operation;  // Finished: what the session records
+    std::size_t pointsApplied = 0;        // Progress
   };
   void post(StrokeOutcome outcome);
   void takeStrokeOutcomes();
@@ -177,6 +179,7 @@ class StudioDocument : public QObject {
   kernel::SessionView strokeView_;  // the view a stroke began in: its rays keep that sampling
   lwv::RenderSettings strokeSettings_;
   bool strokeOpen_ = false;         // GUI side: begun, its outcome not taken yet
+  std::size_t strokePointsApplied_ = 0;  // the stroke worker's count
   kernel::SessionView view_;
   lwv::RenderSettings settings_;
   kernel::Session session_;

@@ -23,6 +23,7 @@ namespace lwv::studio {
 namespace {
 
 constexpr double kTargetInteractiveMs = 40.0;  // coarse frames aim at this while the camera moves
+constexpr double kTargetFirstMs = 25.0;        // a progressive first frame aims at this (issue 27: ≤ 50 ms)
 
 }  // namespace
 
@@ -53,18 +54,19 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
   textProvider_ = [this] { return QInputDialog::getText(this, tr("Annotation"), tr("Text:")); };
   connect(&document_, &StudioDocument::changed, this, [this] {
     fullFrameValid_ = false;
-    requestRender(1.0, false);
+    requestProgressive();
     refineTimer_.start();  // the outline follows the selection once the view is still
   });
   connect(&document_, &StudioDocument::viewChanged, this, [this] {
     fullFrameValid_ = false;
-    requestRender(pendingScale_, pendingScale_ < 1.0);
+    if (drag_ == Drag::Rotate || drag_ == Drag::Pan) requestRender(pendingScale_, true);
+    else requestProgressive();  // a preset, Home, a loaded session: one change, not a drag
   });
-  // Each batch of a stroke's points: a frame that is let finish (the next batch's frame waits),
-  // so that the painting shows while the hand moves on.
+  // Each batch of a stroke's points: a coarse frame that is let finish, then the full one (which
+  // the next batch's request cancels), so that the painting shows while the hand moves on.
   connect(&document_, &StudioDocument::strokeProgressed, this, [this] {
     fullFrameValid_ = false;
-    requestRender(1.0, true);
+    requestProgressive();
   });
   connect(&document_, &StudioDocument::strokeFailed, this, [this](const QString& text) {
     if (drag_ == Drag::Paint) drag_ = Drag::None;
@@ -110,20 +112,38 @@ quint64 RenderView::requestRender(double imageScale, bool interactive) {
   FrameRequest request;
   request.view = document_.view();
   request.settings = document_.settings();
-  request.settings.imageScale = document_.toolStrokeInProgress() ? 1.0 : imageScale;
+  request.settings.imageScale = imageScale;
   request.interactive = interactive;
   return lastRequestId_ = worker_->request(request);
 }
 
+double RenderView::coarseScaleFor(double targetMs) const {
+  return lastFullMs_ > 0 ? std::clamp(std::sqrt(targetMs / lastFullMs_), 0.1, 1.0) : 0.5;
+}
+
+quint64 RenderView::requestProgressive() {
+  if (!document_.isOpen() || stopped_) return 0;
+  pendingScale_ = 1.0;
+  FrameRequest request;
+  request.view = document_.view();
+  request.settings = document_.settings();
+  // (The coarse stage marches at twice the step: about half the samples a ray of that scale takes.)
+  const double coarse = coarseScaleFor(2 * kTargetFirstMs);
+  if (coarse < 1.0) request.coarseScale = coarse;
+  return refineId_ = lastRequestId_ = worker_->request(request);
+}
+
 void RenderView::showFrame(quint64 id, const QImage& image, double milliseconds, quint64 samples, double imageScale) {
-  if (id <= shownId_) return;  // a newer frame is already on screen
+  // A newer frame is already on screen (a progressive request's coarse and full frames share an id).
+  if (id < shownId_ || (id == shownId_ && imageScale <= shownScale_)) return;
   shownId_ = id;
+  shownScale_ = imageScale;
   image_ = image;
   if (imageScale >= 1.0) lastFullMs_ = milliseconds;
   // Only the newest request's full frame shows the current view and tables.
   fullFrameValid_ = imageScale >= 1.0 && id == lastRequestId_;
   emit frameRendered(milliseconds, samples, imageScale);
-  if (id == refineId_) updateOutline();
+  if (id == refineId_ && imageScale >= 1.0) updateOutline();
   update();
 }
 
@@ -208,6 +228,10 @@ void RenderView::paintEvent(QPaintEvent*) {
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
     p.drawEllipse(cursor_, r, r);
+  }
+  if (shownScale_ < 1.0) {  // a coarse image on screen: the full one is on its way
+    p.setPen(QColor(230, 230, 230, 200));
+    p.drawText(rect().adjusted(8, 8, -10, -8), Qt::AlignBottom | Qt::AlignRight, tr("refining…"));
   }
   QString text = label_;
   if (pendingTransfer_ == 1) text = tr("Style transfer: draw over the source feature (Esc cancels)");
@@ -440,9 +464,11 @@ void RenderView::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_Plus:
     case Qt::Key_Equal: zoomBy(1.1); break;
     case Qt::Key_Minus: zoomBy(1 / 1.1); break;
-    case Qt::Key_Escape: cancelPending(); break;
-    default: QWidget::keyPressEvent(e);
+    case Qt::Key_Escape: cancelPending(); return;
+    default: QWidget::keyPressEvent(e); return;
   }
+  refineTimer_.stop();  // a key is one change: a coarse first frame, then the full one at once
+  requestProgressive();
 }
 
 }  // namespace lwv::studio

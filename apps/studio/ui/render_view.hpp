@@ -84,6 +84,10 @@ class RenderView : public QWidget {
   enum class Drag { None, Rotate, Pan, Paint, Sketch };
   /// Asks the worker for a frame of the current view; returns its id (0: none, nothing open).
   quint64 requestRender(double imageScale, bool interactive);
+  /// After a discrete change (an edit, a key, a stroke's batch): a coarse first frame, then the full one.
+  quint64 requestProgressive();
+  /// The coarse image scale whose frame takes about `targetMs`, from the last full frame's time.
+  double coarseScaleFor(double targetMs) const;
   void refineSoon();
   void showFrame(quint64 id, const QImage& image, double milliseconds, quint64 samples, double imageScale);
   void updateOutline();
@@ -114,6 +118,7 @@ class RenderView : public QWidget {
   quint64 shownId_ = 0;       // the newest frame shown: older ones arriving later are dropped
   quint64 refineId_ = 0;      // the full frame refineSoon asked for: its arrival brings the outline
   quint64 lastRequestId_ = 0; // the newest request: only its full frame is the current view
+  double shownScale_ = 1.0;   // of the frame on screen: below 1, the view says it is refining
   bool stopped_ = false;
   HandPath hand_;
   QTimer refineTimer_, antsTimer_, labelTimer_;
