@@ -492,3 +492,18 @@ TEST_F(CpuRenderer, ASilhouetteOutlinesTheContourAndDrawsNoBandsAcrossTheFeature
   EXPECT_LE(insideWorst, 0.02) << "no bands across the ball where only the quantisation's steps have a gradient";
   EXPECT_LE(rimOutlined, 0.6 * rimPlain) << "the rim is darkened: " << rimOutlined / rimPixels << " against " << rimPlain / rimPixels;
 }
+
+// SDK ABI 1.4: a raised cancel flag stops a frame at its next tile (an empty image); lowered, the
+// same renderer renders the frame whole, the same bits as without a flag.
+TEST_F(CpuRenderer, ARaisedCancelFlagStopsTheFrameAndALoweredOneLeavesItWhole) {
+  const SceneData s = makeScene({16, 16, 16}, [](double x, double, double) { return x / 15.0; });
+  const auto table = constantTable(s.branches.size(), lwv::Rgba{0.8f, 0.4f, 0.2f, 0.1f});
+  const lwv::Camera camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 30, 20, 1, false);
+  const lwv::Image whole = render(s, table, camera, {48, 40}, {});
+  std::atomic<bool> cancel{true};
+  renderer_->setCancelFlag(&cancel);
+  EXPECT_EQ(renderer_->render(nullptr).width, 0u) << "cancelled before its first tile";
+  cancel = false;
+  EXPECT_EQ(renderer_->render(nullptr).rgba, whole.rgba);
+  renderer_->setCancelFlag(nullptr);
+}

@@ -62,7 +62,7 @@ TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
       {"not_a_library", "not a loadable library"},
       {"no_entry", "exports no lwv_plugin_entry: not an lwv plugin"},
       {"wrong_abi_major", "built for SDK ABI 99.0"},
-      {"newer_abi_minor", "built for SDK ABI 1.4, this lwv accepts 1.0 to 1.3"},
+      {"newer_abi_minor", "built for SDK ABI 1.5, this lwv accepts 1.0 to 1.4"},
       {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
       {"throwing_factory", "factory threw: cannot initialise the fixture"},
       {"null_factory", "no factory"},
@@ -213,4 +213,19 @@ TEST(PluginHost, ARendererOfAnOlderMinorIsRefusedOnlyTheRollItCannotRead) {
               std::string::npos)
         << e.what();
   }
+}
+
+// ABI 1.4 appended Renderer::setCancelFlag. An older renderer's vtable has no such slot: the
+// kernel never calls it there, and a raised flag leaves its frames whole (they cannot stop early).
+TEST(PluginHost, ARendererOlderThanTheCancelFlagIsNeverHandedOneAndFinishesItsFrames) {
+  PluginHost host;
+  ASSERT_TRUE(host.loadFile(fixture("abi_1_2_renderer")).ok);
+  const std::vector<double> values{0, 1, 2, 3, 4, 5, 6, 7};
+  const auto bundle = lwv::kernel::makeBundle(lwv::kernel::makeVolume({2, 2, 2}, lwv::ScalarType::Float32, values), "cube", {});
+  lwv::kernel::RendererSession session(host, "fixture-abi-1-2", bundle);
+  session.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 10, 1, false), {8, 6}, {});
+  const std::atomic<bool> cancel{true};
+  EXPECT_NO_THROW(session.setCancelFlag(&cancel));
+  EXPECT_EQ(session.render().width, 8u) << "not cancelled: the renderer cannot read the flag";
+  session.setCancelFlag(nullptr);
 }

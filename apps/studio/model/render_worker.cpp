@@ -19,6 +19,13 @@ quint64 RenderWorker::request(FrameRequest request) {
   return request.id;
 }
 
+void RenderWorker::preempt() {
+  std::lock_guard lock(mutex_);
+  if (!inFlight_ || inFlight_->interactive) return;
+  preempted_ = true;
+  cancel_ = true;
+}
+
 void RenderWorker::stop() {
   {
     std::lock_guard lock(mutex_);
@@ -51,6 +58,9 @@ void RenderWorker::run() {
     if (request.coarseScale > 0) renderProgressively(request);
     else renderOne(request);
     lock.lock();
+    // Preempted (the engine was wanted) with nothing newer asked for: the same frame again.
+    if (preempted_ && !pending_ && !stop_) pending_ = *inFlight_;
+    preempted_ = false;
     inFlight_.reset();
     if (!pending_) drained_.notify_all();
   }
@@ -68,6 +78,7 @@ void RenderWorker::renderProgressively(const FrameRequest& request) {
     std::lock_guard lock(mutex_);
     if (pending_ || stop_) return;  // superseded: the newer request starts over
     inFlight_->interactive = request.interactive;  // the full stage may be cancelled
+    inFlight_->coarseScale = 0;                    // (and, preempted, is rendered again alone)
   }
   renderOne(full);
 }

@@ -59,6 +59,9 @@ class RenderWorker : public QObject {
   /// Asks for a frame; returns its id. Replaces a request still waiting; cancels a full-quality
   /// frame in flight.
   quint64 request(FrameRequest request);
+  /// Someone else needs the engine (a stroke's batch): a full frame in flight is cancelled and
+  /// rendered again afterwards unless a newer request comes meanwhile. Any thread.
+  void preempt();
   /// Cancels the frame in flight, drops what waits and joins the thread; no frame comes after.
   void stop();
   /// Blocks until nothing waits or renders (screenshots, tests); returns the last frame finished.
@@ -86,6 +89,7 @@ class RenderWorker : public QObject {
   std::atomic<std::size_t> cancelled_{0};
   quint64 nextId_ = 1;
   bool stop_ = false;
+  bool preempted_ = false;
   std::thread worker_;  // last: started once the rest exists
 };
 

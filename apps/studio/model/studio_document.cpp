@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "io/atomic_file.hpp"
@@ -220,8 +222,26 @@ void StudioDocument::settle() {
 // it, and it for them. An error ends the stroke (ToolStroke restored the document); the jobs after
 // it until the next begin find no stroke and do nothing.
 
+void StudioDocument::addRenderWorker(RenderWorker* worker) {
+  std::lock_guard lock(workersMutex_);
+  workers_.push_back(worker);
+}
+
+void StudioDocument::removeRenderWorker(RenderWorker* worker) {
+  std::lock_guard lock(workersMutex_);
+  workers_.erase(std::remove(workers_.begin(), workers_.end(), worker), workers_.end());
+}
+
+std::unique_lock<std::mutex> StudioDocument::lockEngineFirst() {
+  {
+    std::lock_guard lock(workersMutex_);
+    for (RenderWorker* w : workers_) w->preempt();
+  }
+  return std::unique_lock(engine_);
+}
+
 void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
-  std::lock_guard lock(engine_);
+  auto lock = lockEngineFirst();
   stroke_.reset();
   strokeOperation_ = tool;
   strokePointsApplied_ = 0;
@@ -235,7 +255,7 @@ void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
 }
 
 void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
-  std::lock_guard lock(engine_);
+  auto lock = lockEngineFirst();  // the user waits for the stroke, not for a frame of before it
   if (!stroke_) return;
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);  // a frame may have set another view meanwhile
@@ -250,7 +270,7 @@ void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
 }
 
 void StudioDocument::runStrokeFinish() {
-  std::lock_guard lock(engine_);
+  auto lock = lockEngineFirst();
   if (!stroke_) return;
   kernel::SessionOperation op = strokeOperation_;
   op.points = stroke_->points();

@@ -99,6 +99,10 @@ class StudioDocument : public QObject {
   /// Waits for the stroke worker to run what it was handed and takes its results (records a
   /// finished stroke, reports a failed one). Every reader and writer of the edit state calls it.
   void settle();
+  /// Render workers rendering from this document: their full frames give way to a stroke's batch
+  /// (RenderWorker::preempt). Registered by the views (GUI thread), until they stop.
+  void addRenderWorker(RenderWorker* worker);
+  void removeRenderWorker(RenderWorker* worker);
   /// How many batches the stroke worker took the points of the strokes in (tests).
   std::size_t strokeBatches() { return strokes_->batches(); }
 
@@ -187,6 +191,10 @@ class StudioDocument : public QObject {
   bool modified_ = false;
   std::mutex engine_;  // edits_, renderer_, stroke_ and the renderer's view
   std::mutex outcomesMutex_;
+  std::mutex workersMutex_;
+  std::vector<RenderWorker*> workers_;
+  /// The engine lock, a full frame in flight cancelled first (and rendered again after).
+  std::unique_lock<std::mutex> lockEngineFirst();
   std::vector<StrokeOutcome> outcomes_;
   std::unique_ptr<StrokeQueue> strokes_;  // last: its worker stops before the rest goes
 };

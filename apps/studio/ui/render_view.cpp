@@ -23,7 +23,7 @@ namespace lwv::studio {
 namespace {
 
 constexpr double kTargetInteractiveMs = 40.0;  // coarse frames aim at this while the camera moves
-constexpr double kTargetFirstMs = 25.0;        // a progressive first frame aims at this (issue 27: ≤ 50 ms)
+constexpr double kTargetFirstMs = 20.0;        // a progressive first frame aims at this (issue 27: ≤ 50 ms)
 
 }  // namespace
 
@@ -32,6 +32,7 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
       [&document](const FrameRequest& request, const std::atomic<bool>& cancel, lwv::RenderStats& stats) {
         return document.renderFrame(request, &cancel, &stats);
       });
+  document_.addRenderWorker(worker_.get());
   connect(worker_.get(), &RenderWorker::frameReady, this, &RenderView::showFrame);
   connect(worker_.get(), &RenderWorker::failed, this, [this](quint64, const QString& text) { emit message(text); });
   setFocusPolicy(Qt::StrongFocus);
@@ -101,7 +102,9 @@ void RenderView::cancelPending() {
 QImage RenderView::frame() { return grab().toImage(); }
 
 void RenderView::stopRendering() {
+  if (stopped_) return;
   stopped_ = true;
+  document_.removeRenderWorker(worker_.get());
   worker_->stop();
 }
 
@@ -128,7 +131,7 @@ quint64 RenderView::requestProgressive() {
   request.view = document_.view();
   request.settings = document_.settings();
   // (The coarse stage marches at twice the step: about half the samples a ray of that scale takes.)
-  const double coarse = coarseScaleFor(2 * kTargetFirstMs);
+  const double coarse = coarseScaleFor(kTargetFirstMs);
   if (coarse < 1.0) request.coarseScale = coarse;
   return refineId_ = lastRequestId_ = worker_->request(request);
 }
