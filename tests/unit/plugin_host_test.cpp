@@ -219,7 +219,7 @@ TEST(PluginHost, ARendererOfAnOlderMinorIsRefusedOnlyTheRollItCannotRead) {
 // kernel never calls it there, and a raised flag leaves its frames whole (they cannot stop early).
 TEST(PluginHost, ARendererOlderThanTheCancelFlagIsNeverHandedOneAndFinishesItsFrames) {
   PluginHost host;
-  ASSERT_TRUE(host.loadFile(fixture("abi_1_2_renderer")).ok);
+  ASSERT_TRUE(host.loadFile(fixture("abi_1_2_renderer")).ok());
   const std::vector<double> values{0, 1, 2, 3, 4, 5, 6, 7};
   const auto bundle = lwv::kernel::makeBundle(lwv::kernel::makeVolume({2, 2, 2}, lwv::ScalarType::Float32, values), "cube", {});
   lwv::kernel::RendererSession session(host, "fixture-abi-1-2", bundle);
