@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <system_error>
-#include <thread>
+
+#include <lwv/parallel.hpp>
 
 #include "common/input_error.hpp"
 
@@ -125,19 +125,10 @@ SusanField computeSusan(const Volume& volume, const SusanParams& params, unsigne
         }
       }
   };
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = lwv::coreCount();
   threads = threads == 0 ? cores : std::min(threads, cores);  // more than the cores never helps
-  threads = static_cast<unsigned>(std::min<long>(threads, std::max(1L, Z)));
-  std::vector<std::thread> workers;
-  unsigned started = 1;
-  try {
-    for (; started < threads; ++started) workers.emplace_back(slab, Z * started / threads, Z * (started + 1) / threads);
-  } catch (const std::system_error&) {
-    // The system refused a thread (its limit, little memory): this thread takes the slabs left.
-  }
-  slab(0, Z / threads);
-  for (unsigned t = started; t < threads; ++t) slab(Z * t / threads, Z * (t + 1) / threads);
-  for (auto& w : workers) w.join();
+  lwv::forEachSlab(static_cast<std::uint64_t>(std::max(0L, static_cast<long>(Z))), threads,
+                   [&](unsigned, std::uint64_t z0, std::uint64_t z1) { slab(static_cast<long>(z0), static_cast<long>(z1)); });
   return field;
 }
 
