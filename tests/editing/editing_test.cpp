@@ -18,6 +18,7 @@
 #include "inference/relative_visibility.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 
 using namespace lwv::kernel;
@@ -37,11 +38,16 @@ class Editing : public ::testing::Test {
     host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
     bundle_ = lwv::test::threeBlobs();
     ASSERT_EQ(bundle_.branches.size(), 3u);
-    document_ = std::make_unique<EditDocument>(tableFrom(rampSpec(), bundle_.branches.size()));
-    renderer_ = std::make_unique<RendererSession>(host_, "cpu", bundle_);
-    renderer_->setTables(document_->table());
     camera_ = lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 1, true);
     camera_.orthoHalfHeight = 0.5 * 47 * view_.height / view_.width;  // the box's width fills the image
+    restart(tableFrom(rampSpec(), bundle_.branches.size()));
+  }
+
+  // A fresh document from `table`, shown by a renderer in the fixture's view.
+  void restart(lwv::TransferFunctionTable table) {
+    editing_ = std::make_unique<EditingSession>(host_, bundle_, "cpu", std::move(table));
+    document_ = &editing_->document();
+    renderer_ = &editing_->renderer();
     lwv::RenderSettings s;
     s.threads = 1;
     renderer_->setView(camera_, view_, s);
@@ -50,7 +56,7 @@ class Editing : public ::testing::Test {
   double columnOf(double x) const { return x / 47.0 * view_.width; }
 
   void run(const std::string& json) {
-    runSession(parseSession(json, "session", host_, view_), host_, *document_, *renderer_);
+    editing_->run(parseSession(json, "session", host_, view_));
   }
   std::string strokeOver(double x) const {
     const double c = columnOf(x), r = view_.height / 2.0;
@@ -64,8 +70,9 @@ class Editing : public ::testing::Test {
 
   PluginHost host_;
   Bundle bundle_;
-  std::unique_ptr<EditDocument> document_;
-  std::unique_ptr<RendererSession> renderer_;
+  std::unique_ptr<EditingSession> editing_;
+  EditDocument* document_ = nullptr;   // editing_'s
+  RendererSession* renderer_ = nullptr;  // editing_'s
   lwv::Camera camera_;
   lwv::Viewport view_{192, 64};
 };
@@ -545,8 +552,7 @@ TEST_F(Editing, AStrokeActsByItsPathNotByHowDenselyItWasSampled) {
   // difference as the change itself). A stroke is a path: 2, 5, 25 or 200 points along it agree.
   const auto initial = document_->table();
   auto strokeWith = [&](const std::string& tool, int points) {
-    document_ = std::make_unique<EditDocument>(initial);
-    renderer_->setTables(document_->table());
+    restart(initial);
     std::ostringstream json;  // (a stream: GCC 12 warns falsely on long string sums)
     json << R"({"version":1,"operations":[{)" << tool << R"(,"points":[)";
     for (int i = 0; i < points; ++i) json << (i ? "," : "") << "[" << columnOf(11 + 10.0 * i / (points - 1)) << "," << view_.height / 2.0 << "]";
@@ -569,8 +575,7 @@ TEST_F(Editing, StrengthIsHowFarOneStrokeMovesWhatItCoversHoweverLongTheStroke) 
   // paint step. Once per stroke now: 0.2 for a short stroke and for one five times as long.
   const auto initial = document_->table();
   for (const double length : {4.0, 20.0}) {
-    document_ = std::make_unique<EditDocument>(initial);
-    renderer_->setTables(document_->table());
+    restart(initial);
     std::ostringstream json;
     json << R"({"version":1,"operations":[{"tool":"brightness","mode":"darker","strength":0.8,"points":[[)" << columnOf(24 - length / 4)
          << "," << view_.height / 2.0 << "],[" << columnOf(24 + length / 4) << "," << view_.height / 2.0 << "]]}]}";
@@ -587,8 +592,7 @@ TEST_F(Editing, StrengthIsHowFarOneStrokeMovesWhatItCoversHoweverLongTheStroke) 
   // Colour likewise: the entries a short and a long colorize stroke both cover end up the same.
   std::vector<lwv::TransferFunctionTable> painted;
   for (const double length : {4.0, 20.0}) {
-    document_ = std::make_unique<EditDocument>(initial);
-    renderer_->setTables(document_->table());
+    restart(initial);
     std::ostringstream json;
     json << R"({"version":1,"operations":[{"tool":"colorize","color":[0,0,1],"strength":0.5,"points":[[)" << columnOf(24 - length / 4) << ","
          << view_.height / 2.0 << "],[" << columnOf(24 + length / 4) << "," << view_.height / 2.0 << "]]}]}";

@@ -12,6 +12,7 @@
 #include "editing/edit_document.hpp"
 #include "feature_scenes.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 
 using namespace lwv::kernel;
@@ -38,9 +39,9 @@ class Split : public ::testing::Test {
   void SetUp() override {
     host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
     tube_ = majorityLabel(bundle_->labels, 1, 0, 63);
-    document_ = std::make_unique<EditDocument>(tableFrom(highValuesVisible(), bundle_->branches.size()));
-    renderer_ = std::make_unique<RendererSession>(host_, "cpu", *bundle_);
-    renderer_->setTables(document_->table());
+    editing_ = std::make_unique<EditingSession>(host_, *bundle_, "cpu", tableFrom(highValuesVisible(), bundle_->branches.size()));
+    document_ = &editing_->document();
+    renderer_ = &editing_->renderer();
     renderer_->setView(camera(), view_.viewport(), settings());
   }
 
@@ -92,8 +93,7 @@ class Split : public ::testing::Test {
   }
 
   void run(const std::string& operations) {
-    runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_.viewport()), host_,
-               *document_, *renderer_);
+    editing_->run(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_.viewport()));
   }
   std::vector<lwv::BranchId> labels() const {
     const auto v = renderer_->labels();
@@ -109,8 +109,9 @@ class Split : public ::testing::Test {
     return v;
   }();
   lwv::BranchId tube_ = 0;
-  std::unique_ptr<EditDocument> document_;
-  std::unique_ptr<RendererSession> renderer_;
+  std::unique_ptr<EditingSession> editing_;
+  EditDocument* document_ = nullptr;   // editing_'s
+  RendererSession* renderer_ = nullptr;  // editing_'s
 };
 
 lwv::test::FeatureScene* Split::scene_ = nullptr;
@@ -194,7 +195,7 @@ TEST_F(Split, ASessionKeepsItsSplitsAndNamesTheNewBranch) {
   ASSERT_EQ(again.operations.size(), 2u);
   EXPECT_EQ(again.operations[0].kind, SessionOperation::Kind::Split);
   EXPECT_EQ(again.operations[0].points.size(), session.operations[0].points.size());
-  runSession(again, host_, *document_, *renderer_);
+  editing_->run(again);
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{static_cast<lwv::BranchId>(branches)}));
   // Without the split before it, the new id does not exist: refused before anything applies.
   try {

@@ -8,6 +8,7 @@
 #include "bundle/bundle.hpp"
 #include "common/input_error.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 #include "editing/annotations.hpp"
 #include "sketch/ghost_camera.hpp"
@@ -102,9 +103,9 @@ class Sketching : public Gestures {
     bundle_ = lwv::test::threeBlobs();
     TransferFunctionSpec spec;
     spec.points = {{0.f, 0.f, 0.f, 0.f, 0.f}, {0.3f, 0.8f, 0.8f, 0.8f, 0.f}, {1.f, 0.9f, 0.9f, 0.9f, 0.5f}};
-    document_ = std::make_unique<EditDocument>(tableFrom(spec, bundle_.branches.size()));
-    renderer_ = std::make_unique<RendererSession>(host_, "cpu", bundle_);
-    renderer_->setTables(document_->table());
+    editing_ = std::make_unique<EditingSession>(host_, bundle_, "cpu", tableFrom(spec, bundle_.branches.size()));
+    document_ = &editing_->document();
+    renderer_ = &editing_->renderer();
     auto camera = lwv::framingCamera(bundle_.volume.dims, bundle_.volume.spacing, 0, 0, 1, true);
     camera.orthoHalfHeight = 0.5 * 47 * view_.height / view_.width;
     renderer_->setView(camera, view_, {});
@@ -120,16 +121,16 @@ class Sketching : public Gestures {
     return points;
   }
   void run(const std::string& operations) {
-    runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_), host_, *document_,
-               *renderer_);
+    editing_->run(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_));
   }
   const float* at(const lwv::Image& image, double x) const {
     return image.pixel(static_cast<std::uint32_t>(column(x)), view_.height / 2);
   }
 
   Bundle bundle_;
-  std::unique_ptr<EditDocument> document_;
-  std::unique_ptr<RendererSession> renderer_;
+  std::unique_ptr<EditingSession> editing_;
+  EditDocument* document_ = nullptr;   // editing_'s
+  RendererSession* renderer_ = nullptr;  // editing_'s
   lwv::Viewport view_{384, 128};
 };
 

@@ -15,6 +15,7 @@
 #include "render/branch_map.hpp"
 #include "io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "stroke_generator.hpp"
@@ -35,9 +36,9 @@ class NeghipSketching : public ::testing::Test {
 
   void SetUp() override {
     host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
-    document_ = std::make_unique<EditDocument>(tableFrom(defaultTransferFunction(bundle_->volume.view()), bundle_->branches.size()));
-    renderer_ = std::make_unique<RendererSession>(host_, "cpu", *bundle_);
-    renderer_->setTables(document_->table());
+    editing_ = std::make_unique<EditingSession>(host_, *bundle_, "cpu", tableFrom(defaultTransferFunction(bundle_->volume.view()), bundle_->branches.size()));
+    document_ = &editing_->document();
+    renderer_ = &editing_->renderer();
     renderer_->setView(camera(), view_, {});
     before_ = renderer_->render();
   }
@@ -54,8 +55,7 @@ class NeghipSketching : public ::testing::Test {
     return points(makeStroke(name, s));
   }
   void run(const std::string& operations) {
-    runSession(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_), host_, *document_,
-               *renderer_);
+    editing_->run(parseSession(R"({"version":1,"operations":[)" + operations + "]}", "session", host_, view_));
   }
   // Mean straight alpha and colour over a 7×7 patch.
   static std::array<double, 4> patch(const lwv::Image& image, std::array<int, 2> at) {
@@ -77,8 +77,9 @@ class NeghipSketching : public ::testing::Test {
 
   static Bundle* bundle_;
   PluginHost host_;
-  std::unique_ptr<EditDocument> document_;
-  std::unique_ptr<RendererSession> renderer_;
+  std::unique_ptr<EditingSession> editing_;
+  EditDocument* document_ = nullptr;   // editing_'s
+  RendererSession* renderer_ = nullptr;  // editing_'s
   lwv::Viewport view_{400, 300};
   lwv::Image before_;
   // Lobes of the neghip molecule in this view, each its own branch (8 branches by volume).

@@ -14,6 +14,7 @@
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "session/operation_report.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 #include "sketch/ghost_camera.hpp"
 #include "sketch/sketch_operations.hpp"
@@ -56,12 +57,12 @@ Command addApplyCommand(CLI::App& app) {
     host.loadFrom(kernel::defaultPluginFolders());
     const kernel::Session session = kernel::readSession(o->session, host, o->view.viewport());
     const auto spec = o->render.transferFunction(bundle.volume);
-    kernel::EditDocument document(kernel::tableFrom(spec, bundle.branches.size()));
-    kernel::RendererSession renderer(host, o->render.renderer, bundle);
-    renderer.setTables(document.table());
+    kernel::EditingSession editing(host, bundle, o->render.renderer, kernel::tableFrom(spec, bundle.branches.size()));
+    kernel::EditDocument& document = editing.document();
+    kernel::RendererSession& renderer = editing.renderer();
     renderer.setView(o->view.camera(bundle.volume, o->bundle), o->view.viewport(), o->render.settings());
     std::vector<kernel::OperationReport> report;
-    kernel::runSession(session, host, document, renderer, o->session, o->report.empty() ? nullptr : &report);
+    editing.run(session, o->session, o->report.empty() ? nullptr : &report);
     lwv::Image main = renderer.render();  // in the session's last view, if it set one
     kernel::drawAnnotations(main, document.annotations(), renderer.camera(), renderer.viewport(), bundle.volume.spacing);
     lwv::Image ghost;
