@@ -2,8 +2,9 @@
 # and sessions. Static libraries linked into the apps and the tests; plugins never link them.
 #
 # One library per layer (kernel/layers.txt, docs/architecture.md): lwv_core, lwv_topology, …,
-# lwv_session, each linking only the layer below it, so that an include that goes up fails to
-# link as well as the layering check. lwv_kernel is all of them. A new source goes into
+# lwv_session, each linking only the layer below it. The layering check (scripts/check-layers.py,
+# CTest kernel_layers) is what guarantees no include goes up; a link error on an upward call is a
+# bonus (it shows only where the definition was not already pulled in). lwv_kernel is all of them. A new source goes into
 # LWV_KERNEL_SOURCES; its folder decides its layer.
 set(LWV_KERNEL_SOURCES
   common/log.cpp common/number_ranges.cpp
@@ -38,15 +39,23 @@ endforeach()
 
 set(below "")
 set(placed "")
+set(LWV_KERNEL_FOLDERS "")
 foreach(layer IN LISTS LWV_KERNEL_LAYERS)
   set(layer_sources "")
   foreach(folder IN LISTS LWV_LAYER_${layer}_FOLDERS)
+    if(folder MATCHES "/" OR folder IN_LIST LWV_KERNEL_FOLDERS)
+      message(FATAL_ERROR "kernel/layers.txt: '${folder}' is not a top-level kernel folder named once")
+    endif()
+    list(APPEND LWV_KERNEL_FOLDERS ${folder})
     foreach(source IN LISTS LWV_KERNEL_SOURCES)
       if(source MATCHES "^${folder}/")
         list(APPEND layer_sources ${source})
       endif()
     endforeach()
   endforeach()
+  if(NOT layer_sources)
+    message(FATAL_ERROR "kernel/layers.txt: layer '${layer}' has no sources")
+  endif()
   list(APPEND placed ${layer_sources})
   add_library(lwv_${layer} STATIC ${layer_sources})
   target_include_directories(lwv_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,16 +9,19 @@ import pathlib
 import re
 import sys
 
-INCLUDE = re.compile(r'^\s*#\s*include\s*"([a-z_0-9]+)/')
+# "folder/…" or <folder/…>, also through ./ and ../ (resolved against the including file's folder).
+INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]((?:\.{1,2}/)*)([a-z_0-9]+)/')
+LAYER_LINE = re.compile(r'^([a-z]+):(.*)$')  # as kernel/CMakeLists.txt reads it
 
 
 def read_layers(kernel):
     """The folders in order, and each one's layer."""
     order, layer_of = [], {}
     for line in (kernel / "layers.txt").read_text().splitlines():
-        if line.startswith("#") or ":" not in line:
+        match = LAYER_LINE.match(line)
+        if not match:
             continue
-        layer, folders = line.split(":", 1)
+        layer, folders = match.groups()
         for folder in folders.split():
             order.append(folder)
             layer_of[folder] = layer.strip()
@@ -34,16 +37,23 @@ def main():
         if folder not in rank:
             problems.append(f"kernel/{folder}/: in no layer of kernel/layers.txt")
     for source in sorted(kernel.rglob("*")):
-        if source.suffix not in (".hpp", ".cpp", ".h", ".cu", ".cuh"):
+        if source.suffix not in (".hpp", ".cpp", ".h", ".cu", ".cuh", ".inl", ".ipp", ".tpp"):
             continue
         own = source.relative_to(kernel).parts[0]
         if own not in rank:
             continue
         for number, line in enumerate(source.read_text(errors="replace").splitlines(), 1):
             match = INCLUDE.match(line)
-            if not match or match.group(1) not in rank:
+            if not match:
                 continue
-            target = match.group(1)
+            relative, target = match.groups()
+            if relative:  # "../session/…" from kernel/sketch/x.hpp names kernel/session
+                resolved = (source.parent / relative / target).resolve()
+                if resolved.parent != kernel.resolve():
+                    continue
+                target = resolved.name
+            if target not in rank:
+                continue
             if rank[target] > rank[own]:
                 problems.append(
                     f"kernel/{source.relative_to(kernel)}:{number}: {own}/ ({layer_of[own]}) includes {target}/ "

@@ -6,6 +6,7 @@ target_include_directories(lwv_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(lwv_sdk INTERFACE cxx_std_20)
+target_link_libraries(lwv_sdk INTERFACE Threads::Threads)  # lwv/parallel.hpp
 set_target_properties(lwv_sdk PROPERTIES EXPORT_NAME sdk)
 
 include(lwvPlugin)

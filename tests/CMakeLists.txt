@@ -28,5 +28,6 @@ add_subdirectory(bench)
 add_subdirectory(studio)
 
 # The kernel's layering (kernel/layers.txt): no include goes up a layer (docs/architecture.md).
-add_test(NAME kernel_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR}/kernel)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME kernel_layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR}/kernel)
 set_tests_properties(kernel_layers PROPERTIES LABELS unit)

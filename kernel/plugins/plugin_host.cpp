@@ -138,7 +138,7 @@ std::string PluginHost::describe(PluginRecord& record, Loaded& loaded) const {
   if (void* function = loaded.library->symbol(lwv::kPluginEntrySymbol)) {
     entry = reinterpret_cast<lwv::PluginEntry*>(function);
   } else if (void* alias = loaded.library->symbol(kAliasedEntrySymbol)) {
-    entry = reinterpret_cast<lwv::PluginEntry*>(*static_cast<const void* const*>(alias));
+    entry = reinterpret_cast<lwv::PluginEntry*>(*static_cast<void* const*>(alias));
   }
   if (!entry) return "exports no lwv_plugin_entry: not an lwv plugin (declare it with LWV_PLUGIN)";
   try {

@@ -118,9 +118,12 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   // The plateau blobs' separation (issue 20) needs the branches and the skeleton, not the voxels
   // either, so it runs there too: on the chest it was a tenth of the whole, on one core while
   // the other waited.
+  double blobSeconds = 0.0;  // reported as "blobs", though it overlaps "voxel_arcs"
   auto decomposeBranches = [&] {
     Decomposition d = decompose(skeletonNodes, keys, maximumPairs, minimumPairs);
+    const auto start = std::chrono::steady_clock::now();
     separatePlateauBlobs(d, skeleton.arcs, nodeVertices, t.plateaus, view, minDepth);
+    blobSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return d;
   };
   std::future<Decomposition> decomposition;
@@ -133,6 +136,7 @@ Topology computeTopology(const Volume& volume, const Progress& progress, const T
   PathEnds().swap(minimumOf);
   std::vector<std::uint8_t>().swap(scan.step);
   t.decomposition = stages.run("branches", 0.9, [&] { return overlap ? decomposition.get() : decomposeBranches(); });
+  t.timings.emplace_back("blobs", blobSeconds);
   skeleton.nodes = std::move(nodeVertices);
   t.decomposition.noiseFloor = options.noiseSigmas * noiseLevel(view);
   stages.run("regions", 0.95, [&] {

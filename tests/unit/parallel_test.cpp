@@ -23,6 +23,14 @@ TEST(Parallel, EveryChunkRunsOnceInEitherOrder) {
 
 // On one thread the handing out is in order, so what stops is exact; on two, the other thread may
 // finish its trivial chunks before the throw or the cancel lands, so only the outcome is checked.
+TEST(Parallel, OneThreadTakesTheChunksInTheOrderAsked) {
+  for (const bool backwards : {false, true}) {
+    std::vector<std::uint64_t> begins;
+    lwv::forEachChunk(10, 3, 1, [&](std::uint64_t begin, std::uint64_t) { begins.push_back(begin); }, {backwards, nullptr});
+    EXPECT_EQ(begins, backwards ? (std::vector<std::uint64_t>{9, 6, 3, 0}) : (std::vector<std::uint64_t>{0, 3, 6, 9}));
+  }
+}
+
 TEST(Parallel, AChunksExceptionReachesTheCallerAndStopsTheHandingOut) {
   int ran = 0;
   EXPECT_THROW(lwv::forEachChunk(1000, 1, 1,

@@ -66,6 +66,7 @@ TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
       {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
       {"throwing_factory", "factory threw: cannot initialise the fixture"},
       {"null_factory", "no factory"},
+      {"throwing_entry", "entry failed: the fixture's entry gives up"},
       {"bad_name", "invalid plugin name"},
   };
   PluginHost host;
@@ -84,6 +85,7 @@ TEST(PluginHost, ARefusedPluginKeepsTheStateItReached) {
   using lwv::kernel::PluginState;
   const std::pair<const char*, PluginState> cases[] = {
       {"not_a_library", PluginState::Found},       {"no_entry", PluginState::Opened},
+      {"throwing_entry", PluginState::Opened},
       {"wrong_abi_major", PluginState::Described}, {"wrong_cxx_abi", PluginState::Described},
       {"bad_name", PluginState::Described},        {"throwing_factory", PluginState::Accepted},
       {"good_tool", PluginState::Ready},           {"duplicate_name", PluginState::Described},
@@ -134,7 +136,7 @@ TEST(PluginHost, LoadingAFolderRecordsEveryFileOnceAndGoesOn) {
   int ok = 0, failed = 0;
   for (const auto& r : host.records()) (r.ok() ? ok : failed)++;
   EXPECT_EQ(ok, 3);  // fixture-good (one of the two files that claim the name), -abi-1-2, -legacy-alias
-  EXPECT_EQ(failed, 9);
+  EXPECT_EQ(failed, 10);
 }
 
 TEST(PluginHost, ObjectsKeepTheirLibraryLoadedAfterTheHostIsGone) {

@@ -11,11 +11,8 @@
 
 namespace lwv::rendering {
 
-/// The machine's cores (at least 1).
-inline unsigned coreCount() { return lwv::coreCount(); }
-
 /// Threads for a request: 0 means one per core; more than the cores is clamped to them.
-inline unsigned workerCount(unsigned requested) { return requested == 0 ? coreCount() : std::min(requested, coreCount()); }
+inline unsigned workerCount(unsigned requested) { return requested == 0 ? lwv::coreCount() : std::min(requested, lwv::coreCount()); }
 
 /// Runs work() on `workers` threads, the calling thread one of them, and joins them, rethrowing
 /// the first exception a worker threw. work() must take its items from a shared counter, so that
@@ -33,7 +30,7 @@ void onWorkers(unsigned workers, F&& work) {
 template <typename F>
 void forEachSlab(std::int64_t count, F&& f) {
   if (count <= 0) return f(0, 0);
-  lwv::forEachSlab(static_cast<std::uint64_t>(count), std::min(coreCount(), 16u), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
+  lwv::forEachSlab(static_cast<std::uint64_t>(count), std::min(lwv::coreCount(), 16u), [&](unsigned, std::uint64_t begin, std::uint64_t end) {
     f(static_cast<std::int64_t>(begin), static_cast<std::int64_t>(end));
   });
 }

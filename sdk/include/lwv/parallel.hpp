@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <new>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -54,8 +55,9 @@ class FirstError {
 
 /// Runs work(t) for t = 0 … threads − 1, t = 0 on the calling thread, and returns once all are
 /// done, rethrowing the first exception any of them threw. The parts are independent: where the
-/// system refuses a thread (std::system_error), the calling thread does the parts that did not
-/// start, after its own; any other failure to start one is rethrown. So a part must never wait
+/// system refuses a thread (std::system_error, or std::bad_alloc for its state), the calling
+/// thread does the parts that did not start, after its own; any other failure to start one is
+/// rethrown. So a part must never wait
 /// for a fixed number of others (a barrier): it takes its work from a shared counter.
 template <typename Work>
 void onThreads(unsigned threads, FirstError& error, Work&& work) {
@@ -63,8 +65,10 @@ void onThreads(unsigned threads, FirstError& error, Work&& work) {
   unsigned started = 1;
   bool failedToStart = false;
   try {
+    pool.reserve(threads);
     for (; started < threads; ++started) pool.emplace_back([&error, &work, t = started] { error.run([&] { work(t); }); });
-  } catch (const std::system_error&) {
+  } catch (const std::system_error&) {  // the system's limit on threads
+  } catch (const std::bad_alloc&) {     // little memory for a thread's state
   } catch (...) {
     error.capture(std::current_exception());
     failedToStart = true;

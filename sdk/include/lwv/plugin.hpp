@@ -74,8 +74,12 @@ inline constexpr const char* kPluginEntrySymbol = "lwv_plugin_entry";
 
 /// Exports FUNCTION, a `const lwv::PluginDescriptor* ()`, as the library's entry. LWV_PLUGIN
 /// does this; use it directly only for a descriptor of your own making (the host's fixtures).
+/// It also exports the entry the way SDK ABI 1.3 and older did (a variable `lwv_plugin` holding
+/// its address, what Boost.DLL's alias emitted), so that an older host still finds it and then
+/// names the ABI it cannot take instead of saying there is no entry.
 #define LWV_PLUGIN_ENTRY(FUNCTION)                                                              \
-  extern "C" LWV_PLUGIN_EXPORT const ::lwv::PluginDescriptor* lwv_plugin_entry() { return FUNCTION(); }
+  extern "C" LWV_PLUGIN_EXPORT const ::lwv::PluginDescriptor* lwv_plugin_entry() { return FUNCTION(); } \
+  extern "C" LWV_PLUGIN_EXPORT const void* const lwv_plugin = reinterpret_cast<const void*>(&lwv_plugin_entry);
 
 /// Declares the plugin of this library. Use once, at namespace scope, in one source file.
 #define LWV_PLUGIN(KIND, CLASS, NAME, VERSION, DESCRIPTION)                                     \
