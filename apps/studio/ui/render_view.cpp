@@ -15,6 +15,7 @@
 #include "common/input_error.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "model/view_navigation.hpp"
+#include "model/orientation_marker.hpp"
 #include "ui/image_convert.hpp"
 #include "ui/selection_outline.hpp"
 
@@ -189,6 +190,24 @@ void RenderView::interacted() {
   refineTimer_.start();
 }
 
+// Bottom left: the volume's axes as the camera sees them (model/orientation_marker.hpp), red,
+// green and blue for x, y and z as in Slicer, the nearer arrows over the farther.
+void RenderView::drawOrientationMarker(QPainter& p) const {
+  constexpr double kLength = 28.0, kMargin = 14.0;
+  const QPointF origin(kMargin + kLength, height() - kMargin - kLength);
+  static const QColor kColours[] = {QColor(230, 80, 80), QColor(90, 200, 90), QColor(90, 140, 240)};
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing);
+  for (const MarkerArrow& arrow : orientationMarker(document_.camera(), document_.bundle().volume.orientation)) {
+    const QPointF tip = origin + QPointF(arrow.x, arrow.y) * kLength;
+    const QColor colour = arrow.depth < 0 ? kColours[arrow.axis].darker(150) : kColours[arrow.axis];
+    p.setPen(QPen(colour, 2.0, Qt::SolidLine, Qt::RoundCap));
+    p.drawLine(origin, tip);
+    p.drawText(QRectF(tip.x() - 8, tip.y() - 8, 16, 16), Qt::AlignCenter, QString(QChar(arrow.label)));
+  }
+  p.restore();
+}
+
 void RenderView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   QLinearGradient background(0, 0, 0, height());
@@ -232,6 +251,7 @@ void RenderView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
     p.drawEllipse(cursor_, r, r);
   }
+  drawOrientationMarker(p);
   if (shownScale_ < 1.0) {  // a coarse image on screen: the full one is on its way
     p.setPen(QColor(230, 230, 230, 200));
     p.drawText(rect().adjusted(8, 8, -10, -8), Qt::AlignBottom | Qt::AlignRight, tr("refining…"));

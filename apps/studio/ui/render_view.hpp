@@ -22,6 +22,8 @@
 #include "model/render_worker.hpp"
 #include "model/studio_document.hpp"
 
+class QPainter;
+
 namespace lwv::studio {
 
 enum class EditMode { Navigate, Paint, Sketch, Annotate, Split };
@@ -73,6 +75,7 @@ class RenderView : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void drawOrientationMarker(QPainter& painter) const;
   void resizeEvent(QResizeEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
