@@ -246,6 +246,10 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       } else if (name == "set-tf") {
         nlohmann::json tf{{"points", op.contains("points") ? op["points"] : json()}};
         o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
+        if (op.contains("branches")) {
+          o.tfBranches = ids("branches");
+          if (o.tfBranches.empty()) throw InputError(where, "set-tf 'branches' is empty (leave it out for every branch)");
+        }
       } else if (name == "select") {
         if (!op.contains("branches")) throw InputError(where, "select needs 'branches' (branch ids)");
         o.selectBranches = ids("branches");
@@ -338,7 +342,7 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
     TransferFunctionSpec spec;
     spec.points = op.tfPoints;
     for (lwv::BranchId b = 0; b < doc.table().rows(); ++b) {
-      if (doc.sets().locks.count(b)) continue;
+      if (doc.sets().locks.count(b) || (!op.tfBranches.empty() && !op.tfBranches.count(b))) continue;
       lwv::Rgba* row = doc.row(b);
       for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i] = spec.at((static_cast<double>(i) + 0.5) / static_cast<double>(doc.table().bins()));
     }
@@ -536,7 +540,7 @@ void checkBranchIds(const Session& session, std::size_t branches, const std::str
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
     const auto& op = session.operations[i];
     if (op.kind == SessionOperation::Kind::Split) ++branches, ++splits;  // (at most: a split that fails stops the session)
-    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination})
+    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination, &op.tfBranches})
       if (!ids->empty() && *ids->rbegin() >= branches)
         throw InputError(prefix + "operation " + std::to_string(i),
                          "branch " + std::to_string(*ids->rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
@@ -596,6 +600,7 @@ json operationJson(const SessionOperation& op) {
         if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
       } else if (op.name == "set-tf") {
         j["points"] = op.tfPoints;
+        if (!op.tfBranches.empty()) j["branches"] = op.tfBranches;
       } else if (op.name == "style") {
         j["style"] = op.litSphere ? litSphereStyleJson(*op.litSphere) : json();
       } else if (op.name == "light") {

@@ -49,8 +49,10 @@ struct SessionOperation {
   std::set<lwv::BranchId> selectBranches;
   lwv::SelectionMode selectMode = lwv::SelectionMode::Replace;
   /// command "set-tf": {"command":"set-tf","points":[[v,r,g,b,a],...]} — every unlocked branch's
-  /// table becomes this transfer function (a design-gallery choice), one undo step.
+  /// table becomes this transfer function (a design-gallery choice), one undo step. With
+  /// "branches":[ids], only those branches' (locked ones still excepted): the studio's TF panel.
   std::vector<std::array<float, 5>> tfPoints;
+  std::set<lwv::BranchId> tfBranches;  ///< empty: every branch
   /// command "style": {"command":"style","style":{...}} gives the selected branches (locked ones
   /// excepted) a lit-sphere style (styles/style_json.hpp); "style":null removes theirs.
   std::optional<LitSphereStyle> litSphere;

@@ -398,9 +398,10 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
     {"command":"style-transfer","from":[0,2],"to":[1]},
     {"command":"undo"},
     {"command":"select","branches":[0,2],"mode":"add"},
-    {"command":"set-tf","points":[[0,0,0,0,0],[0.5,1,0.5,0.25,0.75],[1,1,1,1,1]]}]})";
+    {"command":"set-tf","points":[[0,0,0,0,0],[0.5,1,0.5,0.25,0.75],[1,1,1,1,1]]},
+    {"command":"set-tf","points":[[0,0,0,0,0],[1,1,1,1,1]],"branches":[1,2]}]})";
   const Session first = parseSession(json, "session", host_, {10, 10});
-  ASSERT_EQ(first.operations.size(), 15u);
+  ASSERT_EQ(first.operations.size(), 16u);
   EXPECT_EQ(first.operations[1].brush, 30);
   EXPECT_TRUE(first.operations[2].scope == lwv::Scope::Group);
   EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
@@ -491,6 +492,27 @@ TEST_F(Editing, SetTfGivesEveryUnlockedBranchTheTransferFunctionAsOneUndoStep) {
   run(R"({"version":1,"operations":[{"command":"undo"}]})");
   for (lwv::BranchId r = 0; r < before.rows(); ++r)
     for (std::size_t b = 0; b < before.bins(); ++b) ASSERT_TRUE(document_->table().at(r, b) == before.at(r, b));
+}
+
+TEST_F(Editing, SetTfWithBranchesSetsOnlyThoseUnlockedOnesAsOneUndoStep) {
+  // The studio's TF panel edits the selection's curve: "branches" names whose tables change.
+  const auto before = document_->table();
+  auto sameRow = [&](lwv::BranchId r) {
+    for (std::size_t b = 0; b < before.bins(); ++b)
+      if (!(document_->table().at(r, b) == before.at(r, b))) return false;
+    return true;
+  };
+  run(R"({"version":1,"operations":[{"command":"select","branches":[1]},{"command":"lock"},
+      {"command":"set-tf","branches":[1,2],"points":[[0,0.2,0.4,0.6,0.5],[1,0.2,0.4,0.6,0.5]]}]})");
+  EXPECT_FLOAT_EQ(document_->table().at(2, 200).g, 0.4f);
+  EXPECT_TRUE(sameRow(0)) << "branch 0 not named";
+  EXPECT_TRUE(sameRow(1)) << "locked branch 1 kept";
+  run(R"({"version":1,"operations":[{"command":"undo"}]})");
+  EXPECT_TRUE(sameRow(2));
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"set-tf","branches":[99],"points":[[0,0,0,0,0]]}]})"), InputError)
+      << "a branch the bundle lacks";
+  EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"set-tf","branches":[],"points":[[0,0,0,0,0]]}]})"), InputError);
+  EXPECT_TRUE(sameRow(0) && sameRow(2)) << "nothing applied";
 }
 
 TEST_F(Editing, StyleCommandsStyleTheSelectionRelightUndoAndTravelWithStyleTransfer) {
