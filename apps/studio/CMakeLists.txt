@@ -7,10 +7,12 @@ endif()
 
 add_library(lwv_studio STATIC
   bench/latency_bench.cpp
+  model/branch_histograms.cpp
   model/studio_document.cpp
   model/stroke_queue.cpp
   model/render_worker.cpp
   model/replay_task.cpp
+  model/tf_control_points.cpp
   model/volume_loader.cpp
   ui/annotation_panel.cpp
   ui/branch_panel.cpp
@@ -21,7 +23,7 @@ add_library(lwv_studio STATIC
   ui/render_view.cpp
   ui/selection_outline.cpp
   ui/series_dialog.cpp
-  ui/tf_plot.cpp
+  ui/tf_editor.cpp
   ui/tool_palette.cpp
 )
 set_target_properties(lwv_studio PROPERTIES AUTOMOC ON)

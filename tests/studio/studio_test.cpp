@@ -39,6 +39,7 @@
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/selection_outline.hpp"
 #include "ui/series_dialog.hpp"
+#include "ui/tf_editor.hpp"
 #include "ui/tool_palette.hpp"
 
 using namespace lwv::studio;
@@ -70,6 +71,9 @@ class Studio : public ::testing::Test {
     ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "shortcuts need the active window";
     window_->openFile(bundlePath());
     ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+    // A load slower than the progress dialog's minimum duration showed it; the window takes the
+    // activation back from it when it closes, asynchronously: shortcuts need it.
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "the window is active after the load";
     view()->refine();
   }
   void TearDown() override {
@@ -473,6 +477,27 @@ TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheCh
   EXPECT_TRUE(table() == before);
 }
 
+TEST_F(Studio, AfterALoadWhoseProgressShowedTheWindowIsActiveAgainAndCtrlZUndoes) {
+  // Issue 27: under load, opening took longer than the progress dialog's 300 ms; the dialog took
+  // the activation and, once it was gone, no window was active, so Ctrl+Z did nothing (the design
+  // gallery's test failed in a full run). The dialog is shown here as a slow load shows it.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // the fixture's load's dialog
+  window_->openFile(bundlePath());
+  auto* progress = window_->findChild<QProgressDialog*>();
+  ASSERT_NE(progress, nullptr);
+  progress->show();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(progress));
+  ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "the window took the activation back";
+  lwv::kernel::SessionOperation edit;
+  edit.name = "set-tf";
+  edit.tfPoints = {{0, 0.5f, 0.5f, 0.5f, 0.5f}};
+  document().apply(edit);
+  ASSERT_TRUE(document().edits().canUndo());
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(document().edits().canUndo()) << "the shortcut reached the window";
+}
+
 TEST_F(Studio, ASplitStrokeAcrossALobeAddsABranchToTheListAndCtrlZTakesItBack) {
   const auto [branch, where] = *lobes().begin();
   const std::size_t branches = document().branches().size();
@@ -830,4 +855,74 @@ TEST(StudioCommandLine, SpacingTakesThreePositiveNumbersOrIsAUsageError) {
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
     EXPECT_NE(r.err.find("lwv-studio: --spacing"), std::string::npos) << r.err;
   }
+}
+
+// Issue 27 item 5: the transfer-function panel edits the selection's curve.
+TEST_F(Studio, ATransferFunctionPointDraggedInThePanelIsOneUndoStepAndReplaysInLwvApplyToTheSameTables) {
+  const lwv::BranchId branch = lobes().begin()->first;
+  lwv::kernel::SessionOperation select;
+  select.name = "select";
+  select.selectBranches = {branch};
+  document().apply(select);
+  TransferFunctionEditor* editor = window_->transferFunctionEditor();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return editor->hasHistogram(); })) << "the histograms come from their worker";
+  ASSERT_EQ(editor->editedBranches(), (std::set<lwv::BranchId>{branch}));
+  const std::size_t count = editor->points().points.size();
+  ASSERT_GE(count, 2u);
+  const std::size_t middle = count / 2;
+  const QPoint from = editor->pointPosition(middle).toPoint();
+  const QPoint to(from.x(), std::max(30, from.y() - 25));  // more opaque
+  ASSERT_NE(from, to);
+  const auto before = table();
+  QTest::mousePress(editor, Qt::LeftButton, {}, from);
+  QTest::mouseMove(editor, QPoint(from.x(), (from.y() + to.y()) / 2));
+  EXPECT_TRUE(table() == before) << "dragging repaints the panel only";
+  QTest::mouseMove(editor, to);
+  QTest::mouseRelease(editor, Qt::LeftButton, {}, to);
+  EXPECT_TRUE(rowChanged(before, branch));
+  for (lwv::BranchId b = 0; b < before.rows(); ++b) {
+    if (b != branch) {
+      EXPECT_FALSE(rowChanged(before, b)) << "branch " << b << " is not selected";
+    }
+  }
+  EXPECT_NEAR(editor->pointPosition(middle).y(), to.y(), 1.0) << "the point stays where it was dropped";
+  EXPECT_NE(document().sessionText().find("\"set-tf\""), std::string::npos);
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(table() == before) << "one undo step";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  const auto dragged = table();
+  EXPECT_FALSE(dragged == before) << "redone";
+
+  // A double-click adds a point, a right-click on it removes it: one operation each.
+  const QRect plot = editor->rect().adjusted(40, 30, -20, -40);
+  QPoint empty;
+  for (int x = plot.left(); x < plot.right() && empty.isNull(); x += 7)
+    for (int y = plot.top(); y < plot.bottom(); y += 7) {
+      bool near = false;
+      for (std::size_t i = 0; i < editor->points().points.size(); ++i)
+        near = near || (editor->pointPosition(i) - QPointF(x, y)).manhattanLength() < 20;
+      if (!near) {
+        empty = QPoint(x, y);
+        break;
+      }
+    }
+  ASSERT_FALSE(empty.isNull());
+  const std::size_t points = editor->points().points.size();
+  QTest::mouseDClick(editor, Qt::LeftButton, {}, empty);
+  ASSERT_EQ(editor->points().points.size(), points + 1);
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < editor->points().points.size(); ++i)
+    if ((editor->pointPosition(i) - QPointF(empty)).manhattanLength() < 3) added = i;
+  QTest::mouseClick(editor, Qt::RightButton, {}, editor->pointPosition(added).toPoint());
+  EXPECT_EQ(editor->points().points.size(), points);
+
+  lwv::test::TempDir dir;
+  const auto session = dir / "tf.json";
+  document().saveSession(QString::fromStdString(session.string()));
+  const auto dump = dir / "tf-tables.json";
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " apply " + lwv::test::quoted(bundlePath().toStdString()) + " --session " +
+                                       lwv::test::quoted(session) + " -o " + lwv::test::quoted(dir / "tf.png") + " --dump-tf " +
+                                       lwv::test::quoted(dump));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(table())) << "lwv apply gives the panel's tables";
 }

@@ -49,6 +49,8 @@ class StudioDocument : public QObject {
   /// keeps the current document when the renderer cannot start.
   void open(std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, const QString& renderer = {});
   const kernel::Bundle& bundle() const { return *bundle_; }
+  /// The bundle, shared with a worker that reads it while another may be opened (histograms).
+  std::shared_ptr<const kernel::Bundle> sharedBundle() const { return bundle_; }
   QString bundlePath() const { return bundlePath_; }
   /// The edit state, once a paint stroke handed to the worker has been applied (settle()).
   const kernel::EditDocument& edits() {

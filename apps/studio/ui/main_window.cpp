@@ -35,7 +35,7 @@
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/series_dialog.hpp"
-#include "ui/tf_plot.hpp"
+#include "ui/tf_editor.hpp"
 #include "ui/tool_palette.hpp"
 
 namespace lwv::studio {
@@ -139,7 +139,8 @@ void MainWindow::buildDocks() {
   dock(tr("Tools"), palette_, Qt::LeftDockWidgetArea);
   branches_ = new BranchPanel(document_, this);
   dock(tr("Branches"), branches_, Qt::RightDockWidgetArea);
-  dock(tr("Transfer function"), new TransferFunctionPlot(document_, this), Qt::RightDockWidgetArea);
+  tfEditor_ = new TransferFunctionEditor(document_, this);
+  dock(tr("Transfer function"), tfEditor_, Qt::RightDockWidgetArea);
   dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
 }
 
@@ -349,10 +350,19 @@ void MainWindow::updateActions() {
 
 void MainWindow::showMessage(const QString& text) { statusBar()->showMessage(text, 8000); }
 
-void MainWindow::closeProgress() {
-  // Deleted, not hidden: a hidden QProgressDialog's own timer would show it again later.
-  if (progress_) progress_->deleteLater();
-  progress_ = nullptr;
+void MainWindow::closeProgress() { dismissProgress(progress_); }
+
+void MainWindow::dismissProgress(QProgressDialog*& progress) {
+  if (!progress) return;
+  // A dialog that was shown (a load slower than its minimum duration) took the activation: hidden
+  // now, the window takes it back, or no window is active and the shortcuts do nothing until a
+  // click (offscreen, and window managers that do not pass it on).
+  const bool shown = progress->isVisible();
+  progress->hide();  // (once shown, its timer does not show it again)
+  // Deleted, not only hidden: a hidden QProgressDialog that never showed would show itself later.
+  progress->deleteLater();
+  progress = nullptr;
+  if (shown) activateWindow();
 }
 
 void MainWindow::chooseFileToOpen() {
@@ -494,8 +504,7 @@ void MainWindow::startReplay(ReplayTask::Job job, const QString& what, std::func
   connect(replayProgress_, &QProgressDialog::canceled, &replay_, &ReplayTask::cancel);
   auto finish = [this] {
     replay_.disconnect(this);
-    if (replayProgress_) replayProgress_->deleteLater();  // deleted, not hidden (see closeProgress)
-    replayProgress_ = nullptr;
+    dismissProgress(replayProgress_);
     updateActions();
   };
   connect(&replay_, &ReplayTask::progress, this, [this, what](int doneOps, int count) {

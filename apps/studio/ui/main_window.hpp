@@ -27,6 +27,7 @@ class QProgressDialog;
 namespace lwv::studio {
 
 class BranchPanel;
+class TransferFunctionEditor;
 class GhostWindow;
 class ToolPalette;
 
@@ -63,6 +64,7 @@ class MainWindow : public QMainWindow {
   RenderView* renderView() const { return view_; }
   ToolPalette* palette() const { return palette_; }
   BranchPanel* branchPanel() const { return branches_; }
+  TransferFunctionEditor* transferFunctionEditor() const { return tfEditor_; }
   GhostWindow* ghostWindow() const { return ghost_; }
   /// Replays the session file on a worker with a progress dialog and Cancel (File ▸ Load session
   /// after its file dialog); the window stays live, and the document changes only when the whole
@@ -102,6 +104,8 @@ class MainWindow : public QMainWindow {
   void updateActions();
   void showMessage(const QString& text);
   void closeProgress();
+  /// Closes a progress dialog and gives the window back the activation it took.
+  void dismissProgress(QProgressDialog*& progress);
   void fillRendererMenu();
   void showShortcuts();
 
@@ -112,6 +116,7 @@ class MainWindow : public QMainWindow {
   RenderView* view_;
   ToolPalette* palette_ = nullptr;
   BranchPanel* branches_ = nullptr;
+  TransferFunctionEditor* tfEditor_ = nullptr;
   GhostWindow* ghost_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   QMenu* rendererMenu_ = nullptr;
