@@ -8,7 +8,7 @@
 # LWV_KERNEL_SOURCES; its folder decides its layer.
 set(LWV_KERNEL_SOURCES
   common/log.cpp common/number_ranges.cpp
-  memory/large_allocations.cpp
+  memory/large_allocations.cpp memory/memory_guard.cpp
   volume/volume.cpp volume/patient_axes.cpp
   io/raw_name.cpp io/byte_order.cpp io/gzip.cpp io/nrrd_header.cpp io/volume_reader.cpp io/volume_format.cpp io/real_values.cpp io/nifti_reader.cpp io/metaimage_reader.cpp io/vti_reader.cpp io/dicom/slice_geometry.cpp io/dicom/dicom_series.cpp io/isolated_process.cpp io/bounded_read.cpp io/atomic_file.cpp io/checksum.cpp
   image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp

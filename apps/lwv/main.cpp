@@ -13,6 +13,7 @@
 #include "common/input_error.hpp"
 #include "common/log.hpp"
 #include "memory/large_allocations.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace {
 
@@ -69,6 +70,12 @@ int main(int argc, char** argv) {
   for (const auto& command : commands)
     if (command.subcommand->parsed()) parsed = &command;
   if (!parsed) return 2;
+  try {  // a limit that is no size is a usage error, not a limit of 0 bytes
+    lwv::kernel::memory::checkMemoryLimitSetting();
+  } catch (const lwv::kernel::InputError& e) {
+    std::cerr << "lwv: " << lwv::kernel::printableLine(e.what()) << "\n";
+    return 2;
+  }
   try {
     return parsed->run();
   } catch (const lwv::kernel::InputError& e) {

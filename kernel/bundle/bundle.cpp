@@ -13,12 +13,17 @@
 #include "common/number_ranges.hpp"
 #include "io/atomic_file.hpp"
 #include "io/volume_format.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+/// Preprocessing's peak above the loaded volume, at least: the sort's order, the segments and the
+/// labels (docs/topology-performance.md measures 10–40 B/voxel; noisy volumes take more).
+constexpr std::uint64_t kPreprocessBytesPerVoxel = 10;
 
 constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};
 
@@ -147,6 +152,8 @@ Sections readSections(const fs::path& file, const std::string& what) {
   if (version != kBundleFormatVersion && version != 1)
     throw InputError(what, "bundle format version " + std::to_string(version) + ", this lwv reads version " +
                                std::to_string(kBundleFormatVersion) + " (preprocess the volume again)");
+  // Every section is read whole, then copied into its array: twice the file at the peak.
+  memory::ensureFits(what, "reading the bundle", 2 * size);
   std::string crcs;
   std::uint64_t offset = 16;
   for (std::uint32_t k = 0;; ++k) {
@@ -251,6 +258,7 @@ void Bundle::relabel(const topology::SimplifyParams& p) {
 
 Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyParams& params,
                   const topology::Progress& progress, topology::StageTimings* timings, topology::Ties ties) {
+  memory::ensureFits(source, "preprocessing", kPreprocessBytesPerVoxel * volume.size());
   Bundle b;
   b.volume = std::move(volume);
   b.source = std::move(source);

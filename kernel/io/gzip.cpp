@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include "common/input_error.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
@@ -30,6 +31,7 @@ std::vector<std::byte> inflateFile(const std::filesystem::path& file, std::uint6
   in.seekg(static_cast<std::streamoff>(offset));
   if (!in) throw InputError(what, "truncated: no data at byte " + std::to_string(offset));
 
+  memory::ensureFits(what, "reading the voxels", expectedBytes);
   std::vector<std::byte> out(expectedBytes);
   std::vector<unsigned char> chunk(1 << 18);
   unsigned char overflow[64];

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/input_error.hpp"
+#include "memory/memory_guard.hpp"
 #include "io/byte_order.hpp"
 #include "io/dicom/dicom_series.hpp"
 #include "io/gzip.hpp"
@@ -39,6 +40,7 @@ std::vector<std::byte> readBytes(const fs::path& file, std::uint64_t offset, std
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(what, "cannot open for reading");
   in.seekg(static_cast<std::streamoff>(offset));
+  memory::ensureFits(what, "reading the voxels", count);
   std::vector<std::byte> bytes(count);
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count));
   if (static_cast<std::uint64_t>(in.gcount()) != count)

@@ -185,6 +185,9 @@ TEST(CliRender, RendersTheSampleToAPngWithAlpha) {
   EXPECT_EQ(stats["frames"], 3);
   EXPECT_GT(stats["median_ms"].get<double>(), 0.0);
   EXPECT_EQ(stats["rays"], 64 * 48);
+  EXPECT_EQ(stats["layout"], "float") << "issue 28: the renderer's layout, chosen from the memory available";
+  EXPECT_EQ(stats["gradients"], "on the fly");
+  EXPECT_EQ(stats["voxel_bytes"], 7 * 103 * 94 * 161) << "float scalars, labels and cell maxima";
   const std::string bytes = lwv::test::readFile(png);
   ASSERT_GT(bytes.size(), 33u);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
@@ -364,4 +367,38 @@ TEST(CliStyle, WritesASphereMapTransparentOutsideTheDiscAndRefusesBadStyles) {
   expectBadInput("style -o '" + png + "' --light 0,0,0", "light direction");
   expectBadInput("style -o '" + png + "' --color 2,0,0", "colour components");
   expectBadInput("style -o '" + png + "' --texture '" + (dir / "none.png").string() + "'", "cannot read the texture");
+}
+
+// Issue 28: before a large allocation lwv checks that it fits in the memory available
+// (LWV_MEMORY_LIMIT stands in for the system's figure here) and otherwise refuses in one line
+// naming the need and the limit, exit 1, leaving no output. Fails first on the code before,
+// which preprocessed whatever it was given (and was killed by the kernel when memory ran out).
+TEST(CliMemory, AVolumeThatDoesNotFitIsRefusedInOneLineNamingTheNeedAndTheLimit) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string();
+  const auto refused = [&](const std::string& args, const std::string& limit, const std::string& reason) {
+    const auto r = runLwv(args, "LWV_MEMORY_LIMIT=" + limit);
+    EXPECT_EQ(r.signal, 0) << args;
+    EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << args << "\n" << r.err;
+  };
+  // The tooth: 1 558 802 voxels of 1 byte, preprocessing's peak at least 10 B per voxel.
+  refused("preprocess '" + kSample + "' -o '" + bundle + "'", "1M",
+          "not enough memory: reading the voxels needs 1.5 MiB, 1.0 MiB available (LWV_MEMORY_LIMIT)");
+  refused("preprocess '" + kSample + "' -o '" + bundle + "'", "12M",
+          "tooth_103x94x161_uint8.raw.gz: not enough memory: preprocessing needs 14.9 MiB, 12.0 MiB available (LWV_MEMORY_LIMIT)");
+  EXPECT_FALSE(std::filesystem::exists(bundle)) << "no output from a refused run";
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 8 -o '" + bundle + "'").exitCode, 0);
+  refused("render '" + bundle + "' -o '" + (dir / "t.png").string() + "'", "4M", "not enough memory: reading the bundle needs");
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.png"));
+  const auto fits = runLwv("preprocess '" + kSample + "' --branches 8 -o '" + (dir / "again.lwv").string() + "'",
+                           "LWV_MEMORY_LIMIT=64M");
+  EXPECT_EQ(fits.exitCode, 0) << fits.err;
+  // A limit that is no size is a usage error, not a limit of 0 bytes.
+  for (const char* bad : {"12X", "M", "-5", "1.5G"}) {
+    const auto r = runLwv("info '" + kSample + "'", std::string("LWV_MEMORY_LIMIT=") + bad);
+    EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("LWV_MEMORY_LIMIT: not a size"), std::string::npos) << r.err;
+  }
 }

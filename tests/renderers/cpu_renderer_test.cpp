@@ -506,4 +506,155 @@ TEST_F(CpuRenderer, ARaisedCancelFlagStopsTheFrameAndALoweredOneLeavesItWhole) {
   cancel = false;
   EXPECT_EQ(renderer_->render(nullptr).rgba, whole.rgba);
   renderer_->setCancelFlag(nullptr);
+
+// ---- issue 28: the memory guard and the compact layout ---------------------------------------
+
+namespace {
+
+/// LWV_MEMORY_LIMIT for one scope (the renderer asks lwv/memory_budget.hpp at every scene).
+class MemoryLimit {
+ public:
+  explicit MemoryLimit(const std::string& limit) { setenv("LWV_MEMORY_LIMIT", limit.c_str(), 1); }
+  ~MemoryLimit() { unsetenv("LWV_MEMORY_LIMIT"); }
+  MemoryLimit(const MemoryLimit&) = delete;
+  MemoryLimit& operator=(const MemoryLimit&) = delete;
+};
+
+/// Two blobs on a ramp in three branches (x thirds), stored as `type` over its range: the
+/// compact layout reads 8- and 16-bit voxels through a table, float32 ones normalized in place.
+SceneData twoBlobsOf(lwv::ScalarType type) {
+  const double top = type == lwv::ScalarType::UInt8 ? 255 : type == lwv::ScalarType::Float32 ? 1 : 3000;
+  const double bottom = type == lwv::ScalarType::Int16 ? -1000 : 0;
+  SceneData s = makeScene({56, 40, 32}, [](double x, double y, double z) {
+    const auto blob = [&](double cx, double cy, double cz, double r2) {
+      return std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz)) / r2);
+    };
+    return 0.15 * y / 39 + 0.8 * std::max(blob(17, 18, 14, 40), blob(38, 22, 18, 60));
+  }, {1, 1.2, 0.9}, [](double x, double, double) { return static_cast<lwv::BranchId>(x < 18 ? 0 : x < 37 ? 1 : 2); });
+  std::vector<double> values(s.volume.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = bottom + (top - bottom) * s.volume.view().valueAt(i);
+  s.volume = lwv::kernel::makeVolume(s.volume.dims, type, values, s.volume.spacing);
+  return s;
+}
+
+lwv::TransferFunctionTable threeRows() {
+  lwv::TransferFunctionTable t(3, 256);
+  for (std::size_t b = 60; b < 256; ++b) {
+    t.at(0, b) = {1.f, 0.3f, 0.2f, 0.2f};
+    t.at(1, b) = {0.2f, 0.9f, 0.3f, 0.4f};
+    t.at(2, b) = {0.3f, 0.4f, 1.f, 0.1f + 0.5f * static_cast<float>(b) / 255.f};
+  }
+  return t;
+}
+
+std::string bytesLimit(std::uint64_t bytes) { return std::to_string(bytes); }
+
+}  // namespace
+
+// Where the float layout does not fit and the compact one does, the renderer takes the compact
+// one, says so in its stats, and draws the same image bit for bit (and traces the same samples):
+// shaded, in both label modes, for every voxel type, in float and in double precision.
+TEST_F(CpuRenderer, TheCompactLayoutIsChosenWhereTheFloatOneDoesNotFitAndDrawsTheSameImages) {
+  const auto camera = lwv::framingCamera({56, 40, 32}, {1, 1.2, 0.9}, 35, 25, 1.1, false);
+  for (auto type : {lwv::ScalarType::UInt8, lwv::ScalarType::Int16, lwv::ScalarType::UInt16, lwv::ScalarType::Float32}) {
+    const SceneData s = twoBlobsOf(type);
+    const std::uint64_t voxels = s.volume.size();
+    for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified})
+      for (bool reference : {false, true}) {
+        lwv::RenderSettings st;
+        st.labelMode = mode;
+        st.referenceQuality = reference;
+        lwv::RenderStats floatStats, compactStats;
+        const auto floatImage = render(s, threeRows(), camera, {67, 49}, st, &floatStats);
+        const auto floatTrace = renderer_->trace({{20.5, 24.5}, {40.5, 20.5}});
+        lwv::Image compactImage;
+        std::vector<lwv::RayTrace> compactTrace;
+        {
+          // Between the layouts' needs: 7 B per voxel for the float one; 1 B per voxel and the
+          // table of normalized values (1 KiB for 8 bits, 256 KiB for 16) for the compact one.
+          const std::uint64_t table = lwv::bytesPerVoxel(type) == 2 ? 65536 * 4 : 1024;
+          const MemoryLimit limit(bytesLimit((7 * voxels + voxels + table) / 2));
+          compactImage = render(s, threeRows(), camera, {67, 49}, st, &compactStats);
+          compactTrace = renderer_->trace({{20.5, 24.5}, {40.5, 20.5}});
+        }
+        const std::string what = std::string(lwv::toString(type)) + (reference ? " reference" : "") +
+                                 (mode == lwv::LabelMode::Classified ? " classified" : "");
+        EXPECT_EQ(floatStats.voxelLayout, "float") << what;
+        EXPECT_EQ(compactStats.voxelLayout, "compact") << what;
+        EXPECT_EQ(compactStats.gradients, "on the fly") << what;
+        EXPECT_LE(compactStats.voxelBytes, voxels + 65536 * 4) << what;
+        EXPECT_GE(floatStats.voxelBytes, 7 * voxels) << what;
+        EXPECT_TRUE(floatImage.rgba == compactImage.rgba) << what << ": max diff " << maxAbsDifference(floatImage, compactImage);
+        ASSERT_EQ(floatTrace.size(), compactTrace.size());
+        for (std::size_t k = 0; k < floatTrace.size(); ++k) {
+          ASSERT_EQ(floatTrace[k].samples.size(), compactTrace[k].samples.size()) << what;
+          for (std::size_t j = 0; j < floatTrace[k].samples.size(); ++j) {
+            EXPECT_EQ(floatTrace[k].samples[j].scalar, compactTrace[k].samples[j].scalar) << what;
+            EXPECT_EQ(floatTrace[k].samples[j].branch, compactTrace[k].samples[j].branch) << what;
+          }
+        }
+      }
+  }
+}
+
+// Fails first on the code before issue 28, which took whatever the scene asked and was killed by
+// the kernel when the memory ran out: now a scene that fits in no layout is refused, in one
+// line naming the need and the limit, and the renderer holds no half-made scene.
+TEST_F(CpuRenderer, ASceneThatFitsInNoLayoutIsRefusedNamingTheNeedAndTheLimit) {
+  const SceneData s = twoBlobsOf(lwv::ScalarType::UInt8);
+  {
+    const MemoryLimit limit("2K");
+    try {
+      renderer_->setScene(s.scene());
+      FAIL() << "a scene of " << s.volume.size() << " voxels fitted in 2 KiB";
+    } catch (const lwv::PluginError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("not enough memory: the volume's compact layout needs 71.0 KiB, 2.0 KiB available (LWV_MEMORY_LIMIT)"),
+                std::string::npos)
+          << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos);
+    }
+  }
+  EXPECT_THROW(renderer_->render(nullptr), lwv::PluginError) << "no scene after the refusal";
+  const auto image = render(s, threeRows(), orthoFront(s.volume), {20, 20}, {});
+  EXPECT_TRUE(allFinite(image)) << "the next scene that fits renders";
+}
+
+// Precomputed gradients that do not fit are taken on the fly: the image is the on-the-fly one.
+TEST_F(CpuRenderer, PrecomputedGradientsThatDoNotFitAreTakenOnTheFly) {
+  const SceneData s = twoBlobsOf(lwv::ScalarType::UInt8);
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 35, 25, 1.1, false);
+  lwv::RenderSettings onTheFly;
+  const auto expected = render(s, threeRows(), camera, {41, 33}, onTheFly);
+  lwv::RenderSettings precomputed;
+  precomputed.gradientMode = lwv::GradientMode::Precomputed;
+  lwv::RenderStats stats;
+  const auto packed = render(s, threeRows(), camera, {41, 33}, precomputed, &stats);
+  EXPECT_EQ(stats.gradients, "precomputed");
+  {
+    const MemoryLimit limit(bytesLimit(7 * s.volume.size()));  // the float layout fits, its 8 B of packed gradients do not
+    const auto image = render(s, threeRows(), camera, {41, 33}, precomputed, &stats);
+    EXPECT_EQ(stats.voxelLayout, "float");
+    EXPECT_EQ(stats.gradients, "on the fly");
+    EXPECT_TRUE(image.rgba == expected.rgba) << "max diff " << maxAbsDifference(image, expected);
+  }
+  // The tolerance the compact layout's on-the-fly gradients keep from the precomputed ones here.
+  EXPECT_LT(maxAbsDifference(packed, expected), 0.1);
+}
+
+// A split's new labels reach the compact layout too (it reads the scene's labels in place and
+// lists every brick's branches again).
+TEST_F(CpuRenderer, NewLabelsReachTheCompactLayout) {
+  SplitScenes s = splitScenes();
+  const lwv::RenderSettings st;
+  const auto camera = orthoFront(s.after.volume);
+  const auto fresh = render(s.after, s.table, camera, {40, 36}, st);
+  const MemoryLimit limit(bytesLimit(3 * s.before.volume.size()));
+  lwv::RenderStats stats;
+  render(s.before, s.table, camera, {40, 36}, st, &stats);
+  EXPECT_EQ(stats.voxelLayout, "compact");
+  renderer_->updateLabels(s.after.scene());
+  renderer_->updateTransferFunctions(s.table, {});
+  const auto updated = renderer_->render(nullptr);
+  EXPECT_TRUE(updated.rgba == fresh.rgba) << "max diff " << maxAbsDifference(updated, fresh);
 }

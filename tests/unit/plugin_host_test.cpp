@@ -62,7 +62,7 @@ TEST(PluginHost, EachBrokenPluginIsRefusedWithItsReason) {
       {"not_a_library", "not a loadable library"},
       {"no_entry", "exports no lwv_plugin_entry: not an lwv plugin"},
       {"wrong_abi_major", "built for SDK ABI 99.0"},
-      {"newer_abi_minor", "built for SDK ABI 1.5, this lwv accepts 1.0 to 1.4"},
+      {"newer_abi_minor", "built for SDK ABI 1.6, this lwv accepts 1.0 to 1.5"},
       {"wrong_cxx_abi", "C++ library ABI 'libfoo-9'"},
       {"throwing_factory", "factory threw: cannot initialise the fixture"},
       {"null_factory", "no factory"},

@@ -94,7 +94,9 @@ Command addRenderCommand(CLI::App& app) {
       const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
       std::cout << nlohmann::json{{"renderer", session.name()}, {"frames", o->frames}, {"median_ms", median},
                                   {"min_ms", ms.front()},        {"rays", stats.rays},   {"samples", stats.samples},
-                                  {"width", image.width},        {"height", image.height}}
+                                  {"width", image.width},        {"height", image.height},
+                                  {"layout", stats.voxelLayout}, {"gradients", stats.gradients},
+                                  {"voxel_bytes", stats.voxelBytes}}
                        .dump()
                 << "\n";
     }

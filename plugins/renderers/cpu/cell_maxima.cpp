@@ -5,14 +5,18 @@
 
 namespace lwv::cpu {
 
-void CellMaxima::build(const rendering::SampledVolume& v) {
+std::uint8_t CellMaxima::levelOf(float value) {
+  return static_cast<std::uint8_t>(std::clamp(std::ceil(255.0 * static_cast<double>(value)), 0.0, 255.0));
+}
+
+void CellMaxima::spreadOverCells(const lwv::Dims& dims) {
   // Separable: the maximum over {x, x + 1}, then over {y, y + 1}, then {z, z + 1}. At an upper
   // border the "+1" voxel is the voxel itself, as Cell's strides never reach past it there.
-  const std::size_t nx = v.dims[0], ny = v.dims[1], nz = v.dims[2];
-  std::vector<float> m(v.values.size());
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
+  auto& m = levels_;
   for (std::size_t i = 0; i < m.size(); ++i) {
     const std::size_t x = i % nx;
-    m[i] = std::max(v.values[i], v.values[x + 1 < nx ? i + 1 : i]);
+    m[i] = std::max(m[i], m[x + 1 < nx ? i + 1 : i]);
   }
   for (std::size_t z = 0; z < nz; ++z)
     for (std::size_t y = 0; y + 1 < ny; ++y)
@@ -22,9 +26,6 @@ void CellMaxima::build(const rendering::SampledVolume& v) {
       }
   const std::size_t slice = nx * ny;
   for (std::size_t i = 0; i + slice < m.size(); ++i) m[i] = std::max(m[i], m[i + slice]);
-  levels_.resize(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i)
-    levels_[i] = static_cast<std::uint8_t>(std::clamp(std::ceil(255.0 * static_cast<double>(m[i])), 0.0, 255.0));
 }
 
 std::uint32_t CellMaxima::levelFor(float transparentBelow) {

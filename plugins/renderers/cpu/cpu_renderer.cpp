@@ -25,22 +25,88 @@ MarchConfig configOf(const lwv::RenderSettings& s, const lwv::Camera& camera) {
   return c;
 }
 
+SceneShape shapeOf(const lwv::Scene& scene) {
+  return {scene.volume.size(), scene.volume.type, scene.labels.data != nullptr, scene.property != nullptr};
+}
+
+// The scene's grid and second property, without a copy of its scalars or labels (the compact
+// layout reads those in place). Checks what rendering::sampleScene checks.
+rendering::SampledVolume outlineOf(const lwv::Scene& scene) {
+  const lwv::VolumeView& v = scene.volume;
+  if (!v.data || v.size() == 0) throw lwv::PluginError("cpu renderer: the scene has no volume");
+  if (scene.labels.data && scene.labels.dims != v.dims) throw lwv::PluginError("cpu renderer: labels and volume differ in size");
+  rendering::SampledVolume s;
+  s.dims = v.dims;
+  s.spacing = v.spacing;
+  if (scene.property) {
+    s.property.resize(v.size());
+    for (std::size_t i = 0; i < s.property.size(); ++i) s.property[i] = static_cast<float>(scene.property[i]) / 255.f;
+  }
+  return s;
+}
+
 }  // namespace
 
+template <typename F>
+decltype(auto) CpuRenderer::withValues(F&& f) const {
+  if (layout_ == VoxelLayout::Float) return f(FloatCopy{volume_.values.data()});
+  switch (scene_.type) {
+    case lwv::ScalarType::UInt8: return f(LookupValues<std::uint8_t>{static_cast<const std::uint8_t*>(scene_.data), valueTable_.data()});
+    case lwv::ScalarType::UInt16:
+    case lwv::ScalarType::Int16: return f(LookupValues<std::uint16_t>{static_cast<const std::uint16_t*>(scene_.data), valueTable_.data()});
+    case lwv::ScalarType::Float32: break;
+  }
+  return f(InPlaceFloats{scene_});
+}
+
 void CpuRenderer::setScene(const lwv::Scene& scene) {
-  rendering::SampledVolume s = rendering::sampleScene(scene, "cpu");
-  volume_ = std::move(s);
+  // What the previous scene made goes first: the new one is measured against the memory without it.
+  volume_ = {};
   packed_.clear();
+  maxima_ = {};
+  valueTable_.clear();
+  scene_ = {};
+  sceneLabels_ = nullptr;
+  layout_ = chooseLayout(shapeOf(scene), lwv::availableMemory());
+  volume_ = layout_ == VoxelLayout::Float ? rendering::sampleScene(scene, "cpu") : outlineOf(scene);
+  scene_ = scene.volume;
+  sceneLabels_ = scene.labels.data;
+  if (layout_ == VoxelLayout::Compact) valueTable_ = normalizedTableOf(scene_);
   prepareGradients();
-  maxima_.build(volume_);
-  occupancy_.build(volume_);
+  withValues([&](const auto& values) { maxima_.build(volume_.dims, values); });
+  buildSkipping();
+}
+
+void CpuRenderer::buildSkipping() {
+  withValues([&](const auto& values) {
+    const lwv::BranchId* l = labels();
+    occupancy_.build(volume_.dims, [&](std::size_t i) { return values[i]; },
+                     [l](std::size_t i) { return l ? l[i] : lwv::BranchId{0}; });
+  });
   if (table_.rows) occupancy_.classify(table_);
+}
+
+const lwv::BranchId* CpuRenderer::labels() const {
+  if (layout_ == VoxelLayout::Compact) return sceneLabels_;
+  return volume_.labels.empty() ? nullptr : volume_.labels.data();
+}
+
+std::uint64_t CpuRenderer::voxelBytes() const {
+  const auto bytes = [](const auto& v) { return static_cast<std::uint64_t>(v.size() * sizeof(v[0])); };
+  return bytes(volume_.values) + bytes(volume_.labels) + bytes(volume_.gradients) + bytes(volume_.property) +
+         bytes(valueTable_) + packed_.bytes() + maxima_.bytes();
 }
 
 void CpuRenderer::updateLabels(const lwv::Scene& scene) {
   // The values, gradients and cell maxima stay: only the labels and the bricks' branch lists change.
-  if (volume_.values.empty() || scene.volume.dims != volume_.dims || !rendering::takeLabels(volume_, occupancy_, scene.labels))
-    return setScene(scene);
+  if (!hasScene() || scene.volume.dims != volume_.dims) return setScene(scene);
+  if (layout_ == VoxelLayout::Compact) {  // no copy to compare with: every brick's branches listed again
+    if (!scene.labels.data || !sceneLabels_) return setScene(scene);
+    scene_ = scene.volume;
+    sceneLabels_ = scene.labels.data;
+    return buildSkipping();
+  }
+  if (!rendering::takeLabels(volume_, occupancy_, scene.labels)) return setScene(scene);
   if (table_.rows) occupancy_.classify(table_);
 }
 
@@ -88,10 +154,15 @@ void CpuRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewpo
 void CpuRenderer::prepareGradients() {
   // Precomputed gradients live with the scalars, quantized (8 B per voxel), for float marching,
   // and as floats of their own (12 B per voxel) for the double-precision reference; only the form
-  // in use is kept.
-  const bool precomputed = settings_.gradientMode == lwv::GradientMode::Precomputed && settings_.shading &&
-                           !volume_.values.empty();
-  const bool packed = precomputed && !settings_.referenceQuality;
+  // in use is kept. The compact layout, and the float layout where they do not fit in the memory
+  // available, take gradients on the fly (issue 28).
+  const bool asked = settings_.gradientMode == lwv::GradientMode::Precomputed && settings_.shading && hasScene() &&
+                     layout_ == VoxelLayout::Float;
+  const bool reference = settings_.referenceQuality;
+  const bool held = reference ? !volume_.gradients.empty() : !packed_.empty();
+  const bool precomputed =
+      asked && (held || lwv::availableMemory().fits(precomputedGradientBytes(volume_.values.size(), reference)));
+  const bool packed = precomputed && !reference;
   if (packed && packed_.empty()) packed_.build(volume_);
   if (!packed) packed_.clear();
   if (precomputed && !packed && volume_.gradients.empty()) volume_.gradients = precomputeGradients(volume_);
@@ -102,12 +173,12 @@ unsigned CpuRenderer::threadCount() const {
   return rendering::workerCount(settings_.threads);
 }
 
-template <typename Real>
-lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stats) const {
+template <typename Real, typename Values>
+lwv::Image CpuRenderer::renderAt(const Values& values, const lwv::Viewport& vp, lwv::RenderStats& stats) const {
   lwv::Image image(vp.width, vp.height);
   MarchConfig config = configOf(settings_, camera_);
   config.labelTransparent = false;  // an image needs no branch of a transparent sample
-  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, &maxima_, table_, occupancy_, config);
+  const RayMarcher<Real, Values> marcher(volume_, values, labels(), &packed_, &steps_, &maxima_, table_, occupancy_, config);
   const auto& bg = settings_.background;
   const lwv::RayGenerator rays(camera_, vp);
   // Tiles of 16×16 pixels: neighbouring rays read the same voxels while they are in cache.
@@ -152,23 +223,29 @@ lwv::Image CpuRenderer::renderAt(const lwv::Viewport& vp, lwv::RenderStats& stat
 }
 
 lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
-  if (volume_.values.empty()) throw lwv::PluginError("cpu renderer: no scene");
+  if (!hasScene()) throw lwv::PluginError("cpu renderer: no scene");
   if (table_.rows == 0) throw lwv::PluginError("cpu renderer: no transfer functions");
   const auto start = std::chrono::steady_clock::now();
   lwv::RenderStats s;
   const lwv::Viewport vp = scaledViewport(viewport_, settings_);
-  lwv::Image image = settings_.referenceQuality ? renderAt<double>(vp, s) : renderAt<float>(vp, s);
+  lwv::Image image = withValues([&](const auto& values) {
+    return settings_.referenceQuality ? renderAt<double>(values, vp, s) : renderAt<float>(values, vp, s);
+  });
   if (image.width == 0) return {};  // cancelled
   if (vp.width != viewport_.width || vp.height != viewport_.height) image = upscale(image, viewport_);
   s.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.voxelLayout = nameOf(layout_);
+  s.gradients = packed_.empty() && volume_.gradients.empty() ? "on the fly" : "precomputed";
+  s.voxelBytes = voxelBytes();
   if (stats) *stats = s;
   return image;
 }
 
-template <typename Real>
-std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoint>& pixels) const {
+template <typename Real, typename Values>
+std::vector<lwv::RayTrace> CpuRenderer::traceAt(const Values& values, const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<Real> marcher(volume_, &packed_, &steps_, &maxima_, table_, occupancy_, configOf(settings_, camera_));
+  const RayMarcher<Real, Values> marcher(volume_, values, labels(), &packed_, &steps_, &maxima_, table_, occupancy_,
+                                         configOf(settings_, camera_));
   const lwv::RayGenerator rays(camera_, viewport_);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
@@ -188,8 +265,10 @@ std::vector<lwv::RayTrace> CpuRenderer::traceAt(const std::vector<lwv::PixelPoin
 }
 
 std::vector<lwv::RayTrace> CpuRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
-  if (volume_.values.empty() || table_.rows == 0) throw lwv::PluginError("cpu renderer: no scene to trace");
-  return settings_.referenceQuality ? traceAt<double>(pixels) : traceAt<float>(pixels);
+  if (!hasScene() || table_.rows == 0) throw lwv::PluginError("cpu renderer: no scene to trace");
+  return withValues([&](const auto& values) {
+    return settings_.referenceQuality ? traceAt<double>(values, pixels) : traceAt<float>(values, pixels);
+  });
 }
 
 }  // namespace lwv::cpu

@@ -10,6 +10,8 @@
 #include "step_table.hpp"
 #include "transfer_table.hpp"
 #include "volume_sampler.hpp"
+#include "voxel_layout.hpp"
+#include "voxel_values.hpp"
 
 namespace lwv::cpu {
 
@@ -30,16 +32,27 @@ class CpuRenderer : public lwv::Renderer {
   void setCancelFlag(const std::atomic<bool>* cancel) override { cancel_ = cancel; }
 
  private:
-  template <typename Real>
-  lwv::Image renderAt(const lwv::Viewport& viewport, lwv::RenderStats& stats) const;
-  template <typename Real>
-  std::vector<lwv::RayTrace> traceAt(const std::vector<lwv::PixelPoint>& pixels) const;
+  template <typename Real, typename Values>
+  lwv::Image renderAt(const Values& values, const lwv::Viewport& viewport, lwv::RenderStats& stats) const;
+  template <typename Real, typename Values>
+  std::vector<lwv::RayTrace> traceAt(const Values& values, const std::vector<lwv::PixelPoint>& pixels) const;
+  /// Calls f with the reader of the scalars the layout holds (voxel_values.hpp).
+  template <typename F>
+  decltype(auto) withValues(F&& f) const;
+  const lwv::BranchId* labels() const;
+  bool hasScene() const { return scene_.data != nullptr; }
+  std::uint64_t voxelBytes() const;
   unsigned threadCount() const;
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   void prepareCorrection();
   void prepareGradients();
+  void buildSkipping();
 
-  SampledVolume volume_;
+  VoxelLayout layout_ = VoxelLayout::Float;
+  lwv::VolumeView scene_;                   // the scene's voxels (the compact layout reads them in place)
+  const lwv::BranchId* sceneLabels_ = nullptr;  // the scene's labels, likewise, or null
+  std::vector<float> valueTable_;           // compact, 8- or 16-bit voxels: their normalized values
+  SampledVolume volume_;  // the grid; in the float layout the scalars and labels too
   PackedVoxels packed_;  // scalars with precomputed gradients (float marching), or empty
   TableCopy table_;
   CellMaxima maxima_;  // per cell, its largest scalar (the finest empty-space skipping)

@@ -32,6 +32,7 @@ class PackedVoxels {
 
   bool empty() const { return voxels_.empty(); }
   void clear() { std::vector<PackedVoxel>().swap(voxels_); }
+  std::uint64_t bytes() const { return voxels_.size() * sizeof(PackedVoxel); }
 
   /// The scalars and their central differences (rendering::centralDifference).
   void build(const rendering::SampledVolume& v);

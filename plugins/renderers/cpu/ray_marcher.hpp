@@ -22,6 +22,7 @@
 #include "packed_voxels.hpp"
 #include "step_table.hpp"
 #include "transfer_table.hpp"
+#include "voxel_values.hpp"
 #include "volume_sampler.hpp"
 
 namespace lwv::cpu {
@@ -47,15 +48,17 @@ struct MarchConfig {
   bool labelTransparent = true;  // also label samples below every table's first opacity (traces)
 };
 
-template <typename Real>
+/// `Values`: where the scalars are read (voxel_values.hpp: the float copy or the scene's voxels
+/// in place); `v` gives the grid, the spacing, the property and any precomputed float gradients.
+template <typename Real, typename Values>
 class RayMarcher {
  public:
-  /// `packed`: the scalars with their precomputed gradients, `steps`: the step-corrected tables
-  /// (both for float marching), `maxima`: the cells' largest scalars (cell-level skipping); each
-  /// null or empty where not prepared.
-  RayMarcher(const SampledVolume& v, const PackedVoxels* packed, const StepTable* steps, const CellMaxima* maxima,
-             const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
-      : v_(v), packed_(packed), steps_(steps), maxima_(maxima), t_(t), o_(o), c_(c), grid_(v) {
+  /// `labels`: one per voxel, or null (every voxel is branch 0). `packed`: the scalars with their
+  /// precomputed gradients, `steps`: the step-corrected tables (both for float marching),
+  /// `maxima`: the cells' largest scalars (cell-level skipping); each null or empty where not prepared.
+  RayMarcher(const SampledVolume& v, const Values& values, const lwv::BranchId* labels, const PackedVoxels* packed,
+             const StepTable* steps, const CellMaxima* maxima, const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
+      : v_(v), values_(values), labels_(labels), packed_(packed), steps_(steps), maxima_(maxima), t_(t), o_(o), c_(c), grid_(v) {
     voxel_ = std::min({v.spacing[0], v.spacing[1], v.spacing[2]});
     lo_ = lwv::boxLow(v.dims);
     hi_ = lwv::boxHigh(v.dims);
@@ -226,7 +229,7 @@ class RayMarcher {
     }
     Real gradient[3] = {0, 0, 0};
     const bool packed = scalarAndGradient(cell, s.scalar, gradient);
-    const bool nearestLabels = c_.labelMode == lwv::LabelMode::Nearest || v_.labels.empty();
+    const bool nearestLabels = c_.labelMode == lwv::LabelMode::Nearest || !labels_;
     if (s.scalar < transparentBelow_ && c_.labelMode == lwv::LabelMode::Nearest) {
       s.opacity = 0;  // transparent in every branch: no lookup, no shading
       s.preCorrected = 0;
@@ -284,7 +287,7 @@ class RayMarcher {
         return true;
       }
     }
-    scalar = trilinear(v_, cell);
+    scalar = trilinearOf<Real>(values_, cell);
     return false;
   }
 
@@ -297,7 +300,7 @@ class RayMarcher {
     c.corrected = 0;
     for (int k = 0; k < 8; ++k) {
       Real sil = 0;
-      const Rgba4<Real> e = styled(v_.labels[cell.base + cell.offset(k)], scalar, property, sil);
+      const Rgba4<Real> e = styled(labels_[cell.base + cell.offset(k)], scalar, property, sil);
       const Real w = cell.weight(k);
       c.r += w * e.r * e.a;  // interpolate premultiplied
       c.g += w * e.g * e.a;
@@ -321,10 +324,10 @@ class RayMarcher {
   // The label of the cell's corner nearest to the sample (on the upper border the cell's lower
   // corner is one voxel in, with weight 1 on the border voxel, which this then picks).
   [[gnu::always_inline]] lwv::BranchId labelAt(const Cell<Real>& cell) const {
-    if (v_.labels.empty()) return 0;
+    if (!labels_) return 0;
     const std::size_t i = cell.base + (cell.fx >= Real(0.5) ? cell.sx : 0) + (cell.fy >= Real(0.5) ? cell.sy : 0) +
                           (cell.fz >= Real(0.5) ? cell.sz : 0);
-    return v_.labels[i];
+    return labels_[i];
   }
 
   // The branch's table entry (its style already applied), its 2-D widgets, and its silhouette strength.
@@ -343,10 +346,18 @@ class RayMarcher {
     if (packedGradient)
       g = {packedGradient[0], packedGradient[1], packedGradient[2]};
     else
-      g = v_.gradients.empty() ? sampleGradient<Real>(v_, p[0], p[1], p[2]) : interpolatedGradient(v_, cell);
+      g = v_.gradients.empty() ? gradientOnTheFly(p) : interpolatedGradient(v_, cell);
     for (int a = 0; a < 3; ++a) n[a] = g[static_cast<std::size_t>(a)] * invSpacing_[a];
     length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     return length > static_cast<Real>(lwv::ShadingModel::minGradient);
+  }
+
+  // Central differences of the interpolated field, half a voxel each way (rendering::sampleGradient's).
+  std::array<Real, 3> gradientOnTheFly(const Real* p) const {
+    const Real h = Real(0.5);
+    const auto at = [&](Real x, Real y, Real z) { return trilinearOf<Real>(values_, Cell<Real>(grid_, x, y, z)); };
+    return {at(p[0] + h, p[1], p[2]) - at(p[0] - h, p[1], p[2]), at(p[0], p[1] + h, p[2]) - at(p[0], p[1] - h, p[2]),
+            at(p[0], p[1], p[2] + h) - at(p[0], p[1], p[2] - h)};
   }
 
   // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
@@ -390,6 +401,8 @@ class RayMarcher {
   }
 
   const SampledVolume& v_;
+  Values values_;
+  const lwv::BranchId* labels_;
   const PackedVoxels* packed_;
   const StepTable* steps_;
   const CellMaxima* maxima_;

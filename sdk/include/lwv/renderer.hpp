@@ -56,6 +56,12 @@ struct RenderStats {
   /// Table rows copied to the renderer's own memory since the previous render (a GPU renderer
   /// uploads only the rows a tool changed); renderers that do not count report 0.
   std::uint64_t tableRowsUploaded = 0;
+  /// ABI 1.5: how the renderer holds the scene's voxels (the CPU renderer: "float" or "compact",
+  /// chosen from the memory available), whether gradients are "precomputed" or "on the fly", and
+  /// the bytes of its own it keeps for the voxels; empty and 0 where a renderer does not say.
+  std::string voxelLayout;
+  std::string gradients;
+  std::uint64_t voxelBytes = 0;
 };
 
 /// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).

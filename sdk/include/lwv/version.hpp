@@ -9,7 +9,7 @@
 #include <cstddef>  // defines the libstdc++ macros read below
 
 #define LWV_SDK_ABI_MAJOR 1
-#define LWV_SDK_ABI_MINOR 4  // 1.1: Scene::property, Renderer::updateTransferFunction2D, ::updateLitSpheres; 1.2: Renderer::updateLabels; 1.3: Camera::roll; 1.4: Renderer::setCancelFlag
+#define LWV_SDK_ABI_MINOR 5  // 1.1: Scene::property, Renderer::updateTransferFunction2D, ::updateLitSpheres; 1.2: Renderer::updateLabels; 1.3: Camera::roll; 1.4: Renderer::setCancelFlag; 1.5: RenderStats::voxelLayout, ::gradients, ::voxelBytes
 
 // The interfaces are C++ classes, so a plugin must also be built with the host's C++ standard
 // library ABI. The tag names it; the host refuses a plugin whose tag differs.

@@ -1,0 +1,74 @@
+// Where the ray marcher reads a voxel's normalized scalar: the renderer's float copy (the float
+// layout, 4 B per voxel of its own), or the scene's own voxels in place (the compact layout, none:
+// issue 28). Every reader gives the same float for a voxel as the copy holds — the 8- and 16-bit
+// readers look it up in a table of float(normalize(code)) made once — so that the layouts give
+// identical images; the interpolation is the same code for all (trilinearOf).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <lwv/volume.hpp>
+
+#include "volume_sampler.hpp"
+
+namespace lwv::cpu {
+
+/// The float layout: the renderer's normalized copy.
+struct FloatCopy {
+  const float* values;
+  float operator[](std::size_t i) const { return values[i]; }
+};
+
+/// 8- or 16-bit voxels in place, through the table of their normalized values (int16 is read as
+/// its 16 bits, the table indexed accordingly).
+template <typename Code>
+struct LookupValues {
+  const Code* codes;
+  const float* table;  // 2^(8·sizeof(Code)) entries
+  float operator[](std::size_t i) const { return table[codes[i]]; }
+};
+
+/// float32 voxels in place, normalized as sampleScene does (in double, then rounded to float).
+struct InPlaceFloats {
+  lwv::VolumeView view;
+  float operator[](std::size_t i) const { return static_cast<float>(view.normalize(static_cast<const float*>(view.data)[i])); }
+};
+
+/// The table of LookupValues for a scene's volume of 8- or 16-bit voxels; empty for float32.
+inline std::vector<float> normalizedTableOf(const lwv::VolumeView& v) {
+  std::vector<float> table;
+  switch (v.type) {
+    case lwv::ScalarType::UInt8:
+      table.resize(256);
+      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
+      break;
+    case lwv::ScalarType::UInt16:
+      table.resize(65536);
+      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
+      break;
+    case lwv::ScalarType::Int16:
+      table.resize(65536);
+      for (std::size_t c = 0; c < table.size(); ++c)
+        table[c] = static_cast<float>(v.normalize(static_cast<double>(static_cast<std::int16_t>(static_cast<std::uint16_t>(c)))));
+      break;
+    case lwv::ScalarType::Float32: break;
+  }
+  return table;
+}
+
+/// Trilinear interpolation over a cell, in the order of rendering::trilinearField (so that a
+/// reader giving the same floats gives the same result).
+template <typename Real, typename Values>
+[[gnu::always_inline]] inline Real trilinearOf(const Values& f, const rendering::Cell<Real>& c) {
+  const std::size_t b = c.base;
+  const Real c00 = f[b] + c.fx * (f[b + c.sx] - f[b]);
+  const Real c10 = f[b + c.sy] + c.fx * (f[b + c.sy + c.sx] - f[b + c.sy]);
+  const Real c01 = f[b + c.sz] + c.fx * (f[b + c.sz + c.sx] - f[b + c.sz]);
+  const Real c11 = f[b + c.sz + c.sy] + c.fx * (f[b + c.sz + c.sy + c.sx] - f[b + c.sz + c.sy]);
+  const Real c0 = c00 + c.fy * (c10 - c00);
+  const Real c1 = c01 + c.fy * (c11 - c01);
+  return c0 + c.fz * (c1 - c0);
+}
+
+}  // namespace lwv::cpu
