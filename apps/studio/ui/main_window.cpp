@@ -93,10 +93,9 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
             closeProgress();
             try {
               document_.open(std::move(bundle), bundlePath, preferredRenderer_);
-            } catch (const kernel::InputError& e) {
-              lastError_ = QString::fromStdString(e.what());
-              showMessage(lastError_);
+            } catch (const kernel::InputError& e) {  // e.g. the renderer's memory guard (issue 28): a dialog, as the loader's
               updateActions();
+              failOpening(QString::fromStdString(e.what()));
               return;
             }
             setWindowTitle(tr("lwv-studio — %1[*]").arg(QFileInfo(openingPath_).fileName()));
