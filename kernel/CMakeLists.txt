@@ -14,7 +14,7 @@ set(LWV_KERNEL_SOURCES
   image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp
   topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
   features/susan.cpp features/histogram2d.cpp features/background.cpp
-  bundle/bundle.cpp bundle/bundle_checks.cpp bundle/susan_cache.cpp
+  bundle/bundle.cpp bundle/bundle_checks.cpp bundle/bundle_sections.cpp bundle/bricked_array.cpp bundle/susan_cache.cpp
   plugins/plugin_host.cpp plugins/shared_library.cpp
   styles/lit_sphere.cpp styles/style_json.cpp
   render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp render/branch_map.cpp render/session_view.cpp
@@ -100,3 +100,7 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)  # annotation text (image/text_raster.cpp)
 target_link_libraries(lwv_core PUBLIC PNG::PNG PRIVATE Freetype::Freetype)  # image/
 target_link_libraries(lwv_render PUBLIC ${CMAKE_DL_LIBS})  # plugins/
+# zstd (Debian libzstd-dev) compresses the bundle's per-voxel sections by bricks (issue 28).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+target_link_libraries(lwv_bundle PRIVATE PkgConfig::ZSTD)

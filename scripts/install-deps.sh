@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config git
   libboost-dev libboost-filesystem-dev libboost-graph-dev
   libspdlog-dev libfmt-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
-  zlib1g-dev libpng-dev libtbb-dev
+  zlib1g-dev libzstd-dev libpng-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
   qt6-base-dev libgl-dev

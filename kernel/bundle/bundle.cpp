@@ -7,12 +7,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bundle/bricked_array.hpp"
 #include "bundle/bundle_checks.hpp"
+#include "bundle/bundle_sections.hpp"
 #include "common/input_error.hpp"
 #include "io/checksum.hpp"
 #include "common/number_ranges.hpp"
 #include "io/atomic_file.hpp"
-#include "io/volume_format.hpp"
 #include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
@@ -25,7 +26,7 @@ namespace {
 /// labels (docs/topology-performance.md measures 10–40 B/voxel; noisy volumes take more).
 constexpr std::uint64_t kPreprocessBytesPerVoxel = 10;
 
-constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};
+constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};  // as bundle_sections.cpp checks it
 
 #pragma pack(push, 1)
 struct BranchRecordV1 {  // one full-decomposition branch as format version 1 stored it
@@ -104,91 +105,15 @@ std::vector<GrownRecord> recordsOf(const std::vector<topology::GrownVoxel>& grow
 
 // ---- reading -----------------------------------------------------------------------------------
 
-struct Sections {
-  std::uint32_t version = 0;
-  std::map<std::string, std::string> payload;
-};
+/// The per-voxel sections: bricked and compressed from format 3, raw before.
+constexpr const char* kPerVoxelTags[] = {"VOXL", "SEGM", "LABL"};
 
-/// A volume given where a bundle belongs is the usual mistake (lwv render scan.nii): the refusal
-/// names what the file is, by its name or its kind as lwv info would read it, and the way on.
-[[noreturn]] void refuseNonBundle(const fs::path& file, const std::string& what) {
-  std::string kind;
-  try {
-    switch (detectVolumeFormat(file, what)) {
-      case VolumeFormat::Dicom: kind = fs::is_directory(file) ? "a DICOM folder" : "a DICOM file"; break;
-      case VolumeFormat::Nrrd: kind = "an NRRD volume"; break;
-      case VolumeFormat::Nifti: kind = "a NIfTI volume"; break;
-      case VolumeFormat::MetaImage: kind = "a MetaImage volume"; break;
-      case VolumeFormat::Vti: kind = "a VTK image data volume"; break;
-      case VolumeFormat::Raw: {
-        const std::string name = file.filename().string();
-        if (name.ends_with(".raw") || name.ends_with(".raw.gz")) kind = "a raw volume";
-        break;
-      }
-    }
-  } catch (const InputError&) {
-    // A format lwv does not read: nothing more to say than that it is no bundle.
-  }
-  if (kind.empty()) throw InputError(what, "not an lwv bundle");
-  throw InputError(what, kind + ", not an lwv bundle (make one with lwv preprocess)");
-}
-
-Sections readSections(const fs::path& file, const std::string& what) {
-  Sections s;
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw InputError(what, "no such file");
-  if (fs::is_directory(file, ec)) refuseNonBundle(file, what);
-  const std::uint64_t size = fs::file_size(file, ec);
-  if (ec) throw InputError(what, "cannot read: " + ec.message());
-  std::ifstream in(file, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, sizeof magic);
-  if (in.gcount() != 8 || std::memcmp(magic, kMagic, 8) != 0) refuseNonBundle(file, what);
-  std::uint32_t count = 0;
-  std::uint32_t& version = s.version;
-  in.read(reinterpret_cast<char*>(&version), 4);
-  in.read(reinterpret_cast<char*>(&count), 4);
-  if (!in) throw InputError(what, "truncated bundle header");
-  if (version != kBundleFormatVersion && version != 1)
-    throw InputError(what, "bundle format version " + std::to_string(version) + ", this lwv reads version " +
-                               std::to_string(kBundleFormatVersion) + " (preprocess the volume again)");
-  // Every section is read whole, then copied into its array: twice the file at the peak.
-  memory::ensureFits(what, "reading the bundle", 2 * size);
-  std::string crcs;
-  std::uint64_t offset = 16;
-  for (std::uint32_t k = 0;; ++k) {
-    char tag[4];
-    std::uint64_t length = 0;
-    std::uint32_t crc = 0;
-    in.read(tag, 4);
-    in.read(reinterpret_cast<char*>(&length), 8);
-    in.read(reinterpret_cast<char*>(&crc), 4);
-    if (!in) throw InputError(what, "truncated: the bundle ends after " + std::to_string(k) + " sections");
-    offset += 16;
-    const std::string name(tag, 4);
-    if (length > size - std::min(offset, size))
-      throw InputError(what, "truncated: section '" + name + "' is cut off");
-    std::string payload(length, '\0');
-    in.read(payload.data(), static_cast<std::streamsize>(length));
-    offset += length;
-    if (crc32Of(payload.data(), payload.size()) != crc)
-      throw InputError(what, "corrupt: checksum mismatch in section '" + name + "'");
-    if (name == "END ") {
-      std::uint32_t all = 0;
-      if (payload.size() == 4) std::memcpy(&all, payload.data(), 4);
-      if (k != count || payload.size() != 4 || all != crc32Of(crcs.data(), crcs.size()))
-        throw InputError(what, "corrupt: the section list does not match its end record");
-      return s;
-    }
-    put(crcs, crc);
-    s.payload[name] = std::move(payload);
-  }
-}
-
-const std::string& section(const Sections& s, const std::string& tag, const std::string& what) {
-  const auto it = s.payload.find(tag);
-  if (it == s.payload.end()) throw InputError(what, "corrupt: the bundle lacks section '" + tag + "'");
-  return it->second;
+template <typename T>
+void readPerVoxel(const BundleSections& s, const std::string& tag, const lwv::Dims& dims, T* out, const std::string& what) {
+  const std::uint64_t n = lwv::voxelCount(dims);
+  if (s.version() < 3) return s.readInto(tag, out, n * sizeof(T));
+  const std::string payload = s.payload(tag, BundleSections::Check::BrickTable);
+  bricks::decode(payload, out, sizeof(T), dims, tag, what);
 }
 
 template <typename T>
@@ -245,6 +170,32 @@ void checkConsistent(const Bundle& b, const std::string& what) {
       throw InputError(what, "corrupt: a grown voxel refers out of range");
 }
 
+// A list section's bytes: compressed in runs from format 3 (at most one element per voxel).
+std::string listOf(const BundleSections& s, const std::string& tag, std::size_t elementSize, std::uint64_t voxels,
+                   const std::string& what) {
+  if (s.version() < 3) return s.payload(tag);
+  return bricks::decodeList(s.payload(tag), elementSize, std::max<std::uint64_t>(voxels, 1), tag, what);
+}
+
+// What reading holds at its peak: the arrays, and from format 3 the largest compressed section
+// while it is decoded (the raw sections of earlier formats are read straight into their arrays).
+std::uint64_t readingNeed(const BundleSections& s, std::uint64_t voxels, std::size_t bytesPerVoxel) {
+  std::uint64_t payload = 0;
+  if (s.version() >= 3)
+    for (const char* tag : kPerVoxelTags)
+      if (s.has(tag)) payload = std::max(payload, s.sizeOf(tag));
+  const std::uint64_t susan = s.has("SUSN") ? s.sizeOf("SUSN") : 0;
+  return voxels * (bytesPerVoxel + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + payload + susan;
+}
+
+void readVoxels(const BundleSections& s, Volume& v, const std::string& what) {
+  switch (lwv::bytesPerVoxel(v.type)) {
+    case 1: return readPerVoxel(s, "VOXL", v.dims, reinterpret_cast<std::uint8_t*>(v.bytes.data()), what);
+    case 2: return readPerVoxel(s, "VOXL", v.dims, reinterpret_cast<std::uint16_t*>(v.bytes.data()), what);
+    default: return readPerVoxel(s, "VOXL", v.dims, reinterpret_cast<std::uint32_t*>(v.bytes.data()), what);
+  }
+}
+
 }  // namespace
 
 void Bundle::relabel(const topology::SimplifyParams& p) {
@@ -275,51 +226,64 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
   return b;
 }
 
-void writeBundle(const Bundle& b, const fs::path& file) {
+void writeBundle(const Bundle& b, const fs::path& file, const BundleWriteOptions& options) {
   // Never write what readBundle refuses: a NaN persistence was written as null, and every later
   // command (relabel included) failed on the bundle.
   checkedNumber(b.params.persistence, ranges::kPersistence, file.string());
+  if (options.version != 2 && options.version != 3)
+    throw std::invalid_argument("writeBundle: format version " + std::to_string(options.version) + " is not written");
   OutputFile out(file);
   std::string header(kMagic, 8);
   const std::uint32_t sections = 7 + (b.susan ? 1 : 0);
-  put(header, kBundleFormatVersion);
+  put(header, options.version);
   put(header, sections);
   out.write(header);
   std::string crcs;
-  auto writeSection = [&](const char* tag, std::string_view payload) {
+  auto writeSection = [&](const char* tag, std::string_view payload, std::uint32_t crc) {
     std::string head(tag, 4);
-    const std::uint32_t crc = crc32Of(payload.data(), payload.size());
     put(head, static_cast<std::uint64_t>(payload.size()));
     put(head, crc);
     out.write(head);
     out.write(payload);
     put(crcs, crc);
   };
-  writeSection("META", metadataOf(b).dump());
-  writeSection("VOXL", bytesOf(b.volume.bytes));
-  writeSection("SEGM", bytesOf(b.voxelSegment));
-  writeSection("SEGB", bytesOf(b.decomposition.segmentBranch));
-  writeSection("BRAN", bytesOf(recordsOf(b.decomposition)));
-  writeSection("LABL", bytesOf(b.labels));
-  writeSection("GROW", bytesOf(recordsOf(b.decomposition.grown)));
+  auto writeWhole = [&](const char* tag, std::string_view payload) { writeSection(tag, payload, crc32Of(payload.data(), payload.size())); };
+  // Format 3: the per-voxel arrays by bricks, compressed on every core (bricked_array.hpp).
+  auto writePerVoxel = [&](const char* tag, const void* data, std::size_t elementSize, std::size_t count) {
+    if (options.version < 3) return writeWhole(tag, {static_cast<const char*>(data), count * elementSize});
+    const std::string payload = bricks::encode(data, elementSize, b.volume.dims, {options.level, options.threads});
+    writeSection(tag, payload, bricks::tableCrc(payload));
+  };
+  // And the lists that grow with the voxels (segments, branches, grown voxels), in runs.
+  auto writeList = [&](const char* tag, const auto& list) {
+    if (options.version < 3) return writeWhole(tag, bytesOf(list));
+    writeWhole(tag, bricks::encodeList(list.data(), sizeof(list[0]), list.size(), {options.level, options.threads}));
+  };
+  writeWhole("META", metadataOf(b).dump());
+  writePerVoxel("VOXL", b.volume.bytes.data(), lwv::bytesPerVoxel(b.volume.type), b.volume.size());
+  writePerVoxel("SEGM", b.voxelSegment.data(), sizeof(std::uint32_t), b.voxelSegment.size());
+  writeList("SEGB", b.decomposition.segmentBranch);
+  writeList("BRAN", recordsOf(b.decomposition));
+  writePerVoxel("LABL", b.labels.data(), sizeof(lwv::BranchId), b.labels.size());
+  writeList("GROW", recordsOf(b.decomposition.grown));
   if (b.susan) {
     std::string susan;
     for (double v : {b.susan->params.radius, b.susan->params.threshold, b.susan->params.k, b.susan->maxResponse}) put(susan, v);
     susan.append(bytesOf(b.susan->response));
-    writeSection("SUSN", susan);
+    writeWhole("SUSN", susan);
   }
   std::string end;
   put(end, crc32Of(crcs.data(), crcs.size()));
-  writeSection("END ", end);
+  writeWhole("END ", end);
   out.commit();
 }
 
 Bundle readBundle(const fs::path& file) {
   const std::string what = file.string();
-  const Sections s = readSections(file, what);
+  const BundleSections s(file, what);
   Bundle b;
   try {
-    const auto meta = nlohmann::json::parse(section(s, "META", what));
+    const auto meta = nlohmann::json::parse(s.payload("META"));
     b.volume.dims = meta.at("dims").get<lwv::Dims>();
     const auto type = meta.at("type").get<std::string>();
     const lwv::ScalarType types[] = {lwv::ScalarType::UInt8, lwv::ScalarType::UInt16, lwv::ScalarType::Int16,
@@ -345,14 +309,17 @@ Bundle readBundle(const fs::path& file) {
     throw InputError(what, std::string("corrupt metadata: ") + e.what());
   }
   const std::uint64_t n = checkedVoxelCount(b.volume.dims, what);
-  b.volume.bytes = arrayOf<std::byte>(section(s, "VOXL", what), n * lwv::bytesPerVoxel(b.volume.type), "VOXL", what);
+  memory::ensureFits(what, "reading the bundle", readingNeed(s, n, lwv::bytesPerVoxel(b.volume.type)));
+  b.volume.bytes.resize(n * lwv::bytesPerVoxel(b.volume.type));
+  readVoxels(s, b.volume, what);
   const std::uint64_t nonFinite = b.volume.nonFinite;  // of the original file; the stored voxels are finite
   finalizeVolume(b.volume, NonFinitePolicy::Reject, what);
   b.volume.nonFinite = nonFinite;
-  b.voxelSegment = arrayOf<std::uint32_t>(section(s, "SEGM", what), n, "SEGM", what);
-  const std::string& segb = section(s, "SEGB", what);
+  b.voxelSegment.resize(n);
+  readPerVoxel(s, "SEGM", b.volume.dims, b.voxelSegment.data(), what);
+  const std::string segb = listOf(s, "SEGB", 4, n, what);
   b.decomposition.segmentBranch = arrayOf<std::uint32_t>(segb, segb.size() / 4, "SEGB", what);
-  const std::string& bran = section(s, "BRAN", what);
+  const std::string bran = listOf(s, "BRAN", s.version() == 1 ? sizeof(BranchRecordV1) : sizeof(BranchRecord), n, what);
   const auto addBranch = [&](const BranchRecordV1& r, double depth, double hypervolume, std::uint64_t prominent) {
     if (r.kind > 2) throw InputError(what, "corrupt: unknown branch kind");
     topology::FullBranch f;
@@ -369,26 +336,27 @@ Bundle readBundle(const fs::path& file) {
     f.prominent = prominent;
     b.decomposition.branches.push_back(f);
   };
-  if (s.version == 1) {
+  if (s.version() == 1) {
     for (const auto& r : arrayOf<BranchRecordV1>(bran, bran.size() / sizeof(BranchRecordV1), "BRAN", what)) addBranch(r, 0.0, 0.0, r.voxels);
   } else {
     for (const auto& r : arrayOf<BranchRecord>(bran, bran.size() / sizeof(BranchRecord), "BRAN", what))
       addBranch(r.v1, r.depth, r.hypervolume, r.prominent);
-    const std::string& grow = section(s, "GROW", what);
+    const std::string grow = listOf(s, "GROW", sizeof(GrownRecord), n, what);
     for (const auto& g : arrayOf<GrownRecord>(grow, grow.size() / sizeof(GrownRecord), "GROW", what))
       b.decomposition.grown.push_back({g.voxel, g.from, g.to});
   }
   checkConsistent(b, what);
-  if (s.version == 1) fillHypervolumes(b);
+  if (s.version() == 1) fillHypervolumes(b);
   auto simplified = topology::simplify(b.decomposition, b.params, b.volume.view());
   b.branches = std::move(simplified.branches);
   b.measures = std::move(simplified.measures);
   b.noiseFloor = simplified.noiseFloor;
-  b.labels = arrayOf<lwv::BranchId>(section(s, "LABL", what), n, "LABL", what);
+  b.labels.resize(n);
+  readPerVoxel(s, "LABL", b.volume.dims, b.labels.data(), what);
   for (auto l : b.labels)
     if (l >= b.branches.size()) throw InputError(what, "corrupt: a label is out of range");
-  if (const auto it = s.payload.find("SUSN"); it != s.payload.end()) {
-    const std::string& p = it->second;
+  if (s.has("SUSN")) {
+    const std::string p = s.payload("SUSN");
     if (p.size() != 4 * sizeof(double) + n) throw InputError(what, "corrupt: section 'SUSN' has the wrong size");
     SusanField f;
     double header[4];

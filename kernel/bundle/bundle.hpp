@@ -24,8 +24,10 @@
 namespace lwv::kernel {
 
 /// Version 2 added the plateau depth and hypervolume of each branch and the grown voxels of
-/// plateau blobs (section GROW); version 1 bundles are still read (hypervolumes recomputed).
-inline constexpr std::uint32_t kBundleFormatVersion = 2;
+/// plateau blobs (section GROW); version 3 stores the per-voxel sections (VOXL, SEGM, LABL) by
+/// bricks compressed with zstd (bundle/bricked_array.hpp, issue 28). Versions 1 and 2 are still
+/// read (version 1's hypervolumes recomputed); others are refused with their number.
+inline constexpr std::uint32_t kBundleFormatVersion = 3;
 
 struct Bundle {
   Volume volume;
@@ -52,8 +54,16 @@ Bundle makeBundle(Volume volume, std::string source, const topology::SimplifyPar
                   const topology::Progress& progress = {}, topology::StageTimings* timings = nullptr,
                   topology::Ties ties = topology::Ties::Geometry);
 
+/// How a bundle is written: format 3 (compressed by bricks) unless asked for format 2 (raw, as
+/// lwv wrote before issue 28: for comparisons in `lwv bench bundle` and tests of old bundles).
+struct BundleWriteOptions {
+  std::uint32_t version = kBundleFormatVersion;  ///< 2 or 3
+  int level = 1;                                 ///< zstd's level (format 3)
+  unsigned threads = 0;                          ///< compressing threads; 0: every core (at most 16)
+};
+
 /// Atomic: the target is either the complete new bundle or untouched. Throws InputError.
-void writeBundle(const Bundle& bundle, const std::filesystem::path& file);
+void writeBundle(const Bundle& bundle, const std::filesystem::path& file, const BundleWriteOptions& options = {});
 
 /// Throws InputError naming the file and the reason (no such file, not a bundle, other format
 /// version, truncated, checksum mismatch in a named section, inconsistent contents).
