@@ -13,6 +13,8 @@ add_executable(lwv
   commands/bench_render.cpp
   commands/bench_inference.cpp
   commands/bench_split.cpp
+  commands/bench_bundle.cpp
+  commands/synthetic_volume.cpp
   commands/histogram2d_command.cpp
   commands/bench_susan.cpp
   commands/gallery_command.cpp

@@ -1,4 +1,4 @@
-// lwv bench topology VOLUME [volume flags] [--repeat K] [--ties T] [--threads N] [--json]  (also: bench render, inference, susan, split)
+// lwv bench topology VOLUME [volume flags] [--repeat K] [--ties T] [--threads N] [--json]  (also: bench render, inference, susan, split, bundle)
 // Median seconds per preprocessing stage over K runs, and peak memory per voxel.
 #include <sys/resource.h>
 
@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "commands/bench_bundle.hpp"
 #include "commands/bench_inference.hpp"
 #include "commands/bench_render.hpp"
 #include "commands/bench_split.hpp"
@@ -62,10 +63,10 @@ Command addBenchCommand(CLI::App& app) {
   topology->add_option("--threads", o->threads, "At most this many threads (default 16; never more than the cores)")
       ->check(CLI::Range(1, 16));
   const Runner render = addBenchRender(*cmd), inference = addBenchInference(*cmd), susan = addBenchSusan(*cmd),
-               split = addBenchSplit(*cmd);
-  return {cmd, [o, render, inference, susan, split, topology] {
+               split = addBenchSplit(*cmd), bundle = addBenchBundle(*cmd);
+  return {cmd, [o, render, inference, susan, split, bundle, topology] {
     if (!topology->parsed()) {
-      for (const Runner& r : {render, inference, susan, split})
+      for (const Runner& r : {render, inference, susan, split, bundle})
         if (const int rc = r(); rc >= 0) return rc;
       return 2;
     }
