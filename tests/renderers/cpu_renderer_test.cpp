@@ -506,6 +506,7 @@ TEST_F(CpuRenderer, ARaisedCancelFlagStopsTheFrameAndALoweredOneLeavesItWhole) {
   cancel = false;
   EXPECT_EQ(renderer_->render(nullptr).rgba, whole.rgba);
   renderer_->setCancelFlag(nullptr);
+}
 
 // ---- issue 28: the memory guard and the compact layout ---------------------------------------
 
