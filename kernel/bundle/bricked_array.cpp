@@ -112,10 +112,25 @@ void decodeOne(std::string_view payload, const Table& t, std::uint64_t b, std::s
 
 struct DContext {
   ZSTD_DCtx* context = ZSTD_createDCtx();
+  std::vector<std::byte> brick;
+  DContext() {
+    if (!context) throw std::bad_alloc();
+  }
   ~DContext() { ZSTD_freeDCtx(context); }
-  DContext() = default;
   DContext(const DContext&) = delete;
   DContext& operator=(const DContext&) = delete;
+};
+
+struct Compressor {
+  ZSTD_CCtx* context = ZSTD_createCCtx();
+  std::vector<std::byte> brick;
+  std::vector<char> frame;
+  Compressor() {
+    if (!context) throw std::bad_alloc();
+  }
+  ~Compressor() { ZSTD_freeCCtx(context); }
+  Compressor(const Compressor&) = delete;
+  Compressor& operator=(const Compressor&) = delete;
 };
 
 }  // namespace
@@ -137,22 +152,17 @@ std::string encode(const void* data, std::size_t elementSize, const lwv::Dims& d
   std::vector<std::string> frames(g.bricks());
   const auto* bytes = static_cast<const std::byte*>(data);
   topology::forEachChunk(g.bricks(), 1, threadsOf(options.threads), [&](std::uint64_t b0, std::uint64_t b1) {
-    std::vector<std::byte> brick;
-    ZSTD_CCtx* context = ZSTD_createCCtx();
-    if (!context) throw std::bad_alloc();
+    // Each thread's context and buffers are kept across bricks and calls: sizing a buffer
+    // zero-fills it, and fresh pages fault (they took more time than zstd itself).
+    thread_local Compressor c;
     for (std::uint64_t b = b0; b < b1; ++b) {
-      gather(g, b, bytes, elementSize, brick);
-      std::string& frame = frames[b];
-      frame.resize(ZSTD_compressBound(brick.size()));
-      const std::size_t size = ZSTD_compressCCtx(context, frame.data(), frame.size(), brick.data(), brick.size(), options.level);
-      if (ZSTD_isError(size)) {
-        ZSTD_freeCCtx(context);
-        throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(size));
-      }
-      frame.resize(size);
-      frame.shrink_to_fit();
+      gather(g, b, bytes, elementSize, c.brick);
+      c.frame.resize(std::max(c.frame.size(), ZSTD_compressBound(c.brick.size())));
+      const std::size_t size =
+          ZSTD_compressCCtx(c.context, c.frame.data(), c.frame.size(), c.brick.data(), c.brick.size(), options.level);
+      if (ZSTD_isError(size)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(size));
+      frames[b].assign(c.frame.data(), size);
     }
-    ZSTD_freeCCtx(context);
   });
   std::string out;
   std::uint64_t total = 0;
@@ -188,13 +198,11 @@ void decode(std::string_view payload, void* out, std::size_t elementSize, const 
   const Table t = tableOf(payload, elementSize, g, tag, what);
   auto* bytes = static_cast<std::byte*>(out);
   topology::forEachChunk(g.bricks(), 1, threadsOf(threads), [&](std::uint64_t b0, std::uint64_t b1) {
-    const DContext context;
-    if (!context.context) throw std::bad_alloc();
-    std::vector<std::byte> brick;
+    thread_local DContext d;  // kept across bricks and calls, as encode's
     for (std::uint64_t b = b0; b < b1; ++b) {
-      brick.resize(voxelsOf(g, b) * elementSize);
-      decodeOne(payload, t, b, brick.size(), brick.data(), context.context, tag, what);
-      scatter(g, b, brick.data(), elementSize, bytes);
+      d.brick.resize(voxelsOf(g, b) * elementSize);
+      decodeOne(payload, t, b, d.brick.size(), d.brick.data(), d.context, tag, what);
+      scatter(g, b, d.brick.data(), elementSize, bytes);
     }
   });
 }

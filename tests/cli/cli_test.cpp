@@ -402,3 +402,21 @@ TEST(CliMemory, AVolumeThatDoesNotFitIsRefusedInOneLineNamingTheNeedAndTheLimit)
     EXPECT_NE(r.err.find("LWV_MEMORY_LIMIT: not a size"), std::string::npos) << r.err;
   }
 }
+
+// lwv bench bundle (issue 28): both formats' sizes and times for a synthetic scan, which is made
+// the same for a seed; one of VOLUME and --generate is a usage error's reason.
+TEST(CliBench, TheBundleBenchReportsBothFormatsOfASyntheticScan) {
+  TempDir dir;
+  const auto r = runLwv("bench bundle --generate 20 --repeat 1 --json --dir '" + dir.path().string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["voxels"], 8000);
+  EXPECT_GT(j["format_2"]["bytes"].get<double>(), j["format_3"]["bytes"].get<double>());
+  EXPECT_GT(j["format_3"]["write_seconds"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << "the bundles written are removed";
+  const auto again = nlohmann::json::parse(runLwv("bench bundle --generate 20 --repeat 1 --json --dir '" + dir.path().string() + "'").out);
+  EXPECT_EQ(again["format_3"]["bytes"], j["format_3"]["bytes"]) << "the same scan for the same seed";
+  EXPECT_EQ(runLwv("bench bundle --repeat 1").exitCode, 2);
+  EXPECT_EQ(runLwv("bench bundle '" + kSample + "' --generate 20").exitCode, 2);
+  EXPECT_EQ(runLwv("bench bundle --generate 3").exitCode, 2) << "below the smallest size";
+}

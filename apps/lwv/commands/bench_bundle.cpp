@@ -75,7 +75,7 @@ Runner addBenchBundle(CLI::App& bench) {
       ->check(CLI::Range(8, 2048));
   cmd->add_option("--seed", o->seed, "The synthetic scan's seed")->check(CLI::Range(0u, 1000000u));
   cmd->add_option("--repeat", o->repeat, "Runs (medians reported)")->check(CLI::Range(1, 100));
-  cmd->add_option("--level", o->level, "zstd's compression level of format 3")->check(CLI::Range(1, 19));
+  cmd->add_option("--level", o->level, "zstd's compression level of format 3 (negative: its fast levels)")->check(CLI::Range(-7, 19));
   cmd->add_option("--threads", o->threads, "At most this many threads (default 16; never more than the cores)")->check(CLI::Range(1, 16));
   cmd->add_option("--dir", o->dir, "Where the bundles are written (default: the temporary folder)");
   cmd->add_flag("--json", o->json, "One JSON document on stdout");
