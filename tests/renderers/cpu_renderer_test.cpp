@@ -659,3 +659,28 @@ TEST_F(CpuRenderer, NewLabelsReachTheCompactLayout) {
   const auto updated = renderer_->render(nullptr);
   EXPECT_TRUE(updated.rgba == fresh.rgba) << "max diff " << maxAbsDifference(updated, fresh);
 }
+
+// LWV_CPU_LAYOUT forces a layout (benchmarks, keeping memory low); a forced layout that does not
+// fit is refused as the chosen one is, and a value that names no layout is refused by name.
+TEST_F(CpuRenderer, TheEnvironmentCanForceALayout) {
+  const SceneData s = twoBlobsOf(lwv::ScalarType::UInt8);
+  lwv::RenderStats stats;
+  setenv("LWV_CPU_LAYOUT", "compact", 1);
+  render(s, threeRows(), orthoFront(s.volume), {20, 20}, {}, &stats);
+  EXPECT_EQ(stats.voxelLayout, "compact");
+  setenv("LWV_CPU_LAYOUT", "float", 1);
+  {
+    const MemoryLimit limit(bytesLimit(4 * s.volume.size()));
+    EXPECT_THROW(renderer_->setScene(s.scene()), lwv::PluginError) << "the float layout does not fit";
+  }
+  setenv("LWV_CPU_LAYOUT", "tiny", 1);
+  try {
+    renderer_->setScene(s.scene());
+    FAIL() << "a layout named tiny";
+  } catch (const lwv::PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("LWV_CPU_LAYOUT is 'tiny', not auto, float or compact"), std::string::npos) << e.what();
+  }
+  unsetenv("LWV_CPU_LAYOUT");
+  render(s, threeRows(), orthoFront(s.volume), {20, 20}, {}, &stats);
+  EXPECT_EQ(stats.voxelLayout, "float");
+}

@@ -40,7 +40,9 @@ inline std::uint64_t layoutBytes(VoxelLayout layout, const SceneShape& s) {
 inline std::uint64_t precomputedGradientBytes(std::uint64_t voxels, bool reference) { return voxels * (reference ? 12 : 8); }
 
 /// The float layout where it fits, else the compact one; throws lwv::PluginError naming the
-/// compact layout's need and the budget where neither fits.
+/// compact layout's need and the budget where neither fits. The environment variable
+/// LWV_CPU_LAYOUT ("float" or "compact"; "auto" or unset: the choice above) forces one, for
+/// benchmarks and for keeping memory low; a forced layout that does not fit is refused alike.
 VoxelLayout chooseLayout(const SceneShape& scene, const lwv::MemoryBudget& budget);
 
 }  // namespace lwv::cpu
