@@ -23,7 +23,7 @@ set(LWV_KERNEL_SOURCES
   splits/branch_cut.cpp splits/stroke_split.cpp
   sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp
   gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp
-  session/session.cpp session/operation_report.cpp session/editing_session.cpp
+  session/session.cpp session/session_commands.cpp session/operation_report.cpp session/editing_session.cpp
 )
 
 # The layers, lowest first, and their folders: LWV_KERNEL_LAYERS and LWV_LAYER_<layer>_FOLDERS.

@@ -19,6 +19,7 @@
 #include "styles/style_json.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "session/operation_report.hpp"
+#include "session/session_commands.hpp"
 #include "splits/stroke_split.hpp"
 
 namespace lwv::kernel {
@@ -26,9 +27,6 @@ namespace lwv::kernel {
 namespace {
 
 using nlohmann::json;
-
-const std::set<std::string> kCommands{"group", "ungroup", "lock", "unlock", "undo", "redo", "select-none", "roll-up",
-                                      "style-transfer", "select", "set-tf", "style", "light"};
 
 std::vector<lwv::PixelPoint> parsePoints(const json& j, const std::string& where, const lwv::Viewport& view) {
   if (!j.is_array() || j.empty()) throw InputError(where, "'points' must be a non-empty array of [x,y]");
@@ -216,50 +214,11 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
       s.operations.push_back(parseTool(op, where, host, current));
     } else if (op.contains("command")) {
       const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
-      if (!kCommands.count(name)) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
+      const SessionCommand* command = findSessionCommand(name);
+      if (!command) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
       SessionOperation o;
       o.name = name;
-      auto ids = [&](const char* key) {
-        std::set<lwv::BranchId> out;
-        if (!op.contains(key)) return out;
-        if (!op[key].is_array()) throw InputError(where, std::string("'") + key + "' must be an array of branch ids");
-        for (const auto& v : op[key]) {
-          if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 65535)
-            throw InputError(where, std::string("'") + key + "' holds something that is not a branch id");
-          out.insert(static_cast<lwv::BranchId>(v.get<std::uint64_t>()));
-        }
-        return out;
-      };
-      if (name == "style-transfer") {  // {"command":"style-transfer","from":[ids],"to":[ids]} ("to": default the selection)
-        o.styleSource = ids("from");
-        o.styleDestination = ids("to");
-        if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
-      } else if (name == "style") {
-        if (!op.contains("style")) throw InputError(where, "style needs 'style': {...} (or null to remove)");
-        if (!op["style"].is_null()) o.litSphere = parseLitSphereStyle(op["style"], where + " (style)");
-      } else if (name == "light") {
-        const auto& d = op.contains("direction") ? op["direction"] : json();
-        if (!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() || !d[2].is_number())
-          throw InputError(where, "light needs 'direction': [x,y,z] (eye space: +x right, +y up, +z toward the viewer)");
-        o.light = {d[0].get<double>(), d[1].get<double>(), d[2].get<double>()};
-        checkedLight(o.light, where);  // kept as given (maps normalize it), so sessions round-trip exactly
-      } else if (name == "set-tf") {
-        nlohmann::json tf{{"points", op.contains("points") ? op["points"] : json()}};
-        o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
-        if (op.contains("branches")) {
-          o.tfBranches = ids("branches");
-          if (o.tfBranches.empty()) throw InputError(where, "set-tf 'branches' is empty (leave it out for every branch)");
-        }
-      } else if (name == "select") {
-        if (!op.contains("branches")) throw InputError(where, "select needs 'branches' (branch ids)");
-        o.selectBranches = ids("branches");
-        const std::string mode = op.contains("mode") && op["mode"].is_string() ? op["mode"].get<std::string>()
-                                 : op.contains("mode")                          ? "?"
-                                                                                : "replace";
-        if (mode == "add") o.selectMode = lwv::SelectionMode::Add;
-        else if (mode == "remove") o.selectMode = lwv::SelectionMode::Remove;
-        else if (mode != "replace") throw InputError(where, "select 'mode' must be replace, add or remove");
-      }
+      if (command->parse) command->parse(op, where, o);
       s.operations.push_back(o);
     } else {
       SessionOperation o;
@@ -300,79 +259,9 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 namespace {
 
 void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
-  const std::string& name = op.name;
-  if (name == "undo" || name == "redo") {
-    const auto rows = name == "undo" ? doc.undo() : doc.redo();
-    doc.takeChangedRows();
-    if (renderer.setSplits(doc.splits())) renderer.setTables(doc.table());  // the regions first: the rows follow them
-    else if (!rows.empty()) renderer.setTables(doc.table(), rows);
-    return;
-  }
-  doc.beginEdit(name);
-  if (name == "style-transfer") {
-    const auto& to = op.styleDestination.empty() ? doc.sets().selection : op.styleDestination;
-    if (to.empty()) {
-      doc.cancelEdit();
-      throw InputError(where, "style-transfer: no destination ('to' or a selection)");
-    }
-    transferStyle(doc, op.styleSource, to);
-    doc.endEdit();
-    renderer.setTables(doc.table(), doc.takeChangedRows());
-    return;
-  }
-  if (name == "style" || name == "light") {
-    LitSphereAssignment& a = doc.mutableLitSpheres();
-    if (name == "light") {
-      a.light = op.light;
-    } else {
-      if (doc.sets().selection.empty()) {
-        doc.cancelEdit();
-        throw InputError(where, "style: select the branches to style first (magic wand, or a select command)");
-      }
-      for (auto b : doc.sets().selection) {
-        if (doc.sets().locks.count(b)) continue;  // locked: protected from edits, styles included
-        if (op.litSphere) a.styles[b] = *op.litSphere;
-        else a.styles.erase(b);
-      }
-    }
-    doc.endEdit();
-    return;
-  }
-  if (name == "set-tf") {
-    TransferFunctionSpec spec;
-    spec.points = op.tfPoints;
-    for (lwv::BranchId b = 0; b < doc.table().rows(); ++b) {
-      if (doc.sets().locks.count(b) || (!op.tfBranches.empty() && !op.tfBranches.count(b))) continue;
-      lwv::Rgba* row = doc.row(b);
-      for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i] = spec.at((static_cast<double>(i) + 0.5) / static_cast<double>(doc.table().bins()));
-    }
-    doc.endEdit();
-    renderer.setTables(doc.table(), doc.takeChangedRows());
-    return;
-  }
-  if (name == "roll-up") {
-    const bool rolled = rollUp(doc);
-    doc.endEdit();
-    renderer.setTables(doc.table(), doc.takeChangedRows());
-    if (!rolled) throw InputError(where, "roll-up: there is no drill-down to roll up");
-    return;
-  }
-  BranchSets& sets = doc.mutableSets();
-  if (name == "group") sets.groupSelection();
-  else if (name == "ungroup") sets.ungroupSelection();
-  else if (name == "lock") sets.locks.insert(sets.selection.begin(), sets.selection.end());
-  else if (name == "unlock")
-    for (auto b : sets.selection) sets.locks.erase(b);
-  else if (name == "select-none") sets.selection.clear();
-  else if (name == "select") {
-    if (op.selectMode == lwv::SelectionMode::Replace) sets.selection.clear();
-    for (auto b : op.selectBranches) {
-      if (b >= doc.table().rows()) continue;
-      if (op.selectMode == lwv::SelectionMode::Remove) sets.selection.erase(b);
-      else sets.selection.insert(b);
-    }
-  }
-  doc.endEdit();
+  const SessionCommand* command = findSessionCommand(op.name);
+  if (!command) throw InputError(where, "unknown command '" + op.name + "'");
+  command->apply(op, doc, renderer, where);
 }
 
 }  // namespace
@@ -595,20 +484,7 @@ json operationJson(const SessionOperation& op) {
       break;
     case SessionOperation::Kind::Command:
       j["command"] = op.name;
-      if (op.name == "style-transfer") {
-        j["from"] = op.styleSource;
-        if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
-      } else if (op.name == "set-tf") {
-        j["points"] = op.tfPoints;
-        if (!op.tfBranches.empty()) j["branches"] = op.tfBranches;
-      } else if (op.name == "style") {
-        j["style"] = op.litSphere ? litSphereStyleJson(*op.litSphere) : json();
-      } else if (op.name == "light") {
-        j["direction"] = op.light;
-      } else if (op.name == "select") {
-        j["branches"] = op.selectBranches;
-        j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";
-      }
+      if (const SessionCommand* command = findSessionCommand(op.name); command && command->write) command->write(op, j);
       break;
     case SessionOperation::Kind::Split:
       j["split"] = pointsJson(op.points);
