@@ -97,6 +97,7 @@ std::map<std::string, std::string> baseCommandLines(const fs::path& volume, cons
       {"bench render", b + small + " --frames 1 --tf " + quoted(tf)},
       {"bench inference", b + small + " --repeat 1"},
       {"bench susan", v + " --repeat 1"},
+      {"bench bundle", v + " --repeat 1"},
       {"bench split", b + small + " --repeat 1"},
   };
 }
