@@ -8,6 +8,9 @@ endif()
 add_library(lwv_studio STATIC
   bench/latency_bench.cpp
   model/branch_histograms.cpp
+  model/feature_fields.cpp
+  model/histogram2d_request.cpp
+  model/latest_job_worker.cpp
   model/studio_document.cpp
   model/stroke_queue.cpp
   model/render_worker.cpp
@@ -17,6 +20,7 @@ add_library(lwv_studio STATIC
   ui/annotation_panel.cpp
   ui/branch_panel.cpp
   ui/gallery_dialog.cpp
+  ui/histogram2d_panel.cpp
   ui/ghost_window.cpp
   ui/main_window.cpp
   ui/raw_volume_dialog.cpp

@@ -109,7 +109,14 @@ lwv::Image histogramImage(const Histogram2D& h) {
 
 namespace {
 
-// Round tick positions over [lo, hi]: steps of 1, 2 or 5 × 10^k, about five of them.
+std::string tickText(double value) {
+  std::ostringstream out;
+  out << std::setprecision(4) << value;
+  return out.str();
+}
+
+}  // namespace
+
 std::vector<double> niceTicks(double lo, double hi) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return {lo};
@@ -118,14 +125,6 @@ std::vector<double> niceTicks(double lo, double hi) {
   for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-9; t += step) ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
   return ticks;
 }
-
-std::string tickText(double value) {
-  std::ostringstream out;
-  out << std::setprecision(4) << value;
-  return out.str();
-}
-
-}  // namespace
 
 lwv::Image histogramPlot(const Histogram2D& h, const std::string& propertyTitle) {
   constexpr int kLeft = 62, kRight = 14, kTop = 22, kBottom = 52, kSide = 256;

@@ -61,6 +61,10 @@ lwv::Image histogramImage(const Histogram2D& histogram);
 
 /// The image with axes: ticks and numbers in the volume's units (intensity) and the property's
 /// (SUSAN response, gradient magnitude), axis titles, the background's columns bracketed and named.
+/// Round tick positions over [lo, hi]: steps of 1, 2 or 5 × 10^k, about five of them (the
+/// plot's axes, and the studio's panel, so that both read alike).
+std::vector<double> niceTicks(double lo, double hi);
+
 lwv::Image histogramPlot(const Histogram2D& histogram, const std::string& propertyTitle);
 
 }  // namespace lwv::kernel

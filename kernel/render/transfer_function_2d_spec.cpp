@@ -1,5 +1,6 @@
 #include "render/transfer_function_2d_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -70,6 +71,10 @@ TransferFunction2DSpec parseTransferFunction2D(const std::string& text, const st
   } catch (const json::exception& e) {
     throw InputError(what, std::string("not valid JSON (") + e.what() + ")");
   }
+  return transferFunction2DFrom(j, what);
+}
+
+TransferFunction2DSpec transferFunction2DFrom(const json& j, const std::string& what) {
   if (!j.is_object() || !j.contains("widgets") || !j["widgets"].is_array())
     throw InputError(what, "expected {\"property\":\"susan\"|\"gradient\",\"widgets\":[...]}");
   TransferFunction2DSpec spec;
@@ -80,6 +85,8 @@ TransferFunction2DSpec parseTransferFunction2D(const std::string& text, const st
   if (j.contains("susan")) {
     const auto& s = j["susan"];
     if (!s.is_object()) throw InputError(what, "'susan' must be {\"radius\",\"threshold\",\"k\"}");
+    for (const char* key : {"radius", "threshold", "k"})
+      if (s.contains(key) && !s[key].is_number()) throw InputError(what, std::string("'susan' '") + key + "' must be a number");
     spec.susan.radius = s.value("radius", spec.susan.radius);
     spec.susan.threshold = s.value("threshold", spec.susan.threshold);
     spec.susan.k = s.value("k", spec.susan.k);
@@ -88,6 +95,41 @@ TransferFunction2DSpec parseTransferFunction2D(const std::string& text, const st
   for (std::size_t i = 0; i < j["widgets"].size(); ++i)
     spec.function.widgets.push_back(widgetOf(j["widgets"][i], what + ": widget " + std::to_string(i)));
   return spec;
+}
+
+bool sameWidget(const lwv::TransferWidget2D& a, const lwv::TransferWidget2D& b) {
+  return a.shape == b.shape && a.x0 == b.x0 && a.x1 == b.x1 && a.topX0 == b.topX0 && a.topX1 == b.topX1 && a.y0 == b.y0 &&
+         a.y1 == b.y1 && a.color == b.color && a.opacity == b.opacity && a.branches == b.branches;
+}
+
+bool TransferFunction2DSpec::operator==(const TransferFunction2DSpec& other) const {
+  const auto& w = function.widgets;
+  const auto& v = other.function.widgets;
+  return property == other.property && susan == other.susan && w.size() == v.size() &&
+         std::equal(w.begin(), w.end(), v.begin(), sameWidget);
+}
+
+std::string propertyKey(const std::string& property, const SusanParams& susan) {
+  if (property != "susan") return property;
+  return "susan " + json(susan.radius).dump() + " " + json(susan.threshold).dump() + " " + json(susan.k).dump();
+}
+
+json transferFunction2DJson(const TransferFunction2DSpec& spec) {
+  json widgets = json::array();
+  for (const auto& w : spec.function.widgets) {
+    const bool trapezoid = w.shape == lwv::TransferWidget2D::Shape::Trapezoid;
+    json o{{"shape", trapezoid ? "trapezoid" : "rectangle"},
+           {"intensity", {w.x0, w.x1}},
+           {"property", {w.y0, w.y1}},
+           {"color", w.color},
+           {"opacity", w.opacity}};
+    if (trapezoid) o["top"] = {w.topX0, w.topX1};
+    if (!w.branches.empty()) o["branches"] = w.branches;
+    widgets.push_back(std::move(o));
+  }
+  return {{"property", spec.property},
+          {"susan", {{"radius", spec.susan.radius}, {"threshold", spec.susan.threshold}, {"k", spec.susan.k}}},
+          {"widgets", std::move(widgets)}};
 }
 
 TransferFunction2DSpec readTransferFunction2D(const std::filesystem::path& file) {

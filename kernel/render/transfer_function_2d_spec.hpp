@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include <lwv/transfer_function_2d.hpp>
 
 #include "features/susan.hpp"
@@ -20,7 +22,21 @@ struct TransferFunction2DSpec {
   std::string property = "susan";  ///< "susan" or "gradient"
   SusanParams susan;
   lwv::TransferFunction2D function;
+  /// Field for field, every widget's (exact: undo and replay compare with it).
+  bool operator==(const TransferFunction2DSpec& other) const;
 };
+
+bool sameWidget(const lwv::TransferWidget2D& a, const lwv::TransferWidget2D& b);
+
+/// Names the second property and its parameters ("gradient", "susan 4 10 0.75"): two specs read
+/// the same per-voxel bytes exactly when their keys are equal.
+std::string propertyKey(const std::string& property, const SusanParams& susan);
+inline std::string propertyKey(const TransferFunction2DSpec& spec) { return propertyKey(spec.property, spec.susan); }
+
+/// The spec as the JSON parseTransferFunction2D reads back to an equal spec (floats kept exactly).
+nlohmann::json transferFunction2DJson(const TransferFunction2DSpec& spec);
+/// The spec as parseTransferFunction2D reads it from a parsed JSON value.
+TransferFunction2DSpec transferFunction2DFrom(const nlohmann::json& value, const std::string& what);
 
 /// Throws InputError naming `what` and the offending widget.
 TransferFunction2DSpec parseTransferFunction2D(const std::string& json, const std::string& what);

@@ -69,6 +69,7 @@ void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QS
     std::lock_guard lock(engine_);  // (signals are emitted after: their slots may wait for a frame)
     stroke_.reset();
     bundle_ = std::move(bundle);
+    fields_ = std::make_shared<FeatureFields>(bundle_);
     edits_ = std::move(edits);
     renderer_ = std::move(session);
   }

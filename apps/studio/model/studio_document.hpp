@@ -30,6 +30,7 @@
 #include "session/operation_report.hpp"
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
+#include "model/feature_fields.hpp"
 #include "model/render_worker.hpp"
 #include "model/stroke_queue.hpp"
 
@@ -52,6 +53,8 @@ class StudioDocument : public QObject {
   /// The bundle, shared with a worker that reads it while another may be opened (histograms).
   std::shared_ptr<const kernel::Bundle> sharedBundle() const { return bundle_; }
   QString bundlePath() const { return bundlePath_; }
+  /// The bundle's 2-D transfer-function properties (SUSAN, gradient), computed on demand by workers.
+  std::shared_ptr<FeatureFields> featureFields() const { return fields_; }
   /// The edit state, once a paint stroke handed to the worker has been applied (settle()).
   const kernel::EditDocument& edits() {
     settle();
@@ -177,6 +180,7 @@ class StudioDocument : public QObject {
 
   const kernel::PluginHost& host_;
   std::shared_ptr<const kernel::Bundle> bundle_;
+  std::shared_ptr<FeatureFields> fields_;
   QString bundlePath_, sessionPath_;
   std::unique_ptr<kernel::EditDocument> edits_;
   std::unique_ptr<kernel::RendererSession> renderer_;

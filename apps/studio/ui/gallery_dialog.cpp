@@ -1,7 +1,10 @@
 #include "ui/gallery_dialog.hpp"
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QGridLayout>
+#include <QHBoxLayout>
+#include <QSignalBlocker>
 #include <QLabel>
 #include <QPushButton>
 #include <QToolButton>
@@ -21,10 +24,20 @@ constexpr double kStopRmse = 0.004;
 }  // namespace
 
 GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent, kernel::GalleryMethod method)
-    : QDialog(parent), document_(document) {
+    : QDialog(parent), document_(document), method_(method) {
   setWindowTitle(tr("Design gallery"));
   setObjectName("gallery");
   auto* layout = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  methodBox_ = new QComboBox(this);
+  methodBox_->addItem(tr("Reveal: one material each, chosen for diverse images"));  // (index = GalleryMethod)
+  methodBox_->addItem(tr("VPT: the paper's six bumps, one lowered to 0.3 each"));
+  methodBox_->setCurrentIndex(method == kernel::GalleryMethod::Reveal ? 0 : 1);
+  methodBox_->setToolTip(tr("How the first six candidates are made; switching starts again"));
+  top->addWidget(new QLabel(tr("Method:"), this));
+  top->addWidget(methodBox_);
+  top->addStretch();
+  layout->addLayout(top);
   caption_ = new QLabel(this);
   layout->addWidget(caption_);
   auto* grid = new QGridLayout;
@@ -46,6 +59,22 @@ GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent, kernel::
   layout->addWidget(box);
 
   renderer_ = document_.makeRenderer();
+  startWith(method);
+  connect(methodBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    setMethod(i == 0 ? kernel::GalleryMethod::Reveal : kernel::GalleryMethod::Vpt);
+  });
+}
+
+void GalleryDialog::setMethod(kernel::GalleryMethod method) {
+  const QSignalBlocker quiet(methodBox_);
+  methodBox_->setCurrentIndex(method == kernel::GalleryMethod::Reveal ? 0 : 1);
+  if (method != method_) startWith(method);
+}
+
+void GalleryDialog::startWith(kernel::GalleryMethod method) {
+  method_ = method;
+  iteration_ = 0;
+  chosen_.clear();
   renderer_->setView(document_.camera(), {kThumbWidth, kThumbHeight}, document_.settings());
   candidates_ = kernel::firstIteration(method, document_.bundle().volume.view(), *renderer_).candidates;
   renderThumbnails();
@@ -53,7 +82,10 @@ GalleryDialog::GalleryDialog(StudioDocument& document, QWidget* parent, kernel::
 
 void GalleryDialog::renderThumbnails() {
   renderer_->setView(document_.camera(), {kThumbWidth, kThumbHeight}, document_.settings());
-  caption_->setText(iteration_ == 0 ? tr("Six candidates, each showing something the others do not: click the best to refine it")
+  const QString first = method_ == kernel::GalleryMethod::Reveal
+                            ? tr("Six candidates, each showing something the others do not: click the best to refine it")
+                            : tr("The paper's six candidates, each with one bump lowered to 0.3: click the best to refine it");
+  caption_->setText(iteration_ == 0 ? first
                                     : tr("Iteration %1: six heights of bump %2 of the chosen candidate").arg(iteration_).arg(
                                           (iteration_ - 1) % std::max<int>(1, static_cast<int>(chosen_.size())) + 1));
   for (std::size_t i = 0; i < buttons_.size(); ++i) {

@@ -2,7 +2,8 @@
 // (by default each revealing one material, the background transparent: gallery/reveal.hpp),
 // rendered progressively as thumbnails in the current view; a click on one iterates (six heights
 // of the next bump of the chosen candidate); Apply gives every unlocked branch the chosen one
-// (a "set-tf" operation: undoable, recorded in the session).
+// (a "set-tf" operation: undoable, recorded in the session). The method switch starts again
+// from the first iteration of the other method.
 #pragma once
 
 #include <QDialog>
@@ -14,6 +15,7 @@
 #include "gallery/reveal.hpp"
 #include "model/studio_document.hpp"
 
+class QComboBox;
 class QLabel;
 class QToolButton;
 
@@ -26,6 +28,10 @@ class GalleryDialog : public QDialog {
   /// `method`: reveal (each candidate one material, chosen for diverse images) or the VPT paper's.
   explicit GalleryDialog(StudioDocument& document, QWidget* parent = nullptr, kernel::GalleryMethod method = kernel::GalleryMethod::Reveal);
 
+  /// Starts again from the first iteration of `method` (as the dialog's method switch does).
+  void setMethod(kernel::GalleryMethod method);
+  kernel::GalleryMethod method() const { return method_; }
+  QComboBox* methodBox() const { return methodBox_; }
   /// Refines candidate `index` (as a click does).
   void choose(int index);
   /// Applies the last chosen candidate (else the first) to the document.
@@ -36,6 +42,7 @@ class GalleryDialog : public QDialog {
 
  private:
   void renderThumbnails();
+  void startWith(kernel::GalleryMethod method);
 
   StudioDocument& document_;
   std::unique_ptr<kernel::RendererSession> renderer_;
@@ -43,6 +50,8 @@ class GalleryDialog : public QDialog {
   std::vector<kernel::GalleryBump> chosen_;
   std::vector<QToolButton*> buttons_;
   QLabel* caption_;
+  QComboBox* methodBox_;
+  kernel::GalleryMethod method_;
   int iteration_ = 0;
 };
 

@@ -32,6 +32,7 @@
 #include "ui/annotation_panel.hpp"
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
+#include "ui/histogram2d_panel.hpp"
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/series_dialog.hpp"
@@ -139,7 +140,11 @@ void MainWindow::buildDocks() {
   branches_ = new BranchPanel(document_, this);
   dock(tr("Branches"), branches_, Qt::RightDockWidgetArea);
   tfEditor_ = new TransferFunctionEditor(document_, this);
-  dock(tr("Transfer function"), tfEditor_, Qt::RightDockWidgetArea);
+  QDockWidget* tf = dock(tr("Transfer function"), tfEditor_, Qt::RightDockWidgetArea);
+  histogram2d_ = new Histogram2DPanel(document_, this);
+  // A tab beside the 1-D panel: its histogram is counted only once it is shown (SUSAN takes seconds on a CT).
+  tabifyDockWidget(tf, dock(tr("2-D histogram"), histogram2d_, Qt::RightDockWidgetArea));
+  tf->raise();
   dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
 }
 

@@ -28,6 +28,7 @@ namespace lwv::studio {
 
 class BranchPanel;
 class TransferFunctionEditor;
+class Histogram2DPanel;
 class GhostWindow;
 class ToolPalette;
 
@@ -65,6 +66,7 @@ class MainWindow : public QMainWindow {
   ToolPalette* palette() const { return palette_; }
   BranchPanel* branchPanel() const { return branches_; }
   TransferFunctionEditor* transferFunctionEditor() const { return tfEditor_; }
+  Histogram2DPanel* histogram2dPanel() const { return histogram2d_; }
   GhostWindow* ghostWindow() const { return ghost_; }
   /// Replays the session file on a worker with a progress dialog and Cancel (File ▸ Load session
   /// after its file dialog); the window stays live, and the document changes only when the whole
@@ -117,6 +119,7 @@ class MainWindow : public QMainWindow {
   ToolPalette* palette_ = nullptr;
   BranchPanel* branches_ = nullptr;
   TransferFunctionEditor* tfEditor_ = nullptr;
+  Histogram2DPanel* histogram2d_ = nullptr;
   GhostWindow* ghost_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   QMenu* rendererMenu_ = nullptr;
