@@ -25,7 +25,7 @@ QString propertyTitle(const Histogram2DRequest& r, const kernel::Histogram2D& h)
 }  // namespace
 
 Histogram2DPanel::Histogram2DPanel(StudioDocument& document, QWidget* parent) : QWidget(parent), document_(document) {
-  setMinimumSize(240, 260);
+  setMinimumSize(200, 140);  // (no taller than the 1-D panel it shares a tab with: small windows stay small)
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(6, 4, 6, 4);
   spaceBox_ = new QComboBox(this);
