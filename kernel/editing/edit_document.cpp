@@ -60,6 +60,12 @@ LitSphereAssignment& EditDocument::mutableLitSpheres() {
   return litSpheres_;
 }
 
+TransferFunction2DSpec& EditDocument::mutableWidgets2D() {
+  if (!open_) throw std::logic_error("change outside an edit");
+  if (!open_->widgetsBefore) open_->widgetsBefore = widgets2D_;
+  return widgets2D_;
+}
+
 void EditDocument::addSplit(std::shared_ptr<const BranchSplit> split) {
   if (!open_) throw std::logic_error("change outside an edit");
   if (!split || split->to != table_.rows() || split->from >= table_.rows())
@@ -105,12 +111,14 @@ void EditDocument::endEdit() {
   if (e.annotationsBefore) e.annotationsAfter = annotations_;
   if (e.stylesBefore && *e.stylesBefore == litSpheres_) e.stylesBefore.reset();
   if (e.stylesBefore) e.stylesAfter = litSpheres_;
+  if (e.widgetsBefore && *e.widgetsBefore == widgets2D_) e.widgetsBefore.reset();
+  if (e.widgetsBefore) e.widgetsAfter = widgets2D_;
   if (e.rowsBefore) {
     e.rowsAfter = table_.rows();
     for (std::size_t r = *e.rowsBefore; r < table_.rows(); ++r) e.after.emplace(static_cast<lwv::BranchId>(r), stateOf(static_cast<lwv::BranchId>(r)));
   }
   if (e.splitsBefore) e.splitsAfter = splits_;
-  if (e.before.empty() && !e.setsBefore && !e.annotationsBefore && !e.stylesBefore && !e.rowsBefore && !e.splitsBefore) return;
+  if (e.before.empty() && !e.setsBefore && !e.annotationsBefore && !e.stylesBefore && !e.widgetsBefore && !e.rowsBefore && !e.splitsBefore) return;
   undo_.push_back(std::move(e));
   redo_.clear();
 }
@@ -125,6 +133,7 @@ void EditDocument::cancelEdit() {
   if (e.setsBefore) sets_ = *e.setsBefore;
   if (e.annotationsBefore) annotations_ = *e.annotationsBefore;
   if (e.stylesBefore) litSpheres_ = *e.stylesBefore;
+  if (e.widgetsBefore) widgets2D_ = *e.widgetsBefore;
 }
 
 std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
@@ -139,6 +148,7 @@ std::vector<lwv::BranchId> EditDocument::apply(const Edit& e, bool forward) {
   if (e.setsBefore) sets_ = forward ? *e.setsAfter : *e.setsBefore;
   if (e.annotationsBefore) annotations_ = forward ? *e.annotationsAfter : *e.annotationsBefore;
   if (e.stylesBefore) litSpheres_ = forward ? *e.stylesAfter : *e.stylesBefore;
+  if (e.widgetsBefore) widgets2D_ = forward ? *e.widgetsAfter : *e.widgetsBefore;
   return rows;
 }
 

@@ -13,6 +13,7 @@
 #include "editing/annotations.hpp"
 #include "editing/branch_sets.hpp"
 #include "render/split_scene.hpp"
+#include "render/transfer_function_2d_spec.hpp"
 #include "styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
@@ -52,6 +53,12 @@ class EditDocument {
   /// Mutable access to the styles and their light, recorded in the open edit.
   LitSphereAssignment& mutableLitSpheres();
 
+  /// The 2-D transfer-function widgets over (intensity, SUSAN or gradient magnitude), added to the
+  /// local tables by the renderers; none at first.
+  const TransferFunction2DSpec& widgets2D() const { return widgets2D_; }
+  /// Mutable access to the 2-D widgets, recorded in the open edit.
+  TransferFunction2DSpec& mutableWidgets2D();
+
   /// The splits made so far, oldest first (the regions are the bundle's with these applied).
   const SplitLog& splits() const { return splits_; }
   /// Records a split in the open edit. The table grows by the new branch's row, a copy of the cut
@@ -82,6 +89,7 @@ class EditDocument {
     std::optional<BranchSets> setsBefore, setsAfter;
     std::optional<std::vector<Annotation>> annotationsBefore, annotationsAfter;
     std::optional<LitSphereAssignment> stylesBefore, stylesAfter;
+    std::optional<TransferFunction2DSpec> widgetsBefore, widgetsAfter;
     std::optional<std::size_t> rowsBefore, rowsAfter;  ///< set when the edit added rows (a split)
     std::optional<SplitLog> splitsBefore, splitsAfter;
   };
@@ -94,6 +102,7 @@ class EditDocument {
   BranchSets sets_;
   std::vector<Annotation> annotations_;
   LitSphereAssignment litSpheres_;
+  TransferFunction2DSpec widgets2D_;
   SplitLog splits_;
   std::optional<Edit> open_;
   std::vector<Edit> undo_, redo_;

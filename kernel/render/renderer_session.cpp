@@ -48,6 +48,31 @@ void RendererSession::sendScene(SceneChange change) {
     renderer_->setScene(scene);
     return 0;
   });
+  widgetsStale_ = true;
+}
+
+void RendererSession::setProperty(const std::uint8_t* values, const std::string& key) {
+  if (abiMinor_ < 1) throw InputError("renderer '" + name_ + "'", "built against SDK ABI 1.0, which has no 2-D transfer functions");
+  property_ = values, hasProperty_ = values != nullptr, propertyKey_ = values ? key : std::string();
+  sendScene(SceneChange::Everything);
+  resendStyles_ = !sentStyles_.empty();
+  showWidgets2D(wantedWidgets_);
+}
+
+void RendererSession::showWidgets2D(const TransferFunction2DSpec& widgets) {
+  wantedWidgets_ = widgets;
+  lwv::TransferFunction2D drawn;
+  if (hasProperty_ && propertyKey_ == kernel::propertyKey(widgets)) drawn = widgets.function;
+  const auto& a = drawn.widgets;
+  const auto& b = sentWidgets_.widgets;
+  const bool same = a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), sameWidget);
+  if (same && (!widgetsStale_ || a.empty())) {
+    widgetsStale_ = false;
+    return;
+  }
+  setTransferFunction2D(drawn);
+  sentWidgets_ = std::move(drawn);
+  widgetsStale_ = false;
 }
 
 bool RendererSession::setSplits(const SplitLog& splits) {

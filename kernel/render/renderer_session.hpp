@@ -13,6 +13,7 @@
 #include "bundle/bundle.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/split_scene.hpp"
+#include "render/transfer_function_2d_spec.hpp"
 #include "styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
@@ -41,6 +42,17 @@ class RendererSession {
   /// The 2-D widgets. Throws InputError when the session has no property, or the renderer plugin
   /// predates ABI 1.1 or has no 2-D transfer functions.
   void setTransferFunction2D(const lwv::TransferFunction2D& function);
+  /// The second property from now on: `values` one byte per voxel (kept by the caller while the
+  /// session lives; null: none), the values of `key` (propertyKey: "gradient", "susan 4 10 0.75").
+  /// The renderer receives the scene again: the caller then sends the table, as after setSplits;
+  /// styles and the widgets asked for (showWidgets2D) are sent again here. Throws InputError.
+  void setProperty(const std::uint8_t* values, const std::string& key);
+  const std::string& propertyKey() const { return propertyKey_; }
+  /// Shows a document's 2-D widgets: sent when what the renderer should draw changed, and drawn
+  /// only over their own property — while the scene has another or none, the renderer draws none
+  /// of them (a widget over SUSAN must not classify gradient magnitudes). Throws like
+  /// setTransferFunction2D when widgets are to be drawn.
+  void showWidgets2D(const TransferFunction2DSpec& widgets);
   /// Lit-sphere styles per branch under one light: maps generated (only for styles that changed)
   /// and handed to the renderer. Nothing is sent while the assignment is as last time; an empty
   /// one is sent only if styles were set before. Throws InputError like setTransferFunction2D.
@@ -79,6 +91,10 @@ class RendererSession {
   bool resendStyles_ = false;
   bool sceneStale_ = false;  ///< a scene the renderer failed to take: send it whole next time
   bool hasProperty_ = false;
+  std::string propertyKey_;
+  TransferFunction2DSpec wantedWidgets_;  ///< the last showWidgets2D's
+  lwv::TransferFunction2D sentWidgets_;
+  bool widgetsStale_ = false;  ///< a new scene: the widgets are sent again
   lwv::Camera camera_;
   lwv::Viewport viewport_;
   lwv::RenderSettings settings_;

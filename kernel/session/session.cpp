@@ -414,6 +414,7 @@ void applyOperation(const SessionOperation& op, const PluginHost& host, EditDocu
   // Styles follow the document (a style or light command, undo, redo, a style transfer); the
   // renderer session sends them only when they changed.
   renderer.setLitSpheres(doc.litSpheres().styles, doc.litSpheres().light);
+  renderer.showWidgets2D(doc.widgets2D());  // (drawn once the renderer has their property: setProperty)
 }
 
 namespace {
@@ -426,7 +427,10 @@ void checkBranchIds(const Session& session, std::size_t branches, const std::str
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
     const auto& op = session.operations[i];
     if (op.kind == SessionOperation::Kind::Split) ++branches, ++splits;  // (at most: a split that fails stops the session)
-    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination, &op.tfBranches})
+    std::set<lwv::BranchId> widgets;  // (the 2-D widgets confined to branches)
+    for (const auto& w : op.tf2d.function.widgets) widgets.insert(w.branches.begin(), w.branches.end());
+    const std::set<lwv::BranchId>& widgetBranches = widgets;
+    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination, &op.tfBranches, &widgetBranches})
       if (!ids->empty() && *ids->rbegin() >= branches)
         throw InputError(prefix + "operation " + std::to_string(i),
                          "branch " + std::to_string(*ids->rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
@@ -514,6 +518,13 @@ std::string writeSession(const Session& session) {
   for (std::size_t i = 0; i < session.operations.size(); ++i)
     out += "  " + operationJson(session.operations[i]).dump() + (i + 1 < session.operations.size() ? ",\n" : "\n");
   return out + "]}\n";
+}
+
+std::string dumpTables(const lwv::TransferFunctionTable& t, const TransferFunction2DSpec& widgets) {
+  std::string out = dumpTables(t);
+  if (widgets.function.empty()) return out;
+  out.resize(out.size() - 2);  // "}\n"
+  return out + ",\"widgets2d\":" + transferFunction2DJson(widgets).dump() + "}\n";
 }
 
 std::string dumpTables(const lwv::TransferFunctionTable& t) {

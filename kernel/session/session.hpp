@@ -56,6 +56,10 @@ struct SessionOperation {
   /// command "style": {"command":"style","style":{...}} gives the selected branches (locked ones
   /// excepted) a lit-sphere style (styles/style_json.hpp); "style":null removes theirs.
   std::optional<LitSphereStyle> litSphere;
+  /// command "set-tf2d": {"command":"set-tf2d","tf2d":{...}} — the 2-D widgets become these (the
+  /// --tf2d file's form: render/transfer_function_2d_spec.hpp), one undo step: the studio's 2-D
+  /// histogram panel writes one per edit (create, move, resize, delete, colour, opacity).
+  TransferFunction2DSpec tf2d;
   /// command "light": {"command":"light","direction":[x,y,z]} — the one light of every style (eye space).
   lwv::Vec3 light{0, 0, 1};
   SessionView view;                        ///< Kind::View
@@ -128,5 +132,8 @@ class ToolStroke {
 /// The tables as deterministic JSON text: {"bins":B,"branches":[{"id","style":{...},"rgba":[[r,g,b,a]...]}]}
 /// with 6 significant digits, one branch per line.
 std::string dumpTables(const lwv::TransferFunctionTable& table);
+/// The same, with the 2-D widgets after the branches ("widgets2d": the set-tf2d form) when there
+/// are any: without widgets, the text dumpTables(table) gives.
+std::string dumpTables(const lwv::TransferFunctionTable& table, const TransferFunction2DSpec& widgets);
 
 }  // namespace lwv::kernel

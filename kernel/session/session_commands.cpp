@@ -184,7 +184,19 @@ void writeSetTf(const SessionOperation& op, json& j) {
   if (!op.tfBranches.empty()) j["branches"] = op.tfBranches;
 }
 
-const std::array<SessionCommand, 13> kCommands{{
+// --- {"command":"set-tf2d","tf2d":{...}}: the 2-D widgets ------------------------------------------
+void parseSetTf2d(const json& entry, const std::string& where, SessionOperation& o) {
+  if (!entry.contains("tf2d")) throw InputError(where, "set-tf2d needs 'tf2d': {\"property\",\"widgets\":[...]}");
+  o.tf2d = transferFunction2DFrom(entry["tf2d"], where + " (set-tf2d)");
+}
+void applySetTf2d(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
+  doc.beginEdit(op.name);
+  doc.mutableWidgets2D() = op.tf2d;
+  doc.endEdit();  // (the renderer follows in applyOperation, as for styles)
+}
+void writeSetTf2d(const SessionOperation& op, json& j) { j["tf2d"] = transferFunction2DJson(op.tf2d); }
+
+const std::array<SessionCommand, 14> kCommands{{
     {"undo", nullptr, applyUndoOrRedo, nullptr},
     {"redo", nullptr, applyUndoOrRedo, nullptr},
     {"group", nullptr, applyGroup, nullptr},
@@ -198,6 +210,7 @@ const std::array<SessionCommand, 13> kCommands{{
     {"style", parseStyle, applyStyle, writeStyle},
     {"light", parseLight, applyLight, writeLight},
     {"set-tf", parseSetTf, applySetTf, writeSetTf},
+    {"set-tf2d", parseSetTf2d, applySetTf2d, writeSetTf2d},
 }};
 
 }  // namespace

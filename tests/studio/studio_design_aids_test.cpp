@@ -6,6 +6,7 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QTest>
 #include <QToolButton>
 
@@ -15,6 +16,7 @@
 #include "gallery/reveal.hpp"
 #include "io/volume_reader.hpp"
 #include "run_command.hpp"
+#include "render/transfer_function_2d_spec.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"
 #include "ui/gallery_dialog.hpp"
@@ -46,8 +48,11 @@ class StudioDesignAids : public ::testing::Test {
     window_->setPreferredRenderer("cpu");
     window_->resize(1100, 760);
     window_->show();
+    window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "shortcuts need the active window";
     window_->openFile(bundlePath());
     ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "the window is active after the load";
   }
   void TearDown() override {
     if (window_) window_->document().discardAutosave();
@@ -203,4 +208,155 @@ TEST_F(StudioDesignAids, TheHistogramPanelShowsLogScaledCountsWithoutTheBorderVo
   EXPECT_EQ(panel->space(), lwv::kernel::FeatureSpace::IntensityGradient);
   EXPECT_EQ(panel->histogram().excludedBorder, 0u);
   expectSameCounts(panel->histogram(), cliHistogram("igm", std::to_string(lobe)));
+}
+
+namespace {
+
+// The studio's tables as `lwv apply --dump-tf` writes them, 2-D widgets included.
+std::string tablesOf(StudioDocument& d) { return lwv::kernel::dumpTables(d.edits().table(), d.edits().widgets2D()); }
+
+// `lwv apply` of the studio's saved session: its --dump-tf text.
+std::string replayed(StudioDocument& d, const QString& bundle) {
+  lwv::test::TempDir dir;
+  const auto session = dir / "s.json";
+  d.saveSession(QString::fromStdString(session.string()));
+  const auto dump = dir / "tables.json";
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " apply " + lwv::test::quoted(bundle.toStdString()) + " --session " +
+                                       lwv::test::quoted(session) + " -o " + lwv::test::quoted(dir / "out.png") + " --dump-tf " +
+                                       lwv::test::quoted(dump));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return lwv::test::readFile(dump);
+}
+
+void drag(QWidget* w, QPointF from, QPointF to) {
+  QTest::mousePress(w, Qt::LeftButton, {}, from.toPoint());
+  QTest::mouseMove(w, ((from + to) / 2).toPoint());
+  QTest::mouseMove(w, to.toPoint());
+  QTest::mouseRelease(w, Qt::LeftButton, {}, to.toPoint());
+}
+
+}  // namespace
+
+TEST_F(StudioDesignAids, ADragInTheHistogramPanelCreatesAWidgetThatLwvApplyReplaysAndUndoRemovesExactly) {
+  Histogram2DPanel* panel = shownPanel();
+  const std::string before = tablesOf(document());
+  const lwv::Image imageBefore = document().render(0.5);
+  const QPointF from = panel->toPanel(0.30f, 0.20f), to = panel->toPanel(0.55f, 0.60f);
+  QTest::mousePress(panel, Qt::LeftButton, {}, from.toPoint());
+  QTest::mouseMove(panel, ((from + to) / 2).toPoint());
+  ASSERT_EQ(panel->widgets().function.widgets.size(), 1u) << "the widget is drawn while dragging";
+  EXPECT_TRUE(document().edits().widgets2D().function.empty()) << "dragging repaints the panel only";
+  QTest::mouseMove(panel, to.toPoint());
+  QTest::mouseRelease(panel, Qt::LeftButton, {}, to.toPoint());
+
+  const auto& widgets = document().edits().widgets2D();
+  ASSERT_EQ(widgets.function.widgets.size(), 1u) << panel->editError().toStdString();
+  EXPECT_EQ(widgets.property, "susan") << "drawn in the IS space";
+  const auto& w = widgets.function.widgets.front();
+  const double pixel = 1.0 / panel->plotRect().width();  // (the drag's points are whole pixels)
+  EXPECT_NEAR(w.x0, 0.30, 1.5 * pixel);
+  EXPECT_NEAR(w.x1, 0.55, 1.5 * pixel);
+  EXPECT_NEAR(w.y0, 0.20, 1.5 * pixel);
+  EXPECT_NEAR(w.y1, 0.60, 1.5 * pixel);
+  EXPECT_TRUE(w.branches.empty()) << "nothing selected: every branch";
+  EXPECT_NE(document().sessionText().find("\"set-tf2d\""), std::string::npos);
+  EXPECT_EQ(document().edits().undoSteps(), 1u);
+
+  // The view draws it over its property once a worker has the SUSAN field.
+  const std::string key = lwv::kernel::propertyKey(widgets);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return document().widgetPropertyKey() == key; }, 30000));
+  const lwv::Image imageWith = document().render(0.5);
+  EXPECT_NE(imageWith.rgba, imageBefore.rgba) << "the widget classifies voxels the image shows";
+
+  const std::string with = tablesOf(document());
+  EXPECT_NE(with.find("\"widgets2d\""), std::string::npos);
+  EXPECT_EQ(replayed(document(), bundlePath()), with) << "lwv apply replays the panel's widget to the same tables";
+
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(document().edits().widgets2D().function.empty());
+  EXPECT_EQ(tablesOf(document()), before) << "undo removes it exactly";
+  EXPECT_TRUE(panel->widgets().function.empty());
+  EXPECT_EQ(document().render(0.5).rgba, imageBefore.rgba) << "and the image is as before";
+}
+
+TEST_F(StudioDesignAids, MovingResizingRecolouringAndDeletingAWidgetAreOneUndoStepEachAndReplay) {
+  Histogram2DPanel* panel = shownPanel();
+  const lwv::BranchId lobe = largestLobe();
+  select(lobe);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->hasHistogram(); }, 30000));
+  std::vector<std::string> states{tablesOf(document())};  // after each edit: what each undo must give back
+  const std::size_t steps = document().edits().undoSteps();
+  auto widget = [&] { return document().edits().widgets2D().function.widgets.at(0); };
+
+  panel->setNewShape(lwv::TransferWidget2D::Shape::Trapezoid);
+  drag(panel, panel->toPanel(0.2f, 0.1f), panel->toPanel(0.6f, 0.5f));
+  ASSERT_EQ(document().edits().widgets2D().function.widgets.size(), 1u) << panel->editError().toStdString();
+  auto w = widget();
+  EXPECT_EQ(w.shape, lwv::TransferWidget2D::Shape::Trapezoid);
+  EXPECT_NEAR(w.topX0 - w.x0, (w.x1 - w.x0) / 4, 1e-6) << "a trapezoid's top is the middle half";
+  EXPECT_EQ(w.branches, std::vector<lwv::BranchId>{lobe}) << "confined to the selection, whose voxels the panel shows";
+  EXPECT_EQ(document().edits().undoSteps(), steps + 1);
+  states.push_back(tablesOf(document()));
+
+  // Move: dragged from inside by 20 pixels to the right.
+  const QPointF inside = panel->toPanel((w.x0 + w.x1) / 2, (w.y0 + w.y1) / 2);
+  drag(panel, inside, inside + QPointF(20, 0));
+  const auto moved = widget();
+  const double shift = 20.0 / panel->plotRect().width();
+  EXPECT_NEAR(moved.x0 - w.x0, shift, 1e-4);
+  EXPECT_NEAR(moved.topX1 - w.topX1, shift, 1e-4);
+  EXPECT_FLOAT_EQ(moved.y0, w.y0);
+  EXPECT_EQ(document().edits().undoSteps(), steps + 2);
+  states.push_back(tablesOf(document()));
+
+  // Resize: the top-right corner dragged out.
+  const QPointF corner = panel->toPanel(moved.topX1, moved.y1);
+  drag(panel, corner, corner + QPointF(15, -15));
+  const auto resized = widget();
+  EXPECT_GT(resized.topX1, moved.topX1);
+  EXPECT_GT(resized.y1, moved.y1);
+  EXPECT_FLOAT_EQ(resized.x0, moved.x0) << "the other corners stay";
+  EXPECT_FLOAT_EQ(resized.y0, moved.y0);
+  EXPECT_EQ(document().edits().undoSteps(), steps + 3);
+  states.push_back(tablesOf(document()));
+
+  // Opacity, from the panel's box; colour.
+  auto* opacity = panel->findChild<QDoubleSpinBox*>();
+  ASSERT_NE(opacity, nullptr);
+  ASSERT_TRUE(opacity->isEnabled()) << "a widget is picked";
+  opacity->setValue(0.65);
+  EXPECT_FLOAT_EQ(widget().opacity, 0.65f);
+  states.push_back(tablesOf(document()));
+  EXPECT_TRUE(panel->setWidgetColor(0, QColor::fromRgbF(0.2f, 0.4f, 1.f)));
+  EXPECT_FLOAT_EQ(widget().color[2], 1.f);
+  EXPECT_EQ(document().edits().undoSteps(), steps + 5);
+  const std::string edited = tablesOf(document());
+  states.push_back(edited);
+  EXPECT_EQ(replayed(document(), bundlePath()), edited) << "lwv apply replays every edit to the same tables";
+
+  // In the other space the widgets (over SUSAN) are not edited, nor new ones drawn.
+  panel->setSpace(lwv::kernel::FeatureSpace::IntensityGradient);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->hasHistogram(); }, 30000));
+  drag(panel, panel->toPanel(0.1f, 0.1f), panel->toPanel(0.3f, 0.3f));
+  EXPECT_EQ(document().edits().widgets2D().function.widgets.size(), 1u);
+  EXPECT_FALSE(panel->editError().isEmpty()) << "it says why";
+  panel->setSpace(lwv::kernel::FeatureSpace::IntensitySusan);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->hasHistogram(); }, 30000));
+
+  // Delete: picked with a click, removed with the key.
+  const auto last = widget();
+  QTest::mouseClick(panel, Qt::LeftButton, {}, panel->toPanel((last.x0 + last.x1) / 2, (last.y0 + last.y1) / 2).toPoint());
+  QTest::keyClick(panel, Qt::Key_Delete);
+  EXPECT_TRUE(document().edits().widgets2D().function.empty());
+  EXPECT_EQ(document().edits().undoSteps(), steps + 6);
+
+  states.push_back(tablesOf(document()));
+  for (std::size_t i = states.size() - 1; i-- > 0;) {
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(tablesOf(document()), states[i]) << "undo " << states.size() - 1 - i << " gives back the state after edit " << i << " exactly";
+  }
+  EXPECT_EQ(document().edits().undoSteps(), steps);
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_EQ(document().edits().widgets2D().function.widgets.size(), 1u) << "redo draws it again";
+  EXPECT_TRUE(lwv::kernel::sameWidget(widget(), w));
 }

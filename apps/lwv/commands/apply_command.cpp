@@ -8,7 +8,9 @@
 #include "commands/render_options.hpp"
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
+#include "bundle/susan_cache.hpp"
 #include "editing/edit_document.hpp"
+#include "features/histogram2d.hpp"
 #include "image/png_writer.hpp"
 #include "io/atomic_file.hpp"
 #include "plugins/plugin_host.hpp"
@@ -20,6 +22,25 @@
 #include "sketch/sketch_operations.hpp"
 
 namespace lwv::cli {
+
+namespace {
+
+// The 2-D widgets the session ends with are drawn over their property, computed only now that the
+// session asks for it (SUSAN takes seconds on a CT; cached beside the bundle as lwv render
+// --tf2d caches it). The field is returned: the renderer reads it while it lives.
+kernel::FeatureField showWidgets2D(kernel::Bundle& bundle, const std::string& file, const kernel::EditDocument& document,
+                                   kernel::RendererSession& renderer) {
+  const kernel::TransferFunction2DSpec& widgets = document.widgets2D();
+  if (widgets.function.empty()) return {};
+  kernel::FeatureField property = widgets.property == "susan" ? kernel::susanFeature(kernel::ensureSusan(bundle, file, widgets.susan))
+                                                             : kernel::gradientMagnitude(bundle.volume);
+  renderer.setProperty(property.values.data(), kernel::propertyKey(widgets));
+  renderer.setTables(document.table());  // (a new scene needs its table)
+  renderer.setLitSpheres(document.litSpheres().styles, document.litSpheres().light);
+  return property;
+}
+
+}  // namespace
 
 Command addApplyCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("apply", "Apply a scripted editing session to a bundle and render the result");
@@ -52,7 +73,7 @@ Command addApplyCommand(CLI::App& app) {
   o->render.addTo(*cmd);
   return {cmd, [o] {
     for (const auto& output : {o->out, o->ghostOut, o->dumpTf, o->labelsOut, o->report}) kernel::refuseOutputOverInput(output, {o->bundle, o->session, o->render.tf});
-    const kernel::Bundle bundle = kernel::readBundle(o->bundle);
+    kernel::Bundle bundle = kernel::readBundle(o->bundle);  // (not const: the 2-D widgets' SUSAN field is cached in it)
     kernel::PluginHost host;
     host.loadFrom(kernel::defaultPluginFolders());
     const kernel::Session session = kernel::readSession(o->session, host, o->view.viewport());
@@ -63,6 +84,7 @@ Command addApplyCommand(CLI::App& app) {
     renderer.setView(o->view.camera(bundle.volume, o->bundle), o->view.viewport(), o->render.settings());
     std::vector<kernel::OperationReport> report;
     editing.run(session, o->session, o->report.empty() ? nullptr : &report);
+    const kernel::FeatureField property = showWidgets2D(bundle, o->bundle, document, renderer);
     lwv::Image main = renderer.render();  // in the session's last view, if it set one
     kernel::drawAnnotations(main, document.annotations(), renderer.camera(), renderer.viewport(), bundle.volume.spacing);
     lwv::Image ghost;
@@ -81,7 +103,7 @@ Command addApplyCommand(CLI::App& app) {
     kernel::OutputBatch outputs;  // all or none: no image is left behind when --dump-tf fails
     outputs.add(o->out, kernel::encodePng(main, o->out));
     if (!o->ghostOut.empty()) outputs.add(o->ghostOut, kernel::encodePng(ghost, o->ghostOut));
-    if (!o->dumpTf.empty()) outputs.add(o->dumpTf, kernel::dumpTables(document.table()));
+    if (!o->dumpTf.empty()) outputs.add(o->dumpTf, kernel::dumpTables(document.table(), document.widgets2D()));
     if (!o->report.empty()) outputs.add(o->report, kernel::reportJson(report));
     if (!o->labelsOut.empty()) {
       const lwv::LabelView labels = renderer.labels();

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <utility>
 
 #include "common/input_error.hpp"
 #include "editing/annotations.hpp"
@@ -57,7 +58,10 @@ StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) 
   });
 }
 
-StudioDocument::~StudioDocument() { strokes_.reset(); }  // its worker uses the rest
+StudioDocument::~StudioDocument() {  // the workers use the rest
+  propertyWorker_.reset();
+  strokes_.reset();
+}
 
 void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, const QString& renderer) {
   auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle));
@@ -72,6 +76,7 @@ void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QS
     fields_ = std::make_shared<FeatureFields>(bundle_);
     edits_ = std::move(edits);
     renderer_ = std::move(session);
+    property_.reset();  // (after the renderer that read it)
   }
   bundlePath_ = QFileInfo(bundlePath).absoluteFilePath();
   sessionPath_.clear();
@@ -96,6 +101,7 @@ void StudioDocument::setRenderer(const QString& name) {
     std::lock_guard lock(engine_);
     renderer_ = std::move(session);
   }
+  followWidgets2D();  // (a property computed before is handed over at once)
   emit rendererChanged(rendererName());
   emit changed();
 }
@@ -179,6 +185,7 @@ kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& op
   record(operation);
   auto report = kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
   lock.unlock();  // the views render again on their workers
+  followWidgets2D();
   emit changed();
   return report;
 }
@@ -333,6 +340,54 @@ void StudioDocument::takeStrokeOutcomes() {
   }
 }
 
+// The renderer draws the 2-D widgets over their own property: computed by a worker the first time
+// (SUSAN takes seconds on a CT), handed to the renderer on the GUI thread when it comes. Until
+// then the image shows the widgets' absence, never a wait.
+void StudioDocument::followWidgets2D() {
+  const kernel::TransferFunction2DSpec& widgets = edits_->widgets2D();
+  if (widgets.function.empty()) return;  // (a property set stays: nothing reads it without widgets)
+  const std::string key = kernel::propertyKey(widgets);
+  if (renderer_->propertyKey() == key) return;
+  if (auto field = fields_->find(widgets.property, widgets.susan)) {
+    attachProperty(std::move(field), key);
+    return;
+  }
+  propertyWorker_->post([this, fields = fields_, property = widgets.property, susan = widgets.susan, key] {
+    std::shared_ptr<const kernel::FeatureField> field;
+    QString error;
+    try {
+      field = fields->get(property, susan);
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(this, [this, fields, field, key, error] {
+      if (fields != fields_) return;  // another bundle was opened meanwhile
+      if (!field) emit widgetsUnavailable(error);
+      else if (kernel::propertyKey(edits_->widgets2D()) == key) attachProperty(field, key);
+    }, Qt::QueuedConnection);
+  });
+}
+
+void StudioDocument::attachProperty(std::shared_ptr<const kernel::FeatureField> field, const std::string& key) {
+  settle();
+  try {
+    auto lock = lockEngineFirst();
+    const auto previous = std::exchange(property_, field);  // released once the renderer reads the new one
+    try {
+      renderer_->setProperty(field->values.data(), key);
+    } catch (...) {
+      property_ = previous;
+      throw;
+    }
+    renderer_->setTables(edits_->table());  // (a new scene needs its table)
+    renderer_->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
+  } catch (const kernel::InputError& e) {
+    emit widgetsUnavailable(QString::fromStdString(e.what()));
+    return;
+  }
+  emit changed();
+}
+
 void StudioDocument::record(const kernel::SessionOperation& operation) {
   if (!recordedView_ || *recordedView_ != view_) {
     kernel::SessionOperation view;
@@ -418,6 +473,7 @@ void StudioDocument::adoptReplay(Replay replay) {
     edits_ = std::move(replay.edits);
     renderer_ = std::move(replay.renderer);
   }
+  followWidgets2D();
   session_ = std::move(replay.session);
   for (const auto& op : session_.operations)
     if (op.kind == kernel::SessionOperation::Kind::View) recordedView_ = op.view;

@@ -31,6 +31,7 @@
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "model/feature_fields.hpp"
+#include "model/latest_job_worker.hpp"
 #include "model/render_worker.hpp"
 #include "model/stroke_queue.hpp"
 
@@ -89,6 +90,9 @@ class StudioDocument : public QObject {
   /// report of `lwv apply --report`, without the changed pixels: no image is rendered for it).
   /// Throws InputError with nothing changed.
   kernel::OperationReport apply(const kernel::SessionOperation& operation);
+  /// The key (kernel::propertyKey) of the property the renderer draws the 2-D widgets over; empty
+  /// until a worker has computed the one the widgets need (they are drawn from then on).
+  std::string widgetPropertyKey() const { return renderer_ ? renderer_->propertyKey() : std::string(); }
   /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
   std::optional<kernel::PigtailRemoval> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 
@@ -157,6 +161,9 @@ class StudioDocument : public QObject {
   void strokeProgressed(int pointsApplied);
   /// The stroke stopped with this error; the document is as before it began.
   void strokeFailed(const QString& message);
+  /// The 2-D widgets cannot be drawn (their property failed, or the renderer has no 2-D transfer
+  /// functions): they stay in the document and the session, and the image shows none of them.
+  void widgetsUnavailable(const QString& message);
 
  private:
   void syncView(double imageScale);
@@ -176,11 +183,14 @@ class StudioDocument : public QObject {
     std::size_t pointsApplied = 0;        // Progress
   };
   void post(StrokeOutcome outcome);
+  void followWidgets2D();
+  void attachProperty(std::shared_ptr<const kernel::FeatureField> field, const std::string& key);
   void takeStrokeOutcomes();
 
   const kernel::PluginHost& host_;
   std::shared_ptr<const kernel::Bundle> bundle_;
   std::shared_ptr<FeatureFields> fields_;
+  std::shared_ptr<const kernel::FeatureField> property_;  // what the renderer reads the 2-D widgets over
   QString bundlePath_, sessionPath_;
   std::unique_ptr<kernel::EditDocument> edits_;
   std::unique_ptr<kernel::RendererSession> renderer_;
@@ -203,6 +213,7 @@ class StudioDocument : public QObject {
   std::unique_lock<std::mutex> lockEngineFirst();
   std::vector<StrokeOutcome> outcomes_;
   std::unique_ptr<StrokeQueue> strokes_;  // last: its worker stops before the rest goes
+  std::unique_ptr<LatestJobWorker> propertyWorker_ = std::make_unique<LatestJobWorker>();  // (likewise)
 };
 
 }  // namespace lwv::studio

@@ -1,8 +1,13 @@
 #include "ui/histogram2d_panel.hpp"
 
+#include <QColorDialog>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QPainter>
+#include <QSignalBlocker>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +18,21 @@
 namespace lwv::studio {
 
 namespace {
+
+constexpr double kGrab = 6.0;    // pixels from a corner that pick it
+constexpr double kMinDrag = 3.0; // pixels a press must move to draw a widget (less: a click)
+constexpr float kNewOpacity = 0.3f;
+
+// Colours for new widgets, in turn: distinct on the grey histogram.
+std::array<float, 3> newColour(std::size_t i) {
+  static constexpr std::array<std::array<float, 3>, 5> kColours{
+      {{1.f, 0.55f, 0.2f}, {0.3f, 0.7f, 1.f}, {0.5f, 1.f, 0.4f}, {1.f, 0.35f, 0.6f}, {0.9f, 0.9f, 0.3f}}};
+  return kColours[i % kColours.size()];
+}
+
+QString spaceName(const std::string& property) {
+  return property == "susan" ? QObject::tr("SUSAN response (the IS space)") : QObject::tr("gradient magnitude (the IGM space)");
+}
 
 QString tickText(double value) { return QString::number(value, 'g', 4); }  // (the plot's: 4 significant digits)
 
@@ -33,7 +53,24 @@ Histogram2DPanel::Histogram2DPanel(StudioDocument& document, QWidget* parent) : 
   spaceBox_->addItem(tr("IGM: intensity × gradient magnitude"));
   spaceBox_->setToolTip(tr("The 2-D transfer-function space shown (the IS paper's, or the classic gradient one)"));
   layout->addWidget(spaceBox_);
+  shapeBox_ = new QComboBox(this);
+  shapeBox_->addItem(tr("New: rectangle"));  // (index = TransferWidget2D::Shape)
+  shapeBox_->addItem(tr("New: trapezoid"));
+  shapeBox_->setToolTip(tr("The shape a drag on an empty spot draws"));
+  layout->addWidget(shapeBox_);
+  opacityBox_ = new QDoubleSpinBox(this);
+  opacityBox_->setRange(0.0, 1.0);
+  opacityBox_->setSingleStep(0.05);
+  opacityBox_->setDecimals(3);
+  opacityBox_->setPrefix(tr("opacity "));
+  opacityBox_->setToolTip(tr("The picked widget's opacity per voxel of path length"));
+  opacityBox_->setEnabled(false);
+  layout->addWidget(opacityBox_);
   layout->addStretch();
+  setFocusPolicy(Qt::ClickFocus);  // Delete removes the widget picked last
+  setToolTip(tr("Drag on an empty spot to draw a widget; drag one to move it, a corner to resize it; "
+                "double-click for its colour; right-click or Delete removes it"));
+  connect(opacityBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) { setWidgetOpacity(current_, v); });
   layout->setAlignment(Qt::AlignTop);
   connect(spaceBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
     setSpace(i == 0 ? kernel::FeatureSpace::IntensitySusan : kernel::FeatureSpace::IntensityGradient);
@@ -41,6 +78,11 @@ Histogram2DPanel::Histogram2DPanel(StudioDocument& document, QWidget* parent) : 
   worker_ = std::make_unique<LatestJobWorker>();
   connect(&document_, &StudioDocument::opened, this, &Histogram2DPanel::reopen);
   connect(&document_, &StudioDocument::changed, this, &Histogram2DPanel::refresh);
+  connect(&document_, &StudioDocument::changed, this, &Histogram2DPanel::reloadWidgets);
+  connect(&document_, &StudioDocument::widgetsUnavailable, this, [this](const QString& why) {
+    editError_ = why;
+    update();
+  });
   if (document_.isOpen()) reopen();
 }
 
@@ -51,12 +93,15 @@ void Histogram2DPanel::setSpace(kernel::FeatureSpace space) {
   if (space == wanted_.space) return;
   wanted_.space = space;
   requested_ = false;
+  pick(-1);
   refresh();
 }
 
 // A new bundle: its fields start empty, and whatever the worker makes of the old one is dropped.
 void Histogram2DPanel::reopen() {
   fields_ = document_.featureFields();
+  current_ = -1;
+  reloadWidgets();
   histogram_.reset();
   shown_ = {};
   requested_ = false;
@@ -119,6 +164,245 @@ void Histogram2DPanel::paintEvent(QPaintEvent*) {
   const QRectF plot = plotRect();
   p.drawImage(plot, body_);  // (bins stay square: the plot is square)
   drawAxes(p, plot);
+  drawWidgets(p);
+}
+
+// --- the 2-D widgets ---------------------------------------------------------------------------
+
+// Row r of the histogram counts the property byte r, which a widget reads as r / 255: the centre
+// of the row's band, (r + 0.5) / 256 of the plot's height, is that value. Columns are the
+// intensity itself (bin c holds [c, c + 1) / 256).
+QPointF Histogram2DPanel::toPanel(float x, float y) const {
+  const QRectF plot = plotRect();
+  return {plot.left() + plot.width() * x, plot.bottom() - plot.height() * ((y * 255.0 + 0.5) / 256.0)};
+}
+
+std::array<float, 2> Histogram2DPanel::fromPanel(QPointF position) const {
+  const QRectF plot = plotRect();
+  const double fx = (position.x() - plot.left()) / plot.width(), fy = (plot.bottom() - position.y()) / plot.height();
+  return {static_cast<float>(std::clamp(fx, 0.0, 1.0)), static_cast<float>(std::clamp((fy * 256.0 - 0.5) / 255.0, 0.0, 1.0))};
+}
+
+kernel::TransferFunction2DSpec Histogram2DPanel::spaceSpec() const {
+  kernel::TransferFunction2DSpec spec;
+  spec.property = wanted_.property();
+  spec.susan = wanted_.susan;
+  return spec;
+}
+
+// The widgets share one property: they are edited in its space only.
+bool Histogram2DPanel::widgetsEditableHere(QString* why) const {
+  if (draft_.function.empty() || kernel::propertyKey(draft_) == kernel::propertyKey(spaceSpec())) return true;
+  if (why) *why = tr("The 2-D widgets are over %1: switch to that space to edit them").arg(spaceName(draft_.property));
+  return false;
+}
+
+void Histogram2DPanel::reloadWidgets() {
+  if (drag_ != Drag::None || !document_.isOpen()) return;  // the drag's release commits, then reloads
+  draft_ = document_.edits().widgets2D();
+  pick(std::min(current_, static_cast<int>(draft_.function.widgets.size()) - 1));
+}
+
+void Histogram2DPanel::pick(int index) {
+  current_ = index;
+  const QSignalBlocker quiet(opacityBox_);
+  const bool picked = current_ >= 0 && current_ < static_cast<int>(draft_.function.widgets.size());
+  opacityBox_->setEnabled(picked);
+  if (picked) opacityBox_->setValue(draft_.function.widgets[static_cast<std::size_t>(current_)].opacity);
+  update();
+}
+
+bool Histogram2DPanel::commit(const kernel::TransferFunction2DSpec& next) {
+  editError_.clear();
+  if (next == document_.edits().widgets2D()) {
+    reloadWidgets();
+    return false;
+  }
+  kernel::SessionOperation op;
+  op.kind = kernel::SessionOperation::Kind::Command;
+  op.name = "set-tf2d";
+  op.tf2d = next;
+  try {
+    document_.apply(op);  // (changed: reloadWidgets takes them from the document)
+  } catch (const kernel::InputError& e) {
+    editError_ = QString::fromStdString(e.what());
+    reloadWidgets();
+    return false;
+  }
+  return true;
+}
+
+bool Histogram2DPanel::setWidgetColor(int index, const QColor& color) {
+  if (index < 0 || index >= static_cast<int>(draft_.function.widgets.size()) || !color.isValid() || !widgetsEditableHere(&editError_)) return false;
+  kernel::TransferFunction2DSpec next = document_.edits().widgets2D();
+  next.function.widgets[static_cast<std::size_t>(index)].color = {static_cast<float>(color.redF()), static_cast<float>(color.greenF()),
+                                                                  static_cast<float>(color.blueF())};
+  return commit(next);
+}
+
+bool Histogram2DPanel::setWidgetOpacity(int index, double opacity) {
+  if (index < 0 || index >= static_cast<int>(draft_.function.widgets.size()) || !widgetsEditableHere(&editError_)) return false;
+  kernel::TransferFunction2DSpec next = document_.edits().widgets2D();
+  next.function.widgets[static_cast<std::size_t>(index)].opacity = static_cast<float>(std::clamp(opacity, 0.0, 1.0));
+  return commit(next);
+}
+
+bool Histogram2DPanel::removeWidget(int index) {
+  if (index < 0 || index >= static_cast<int>(draft_.function.widgets.size()) || !widgetsEditableHere(&editError_)) return false;
+  kernel::TransferFunction2DSpec next = document_.edits().widgets2D();
+  next.function.widgets.erase(next.function.widgets.begin() + index);
+  current_ = -1;
+  return commit(next);
+}
+
+void Histogram2DPanel::setNewShape(lwv::TransferWidget2D::Shape shape) {
+  shapeBox_->setCurrentIndex(shape == lwv::TransferWidget2D::Shape::Rectangle ? 0 : 1);
+}
+
+QPolygonF Histogram2DPanel::outline(const lwv::TransferWidget2D& w) const {
+  return QPolygonF({toPanel(w.x0, w.y0), toPanel(w.x1, w.y0), toPanel(w.topX1, w.y1), toPanel(w.topX0, w.y1)});
+}
+
+int Histogram2DPanel::widgetAt(QPointF position) const {
+  if (!widgetsEditableHere(nullptr)) return -1;
+  for (int i = static_cast<int>(draft_.function.widgets.size()) - 1; i >= 0; --i)  // the one drawn on top first
+    if (outline(draft_.function.widgets[static_cast<std::size_t>(i)]).containsPoint(position, Qt::OddEvenFill)) return i;
+  return -1;
+}
+
+int Histogram2DPanel::cornerAt(QPointF position) const {
+  if (current_ < 0 || current_ >= static_cast<int>(draft_.function.widgets.size()) || !widgetsEditableHere(nullptr)) return -1;
+  const QPolygonF corners = outline(draft_.function.widgets[static_cast<std::size_t>(current_)]);
+  for (int c = 0; c < 4; ++c)
+    if (QLineF(corners[c], position).length() <= kGrab) return c;
+  return -1;
+}
+
+void Histogram2DPanel::mousePressEvent(QMouseEvent* event) {
+  if (!hasHistogram() || !plotRect().adjusted(-kGrab, -kGrab, kGrab, kGrab).contains(event->position())) return;
+  editError_.clear();
+  if (event->button() == Qt::RightButton) {
+    removeWidget(widgetAt(event->position()));
+    return;
+  }
+  if (event->button() != Qt::LeftButton) return;
+  pressedAt_ = event->position();
+  moved_ = false;
+  if ((corner_ = cornerAt(pressedAt_)) >= 0) drag_ = Drag::Resize;
+  else if (const int hit = widgetAt(pressedAt_); hit >= 0) pick(hit), drag_ = Drag::Move;
+  else if (!widgetsEditableHere(&editError_)) drag_ = Drag::None;
+  else if (draft_.function.widgets.size() >= lwv::kMaxWidgets2D) editError_ = tr("At most 32 widgets: delete one first"), drag_ = Drag::None;
+  else pick(-1), drag_ = Drag::Create;
+  if (drag_ != Drag::None && current_ >= 0) pressed_ = draft_.function.widgets[static_cast<std::size_t>(current_)];
+  update();
+}
+
+void Histogram2DPanel::mouseMoveEvent(QMouseEvent* event) {
+  if (drag_ == Drag::None) return;
+  if (!moved_ && QLineF(pressedAt_, event->position()).length() < kMinDrag) return;
+  if (!moved_ && drag_ == Drag::Create) {  // the widget appears once the press moves: a click draws none
+    if (draft_.function.empty()) {
+      const auto widgets = std::move(draft_.function);
+      draft_ = spaceSpec();  // the first widget sets the space all of them live in
+      draft_.function = widgets;
+    }
+    lwv::TransferWidget2D w;
+    w.shape = shapeBox_->currentIndex() == 1 ? lwv::TransferWidget2D::Shape::Trapezoid : lwv::TransferWidget2D::Shape::Rectangle;
+    w.color = newColour(draft_.function.widgets.size());
+    w.opacity = kNewOpacity;
+    const kernel::EditDocument& edits = document_.edits();
+    for (auto b : edits.sets().selection)  // the selection's widget: it classifies the voxels the histogram shows
+      if (!edits.sets().locks.count(b)) w.branches.push_back(b);
+    if (!edits.sets().selection.empty() && w.branches.empty()) {
+      editError_ = tr("The selected branches are locked: unlock them to give them a widget");
+      drag_ = Drag::None;
+      update();
+      return;
+    }
+    draft_.function.widgets.push_back(w);
+    current_ = static_cast<int>(draft_.function.widgets.size()) - 1;
+    pressed_ = w;
+  }
+  moved_ = true;
+  dragTo(event->position());
+  update();  // only the panel: the widgets change on release
+}
+
+void Histogram2DPanel::dragTo(QPointF position) {
+  auto& w = draft_.function.widgets[static_cast<std::size_t>(current_)];
+  const bool trapezoid = w.shape == lwv::TransferWidget2D::Shape::Trapezoid;
+  const auto [px, py] = fromPanel(position);
+  if (drag_ == Drag::Create) {
+    const auto [ax, ay] = fromPanel(pressedAt_);
+    w.x0 = std::min(ax, px), w.x1 = std::max(ax, px), w.y0 = std::min(ay, py), w.y1 = std::max(ay, py);
+    const float inset = trapezoid ? (w.x1 - w.x0) / 4 : 0.f;
+    w.topX0 = w.x0 + inset, w.topX1 = w.x1 - inset;
+    return;
+  }
+  w = pressed_;
+  if (drag_ == Drag::Move) {  // by the hand's offset, kept inside the space
+    const QRectF plot = plotRect();
+    const double dx = (position.x() - pressedAt_.x()) / plot.width(), dy = (pressedAt_.y() - position.y()) / plot.height() * 256.0 / 255.0;
+    const auto fx = static_cast<float>(std::clamp(dx, -static_cast<double>(std::min(w.x0, w.topX0)), 1.0 - std::max(w.x1, w.topX1)));
+    const auto fy = static_cast<float>(std::clamp(dy, -static_cast<double>(w.y0), 1.0 - w.y1));
+    w.x0 += fx, w.x1 += fx, w.topX0 += fx, w.topX1 += fx, w.y0 += fy, w.y1 += fy;
+    return;
+  }
+  const bool top = corner_ >= 2, right = corner_ == 1 || corner_ == 2;  // Resize: the corner follows the hand
+  if (top) w.y1 = std::max(py, w.y0);
+  else w.y0 = std::min(py, w.y1);
+  float& lo = trapezoid && top ? w.topX0 : w.x0;
+  float& hi = trapezoid && top ? w.topX1 : w.x1;
+  if (right) hi = std::max(px, lo);
+  else lo = std::min(px, hi);
+  if (!trapezoid) w.topX0 = w.x0, w.topX1 = w.x1;
+}
+
+void Histogram2DPanel::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || drag_ == Drag::None) return;
+  const Drag was = drag_;
+  drag_ = Drag::None;
+  if (moved_) commit(draft_);
+  else if (was == Drag::Create) pick(-1);  // a click on an empty spot picks nothing
+  else reloadWidgets();
+}
+
+void Histogram2DPanel::mouseDoubleClickEvent(QMouseEvent* event) {
+  const int hit = event->button() == Qt::LeftButton ? widgetAt(event->position()) : -1;
+  if (hit < 0) return;
+  const auto& c = draft_.function.widgets[static_cast<std::size_t>(hit)].color;
+  const QColor chosen = QColorDialog::getColor(QColor::fromRgbF(c[0], c[1], c[2]), this, tr("Widget colour"));
+  if (chosen.isValid()) setWidgetColor(hit, chosen);
+}
+
+void Histogram2DPanel::keyPressEvent(QKeyEvent* event) {
+  if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && current_ >= 0) {
+    removeWidget(current_);
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+void Histogram2DPanel::drawWidgets(QPainter& p) const {
+  if (draft_.function.empty() || !widgetsEditableHere(nullptr)) return;
+  p.save();
+  p.setClipRect(plotRect().adjusted(-kGrab, -kGrab, kGrab, kGrab));
+  p.setRenderHint(QPainter::Antialiasing);
+  for (std::size_t i = 0; i < draft_.function.widgets.size(); ++i) {
+    const auto& w = draft_.function.widgets[i];
+    const QColor colour = QColor::fromRgbF(w.color[0], w.color[1], w.color[2]);
+    QColor fill = colour;
+    fill.setAlphaF(0.15f + 0.5f * w.opacity);
+    const bool picked = static_cast<int>(i) == current_;
+    p.setPen(QPen(picked ? QColor(255, 220, 80) : colour, picked ? 2.0 : 1.2));
+    p.setBrush(fill);
+    const QPolygonF shape = outline(w);
+    p.drawPolygon(shape);
+    if (!picked) continue;
+    p.setBrush(QColor(255, 220, 80));
+    for (const QPointF& corner : shape) p.drawRect(QRectF(corner - QPointF(3, 3), QSizeF(6, 6)));
+  }
+  p.restore();
 }
 
 void Histogram2DPanel::drawTitle(QPainter& p) const {
@@ -131,8 +415,11 @@ void Histogram2DPanel::drawTitle(QPainter& p) const {
     line = shown_.branches.empty() ? tr("Every voxel") : tr("The %n selected branch(es)' voxels", nullptr, static_cast<int>(shown_.branches.size()));
     if (h.excludedBorder) line += tr("; %1 border voxels left out (their SUSAN mask leaves the grid)").arg(h.excludedBorder);
     line += tr("; log-scaled counts");
+    QString why;
+    if (!editError_.isEmpty()) line += "\n" + editError_;
+    else if (!widgetsEditableHere(&why)) line += "\n" + why;
   }
-  p.setPen(error_.isEmpty() ? QColor(200, 200, 200) : QColor(255, 140, 120));
+  p.setPen(error_.isEmpty() && editError_.isEmpty() ? QColor(200, 200, 200) : QColor(255, 140, 120));
   p.drawText(QRectF(rect()).adjusted(8, 32, -8, 0), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, line);
 }
 

@@ -4,6 +4,14 @@
 // border voxels whose SUSAN mask leaves the grid, axes with round ticks in the volume's units and
 // the property's — counting only the selected branches' voxels while there is a selection. The
 // histogram is made on a worker once per bundle, space and selection; the GUI thread only draws.
+//
+// The document's 2-D widgets are drawn over it and edited in it: drag on an empty spot to create
+// one (a rectangle, or a trapezoid as the shape switch says; confined to the selected branches
+// while there is a selection), drag one to move it, drag a corner to resize it, Delete or a
+// right-click removes it, a double-click picks its colour, the opacity box sets its opacity. Each
+// edit is one "set-tf2d" operation (undoable, recorded, replayed by lwv apply); while dragging only
+// the panel repaints. The widgets live in one space (their property): in the other the panel
+// shows where they are and refuses new ones.
 #pragma once
 
 #include <QImage>
@@ -17,6 +25,7 @@
 #include "model/studio_document.hpp"
 
 class QComboBox;
+class QDoubleSpinBox;
 
 namespace lwv::studio {
 
@@ -41,6 +50,21 @@ class Histogram2DPanel : public QWidget {
   /// Where the plot's body lies in the panel.
   QRectF plotRect() const;
 
+  /// The widgets shown (the document's, or the one being dragged) and the one picked last (-1: none).
+  const kernel::TransferFunction2DSpec& widgets() const { return draft_; }
+  int currentWidget() const { return current_; }
+  /// Where a point of the 2-D space (intensity, property; both normalized) is drawn, and back.
+  QPointF toPanel(float x, float y) const;
+  std::array<float, 2> fromPanel(QPointF position) const;
+  /// The edits the controls make (each one set-tf2d operation); false with nothing changed.
+  bool setWidgetColor(int index, const QColor& color);
+  bool setWidgetOpacity(int index, double opacity);
+  bool removeWidget(int index);
+  /// New widgets: rectangles, or trapezoids with their top half as wide.
+  void setNewShape(lwv::TransferWidget2D::Shape shape);
+  /// Why the last edit did nothing, or empty.
+  const QString& editError() const { return editError_; }
+
  signals:
   /// A histogram arrived and is drawn.
   void histogramShown();
@@ -48,6 +72,11 @@ class Histogram2DPanel : public QWidget {
  protected:
   void paintEvent(QPaintEvent* event) override;
   void showEvent(QShowEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
 
  private:
   void reopen();
@@ -55,14 +84,33 @@ class Histogram2DPanel : public QWidget {
   void request(const Histogram2DRequest& request);
   void drawAxes(QPainter& p, const QRectF& plot) const;
   void drawTitle(QPainter& p) const;
+  void drawWidgets(QPainter& p) const;
+  void reloadWidgets();
+  bool commit(const kernel::TransferFunction2DSpec& next);
+  bool widgetsEditableHere(QString* why) const;
+  QPolygonF outline(const lwv::TransferWidget2D& w) const;
+  int widgetAt(QPointF position) const;
+  int cornerAt(QPointF position) const;
+  void pick(int index);
+  void dragTo(QPointF position);
+  kernel::TransferFunction2DSpec spaceSpec() const;
 
   StudioDocument& document_;
   QComboBox* spaceBox_;
+  QComboBox* shapeBox_;
+  QDoubleSpinBox* opacityBox_;
   std::shared_ptr<FeatureFields> fields_;
   Histogram2DRequest wanted_, shown_;
   std::shared_ptr<const kernel::Histogram2D> histogram_;
   QImage body_;
-  QString error_;
+  QString error_, editError_;
+  kernel::TransferFunction2DSpec draft_;
+  int current_ = -1;
+  enum class Drag { None, Create, Move, Resize } drag_ = Drag::None;
+  int corner_ = -1;              // Resize: 0 bottom-left, 1 bottom-right, 2 top-right, 3 top-left
+  QPointF pressedAt_;
+  lwv::TransferWidget2D pressed_;  // the widget as it was when the drag began
+  bool moved_ = false;
   std::uint64_t generation_ = 0;
   bool requested_ = false;  // wanted_ was asked of the worker
   std::unique_ptr<LatestJobWorker> worker_;  // last: its job posts back to the rest
