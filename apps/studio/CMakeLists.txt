@@ -27,6 +27,7 @@ add_library(lwv_studio STATIC
   ui/render_view.cpp
   ui/selection_outline.cpp
   ui/series_dialog.cpp
+  ui/style_panel.cpp
   ui/tf_editor.cpp
   ui/tool_palette.cpp
 )

@@ -1,9 +1,11 @@
 // The studio's design aids (issue 26 item 3): the design gallery's method switch, and the 2-D
 // histogram panel — the IS / IGM spaces as `lwv histogram2d` counts them, log-scaled, the border
 // voxels left out, masked by the selection — with 2-D widgets drawn and edited in it, each edit a
-// session operation that `lwv apply` replays to the same tables.
+// session operation that `lwv apply` replays to the same tables; lit-sphere styles set in the
+// style panel.
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -17,11 +19,14 @@
 #include "io/volume_reader.hpp"
 #include "run_command.hpp"
 #include "render/transfer_function_2d_spec.hpp"
+#include "render/transfer_function_spec.hpp"
+#include "session/editing_session.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"
 #include "ui/gallery_dialog.hpp"
 #include "ui/histogram2d_panel.hpp"
 #include "ui/main_window.hpp"
+#include "ui/style_panel.hpp"
 
 using namespace lwv::studio;
 
@@ -359,4 +364,56 @@ TEST_F(StudioDesignAids, MovingResizingRecolouringAndDeletingAWidgetAreOneUndoSt
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   ASSERT_EQ(document().edits().widgets2D().function.widgets.size(), 1u) << "redo draws it again";
   EXPECT_TRUE(lwv::kernel::sameWidget(widget(), w));
+}
+
+TEST_F(StudioDesignAids, ALitSphereStyleSetInTheStylePanelIsOneUndoStepEachAndReplays) {
+  StylePanel* panel = window_->stylePanel();
+  const lwv::BranchId lobe = largestLobe();
+  select(lobe);
+  const std::size_t steps = document().edits().undoSteps();
+  const lwv::Image plain = document().render(0.5);
+  auto* styled = panel->findChild<QCheckBox*>("styled");
+  auto* contour = panel->findChild<QCheckBox*>("contour");
+  auto* specular = panel->findChild<QDoubleSpinBox*>("specular");
+  ASSERT_TRUE(styled && contour && specular);
+  ASSERT_TRUE(styled->isEnabled()) << "a branch is selected";
+  ASSERT_FALSE(contour->isEnabled()) << "Phong: nothing to set yet";
+
+  styled->click();
+  const auto& styles = [&]() -> const std::map<lwv::BranchId, lwv::kernel::LitSphereStyle>& { return document().edits().litSpheres().styles; };
+  ASSERT_EQ(styles().count(lobe), 1u) << panel->error().toStdString();
+  EXPECT_TRUE(styles().at(lobe) == lwv::kernel::LitSphereStyle{}) << "the default style first";
+  EXPECT_EQ(styles().size(), 1u) << "only the selection";
+  ASSERT_TRUE(contour->isEnabled());
+  contour->click();
+  EXPECT_TRUE(styles().at(lobe).contour);
+  specular->setValue(0.8);
+  EXPECT_DOUBLE_EQ(styles().at(lobe).specular, 0.8);
+  EXPECT_NE(document().render(0.5).rgba, plain.rgba) << "the view shows the style";
+
+  // The light: a click on the sphere, where its normal is (0.5, 0.3, √0.66).
+  SpherePreview* sphere = panel->preview();
+  const QRectF r = sphere->sphereRect();
+  const QPointF at(r.left() + (0.5 + 1) / 2 * r.width(), r.top() + (1 - 0.3) / 2 * r.height());
+  QTest::mouseClick(sphere, Qt::LeftButton, {}, at.toPoint());
+  const lwv::Vec3 light = document().edits().litSpheres().light;
+  const double pixel = 2.0 / r.width();
+  EXPECT_NEAR(light[0], 0.5, 2 * pixel);
+  EXPECT_NEAR(light[1], 0.3, 2 * pixel);
+  EXPECT_GT(light[2], 0.7);
+  EXPECT_EQ(document().edits().undoSteps(), steps + 4) << "style, contour, specular, light: one step each";
+
+  // Replayed from the saved session on a fresh document: the same styles and light.
+  const std::string text = document().sessionText();
+  lwv::kernel::EditingSession replay(host_, document().bundle(), "cpu",
+                                     lwv::kernel::tableFrom(lwv::kernel::defaultTransferFunction(document().bundle().volume.view()),
+                                                            document().bundle().branches.size()));
+  replay.run(lwv::kernel::parseSession(text, "the studio's session", host_, document().view().viewport()));
+  EXPECT_TRUE(replay.document().litSpheres() == document().edits().litSpheres()) << "the replay gives the same styles and light";
+  EXPECT_EQ(replayed(document(), bundlePath()), tablesOf(document())) << "lwv apply replays it";
+
+  for (int i = 0; i < 4; ++i) QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(document().edits().litSpheres() == lwv::kernel::LitSphereAssignment{}) << "undone exactly";
+  EXPECT_FALSE(styled->isChecked());
+  EXPECT_EQ(document().render(0.5).rgba, plain.rgba);
 }

@@ -7,6 +7,7 @@
 #include <QDropEvent>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
@@ -33,6 +34,7 @@
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
 #include "ui/histogram2d_panel.hpp"
+#include "ui/style_panel.hpp"
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/series_dialog.hpp"
@@ -145,7 +147,13 @@ void MainWindow::buildDocks() {
   // A tab beside the 1-D panel: its histogram is counted only once it is shown (SUSAN takes seconds on a CT).
   tabifyDockWidget(tf, dock(tr("2-D histogram"), histogram2d_, Qt::RightDockWidgetArea));
   tf->raise();
-  dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
+  QDockWidget* notes = dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
+  stylePanel_ = new StylePanel(document_, this);
+  auto* scroll = new QScrollArea(this);  // (its controls scroll: a small window stays small)
+  scroll->setWidget(stylePanel_);
+  scroll->setWidgetResizable(true);
+  tabifyDockWidget(notes, dock(tr("Style"), scroll, Qt::RightDockWidgetArea));
+  notes->raise();
 }
 
 void MainWindow::buildMenus() {

@@ -29,6 +29,7 @@ namespace lwv::studio {
 class BranchPanel;
 class TransferFunctionEditor;
 class Histogram2DPanel;
+class StylePanel;
 class GhostWindow;
 class ToolPalette;
 
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   BranchPanel* branchPanel() const { return branches_; }
   TransferFunctionEditor* transferFunctionEditor() const { return tfEditor_; }
   Histogram2DPanel* histogram2dPanel() const { return histogram2d_; }
+  StylePanel* stylePanel() const { return stylePanel_; }
   GhostWindow* ghostWindow() const { return ghost_; }
   /// Replays the session file on a worker with a progress dialog and Cancel (File ▸ Load session
   /// after its file dialog); the window stays live, and the document changes only when the whole
@@ -120,6 +122,7 @@ class MainWindow : public QMainWindow {
   BranchPanel* branches_ = nullptr;
   TransferFunctionEditor* tfEditor_ = nullptr;
   Histogram2DPanel* histogram2d_ = nullptr;
+  StylePanel* stylePanel_ = nullptr;
   GhostWindow* ghost_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   QMenu* rendererMenu_ = nullptr;
