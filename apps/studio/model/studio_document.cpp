@@ -78,6 +78,7 @@ void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QS
     renderer_ = std::move(session);
     property_.reset();  // (after the renderer that read it)
   }
+  propertyWanted_.clear();
   bundlePath_ = QFileInfo(bundlePath).absoluteFilePath();
   sessionPath_.clear();
   session_ = {};
@@ -101,6 +102,7 @@ void StudioDocument::setRenderer(const QString& name) {
     std::lock_guard lock(engine_);
     renderer_ = std::move(session);
   }
+  propertyWanted_.clear();
   followWidgets2D();  // (a property computed before is handed over at once)
   emit rendererChanged(rendererName());
   emit changed();
@@ -340,52 +342,49 @@ void StudioDocument::takeStrokeOutcomes() {
   }
 }
 
-// The renderer draws the 2-D widgets over their own property: computed by a worker the first time
-// (SUSAN takes seconds on a CT), handed to the renderer on the GUI thread when it comes. Until
-// then the image shows the widgets' absence, never a wait.
+// The renderer draws the 2-D widgets over their own property, handed to it on a worker: the field
+// is computed there the first time (SUSAN takes seconds on a CT), and the renderer takes the scene
+// again with it under the engine lock, as a stroke's batch does (a CT's scene takes longer than
+// the GUI thread may wait). Until then the image shows the widgets' absence, never a wait.
 void StudioDocument::followWidgets2D() {
   const kernel::TransferFunction2DSpec& widgets = edits_->widgets2D();
   if (widgets.function.empty()) return;  // (a property set stays: nothing reads it without widgets)
   const std::string key = kernel::propertyKey(widgets);
-  if (renderer_->propertyKey() == key) return;
-  if (auto field = fields_->find(widgets.property, widgets.susan)) {
-    attachProperty(std::move(field), key);
-    return;
-  }
+  if (key == propertyWanted_) return;
+  propertyWanted_ = key;
   propertyWorker_->post([this, fields = fields_, property = widgets.property, susan = widgets.susan, key] {
-    std::shared_ptr<const kernel::FeatureField> field;
     QString error;
     try {
-      field = fields->get(property, susan);
+      attachProperty(fields, fields->get(property, susan), key);
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(this, [this, fields, field, key, error] {
-      if (fields != fields_) return;  // another bundle was opened meanwhile
-      if (!field) emit widgetsUnavailable(error);
-      else if (kernel::propertyKey(edits_->widgets2D()) == key) attachProperty(field, key);
+    QMetaObject::invokeMethod(this, [this, error] {
+      if (!error.isEmpty()) emit widgetsUnavailable(error);
+      emit changed();  // (the views render again, with the widgets)
     }, Qt::QueuedConnection);
   });
 }
 
-void StudioDocument::attachProperty(std::shared_ptr<const kernel::FeatureField> field, const std::string& key) {
-  settle();
+// (The property worker.) Nothing is done for another bundle, other widgets, or twice.
+void StudioDocument::attachProperty(const std::shared_ptr<FeatureFields>& fields, std::shared_ptr<const kernel::FeatureField> field,
+                                    const std::string& key) {
+  auto lock = lockEngineFirst();
+  if (fields != fields_ || kernel::propertyKey(edits_->widgets2D()) != key || renderer_->propertyKey() == key) return;
+  const auto previous = std::exchange(property_, std::move(field));  // released once the renderer reads the new one
   try {
-    auto lock = lockEngineFirst();
-    const auto previous = std::exchange(property_, field);  // released once the renderer reads the new one
-    try {
-      renderer_->setProperty(field->values.data(), key);
-    } catch (...) {
-      property_ = previous;
-      throw;
-    }
-    renderer_->setTables(edits_->table());  // (a new scene needs its table)
-    renderer_->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
-  } catch (const kernel::InputError& e) {
-    emit widgetsUnavailable(QString::fromStdString(e.what()));
-    return;
+    renderer_->setProperty(property_->values.data(), key);
+  } catch (...) {
+    property_ = previous;
+    throw;
   }
-  emit changed();
+  renderer_->setTables(edits_->table());  // (a new scene needs its table)
+  renderer_->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
+}
+
+std::string StudioDocument::widgetPropertyKey() {
+  std::lock_guard lock(engine_);
+  return renderer_ ? renderer_->propertyKey() : std::string();
 }
 
 void StudioDocument::record(const kernel::SessionOperation& operation) {
@@ -473,6 +472,7 @@ void StudioDocument::adoptReplay(Replay replay) {
     edits_ = std::move(replay.edits);
     renderer_ = std::move(replay.renderer);
   }
+  propertyWanted_.clear();
   followWidgets2D();
   session_ = std::move(replay.session);
   for (const auto& op : session_.operations)

@@ -92,7 +92,7 @@ class StudioDocument : public QObject {
   kernel::OperationReport apply(const kernel::SessionOperation& operation);
   /// The key (kernel::propertyKey) of the property the renderer draws the 2-D widgets over; empty
   /// until a worker has computed the one the widgets need (they are drawn from then on).
-  std::string widgetPropertyKey() const { return renderer_ ? renderer_->propertyKey() : std::string(); }
+  std::string widgetPropertyKey();
   /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
   std::optional<kernel::PigtailRemoval> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 
@@ -184,13 +184,15 @@ class StudioDocument : public QObject {
   };
   void post(StrokeOutcome outcome);
   void followWidgets2D();
-  void attachProperty(std::shared_ptr<const kernel::FeatureField> field, const std::string& key);
+  void attachProperty(const std::shared_ptr<FeatureFields>& fields, std::shared_ptr<const kernel::FeatureField> field,
+                      const std::string& key);
   void takeStrokeOutcomes();
 
   const kernel::PluginHost& host_;
   std::shared_ptr<const kernel::Bundle> bundle_;
   std::shared_ptr<FeatureFields> fields_;
-  std::shared_ptr<const kernel::FeatureField> property_;  // what the renderer reads the 2-D widgets over
+  std::shared_ptr<const kernel::FeatureField> property_;  // what the renderer reads the 2-D widgets over (engine lock)
+  std::string propertyWanted_;  // GUI side: the key asked of the property worker last
   QString bundlePath_, sessionPath_;
   std::unique_ptr<kernel::EditDocument> edits_;
   std::unique_ptr<kernel::RendererSession> renderer_;
