@@ -14,9 +14,11 @@
 #include "editing/edit_document.hpp"
 #include "editing/stroke_context.hpp"
 #include "editing/style_transfer.hpp"
+#include "features/histogram2d.hpp"
 #include "inference/feature_inference.hpp"
 #include "inference/relative_visibility.hpp"
 #include "io/volume_reader.hpp"
+#include "render/transfer_function_2d_spec.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/editing_session.hpp"
 #include "session/session.hpp"
@@ -513,6 +515,66 @@ TEST_F(Editing, SetTfWithBranchesSetsOnlyThoseUnlockedOnesAsOneUndoStep) {
       << "a branch the bundle lacks";
   EXPECT_THROW(run(R"({"version":1,"operations":[{"command":"set-tf","branches":[],"points":[[0,0,0,0,0]]}]})"), InputError);
   EXPECT_TRUE(sameRow(0) && sameRow(2)) << "nothing applied";
+}
+
+TEST_F(Editing, SetTf2dMakesTheWidgetsOneUndoStepDrawnOnlyOverTheirOwnPropertyAndDumped) {
+  const std::string tablesBefore = dumpTables(document_->table());
+  EXPECT_EQ(dumpTables(document_->table(), document_->widgets2D()), tablesBefore) << "no widgets: the dump as before";
+  const auto before = renderer_->render();
+  const std::string widget = R"({"command":"set-tf2d","tf2d":{"property":"gradient","widgets":[)"
+                             R"({"shape":"rectangle","intensity":[0.0,1.0],"property":[0.0,1.0],"color":[1,0,0],"opacity":0.9}]}})";
+  run(R"({"version":1,"operations":[)" + widget + "]}");
+  ASSERT_EQ(document_->widgets2D().function.widgets.size(), 1u);
+  EXPECT_EQ(document_->undoSteps(), 1u);
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba) << "no property yet: nothing drawn, nothing refused";
+
+  const FeatureField gradient = gradientMagnitude(bundle_.volume);
+  renderer_->setProperty(gradient.values.data(), propertyKey(document_->widgets2D()));
+  renderer_->setTables(document_->table());
+  const auto with = renderer_->render();
+  EXPECT_FALSE(with.rgba == before.rgba) << "drawn over their own property";
+  renderer_->setProperty(gradient.values.data(), "susan 4 10 0.75");
+  renderer_->setTables(document_->table());
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba) << "widgets over gradient magnitude never classify another property";
+  renderer_->setProperty(gradient.values.data(), "gradient");
+  renderer_->setTables(document_->table());
+  EXPECT_TRUE(renderer_->render().rgba == with.rgba);
+
+  const std::string dumped = dumpTables(document_->table(), document_->widgets2D());
+  ASSERT_NE(dumped.find("\"widgets2d\""), std::string::npos);
+  EXPECT_TRUE(parseTransferFunction2D(nlohmann::json::parse(dumped)["widgets2d"].dump(), "the dump") == document_->widgets2D());
+  run(R"({"version":1,"operations":[{"command":"undo"}]})");
+  EXPECT_TRUE(document_->widgets2D().function.empty());
+  EXPECT_EQ(dumpTables(document_->table(), document_->widgets2D()), tablesBefore) << "undone exactly";
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba) << "and the image of before, bit for bit";
+
+  // Written and read back to the same bits (floats that are not short decimals included).
+  const std::string odd = R"({"version":1,"operations":[{"command":"set-tf2d","tf2d":{"property":"susan","susan":{"radius":2,"threshold":20,"k":0.5},)"
+                          R"("widgets":[{"shape":"trapezoid","intensity":[0.1,0.7],"property":[0.3,0.9],"top":[0.2,0.6],"color":[0.1,0.2,0.3],)"
+                          R"("opacity":0.333,"branches":[1,2]}]}}]})";
+  const Session first = parseSession(odd, "s", host_, view_);
+  const Session second = parseSession(writeSession(first), "w", host_, view_);
+  EXPECT_TRUE(second.operations[0].tf2d == first.operations[0].tf2d);
+  EXPECT_EQ(second.operations[0].tf2d.susan.radius, 2.0);
+  EXPECT_EQ(writeSession(second), writeSession(first));
+
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {R"({"command":"set-tf2d"})", "needs 'tf2d'"},
+      {R"({"command":"set-tf2d","tf2d":{"widgets":[{"intensity":[0,1],"property":[0,1],"color":[1,0,0],"opacity":2}]}})", "opacity"},
+      {R"({"command":"set-tf2d","tf2d":{"property":"density","widgets":[]}})", "susan or gradient"},
+      {R"({"command":"set-tf2d","tf2d":{"widgets":[{"intensity":[0,1],"property":[0,1],"color":[1,0,0],"opacity":1,"branches":[99]}]}})",
+       "branch 99 does not exist"},
+  };
+  for (const auto& [op, reason] : bad) {
+    try {
+      run(R"({"version":1,"operations":[)" + op + "]}");
+      ADD_FAILURE() << "accepted: " << op;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << op << " → " << e.what();
+      EXPECT_NE(std::string(e.what()).find("operation 0"), std::string::npos) << "names the operation: " << e.what();
+    }
+  }
+  EXPECT_TRUE(document_->widgets2D().function.empty()) << "a refused session changes nothing";
 }
 
 TEST_F(Editing, StyleCommandsStyleTheSelectionRelightUndoAndTravelWithStyleTransfer) {
