@@ -163,6 +163,39 @@ TEST_F(Sketching, DrillDownShowsOnlyTheSelectionAndRollUpRestoresExactly) {
   EXPECT_THROW(run(R"({"command":"roll-up"})"), InputError) << "nothing left to roll up";
 }
 
+// Issue 22: drill-downs nest. The inner level hides only what the outer one left visible, so
+// each roll-up restores its own level: the outer level's hidden blob stays hidden after the
+// first roll-up, and the second restores the table exactly. Fails when a level records (and so
+// unhides) what an outer level hid and locked.
+TEST_F(Sketching, NestedDrillDownsRollUpOneLevelAtATime) {
+  const auto table = document_->table();
+  const auto before = renderer_->render();
+  const auto wand = [&](double x, const char* mode) {
+    return R"({"tool":"magic-wand","mode":")" + std::string(mode) + R"(","points":[[)" + std::to_string(column(x)) + ",64],[" +
+           std::to_string(column(x) + 2) + ",65]]}";
+  };
+  const std::string v = R"({"sketch":[)" + sketchOver("v", 24, 0.5) + "]}", caret = R"({"sketch":[)" + sketchOver("caret", 24, 0.5) + "]}";
+  const auto visible = [&](const lwv::Image& image, double x) { return at(image, x)[3] == at(before, x)[3]; };
+  const auto hidden = [&](const lwv::Image& image, double x) { return at(image, x)[3] == 0.f; };
+  ASSERT_GT(at(before, 40)[3], 0.1f);
+  run(wand(8, "create") + "," + wand(24, "extend") + "," + v);  // outer: keep A and B
+  auto image = renderer_->render();
+  EXPECT_TRUE(visible(image, 8) && visible(image, 24) && hidden(image, 40)) << "outer level: C hidden";
+  run(R"({"command":"select-none"},)" + wand(8, "create") + "," + v);  // inner: keep A
+  image = renderer_->render();
+  EXPECT_TRUE(visible(image, 8) && hidden(image, 24) && hidden(image, 40)) << "inner level: only A";
+  ASSERT_EQ(document_->sets().drillDown.size(), 2u);
+  EXPECT_EQ(document_->sets().drillDown[1].size(), 1u) << "the inner level hid B alone, not C again";
+  run(caret);
+  image = renderer_->render();
+  EXPECT_TRUE(visible(image, 8) && visible(image, 24)) << "the first roll-up restores B";
+  EXPECT_TRUE(hidden(image, 40)) << "and leaves the outer level's C hidden";
+  run(caret);
+  EXPECT_TRUE(document_->table() == table) << "the second roll-up restores everything";
+  EXPECT_TRUE(document_->sets().locks.empty());
+  EXPECT_TRUE(renderer_->render().rgba == before.rgba);
+}
+
 TEST_F(Sketching, AnArrowOpensAGhostViewThatRollUpCloses) {
   const auto table = document_->table();
   const auto before = renderer_->render();

@@ -250,6 +250,111 @@ TEST_F(CpuRenderer, ClassifiedLabelsBlendAcrossABranchBoundary) {
   EXPECT_GT(classifiedReds.size(), 4u) << "classified: a gradual blend";
 }
 
+// Issue 22: every other rendered volume has spacing 1, where a voxel of the smallest spacing and
+// a world unit are the same length. Opacity is per voxel of the smallest spacing (CLI.md), so a
+// box of spacing 2 or 0.5 is as opaque as one of spacing 1 with the same voxel count, and a z
+// spacing 2.5 times the smallest makes the path 2.5 times as long. Fails when the correction
+// counts world units (or voxels of the largest spacing).
+TEST_F(CpuRenderer, OpacityCorrectionCountsVoxelsOfTheSmallestSpacingWhenItIsNotOne) {
+  const float a = 0.1f;
+  const struct {
+    std::array<double, 3> spacing;
+    double voxels;  // along z: (5 − 1) × spacing z / smallest spacing
+  } cases[] = {{{2, 2, 2}, 4}, {{0.5, 0.5, 0.5}, 4}, {{2, 2, 5}, 10}, {{3, 2, 4}, 8}};
+  for (const auto& c : cases) {
+    const SceneData s = makeScene({9, 9, 5}, [](double, double, double) { return 1.0; }, c.spacing);
+    for (double step : {0.5, 1.3}) {
+      lwv::RenderSettings st = unshaded();
+      st.step = step;
+      const auto image = render(s, constantTable(1, {1, 0, 0, a}), orthoFront(s.volume), {21, 21}, st);
+      EXPECT_NEAR(centre(image)[3], 1.0 - std::pow(1.0 - a, c.voxels), 2e-5)
+          << "spacing " << c.spacing[0] << "," << c.spacing[1] << "," << c.spacing[2] << " step " << step;
+      st.referenceQuality = true;
+      const auto reference = render(s, constantTable(1, {1, 0, 0, a}), orthoFront(s.volume), {21, 21}, st);
+      EXPECT_NEAR(centre(reference)[3], 1.0 - std::pow(1.0 - a, c.voxels), 1e-6) << "reference";
+    }
+  }
+}
+
+// Issue 22: a nearest label is the label of the nearest voxel centre, so a boundary between
+// voxels 7 and 8 shows at x = 7.5, across the image and along the ray alike. Across: with the
+// box's x extent fitted to 160 columns, column 79 sees x = 7.45 (branch 0, red) and column 80
+// x = 7.55 (branch 1, blue). Along: a ray down z through labels split at z = 7.5 crosses 7.5
+// voxels of each branch, which gives its colour in closed form. Fails when the label is rounded
+// down (the boundary moves to x = 8) or taken from the wrong corner.
+TEST_F(CpuRenderer, NearestLabelsSwitchHalfwayBetweenVoxelCentres) {
+  lwv::TransferFunctionTable t(2, 256);
+  const float a = 0.2f;
+  for (std::size_t b = 0; b < 256; ++b) {
+    t.at(0, b) = {1, 0, 0, a};
+    t.at(1, b) = {0, 0, 1, a};
+  }
+  const auto one = [](double, double, double) { return 1.0; };
+  const SceneData across = makeScene({16, 8, 8}, one, {1, 1, 1}, [](double x, double, double) {
+    return static_cast<lwv::BranchId>(x < 7.5 ? 0 : 1);
+  });
+  const lwv::Viewport vp{160, 11};
+  const auto image = render(across, t, orthoFitWidth(across.volume, vp), vp, unshaded());
+  for (std::uint32_t x = 0; x < vp.width; ++x) {
+    const float* p = image.pixel(x, 5);
+    ASSERT_GT(p[3], 0.f) << x;
+    const bool red = p[0] > 0 && p[2] == 0, blue = p[2] > 0 && p[0] == 0;
+    EXPECT_TRUE(x <= 79 ? red : blue) << "column " << x << " sees branch " << (x <= 79 ? 0 : 1);
+  }
+  // Along z: the camera looks down −z, so the ray meets z = 15 … 7.5 (branch 1) first.
+  const SceneData along = makeScene({8, 8, 16}, one, {1, 1, 1}, [](double, double, double z) {
+    return static_cast<lwv::BranchId>(z < 7.5 ? 0 : 1);
+  });
+  const double front = 1.0 - std::pow(1.0 - a, 7.5);
+  for (double step : {0.5, 0.25}) {
+    lwv::RenderSettings st = unshaded();
+    st.step = step;
+    const auto down = render(along, t, orthoFront(along.volume), {21, 21}, st);
+    EXPECT_NEAR(centre(down)[2], front, 2e-5) << "blue: the first 7.5 voxels, step " << step;
+    EXPECT_NEAR(centre(down)[0], (1.0 - front) * front, 2e-5) << "red: the last 7.5 behind them, step " << step;
+  }
+}
+
+// Issue 22: classified labels interpolate the corners' colours weighted by their opacity
+// (premultiplied, Weber et al.), so a transparent branch lends no colour to its neighbour's edge:
+// red fades out across the boundary and never turns purple. The opacity there lies between two
+// exact readings of "interpolate, then correct for the step": correcting the interpolated
+// opacity (the lower bound) and interpolating the step-corrected ones (the upper: for a step
+// Δ < 1, 1 − (1 − α)^Δ is convex in α and 0 at 0, so its weighted value is the larger).
+// Fails when the colours are interpolated unweighted.
+TEST_F(CpuRenderer, ClassifiedLabelsInterpolatePremultipliedSoATransparentBranchLendsNoColour) {
+  const SceneData s = makeScene({16, 8, 8}, [](double, double, double) { return 1.0; }, {1, 1, 1},
+                                [](double x, double, double) { return static_cast<lwv::BranchId>(x < 7.5 ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  const double a = 0.3;
+  for (std::size_t b = 0; b < 256; ++b) {
+    t.at(0, b) = {1, 0, 0, static_cast<float>(a)};
+    t.at(1, b) = {0, 0, 1, 0};
+  }
+  lwv::RenderSettings st = unshaded();
+  st.labelMode = lwv::LabelMode::Classified;
+  st.step = 0.5;
+  const lwv::Viewport vp{160, 11};
+  const auto image = render(s, t, orthoFitWidth(s.volume, vp), vp, st);
+  int fading = 0;
+  for (std::uint32_t col = 0; col < vp.width; ++col) {
+    const float* p = image.pixel(col, 5);
+    const double x = (col + 0.5) / vp.width * 15.0, w = std::clamp(8.0 - x, 0.0, 1.0);  // branch 0's weight
+    if (p[3] > 0) {
+      EXPECT_EQ(p[2], 0.f) << "column " << col << ": no blue from a transparent branch";
+      EXPECT_NEAR(p[0], p[3], 1e-6) << "column " << col << ": pure red, premultiplied";
+    }
+    // The bounds at the weight ± 0.01: a column's ray lies within a tenth of a pixel of x.
+    const double wLow = std::max(0.0, w - 0.01), wHigh = std::min(1.0, w + 0.01);
+    const double lower = 1.0 - std::pow(1.0 - wLow * a, 7.0);
+    const double upper = 1.0 - std::pow(1.0 - wHigh * (1.0 - std::sqrt(1.0 - a)), 14.0);  // 14 steps of 0.5 through 7 voxels
+    EXPECT_GE(p[3], lower - 2e-5) << "column " << col;
+    EXPECT_LE(p[3], upper + 2e-5) << "column " << col;
+    if (w > 0.05 && w < 0.95) ++fading;
+  }
+  EXPECT_GE(fading, 8) << "the fade spans the cell between voxels 7 and 8";
+}
+
 TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
   const SceneData s = makeScene({16, 16, 16}, [](double x, double y, double z) { return (x + y + z) / 45.0; }, {1, 1, 1},
                                 [](double x, double, double) { return static_cast<lwv::BranchId>(x < 8 ? 0 : 1); });

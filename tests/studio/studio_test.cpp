@@ -14,6 +14,8 @@
 #include <QMimeData>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -32,9 +34,11 @@
 #include "render/view_presets.hpp"
 #include "run_command.hpp"
 #include "session/session.hpp"
+#include "sketch/sketch_operations.hpp"
 #include "temp_dir.hpp"
 #include "ui/branch_panel.hpp"
 #include "ui/gallery_dialog.hpp"
+#include "ui/ghost_window.hpp"
 #include "ui/main_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/selection_outline.hpp"
@@ -925,4 +929,170 @@ TEST_F(Studio, ATransferFunctionPointDraggedInThePanelIsOneUndoStepAndReplaysInL
                                        lwv::test::quoted(dump));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(table())) << "lwv apply gives the panel's tables";
+}
+
+// ---- issue 22: Export PNG, the recovery offer, the ghost-view window, --load-session, --mode ----
+
+namespace {
+
+// Answers the next modal dialog, once it shows (polled: a static dialog function opens it
+// later): a file dialog with `path`, a message box with `button`.
+void answerNextDialog(const QString& path, QMessageBox::StandardButton button = QMessageBox::NoButton, int tries = 100) {
+  QTimer::singleShot(50, [path, button, tries] {
+    QWidget* modal = QApplication::activeModalWidget();
+    if (auto* files = qobject_cast<QFileDialog*>(modal)) {
+      files->selectFile(path);  // the name field is what accept() reads: selectFile alone may not reach it yet
+      if (auto* name = files->findChild<QLineEdit*>("fileNameEdit")) name->setText(path);
+      QMetaObject::invokeMethod(files, "accept", Qt::DirectConnection);  // protected: through the slot
+    } else if (auto* box = qobject_cast<QMessageBox*>(modal); box && box->button(button)) {
+      box->button(button)->click();
+    } else if (tries > 0) {
+      answerNextDialog(path, button, tries - 1);
+    }
+  });
+}
+
+QAction* actionNamed(QWidget* window, const QString& name) {
+  for (QAction* a : window->findChildren<QAction*>())
+    if (a->text().remove('&') == name) return a;
+  return nullptr;
+}
+
+}  // namespace
+
+// Export PNG writes the view as `lwv render` draws the bundle with the same view (the studio opens
+// with the command line's default camera): the same picture from another program, to within the
+// 8-bit rounding of two renders. Fails when Export writes nothing, another size or another view.
+TEST_F(Studio, ExportPngWritesTheViewAsLwvRenderDrawsIt) {
+  const QString path = QString::fromStdString((*folder_ / "export.png").string());
+  QFile::remove(path);
+  QAction* exportPng = actionNamed(window_.get(), "Export PNG…");
+  ASSERT_NE(exportPng, nullptr);
+  answerNextDialog(path);
+  exportPng->trigger();
+  ASSERT_TRUE(QFile::exists(path)) << "the dialog's file is written";
+  const QImage exported = QImage(path).convertToFormat(QImage::Format_RGBA8888);
+  ASSERT_EQ(exported.size(), view()->size()) << "the view's size";
+  const auto cli = *folder_ / "export-cli.png";
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " render " + bundlePath().toStdString() + " -o " + cli.string() +
+                                       " --width " + std::to_string(view()->width()) + " --height " + std::to_string(view()->height()));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const QImage rendered = QImage(QString::fromStdString(cli.string())).convertToFormat(QImage::Format_RGBA8888);
+  ASSERT_EQ(rendered.size(), exported.size());
+  int covered = 0, far = 0;
+  for (int y = 0; y < exported.height(); ++y)
+    for (int x = 0; x < exported.width(); ++x) {
+      const QRgb a = exported.pixel(x, y), b = rendered.pixel(x, y);
+      covered += qAlpha(a) > 0;
+      far += std::abs(qAlpha(a) - qAlpha(b)) > 2 || std::abs(qGreen(a) - qGreen(b)) > 2;
+    }
+  EXPECT_GT(covered, 1000) << "neghip is in view";
+  EXPECT_LE(far, exported.width() * exported.height() / 1000) << "the same picture as lwv render";
+  EXPECT_EQ(qAlpha(exported.pixel(0, 0)), 0) << "transparent where nothing is, as lwv render";
+}
+
+// Work autosaved by a session that did not close (a crash) is offered on reopening: Yes replays it
+// to the very tables the edit made, Discard drops the autosave and opens the volume as it is.
+// Fails when nothing is offered (the window opened with the offer on) or the answer is ignored.
+TEST_F(Studio, ReopeningOffersTheAutosavedWorkAndYesRecoversItWhileDiscardDropsIt) {
+  const auto original = table();
+  paintBlue(lobes().begin()->second);
+  const auto edited = table();
+  ASSERT_FALSE(edited == original);
+  ASSERT_TRUE(QFile::exists(document().autosavePath()));
+  const QString autosave = document().autosavePath();
+  window_.reset();  // gone without saving, as after a crash: the autosave stays
+  ASSERT_TRUE(QFile::exists(autosave));
+  const auto reopen = [&](QMessageBox::StandardButton answer) {
+    auto w = std::make_unique<MainWindow>(host_);
+    w->setOfferRecovery(true);
+    w->setPreferredRenderer("cpu");
+    w->resize(1000, 640);
+    w->show();
+    answerNextDialog({}, answer);
+    w->openFile(bundlePath());
+    EXPECT_TRUE(w->waitForLoad());
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !w->replayTask().running() && !QApplication::activeModalWidget(); }, 60000));
+    w->document().settle();
+    return w;
+  };
+  window_ = reopen(QMessageBox::Yes);
+  EXPECT_TRUE(table() == edited) << "Yes: the autosaved stroke is back";
+  window_.reset();
+  ASSERT_TRUE(QFile::exists(autosave)) << "recovered work is still unsaved";
+  window_ = reopen(QMessageBox::Discard);
+  EXPECT_TRUE(table() == original) << "Discard: the volume as it is";
+  EXPECT_FALSE(QFile::exists(autosave)) << "Discard removes the autosave";
+}
+
+// An arrow over the selected lobe opens the ghost-view window: the lobe alone (the other lobes and
+// the root hidden there, so its pixels are the lobe's), while the main view ghosts it; a roll-up
+// closes it. Fails when the window does not open, shows everything, or stays after the roll-up.
+TEST_F(Studio, AnArrowOverTheSelectionOpensTheGhostWindowWithThatLobeAloneAndRollUpClosesIt) {
+  const auto found = lobes();
+  ASSERT_GE(found.size(), 2u);
+  const auto [lobe, where] = *found.begin();
+  lwv::kernel::SessionOperation select;
+  select.kind = lwv::kernel::SessionOperation::Kind::Command;
+  select.name = "select";
+  select.selectBranches = {lobe};
+  document().apply(select);
+  view()->setMode(EditMode::Sketch);
+  drag(shape("arrow", where, 0.6));
+  ASSERT_EQ(document().edits().sets().ghostView, (std::set<lwv::BranchId>{lobe}));
+  GhostWindow* ghost = window_->ghostWindow();
+  ASSERT_NE(ghost, nullptr);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return ghost->isVisible() && !ghost->image().isNull(); }, 10000)) << "the ghost view opens";
+  // What the ghost window draws is the lobe alone: the table it renders hides everything else.
+  const auto ghostTable = lwv::kernel::ghostViewTable(document().edits(), "ghost");
+  for (lwv::BranchId b = 0; b < ghostTable.rows(); ++b) EXPECT_EQ(ghostTable.style(b).hidden, b != lobe) << b;
+  int shown = 0;
+  const QImage image = ghost->image().convertToFormat(QImage::Format_RGBA8888);
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) shown += qAlpha(image.pixel(x, y)) > 0;
+  EXPECT_GT(shown, 100) << "the lobe is in the ghost view";
+  EXPECT_LT(shown, image.width() * image.height() / 2) << "and only the lobe, framed: not the whole volume";
+  lwv::kernel::SessionOperation rollUp;
+  rollUp.kind = lwv::kernel::SessionOperation::Kind::Command;
+  rollUp.name = "roll-up";
+  document().apply(rollUp);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !ghost->isVisible(); }, 10000)) << "roll-up closes the ghost view";
+  EXPECT_TRUE(document().edits().sets().ghostView.empty());
+}
+
+// lwv-studio --load-session replays the session before the screenshot: a set-tf that makes every
+// branch opaque pure green turns the view green (none of neghip's default colours is). --mode
+// takes the five names and refuses others in one line.
+TEST(StudioCommandLine, LoadSessionReplaysBeforeTheScreenshotAndModeTakesTheFiveNames) {
+  lwv::test::TempDir dir;
+  const auto bundle = dir / "n.lwv";
+  lwv::kernel::writeBundle(lwv::kernel::makeBundle(lwv::kernel::readVolume(kNeghip), "neghip", {8, 0.0, lwv::kernel::topology::Measure::Volume}),
+                           bundle);
+  lwv::test::writeFile(dir / "green.json", R"({"version":1,"operations":[{"command":"set-tf","points":[[0,0,1,0,1],[1,0,1,0,1]]}]})");
+  const std::string env = "QT_QPA_PLATFORM=offscreen LWV_STUDIO_AUTOSAVE_DIR=" + (dir / "autosave").string() + " timeout 120 ";
+  const auto greenPixels = [&](const std::string& flags) {
+    const auto shot = dir / "shot.png";
+    std::filesystem::remove(shot);
+    const auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + " --screenshot " + shot.string() + " --size 800x500 " + flags);
+    EXPECT_EQ(r.exitCode, 0) << flags << "\n" << r.err;
+    const QImage image = QImage(QString::fromStdString(shot.string())).convertToFormat(QImage::Format_RGB32);
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QRgb p = image.pixel(x, y);
+        n += qGreen(p) > 60 && qRed(p) * 4 < qGreen(p) && qBlue(p) * 4 < qGreen(p);
+      }
+    return n;
+  };
+  const int before = greenPixels("");
+  const int after = greenPixels("--load-session " + (dir / "green.json").string());
+  EXPECT_GT(after, before + 5000) << "the session's green fills the view (" << before << " green pixels without it)";
+  for (const char* mode : {"navigate", "paint", "sketch", "annotate", "split"}) {
+    const auto r = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + " --screenshot " + (dir / "m.png").string() +
+                                         " --mode " + mode);
+    EXPECT_EQ(r.exitCode, 0) << mode << ": " << r.err;
+  }
+  const auto bad = lwv::test::runCommand(env + LWV_STUDIO_EXE + " " + bundle.string() + " --screenshot " + (dir / "m.png").string() + " --mode draw");
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_EQ(bad.err, "lwv-studio: --mode must be navigate, paint, sketch, annotate or split\n");
 }

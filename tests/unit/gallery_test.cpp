@@ -83,6 +83,37 @@ TEST(Gallery, ProgressiveRenderingStopsWhenTwoFramesAgree) {
   EXPECT_DOUBLE_EQ(greyRmse(strict.image, strict.image), 0.0);
 }
 
+// Issue 22: the thresholds above (10 and 1e-12) are ones no metric in [0,1] can fail. Here the
+// metrics are checked against hand-computed values, and the stop against the RMSE the renderer's
+// own first frames give: just above it the rendering stops at the second frame, just below it
+// goes on. Fails when the comparison is turned, the luma weights or the mean are wrong.
+TEST(Gallery, TheRmsesAreTheHandComputedOnesAndTheProgressiveStopFollowsItsThreshold) {
+  lwv::Image red(2, 1), clear(2, 1), grey(2, 1);
+  std::copy_n(std::array<float, 4>{1, 0, 0, 1}.data(), 4, red.pixel(0, 0));
+  std::copy_n(std::array<float, 4>{0.5f, 0.5f, 0.5f, 0.5f}.data(), 4, grey.pixel(1, 0));
+  EXPECT_NEAR(greyRmse(red, clear), 0.2126 / std::sqrt(2.0), 1e-7) << "Rec. 709 luma of red, one pixel of two";
+  EXPECT_NEAR(greyRmse(grey, clear), 0.5 / std::sqrt(2.0), 1e-7) << "the weights sum to 1";
+  EXPECT_NEAR(imageRmse(red, clear), std::sqrt(1.0 / 6.0), 1e-7) << "one channel of six differs by 1";
+  EXPECT_NEAR(imageRmse(grey, red), std::sqrt((1.0 + 3 * 0.25) / 6.0), 1e-7);
+  EXPECT_DOUBLE_EQ(greyRmse(red, lwv::Image(1, 1)), 1.0) << "different sizes";
+  EXPECT_DOUBLE_EQ(imageRmse(red, lwv::Image(2, 2)), 1.0);
+
+  PluginHost host;
+  host.loadFrom({LWV_BUILD_PLUGIN_DIR});
+  const Bundle bundle = lwv::test::threeBlobs();
+  RendererSession renderer(host, "cpu", bundle);
+  renderer.setTables(tableFrom(specOf(bumpsAt(histogramPeaks(bundle.volume.view()))), bundle.branches.size()));
+  renderer.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 0, 0, 1, true), {96, 32}, {});
+  const double first = renderProgressively(renderer, 1.0).lastRmse;  // frames 1 and 2
+  ASSERT_GT(first, 1e-4) << "a quarter-size frame at step 2 differs from a half-size one";
+  ASSERT_LT(first, 0.5);
+  EXPECT_EQ(renderProgressively(renderer, first * 1.01).frames, 2) << "closer than the threshold: stop";
+  const auto goesOn = renderProgressively(renderer, first * 0.99);
+  EXPECT_GE(goesOn.frames, 3) << "not closer: the next level";
+  EXPECT_LT(goesOn.lastRmse, first) << "finer levels agree better";
+  EXPECT_EQ(goesOn.image.width, 96u) << "the last frame is at least half size, upscaled to the view";
+}
+
 namespace {
 
 struct Rendered {
