@@ -155,14 +155,9 @@ int main(int argc, char** argv) {
     window.resize(w, h);
   }
   if (parser.isSet(mode)) {
-    const QString m = parser.value(mode);
-    using lwv::studio::EditMode;
-    if (m == "navigate") window.setMode(EditMode::Navigate);
-    else if (m == "paint") window.setMode(EditMode::Paint);
-    else if (m == "sketch") window.setMode(EditMode::Sketch);
-    else if (m == "annotate") window.setMode(EditMode::Annotate);
-    else if (m == "split") window.setMode(EditMode::Split);
-    else return fail("--mode must be navigate, paint, sketch, annotate or split");
+    const auto m = lwv::studio::editModeNamed(parser.value(mode));
+    if (!m) return fail("--mode must be navigate, paint, sketch, annotate or split");
+    window.setMode(*m);
   }
   window.show();
 

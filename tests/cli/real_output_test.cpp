@@ -289,8 +289,8 @@ TEST(CliBenchOutput, TopologySusanAndInferenceReportWhatTheirInputImplies) {
 
 namespace {
 
-// Three equal blobs along x (as tests/support/blob_scenes.hpp), uint8, preprocessed to three
-// branches; the branch of each blob from its extremum.
+// Three blobs along x (as tests/support/blob_scenes.hpp, the middle one stretched along y), uint8,
+// preprocessed to three branches; the branch of each blob from its extremum.
 struct ThreeBlobs {
   std::string bundle;
   int branchOf[3] = {-1, -1, -1};
@@ -301,8 +301,10 @@ ThreeBlobs threeBlobs(const TempDir& dir) {
   const auto raw = dir / "three_48x16x16_uint8.raw";
   writeVolume(raw, sampled<std::uint8_t>(d, [](double x, double y, double z) {
                 double f = 0;
-                for (double cx : {8.0, 24.0, 40.0})
-                  f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)) / 12.0));
+                for (double cx : {8.0, 24.0, 40.0}) {
+                  const double stretch = cx == 24.0 ? 3.0 : 1.0;  // the middle one twice as tall (in y) as it is wide
+                  f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) / stretch + (z - 7.5) * (z - 7.5)) / 12.0));
+                }
                 return std::lround(f);
               }));
   ThreeBlobs s;
@@ -394,9 +396,10 @@ TEST(CliApplyOutput, AColorizeStrokeRecoloursTheBranchUnderItAloneAndTheReportNa
 
 namespace {
 
-// The alpha-weighted centre and spread (root mean square distance) of a picture, in pixels.
+// The alpha-weighted centre and spread (root mean square distance: overall, across and down) of a
+// picture, in pixels.
 struct Spot {
-  double x = 0, y = 0, spread = 0, weight = 0;
+  double x = 0, y = 0, spread = 0, across = 0, down = 0, weight = 0;
 };
 
 Spot spotOf(const Png& p) {
@@ -409,9 +412,12 @@ Spot spotOf(const Png& p) {
   if (s.weight == 0) return s;
   s.x /= s.weight, s.y /= s.weight;
   for (std::uint32_t y = 0; y < p.height; ++y)
-    for (std::uint32_t x = 0; x < p.width; ++x)
-      s.spread += alphaAt(p, x, y) * ((x + 0.5 - s.x) * (x + 0.5 - s.x) + (y + 0.5 - s.y) * (y + 0.5 - s.y));
-  s.spread = std::sqrt(s.spread / s.weight);
+    for (std::uint32_t x = 0; x < p.width; ++x) {
+      s.across += alphaAt(p, x, y) * (x + 0.5 - s.x) * (x + 0.5 - s.x);
+      s.down += alphaAt(p, x, y) * (y + 0.5 - s.y) * (y + 0.5 - s.y);
+    }
+  s.spread = std::sqrt((s.across + s.down) / s.weight);
+  s.across = std::sqrt(s.across / s.weight), s.down = std::sqrt(s.down / s.weight);
   return s;
 }
 
@@ -421,7 +427,7 @@ Spot spotOf(const Png& p) {
 // its own PNG, which shows that blob alone and frames it — its centre at the image's centre,
 // though the blob sits a third of the way along the volume — and whose own camera flags act on
 // it: --ghost-zoom 2 doubles its size, --ghost-pan moves it against the pan, and an elevation
-// of 90° looks down y at the same round blob. Without an arrow there is no ghost view to write.
+// of 90° looks down y at the blob, which is tall from the front and round from above. Without an arrow there is no ghost view to write.
 TEST(CliApplyOutput, TheGhostViewShowsItsBranchAloneFramedAndTakesItsOwnCamera) {
   TempDir dir;
   const auto blobs = threeBlobs(dir);
@@ -462,9 +468,10 @@ TEST(CliApplyOutput, TheGhostViewShowsItsBranchAloneFramedAndTakesItsOwnCamera) 
   const Spot panned = spotOf(ghost("--ghost-pan 0.5,0"));
   EXPECT_LT(panned.x, s.x - 5) << "panning the camera right moves the blob left";
   EXPECT_NEAR(panned.y, s.y, 2);
+  EXPECT_GT(s.down, 1.3 * s.across) << "from the front the blob is taller than wide";
   const Spot above = spotOf(ghost("--ghost-elevation 90"));
-  EXPECT_NEAR(above.x, 192, 3) << "a round blob seen from above: still framed";
-  EXPECT_NEAR(above.spread, s.spread, 0.15 * s.spread);
+  EXPECT_NEAR(above.x, 192, 3) << "seen from above: still framed";
+  EXPECT_NEAR(above.down, above.across, 0.15 * above.across) << "and round: x and z are alike";
 
   writeFile(dir / "plain.json", R"({"version":1,"operations":[]})");
   const auto r = runLwv("apply " + arg(blobs.bundle) + " --session " + arg(dir / "plain.json") + " -o " +

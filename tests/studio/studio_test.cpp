@@ -1060,6 +1060,25 @@ TEST_F(Studio, AnArrowOverTheSelectionOpensTheGhostWindowWithThatLobeAloneAndRol
   EXPECT_TRUE(document().edits().sets().ghostView.empty());
 }
 
+// --mode's names (lwv-studio --mode NAME): each its own mode, and the toolbar shows it.
+TEST_F(Studio, EachModeNameOfTheCommandLineStartsItsOwnModeAndTheToolbarShowsIt) {
+  const std::pair<const char*, EditMode> names[] = {{"navigate", EditMode::Navigate}, {"paint", EditMode::Paint},
+                                                    {"sketch", EditMode::Sketch},     {"annotate", EditMode::Annotate},
+                                                    {"split", EditMode::Split}};
+  for (const auto& [name, mode] : names) {
+    const auto named = editModeNamed(name);
+    ASSERT_TRUE(named.has_value()) << name;
+    EXPECT_EQ(*named, mode) << name;
+    window_->setMode(*named);
+    EXPECT_EQ(view()->mode(), mode) << name;
+    int checked = 0;
+    for (QAction* a : window_->findChildren<QAction*>())
+      if (a->isCheckable() && a->isChecked() && a->text().compare(QString(name), Qt::CaseInsensitive) == 0) ++checked;
+    EXPECT_EQ(checked, 1) << name << ": its toolbar button is the checked one";
+  }
+  for (const char* other : {"Paint", "draw", "", "navigate "}) EXPECT_FALSE(editModeNamed(other).has_value()) << "'" << other << "'";
+}
+
 // lwv-studio --load-session replays the session before the screenshot: a set-tf that makes every
 // branch opaque pure green turns the view green (none of neghip's default colours is). --mode
 // takes the five names and refuses others in one line.

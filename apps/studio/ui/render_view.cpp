@@ -28,6 +28,15 @@ constexpr double kTargetFirstMs = 20.0;        // a progressive first frame aims
 
 }  // namespace
 
+std::optional<EditMode> editModeNamed(const QString& name) {
+  static const std::pair<const char*, EditMode> kNames[] = {{"navigate", EditMode::Navigate}, {"paint", EditMode::Paint},
+                                                            {"sketch", EditMode::Sketch},     {"annotate", EditMode::Annotate},
+                                                            {"split", EditMode::Split}};
+  for (const auto& [word, mode] : kNames)
+    if (name == QLatin1String(word)) return mode;
+  return std::nullopt;
+}
+
 RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(parent), document_(document) {
   worker_ = std::make_unique<RenderWorker>(
       [&document](const FrameRequest& request, const std::atomic<bool>& cancel, lwv::RenderStats& stats) {

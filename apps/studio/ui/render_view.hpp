@@ -16,6 +16,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "model/hand_path.hpp"
@@ -27,6 +28,9 @@ class QPainter;
 namespace lwv::studio {
 
 enum class EditMode { Navigate, Paint, Sketch, Annotate, Split };
+
+/// The mode lwv-studio --mode names: navigate, paint, sketch, annotate or split; none for another word.
+std::optional<EditMode> editModeNamed(const QString& name);
 
 class RenderView : public QWidget {
   Q_OBJECT
