@@ -289,7 +289,7 @@ TEST(CliBenchOutput, TopologySusanAndInferenceReportWhatTheirInputImplies) {
 
 namespace {
 
-// Three blobs along x (as tests/support/blob_scenes.hpp, the middle one stretched along y), uint8,
+// Three blobs along x (as tests/support/blob_scenes.hpp, the middle one stretched along x and y), uint8,
 // preprocessed to three branches; the branch of each blob from its extremum.
 struct ThreeBlobs {
   std::string bundle;
@@ -302,8 +302,9 @@ ThreeBlobs threeBlobs(const TempDir& dir) {
   writeVolume(raw, sampled<std::uint8_t>(d, [](double x, double y, double z) {
                 double f = 0;
                 for (double cx : {8.0, 24.0, 40.0}) {
-                  const double stretch = cx == 24.0 ? 3.0 : 1.0;  // the middle one twice as tall (in y) as it is wide
-                  f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) + (y - 7.5) * (y - 7.5) / stretch + (z - 7.5) * (z - 7.5)) / 12.0));
+                  // The middle one stretched: variances 2 : 3 : 1 along x, y and z, so that each view shows another shape.
+                  const double sx = cx == 24.0 ? 2.0 : 1.0, sy = cx == 24.0 ? 3.0 : 1.0;
+                  f = std::max(f, 250.0 * std::exp(-((x - cx) * (x - cx) / sx + (y - 7.5) * (y - 7.5) / sy + (z - 7.5) * (z - 7.5)) / 12.0));
                 }
                 return std::lround(f);
               }));
@@ -426,8 +427,8 @@ Spot spotOf(const Png& p) {
 // lwv apply --ghost-out: an arrow over the selected middle blob opens a ghost view, written as
 // its own PNG, which shows that blob alone and frames it — its centre at the image's centre,
 // though the blob sits a third of the way along the volume — and whose own camera flags act on
-// it: --ghost-zoom 2 doubles its size, --ghost-pan moves it against the pan, and an elevation
-// of 90° looks down y at the blob, which is tall from the front and round from above. Without an arrow there is no ghost view to write.
+// it: --ghost-zoom 2 doubles its size, --ghost-pan moves it against the pan, and the azimuth and
+// elevation turn it as the blob's three different widths show. Without an arrow there is no ghost view to write.
 TEST(CliApplyOutput, TheGhostViewShowsItsBranchAloneFramedAndTakesItsOwnCamera) {
   TempDir dir;
   const auto blobs = threeBlobs(dir);
@@ -468,10 +469,20 @@ TEST(CliApplyOutput, TheGhostViewShowsItsBranchAloneFramedAndTakesItsOwnCamera) 
   const Spot panned = spotOf(ghost("--ghost-pan 0.5,0"));
   EXPECT_LT(panned.x, s.x - 5) << "panning the camera right moves the blob left";
   EXPECT_NEAR(panned.y, s.y, 2);
-  EXPECT_GT(s.down, 1.3 * s.across) << "from the front the blob is taller than wide";
+  const Spot raised = spotOf(ghost("--ghost-pan 0,0.5"));
+  EXPECT_GT(raised.y, s.y + 5) << "panning the camera up moves the blob down the image";
+  EXPECT_NEAR(raised.x, s.x, 2);
+  // The blob's variances are 2 : 3 : 1 along x, y, z: from the front (x across, y down) it is
+  // taller than wide; from the side (azimuth 90°: z across) narrower still; from above
+  // (elevation 90°: x across, z down) wider than tall.
+  EXPECT_GT(s.down, 1.1 * s.across) << "from the front";
+  const Spot side = spotOf(ghost("--ghost-azimuth 90"));
+  EXPECT_NEAR(side.x, 192, 3) << "seen from the side: still framed";
+  EXPECT_LT(side.across, 0.85 * s.across) << "z across is narrower than x";
+  EXPECT_NEAR(side.down, s.down, 0.1 * s.down) << "y down as before";
   const Spot above = spotOf(ghost("--ghost-elevation 90"));
   EXPECT_NEAR(above.x, 192, 3) << "seen from above: still framed";
-  EXPECT_NEAR(above.down, above.across, 0.15 * above.across) << "and round: x and z are alike";
+  EXPECT_GT(above.across, 1.15 * above.down) << "x across, z down";
 
   writeFile(dir / "plain.json", R"({"version":1,"operations":[]})");
   const auto r = runLwv("apply " + arg(blobs.bundle) + " --session " + arg(dir / "plain.json") + " -o " +
