@@ -119,8 +119,17 @@ lwv::test::TempDir* StudioDesignAids::folder_ = nullptr;
 }  // namespace
 
 TEST_F(StudioDesignAids, TheGallerysMethodSwitchGivesThePapersCandidatesAndStartsAgain) {
+  {  // switched and closed while its worker is still at work: the frames in flight stop, nothing changes
+    const std::size_t steps = document().edits().undoSteps();
+    GalleryDialog early(document());
+    early.setMethod(lwv::kernel::GalleryMethod::Vpt);
+    QTest::qWait(20);
+    early.setMethod(lwv::kernel::GalleryMethod::Reveal);
+    EXPECT_EQ(document().edits().undoSteps(), steps);
+  }
   GalleryDialog gallery(document());
   ASSERT_EQ(gallery.method(), lwv::kernel::GalleryMethod::Reveal) << "reveal is the default";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.ready(); }, 60000)) << "made on the gallery's worker";
   const auto reveal = gallery.candidates();
   ASSERT_FALSE(reveal.empty());
   QTest::mouseClick(gallery.button(0), Qt::LeftButton);
@@ -129,6 +138,8 @@ TEST_F(StudioDesignAids, TheGallerysMethodSwitchGivesThePapersCandidatesAndStart
   gallery.methodBox()->setCurrentIndex(1);  // as the user picks "VPT" in the switch
   EXPECT_EQ(gallery.method(), lwv::kernel::GalleryMethod::Vpt);
   EXPECT_EQ(gallery.iteration(), 0) << "the switch starts again from the first iteration";
+  EXPECT_FALSE(gallery.ready()) << "the GUI thread does not wait for the candidates";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.ready(); }, 60000));
   auto renderer = document().makeRenderer();
   const auto expected = lwv::kernel::firstIteration(lwv::kernel::GalleryMethod::Vpt, document().bundle().volume.view(), *renderer).candidates;
   const auto& vpt = gallery.candidates();
@@ -152,6 +163,7 @@ TEST_F(StudioDesignAids, TheGallerysMethodSwitchGivesThePapersCandidatesAndStart
   EXPECT_FALSE(sameAsReveal) << "the two methods give other candidates";
   gallery.setMethod(lwv::kernel::GalleryMethod::Reveal);
   EXPECT_EQ(gallery.methodBox()->currentIndex(), 0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.ready(); }, 60000));
   ASSERT_EQ(gallery.candidates().size(), reveal.size());
   for (std::size_t k = 0; k < reveal.size(); ++k)
     for (std::size_t j = 0; j < reveal[k].size(); ++j) EXPECT_DOUBLE_EQ(gallery.candidates()[k][j].height, reveal[k][j].height);

@@ -459,6 +459,7 @@ TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
 
 TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheChoice) {
   GalleryDialog reveal(document());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return reveal.ready(); }, 60000)) << "made on the gallery's worker";
   ASSERT_FALSE(reveal.candidates().empty());
   for (const auto& candidate : reveal.candidates())
     for (const auto& bump : candidate)
@@ -466,11 +467,14 @@ TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheCh
         EXPECT_DOUBLE_EQ(bump.height, 0.0) << "the background starts transparent";
       }
   GalleryDialog gallery(document(), nullptr, lwv::kernel::GalleryMethod::Vpt);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.ready(); }, 60000));
   ASSERT_EQ(gallery.candidates().size(), 6u);
   for (int i = 0; i < 6; ++i) EXPECT_FALSE(gallery.button(i)->icon().isNull()) << "thumbnail " << i;
   QTest::mouseClick(gallery.button(2), Qt::LeftButton);
   EXPECT_EQ(gallery.iteration(), 1);
   ASSERT_EQ(gallery.candidates().size(), 6u);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return gallery.ready(); }, 60000)) << "the refined thumbnails come from the worker";
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(gallery.button(i)->icon().isNull()) << "refined thumbnail " << i;
   EXPECT_DOUBLE_EQ(gallery.candidates()[5][0].height, 0.0) << "six heights of the first bump";
   EXPECT_DOUBLE_EQ(gallery.candidates()[5][2].height, 0.3) << "candidate 2 of the first iteration lowered bump 2";
   const auto before = table();
