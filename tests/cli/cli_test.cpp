@@ -420,3 +420,22 @@ TEST(CliBench, TheBundleBenchReportsBothFormatsOfASyntheticScan) {
   EXPECT_EQ(runLwv("bench bundle '" + kSample + "' --generate 20").exitCode, 2);
   EXPECT_EQ(runLwv("bench bundle --generate 3").exitCode, 2) << "below the smallest size";
 }
+
+// lwv bench topology --generate (issue 28 item 3: the speed-up from 1 to 16 threads is measured
+// on synthetic 512³ and 1024³ scans): the same scan's critical nodes and branches whatever the
+// number of threads, since the preprocessing's result does not depend on how it was split.
+TEST(CliBench, TheTopologyBenchPreprocessesASyntheticScanAlikeOnAnyNumberOfThreads) {
+  const auto one = runLwv("bench topology --generate 24 --repeat 1 --threads 1 --json");
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  const auto two = runLwv("bench topology --generate 24 --repeat 1 --threads 2 --json");
+  ASSERT_EQ(two.exitCode, 0) << two.err;
+  const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  EXPECT_EQ(a["voxels"], 24 * 24 * 24);
+  EXPECT_EQ(a["threads"], 1);
+  EXPECT_GT(a["critical_nodes"].get<int>(), 2) << "the scan has structure: more than one minimum and maximum";
+  EXPECT_EQ(a["critical_nodes"], b["critical_nodes"]);
+  EXPECT_EQ(a["full_branches"], b["full_branches"]);
+  EXPECT_NE(a["volume"].get<std::string>().find("synthetic 24^3"), std::string::npos) << a["volume"];
+  EXPECT_EQ(runLwv("bench topology --repeat 1").exitCode, 2) << "neither a volume nor --generate";
+  EXPECT_EQ(runLwv("bench topology '" + kSample + "' --generate 24").exitCode, 2) << "both";
+}

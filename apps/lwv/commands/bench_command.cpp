@@ -1,4 +1,4 @@
-// lwv bench topology VOLUME [volume flags] [--repeat K] [--ties T] [--threads N] [--json]  (also: bench render, inference, susan, split, bundle)
+// lwv bench topology (VOLUME [volume flags] | --generate N [--seed S]) [--repeat K] [--ties T] [--threads N] [--json]  (also: bench render, inference, susan, split, bundle)
 // Median seconds per preprocessing stage over K runs, and peak memory per voxel.
 #include <sys/resource.h>
 
@@ -15,6 +15,7 @@
 #include "commands/bench_render.hpp"
 #include "commands/bench_split.hpp"
 #include "commands/command.hpp"
+#include "commands/synthetic_volume.hpp"
 #include "commands/volume_options.hpp"
 #include "topology/parallel.hpp"
 #include "topology/topology.hpp"
@@ -53,9 +54,13 @@ Command addBenchCommand(CLI::App& app) {
     bool json = false;
     std::string ties = "geometry";
     unsigned threads = 16;
+    std::uint32_t generate = 0, seed = 1;
   };
   auto o = std::make_shared<Options>();
-  o->volume.addTo(*topology);
+  o->volume.addTo(*topology, false);
+  topology->add_option("--generate", o->generate, "Instead of a file: a synthetic N³ uint8 scan (as bench bundle's)")
+      ->check(CLI::Range(8, 2048));
+  topology->add_option("--seed", o->seed, "The synthetic scan's seed")->check(CLI::Range(0u, 1000000u));
   topology->add_option("--repeat", o->repeat, "Runs (the median is reported)")->check(CLI::Range(1, 1000));
   topology->add_flag("--json", o->json, "One JSON document on stdout");
   topology->add_option("--ties", o->ties, "Order of equal values: geometry (the default) or index")
@@ -70,8 +75,14 @@ Command addBenchCommand(CLI::App& app) {
         if (const int rc = r(); rc >= 0) return rc;
       return 2;
     }
-    const kernel::Volume volume = o->volume.read();
+    if (o->volume.path.empty() == (o->generate == 0)) {
+      std::cerr << "lwv bench topology: give a VOLUME or --generate N, not both (see lwv bench topology --help)\n";
+      return 2;
+    }
     kernel::topology::topologyThreadLimit() = o->threads;
+    const kernel::Volume volume = o->generate ? syntheticVolume(o->generate, o->seed) : o->volume.read();
+    const std::string name =
+        o->generate ? "synthetic " + std::to_string(o->generate) + "^3 (seed " + std::to_string(o->seed) + ")" : o->volume.path;
     const std::uint64_t baseline = residentBytes();
     std::map<std::string, std::vector<double>> stages;
     std::vector<std::string> stageOrder;
@@ -93,7 +104,7 @@ Command addBenchCommand(CLI::App& app) {
         static_cast<double>(peakResidentBytes() - std::min(baseline, peakResidentBytes())) / static_cast<double>(volume.size());
     nlohmann::json medians = nlohmann::json::object();
     for (const auto& name : stageOrder) medians[name] = median(stages[name]);
-    const nlohmann::json out{{"volume", o->volume.path},
+    const nlohmann::json out{{"volume", name},
                              {"dims", volume.dims},
                              {"voxels", volume.size()},
                              {"repeat", o->repeat},

@@ -5,10 +5,10 @@
 
 namespace lwv::cli {
 
-void VolumeOptions::addTo(CLI::App& command) {
+void VolumeOptions::addTo(CLI::App& command, bool volumeRequired) {
   command.add_option("VOLUME", path,
                      "Volume: .raw, .raw.gz, .nrrd/.nhdr, a DICOM folder or file, .nii/.nii.gz/.hdr, .mha/.mhd, .vti")
-      ->required();
+      ->required(volumeRequired);
   command.add_option("--dims", dims, "Raw files: grid size X Y Z (else taken from the name)")->expected(3);
   command.add_option("--type", type, "Raw files: uint8|uint16|int16|float32 (else taken from the name)")
       ->check(CLI::IsMember({"uint8", "uint16", "int16", "float32"}));

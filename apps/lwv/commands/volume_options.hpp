@@ -21,8 +21,9 @@ struct VolumeOptions {
   std::string series;               ///< DICOM: SeriesInstanceUID ("" = the largest)
   std::optional<std::uint64_t> frame;  ///< NIfTI: frame of a 4-D file
 
-  /// Adds VOLUME and the volume flags to a subcommand.
-  void addTo(CLI::App& command);
+  /// Adds VOLUME (required unless `volumeRequired` is false: a command that can make its own
+  /// volume) and the volume flags to a subcommand.
+  void addTo(CLI::App& command, bool volumeRequired = true);
   /// Reads the volume; throws InputError.
   kernel::Volume read() const;
 };
