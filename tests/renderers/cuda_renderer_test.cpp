@@ -344,3 +344,100 @@ TEST_F(CudaRenderer, ARolledCameraMatchesTheCpuRenderer) {
     }
   }
 }
+
+// The compact layout (issue 28): 8- and 16-bit volumes stay their own codes on the device, where
+// the float layout does not fit (forced here by LWV_CUDA_LAYOUT). It renders and traces as the
+// float layout and as the CPU reference do, for every integer type and at the types' extremes
+// (int16's −32768 is where a signed normalized read would clamp; a range of 3600 codes is where
+// 16-bit filtering would round to whole codes), and holds 1 or 2 bytes per voxel plus the labels' 2.
+TEST_F(CudaRenderer, TheCompactLayoutRendersAsTheFloatLayoutForEveryIntegerType) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  const lwv::Dims dims{28, 22, 18};
+  const auto ball = [](double x, double y, double z) { return std::max(0.0, 1.0 - std::hypot(x - 13, y - 11, z - 9) / 10.0); };
+  struct Type {
+    lwv::ScalarType type;
+    double lo, hi;
+    double bytes;
+  };
+  for (const Type& ty : {Type{lwv::ScalarType::UInt8, 0, 255, 1}, Type{lwv::ScalarType::UInt16, 0, 65535, 2},
+                         Type{lwv::ScalarType::Int16, -32768, 32767, 2}, Type{lwv::ScalarType::Int16, -1200, 2400, 2}}) {
+    std::vector<double> values(lwv::voxelCount(dims));
+    std::vector<lwv::BranchId> labels(values.size());
+    for (std::uint32_t z = 0; z < dims[2]; ++z)
+      for (std::uint32_t y = 0; y < dims[1]; ++y)
+        for (std::uint32_t x = 0; x < dims[0]; ++x) {
+          const std::size_t i = x + dims[0] * (y + std::size_t{dims[1]} * z);
+          values[i] = std::round(ty.lo + (ty.hi - ty.lo) * ball(x, y, z));
+          labels[i] = static_cast<lwv::BranchId>(x < 13 ? 0 : 1);
+        }
+    const auto volume = lwv::kernel::makeVolume(dims, ty.type, values, {1, 1, 1});
+    lwv::Scene scene;
+    scene.volume = volume.view();
+    scene.labels = {dims, labels.data()};
+    lwv::TransferFunctionTable t(2, 256);
+    for (std::size_t r = 0; r < 2; ++r)
+      for (std::size_t b = 0; b < 256; ++b)
+        t.at(r, b) = {r ? 0.9f : 0.3f, 0.6f, r ? 0.2f : 0.9f, 0.5f * std::clamp((static_cast<float>(b) - 20.f) / 120.f, 0.f, 1.f)};
+    const auto camera = lwv::framingCamera(dims, {1, 1, 1}, 30, 20, 1.2, false);
+    const std::string what = std::string(lwv::toString(ty.type)) + " [" + std::to_string(ty.lo) + ", " + std::to_string(ty.hi) + "]";
+    for (auto mode : {lwv::LabelMode::Nearest, lwv::LabelMode::Classified}) {
+      const auto st = settings(true, mode);
+      lwv::RenderStats chosenStats, compactStats, floatStats;
+      render(*cuda_, scene, t, camera, {96, 80}, st, &chosenStats);
+      EXPECT_EQ(chosenStats.voxelLayout, "float") << what << ": the faster layout where it fits";
+      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "compact", 1), 0);
+      const auto compact = render(*cuda_, scene, t, camera, {96, 80}, st, &compactStats);
+      std::vector<lwv::PixelPoint> pixels;
+      for (int i = 0; i < 40; ++i) pixels.push_back({20.5 + 1.3 * i, 25.5 + 0.7 * i});
+      const auto compactTraces = cuda_->trace(pixels);
+      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "float", 1), 0);
+      const auto asFloats = render(*cuda_, scene, t, camera, {96, 80}, st, &floatStats);
+      const auto floatTraces = cuda_->trace(pixels);
+      EXPECT_EQ(compactStats.voxelLayout, "compact") << what;
+      EXPECT_EQ(floatStats.voxelLayout, "float") << what;
+      EXPECT_EQ(compactStats.voxelBytes, static_cast<std::uint64_t>(volume.size() * (ty.bytes + 2)) +
+                                             (ty.bytes == 1 ? 256 : 65536) * sizeof(float))
+          << what;
+      EXPECT_EQ(floatStats.voxelBytes, volume.size() * 6) << what;
+      EXPECT_LE(maxAbsDifference(compact, asFloats), 1.0 / 255) << what;
+      ASSERT_EQ(compactTraces.size(), floatTraces.size());
+      for (std::size_t i = 0; i < pixels.size(); ++i) {
+        ASSERT_EQ(compactTraces[i].samples.size(), floatTraces[i].samples.size()) << what << " pixel " << i;
+        for (std::size_t k = 0; k < compactTraces[i].samples.size(); ++k) {
+          // The texture unit filters 16-bit texels to 16-bit precision, and the stored codes are
+          // rounded to 1/65535 of the range: two such steps; 8-bit texels filter exactly.
+          EXPECT_NEAR(compactTraces[i].samples[k].scalar, floatTraces[i].samples[k].scalar, ty.bytes == 1 ? 1e-5 : 2.0 / 65535)
+              << what;
+          EXPECT_EQ(compactTraces[i].samples[k].branch, floatTraces[i].samples[k].branch) << what;
+        }
+      }
+      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "compact", 1), 0);
+      expectParity(scene, t, camera, {96, 80}, st, what + " against the CPU renderer");
+      unsetenv("LWV_CUDA_LAYOUT");
+    }
+  }
+  {  // Where the float layout's host copy does not fit (6 B per voxel: 65 KiB here), compact is chosen.
+    const auto volume = lwv::kernel::makeVolume(dims, lwv::ScalarType::UInt8, std::vector<double>(lwv::voxelCount(dims), 40.0), {1, 1, 1});
+    const std::vector<lwv::BranchId> labels(volume.size(), 0);
+    lwv::Scene scene;
+    scene.volume = volume.view();
+    scene.labels = {dims, labels.data()};
+    ASSERT_EQ(setenv("LWV_MEMORY_LIMIT", "40K", 1), 0);
+    lwv::RenderStats stats;
+    render(*cuda_, scene, constantTable(1, {1, 1, 1, 0.1f}), lwv::framingCamera(dims, {1, 1, 1}, 30, 20, 1, false), {16, 16},
+           settings(false), &stats);
+    unsetenv("LWV_MEMORY_LIMIT");
+    EXPECT_EQ(stats.voxelLayout, "compact");
+  }
+  ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "bricks", 1), 0);
+  const auto bytes = lwv::kernel::makeVolume({4, 4, 4}, lwv::ScalarType::UInt8, std::vector<double>(64, 7.0), {1, 1, 1});
+  lwv::Scene small;
+  small.volume = bytes.view();
+  try {
+    cuda_->setScene(small);
+    ADD_FAILURE() << "an unknown layout is refused";
+  } catch (const lwv::PluginError& e) {
+    EXPECT_NE(std::string(e.what()).find("LWV_CUDA_LAYOUT is 'bricks'"), std::string::npos) << e.what();
+  }
+  unsetenv("LWV_CUDA_LAYOUT");
+}

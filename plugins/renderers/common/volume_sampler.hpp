@@ -43,25 +43,55 @@ struct SampledVolume {
   }
 };
 
-/// The renderer's copy of a scene: normalized float scalars and the labels. Throws PluginError
-/// (naming `renderer`) for a scene without voxels or with labels of another size.
-inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& renderer) {
+/// The scene's grid and second property, without a copy of its scalars or labels (the compact
+/// layouts read those in place: issue 28). Throws PluginError (naming `renderer`) for a scene
+/// without voxels or with labels of another size.
+inline SampledVolume sceneOutline(const lwv::Scene& scene, const std::string& renderer) {
   const lwv::VolumeView& v = scene.volume;
   if (!v.data || v.size() == 0) throw lwv::PluginError(renderer + " renderer: the scene has no volume");
+  if (scene.labels.data && scene.labels.dims != v.dims) throw lwv::PluginError(renderer + " renderer: labels and volume differ in size");
   SampledVolume s;
   s.dims = v.dims;
   s.spacing = v.spacing;
-  s.values.resize(v.size());
-  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
-  if (scene.labels.data) {
-    if (scene.labels.dims != v.dims) throw lwv::PluginError(renderer + " renderer: labels and volume differ in size");
-    s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
-  }
   if (scene.property) {
     s.property.resize(v.size());
     for (std::size_t i = 0; i < s.property.size(); ++i) s.property[i] = static_cast<float>(scene.property[i]) / 255.f;
   }
   return s;
+}
+
+/// The renderer's copy of a scene: normalized float scalars and the labels, besides the outline.
+inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& renderer) {
+  SampledVolume s = sceneOutline(scene, renderer);
+  const lwv::VolumeView& v = scene.volume;
+  s.values.resize(v.size());
+  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
+  if (scene.labels.data) s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
+  return s;
+}
+
+/// For 8- and 16-bit voxels, float(normalize(code)) of every code: the value sampleScene gives a
+/// voxel of that code, so that a layout reading codes in place gives the float layout's values.
+/// int16 is indexed by its 16 bits as unsigned. Empty for float32.
+inline std::vector<float> normalizedTableOf(const lwv::VolumeView& v) {
+  std::vector<float> table;
+  switch (v.type) {
+    case lwv::ScalarType::UInt8:
+      table.resize(256);
+      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
+      break;
+    case lwv::ScalarType::UInt16:
+      table.resize(65536);
+      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
+      break;
+    case lwv::ScalarType::Int16:
+      table.resize(65536);
+      for (std::size_t c = 0; c < table.size(); ++c)
+        table[c] = static_cast<float>(v.normalize(static_cast<double>(static_cast<std::int16_t>(static_cast<std::uint16_t>(c)))));
+      break;
+    case lwv::ScalarType::Float32: break;
+  }
+  return table;
 }
 
 /// What a Cell needs of the volume's grid, worked out once per frame instead of per sample.

@@ -29,22 +29,6 @@ SceneShape shapeOf(const lwv::Scene& scene) {
   return {scene.volume.size(), scene.volume.type, scene.labels.data != nullptr, scene.property != nullptr};
 }
 
-// The scene's grid and second property, without a copy of its scalars or labels (the compact
-// layout reads those in place). Checks what rendering::sampleScene checks.
-rendering::SampledVolume outlineOf(const lwv::Scene& scene) {
-  const lwv::VolumeView& v = scene.volume;
-  if (!v.data || v.size() == 0) throw lwv::PluginError("cpu renderer: the scene has no volume");
-  if (scene.labels.data && scene.labels.dims != v.dims) throw lwv::PluginError("cpu renderer: labels and volume differ in size");
-  rendering::SampledVolume s;
-  s.dims = v.dims;
-  s.spacing = v.spacing;
-  if (scene.property) {
-    s.property.resize(v.size());
-    for (std::size_t i = 0; i < s.property.size(); ++i) s.property[i] = static_cast<float>(scene.property[i]) / 255.f;
-  }
-  return s;
-}
-
 }  // namespace
 
 template <typename F>
@@ -68,10 +52,10 @@ void CpuRenderer::setScene(const lwv::Scene& scene) {
   scene_ = {};
   sceneLabels_ = nullptr;
   layout_ = chooseLayout(shapeOf(scene), lwv::availableMemory());
-  volume_ = layout_ == VoxelLayout::Float ? rendering::sampleScene(scene, "cpu") : outlineOf(scene);
+  volume_ = layout_ == VoxelLayout::Float ? rendering::sampleScene(scene, "cpu") : rendering::sceneOutline(scene, "cpu");
   scene_ = scene.volume;
   sceneLabels_ = scene.labels.data;
-  if (layout_ == VoxelLayout::Compact) valueTable_ = normalizedTableOf(scene_);
+  if (layout_ == VoxelLayout::Compact) valueTable_ = rendering::normalizedTableOf(scene_);
   prepareGradients();
   withValues([&](const auto& values) { maxima_.build(volume_.dims, values); });
   buildSkipping();

@@ -1,7 +1,7 @@
 // Where the ray marcher reads a voxel's normalized scalar: the renderer's float copy (the float
 // layout, 4 B per voxel of its own), or the scene's own voxels in place (the compact layout, none:
 // issue 28). Every reader gives the same float for a voxel as the copy holds — the 8- and 16-bit
-// readers look it up in a table of float(normalize(code)) made once — so that the layouts give
+// readers look it up in rendering::normalizedTableOf, made once — so that the layouts give
 // identical images; the interpolation is the same code for all (trilinearOf).
 #pragma once
 
@@ -34,28 +34,6 @@ struct InPlaceFloats {
   lwv::VolumeView view;
   float operator[](std::size_t i) const { return static_cast<float>(view.normalize(static_cast<const float*>(view.data)[i])); }
 };
-
-/// The table of LookupValues for a scene's volume of 8- or 16-bit voxels; empty for float32.
-inline std::vector<float> normalizedTableOf(const lwv::VolumeView& v) {
-  std::vector<float> table;
-  switch (v.type) {
-    case lwv::ScalarType::UInt8:
-      table.resize(256);
-      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
-      break;
-    case lwv::ScalarType::UInt16:
-      table.resize(65536);
-      for (std::size_t c = 0; c < table.size(); ++c) table[c] = static_cast<float>(v.normalize(static_cast<double>(c)));
-      break;
-    case lwv::ScalarType::Int16:
-      table.resize(65536);
-      for (std::size_t c = 0; c < table.size(); ++c)
-        table[c] = static_cast<float>(v.normalize(static_cast<double>(static_cast<std::int16_t>(static_cast<std::uint16_t>(c)))));
-      break;
-    case lwv::ScalarType::Float32: break;
-  }
-  return table;
-}
 
 /// Trilinear interpolation over a cell, in the order of rendering::trilinearField (so that a
 /// reader giving the same floats gives the same result).

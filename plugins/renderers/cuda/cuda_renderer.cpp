@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <lwv/error.hpp>
+#include <lwv/memory_budget.hpp>
 
 #include "image_scale.hpp"
 
@@ -18,31 +20,118 @@ void CudaRenderer::requireDevice() const {
   if (const std::string why = unavailableReason(); !why.empty()) throw lwv::PluginError("cuda renderer: " + why);
 }
 
+namespace {
+
+enum class ForcedLayout { None, Float, Compact };
+
+// LWV_CUDA_LAYOUT: "float" or "compact" forces a layout (float32 volumes have no compact form);
+// "auto" or unset lets setScene choose.
+ForcedLayout forcedLayout() {
+  const char* value = std::getenv("LWV_CUDA_LAYOUT");
+  const std::string v = value ? value : "";
+  if (v.empty() || v == "auto") return ForcedLayout::None;
+  if (v == "float") return ForcedLayout::Float;
+  if (v == "compact") return ForcedLayout::Compact;
+  throw lwv::PluginError("cuda renderer: LWV_CUDA_LAYOUT is '" + v + "', not auto, float or compact");
+}
+
+// The float layout's bytes per voxel: on the host its copy (scalars, labels, property); on the
+// device the same.
+std::uint64_t floatLayoutBytes(const lwv::Scene& scene) {
+  return scene.volume.size() * (4 + (scene.labels.data ? 2 : 0) + (scene.property ? 4 : 0));
+}
+
+// The normalized floats of a scene's voxels only (no labels): what precomputed gradients are made from.
+rendering::SampledVolume floatValuesOf(const lwv::Scene& scene) {
+  rendering::SampledVolume s;
+  s.dims = scene.volume.dims;
+  s.spacing = scene.volume.spacing;
+  s.values.resize(scene.volume.size());
+  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(scene.volume.normalizedAt(i));
+  return s;
+}
+
+}  // namespace
+
 void CudaRenderer::setScene(const lwv::Scene& scene) {
   requireDevice();
-  rendering::SampledVolume s = rendering::sampleScene(scene, "cuda");
+  // What the previous scene made goes first (host and device), so that this one fits where it can.
+  scene_ = {};
+  volume_ = {};
+  valueTable_.clear();
+  if (device_) device_->releaseVolume();
   if (!device_) device_ = std::make_unique<DeviceScene>();
-  device_->uploadVolume(s);
-  volume_ = std::move(s);
-  gradientsUploaded_ = false;
-  occupancy_.build(volume_);
+  gradientsUploaded_ = gradientsTried_ = false;
+  const Layout layout = chooseLayout(scene);
+  if (layout == Layout::Compact) {
+    volume_ = rendering::sceneOutline(scene, "cuda");
+    valueTable_ = rendering::normalizedTableOf(scene.volume);
+    device_->uploadVolume(volume_, {nullptr, scene.volume, &valueTable_, scene.labels.data});
+  } else {
+    const std::uint64_t need = floatLayoutBytes(scene);
+    if (const lwv::MemoryBudget budget = lwv::availableMemory(); !budget.fits(need))
+      throw lwv::PluginError("cuda renderer: " + lwv::memoryRefusal("the float layout's copy of the voxels", need, budget));
+    volume_ = rendering::sampleScene(scene, "cuda");
+    device_->uploadVolume(volume_, {volume_.values.data(), {}, nullptr, volume_.labels.empty() ? nullptr : volume_.labels.data()});
+  }
+  layout_ = layout;
+  scene_ = scene;
+  buildOccupancy();
   if (table_.rows) {
     occupancy_.classify(table_);
     device_->uploadOccupancy(occupancy_);
   }
 }
 
+CudaRenderer::Layout CudaRenderer::chooseLayout(const lwv::Scene& scene) const {
+  // The float layout is the faster (8-bit texels and their value table cost ~50 % more per frame
+  // on an H100: docs/cuda-performance.md); the compact one holds 1–2 B per voxel instead of 4
+  // and no host copy, and is taken where the float layout does not fit the device or the host.
+  const ForcedLayout forced = forcedLayout();
+  if (scene.volume.type == lwv::ScalarType::Float32 || forced == ForcedLayout::Float) return Layout::Float;
+  if (forced == ForcedLayout::Compact) return Layout::Compact;
+  const std::uint64_t bytes = floatLayoutBytes(scene), margin = std::uint64_t{256} << 20;
+  const bool fits = lwv::availableMemory().fits(bytes) && bytes + margin <= device_->freeMemory();
+  return fits ? Layout::Float : Layout::Compact;
+}
+
+void CudaRenderer::buildOccupancy() {
+  if (layout_ == Layout::Float) return occupancy_.build(volume_);
+  const lwv::BranchId* labels = scene_.labels.data;
+  const auto label = [labels](std::size_t i) { return labels ? labels[i] : lwv::BranchId{0}; };
+  const float* table = valueTable_.data();
+  if (scene_.volume.type == lwv::ScalarType::UInt8) {
+    const auto* codes = static_cast<const std::uint8_t*>(scene_.volume.data);
+    occupancy_.build(volume_.dims, [codes, table](std::size_t i) { return table[codes[i]]; }, label);
+  } else {  // uint16, int16 (indexed by its 16 bits)
+    const auto* codes = static_cast<const std::uint16_t*>(scene_.volume.data);
+    occupancy_.build(volume_.dims, [codes, table](std::size_t i) { return table[codes[i]]; }, label);
+  }
+}
+
 void CudaRenderer::updateLabels(const lwv::Scene& scene) {
   // The volume's texture and gradients stay on the device: only the labels travel again.
   requireDevice();
-  if (!device_ || volume_.values.empty() || scene.volume.dims != volume_.dims ||
-      !rendering::takeLabels(volume_, occupancy_, scene.labels))
+  if (!device_ || !hasScene() || scene.volume.dims != volume_.dims || !scene.labels.data || !scene_.labels.data)
     return setScene(scene);
-  try {
-    device_->uploadLabels(volume_);
-  } catch (...) {
-    volume_.values.clear();  // host and device differ now: the next scene goes whole (setScene)
-    throw;
+  if (layout_ == Layout::Compact) {  // no copy to compare with: every brick's branches listed again
+    try {
+      device_->uploadLabels(scene.labels.data, scene.labels.size());
+    } catch (...) {
+      scene_ = {};  // host and device differ now: the next scene goes whole (setScene)
+      throw;
+    }
+    scene_ = scene;
+    buildOccupancy();
+  } else {
+    if (!rendering::takeLabels(volume_, occupancy_, scene.labels)) return setScene(scene);
+    try {
+      device_->uploadLabels(volume_.labels.data(), volume_.labels.size());
+    } catch (...) {
+      scene_ = {};
+      throw;
+    }
+    scene_ = scene;
   }
   if (table_.rows) {
     occupancy_.classify(table_);
@@ -98,15 +187,25 @@ void CudaRenderer::setView(const lwv::Camera& camera, const lwv::Viewport& viewp
   const bool correctionChanged = settings.step != frame_.settings.step || settings.referenceQuality != frame_.settings.referenceQuality;
   frame_ = {camera, viewport, settings};
   if (!device_) return;
-  const bool wantGradients = settings.gradientMode == lwv::GradientMode::Precomputed && settings.shading;
-  if (wantGradients && !gradientsUploaded_) {
-    device_->uploadGradients(rendering::precomputeGradients(volume_));
-    gradientsUploaded_ = true;
-  }
+  uploadGradientsIfWanted();
   if (correctionChanged && table_.rows) {
     prepareCorrection();
     device_->uploadTables(table_, {}, true);
   }
+}
+
+void CudaRenderer::uploadGradientsIfWanted() {
+  const lwv::RenderSettings& s = frame_.settings;
+  const bool wanted = s.gradientMode == lwv::GradientMode::Precomputed && s.shading;
+  if (!wanted || gradientsTried_ || !hasScene()) return;
+  gradientsTried_ = true;  // once per scene: where they do not fit, they will not fit at the next view either
+  // Host: the gradients (12 B per voxel), packed for the device (16 B) and, in the compact layout,
+  // the floats they are made from (4 B). Where they do not fit, here or on the device, shading
+  // takes them on the fly, as the CPU renderer does; --stats says which.
+  const std::uint64_t n = scene_.volume.size();
+  if (!lwv::availableMemory().fits(n * (12 + 16 + (layout_ == Layout::Compact ? 4 : 0)))) return;
+  gradientsUploaded_ =
+      device_->uploadGradients(rendering::precomputeGradients(layout_ == Layout::Float ? volume_ : floatValuesOf(scene_)));
 }
 
 lwv::Image CudaRenderer::render(lwv::RenderStats* stats) {
@@ -121,6 +220,10 @@ lwv::Image CudaRenderer::render(lwv::RenderStats* stats) {
   s.rays = std::uint64_t{frame.viewport.width} * frame.viewport.height;
   s.milliseconds = kernelMs;  // CUDA events around the kernel
   s.tableRowsUploaded = device_->takeRowsUploaded();
+  s.voxelLayout = layout_ == Layout::Compact ? "compact" : "float";
+  const bool precomputed = gradientsUploaded_ && frame_.settings.shading && frame_.settings.gradientMode == lwv::GradientMode::Precomputed;
+  s.gradients = precomputed ? "precomputed" : "on the fly";
+  s.voxelBytes = device_->voxelBytes();
   if (stats) *stats = s;
   return image;
 }

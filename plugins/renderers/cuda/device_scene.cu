@@ -1,5 +1,6 @@
 // Device side of the CUDA renderer: the CPU reference's sampling (ray_marcher.hpp), per pixel on
-// the GPU. Scalars come from a float 3-D texture with hardware trilinear filtering, the styled
+// the GPU. Scalars come from a 3-D texture with hardware trilinear filtering — of normalized floats
+// (the float layout) or of the volume's own 8/16-bit codes (the compact layout, issue 28) — the styled
 // table and its corrected opacities from 2-D textures (linear along the value axis, rows at their
 // centres), labels and the occupancy grid from global memory.
 #include <cuda_runtime.h>
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -27,6 +29,16 @@ struct DeviceParams {
   cudaTextureObject_t volume = 0, table = 0, corrected = 0, gradients = 0;
   cudaTextureObject_t voxels = 0;  // the volume's array again, point-sampled: exact voxel values
   cudaTextureObject_t gradientVoxels = 0;  // the gradients' array, point-sampled
+  // The compact layout: the array holds the volume's codes — 8-bit ones as they are, 16-bit ones
+  // spread over the full 16 bits (the texture unit filters 16-bit texels to 16-bit precision: a
+  // volume spanning a few thousand codes would have its interpolated values rounded to whole
+  // codes). Point reads look a code's normalized value up in valueTable (from the host's
+  // rendering::normalizedTableOf, so that they equal the float layout's values); filtered reads
+  // map the texture's [0,1] through
+  // valueScale and valueOffset. valueTable null: the float layout.
+  const float* valueTable = nullptr;
+  int codeBytes = 0;
+  float valueScale = 1, valueOffset = 0;
   const unsigned short* labels = nullptr;
   const unsigned char* occupancy = nullptr;
   const float* silhouette = nullptr;  // per row
@@ -123,7 +135,17 @@ __device__ float brickExit(const DeviceParams& p, const float q[3], const float 
 }
 
 __device__ float scalarAt(const DeviceParams& p, float x, float y, float z) {
-  return tex3D<float>(p.volume, x + 0.5f, y + 0.5f, z + 0.5f);
+  const float t = tex3D<float>(p.volume, x + 0.5f, y + 0.5f, z + 0.5f);
+  return p.valueTable ? fminf(fmaxf(fmaf(t, p.valueScale, p.valueOffset), 0.f), 1.f) : t;
+}
+
+// One voxel's normalized value, at texel coordinates (centres at +0.5). The table stays in global
+// memory (L1-cached): a copy in each block's shared memory was slower (1.54× the float layout's
+// frame against 1.38× on an H200; likely the lookups' bank conflicts).
+__device__ float voxelValue(const DeviceParams& p, float x, float y, float z) {
+  if (!p.valueTable) return tex3D<float>(p.voxels, x, y, z);
+  if (p.codeBytes == 1) return p.valueTable[tex3D<unsigned char>(p.voxels, x, y, z)];
+  return p.valueTable[tex3D<unsigned short>(p.voxels, x, y, z)];
 }
 
 // Trilinear interpolation with exact float weights, as the CPU renderer computes it. Used for the
@@ -143,7 +165,7 @@ __device__ float exactScalarAt(const DeviceParams& p, float x, float y, float z)
     step[a] = 1;
   }
   auto at = [&](int dx, int dy, int dz) {
-    return tex3D<float>(p.voxels, base[0] + dx * step[0] + 0.5f, base[1] + dy * step[1] + 0.5f, base[2] + dz * step[2] + 0.5f);
+    return voxelValue(p, base[0] + dx * step[0] + 0.5f, base[1] + dy * step[1] + 0.5f, base[2] + dz * step[2] + 0.5f);
   };
   const float c00 = at(0, 0, 0) + f[0] * (at(1, 0, 0) - at(0, 0, 0));
   const float c10 = at(0, 1, 0) + f[0] * (at(1, 1, 0) - at(0, 1, 0));
@@ -505,14 +527,14 @@ struct TextureArray {
   ~TextureArray() { release(); }
 };
 
-cudaTextureObject_t makeTexture(cudaArray_t array, bool linear) {
+cudaTextureObject_t makeTexture(cudaArray_t array, bool linear, cudaTextureReadMode readMode = cudaReadModeElementType) {
   cudaResourceDesc res{};
   res.resType = cudaResourceTypeArray;
   res.res.array.array = array;
   cudaTextureDesc tex{};
   tex.addressMode[0] = tex.addressMode[1] = tex.addressMode[2] = cudaAddressModeClamp;
   tex.filterMode = linear ? cudaFilterModeLinear : cudaFilterModePoint;
-  tex.readMode = cudaReadModeElementType;
+  tex.readMode = readMode;
   tex.normalizedCoords = 0;
   cudaTextureObject_t object = 0;
   check(cudaCreateTextureObject(&object, &res, &tex, nullptr), "creating a texture");
@@ -533,6 +555,72 @@ void upload3d(TextureArray& t, const T* data, const lwv::Dims& dims, const char*
   check(cudaMemcpy3D(&copy), what);
   t.texture = makeTexture(t.array, true);
   t.pointTexture = makeTexture(t.array, false);
+}
+
+// How the compact layout stores a volume's codes: 8-bit ones as they are; 16-bit ones (int16 read
+// by its 16 bits) as round((value − min) · spread), spread = 65535 / (max − min) ≥ 1, so that
+// distinct values stay distinct and the texture unit's 16-bit filtering is 1/65535 of the range.
+struct CodeSpread {
+  bool bytes = true;
+  double lowest = 0, spread = 1;
+  std::uint16_t stored(std::uint16_t bits, bool isSigned) const {
+    const double value = isSigned ? static_cast<double>(static_cast<std::int16_t>(bits)) : static_cast<double>(bits);
+    return static_cast<std::uint16_t>(std::lround(std::clamp((value - lowest) * spread, 0.0, 65535.0)));
+  }
+};
+
+CodeSpread spreadOf(const lwv::VolumeView& v) {
+  CodeSpread c;
+  c.bytes = v.type == lwv::ScalarType::UInt8;
+  if (c.bytes) return c;
+  c.lowest = v.minValue;
+  c.spread = v.maxValue > v.minValue ? 65535.0 / (v.maxValue - v.minValue) : 1.0;
+  return c;
+}
+
+// The compact layout's array: the codes as CodeSpread stores them (16-bit ones through a staging
+// slab). Its filtered texture reads [0,1]; its point texture the stored codes.
+void uploadCodes(TextureArray& t, const lwv::VolumeView& v, const CodeSpread& codes, const char* what) {
+  t.release();
+  const cudaChannelFormatDesc format = codes.bytes ? cudaCreateChannelDesc<unsigned char>() : cudaCreateChannelDesc<unsigned short>();
+  const cudaExtent extent = make_cudaExtent(v.dims[0], v.dims[1], v.dims[2]);
+  check(cudaMalloc3DArray(&t.array, &format, extent), what);
+  const std::size_t elementBytes = codes.bytes ? 1 : 2, slice = std::size_t{v.dims[0]} * v.dims[1];
+  const std::size_t slabSlices = std::max<std::size_t>(1, (std::size_t{32} << 20) / std::max<std::size_t>(slice, 1));
+  const bool isSigned = v.type == lwv::ScalarType::Int16;
+  std::vector<std::uint16_t> staging;
+  for (std::size_t z0 = 0; z0 < v.dims[2]; z0 += slabSlices) {
+    const std::size_t slices = std::min<std::size_t>(slabSlices, v.dims[2] - z0);
+    const void* source = static_cast<const unsigned char*>(v.data) + z0 * slice * elementBytes;
+    if (!codes.bytes) {
+      const auto* bits = static_cast<const std::uint16_t*>(source);
+      staging.resize(slices * slice);
+      for (std::size_t i = 0; i < staging.size(); ++i) staging[i] = codes.stored(bits[i], isSigned);
+      source = staging.data();
+    }
+    cudaMemcpy3DParms copy{};
+    copy.srcPtr = make_cudaPitchedPtr(const_cast<void*>(source), v.dims[0] * elementBytes, v.dims[0], v.dims[1]);
+    copy.dstArray = t.array;
+    copy.dstPos = make_cudaPos(0, 0, z0);
+    copy.extent = make_cudaExtent(v.dims[0], v.dims[1], slices);
+    copy.kind = cudaMemcpyHostToDevice;
+    check(cudaMemcpy3D(&copy), what);
+  }
+  t.texture = makeTexture(t.array, true, cudaReadModeNormalizedFloat);
+  t.pointTexture = makeTexture(t.array, false);
+}
+
+// The device's table, indexed by stored code: the host table's value of each code the volume can
+// hold (16-bit: every value in [min, max]; other entries are never read).
+std::vector<float> storedCodeTable(const lwv::VolumeView& v, const CodeSpread& codes, const std::vector<float>& table) {
+  if (codes.bytes) return table;
+  std::vector<float> stored(65536, 0.f);
+  const bool isSigned = v.type == lwv::ScalarType::Int16;
+  for (std::uint32_t bits = 0; bits < 65536; ++bits) {
+    const double value = isSigned ? static_cast<double>(static_cast<std::int16_t>(bits)) : static_cast<double>(bits);
+    if (value >= v.minValue && value <= v.maxValue) stored[codes.stored(static_cast<std::uint16_t>(bits), isSigned)] = table[bits];
+  }
+  return stored;
 }
 
 }  // namespace
@@ -569,6 +657,8 @@ struct DeviceScene::Impl {
   DeviceBuffer<unsigned> widgetMask;
   DeviceBuffer<float> sphereMaps;
   DeviceBuffer<int> litSphere;
+  DeviceBuffer<float> valueTable;  // the compact layout's normalized value per code
+  std::size_t scalarBytes = 0;     // per voxel, as the volume's array holds it
   DeviceBuffer<float4> image;
   DeviceBuffer<unsigned long long> counter;
   std::vector<float> hostCorrected;
@@ -611,44 +701,86 @@ DeviceScene::~DeviceScene() {
   if (impl_->stop) cudaEventDestroy(impl_->stop);
 }
 
-void DeviceScene::uploadLabels(const rendering::SampledVolume& v) {
-  if (v.labels.empty() || !impl_->params.labels) throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
-  check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), v.labels.size() * sizeof(lwv::BranchId), cudaMemcpyHostToDevice),
-        "uploading labels");
+void DeviceScene::uploadLabels(const lwv::BranchId* labels, std::size_t count) {
+  if (!labels || !impl_->params.labels || count != impl_->labels.count)
+    throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
+  check(cudaMemcpy(impl_->labels.ptr, labels, count * sizeof(lwv::BranchId), cudaMemcpyHostToDevice), "uploading labels");
 }
 
-void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
-  const std::size_t n = v.values.size();
+namespace {
+
+// What the compact layout's filtered read of [0,1] becomes, normalized as VolumeView::normalize
+// does (without its clamp, which the kernel applies): 8-bit codes t·255 are the values; 16-bit
+// stored codes t·65535 are (value − min)·spread, i.e. t is already the normalized value.
+void mapFilteredCodes(const lwv::VolumeView& v, const CodeSpread& codes, float& scale, float& offset) {
+  const double span = v.maxValue - v.minValue;
+  if (!codes.bytes) {
+    scale = 1.f, offset = 0.f;
+  } else {
+    scale = span > 0 ? static_cast<float>(255.0 / span) : 0.f;
+    offset = span > 0 ? static_cast<float>(-v.minValue / span) : 0.f;
+  }
+}
+
+}  // namespace
+
+void DeviceScene::releaseVolume() {
+  auto& p = impl_->params;
+  impl_->volume.release();
+  impl_->gradients.release();
+  impl_->labels.release();
+  impl_->property.release();
+  impl_->valueTable.release();
+  p.volume = p.voxels = p.gradients = p.gradientVoxels = 0;
+  p.labels = nullptr;
+  p.property = nullptr;
+  p.valueTable = nullptr;
+}
+
+void DeviceScene::uploadVolume(const rendering::SampledVolume& v, const VoxelSource& voxels) {
+  releaseVolume();  // the previous scene's memory is free before this one is measured against it
+  const std::size_t n = std::size_t{v.dims[0]} * v.dims[1] * v.dims[2];
+  const bool compact = voxels.values == nullptr;
+  const std::size_t scalarBytes = compact ? (voxels.codes.type == lwv::ScalarType::UInt8 ? 1 : 2) : sizeof(float);
   std::size_t freeBytes = 0, totalBytes = 0;
   check(cudaMemGetInfo(&freeBytes, &totalBytes), "querying device memory");
-  const std::size_t needed =
-      n * (sizeof(float) * (v.property.empty() ? 1 : 2) + (v.labels.empty() ? 0 : sizeof(unsigned short))) + (64u << 20);
+  const std::size_t needed = n * (scalarBytes + (v.property.empty() ? 0 : sizeof(float)) +
+                                  (voxels.labels ? sizeof(unsigned short) : 0)) + (64u << 20);
   if (needed > freeBytes)
     throw lwv::PluginError("cuda renderer: not enough device memory for the volume: needs " +
                            std::to_string(needed >> 20) + " MiB, " + std::to_string(freeBytes >> 20) + " MiB free");
   auto& p = impl_->params;
-  impl_->gradients.release();
-  p.gradients = 0;
-  p.gradientVoxels = 0;
-  upload3d(impl_->volume, v.values.data(), v.dims, "uploading the volume");
+  if (compact) {
+    if (!voxels.table || voxels.codes.type == lwv::ScalarType::Float32 || voxels.codes.dims != v.dims)
+      throw lwv::PluginError("cuda renderer: the compact layout needs 8- or 16-bit voxels and their table");
+    const CodeSpread codes = spreadOf(voxels.codes);
+    uploadCodes(impl_->volume, voxels.codes, codes, "uploading the volume");
+    const std::vector<float> table = storedCodeTable(voxels.codes, codes, *voxels.table);
+    impl_->valueTable.resize(table.size(), "allocating the value table");
+    check(cudaMemcpy(impl_->valueTable.ptr, table.data(), table.size() * sizeof(float), cudaMemcpyHostToDevice),
+          "uploading the value table");
+    p.valueTable = impl_->valueTable.ptr;
+    p.codeBytes = static_cast<int>(scalarBytes);
+    mapFilteredCodes(voxels.codes, codes, p.valueScale, p.valueOffset);
+  } else {
+    upload3d(impl_->volume, voxels.values, v.dims, "uploading the volume");
+    p.codeBytes = 0;
+    p.valueScale = 1.f;
+    p.valueOffset = 0.f;
+  }
   p.volume = impl_->volume.texture;
   p.voxels = impl_->volume.pointTexture;
-  if (v.labels.empty()) {
-    impl_->labels.release();
-    p.labels = nullptr;
-  } else {
+  if (voxels.labels) {
     impl_->labels.resize(n, "allocating labels");
-    check(cudaMemcpy(impl_->labels.ptr, v.labels.data(), n * sizeof(unsigned short), cudaMemcpyHostToDevice), "uploading labels");
+    check(cudaMemcpy(impl_->labels.ptr, voxels.labels, n * sizeof(unsigned short), cudaMemcpyHostToDevice), "uploading labels");
     p.labels = impl_->labels.ptr;
   }
-  if (v.property.empty()) {
-    impl_->property.release();
-    p.property = nullptr;
-  } else {
+  if (!v.property.empty()) {
     impl_->property.resize(n, "allocating the property");
     check(cudaMemcpy(impl_->property.ptr, v.property.data(), n * sizeof(float), cudaMemcpyHostToDevice), "uploading the property");
     p.property = impl_->property.ptr;
   }
+  impl_->scalarBytes = scalarBytes;
   const auto lo = lwv::boxLow(v.dims), hi = lwv::boxHigh(v.dims);
   for (int a = 0; a < 3; ++a) {
     p.dims[a] = static_cast<int>(v.dims[a]);
@@ -659,11 +791,14 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v) {
   p.voxel = static_cast<float>(std::min({v.spacing[0], v.spacing[1], v.spacing[2]}));
 }
 
-void DeviceScene::uploadGradients(const std::vector<float>& g) {
+bool DeviceScene::uploadGradients(const std::vector<float>& g) {
   impl_->gradients.release();
   impl_->params.gradients = 0;
   impl_->params.gradientVoxels = 0;
-  if (g.empty()) return;
+  if (g.empty()) return false;
+  std::size_t freeBytes = 0, totalBytes = 0;
+  check(cudaMemGetInfo(&freeBytes, &totalBytes), "querying device memory");
+  if (g.size() / 3 * sizeof(float4) + (64u << 20) > freeBytes) return false;  // shading takes them on the fly
   std::vector<float4> packed(g.size() / 3);
   for (std::size_t i = 0; i < packed.size(); ++i) packed[i] = make_float4(g[3 * i], g[3 * i + 1], g[3 * i + 2], 0.f);
   const lwv::Dims dims{static_cast<std::uint32_t>(impl_->params.dims[0]), static_cast<std::uint32_t>(impl_->params.dims[1]),
@@ -671,6 +806,7 @@ void DeviceScene::uploadGradients(const std::vector<float>& g) {
   upload3d(impl_->gradients, packed.data(), dims, "uploading gradients");
   impl_->params.gradients = impl_->gradients.texture;
   impl_->params.gradientVoxels = impl_->gradients.pointTexture;
+  return true;
 }
 
 void DeviceScene::uploadTables(const rendering::TableCopy& t, const std::vector<lwv::BranchId>& rows, bool reshape) {
@@ -842,6 +978,20 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
       traces[i].samples.push_back({s[0], s[1], s[2], s[3], static_cast<lwv::BranchId>(s[4]), {s[5], s[6], s[7]}});
   }
   return traces;
+}
+
+std::uint64_t DeviceScene::freeMemory() const {
+  std::size_t freeBytes = 0, totalBytes = 0;
+  check(cudaMemGetInfo(&freeBytes, &totalBytes), "querying device memory");
+  return freeBytes;
+}
+
+std::uint64_t DeviceScene::voxelBytes() const {
+  const std::uint64_t n = std::uint64_t(impl_->params.dims[0]) * impl_->params.dims[1] * impl_->params.dims[2];
+  const bool labels = impl_->params.labels != nullptr, property = impl_->params.property != nullptr;
+  const bool gradients = impl_->params.gradients != 0;
+  return n * (impl_->scalarBytes + (labels ? 2 : 0) + (property ? 4 : 0) + (gradients ? 16 : 0)) +
+         impl_->valueTable.count * sizeof(float);
 }
 
 std::uint64_t DeviceScene::takeRowsUploaded() {

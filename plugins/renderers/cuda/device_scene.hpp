@@ -28,6 +28,16 @@ struct FrameSettings {
   lwv::RenderSettings settings;
 };
 
+/// Where the device takes a scene's voxels from: the renderer's float copy of the normalized
+/// scalars (the float layout, 4 B per voxel on the device), or the scene's own 8- or 16-bit codes
+/// and the normalized value of every code (the compact layout: 1 or 2 B per voxel; issue 28).
+struct VoxelSource {
+  const float* values = nullptr;            ///< the float layout; null: the compact layout
+  lwv::VolumeView codes;                    ///< the compact layout: uint8, uint16 or int16 voxels
+  const std::vector<float>* table = nullptr;  ///< the compact layout: rendering::normalizedTableOf(codes)
+  const lwv::BranchId* labels = nullptr;    ///< one per voxel, or null: every voxel is branch 0
+};
+
 class DeviceScene {
  public:
   DeviceScene();
@@ -35,13 +45,21 @@ class DeviceScene {
   DeviceScene(const DeviceScene&) = delete;
   DeviceScene& operator=(const DeviceScene&) = delete;
 
-  /// Uploads volume (as a float 3-D array, hardware trilinear) and labels. Throws PluginError,
-  /// e.g. when the device lacks the memory.
-  void uploadVolume(const rendering::SampledVolume& volume);
+  /// Uploads the voxels (a 3-D array, hardware trilinear), the labels and `outline`'s second
+  /// property, freeing the previous scene's first. Throws PluginError, e.g. when the device
+  /// lacks the memory. `outline` gives the grid and spacing.
+  void uploadVolume(const rendering::SampledVolume& outline, const VoxelSource& voxels);
   /// The labels again, same grid (a split): the volume's texture stays.
-  void uploadLabels(const rendering::SampledVolume& volume);
-  /// Uploads precomputed gradients (float4 3-D array), or frees them when empty.
-  void uploadGradients(const std::vector<float>& gradients);
+  void uploadLabels(const lwv::BranchId* labels, std::size_t count);
+  /// Frees the volume, its gradients, labels and property.
+  void releaseVolume();
+  /// The device memory free now, in bytes.
+  std::uint64_t freeMemory() const;
+  /// The device bytes held for the voxels: scalars, labels, property, gradients.
+  std::uint64_t voxelBytes() const;
+  /// Uploads precomputed gradients (float4 3-D array); frees them, returning false, when empty or
+  /// when the device lacks the memory (shading then takes them on the fly).
+  bool uploadGradients(const std::vector<float>& gradients);
   /// Uploads the listed rows of the styled table and its corrected opacities (all when empty or
   /// when the shape changed), and the occupancy grid.
   void uploadTables(const rendering::TableCopy& table, const std::vector<lwv::BranchId>& rows, bool reshape);
