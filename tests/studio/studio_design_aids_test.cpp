@@ -89,11 +89,11 @@ class StudioDesignAids : public ::testing::Test {
     return best;
   }
   // `lwv histogram2d --json` of the bundle: its counts[row][column] and excluded voxels.
-  static nlohmann::json cliHistogram(const std::string& space, const std::string& branches = {}) {
+  static nlohmann::json cliHistogram(const std::string& space, const std::string& branches = {}, const std::string& flags = {}) {
     lwv::test::TempDir dir;
     const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " histogram2d " + lwv::test::quoted(bundlePath().toStdString()) +
                                          " --space " + space + " --out " + lwv::test::quoted(dir / "h.png") + " --json" +
-                                         (branches.empty() ? std::string() : " --branches " + branches));
+                                         (branches.empty() ? std::string() : " --branches " + branches) + " " + flags);
     EXPECT_EQ(r.exitCode, 0) << r.err;
     return nlohmann::json::parse(r.out);
   }
@@ -225,6 +225,18 @@ TEST_F(StudioDesignAids, TheHistogramPanelShowsLogScaledCountsWithoutTheBorderVo
   EXPECT_EQ(panel->space(), lwv::kernel::FeatureSpace::IntensityGradient);
   EXPECT_EQ(panel->histogram().excludedBorder, 0u);
   expectSameCounts(panel->histogram(), cliHistogram("igm", std::to_string(lobe)));
+
+  // SUSAN's threshold as the IS paper advises for noisy data: the counts lwv histogram2d --threshold gives.
+  panel->setSpace(lwv::kernel::FeatureSpace::IntensitySusan);
+  panel->setSusan({4.0, 20.0, 0.75});
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->hasHistogram(); }, 30000));
+  EXPECT_DOUBLE_EQ(panel->request().susan.threshold, 20.0);
+  const auto t20 = cliHistogram("is", std::to_string(lobe), "--threshold 20");
+  expectSameCounts(panel->histogram(), t20);
+  bool differs = false;
+  const auto t10 = cliHistogram("is", std::to_string(lobe));
+  for (int row = 0; row < 256 && !differs; ++row) differs = t20["counts"][row] != t10["counts"][row];
+  EXPECT_TRUE(differs) << "T changes the histogram (else the check above proves nothing)";
 }
 
 namespace {
@@ -338,7 +350,7 @@ TEST_F(StudioDesignAids, MovingResizingRecolouringAndDeletingAWidgetAreOneUndoSt
   states.push_back(tablesOf(document()));
 
   // Opacity, from the panel's box; colour.
-  auto* opacity = panel->findChild<QDoubleSpinBox*>();
+  auto* opacity = panel->findChild<QDoubleSpinBox*>("opacity");
   ASSERT_NE(opacity, nullptr);
   ASSERT_TRUE(opacity->isEnabled()) << "a widget is picked";
   opacity->setValue(0.65);

@@ -8,11 +8,13 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QSignalBlocker>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
 
 #include "common/input_error.hpp"
+#include "common/number_ranges.hpp"
 #include "ui/image_convert.hpp"
 
 namespace lwv::studio {
@@ -30,8 +32,9 @@ std::array<float, 3> newColour(std::size_t i) {
   return kColours[i % kColours.size()];
 }
 
-QString spaceName(const std::string& property) {
-  return property == "susan" ? QObject::tr("SUSAN response (the IS space)") : QObject::tr("gradient magnitude (the IGM space)");
+QString spaceName(const kernel::TransferFunction2DSpec& spec) {
+  return spec.property == "susan" ? QObject::tr("SUSAN response with δ = %1, T = %2 (the IS space)").arg(spec.susan.radius).arg(spec.susan.threshold)
+                                  : QObject::tr("gradient magnitude (the IGM space)");
 }
 
 QString tickText(double value) { return QString::number(value, 'g', 4); }  // (the plot's: 4 significant digits)
@@ -46,32 +49,62 @@ QString propertyTitle(const Histogram2DRequest& r, const kernel::Histogram2D& h)
 
 Histogram2DPanel::Histogram2DPanel(StudioDocument& document, QWidget* parent) : QWidget(parent), document_(document) {
   setMinimumSize(200, 140);  // (no taller than the 1-D panel it shares a tab with: small windows stay small)
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(6, 4, 6, 4);
+  auto* rows = new QVBoxLayout(this);
+  rows->setContentsMargins(6, 4, 6, 4);
+  rows->setSpacing(2);
+  auto* layout = new QHBoxLayout;
   spaceBox_ = new QComboBox(this);
   spaceBox_->addItem(tr("IS: intensity × SUSAN response"));
   spaceBox_->addItem(tr("IGM: intensity × gradient magnitude"));
   spaceBox_->setToolTip(tr("The 2-D transfer-function space shown (the IS paper's, or the classic gradient one)"));
+  for (QComboBox* box : {spaceBox_})
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon), box->setMinimumContentsLength(6);  // (a narrow dock stays narrow)
   layout->addWidget(spaceBox_);
+  // SUSAN's mask radius δ and brightness threshold T (the IS paper: T = 10 for CT, 20 for noisy MR).
+  radiusBox_ = new QDoubleSpinBox(this);
+  radiusBox_->setRange(kernel::ranges::kSusanRadius.lo, kernel::ranges::kSusanRadius.hi);
+  radiusBox_->setDecimals(1);
+  radiusBox_->setPrefix(tr("δ "));
+  radiusBox_->setValue(wanted_.susan.radius);
+  radiusBox_->setToolTip(tr("SUSAN mask radius in voxels (4: the paper's 251 voxels)"));
+  layout->addWidget(radiusBox_);
+  thresholdBox_ = new QDoubleSpinBox(this);
+  thresholdBox_->setRange(1.0, kernel::ranges::kSusanThreshold.hi);
+  thresholdBox_->setDecimals(1);
+  thresholdBox_->setPrefix(tr("T "));
+  thresholdBox_->setValue(wanted_.susan.threshold);
+  thresholdBox_->setToolTip(tr("SUSAN brightness threshold on 0-255 (10 for CT, 20 for noisy MR)"));
+  layout->addWidget(thresholdBox_);
+  layout->addStretch();
+  rows->addLayout(layout);
+  layout = new QHBoxLayout;
   shapeBox_ = new QComboBox(this);
   shapeBox_->addItem(tr("New: rectangle"));  // (index = TransferWidget2D::Shape)
   shapeBox_->addItem(tr("New: trapezoid"));
   shapeBox_->setToolTip(tr("The shape a drag on an empty spot draws"));
+  shapeBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  shapeBox_->setMinimumContentsLength(6);
   layout->addWidget(shapeBox_);
   opacityBox_ = new QDoubleSpinBox(this);
   opacityBox_->setRange(0.0, 1.0);
   opacityBox_->setSingleStep(0.05);
   opacityBox_->setDecimals(3);
   opacityBox_->setPrefix(tr("opacity "));
+  opacityBox_->setObjectName("opacity");
   opacityBox_->setToolTip(tr("The picked widget's opacity per voxel of path length"));
   opacityBox_->setEnabled(false);
   layout->addWidget(opacityBox_);
   layout->addStretch();
+  rows->addLayout(layout);
+  rows->addStretch();
   setFocusPolicy(Qt::ClickFocus);  // Delete removes the widget picked last
   setToolTip(tr("Drag on an empty spot to draw a widget; drag one to move it, a corner to resize it; "
                 "double-click for its colour; right-click or Delete removes it"));
   connect(opacityBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) { setWidgetOpacity(current_, v); });
-  layout->setAlignment(Qt::AlignTop);
+  for (QDoubleSpinBox* box : {radiusBox_, thresholdBox_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this] {
+      setSusan({radiusBox_->value(), thresholdBox_->value(), wanted_.susan.k});
+    });
   connect(spaceBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
     setSpace(i == 0 ? kernel::FeatureSpace::IntensitySusan : kernel::FeatureSpace::IntensityGradient);
   });
@@ -92,6 +125,21 @@ void Histogram2DPanel::setSpace(kernel::FeatureSpace space) {
   spaceBox_->setCurrentIndex(space == kernel::FeatureSpace::IntensitySusan ? 0 : 1);  // (re-enters once, then returns below)
   if (space == wanted_.space) return;
   wanted_.space = space;
+  requested_ = false;
+  radiusBox_->setVisible(space == kernel::FeatureSpace::IntensitySusan);
+  thresholdBox_->setVisible(space == kernel::FeatureSpace::IntensitySusan);
+  pick(-1);
+  refresh();
+}
+
+void Histogram2DPanel::setSusan(const kernel::SusanParams& susan) {
+  {
+    const QSignalBlocker b1(radiusBox_), b2(thresholdBox_);
+    radiusBox_->setValue(susan.radius);
+    thresholdBox_->setValue(susan.threshold);
+  }
+  if (susan == wanted_.susan) return;
+  wanted_.susan = susan;
   requested_ = false;
   pick(-1);
   refresh();
@@ -149,9 +197,12 @@ void Histogram2DPanel::request(const Histogram2DRequest& r) {
   });
 }
 
+// Below the two rows of controls: the status lines, then the plot.
+int Histogram2DPanel::controlsBottom() const { return std::max(shapeBox_->geometry().bottom(), opacityBox_->geometry().bottom()); }
+
 QRectF Histogram2DPanel::plotRect() const {
   // Room for the switch above, the y ticks to the left, the x ticks, the bracket and the title below.
-  const QRectF free = QRectF(rect()).adjusted(58, 56, -12, -52);
+  const QRectF free = QRectF(rect()).adjusted(58, controlsBottom() + 48, -12, -52);
   const double side = std::max(16.0, std::min(free.width(), free.height()));
   return {free.left(), free.top(), side, side};
 }
@@ -193,7 +244,7 @@ kernel::TransferFunction2DSpec Histogram2DPanel::spaceSpec() const {
 // The widgets share one property: they are edited in its space only.
 bool Histogram2DPanel::widgetsEditableHere(QString* why) const {
   if (draft_.function.empty() || kernel::propertyKey(draft_) == kernel::propertyKey(spaceSpec())) return true;
-  if (why) *why = tr("The 2-D widgets are over %1: switch to that space to edit them").arg(spaceName(draft_.property));
+  if (why) *why = tr("The 2-D widgets are over %1: switch to that space to edit them").arg(spaceName(draft_));
   return false;
 }
 
@@ -420,7 +471,7 @@ void Histogram2DPanel::drawTitle(QPainter& p) const {
     else if (!widgetsEditableHere(&why)) line += "\n" + why;
   }
   p.setPen(error_.isEmpty() && editError_.isEmpty() ? QColor(200, 200, 200) : QColor(255, 140, 120));
-  p.drawText(QRectF(rect()).adjusted(8, 32, -8, 0), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, line);
+  p.drawText(QRectF(rect()).adjusted(8, controlsBottom() + 2, -8, 0), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, line);
 }
 
 // Ticks as lwv histogram2d places them (kernel::niceTicks): intensity in the volume's own units,

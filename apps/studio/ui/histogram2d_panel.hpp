@@ -41,6 +41,8 @@ class Histogram2DPanel : public QWidget {
   void setSpace(kernel::FeatureSpace space);
   kernel::FeatureSpace space() const { return wanted_.space; }
   QComboBox* spaceBox() const { return spaceBox_; }
+  /// The SUSAN parameters of the IS space shown (as its δ and T boxes set them).
+  void setSusan(const kernel::SusanParams& susan);
   /// The histogram shown, once it has come from the worker for the current request (tests wait on it).
   bool hasHistogram() const { return histogram_ != nullptr && shown_ == wanted_; }
   const kernel::Histogram2D& histogram() const { return *histogram_; }
@@ -85,6 +87,7 @@ class Histogram2DPanel : public QWidget {
   void drawAxes(QPainter& p, const QRectF& plot) const;
   void drawTitle(QPainter& p) const;
   void drawWidgets(QPainter& p) const;
+  int controlsBottom() const;
   void reloadWidgets();
   bool commit(const kernel::TransferFunction2DSpec& next);
   bool widgetsEditableHere(QString* why) const;
@@ -99,6 +102,7 @@ class Histogram2DPanel : public QWidget {
   QComboBox* spaceBox_;
   QComboBox* shapeBox_;
   QDoubleSpinBox* opacityBox_;
+  QDoubleSpinBox *radiusBox_, *thresholdBox_;
   std::shared_ptr<FeatureFields> fields_;
   Histogram2DRequest wanted_, shown_;
   std::shared_ptr<const kernel::Histogram2D> histogram_;
