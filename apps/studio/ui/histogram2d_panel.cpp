@@ -202,7 +202,7 @@ int Histogram2DPanel::controlsBottom() const { return std::max(shapeBox_->geomet
 
 QRectF Histogram2DPanel::plotRect() const {
   // Room for the switch above, the y ticks to the left, the x ticks, the bracket and the title below.
-  const QRectF free = QRectF(rect()).adjusted(58, controlsBottom() + 48, -12, -52);
+  const QRectF free = QRectF(rect()).adjusted(58, statusRect().bottom() + 24, -12, -52);  // (the y title between)
   const double side = std::max(16.0, std::min(free.width(), free.height()));
   return {free.left(), free.top(), side, side};
 }
@@ -456,7 +456,7 @@ void Histogram2DPanel::drawWidgets(QPainter& p) const {
   p.restore();
 }
 
-void Histogram2DPanel::drawTitle(QPainter& p) const {
+QString Histogram2DPanel::statusText() const {
   QString line;
   if (!error_.isEmpty()) line = error_;
   else if (!document_.isOpen()) line = tr("Open a volume to see its 2-D histogram");
@@ -464,14 +464,27 @@ void Histogram2DPanel::drawTitle(QPainter& p) const {
   else {
     const auto& h = *histogram_;
     line = shown_.branches.empty() ? tr("Every voxel") : tr("The %n selected branch(es)' voxels", nullptr, static_cast<int>(shown_.branches.size()));
+    line += tr(", log-scaled counts");
     if (h.excludedBorder) line += tr("; %1 border voxels left out (their SUSAN mask leaves the grid)").arg(h.excludedBorder);
-    line += tr("; log-scaled counts");
     QString why;
     if (!editError_.isEmpty()) line += "\n" + editError_;
     else if (!widgetsEditableHere(&why)) line += "\n" + why;
   }
+  return line;
+}
+
+// Three lines, whatever they say: the plot must not move under the hand when a message comes or goes.
+QRectF Histogram2DPanel::statusRect() const {
+  const QRectF room = QRectF(rect()).adjusted(8, controlsBottom() + 2, -8, 0);
+  return {room.left(), room.top(), room.width(), 3.0 * fontMetrics().lineSpacing()};
+}
+
+void Histogram2DPanel::drawTitle(QPainter& p) const {
   p.setPen(error_.isEmpty() && editError_.isEmpty() ? QColor(200, 200, 200) : QColor(255, 140, 120));
-  p.drawText(QRectF(rect()).adjusted(8, controlsBottom() + 2, -8, 0), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, line);
+  p.save();
+  p.setClipRect(statusRect());
+  p.drawText(statusRect(), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, statusText());
+  p.restore();
 }
 
 // Ticks as lwv histogram2d places them (kernel::niceTicks): intensity in the volume's own units,
@@ -499,7 +512,7 @@ void Histogram2DPanel::drawAxes(QPainter& p, const QRectF& plot) const {
                tr("background"));
   }
   p.setPen(QColor(190, 190, 190));
-  p.drawText(QRectF(plot.left(), plot.bottom() + 36, plot.width(), 14), Qt::AlignHCenter | Qt::AlignTop, tr("intensity (the volume's units)"));
+  p.drawText(QRectF(0, plot.bottom() + 36, width(), 14), Qt::AlignHCenter | Qt::AlignTop, tr("intensity (the volume's units)"));
   p.drawText(QRectF(8, plot.top() - 18, width() - 16, 14), Qt::AlignLeft | Qt::AlignTop, propertyTitle(shown_, h));
 }
 

@@ -86,6 +86,8 @@ class Histogram2DPanel : public QWidget {
   void request(const Histogram2DRequest& request);
   void drawAxes(QPainter& p, const QRectF& plot) const;
   void drawTitle(QPainter& p) const;
+  QString statusText() const;
+  QRectF statusRect() const;
   void drawWidgets(QPainter& p) const;
   int controlsBottom() const;
   void reloadWidgets();

@@ -148,6 +148,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(tf, dock(tr("2-D histogram"), histogram2d_, Qt::RightDockWidgetArea));
   tf->raise();
   QDockWidget* notes = dock(tr("Annotations"), new AnnotationPanel(document_, this), Qt::RightDockWidgetArea);
+  resizeDocks({tf, notes}, {420, 140}, Qt::Vertical);  // (the plots need the room, the notes list little)
+  resizeDocks({tf}, {340}, Qt::Horizontal);
   stylePanel_ = new StylePanel(document_, this);
   auto* scroll = new QScrollArea(this);  // (its controls scroll: a small window stays small)
   scroll->setWidget(stylePanel_);
