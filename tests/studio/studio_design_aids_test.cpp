@@ -57,6 +57,9 @@ class StudioDesignAids : public ::testing::Test {
     ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "shortcuts need the active window";
     window_->openFile(bundlePath());
     ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+    // (The load's progress dialog, when it showed, hands the activation back asynchronously; on a
+    // busy machine it may not come back by itself: the shortcuts these tests press need it.)
+    if (!QTest::qWaitForWindowActive(window_.get(), 2000)) window_->activateWindow();
     ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "the window is active after the load";
   }
   void TearDown() override {
@@ -244,8 +247,8 @@ namespace {
 // The studio's tables as `lwv apply --dump-tf` writes them, 2-D widgets included.
 std::string tablesOf(StudioDocument& d) { return lwv::kernel::dumpTables(d.edits().table(), d.edits().widgets2D()); }
 
-// `lwv apply` of the studio's saved session: its --dump-tf text.
-std::string replayed(StudioDocument& d, const QString& bundle) {
+// `lwv apply` of the studio's saved session: its --dump-tf text (and its image, when asked).
+std::string replayed(StudioDocument& d, const QString& bundle, std::string* png = nullptr) {
   lwv::test::TempDir dir;
   const auto session = dir / "s.json";
   d.saveSession(QString::fromStdString(session.string()));
@@ -254,6 +257,7 @@ std::string replayed(StudioDocument& d, const QString& bundle) {
                                        lwv::test::quoted(session) + " -o " + lwv::test::quoted(dir / "out.png") + " --dump-tf " +
                                        lwv::test::quoted(dump));
   EXPECT_EQ(r.exitCode, 0) << r.err;
+  if (png) *png = lwv::test::readFile(dir / "out.png");
   return lwv::test::readFile(dump);
 }
 
@@ -299,13 +303,16 @@ TEST_F(StudioDesignAids, ADragInTheHistogramPanelCreatesAWidgetThatLwvApplyRepla
 
   const std::string with = tablesOf(document());
   EXPECT_NE(with.find("\"widgets2d\""), std::string::npos);
-  EXPECT_EQ(replayed(document(), bundlePath()), with) << "lwv apply replays the panel's widget to the same tables";
+  std::string pngWith, pngUndone;
+  EXPECT_EQ(replayed(document(), bundlePath(), &pngWith), with) << "lwv apply replays the panel's widget to the same tables";
 
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_TRUE(document().edits().widgets2D().function.empty());
   EXPECT_EQ(tablesOf(document()), before) << "undo removes it exactly";
   EXPECT_TRUE(panel->widgets().function.empty());
   EXPECT_EQ(document().render(0.5).rgba, imageBefore.rgba) << "and the image is as before";
+  EXPECT_EQ(replayed(document(), bundlePath(), &pngUndone), before);
+  EXPECT_TRUE(!pngWith.empty() && pngWith != pngUndone) << "lwv apply draws the widget over its property (and not once it is undone)";
 }
 
 TEST_F(StudioDesignAids, MovingResizingRecolouringAndDeletingAWidgetAreOneUndoStepEachAndReplay) {
