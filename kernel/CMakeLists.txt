@@ -14,7 +14,7 @@ set(LWV_KERNEL_SOURCES
   image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp
   topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
   features/susan.cpp features/histogram2d.cpp features/background.cpp
-  bundle/bundle.cpp bundle/bundle_checks.cpp bundle/bundle_sections.cpp bundle/bricked_array.cpp bundle/susan_cache.cpp
+  bundle/bundle.cpp bundle/assembled_bundle.cpp bundle/bundle_checks.cpp bundle/bundle_sections.cpp bundle/bricked_array.cpp bundle/susan_cache.cpp
   plugins/plugin_host.cpp plugins/shared_library.cpp
   styles/lit_sphere.cpp styles/style_json.cpp
   render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp render/branch_map.cpp render/session_view.cpp

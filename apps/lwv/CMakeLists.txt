@@ -5,7 +5,7 @@ add_executable(lwv
   commands/plugins_command.cpp
   commands/info_command.cpp
   commands/preprocess_command.cpp
-  commands/topology_command.cpp
+  commands/topology_command.cpp commands/bricks_command.cpp
   commands/bench_command.cpp
   commands/render_options.cpp
   commands/render_command.cpp

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
       lwv::cli::addTopologyCommand(app), lwv::cli::addLabelsCommand(app), lwv::cli::addRelabelCommand(app),
       lwv::cli::addRenderCommand(app),   lwv::cli::addApplyCommand(app),  lwv::cli::addBenchCommand(app),
       lwv::cli::addHistogram2dCommand(app), lwv::cli::addGalleryCommand(app),
-      lwv::cli::addStyleCommand(app)};
+      lwv::cli::addStyleCommand(app), lwv::cli::addBricksCommand(app)};
 
   try {
     app.parse(argc, argv);

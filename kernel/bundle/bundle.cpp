@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "bundle/bricked_array.hpp"
+#include "bundle/assembled_bundle.hpp"
 #include "bundle/bundle_checks.hpp"
+#include "bundle/bundle_parts.hpp"
 #include "bundle/bundle_sections.hpp"
 #include "common/input_error.hpp"
-#include "io/checksum.hpp"
 #include "common/number_ranges.hpp"
-#include "io/atomic_file.hpp"
 #include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
@@ -25,8 +25,6 @@ namespace {
 /// Preprocessing's peak above the loaded volume, at least: the sort's order, the segments and the
 /// labels (docs/topology-performance.md measures 10–40 B/voxel; noisy volumes take more).
 constexpr std::uint64_t kPreprocessBytesPerVoxel = 10;
-
-constexpr char kMagic[8] = {'L', 'W', 'V', 'B', 'U', 'N', 'D', 'L'};  // as bundle_sections.cpp checks it
 
 #pragma pack(push, 1)
 struct BranchRecordV1 {  // one full-decomposition branch as format version 1 stored it
@@ -232,27 +230,13 @@ void writeBundle(const Bundle& b, const fs::path& file, const BundleWriteOptions
   checkedNumber(b.params.persistence, ranges::kPersistence, file.string());
   if (options.version != 2 && options.version != 3)
     throw std::invalid_argument("writeBundle: format version " + std::to_string(options.version) + " is not written");
-  OutputFile out(file);
-  std::string header(kMagic, 8);
-  const std::uint32_t sections = 7 + (b.susan ? 1 : 0);
-  put(header, options.version);
-  put(header, sections);
-  out.write(header);
-  std::string crcs;
-  auto writeSection = [&](const char* tag, std::string_view payload, std::uint32_t crc) {
-    std::string head(tag, 4);
-    put(head, static_cast<std::uint64_t>(payload.size()));
-    put(head, crc);
-    out.write(head);
-    out.write(payload);
-    put(crcs, crc);
-  };
-  auto writeWhole = [&](const char* tag, std::string_view payload) { writeSection(tag, payload, crc32Of(payload.data(), payload.size())); };
+  SectionWriter out(file, options.version, 7 + (b.susan ? 1 : 0));
+  auto writeWhole = [&](const char* tag, std::string_view payload) { out.add(tag, payload); };
   // Format 3: the per-voxel arrays by bricks, compressed on every core (bricked_array.hpp).
   auto writePerVoxel = [&](const char* tag, const void* data, std::size_t elementSize, std::size_t count) {
     if (options.version < 3) return writeWhole(tag, {static_cast<const char*>(data), count * elementSize});
     const std::string payload = bricks::encode(data, elementSize, b.volume.dims, {options.level, options.threads});
-    writeSection(tag, payload, bricks::tableCrc(payload));
+    out.add(tag, payload, bricks::tableCrc(payload));
   };
   // And the lists that grow with the voxels (segments, branches, grown voxels), in runs.
   auto writeList = [&](const char* tag, const auto& list) {
@@ -266,21 +250,13 @@ void writeBundle(const Bundle& b, const fs::path& file, const BundleWriteOptions
   writeList("BRAN", recordsOf(b.decomposition));
   writePerVoxel("LABL", b.labels.data(), sizeof(lwv::BranchId), b.labels.size());
   writeList("GROW", recordsOf(b.decomposition.grown));
-  if (b.susan) {
-    std::string susan;
-    for (double v : {b.susan->params.radius, b.susan->params.threshold, b.susan->params.k, b.susan->maxResponse}) put(susan, v);
-    susan.append(bytesOf(b.susan->response));
-    writeWhole("SUSN", susan);
-  }
-  std::string end;
-  put(end, crc32Of(crcs.data(), crcs.size()));
-  writeWhole("END ", end);
+  if (b.susan) writeWhole("SUSN", bundle_parts::susanPayload(*b.susan));
   out.commit();
 }
 
-Bundle readBundle(const fs::path& file) {
-  const std::string what = file.string();
-  const BundleSections s(file, what);
+namespace bundle_parts {
+
+Bundle headOf(const BundleSections& s, const std::string& what) {
   Bundle b;
   try {
     const auto meta = nlohmann::json::parse(s.payload("META"));
@@ -308,15 +284,17 @@ Bundle readBundle(const fs::path& file) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(what, std::string("corrupt metadata: ") + e.what());
   }
-  const std::uint64_t n = checkedVoxelCount(b.volume.dims, what);
-  memory::ensureFits(what, "reading the bundle", readingNeed(s, n, lwv::bytesPerVoxel(b.volume.type)));
-  b.volume.bytes.resize(n * lwv::bytesPerVoxel(b.volume.type));
-  readVoxels(s, b.volume, what);
+  return b;
+}
+
+void finalizeVoxels(Bundle& b, const std::string& what) {
   const std::uint64_t nonFinite = b.volume.nonFinite;  // of the original file; the stored voxels are finite
   finalizeVolume(b.volume, NonFinitePolicy::Reject, what);
   b.volume.nonFinite = nonFinite;
-  b.voxelSegment.resize(n);
-  readPerVoxel(s, "SEGM", b.volume.dims, b.voxelSegment.data(), what);
+}
+
+void readLists(const BundleSections& s, Bundle& b, const std::string& what) {
+  const std::uint64_t n = b.volume.size();
   const std::string segb = listOf(s, "SEGB", 4, n, what);
   b.decomposition.segmentBranch = arrayOf<std::uint32_t>(segb, segb.size() / 4, "SEGB", what);
   const std::string bran = listOf(s, "BRAN", s.version() == 1 ? sizeof(BranchRecordV1) : sizeof(BranchRecord), n, what);
@@ -351,22 +329,66 @@ Bundle readBundle(const fs::path& file) {
   b.branches = std::move(simplified.branches);
   b.measures = std::move(simplified.measures);
   b.noiseFloor = simplified.noiseFloor;
-  b.labels.resize(n);
-  readPerVoxel(s, "LABL", b.volume.dims, b.labels.data(), what);
+}
+
+void checkLabels(const Bundle& b, const std::string& what) {
   for (auto l : b.labels)
     if (l >= b.branches.size()) throw InputError(what, "corrupt: a label is out of range");
-  if (s.has("SUSN")) {
-    const std::string p = s.payload("SUSN");
-    if (p.size() != 4 * sizeof(double) + n) throw InputError(what, "corrupt: section 'SUSN' has the wrong size");
-    SusanField f;
-    double header[4];
-    std::memcpy(header, p.data(), sizeof header);
-    f.params = {header[0], header[1], header[2]};
-    f.maxResponse = header[3];
-    f.response.assign(reinterpret_cast<const std::uint8_t*>(p.data()) + sizeof header,
-                      reinterpret_cast<const std::uint8_t*>(p.data()) + p.size());
-    b.susan = std::move(f);
-  }
+}
+
+void readSusan(const BundleSections& s, Bundle& b, const std::string& what) {
+  if (!s.has("SUSN")) return;
+  const std::string p = s.payload("SUSN");
+  if (p.size() != 4 * sizeof(double) + b.volume.size()) throw InputError(what, "corrupt: section 'SUSN' has the wrong size");
+  SusanField f;
+  double header[4];
+  std::memcpy(header, p.data(), sizeof header);
+  f.params = {header[0], header[1], header[2]};
+  f.maxResponse = header[3];
+  f.response.assign(reinterpret_cast<const std::uint8_t*>(p.data()) + sizeof header,
+                    reinterpret_cast<const std::uint8_t*>(p.data()) + p.size());
+  b.susan = std::move(f);
+}
+
+std::string metadataPayload(const Bundle& b) { return metadataOf(b).dump(); }
+
+std::string listPayload(const Bundle& b, const char* tag, int level, unsigned threads) {
+  const auto encode = [&](const auto& list) {
+    return bricks::encodeList(list.data(), sizeof(list[0]), list.size(), {level, threads});
+  };
+  const std::string t(tag);
+  if (t == "SEGB") return encode(b.decomposition.segmentBranch);
+  if (t == "BRAN") return encode(recordsOf(b.decomposition));
+  if (t == "GROW") return encode(recordsOf(b.decomposition.grown));
+  throw std::invalid_argument("listPayload: no list '" + t + "'");
+}
+
+std::string susanPayload(const SusanField& susan) {
+  std::string out;
+  for (double v : {susan.params.radius, susan.params.threshold, susan.params.k, susan.maxResponse}) put(out, v);
+  out.append(bytesOf(susan.response));
+  return out;
+}
+
+}  // namespace bundle_parts
+
+Bundle readBundle(const fs::path& file) {
+  if (isAssembledBundle(file)) return readAssembledBundle(file);
+  const std::string what = file.string();
+  const BundleSections s(file, what);
+  Bundle b = bundle_parts::headOf(s, what);
+  const std::uint64_t n = checkedVoxelCount(b.volume.dims, what);
+  memory::ensureFits(what, "reading the bundle", readingNeed(s, n, lwv::bytesPerVoxel(b.volume.type)));
+  b.volume.bytes.resize(n * lwv::bytesPerVoxel(b.volume.type));
+  readVoxels(s, b.volume, what);
+  bundle_parts::finalizeVoxels(b, what);
+  b.voxelSegment.resize(n);
+  readPerVoxel(s, "SEGM", b.volume.dims, b.voxelSegment.data(), what);
+  bundle_parts::readLists(s, b, what);
+  b.labels.resize(n);
+  readPerVoxel(s, "LABL", b.volume.dims, b.labels.data(), what);
+  bundle_parts::checkLabels(b, what);
+  bundle_parts::readSusan(s, b, what);
   return b;
 }
 

@@ -125,4 +125,36 @@ void BundleSections::readInto(const std::string& tag, void* out, std::uint64_t b
   if (crc32Of(out, bytes) != e.crc) throw InputError(what_, "corrupt: checksum mismatch in section '" + tag + "'");
 }
 
+SectionWriter::SectionWriter(const fs::path& file, std::uint32_t version, std::uint32_t sections)
+    : out_(file), file_(file), announced_(sections) {
+  std::string header(kMagic, 8);
+  put(header, version);
+  put(header, sections);  // before the END record
+  out_.write(header);
+}
+
+void SectionWriter::add(const char* tag, std::string_view payload) { add(tag, payload, crc32Of(payload.data(), payload.size())); }
+
+void SectionWriter::add(const char* tag, std::string_view payload, std::uint32_t crc) {
+  if (added_ == announced_ && std::string_view(tag, 4) != "END ")
+    throw InputError(file_.string(), "internal: more sections written than the " + std::to_string(announced_) + " announced");
+  std::string head(tag, 4);
+  put(head, static_cast<std::uint64_t>(payload.size()));
+  put(head, crc);
+  out_.write(head);
+  out_.write(payload);
+  put(crcs_, crc);
+  ++added_;
+}
+
+void SectionWriter::commit() {
+  if (added_ != announced_)
+    throw InputError(file_.string(), "internal: " + std::to_string(added_) + " sections written, " + std::to_string(announced_) +
+                                         " announced");
+  std::string end;
+  put(end, crc32Of(crcs_.data(), crcs_.size()));
+  add("END ", end);  // (its CRC joins crcs_ after use: nothing reads them again)
+  out_.commit();
+}
+
 }  // namespace lwv::kernel

@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
+
+#include "io/atomic_file.hpp"
 
 namespace lwv::kernel {
 
@@ -42,6 +45,27 @@ class BundleSections {
   std::string what_;
   std::uint32_t version_ = 0;
   std::map<std::string, Entry> index_;
+};
+
+/// Writes the container BundleSections reads: the header, then each section as added, then the
+/// END record, through OutputFile (a temporary renamed over the target at commit(); without it
+/// the target is left as it was). `sections` is the count of add() calls to come, END excluded.
+class SectionWriter {
+ public:
+  SectionWriter(const std::filesystem::path& file, std::uint32_t version, std::uint32_t sections);
+  /// A section whose header CRC is the payload's own.
+  void add(const char* tag, std::string_view payload);
+  /// A section whose header CRC is given (bundle format 3's bricked sections: their brick table's).
+  void add(const char* tag, std::string_view payload, std::uint32_t crc);
+  /// Writes the END record and renames the temporary; throws InputError where the count of
+  /// sections added is not the one announced.
+  void commit();
+
+ private:
+  OutputFile out_;
+  std::filesystem::path file_;
+  std::uint32_t announced_ = 0, added_ = 0;
+  std::string crcs_;  // every section's CRC, for the END record
 };
 
 }  // namespace lwv::kernel

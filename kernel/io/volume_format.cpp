@@ -62,6 +62,9 @@ VolumeFormat detectVolumeFormat(const fs::path& path, const std::string& what) {
   const std::string name = lowercase(path.filename().string());
   if (fs::is_directory(path, ec)) {
     if (hasFileExtension(name)) throw InputError(what, "not a regular file (a folder named like a volume file)");
+    // bundle/assembled_bundle.hpp's manifest (named here: io sits below the bundle layer).
+    if (fs::is_regular_file(path / "assembly.json", ec))
+      throw InputError(what, "an assembled lwv bundle (not a volume: give it to render, topology or apply)");
     return VolumeFormat::Dicom;
   }
   if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) return VolumeFormat::Nrrd;

@@ -439,3 +439,32 @@ TEST(CliBench, TheTopologyBenchPreprocessesASyntheticScanAlikeOnAnyNumberOfThrea
   EXPECT_EQ(runLwv("bench topology --repeat 1").exitCode, 2) << "neither a volume nor --generate";
   EXPECT_EQ(runLwv("bench topology '" + kSample + "' --generate 24").exitCode, 2) << "both";
 }
+
+// lwv bricks (issue 28 item 4): the bundle cut into bricks as a distributed engine returns them;
+// every command reads the folder as the bundle itself: the same branch list, the same image, the
+// same tables after a scripted edit.
+TEST(CliBricks, EveryCommandReadsTheAssembledBundleAsTheBundleItself) {
+  TempDir dir;
+  const std::string bundle = (dir / "tooth.lwv").string(), cut = (dir / "tooth.bricks").string();
+  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 16 -o '" + bundle + "'").exitCode, 0);
+  const auto r = runLwv("bricks '" + bundle + "' -o '" + cut + "' --brick 48");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("24 bricks of 48³ voxels, 16 branches"), std::string::npos) << r.out;  // 3 × 2 × 4
+  const std::string session = std::string(LWV_PROJECT_DATA_DIR) + "/sessions/tooth-crown-blue.json";
+  for (const std::string& source : {bundle, cut}) {
+    const std::string tag = source == bundle ? "file" : "folder";
+    const auto listed = runLwv("topology '" + source + "' --json");
+    ASSERT_EQ(listed.exitCode, 0) << tag << ": " << listed.err;
+    writeFile(dir / (tag + ".topology"), listed.out);
+    ASSERT_EQ(runLwv("render '" + source + "' -o '" + (dir / (tag + ".png")).string() + "' --width 120 --height 90").exitCode, 0);
+    const auto applied = runLwv("apply '" + source + "' --session '" + session + "' -o '" + (dir / (tag + "-edit.png")).string() +
+                                "' --dump-tf '" + (dir / (tag + ".json")).string() + "'");
+    ASSERT_EQ(applied.exitCode, 0) << tag << ": " << applied.err;
+  }
+  for (const char* suffix : {".topology", ".png", "-edit.png", ".json"})
+    EXPECT_TRUE(lwv::test::readFile(dir / (std::string("file") + suffix)) == lwv::test::readFile(dir / (std::string("folder") + suffix)))
+        << suffix;
+  expectBadInput("bricks '" + bundle + "' -o '" + cut + "'", "exists already");
+  EXPECT_EQ(runLwv("bricks '" + bundle + "' -o '" + (dir / "x").string() + "' --brick 7").exitCode, 2);
+  expectBadInput("info '" + cut + "'", "an assembled lwv bundle");
+}

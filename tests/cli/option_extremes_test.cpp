@@ -93,6 +93,7 @@ std::map<std::string, std::string> baseCommandLines(const fs::path& volume, cons
       {"histogram2d", b + " --space igm -o OUT/h.png"},
       {"gallery", b + " -o OUT/g" + small},
       {"style", "-o OUT/s.png --size 16"},
+      {"bricks", b + " -o OUT/x.bricks"},
       {"bench topology", v + " --repeat 1"},
       {"bench render", b + small + " --frames 1 --tf " + quoted(tf)},
       {"bench inference", b + small + " --repeat 1"},

@@ -28,5 +28,6 @@ Command addApplyCommand(CLI::App& app);
 Command addHistogram2dCommand(CLI::App& app);
 Command addGalleryCommand(CLI::App& app);
 Command addStyleCommand(CLI::App& app);
+Command addBricksCommand(CLI::App& app);
 
 }  // namespace lwv::cli
