@@ -1064,6 +1064,41 @@ TEST_F(Studio, AnArrowOverTheSelectionOpensTheGhostWindowWithThatLobeAloneAndRol
   EXPECT_TRUE(document().edits().sets().ghostView.empty());
 }
 
+// The ghost view draws the 2-D widgets too, once the main view has their property (issue 26 item 3).
+TEST_F(Studio, TheGhostWindowDrawsTheTwoDimensionalWidgetsOnceTheirPropertyIsComputed) {
+  const auto found = lobes();
+  ASSERT_FALSE(found.empty());
+  const auto [lobe, where] = *found.begin();
+  lwv::kernel::SessionOperation select;
+  select.kind = lwv::kernel::SessionOperation::Kind::Command;
+  select.name = "select";
+  select.selectBranches = {lobe};
+  document().apply(select);
+  view()->setMode(EditMode::Sketch);
+  drag(shape("arrow", where, 0.6));
+  GhostWindow* ghost = window_->ghostWindow();
+  ASSERT_NE(ghost, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return ghost->isVisible() && !ghost->image().isNull(); }, 10000));
+  const QImage plain = ghost->image();
+  lwv::kernel::SessionOperation widgets;
+  widgets.name = "set-tf2d";
+  widgets.tf2d.property = "gradient";
+  lwv::TransferWidget2D w;  // everything, opaque green: no pixel of the lobe keeps its colour
+  w.color = {0.f, 1.f, 0.f};
+  w.opacity = 0.9f;
+  widgets.tf2d.function.widgets = {w};
+  document().apply(widgets);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return document().widgetPropertyKey() == "gradient"; }, 30000));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return ghost->image() != plain; }, 10000)) << "the ghost view shows the widget";
+  const QImage green = ghost->image().convertToFormat(QImage::Format_RGBA8888);
+  int greener = 0, drawn = 0;
+  for (int y = 0; y < green.height(); ++y)
+    for (int x = 0; x < green.width(); ++x)
+      if (qAlpha(green.pixel(x, y)) > 128) ++drawn, greener += qGreen(green.pixel(x, y)) > qRed(green.pixel(x, y)) + 40;
+  EXPECT_GT(drawn, 100);
+  EXPECT_GT(greener, drawn / 2) << "in the widget's colour";
+}
+
 // --mode's names (lwv-studio --mode NAME): each its own mode, and the toolbar shows it.
 TEST_F(Studio, EachModeNameOfTheCommandLineStartsItsOwnModeAndTheToolbarShowsIt) {
   const std::pair<const char*, EditMode> names[] = {{"navigate", EditMode::Navigate}, {"paint", EditMode::Paint},

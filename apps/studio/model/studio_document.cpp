@@ -382,6 +382,12 @@ void StudioDocument::attachProperty(const std::shared_ptr<FeatureFields>& fields
   renderer_->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
 }
 
+std::pair<std::shared_ptr<const kernel::FeatureField>, std::string> StudioDocument::widgetProperty() {
+  std::lock_guard lock(engine_);
+  if (!renderer_ || renderer_->propertyKey().empty()) return {};
+  return {property_, renderer_->propertyKey()};
+}
+
 std::string StudioDocument::widgetPropertyKey() {
   std::lock_guard lock(engine_);
   return renderer_ ? renderer_->propertyKey() : std::string();

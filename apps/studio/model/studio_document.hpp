@@ -93,6 +93,9 @@ class StudioDocument : public QObject {
   /// The key (kernel::propertyKey) of the property the renderer draws the 2-D widgets over; empty
   /// until a worker has computed the one the widgets need (they are drawn from then on).
   std::string widgetPropertyKey();
+  /// The field the renderer reads the 2-D widgets over and its key (null until computed): for
+  /// further renderers of the document (the ghost view), which keep the field while they use it.
+  std::pair<std::shared_ptr<const kernel::FeatureField>, std::string> widgetProperty();
   /// What a pigtail of these points would remove, before it acts (sketch_operations.hpp).
   std::optional<kernel::PigtailRemoval> pigtailTarget(const std::vector<lwv::PixelPoint>& points);
 

@@ -37,6 +37,13 @@ void GhostWindow::refresh() {
     renderer_->setSplits(document_.edits().splits());  // the main view's regions, before their rows
     renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
     renderer_->setLitSpheres(document_.edits().litSpheres().styles, document_.edits().litSpheres().light);
+    // The 2-D widgets over the property the main view has (none until its worker has computed it).
+    if (auto [field, key] = document_.widgetProperty(); field && key != renderer_->propertyKey()) {
+      renderer_->setProperty(field->values.data(), key);
+      property_ = std::move(field);  // (after: the renderer read the old one until now)
+      renderer_->setTables(kernel::ghostViewTable(document_.edits(), "the ghost view"));
+    }
+    renderer_->showWidgets2D(document_.edits().widgets2D());
     const lwv::Camera camera =  // framing the ghost view's branches (their voxels' bounding box)
         kernel::ghostCamera(renderer_->labels(), document_.edits().sets().ghostView, document_.bundle().volume.spacing, view_);
     renderer_->setView(camera, view_.viewport(), document_.settings());

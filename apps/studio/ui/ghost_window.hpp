@@ -31,6 +31,7 @@ class GhostWindow : public QWidget {
 
  private:
   StudioDocument& document_;
+  std::shared_ptr<const kernel::FeatureField> property_;  // what renderer_ reads the 2-D widgets over
   std::unique_ptr<kernel::RendererSession> renderer_;
   kernel::SessionView view_;
   QImage image_;
