@@ -12,6 +12,7 @@
 #include "io/gzip.hpp"
 #include "io/isolated_process.hpp"
 #include "io/real_values.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
@@ -244,6 +245,7 @@ Volume readMetaImage(const fs::path& file, const VolumeReadOptions&, const std::
   const std::uint64_t expected = voxels * bytesPerValue(*stored);
   checkDataSize(h, dataFileOf(h, file, what), expected, what);
 
+  memory::ensureFits(what, "reading the voxels", expected);
   SharedBuffer bytes(expected);
   readVoxels(file, bytes, what);
   const LinearMap scaling{h.slope == 0.0 ? 1.0 : h.slope, h.intercept};

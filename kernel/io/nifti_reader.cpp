@@ -10,6 +10,7 @@
 #include "common/input_error.hpp"
 #include "io/gzip.hpp"
 #include "io/real_values.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
@@ -140,6 +141,7 @@ Volume readNifti(const fs::path& file, const VolumeReadOptions& options, const s
   const std::uint64_t voxels = lwv::voxelCount(dims);
   checkDataSize(h, voxels, what);
 
+  memory::ensureFits(what, "reading the voxels", voxels * bytesPerValue(*stored));
   std::vector<std::byte> bytes(voxels * bytesPerValue(*stored));
   const std::int64_t keep[8] = {0, -1, -1, -1, frame, 0, 0, 0};
   void* data = bytes.data();

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "common/input_error.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
@@ -123,9 +124,10 @@ T narrow(double x) {
 
 template <typename S, typename T>
 void convert(std::span<const std::byte> stored, std::span<const LinearMap> maps, std::size_t slabVoxels,
-             std::vector<std::byte>& out) {
+             std::vector<std::byte>& out, const std::string& what) {
   const S* p = valuesOf<S>(stored);
   const std::size_t n = stored.size() / sizeof(S);
+  memory::ensureFits(what, "converting the voxels to real values", n * sizeof(T));  // the stored ones are held meanwhile
   out.resize(n * sizeof(T));
   T* q = reinterpret_cast<T*>(out.data());
   const std::size_t slab = maps.size() == 1 ? std::max<std::size_t>(n, 1) : slabVoxels;
@@ -143,16 +145,16 @@ void convert(std::span<const std::byte> stored, std::span<const LinearMap> maps,
 
 template <typename S>
 RealVoxels realValuesOf(StoredType type, std::span<const std::byte> stored, std::span<const LinearMap> maps,
-                        std::size_t slabVoxels) {
+                        std::size_t slabVoxels, const std::string& what) {
   bool integral = isIntegerType(type);
   for (const LinearMap& m : maps) integral = integral && isInteger(m.slope) && isInteger(m.intercept);
   RealVoxels r;
   r.type = integral ? integerTarget<S>(type, stored, maps, slabVoxels) : lwv::ScalarType::Float32;
   switch (r.type) {
-    case lwv::ScalarType::UInt8: convert<S, std::uint8_t>(stored, maps, slabVoxels, r.bytes); break;
-    case lwv::ScalarType::UInt16: convert<S, std::uint16_t>(stored, maps, slabVoxels, r.bytes); break;
-    case lwv::ScalarType::Int16: convert<S, std::int16_t>(stored, maps, slabVoxels, r.bytes); break;
-    case lwv::ScalarType::Float32: convert<S, float>(stored, maps, slabVoxels, r.bytes); break;
+    case lwv::ScalarType::UInt8: convert<S, std::uint8_t>(stored, maps, slabVoxels, r.bytes, what); break;
+    case lwv::ScalarType::UInt16: convert<S, std::uint16_t>(stored, maps, slabVoxels, r.bytes, what); break;
+    case lwv::ScalarType::Int16: convert<S, std::int16_t>(stored, maps, slabVoxels, r.bytes, what); break;
+    case lwv::ScalarType::Float32: convert<S, float>(stored, maps, slabVoxels, r.bytes, what); break;
   }
   return r;
 }
@@ -170,16 +172,16 @@ RealVoxels toRealValues(std::span<const std::byte> stored, StoredType type, std:
   if (slabVoxels == 0) slabVoxels = 1;
   // A type's data whose length is not a whole number of values is a reader's bug, not input.
   switch (type) {
-    case StoredType::UInt8: return realValuesOf<std::uint8_t>(type, stored, maps, slabVoxels);
-    case StoredType::Int8: return realValuesOf<std::int8_t>(type, stored, maps, slabVoxels);
-    case StoredType::UInt16: return realValuesOf<std::uint16_t>(type, stored, maps, slabVoxels);
-    case StoredType::Int16: return realValuesOf<std::int16_t>(type, stored, maps, slabVoxels);
-    case StoredType::UInt32: return realValuesOf<std::uint32_t>(type, stored, maps, slabVoxels);
-    case StoredType::Int32: return realValuesOf<std::int32_t>(type, stored, maps, slabVoxels);
-    case StoredType::UInt64: return realValuesOf<std::uint64_t>(type, stored, maps, slabVoxels);
-    case StoredType::Int64: return realValuesOf<std::int64_t>(type, stored, maps, slabVoxels);
-    case StoredType::Float32: return realValuesOf<float>(type, stored, maps, slabVoxels);
-    case StoredType::Float64: return realValuesOf<double>(type, stored, maps, slabVoxels);
+    case StoredType::UInt8: return realValuesOf<std::uint8_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::Int8: return realValuesOf<std::int8_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::UInt16: return realValuesOf<std::uint16_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::Int16: return realValuesOf<std::int16_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::UInt32: return realValuesOf<std::uint32_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::Int32: return realValuesOf<std::int32_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::UInt64: return realValuesOf<std::uint64_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::Int64: return realValuesOf<std::int64_t>(type, stored, maps, slabVoxels, what);
+    case StoredType::Float32: return realValuesOf<float>(type, stored, maps, slabVoxels, what);
+    case StoredType::Float64: return realValuesOf<double>(type, stored, maps, slabVoxels, what);
   }
   return {};
 }

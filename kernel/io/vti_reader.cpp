@@ -18,6 +18,7 @@
 #include "common/input_error.hpp"
 #include "io/gzip.hpp"
 #include "io/real_values.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 
@@ -366,6 +367,7 @@ Volume readVti(const fs::path& file, const VolumeReadOptions&, const std::string
   framing.zlib = !compressor.empty();
 
   const std::string format = attribute(array, "format", "ascii");
+  memory::ensureFits(what, "reading the voxels", expected);
   std::string bytes;
   if (format == "ascii") {
     bytes = decodeAscii(d.inlineText[chosen], *type, voxels, what);

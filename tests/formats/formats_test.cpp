@@ -846,3 +846,35 @@ TEST(FormatsCli, ViewPresetsTurnTheCameraFromTheBundlesOrientation) {
   ASSERT_EQ(runLwv("preprocess " + quoted(raw) + " --branches 4 -o " + quoted(dir / "raw.lwv")).exitCode, 0);
   expectBadInput("render " + quoted(dir / "raw.lwv") + " --view anterior -o " + quoted(dir / "y.png"), "no patient orientation");
 }
+
+// The memory guard (issue 28 item 1) before the voxels of every format are read: a limit below a
+// file's voxels refuses it in one line naming the need and the limit, and a limit above lets it
+// read. 40 × 30 × 20 int16 voxels are 46.9 KiB stored (and again as real values).
+TEST(FormatsCli, EveryFormatsVoxelsAreCheckedAgainstTheMemoryAvailable) {
+  TempDir dir;
+  const lwv::Dims d{40, 30, 20};
+  writeMetaImage(dir / "ct.mha", nullptr, false, d, knownValues(d));
+  writeNifti(dir / "brain.nii", d, 1, 0.0, 0.0);
+  VtiSpec raw;
+  raw.format = "appended";
+  raw.encoding = "raw";
+  writeVti(dir / "scan.vti", d, knownValues(d), raw);
+  std::vector<fs::path> files{dir / "ct.mha", dir / "brain.nii", dir / "scan.vti"};
+  if (havePydicom()) {
+    writeDicom(dir, {Series{{"uid", "1.2.826.0.1.3680043.2.1125.28.1"}, {"dims", {40, 30, 20}}, {"signed", true},
+                            {"intercept", -1024}, {"slope", 1}, {"pixel_spacing", {0.8, 0.7}}, {"slice", 2.5}}});
+    files.push_back(dir / "dcm");
+  }
+  for (const auto& file : files) {
+    const auto refused = runLwv("info " + quoted(file), "LWV_MEMORY_LIMIT=20K");
+    EXPECT_EQ(refused.exitCode, 1) << file << "\n" << refused.out << refused.err;
+    EXPECT_NE(refused.err.find("not enough memory: reading the voxels needs 46.9 KiB, 20.0 KiB available (LWV_MEMORY_LIMIT)"),
+              std::string::npos)
+        << file << ": " << refused.err;
+    const auto read = runLwv("info " + quoted(file), "LWV_MEMORY_LIMIT=10M");
+    EXPECT_EQ(read.exitCode, 0) << file << ": " << read.err;
+  }
+  // Between the two: the stored voxels fit, their real values do not (the stored ones are held).
+  const auto converting = runLwv("info " + quoted(dir / "brain.nii"), "LWV_MEMORY_LIMIT=47K");
+  EXPECT_EQ(converting.exitCode, 0) << "46.9 KiB at each step fit 47 KiB: " << converting.err;
+}

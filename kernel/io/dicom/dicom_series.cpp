@@ -15,6 +15,7 @@
 #include "io/isolated_process.hpp"
 #include "io/dicom/slice_geometry.hpp"
 #include "io/real_values.hpp"
+#include "memory/memory_guard.hpp"
 
 namespace lwv::kernel::dicom {
 
@@ -384,6 +385,7 @@ Volume readDicomSeries(const DicomSeries& series, const std::string& what) {
   const std::uint64_t voxels = checkedVoxelCount(series.dims, what);
   SliceDecoder decoder{series, std::size_t{series.dims[0]} * series.dims[1],
                        std::size_t{series.dims[0]} * series.dims[1] * (series.bitsAllocated / 8), std::nullopt};
+  memory::ensureFits(what, "reading the voxels", decoder.sliceBytes * series.files.size());
   SharedBuffer stored(decoder.sliceBytes * series.files.size());
   // The child decodes slice after slice into the shared buffer and reports each one (or why it
   // could not); the parent learns from the records which file a crash happened in.
