@@ -10,7 +10,7 @@ set(LWV_KERNEL_SOURCES
   common/log.cpp common/number_ranges.cpp
   memory/large_allocations.cpp memory/memory_guard.cpp
   volume/volume.cpp volume/patient_axes.cpp
-  io/raw_name.cpp io/byte_order.cpp io/gzip.cpp io/nrrd_header.cpp io/volume_reader.cpp io/volume_format.cpp io/real_values.cpp io/nifti_reader.cpp io/metaimage_reader.cpp io/vti_reader.cpp io/dicom/slice_geometry.cpp io/dicom/dicom_series.cpp io/isolated_process.cpp io/bounded_read.cpp io/atomic_file.cpp io/checksum.cpp
+  io/raw_name.cpp io/byte_order.cpp io/gzip.cpp io/nrrd_header.cpp io/volume_reader.cpp io/volume_format.cpp io/real_values.cpp io/nifti_reader.cpp io/metaimage_reader.cpp io/vti_reader.cpp io/dicom/slice_geometry.cpp io/dicom/dicom_series.cpp io/isolated_process.cpp io/bounded_read.cpp io/atomic_file.cpp io/checksum.cpp io/mapped_file.cpp
   image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp
   topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
   features/susan.cpp features/histogram2d.cpp features/background.cpp

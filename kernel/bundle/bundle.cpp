@@ -103,15 +103,12 @@ std::vector<GrownRecord> recordsOf(const std::vector<topology::GrownVoxel>& grow
 
 // ---- reading -----------------------------------------------------------------------------------
 
-/// The per-voxel sections: bricked and compressed from format 3, raw before.
-constexpr const char* kPerVoxelTags[] = {"VOXL", "SEGM", "LABL"};
-
+/// The per-voxel sections: by bricks compressed from format 3, decoded from the mapped file; raw before.
 template <typename T>
 void readPerVoxel(const BundleSections& s, const std::string& tag, const lwv::Dims& dims, T* out, const std::string& what) {
   const std::uint64_t n = lwv::voxelCount(dims);
   if (s.version() < 3) return s.readInto(tag, out, n * sizeof(T));
-  const std::string payload = s.payload(tag, BundleSections::Check::BrickTable);
-  bricks::decode(payload, out, sizeof(T), dims, tag, what);
+  bricks::decode(s.mapped(tag, BundleSections::Check::BrickTable), out, sizeof(T), dims, tag, what);
 }
 
 template <typename T>
@@ -172,18 +169,15 @@ void checkConsistent(const Bundle& b, const std::string& what) {
 std::string listOf(const BundleSections& s, const std::string& tag, std::size_t elementSize, std::uint64_t voxels,
                    const std::string& what) {
   if (s.version() < 3) return s.payload(tag);
-  return bricks::decodeList(s.payload(tag), elementSize, std::max<std::uint64_t>(voxels, 1), tag, what);
+  return bricks::decodeList(s.mapped(tag), elementSize, std::max<std::uint64_t>(voxels, 1), tag, what);
 }
 
-// What reading holds at its peak: the arrays, and from format 3 the largest compressed section
-// while it is decoded (the raw sections of earlier formats are read straight into their arrays).
+// What reading holds at its peak: the arrays (and the SUSAN field). Format 3's compressed bricks
+// are decoded from the file mapped into memory, whose pages are the page cache's, not the
+// process's; the raw sections of earlier formats are read straight into their arrays.
 std::uint64_t readingNeed(const BundleSections& s, std::uint64_t voxels, std::size_t bytesPerVoxel) {
-  std::uint64_t payload = 0;
-  if (s.version() >= 3)
-    for (const char* tag : kPerVoxelTags)
-      if (s.has(tag)) payload = std::max(payload, s.sizeOf(tag));
   const std::uint64_t susan = s.has("SUSN") ? s.sizeOf("SUSN") : 0;
-  return voxels * (bytesPerVoxel + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + payload + susan;
+  return voxels * (bytesPerVoxel + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + susan;
 }
 
 void readVoxels(const BundleSections& s, Volume& v, const std::string& what) {

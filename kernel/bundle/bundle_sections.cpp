@@ -54,6 +54,7 @@ BundleSections::BundleSections(fs::path file, std::string what) : file_(std::mov
   if (fs::is_directory(file_, ec)) refuseNonBundle(file_, what_);
   const std::uint64_t size = fs::file_size(file_, ec);
   if (ec) throw InputError(what_, "cannot read: " + ec.message());
+  fileSize_ = size;
   std::ifstream in(file_, std::ios::binary);
   char magic[8] = {};
   in.read(magic, sizeof magic);
@@ -113,6 +114,15 @@ std::string BundleSections::payload(const std::string& tag, Check check) const {
   const Entry& e = entry(tag);
   std::string bytes(e.size, '\0');
   if (e.size > 0) readAt(e, bytes.data());
+  const std::uint32_t crc = check == Check::Whole ? crc32Of(bytes.data(), bytes.size()) : bricks::tableCrc(bytes);
+  if (crc != e.crc) throw InputError(what_, "corrupt: checksum mismatch in section '" + tag + "'");
+  return bytes;
+}
+
+std::string_view BundleSections::mapped(const std::string& tag, Check check) const {
+  const Entry& e = entry(tag);
+  if (!mapping_) mapping_ = std::make_unique<MappedFile>(file_, fileSize_, what_);
+  const std::string_view bytes = mapping_->bytes(e.offset, e.size);  // within the file: the index checked it
   const std::uint32_t crc = check == Check::Whole ? crc32Of(bytes.data(), bytes.size()) : bricks::tableCrc(bytes);
   if (crc != e.crc) throw InputError(what_, "corrupt: checksum mismatch in section '" + tag + "'");
   return bytes;

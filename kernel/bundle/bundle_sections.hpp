@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 
 #include "io/atomic_file.hpp"
+#include "io/mapped_file.hpp"
 
 namespace lwv::kernel {
 
@@ -30,6 +32,10 @@ class BundleSections {
   /// per-voxel sections, bricked_array.hpp) of its brick table, the bricks checking themselves.
   enum class Check { Whole, BrickTable };
   std::string payload(const std::string& tag, Check check = Check::Whole) const;
+  /// The payload in place, in the file mapped into memory (io/mapped_file.hpp), checked as
+  /// payload() checks it; valid while this object lives. For the big per-voxel sections, whose
+  /// bricks are decoded from it: no copy of the compressed bytes is held.
+  std::string_view mapped(const std::string& tag, Check check = Check::Whole) const;
   /// A payload of exactly `bytes` (else "has the wrong size") read straight into `out`, checked.
   void readInto(const std::string& tag, void* out, std::uint64_t bytes) const;
 
@@ -43,6 +49,8 @@ class BundleSections {
 
   std::filesystem::path file_;
   std::string what_;
+  std::uint64_t fileSize_ = 0;
+  mutable std::unique_ptr<MappedFile> mapping_;  // made at the first mapped()
   std::uint32_t version_ = 0;
   std::map<std::string, Entry> index_;
 };
