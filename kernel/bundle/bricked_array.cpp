@@ -47,14 +47,35 @@ std::size_t voxelsOf(const BrickGrid& g, std::uint64_t brick) {
 }
 
 /// The brick's elements, shuffled: byte k of element i at k · n + i.
+// The shuffle of one row of `length` elements of `Size` bytes, and its inverse: with the size a
+// constant the compiler unrolls the byte loop (with it a run-time value, the shuffle took as long
+// as zstd on the segment and label arrays).
+template <std::size_t Size>
+void shuffleRow(const std::byte* src, std::size_t length, std::byte* out, std::size_t n, std::size_t local) {
+  for (std::size_t i = 0; i < length; ++i)
+    for (std::size_t k = 0; k < Size; ++k) out[k * n + local + i] = src[i * Size + k];
+}
+
+template <std::size_t Size>
+void unshuffleRow(const std::byte* in, std::size_t length, std::byte* dst, std::size_t n, std::size_t local) {
+  for (std::size_t i = 0; i < length; ++i)
+    for (std::size_t k = 0; k < Size; ++k) dst[i * Size + k] = in[k * n + local + i];
+}
+
 void gather(const BrickGrid& g, std::uint64_t brick, const std::byte* data, std::size_t size, std::vector<std::byte>& out) {
   const std::size_t n = voxelsOf(g, brick);
   out.resize(n * size);
   forEachRow(g, brick, [&](std::size_t global, std::size_t local, std::size_t length) {
     const std::byte* src = data + global * size;
-    if (size == 1) return static_cast<void>(std::memcpy(out.data() + local, src, length));
-    for (std::size_t i = 0; i < length; ++i)
-      for (std::size_t k = 0; k < size; ++k) out[k * n + local + i] = src[i * size + k];
+    switch (size) {
+      case 1: return static_cast<void>(std::memcpy(out.data() + local, src, length));
+      case 2: return shuffleRow<2>(src, length, out.data(), n, local);
+      case 4: return shuffleRow<4>(src, length, out.data(), n, local);
+      case 8: return shuffleRow<8>(src, length, out.data(), n, local);
+      default:
+        for (std::size_t i = 0; i < length; ++i)
+          for (std::size_t k = 0; k < size; ++k) out[k * n + local + i] = src[i * size + k];
+    }
   });
 }
 
@@ -62,9 +83,15 @@ void scatter(const BrickGrid& g, std::uint64_t brick, const std::byte* in, std::
   const std::size_t n = voxelsOf(g, brick);
   forEachRow(g, brick, [&](std::size_t global, std::size_t local, std::size_t length) {
     std::byte* dst = data + global * size;
-    if (size == 1) return static_cast<void>(std::memcpy(dst, in + local, length));
-    for (std::size_t i = 0; i < length; ++i)
-      for (std::size_t k = 0; k < size; ++k) dst[i * size + k] = in[k * n + local + i];
+    switch (size) {
+      case 1: return static_cast<void>(std::memcpy(dst, in + local, length));
+      case 2: return unshuffleRow<2>(in, length, dst, n, local);
+      case 4: return unshuffleRow<4>(in, length, dst, n, local);
+      case 8: return unshuffleRow<8>(in, length, dst, n, local);
+      default:
+        for (std::size_t i = 0; i < length; ++i)
+          for (std::size_t k = 0; k < size; ++k) dst[i * size + k] = in[k * n + local + i];
+    }
   });
 }
 
