@@ -123,7 +123,7 @@ std::string removalShare(const OperationReport& r, const OperationBefore& before
 std::string noteOf(const SessionOperation& op, const OperationReport& r, const OperationBefore& before, const EditDocument& document,
                    RendererSession& renderer, const PluginHost& host) {
   const bool changed = !r.branches.empty() || document.annotations() != before.annotations || !(document.litSpheres() == before.litSpheres) ||
-                       !(document.sets() == before.sets) || document.splits() != before.splits;
+                       !(document.sets() == before.sets) || document.splits() != before.splits || !(document.widgets2D() == before.widgets2D);
   switch (op.kind) {
     case SessionOperation::Kind::View: return "the camera of the operations after it";
     case SessionOperation::Kind::Annotate: return changed ? "anchored at the most visible sample under the stroke" : "";
@@ -138,6 +138,8 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
         const bool moved = op.name == "undo" ? document.undoSteps() < before.undoSteps : document.undoSteps() > before.undoSteps;
         return moved ? "" : op.name == "undo" ? "nothing to undo" : "nothing to redo";
       }
+      if (op.name == "set-tf2d" && changed)  // (the tables' rows are untouched: say what the widgets are now)
+        return std::to_string(document.widgets2D().function.widgets.size()) + " 2-D widgets over " + propertyKey(document.widgets2D());
       return changed ? "" : "changed nothing";
     case SessionOperation::Kind::Sketch:
       if (op.name.empty() && op.sourcePoints.empty()) {
@@ -159,7 +161,7 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
 
 OperationBefore captureBefore(const EditDocument& document, lwv::Image image) {
   return {document.table(), document.sets(), document.splits(), document.annotations(), document.litSpheres(), document.undoSteps(),
-          std::move(image)};
+          std::move(image), document.widgets2D()};
 }
 
 OperationReport reportOperation(std::size_t index, const SessionOperation& op, const OperationBefore& before,

@@ -42,6 +42,7 @@ struct OperationBefore {
   LitSphereAssignment litSpheres;
   std::size_t undoSteps = 0;
   lwv::Image image;
+  TransferFunction2DSpec widgets2D;
 };
 
 /// `image`: the view before the operation (the image after the one before it: one render each).

@@ -21,6 +21,7 @@
 #include "render/transfer_function_2d_spec.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/editing_session.hpp"
+#include "session/operation_report.hpp"
 #include "session/session.hpp"
 
 using namespace lwv::kernel;
@@ -523,8 +524,11 @@ TEST_F(Editing, SetTf2dMakesTheWidgetsOneUndoStepDrawnOnlyOverTheirOwnPropertyAn
   const auto before = renderer_->render();
   const std::string widget = R"({"command":"set-tf2d","tf2d":{"property":"gradient","widgets":[)"
                              R"({"shape":"rectangle","intensity":[0.0,1.0],"property":[0.0,1.0],"color":[1,0,0],"opacity":0.9}]}})";
-  run(R"({"version":1,"operations":[)" + widget + "]}");
+  std::vector<OperationReport> report;
+  editing_->run(parseSession(R"({"version":1,"operations":[)" + widget + "]}", "session", host_, view_), "session", &report);
   ASSERT_EQ(document_->widgets2D().function.widgets.size(), 1u);
+  ASSERT_EQ(report.size(), 1u);
+  EXPECT_EQ(report[0].note, "1 2-D widgets over gradient") << "the report says what changed (the rows did not)";
   EXPECT_EQ(document_->undoSteps(), 1u);
   EXPECT_TRUE(renderer_->render().rgba == before.rgba) << "no property yet: nothing drawn, nothing refused";
 
