@@ -117,6 +117,25 @@ TEST(CliRenderOutput, EachRenderOptionChangesTheImageOfAConstantBoxAsItShould) {
     EXPECT_NEAR(centreAlpha(p), fullAlpha, 1) << same << ": the opacity correction is exact for a constant";
   }
 
+  // What the renderer reports it did (--stats): a half-scale image casts a quarter of the rays,
+  // --gradient precomputed keeps gradients (shaded: a constant box still asks for them).
+  const auto stats = [&](const std::string& flags) {
+    const auto r = runLwv("render " + arg(bundle) + " -o " + arg(dir / "s.png") + " " + base + " --ortho --stats " + flags);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  EXPECT_EQ(stats("")["rays"], 64 * 64);
+  EXPECT_EQ(stats("--image-scale 0.5")["rays"], 32 * 32);
+  EXPECT_EQ(stats("")["gradients"], "on the fly");
+  const std::string shaded = "--width 64 --height 64 --tf " + arg(dir / "tf.json") + " --stats";
+  const auto gradients = [&](const std::string& mode) {
+    const auto r = runLwv("render " + arg(bundle) + " -o " + arg(dir / "s.png") + " " + shaded + " --gradient " + mode);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return nlohmann::json::parse(r.out)["gradients"].get<std::string>();
+  };
+  EXPECT_EQ(gradients("precomputed"), "precomputed");
+  EXPECT_EQ(gradients("on-the-fly"), "on the fly");
+
   const Png black = render(dir, bundle, base + " --ortho --background 0,0,0,1");
   for (std::size_t i = 3; i < black.rgba.size(); i += 4) ASSERT_EQ(black.rgba[i], 255) << "an opaque background";
   EXPECT_EQ(black.at(0, 0)[0] + black.at(0, 0)[1] + black.at(0, 0)[2], 0) << "black where the box is not";
@@ -294,6 +313,7 @@ namespace {
 struct ThreeBlobs {
   std::string bundle;
   int branchOf[3] = {-1, -1, -1};
+  int rootBlob = -1;  ///< the blob whose maximum the root branch runs from (the three are equally high)
 };
 
 ThreeBlobs threeBlobs(const TempDir& dir) {
@@ -315,6 +335,7 @@ ThreeBlobs threeBlobs(const TempDir& dir) {
     if (b["kind"] == "min") continue;
     const int blob = static_cast<int>(std::lround((static_cast<double>(b["extremum"]["index"].get<std::uint64_t>() % 48) - 8) / 16));
     s.branchOf[std::clamp(blob, 0, 2)] = b["id"].get<int>();
+    if (b["kind"] == "root") s.rootBlob = std::clamp(blob, 0, 2);
   }
   return s;
 }
@@ -393,6 +414,44 @@ TEST(CliApplyOutput, AColorizeStrokeRecoloursTheBranchUnderItAloneAndTheReportNa
     const auto* q = none.at(static_cast<std::uint32_t>(px), static_cast<std::uint32_t>(py));
     EXPECT_TRUE(std::equal(p, p + 4, q)) << "blob at x = " << x << " unchanged";
   }
+
+  // --label-mode and --gradient reach the renderer. With one table for every branch the label
+  // mode cannot show, so an outer blob's branch is made opaque blue at every value while the
+  // rest keep the default (transparent at the low values where the branches meet): classified
+  // labels blend the two there, nearest labels keep a hard edge. Precomputed gradients give other
+  // normals than central differences of the interpolated field, so other colours, and the same
+  // opacities: shading never changes opacity.
+  const int edgeBlob = blobs.rootBlob == 0 ? 2 : 0;  // an outer blob that is not the root (the root holds the background)
+  writeFile(dir / "edge.json", R"({"version":1,"operations":[{"command":"set-tf","points":[[0,0,0,1,0.5],[1,0,0,1,0.5]],"branches":[)" +
+                                   std::to_string(blobs.branchOf[edgeBlob]) + "]}]}");
+  const auto applied = [&](const std::string& flags) {
+    const auto png = dir / "flags.png";
+    std::filesystem::remove(png);
+    const auto r = runLwv("apply " + arg(blobs.bundle) + " --session " + arg(dir / "edge.json") + " -o " + arg(png) +
+                          " --width 384 --height 128 --ortho " + flags);
+    EXPECT_EQ(r.exitCode, 0) << flags << "\n" << r.err;
+    return readPng(png);
+  };
+  const Png nearest = applied("--no-shade --label-mode nearest"), classified = applied("--no-shade --label-mode classified");
+  ASSERT_FALSE(nearest.empty() || classified.empty());
+  int differ = 0;
+  for (std::size_t i = 0; i < nearest.rgba.size(); ++i) differ += nearest.rgba[i] != classified.rgba[i];
+  EXPECT_GT(differ, 20) << "classified labels blend across the blue branch's boundary";
+  const auto bluish = [](const Png& p) {
+    int n = 0;
+    for (std::size_t i = 0; i < p.rgba.size(); i += 4) n += p.rgba[i + 3] > 0 && p.rgba[i + 2] > p.rgba[i] + 8 && p.rgba[i + 2] > p.rgba[i + 1] + 8;
+    return n;
+  };
+  EXPECT_GT(bluish(classified), bluish(nearest)) << "the blue branch's colour reaches into its neighbours' voxels only when classified";
+  EXPECT_TRUE(std::equal(nearest.at(0, 0), nearest.at(0, 0) + 4, classified.at(0, 0))) << "and nothing where nothing is";
+  const Png onTheFly = applied("--gradient on-the-fly"), precomputed = applied("--gradient precomputed");
+  int colourDiffers = 0, alphaDiffers = 0;
+  for (std::size_t i = 0; i < onTheFly.rgba.size(); ++i) {
+    const int d = std::abs(onTheFly.rgba[i] - precomputed.rgba[i]);
+    (i % 4 == 3 ? alphaDiffers : colourDiffers) += i % 4 == 3 ? d > 1 : d > 0;
+  }
+  EXPECT_GT(colourDiffers, 100) << "--gradient precomputed shades with other normals";
+  EXPECT_EQ(alphaDiffers, 0) << "shading changes colour, never opacity";
 }
 
 namespace {
