@@ -328,6 +328,9 @@ TEST(Straightening, TheLargestLoopIsTheClosedPathBetweenTwoCrossingSegments) {
   EXPECT_NEAR(maxX, 10.0, 0.01);
   EXPECT_NEAR(minY, 0.0, 0.01);
   EXPECT_NEAR(maxY, 10.0, 0.01);
+  // It starts where the segments cross, (5, 0) exactly: found as a crossing, not as two points
+  // that happen to come close (the fallback for loops that only touch).
+  EXPECT_TRUE(std::any_of(loop.begin(), loop.end(), [](const auto& p) { return std::abs(p.x - 5) < 1e-9 && std::abs(p.y) < 1e-9; }));
   lwv::Stroke straight;
   for (int k = 0; k < 10; ++k) straight.points.push_back({double(k), 2.0 * k, 0, 1});
   EXPECT_TRUE(largestLoop(straight).empty());
@@ -355,6 +358,25 @@ TEST(Straightening, CutsLoopsOutAndLeavesAStraightStrokeStraight) {
   lwv::Stroke still{{{5, 5, 0, 1}, {5, 5, 1, 1}}};
   EXPECT_EQ(straightenStroke(still).points.size(), 2u) << "zero length: as it is";
   EXPECT_TRUE(straightenStroke(lwv::Stroke{}).points.empty());
+
+  // Issue 22 (survivors of the mutation sample): the smallest window averages each inner point
+  // with its two neighbours (a smoothing of 2/16 at 16 samples: a half window of 1), the ends
+  // kept; and a stroke shorter than a pixel is still resampled, not returned as it is.
+  lwv::Stroke zigzag;
+  for (int k = 0; k < 16; ++k) zigzag.points.push_back({10.0 * k, k % 2 ? 10.0 : -10.0, 0.1 * k, 1});
+  const auto plain = straightenStroke(zigzag, 16, 0.0).points, smoothed = straightenStroke(zigzag, 16, 2.0 / 16).points;
+  ASSERT_EQ(plain.size(), 16u);
+  ASSERT_EQ(smoothed.size(), 16u);
+  EXPECT_NEAR(smoothed.front().x, plain.front().x, 1e-9);
+  EXPECT_NEAR(smoothed.back().y, plain.back().y, 1e-9);
+  for (std::size_t i = 1; i + 1 < plain.size(); ++i) {
+    EXPECT_NEAR(smoothed[i].x, (plain[i - 1].x + plain[i].x + plain[i + 1].x) / 3, 1e-9) << i;
+    EXPECT_NEAR(smoothed[i].y, (plain[i - 1].y + plain[i].y + plain[i + 1].y) / 3, 1e-9) << i;
+  }
+  const lwv::Stroke tiny{{{5, 5, 0, 1}, {5.5, 5, 1, 1}}};
+  const auto resampled = straightenStroke(tiny, 16).points;
+  ASSERT_EQ(resampled.size(), 16u) << "half a pixel long: still a stroke of its own length";
+  EXPECT_NEAR(resampled.back().x, 5.5, 1e-9);
 }
 
 TEST_F(Sketching, TheGhostViewFramesItsBranchesSoThatItsZoomAndPanAreAboutThem) {

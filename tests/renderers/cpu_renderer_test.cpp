@@ -355,6 +355,91 @@ TEST_F(CpuRenderer, ClassifiedLabelsInterpolatePremultipliedSoATransparentBranch
   EXPECT_GE(fading, 8) << "the fade spans the cell between voxels 7 and 8";
 }
 
+// Issue 22 (survivors of the mutation sample): empty-space skipping may change the samples taken,
+// never the image. Small blobs in bricks of different x, y and z index (8³ bricks; the scene is
+// longer in y than in z, so that a brick looked up with two indices swapped is another, often
+// empty one), seen from several sides: bit-identical with and without skipping, with fewer samples.
+TEST_F(CpuRenderer, SkippingNeverChangesTheImageWhereverTheOccupiedBricksLie) {
+  const SceneData s = makeScene({41, 57, 33}, [](double x, double y, double z) {
+    double f = 0;
+    for (const auto& c : {std::array<double, 3>{5, 50, 6}, {35, 10, 28}, {20, 30, 15}, {9, 17, 25}})
+      f = std::max(f, std::exp(-((x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2])) / 6.0));
+    return f;
+  });
+  lwv::TransferFunctionTable t(1, 256);
+  for (std::size_t b = 100; b < 256; ++b) t.at(0, b) = {1.f, 0.6f, 0.3f, 0.4f};  // the blobs' cores only
+  for (bool ortho : {false, true})
+    for (const auto& [azimuth, elevation] : {std::pair{0.0, 0.0}, {35.0, 25.0}, {120.0, -40.0}, {250.0, 60.0}, {90.0, 0.0}}) {
+      const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, azimuth, elevation, 1.0, ortho);
+      lwv::RenderSettings st;
+      st.emptySpaceSkipping = false;
+      lwv::RenderStats full, skipped;
+      const auto a = render(s, t, camera, {64, 64}, st, &full);
+      st.emptySpaceSkipping = true;
+      const auto b = render(s, t, camera, {64, 64}, st, &skipped);
+      EXPECT_TRUE(a.rgba == b.rgba) << azimuth << "/" << elevation << (ortho ? " ortho" : "") << ": max diff " << maxAbsDifference(a, b);
+      EXPECT_LT(skipped.samples, full.samples) << azimuth << "/" << elevation;
+    }
+  // Slabs that rise from 0 to 1 between the first two voxels of y (of z): the cells at the lower
+  // faces hold the visible half-voxel, though their own voxels there are 0. A cell's maximum is
+  // over all eight corners, so those cells are never skipped; seen from below and from the corner.
+  for (int axis : {1, 2}) {
+    const SceneData slab = makeScene({12, 12, 12}, [axis](double, double y, double z) { return (axis == 1 ? y : z) >= 1 ? 1.0 : 0.0; });
+    lwv::TransferFunctionTable half(1, 256);
+    for (std::size_t b = 128; b < 256; ++b) half.at(0, b) = {0.3f, 0.6f, 1.f, 0.5f};
+    for (const auto& [azimuth, elevation] : {std::pair{0.0, -80.0}, {180.0, 0.0}, {225.0, -35.0}, {135.0, -35.0}}) {
+      const auto camera = lwv::framingCamera(slab.volume.dims, slab.volume.spacing, azimuth, elevation, 1.0, false);
+      lwv::RenderSettings st = unshaded();
+      st.emptySpaceSkipping = false;
+      const auto a = render(slab, half, camera, {64, 64}, st);
+      st.emptySpaceSkipping = true;
+      const auto b = render(slab, half, camera, {64, 64}, st);
+      EXPECT_TRUE(a.rgba == b.rgba) << "slab along " << axis << ", " << azimuth << "/" << elevation << ": max diff " << maxAbsDifference(a, b);
+    }
+  }
+}
+
+// Issue 22 (survivor): where every corner of a cell has the same branch, classified labels are
+// nearest labels — the same table, the same silhouette (none), shaded alike. Fails when the
+// classified path starts from a silhouette other than zero.
+TEST_F(CpuRenderer, ClassifiedLabelsOfOneBranchShadeAsNearestLabelsDo) {
+  const SceneData s = lopsidedBlob();
+  SceneData labelled = s;
+  labelled.labels.assign(s.volume.size(), 0);
+  lwv::TransferFunctionTable t(1, 256);
+  for (std::size_t b = 0; b < 256; ++b) t.at(0, b) = {0.9f, 0.6f, 0.3f, static_cast<float>(b) / 600.f};
+  const auto camera = lwv::framingCamera(s.volume.dims, s.volume.spacing, 30, 20, 1.1, false);
+  lwv::RenderSettings st;
+  st.emptySpaceSkipping = false;
+  const auto nearest = render(labelled, t, camera, {64, 48}, st);
+  st.labelMode = lwv::LabelMode::Classified;
+  const auto classified = render(labelled, t, camera, {64, 48}, st);
+  EXPECT_GT(centre(nearest)[3], 0.1f);
+  EXPECT_LT(maxAbsDifference(nearest, classified), 1e-5);
+}
+
+// Issue 22 (survivor): the background shows through by what the volume leaves, premultiplied by
+// its own alpha: outside the box a pixel is the background (0.2, 0.4, 0.6) × 0.8 with alpha 0.8;
+// through the box the box's A = 1 − 0.9^8 of colour (1, 0.5, 0.25) and (1 − A) of that. The
+// samples reported are those the rays took.
+TEST_F(CpuRenderer, TheBackgroundShowsThroughByWhatTheVolumeLeaves) {
+  const SceneData s = makeScene({9, 9, 9}, [](double, double, double) { return 1.0; });
+  lwv::RenderSettings st = unshaded();
+  st.background = {0.2f, 0.4f, 0.6f, 0.8f};
+  lwv::RenderStats stats;
+  const auto image = render(s, constantTable(1, {1, 0.5f, 0.25f, 0.1f}), orthoFront(s.volume, 0.5), {33, 33}, st, &stats);
+  std::uint64_t through = 0;  // rays through the box: 8 voxels at a step of 0.5, 16 samples each
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) through += image.rgba[i] > 0.81f;
+  EXPECT_GT(through, 16u);
+  EXPECT_EQ(stats.samples, 16 * through) << "the samples the rays took, counted from zero";
+  const float* outside = image.pixel(0, 0);
+  const float expectedOutside[4] = {0.16f, 0.32f, 0.48f, 0.8f};
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(outside[c], expectedOutside[c], 1e-6) << "channel " << c;
+  const double a = 1 - std::pow(0.9, 8), rest = (1 - a) * 0.8;
+  const double expectedInside[4] = {a + rest * 0.2, 0.5 * a + rest * 0.4, 0.25 * a + rest * 0.6, a + rest};
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(centre(image)[c], expectedInside[c], 2e-5) << "channel " << c;
+}
+
 TEST_F(CpuRenderer, TraceReportsTheImagesSamples) {
   const SceneData s = makeScene({16, 16, 16}, [](double x, double y, double z) { return (x + y + z) / 45.0; }, {1, 1, 1},
                                 [](double x, double, double) { return static_cast<lwv::BranchId>(x < 8 ? 0 : 1); });
