@@ -143,7 +143,7 @@ Manifest manifestOf(const fs::path& folder) {
 
 /// One brick's arrays into the whole grid's, checked to be the block the grid expects there.
 void readBrick(Bundle& b, const BrickGrid& g, const std::array<std::uint32_t, 3>& brick, const fs::path& folder,
-               std::string& block) {
+               std::uint64_t segments, std::string& block) {
   const fs::path file = folder / BrickGrid::fileOf(brick);
   const std::string what = file.string();
   const BundleSections s(file, what);
@@ -163,8 +163,30 @@ void readBrick(Bundle& b, const BrickGrid& g, const std::array<std::uint32_t, 3>
     copyBlock(g, brick, elementSize, block.data(), whole, false);
   };
   take("VOXL", b.volume.bytes.data(), lwv::bytesPerVoxel(b.volume.type));
-  take("SEGM", b.voxelSegment.data(), sizeof(std::uint32_t));
+  block.resize(voxels * sizeof(std::uint32_t));
+  s.readInto("SEGM", block.data(), block.size());
+  for (std::size_t i = 0; i < voxels; ++i) {  // global ids of the tree's segments (an engine's rank-local arcs renumbered)
+    std::uint32_t segment = 0;
+    std::memcpy(&segment, block.data() + i * sizeof segment, sizeof segment);
+    if (segment >= segments)
+      throw InputError(what, "corrupt: a voxel's segment " + std::to_string(segment) + " is not one of the tree's " +
+                                 std::to_string(segments));
+  }
+  copyBlock(g, brick, sizeof(std::uint32_t), block.data(), b.voxelSegment.data(), false);
   take("LABL", b.labels.data(), sizeof(lwv::BranchId));
+}
+
+/// Every label names a branch of the simplified list; else refused naming the brick that holds it.
+void checkLabelsByBrick(const Bundle& b, const BrickGrid& g, const fs::path& folder) {
+  const std::size_t branches = b.branches.size();
+  for (std::size_t v = 0; v < b.labels.size(); ++v) {
+    if (b.labels[v] < branches) continue;
+    const std::size_t x = v % g.dims[0], y = v / g.dims[0] % g.dims[1], z = v / (std::size_t{g.dims[0]} * g.dims[1]);
+    const std::array<std::uint32_t, 3> brick{static_cast<std::uint32_t>(x / g.edge), static_cast<std::uint32_t>(y / g.edge),
+                                             static_cast<std::uint32_t>(z / g.edge)};
+    throw InputError((folder / BrickGrid::fileOf(brick)).string(), "corrupt: a label " + std::to_string(b.labels[v]) +
+                                                                         " is not one of the " + std::to_string(branches) + " branches");
+  }
 }
 
 }  // namespace
@@ -183,7 +205,11 @@ void writeAssembledBundle(const Bundle& b, const fs::path& given, std::uint32_t 
   if (fs::exists(fs::symlink_status(folder, ec))) throw InputError(what, "exists already (an assembled bundle is written into a new folder)");
   const fs::path staging = stagingBeside(folder);
   fs::remove_all(staging, ec);
-  if (!fs::create_directories(staging / "bricks", ec) || ec) throw InputError(what, "cannot create the folder: " + ec.message());
+  // Not create_directories: a folder whose parent is missing is refused, and nothing is left.
+  if (!fs::create_directory(staging, ec) || !fs::create_directory(staging / "bricks", ec)) {
+    fs::remove_all(staging, ec);
+    throw InputError(what, "cannot create the folder: " + (ec ? ec.message() : std::string("it exists")));
+  }
   try {
     const BrickGrid g(b.volume.dims, brick);
     writeTree(b, staging / kTreeFile);
@@ -216,15 +242,22 @@ Bundle readAssembledBundle(const fs::path& folder) {
                                                         "×" + std::to_string(b.volume.dims[2]) + " voxels");
   const std::size_t voxelBytes = lwv::bytesPerVoxel(b.volume.type);
   const std::uint64_t largestBlock = std::uint64_t{m.edge} * m.edge * m.edge * sizeof(std::uint32_t);
-  memory::ensureFits(folder.string(), "reading the bundle", n * (voxelBytes + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + largestBlock);
+  memory::ensureFits(folder.string(), "reading the bundle",
+                     n * (voxelBytes + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + largestBlock + bundle_parts::listsNeed(tree));
+  std::uint64_t segments = 0;
+  try {
+    segments = nlohmann::json::parse(tree.payload("META")).at("segments").get<std::uint64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(treeWhat, std::string("corrupt metadata: ") + e.what());
+  }
   b.volume.bytes.resize(n * voxelBytes);
   b.voxelSegment.resize(n);
   b.labels.resize(n);
   std::string block;
-  g.forEach([&](const std::array<std::uint32_t, 3>& k) { readBrick(b, g, k, folder, block); });
+  g.forEach([&](const std::array<std::uint32_t, 3>& k) { readBrick(b, g, k, folder, segments, block); });
   bundle_parts::finalizeVoxels(b, treeWhat);
-  bundle_parts::readLists(tree, b, treeWhat);
-  bundle_parts::checkLabels(b, folder.string());
+  bundle_parts::readLists(tree, b, treeWhat);  // (checks the segments' count against META's too)
+  checkLabelsByBrick(b, g, folder);
   bundle_parts::readSusan(tree, b, treeWhat);
   return b;
 }

@@ -172,12 +172,35 @@ std::string listOf(const BundleSections& s, const std::string& tag, std::size_t 
   return bricks::decodeList(s.mapped(tag), elementSize, std::max<std::uint64_t>(voxels, 1), tag, what);
 }
 
-// What reading holds at its peak: the arrays (and the SUSAN field). Format 3's compressed bricks
-// are decoded from the file mapped into memory, whose pages are the page cache's, not the
+}  // namespace
+
+namespace bundle_parts {
+
+std::uint64_t listsNeed(const BundleSections& s) {
+  // Each list is held twice while read (its decoded bytes, then its records); format 3's lists
+  // give their count first, earlier formats' their raw size.
+  const auto decoded = [&](const char* tag, std::uint64_t elementSize) -> std::uint64_t {
+    if (!s.has(tag)) return 0;
+    if (s.version() < 3) return s.sizeOf(tag);
+    const std::string_view payload = s.mapped(tag);
+    std::uint64_t count = 0;
+    if (payload.size() >= sizeof count) std::memcpy(&count, payload.data(), sizeof count);
+    return std::min<std::uint64_t>(count, std::uint64_t{1} << 40) * elementSize;
+  };
+  const std::uint64_t lists = decoded("SEGB", 4) + decoded("BRAN", sizeof(BranchRecord)) + decoded("GROW", sizeof(GrownRecord));
+  const std::uint64_t susan = s.has("SUSN") ? s.sizeOf("SUSN") : 0;
+  return 2 * (lists + susan);
+}
+
+}  // namespace bundle_parts
+
+namespace {
+
+// What reading holds at its peak: the arrays, the lists and the SUSAN field. Format 3's compressed
+// bricks are decoded from the file mapped into memory, whose pages are the page cache's, not the
 // process's; the raw sections of earlier formats are read straight into their arrays.
 std::uint64_t readingNeed(const BundleSections& s, std::uint64_t voxels, std::size_t bytesPerVoxel) {
-  const std::uint64_t susan = s.has("SUSN") ? s.sizeOf("SUSN") : 0;
-  return voxels * (bytesPerVoxel + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + susan;
+  return voxels * (bytesPerVoxel + sizeof(std::uint32_t) + sizeof(lwv::BranchId)) + bundle_parts::listsNeed(s);
 }
 
 void readVoxels(const BundleSections& s, Volume& v, const std::string& what) {

@@ -23,6 +23,9 @@ void checkLabels(const Bundle& bundle, const std::string& what);
 /// The SUSAN field, where the bundle holds one.
 void readSusan(const BundleSections& sections, Bundle& bundle, const std::string& what);
 
+/// What reading the lists and the SUSAN field holds at its peak, in bytes.
+std::uint64_t listsNeed(const BundleSections& sections);
+
 /// The payloads as writeBundle writes them (format 3): META, a list ("SEGB", "BRAN" or "GROW")
 /// compressed in runs, SUSN.
 std::string metadataPayload(const Bundle& bundle);

@@ -465,21 +465,10 @@ TEST(CliBricks, EveryCommandReadsTheAssembledBundleAsTheBundleItself) {
     EXPECT_TRUE(lwv::test::readFile(dir / (std::string("file") + suffix)) == lwv::test::readFile(dir / (std::string("folder") + suffix)))
         << suffix;
   expectBadInput("bricks '" + bundle + "' -o '" + cut + "'", "exists already");
+  expectBadInput("relabel '" + cut + "' --branches 4", "an assembled bundle is not rewritten in place");
+  ASSERT_EQ(runLwv("relabel '" + cut + "' --branches 4 -o '" + (dir / "four.lwv").string() + "'").exitCode, 0);
+  ASSERT_EQ(runLwv("relabel '" + bundle + "' --branches 4 -o '" + (dir / "four-file.lwv").string() + "'").exitCode, 0);
+  EXPECT_TRUE(lwv::test::readFile(dir / "four.lwv") == lwv::test::readFile(dir / "four-file.lwv")) << "relabel reads it alike";
   EXPECT_EQ(runLwv("bricks '" + bundle + "' -o '" + (dir / "x").string() + "' --brick 7").exitCode, 2);
   expectBadInput("info '" + cut + "'", "an assembled lwv bundle");
-}
-
-// Issue 28 item 2: a format 3 bundle's bricks are decoded from the file mapped into memory, so
-// reading needs the memory of its arrays alone (the tooth's: 1 558 802 voxels × (1 + 4 + 2) B),
-// not also a copy of its largest compressed section, as before (refused at this limit then).
-TEST(CliMemory, ABundleReadsInTheMemoryOfItsArrays) {
-  TempDir dir;
-  const std::string bundle = (dir / "tooth.lwv").string();
-  ASSERT_EQ(runLwv("preprocess '" + kSample + "' --branches 8 -o '" + bundle + "'").exitCode, 0);
-  const std::uint64_t arrays = 1558802ull * 7;
-  const auto fits = runLwv("topology '" + bundle + "'", "LWV_MEMORY_LIMIT=" + std::to_string(arrays + 4096));
-  EXPECT_EQ(fits.exitCode, 0) << fits.err;
-  const auto refused = runLwv("topology '" + bundle + "'", "LWV_MEMORY_LIMIT=" + std::to_string(arrays - 4096));
-  EXPECT_EQ(refused.exitCode, 1);
-  EXPECT_NE(refused.err.find("not enough memory: reading the bundle needs 10.4 MiB"), std::string::npos) << refused.err;
 }

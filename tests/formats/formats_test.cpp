@@ -874,7 +874,12 @@ TEST(FormatsCli, EveryFormatsVoxelsAreCheckedAgainstTheMemoryAvailable) {
     const auto read = runLwv("info " + quoted(file), "LWV_MEMORY_LIMIT=10M");
     EXPECT_EQ(read.exitCode, 0) << file << ": " << read.err;
   }
-  // Between the two: the stored voxels fit, their real values do not (the stored ones are held).
-  const auto converting = runLwv("info " + quoted(dir / "brain.nii"), "LWV_MEMORY_LIMIT=47K");
-  EXPECT_EQ(converting.exitCode, 0) << "46.9 KiB at each step fit 47 KiB: " << converting.err;
+  // The conversion is the second step: a slope of 0.5 makes the int16 voxels float32 (93.8 KiB),
+  // which a limit of 60 KiB refuses after the stored 46.9 KiB were read.
+  writeNifti(dir / "scaled.nii", d, 1, 0.5, 0.0);
+  const auto converting = runLwv("info " + quoted(dir / "scaled.nii"), "LWV_MEMORY_LIMIT=60K");
+  EXPECT_EQ(converting.exitCode, 1) << converting.err;
+  EXPECT_NE(converting.err.find("not enough memory: converting the voxels to real values needs 93.8 KiB, 60.0 KiB available"),
+            std::string::npos)
+      << converting.err;
 }

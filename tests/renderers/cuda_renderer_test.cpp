@@ -22,6 +22,14 @@ namespace {
 
 constexpr double kMaxAbs = 2.0 / 255.0, kRmse = 0.5 / 255.0;
 
+// An environment variable set for one scope, unset again however the scope ends (an ASSERT that
+// returns early must not leave a forced layout to the tests after it).
+struct ScopedEnv {
+  const char* name;
+  ScopedEnv(const char* n, const char* value) : name(n) { setenv(n, value, 1); }
+  ~ScopedEnv() { unsetenv(name); }
+};
+
 class CudaRenderer : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -385,14 +393,20 @@ TEST_F(CudaRenderer, TheCompactLayoutRendersAsTheFloatLayoutForEveryIntegerType)
       lwv::RenderStats chosenStats, compactStats, floatStats;
       render(*cuda_, scene, t, camera, {96, 80}, st, &chosenStats);
       EXPECT_EQ(chosenStats.voxelLayout, "float") << what << ": the faster layout where it fits";
-      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "compact", 1), 0);
-      const auto compact = render(*cuda_, scene, t, camera, {96, 80}, st, &compactStats);
       std::vector<lwv::PixelPoint> pixels;
       for (int i = 0; i < 40; ++i) pixels.push_back({20.5 + 1.3 * i, 25.5 + 0.7 * i});
-      const auto compactTraces = cuda_->trace(pixels);
-      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "float", 1), 0);
-      const auto asFloats = render(*cuda_, scene, t, camera, {96, 80}, st, &floatStats);
-      const auto floatTraces = cuda_->trace(pixels);
+      lwv::Image compact, asFloats;
+      std::vector<lwv::RayTrace> compactTraces, floatTraces;
+      {
+        const ScopedEnv layout("LWV_CUDA_LAYOUT", "compact");
+        compact = render(*cuda_, scene, t, camera, {96, 80}, st, &compactStats);
+        compactTraces = cuda_->trace(pixels);
+      }
+      {
+        const ScopedEnv layout("LWV_CUDA_LAYOUT", "float");
+        asFloats = render(*cuda_, scene, t, camera, {96, 80}, st, &floatStats);
+        floatTraces = cuda_->trace(pixels);
+      }
       EXPECT_EQ(compactStats.voxelLayout, "compact") << what;
       EXPECT_EQ(floatStats.voxelLayout, "float") << what;
       EXPECT_EQ(compactStats.voxelBytes, static_cast<std::uint64_t>(volume.size() * (ty.bytes + 2)) +
@@ -411,9 +425,8 @@ TEST_F(CudaRenderer, TheCompactLayoutRendersAsTheFloatLayoutForEveryIntegerType)
           EXPECT_EQ(compactTraces[i].samples[k].branch, floatTraces[i].samples[k].branch) << what;
         }
       }
-      ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "compact", 1), 0);
+      const ScopedEnv layout("LWV_CUDA_LAYOUT", "compact");
       expectParity(scene, t, camera, {96, 80}, st, what + " against the CPU renderer");
-      unsetenv("LWV_CUDA_LAYOUT");
     }
   }
   {  // Where the float layout's host copy does not fit (6 B per voxel: 65 KiB here), compact is chosen.
@@ -422,14 +435,13 @@ TEST_F(CudaRenderer, TheCompactLayoutRendersAsTheFloatLayoutForEveryIntegerType)
     lwv::Scene scene;
     scene.volume = volume.view();
     scene.labels = {dims, labels.data()};
-    ASSERT_EQ(setenv("LWV_MEMORY_LIMIT", "40K", 1), 0);
+    const ScopedEnv limit("LWV_MEMORY_LIMIT", "40K");
     lwv::RenderStats stats;
     render(*cuda_, scene, constantTable(1, {1, 1, 1, 0.1f}), lwv::framingCamera(dims, {1, 1, 1}, 30, 20, 1, false), {16, 16},
            settings(false), &stats);
-    unsetenv("LWV_MEMORY_LIMIT");
     EXPECT_EQ(stats.voxelLayout, "compact");
   }
-  ASSERT_EQ(setenv("LWV_CUDA_LAYOUT", "bricks", 1), 0);
+  const ScopedEnv unknown("LWV_CUDA_LAYOUT", "bricks");
   const auto bytes = lwv::kernel::makeVolume({4, 4, 4}, lwv::ScalarType::UInt8, std::vector<double>(64, 7.0), {1, 1, 1});
   lwv::Scene small;
   small.volume = bytes.view();
@@ -439,5 +451,34 @@ TEST_F(CudaRenderer, TheCompactLayoutRendersAsTheFloatLayoutForEveryIntegerType)
   } catch (const lwv::PluginError& e) {
     EXPECT_NE(std::string(e.what()).find("LWV_CUDA_LAYOUT is 'bricks'"), std::string::npos) << e.what();
   }
-  unsetenv("LWV_CUDA_LAYOUT");
+  EXPECT_THROW(cuda_->render(nullptr), lwv::PluginError) << "a failed scene leaves no stale frame to draw";
+}
+
+// A split in the compact layout (issue 28): the labels are read in place, so every brick's
+// branches are listed again; the frame equals the CPU renderer's of the new labels.
+TEST_F(CudaRenderer, NewLabelsRenderAsOnTheCpuRendererInTheCompactLayout) {
+  if (!reason_.empty()) GTEST_SKIP() << "no usable GPU: " << reason_;
+  const SplitScenes s = splitScenes();
+  std::vector<double> values(s.before.volume.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = std::round(255 * s.before.volume.view().normalizedAt(i));
+  const auto bytes = lwv::kernel::makeVolume(s.before.volume.dims, lwv::ScalarType::UInt8, values, {1, 1, 1});
+  lwv::Scene before, after;
+  before.volume = after.volume = bytes.view();
+  before.labels = {bytes.dims, s.before.labels.data()};
+  after.labels = {bytes.dims, s.after.labels.data()};
+  const ScopedEnv layout("LWV_CUDA_LAYOUT", "compact");
+  for (const bool classified : {false, true}) {
+    const auto st = settings(true, classified ? lwv::LabelMode::Classified : lwv::LabelMode::Nearest);
+    const auto camera = lwv::framingCamera(bytes.dims, bytes.spacing, 25, 15, 1, false);
+    lwv::RenderStats stats;
+    render(*cuda_, before, s.table, camera, {48, 40}, st);
+    cuda_->updateLabels(after);
+    cuda_->updateTransferFunctions(s.table, {});
+    const auto updated = cuda_->render(&stats);
+    EXPECT_EQ(stats.voxelLayout, "compact");
+    const auto expected = render(*cpu_, after, s.table, camera, {48, 40}, st);
+    const auto unsplit = render(*cpu_, before, s.table, camera, {48, 40}, st);
+    EXPECT_GT(maxAbsDifference(unsplit, expected), 0.05) << "the split shows";
+    EXPECT_LE(maxAbsDifference(updated, expected), kMaxAbs) << "classified=" << classified;
+  }
 }

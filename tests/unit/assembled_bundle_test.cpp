@@ -164,6 +164,30 @@ TEST(AssembledBundle, RefusesAHandOffThatIsWrongNamingTheFile) {
   EXPECT_EQ(errorOf(good), "") << "the original still reads";
 }
 
+// Bricks whose checksums hold but whose contents do not fit the tree — an engine's rank-local arc
+// ids left unrenumbered, a label of a branch the tree does not have — are refused naming the brick.
+TEST(AssembledBundle, RefusesABrickWhoseContentsDoNotFitTheTreeNamingTheBrick) {
+  TempDir dir;
+  const Bundle whole = tooth();
+  const std::size_t voxel = 70 + 103 * (40 + 94 * 100);  // brick (2, 1, 3) of 32
+  {
+    Bundle local = whole;
+    local.voxelSegment[voxel] = static_cast<std::uint32_t>(whole.decomposition.segmentBranch.size());
+    lwv::kernel::writeAssembledBundle(local, dir.path() / "segment", 32);
+    const std::string e = errorOf(dir.path() / "segment");
+    EXPECT_NE(e.find("2_1_3.lwvk"), std::string::npos) << e;
+    EXPECT_NE(e.find("is not one of the tree's"), std::string::npos) << e;
+  }
+  {
+    Bundle local = whole;
+    local.labels[voxel] = static_cast<lwv::BranchId>(whole.branches.size());
+    lwv::kernel::writeAssembledBundle(local, dir.path() / "label", 32);
+    const std::string e = errorOf(dir.path() / "label");
+    EXPECT_NE(e.find("2_1_3.lwvk"), std::string::npos) << e;
+    EXPECT_NE(e.find("is not one of the 24 branches"), std::string::npos) << e;
+  }
+}
+
 // A volume command given an assembled bundle says what it is, as for a bundle file.
 TEST(AssembledBundle, IsNotTakenForADicomFolder) {
   TempDir dir;
@@ -173,5 +197,45 @@ TEST(AssembledBundle, IsNotTakenForADicomFolder) {
     ADD_FAILURE() << "an assembled bundle is no volume";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("an assembled lwv bundle"), std::string::npos) << e.what();
+  }
+}
+
+namespace {
+
+// LWV_MEMORY_LIMIT for one scope (the guard reads it at every check).
+struct MemoryLimit {
+  explicit MemoryLimit(std::uint64_t bytes) { setenv("LWV_MEMORY_LIMIT", std::to_string(bytes).c_str(), 1); }
+  ~MemoryLimit() { unsetenv("LWV_MEMORY_LIMIT"); }
+};
+
+}  // namespace
+
+// Issue 28 item 2: a format 3 bundle's bricks are decoded from the file mapped into memory, so
+// reading needs its arrays (1 + 4 + 2 B per voxel) and its lists (each held twice while read) and
+// no copy of a compressed section, as before; the whole file and the assembled folder alike.
+TEST(AssembledBundle, ReadingNeedsTheArraysAndTheListsAndNoCompressedSection) {
+  TempDir dir;
+  const Bundle whole = tooth();
+  lwv::kernel::writeBundle(whole, dir.path() / "tooth.lwv");
+  lwv::kernel::writeAssembledBundle(whole, dir.path() / "cut", 32);
+  const std::uint64_t arrays = whole.volume.size() * 7;
+  const std::uint64_t lists = 2 * (whole.decomposition.segmentBranch.size() * 4 + whole.decomposition.branches.size() * 72 +
+                                   whole.decomposition.grown.size() * 12);
+  const std::uint64_t brick = 32ull * 32 * 32 * 4;  // the folder reader's one block of segments
+  {
+    MemoryLimit limit(arrays + lists);
+    EXPECT_NO_THROW(lwv::kernel::readBundle(dir.path() / "tooth.lwv"));
+  }
+  {
+    MemoryLimit limit(arrays + lists - 1);
+    EXPECT_NE(errorOf(dir.path() / "tooth.lwv").find("not enough memory: reading the bundle needs"), std::string::npos);
+  }
+  {
+    MemoryLimit limit(arrays + lists + brick);
+    EXPECT_NO_THROW(lwv::kernel::readBundle(dir.path() / "cut"));
+  }
+  {
+    MemoryLimit limit(arrays + lists + brick - 1);
+    EXPECT_NE(errorOf(dir.path() / "cut").find("not enough memory: reading the bundle needs"), std::string::npos);
   }
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bundle/assembled_bundle.hpp"
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
 #include "commands/topology_options.hpp"
@@ -91,6 +92,8 @@ Command addRelabelCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "Write here instead of replacing BUNDLE");
   cmd->add_flag("--json", o->json, "Timing and branch count as JSON");
   return {cmd, [o] {
+    if (o->out.empty() && kernel::isAssembledBundle(o->path))  // before the work, not after it
+      throw kernel::InputError(o->path, "an assembled bundle is not rewritten in place (give -o for a bundle file)");
     const auto start = std::chrono::steady_clock::now();
     auto bundle = kernel::readBundle(o->path);
     const auto relabelStart = std::chrono::steady_clock::now();

@@ -64,6 +64,9 @@ void CudaRenderer::setScene(const lwv::Scene& scene) {
   gradientsUploaded_ = gradientsTried_ = false;
   const Layout layout = chooseLayout(scene);
   if (layout == Layout::Compact) {
+    const std::uint64_t property = scene.property ? scene.volume.size() * sizeof(float) : 0;  // its float copy
+    if (const lwv::MemoryBudget budget = lwv::availableMemory(); !budget.fits(property))
+      throw lwv::PluginError("cuda renderer: " + lwv::memoryRefusal("the second property's float copy", property, budget));
     volume_ = rendering::sceneOutline(scene, "cuda");
     valueTable_ = rendering::normalizedTableOf(scene.volume);
     device_->uploadVolume(volume_, {nullptr, scene.volume, &valueTable_, scene.labels.data});
@@ -209,7 +212,8 @@ void CudaRenderer::uploadGradientsIfWanted() {
 }
 
 lwv::Image CudaRenderer::render(lwv::RenderStats* stats) {
-  if (!device_ || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene or no transfer functions");
+  // (a failed setScene or updateLabels has freed the previous scene: no frame of stale state)
+  if (!device_ || !hasScene() || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene or no transfer functions");
   FrameSettings frame = frame_;
   frame.viewport = rendering::scaledViewport(frame_.viewport, frame_.settings);
   lwv::RenderStats s;
@@ -229,7 +233,7 @@ lwv::Image CudaRenderer::render(lwv::RenderStats* stats) {
 }
 
 std::vector<lwv::RayTrace> CudaRenderer::trace(const std::vector<lwv::PixelPoint>& pixels) {
-  if (!device_ || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene to trace");
+  if (!device_ || !hasScene() || table_.rows == 0) throw lwv::PluginError("cuda renderer: no scene to trace");
   return device_->trace(frame_, pixels);
 }
 

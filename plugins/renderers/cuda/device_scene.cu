@@ -702,8 +702,8 @@ DeviceScene::~DeviceScene() {
 }
 
 void DeviceScene::uploadLabels(const lwv::BranchId* labels, std::size_t count) {
-  if (!labels || !impl_->params.labels || count != impl_->labels.count)
-    throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
+  if (!labels || !impl_->params.labels) throw lwv::PluginError("cuda renderer: new labels for a scene that had none");
+  if (count != impl_->labels.count) throw lwv::PluginError("cuda renderer: new labels of another grid than the scene's");
   check(cudaMemcpy(impl_->labels.ptr, labels, count * sizeof(lwv::BranchId), cudaMemcpyHostToDevice), "uploading labels");
 }
 
