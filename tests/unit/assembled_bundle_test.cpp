@@ -21,9 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Preprocessed once for the suite (a copy each: the tests change theirs).
 Bundle tooth() {
-  return lwv::kernel::makeBundle(lwv::kernel::readVolume(fs::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz"),
-                                 "tooth", {24, 0.0, lwv::kernel::topology::Measure::Persistence});
+  static const Bundle made = lwv::kernel::makeBundle(
+      lwv::kernel::readVolume(fs::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz"), "tooth",
+      {24, 0.0, lwv::kernel::topology::Measure::Persistence});
+  return made;
 }
 
 // A bundle's bytes as the whole-file writer gives them: equal bytes, equal bundles.
