@@ -199,6 +199,7 @@ bool isAssembledBundle(const fs::path& path) {
 void writeAssembledBundle(const Bundle& b, const fs::path& given, std::uint32_t brick) {
   const std::string what = given.string();
   const fs::path folder = given.has_filename() ? given : given.parent_path();  // "out/" is the folder "out"
+  if (folder.empty()) throw InputError("-o", "names no folder");
   if (brick < kSmallestBrick || brick > kLargestBrick)
     throw InputError(what, "a brick edge of " + std::to_string(brick) + ", not 8 to 1024");
   std::error_code ec;
@@ -207,8 +208,9 @@ void writeAssembledBundle(const Bundle& b, const fs::path& given, std::uint32_t 
   fs::remove_all(staging, ec);
   // Not create_directories: a folder whose parent is missing is refused, and nothing is left.
   if (!fs::create_directory(staging, ec) || !fs::create_directory(staging / "bricks", ec)) {
+    const std::string why = ec ? ec.message() : std::string("a file of its name is in the way");
     fs::remove_all(staging, ec);
-    throw InputError(what, "cannot create the folder: " + (ec ? ec.message() : std::string("it exists")));
+    throw InputError(what, "cannot create the folder: " + why);
   }
   try {
     const BrickGrid g(b.volume.dims, brick);

@@ -92,6 +92,14 @@ TEST(AssembledBundle, IsWrittenIntoANewFolderOnly) {
   EXPECT_THROW(lwv::kernel::writeAssembledBundle(whole, dir.path() / "large", 1025), InputError);
   writeFile(dir.path() / "plain", "a file");
   EXPECT_THROW(lwv::kernel::writeAssembledBundle(whole, dir.path() / "plain" / "below", 32), InputError);
+  try {  // no parent folders are made (a failure would leave them behind)
+    lwv::kernel::writeAssembledBundle(whole, dir.path() / "missing" / "below", 32);
+    ADD_FAILURE() << "a folder whose parent is missing is refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create the folder"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "missing"));
+  EXPECT_THROW(lwv::kernel::writeAssembledBundle(whole, "", 32), InputError);
   EXPECT_FALSE(fs::exists(dir.path() / "small"));
   EXPECT_FALSE(fs::exists(dir.path() / "large"));
 }
