@@ -196,6 +196,29 @@ TEST_F(Sketching, NestedDrillDownsRollUpOneLevelAtATime) {
   EXPECT_TRUE(renderer_->render().rgba == before.rgba);
 }
 
+// Issue 22 (survivor of the mutation sample): a pigtail over a grouped blob removes the group,
+// and the share of the view it reports (what the studio asks about before a large removal) is
+// the group's: the three equal blobs each fill a third of what the view shows, so one blob is
+// about 1/3 and the group of two about 2/3. Fails when only the marked branch's share counts.
+TEST_F(Sketching, APigtailsViewShareIsThatOfEveryBranchItRemoves) {
+  const auto stroke = [&](double x) {
+    StrokeStyle s;
+    s.cx = column(x), s.cy = view_.height / 2.0, s.scale = 0.18;
+    return makeStroke("pigtail", s);
+  };
+  const auto alone = pigtailRemoval(*document_, *renderer_, stroke(8));
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_EQ(alone->branches.size(), 1u);
+  EXPECT_NEAR(alone->viewShare, 1.0 / 3, 0.08) << "one of three equal blobs";
+  run(R"({"tool":"magic-wand","points":[[)" + std::to_string(column(8)) + ",64],[" + std::to_string(column(8) + 2) +
+      R"(,65]]},{"tool":"magic-wand","mode":"extend","points":[[)" + std::to_string(column(40)) + ",64],[" +
+      std::to_string(column(40) + 2) + R"(,65]]},{"command":"group"},{"command":"select-none"})");
+  const auto grouped = pigtailRemoval(*document_, *renderer_, stroke(8));
+  ASSERT_TRUE(grouped.has_value());
+  EXPECT_EQ(grouped->branches.size(), 2u) << "the group goes with it";
+  EXPECT_NEAR(grouped->viewShare, 2 * alone->viewShare, 0.02) << "two equal blobs' shares";
+}
+
 TEST_F(Sketching, AnArrowOpensAGhostViewThatRollUpCloses) {
   const auto table = document_->table();
   const auto before = renderer_->render();

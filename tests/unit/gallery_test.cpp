@@ -112,6 +112,19 @@ TEST(Gallery, TheRmsesAreTheHandComputedOnesAndTheProgressiveStopFollowsItsThres
   EXPECT_GE(goesOn.frames, 3) << "not closer: the next level";
   EXPECT_LT(goesOn.lastRmse, first) << "finer levels agree better";
   EXPECT_EQ(goesOn.image.width, 96u) << "the last frame is at least half size, upscaled to the view";
+  // The ladder (design_gallery.cpp): a quarter of the size at a 2-voxel step, half at 1, full at
+  // 0.5, full at 0.25 — the frame a stop returns is the renderer's own image at that level.
+  const auto at = [&](double scale, double step) {
+    lwv::RenderSettings s = renderer.settings();
+    const lwv::RenderSettings base = s;
+    s.imageScale = scale, s.step = step;
+    renderer.setView(renderer.camera(), renderer.viewport(), s);
+    auto image = renderer.render();
+    renderer.setView(renderer.camera(), renderer.viewport(), base);
+    return image;
+  };
+  EXPECT_TRUE(renderProgressively(renderer, 1.0).image.rgba == at(0.5, 1.0).rgba) << "the second level";
+  EXPECT_TRUE(renderProgressively(renderer, 1e-12).image.rgba == at(1.0, 0.25).rgba) << "the finest level";
 }
 
 namespace {
@@ -195,6 +208,62 @@ TEST(Gallery, TheBorderFindsTheBackgroundAndThicknessIsTheMaterialsPathLength) {
     EXPECT_GT(bumps[k].thickness, 1.2) << "a shell 22/7 voxels thick";
     EXPECT_LT(bumps[k].thickness, 5.0);
   }
+}
+
+// Issue 22 (survivors of the mutation sample): thickness as 2 · volume / surface counted by hand.
+// A 4³ cube in an 8³ box: 64 voxels, 6 · 16 = 96 faces against the rest, so 4/3; the rest: 448
+// voxels over the same 96 faces, 9.33, clamped to the box's side of 8. Fails when a voxel or a
+// face is miscounted along any axis.
+TEST(Gallery, ThicknessIsTwiceTheVoxelsOverTheFacesOfACubeCountedByHand) {
+  std::vector<double> v(512, 0.0);
+  for (std::uint32_t z = 2; z < 6; ++z)
+    for (std::uint32_t y = 2; y < 6; ++y)
+      for (std::uint32_t x = 2; x < 6; ++x) v[lwv::voxelIndex({8, 8, 8}, x, y, z)] = 255;
+  const Volume cube = makeVolume({8, 8, 8}, lwv::ScalarType::UInt8, v);
+  const auto t = materialThickness(cube.view(), {0.0, 1.0}, GalleryOptions{}.bumpWidth);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[1], 2.0 * 64 / 96, 1e-12) << "the cube";
+  EXPECT_NEAR(t[0], 8.0, 1e-12) << "the rest, clamped to the longest side";
+  // Stretched along y (4 × 6 × 4 in 8 × 10 × 8): 96 voxels, faces 2·24 + 2·16 + 2·24 = 128.
+  std::vector<double> w(640, 0.0);
+  for (std::uint32_t z = 2; z < 6; ++z)
+    for (std::uint32_t y = 2; y < 8; ++y)
+      for (std::uint32_t x = 2; x < 6; ++x) w[lwv::voxelIndex({8, 10, 8}, x, y, z)] = 255;
+  const Volume brick = makeVolume({8, 10, 8}, lwv::ScalarType::UInt8, w);
+  EXPECT_NEAR(materialThickness(brick.view(), {0.0, 1.0}, GalleryOptions{}.bumpWidth)[1], 2.0 * 96 / 128, 1e-12);
+}
+
+// Issue 22 (survivors): the materials take the distinct colours in order, the first for the
+// lowest material that is not the background, and the background a grey that is a colour (every
+// component in [0, 1], all three equal).
+TEST(Gallery, MaterialsTakeTheDistinctColoursInOrderAndTheBackgroundAGrey) {
+  const auto shells = lwv::test::nestedShellsOf(8);
+  const auto bumps = materialBumps(shells.volume.view());
+  ASSERT_EQ(bumps.size(), 8u);
+  const auto colours = distinctColors(bumps.size());
+  ASSERT_TRUE(bumps[0].background);
+  for (float c : bumps[0].color) EXPECT_TRUE(c >= 0.f && c <= 1.f) << c;
+  EXPECT_EQ(bumps[0].color[0], bumps[0].color[1]);
+  EXPECT_EQ(bumps[0].color[1], bumps[0].color[2]);
+  for (std::size_t k = 1; k < bumps.size(); ++k) EXPECT_EQ(bumps[k].color, colours[k - 1]) << "material " << k;
+}
+
+// Issue 22 (survivor): the reveal gallery previews at half size and a coarse step, then gives the
+// renderer back its own settings and view, as the progressive rendering does.
+TEST(Gallery, TheRevealGalleryGivesTheRendererItsSettingsBack) {
+  PluginHost host;
+  host.loadFrom({LWV_BUILD_PLUGIN_DIR});
+  const Bundle bundle = bundleOf(lwv::test::nestedShellsOf(8));
+  RendererSession renderer(host, "cpu", bundle);
+  lwv::RenderSettings mine;
+  mine.step = 0.3, mine.imageScale = 1.0;
+  renderer.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false), {64, 48}, mine);
+  const auto before = renderer.camera();
+  ASSERT_GT(firstIteration(GalleryMethod::Reveal, bundle.volume.view(), renderer).candidates.size(), 6u - 1);
+  EXPECT_EQ(renderer.settings().step, 0.3);
+  EXPECT_EQ(renderer.settings().imageScale, 1.0);
+  EXPECT_EQ(renderer.camera().azimuth, before.azimuth);
+  EXPECT_EQ(renderer.viewport().width, 64u);
 }
 
 TEST(Gallery, VptLeavesNestedShellsAlikeTheRevealGalleryGivesSixDistinctShells) {
