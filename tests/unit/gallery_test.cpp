@@ -317,4 +317,13 @@ TEST(Gallery, ContentTellsEmptyFlatAndStructure) {
     for (std::uint32_t x = 0; x < 40; ++x)
       if ((x - 20.0) * (x - 20.0) + (y - 15.0) * (y - 15.0) < 64) disc.pixel(x, y)[0] = disc.pixel(x, y)[3] = 1;
   EXPECT_EQ(contentOf(disc, box), ImageContent::Structure);
+  // Issue 22 (survivor): faces at the ends of the grey scale, black and white, are faces too (the
+  // fullest levels' neighbours stop at the scale's ends).
+  lwv::Image blackAndWhite(40, 30);
+  for (std::uint32_t y = 5; y < 25; ++y)
+    for (std::uint32_t x = 5; x < 35; ++x) {
+      float* b = blackAndWhite.pixel(x, y);
+      b[0] = b[1] = b[2] = x < 20 ? 0.f : 1.f, b[3] = 1;
+    }
+  EXPECT_EQ(contentOf(blackAndWhite, box), ImageContent::Flat) << "a black face and a white one";
 }
