@@ -34,6 +34,12 @@ TEST(Gallery, PeaksAreTheHighestMaximaWithCloseOnesSuppressed) {
   EXPECT_NEAR(peaks[0], 0.1, 1.0 / 256);
   EXPECT_NEAR(peaks[1], 0.5, 1.0 / 256);
   EXPECT_NEAR(peaks[2], 0.8, 1.0 / 256);
+  // Issue 22 (survivor): each is the centre of the 256-bin histogram's bin that holds the level
+  // (the header's "256-bin histogram"), computed here from the level.
+  for (int k = 0; k < 3; ++k) {
+    const double level = std::array<double, 3>{25.5, 127.5, 204.0}[static_cast<std::size_t>(k)] / 255.0;
+    EXPECT_NEAR(peaks[static_cast<std::size_t>(k)], (std::floor(level * 256) + 0.5) / 256, 1e-12) << "peak " << k;
+  }
   GalleryOptions four = three, loose = three;
   four.peaks = 4;
   const auto fourPeaks = histogramPeaks(levels().view(), four);
