@@ -857,3 +857,22 @@ TEST_F(EditingModel, EraserIncreaseBrightnessBrighterAndSilhouetteRemoveGoTheirW
   runOps(tool("silhouette", 40, R"("mode":"remove","strength":1.0)"));
   EXPECT_EQ(document_->table().style(blob(40)).silhouette, 0.f) << "clamped at none";
 }
+
+// A stroke's last point, closer to the one before than the resampling keeps, is still where the
+// stroke ends (issue 22's surviving mutant: it was dropped unnoticed). Points a pixel or more
+// apart are kept as given, the close one in between is not.
+TEST_F(Editing, AStrokeEndsWhereThePenLiftedEvenWhenItsLastPointIsCloseToTheOneBefore) {
+  const double c = columnOf(23.5), r = view_.height / 2.0;
+  const Session colorize = parseSession(
+      R"({"version":1,"operations":[{"tool":"colorize","points":[[1,1]],"color":[0,0,1],"strength":1}]})", "session", host_, view_);
+  ToolStroke stroke(colorize.operations.front(), host_, *document_, *renderer_);
+  const std::vector<lwv::PixelPoint> given{{c - 6, r}, {c - 5.7, r}, {c, r}, {c + 0.4, r}};
+  for (const auto& p : given) stroke.add(p);
+  const std::vector<lwv::PixelPoint> recorded = stroke.points();
+  ASSERT_EQ(recorded.size(), 3u) << "(c − 5.7) is within a pixel of (c − 6): dropped";
+  EXPECT_EQ(recorded[0].x, c - 6);
+  EXPECT_EQ(recorded[1].x, c);
+  EXPECT_EQ(recorded[2].x, c + 0.4) << "the end, though within a pixel of the point before";
+  stroke.finish();
+}
+

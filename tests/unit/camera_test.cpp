@@ -4,6 +4,8 @@
 
 #include <lwv/camera.hpp>
 
+#include "render/session_view.hpp"
+
 using lwv::operator*;  // the SDK's Vec3 operators (std::array arguments: no ADL into lwv)
 using lwv::operator+;
 using lwv::operator-;
@@ -48,5 +50,23 @@ TEST(Camera, RollTurnsTheImageAxesAboutTheViewDirectionAndZeroKeepsTheOldBasis) 
     if (roll == 0.0) {
       EXPECT_TRUE(b.right == b0.right && b.up == b0.up);
     }
+  }
+}
+
+// A session view's pan is in radii of the sphere the camera frames (issue 22's surviving mutant:
+// the single voxel's radius). A 3-voxel row has radius 1 and a single voxel is framed as a unit
+// sphere (framingCamera), so a pan of (0.5, −0.25) moves the target by 0.5 along the image's
+// right and −0.25 along its up in both.
+TEST(SessionViewPan, MovesTheTargetByRadiiOfTheFramedSphereEvenForASingleVoxel) {
+  for (const lwv::Dims dims : {lwv::Dims{3, 1, 1}, lwv::Dims{1, 1, 1}}) {
+    lwv::kernel::SessionView view;
+    view.azimuth = 30, view.elevation = 20;
+    const lwv::Camera still = lwv::kernel::sessionCamera(view, dims, {1, 1, 1});
+    view.panX = 0.5, view.panY = -0.25;
+    const lwv::Camera panned = lwv::kernel::sessionCamera(view, dims, {1, 1, 1});
+    const lwv::CameraBasis b = lwv::basisOf(still);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(panned.target[a], still.target[a] + 0.5 * b.right[a] - 0.25 * b.up[a], 1e-12)
+          << dims[0] << " voxels, axis " << a;
   }
 }
