@@ -1,9 +1,11 @@
 #include "io/nifti_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include <nifti2_io.h>
 
@@ -141,14 +143,23 @@ Volume readNifti(const fs::path& file, const VolumeReadOptions& options, const s
   const std::uint64_t voxels = lwv::voxelCount(dims);
   checkDataSize(h, voxels, what);
 
-  memory::ensureFits(what, "reading the voxels", voxels * bytesPerValue(*stored));
-  std::vector<std::byte> bytes(voxels * bytesPerValue(*stored));
+  const std::uint64_t size = voxels * bytesPerValue(*stored);
+  memory::ensureFits(what, "reading the voxels", size);
+  // The library's own memory (malloc): it frees the buffer, and clears the pointer, when a read
+  // fails — a buffer of ours (a std::vector's) was then freed by it and again by us (the fuzzer's
+  // alloc-dealloc mismatch and double free on a truncated .nii.gz).
+  struct FreeWithFree {
+    void operator()(void* p) const { std::free(p); }
+  };
+  void* data = std::malloc(std::max<std::uint64_t>(size, 1));
+  if (!data) throw std::bad_alloc();
   const std::int64_t keep[8] = {0, -1, -1, -1, frame, 0, 0, 0};
-  void* data = bytes.data();
-  if (nifti_read_collapsed_image(header.get(), keep, &data) != static_cast<std::int64_t>(bytes.size()))
-    throw InputError(what, "truncated or unreadable image data");
+  const std::int64_t got = nifti_read_collapsed_image(header.get(), keep, &data);
+  const std::unique_ptr<void, FreeWithFree> owned(data);  // null where the library freed it
+  if (got != static_cast<std::int64_t>(size)) throw InputError(what, "truncated or unreadable image data");
 
   const LinearMap scaling = scalingOf(h);
+  const std::span<const std::byte> bytes(static_cast<const std::byte*>(owned.get()), size);
   RealVoxels real = toRealValues(bytes, *stored, std::span<const LinearMap>(&scaling, 1), voxels, what);
   Volume v;
   v.dims = dims;
