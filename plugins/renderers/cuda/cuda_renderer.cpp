@@ -87,8 +87,8 @@ void CudaRenderer::setScene(const lwv::Scene& scene) {
 }
 
 CudaRenderer::Layout CudaRenderer::chooseLayout(const lwv::Scene& scene) const {
-  // The float layout is the faster (8-bit texels and their value table cost ~50 % more per frame
-  // on an H100: docs/cuda-performance.md); the compact one holds 1–2 B per voxel instead of 4
+  // The float layout is the faster (8-bit texels and their value table cost 34–38 % more per frame
+  // on an H100 and an H200: docs/cuda-performance.md); the compact one holds 1–2 B per voxel instead of 4
   // and no host copy, and is taken where the float layout does not fit the device or the host.
   const ForcedLayout forced = forcedLayout();
   if (scene.volume.type == lwv::ScalarType::Float32 || forced == ForcedLayout::Float) return Layout::Float;
