@@ -12,7 +12,6 @@
 #include "common/input_error.hpp"
 #include "common/number_ranges.hpp"
 #include "io/bounded_read.hpp"
-#include "editing/stroke_context.hpp"
 #include "inference/seed_pixels.hpp"
 #include "sketch/sketch_operations.hpp"
 #include "session/operation_report.hpp"
@@ -263,82 +262,6 @@ void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& 
 
 }  // namespace
 
-ToolStroke::ToolStroke(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer)
-    : name_(op.name), document_(doc) {
-  const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
-  tool_ = host.create<lwv::PluginKind::Tool>(op.name);
-  SeedOptions seeds;
-  seeds.margin = op.brush;
-  context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.render(),
-                                             op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
-                                             seeds);
-  doc.beginEdit(op.name);
-  open_ = true;
-  try {
-    tool_->begin(*context_, op.parameters, scope);
-  } catch (const std::exception& e) {
-    fail(e);
-  }
-}
-
-ToolStroke::~ToolStroke() {
-  if (!open_) return;
-  document_.cancelEdit();
-  context_->syncRenderer();
-}
-
-void ToolStroke::fail(const std::exception& e) {
-  document_.cancelEdit();
-  context_->syncRenderer();
-  open_ = false;
-  throw InputError("tool '" + name_ + "'", e.what());
-}
-
-void ToolStroke::add(const lwv::PixelPoint& p) {
-  if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
-  if (!inputs_.empty() && !farEnough(inputs_.back(), p)) {
-    pending_ = p;  // adds nothing the image can show, unless it is where the stroke ends
-    return;
-  }
-  pending_.reset();
-  take(p);
-}
-
-void ToolStroke::take(const lwv::PixelPoint& p) {
-  inputs_.push_back(p);
-  for (const auto& q : path_.advance(p)) feed(q);  // a pixel apart along the path, however it was sampled
-}
-
-std::vector<lwv::PixelPoint> ToolStroke::points() const {
-  std::vector<lwv::PixelPoint> out = inputs_;
-  if (pending_ && !(pending_->x == inputs_.back().x && pending_->y == inputs_.back().y)) out.push_back(*pending_);
-  return out;
-}
-
-void ToolStroke::feed(const lwv::PixelPoint& p) {
-  try {
-    tool_->addPoint(*context_, {p.x, p.y, 0.01 * static_cast<double>(fed_), 1.0});
-  } catch (const std::exception& e) {
-    fail(e);
-  }
-  ++fed_;
-}
-
-void ToolStroke::finish() {
-  if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
-  if (pending_ && !(pending_->x == inputs_.back().x && pending_->y == inputs_.back().y)) take(*pending_);
-  pending_.reset();
-  if (const auto end = path_.finish()) feed(*end);  // where the pen lifted
-  try {
-    tool_->end(*context_);
-  } catch (const std::exception& e) {
-    fail(e);
-  }
-  open_ = false;
-  document_.endEdit();
-  context_->syncRenderer();
-}
-
 namespace {
 
 /// Cuts the branch under the stroke in two, as one undo step, and shows the new regions.
@@ -395,7 +318,7 @@ void applyOperationToDocument(const SessionOperation& op, const PluginHost& host
       return;
     case SessionOperation::Kind::Tool:
       try {
-        ToolStroke stroke(op, host, doc, renderer);
+        ToolStroke stroke(strokeOptionsOf(op), host, doc, renderer);
         for (const auto& p : op.points) stroke.add(p);
         stroke.finish();
       } catch (const InputError& e) {
@@ -520,30 +443,8 @@ std::string writeSession(const Session& session) {
   return out + "]}\n";
 }
 
-std::string dumpTables(const lwv::TransferFunctionTable& t, const TransferFunction2DSpec& widgets) {
-  std::string out = dumpTables(t);
-  if (widgets.function.empty()) return out;
-  out.resize(out.size() - 2);  // "}\n"
-  return out + ",\"widgets2d\":" + transferFunction2DJson(widgets).dump() + "}\n";
-}
-
-std::string dumpTables(const lwv::TransferFunctionTable& t) {
-  std::string out = "{\"bins\":" + std::to_string(t.bins()) + ",\"branches\":[\n";
-  char buf[256];
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    const auto& s = t.style(r);
-    std::snprintf(buf, sizeof buf, "{\"id\":%zu,\"style\":{\"brightness\":%.6g,\"silhouette\":%.6g,\"hidden\":%s,\"ghost\":%.6g},",
-                  r, s.brightness, s.silhouette, s.hidden ? "true" : "false", s.ghost);
-    out += buf;
-    out += "\"rgba\":[";
-    for (std::size_t b = 0; b < t.bins(); ++b) {
-      const auto& e = t.at(r, b);
-      std::snprintf(buf, sizeof buf, "%s[%.6g,%.6g,%.6g,%.6g]", b ? "," : "", e.r, e.g, e.b, e.a);
-      out += buf;
-    }
-    out += r + 1 < t.rows() ? "]},\n" : "]}\n";
-  }
-  return out + "]}\n";
+ToolStrokeOptions strokeOptionsOf(const SessionOperation& op) {
+  return {op.name, op.parameters, op.scope, op.brush, op.relativeVisibility};
 }
 
 }  // namespace lwv::kernel

@@ -19,8 +19,8 @@
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
-#include "editing/stroke_context.hpp"
-#include "editing/stroke_path.hpp"
+#include "editing/table_dump.hpp"
+#include "editing/tool_stroke.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "render/session_view.hpp"
@@ -95,45 +95,8 @@ void runSession(const Session& session, const PluginHost& host, EditDocument& do
 void applyOperation(const SessionOperation& operation, const PluginHost& host, EditDocument& document, RendererSession& renderer,
                     const std::string& where);
 
-/// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
-/// points): begin on construction, add() per point, finish() closes the undo step; destroying an
-/// unfinished stroke cancels it exactly. The tool receives the stroke as a path: points a pixel
-/// apart along it (editing/stroke_path.hpp, 0.01 s apart in time), so that the same path sampled
-/// by 2 points or by 200 has the same effect, and its cost follows its length.
-class ToolStroke {
- public:
-  /// `operation` gives the tool, parameters, scope, inference mode and brush (its points are ignored).
-  ToolStroke(const SessionOperation& operation, const PluginHost& host, EditDocument& document, RendererSession& renderer);
-  ~ToolStroke();
-  ToolStroke(const ToolStroke&) = delete;
-  ToolStroke& operator=(const ToolStroke&) = delete;
-  void add(const lwv::PixelPoint& point);
-  void finish();
-  /// The stroke's points as given, those less than a pixel from the one before dropped
-  /// (resampleStroke's rule, so that a session written from them replays the same stroke), and the
-  /// point where it ends: what a session records of it.
-  std::vector<lwv::PixelPoint> points() const;
-
- private:
-  void fail(const std::exception& e);
-  void take(const lwv::PixelPoint& point);
-  void feed(const lwv::PixelPoint& point);
-  std::optional<lwv::PixelPoint> pending_;  ///< the latest point too close to be taken (taken by finish if last)
-  std::vector<lwv::PixelPoint> inputs_;
-  StrokePath path_;
-  std::size_t fed_ = 0;
-  std::string name_;
-  EditDocument& document_;
-  std::shared_ptr<lwv::Tool> tool_;
-  std::unique_ptr<StrokeContext> context_;
-  bool open_ = false;
-};
-
-/// The tables as deterministic JSON text: {"bins":B,"branches":[{"id","style":{...},"rgba":[[r,g,b,a]...]}]}
-/// with 6 significant digits, one branch per line.
-std::string dumpTables(const lwv::TransferFunctionTable& table);
-/// The same, with the 2-D widgets after the branches ("widgets2d": the set-tf2d form) when there
-/// are any: without widgets, the text dumpTables(table) gives.
-std::string dumpTables(const lwv::TransferFunctionTable& table, const TransferFunction2DSpec& widgets);
+/// What a session operation says of a tool stroke (editing/tool_stroke.hpp): its tool,
+/// parameters, scope, brush and inference mode; its points are fed by the caller.
+ToolStrokeOptions strokeOptionsOf(const SessionOperation& operation);
 
 }  // namespace lwv::kernel

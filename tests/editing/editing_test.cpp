@@ -865,7 +865,7 @@ TEST_F(Editing, AStrokeEndsWhereThePenLiftedEvenWhenItsLastPointIsCloseToTheOneB
   const double c = columnOf(23.5), r = view_.height / 2.0;
   const Session colorize = parseSession(
       R"({"version":1,"operations":[{"tool":"colorize","points":[[1,1]],"color":[0,0,1],"strength":1}]})", "session", host_, view_);
-  ToolStroke stroke(colorize.operations.front(), host_, *document_, *renderer_);
+  ToolStroke stroke(strokeOptionsOf(colorize.operations.front()), host_, *document_, *renderer_);
   const std::vector<lwv::PixelPoint> given{{c - 6, r}, {c - 5.7, r}, {c, r}, {c + 0.4, r}};
   for (const auto& p : given) stroke.add(p);
   const std::vector<lwv::PixelPoint> recorded = stroke.points();

@@ -257,7 +257,7 @@ void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
   strokePointsApplied_ = 0;
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);  // strokes start on a full-quality frame
-    stroke_ = std::make_unique<kernel::ToolStroke>(tool, host_, *edits_, *renderer_);
+    stroke_ = std::make_unique<kernel::ToolStroke>(kernel::strokeOptionsOf(tool), host_, *edits_, *renderer_);
   } catch (const std::exception& e) {
     stroke_.reset();
     post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
