@@ -60,12 +60,17 @@ inline SampledVolume sceneOutline(const lwv::Scene& scene, const std::string& re
   return s;
 }
 
+/// The volume's normalized scalars as floats (what every layout's reads give a voxel).
+inline std::vector<float> normalizedValuesOf(const lwv::VolumeView& v) {
+  std::vector<float> values(v.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(v.normalizedAt(i));
+  return values;
+}
+
 /// The renderer's copy of a scene: normalized float scalars and the labels, besides the outline.
 inline SampledVolume sampleScene(const lwv::Scene& scene, const std::string& renderer) {
   SampledVolume s = sceneOutline(scene, renderer);
-  const lwv::VolumeView& v = scene.volume;
-  s.values.resize(v.size());
-  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(v.normalizedAt(i));
+  s.values = normalizedValuesOf(scene.volume);
   if (scene.labels.data) s.labels.assign(scene.labels.data, scene.labels.data + scene.labels.size());
   return s;
 }

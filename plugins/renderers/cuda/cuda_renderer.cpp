@@ -46,8 +46,7 @@ rendering::SampledVolume floatValuesOf(const lwv::Scene& scene) {
   rendering::SampledVolume s;
   s.dims = scene.volume.dims;
   s.spacing = scene.volume.spacing;
-  s.values.resize(scene.volume.size());
-  for (std::size_t i = 0; i < s.values.size(); ++i) s.values[i] = static_cast<float>(scene.volume.normalizedAt(i));
+  s.values = rendering::normalizedValuesOf(scene.volume);
   return s;
 }
 

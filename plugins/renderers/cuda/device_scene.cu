@@ -560,11 +560,16 @@ void upload3d(TextureArray& t, const T* data, const lwv::Dims& dims, const char*
 // How the compact layout stores a volume's codes: 8-bit ones as they are; 16-bit ones (int16 read
 // by its 16 bits) as round((value − min) · spread), spread = 65535 / (max − min) ≥ 1, so that
 // distinct values stay distinct and the texture unit's 16-bit filtering is 1/65535 of the range.
+// A 16-bit voxel's value from its bits (int16 read as signed).
+double valueOfBits(std::uint16_t bits, bool isSigned) {
+  return isSigned ? static_cast<double>(static_cast<std::int16_t>(bits)) : static_cast<double>(bits);
+}
+
 struct CodeSpread {
   bool bytes = true;
   double lowest = 0, spread = 1;
   std::uint16_t stored(std::uint16_t bits, bool isSigned) const {
-    const double value = isSigned ? static_cast<double>(static_cast<std::int16_t>(bits)) : static_cast<double>(bits);
+    const double value = valueOfBits(bits, isSigned);
     return static_cast<std::uint16_t>(std::lround(std::clamp((value - lowest) * spread, 0.0, 65535.0)));
   }
 };
@@ -617,7 +622,7 @@ std::vector<float> storedCodeTable(const lwv::VolumeView& v, const CodeSpread& c
   std::vector<float> stored(65536, 0.f);
   const bool isSigned = v.type == lwv::ScalarType::Int16;
   for (std::uint32_t bits = 0; bits < 65536; ++bits) {
-    const double value = isSigned ? static_cast<double>(static_cast<std::int16_t>(bits)) : static_cast<double>(bits);
+    const double value = valueOfBits(static_cast<std::uint16_t>(bits), isSigned);
     if (value >= v.minValue && value <= v.maxValue) stored[codes.stored(static_cast<std::uint16_t>(bits), isSigned)] = table[bits];
   }
   return stored;
