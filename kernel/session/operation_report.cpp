@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/overloaded.hpp"
 #include "editing/stroke_context.hpp"
 #include "sketch/sketch_operations.hpp"
 
@@ -69,15 +70,19 @@ std::uint64_t changedPixels(const lwv::Image& a, const lwv::Image& b) {
 }
 
 std::string kindOf(const SessionOperation& op) {
-  switch (op.kind) {
-    case SessionOperation::Kind::Tool: return op.name;
-    case SessionOperation::Kind::Sketch: return !op.sourcePoints.empty() ? "style-transfer" : op.name.empty() ? "colored-line" : op.name;
-    case SessionOperation::Kind::Command: return op.name;
-    case SessionOperation::Kind::Annotate: return "annotate";
-    case SessionOperation::Kind::View: return "view";
-    case SessionOperation::Kind::Split: return "split";
-  }
-  return "unknown";
+  return std::visit(Overloaded{
+                        [](const ToolOperation& tool) { return tool.tool; },
+                        [](const SketchOperation& sketch) {
+                          return sketch.transfersStyle()   ? std::string("style-transfer")
+                                 : sketch.gesture.empty() ? std::string("colored-line")
+                                                          : sketch.gesture;
+                        },
+                        [](const AnnotateOperation&) { return std::string("annotate"); },
+                        [](const SplitOperation&) { return std::string("split"); },
+                        [](const ViewOperation&) { return std::string("view"); },
+                        [](const SessionCommandType auto& command) { return std::string(command.kCommand); },
+                    },
+                    op);
 }
 
 std::string score(double s) {
@@ -87,9 +92,9 @@ std::string score(double s) {
 }
 
 /// Why a stroke changed nothing: what its rays see.
-std::string whyNothingUnderStroke(const SessionOperation& op, const EditDocument& document, RendererSession& renderer) {
+std::string whyNothingUnderStroke(const std::vector<lwv::PixelPoint>& stroke, const EditDocument& document, RendererSession& renderer) {
   std::vector<lwv::PixelPoint> pixels;
-  for (const auto& p : resampleStroke(op.points)) pixels.push_back({std::floor(p.x) + 0.5, std::floor(p.y) + 0.5});
+  for (const auto& p : resampleStroke(stroke)) pixels.push_back({std::floor(p.x) + 0.5, std::floor(p.y) + 0.5});
   std::set<lwv::BranchId> seen;
   for (const auto& t : renderer.trace(pixels))
     for (const auto& s : t.samples)
@@ -120,41 +125,58 @@ std::string removalShare(const OperationReport& r, const OperationBefore& before
   return text;
 }
 
+// Whether the operation changed the document at all (its rows, sets, regions, notes, styles or
+// 2-D widgets).
+bool changedAnything(const OperationReport& r, const OperationBefore& before, const EditDocument& document) {
+  return !r.branches.empty() || document.annotations() != before.annotations || !(document.litSpheres() == before.litSpheres) ||
+         !(document.sets() == before.sets) || document.splits() != before.splits || !(document.widgets2D() == before.widgets2D);
+}
+
+std::string splitNote(const OperationBefore& before, const EditDocument& document) {
+  if (document.splits().size() <= before.splits.size()) return "nothing was cut";
+  const auto& s = *document.splits().back();
+  return "cut branch " + std::to_string(s.from) + " in two: " + std::to_string(s.voxels.size()) + " of its voxels are branch " +
+         std::to_string(s.to) + " now";
+}
+
+std::string sketchNote(const SketchOperation& op, bool changed, const OperationReport& r, const OperationBefore& before,
+                       const EditDocument& document, RendererSession& renderer, const PluginHost& host) {
+  if (op.gesture.empty() && !op.transfersStyle()) {
+    const Recognition best = recognizeSketch(host, strokeThrough(op.points), "the sketch", 0.0);
+    const std::string guess = best.gesture.empty() ? "none" : best.gesture + ", score " + score(best.confidence);
+    return "not recognised as a gesture (best guess: " + guess + ", below " + score(kGestureThreshold) + "): drawn as a colored line" +
+           (changed ? "" : "; " + whyNothingUnderStroke(op.points, document, renderer));
+  }
+  if (op.transfersStyle()) return changed ? "" : whyNothingUnderStroke(op.points, document, renderer);
+  if (op.gesture == "pigtail" && changed) return "recognised as pigtail" + removalShare(r, before);
+  return "recognised as " + op.gesture + (changed ? "" : "; " + whyNothingUnderStroke(op.points, document, renderer));
+}
+
+// Undo and redo by the stacks: an undone step may change nothing this report sees.
+std::string undoNote(bool undo, const OperationBefore& before, const EditDocument& document) {
+  const bool moved = undo ? document.undoSteps() < before.undoSteps : document.undoSteps() > before.undoSteps;
+  return moved ? "" : undo ? "nothing to undo" : "nothing to redo";
+}
+
 std::string noteOf(const SessionOperation& op, const OperationReport& r, const OperationBefore& before, const EditDocument& document,
                    RendererSession& renderer, const PluginHost& host) {
-  const bool changed = !r.branches.empty() || document.annotations() != before.annotations || !(document.litSpheres() == before.litSpheres) ||
-                       !(document.sets() == before.sets) || document.splits() != before.splits || !(document.widgets2D() == before.widgets2D);
-  switch (op.kind) {
-    case SessionOperation::Kind::View: return "the camera of the operations after it";
-    case SessionOperation::Kind::Annotate: return changed ? "anchored at the most visible sample under the stroke" : "";
-    case SessionOperation::Kind::Split: {
-      if (document.splits().size() <= before.splits.size()) return "nothing was cut";
-      const auto& s = *document.splits().back();
-      return "cut branch " + std::to_string(s.from) + " in two: " + std::to_string(s.voxels.size()) + " of its voxels are branch " +
-             std::to_string(s.to) + " now";
-    }
-    case SessionOperation::Kind::Command:
-      if (op.name == "undo" || op.name == "redo") {  // by the stacks: an undone step may change nothing this report sees
-        const bool moved = op.name == "undo" ? document.undoSteps() < before.undoSteps : document.undoSteps() > before.undoSteps;
-        return moved ? "" : op.name == "undo" ? "nothing to undo" : "nothing to redo";
-      }
-      if (op.name == "set-tf2d" && changed)  // (the tables' rows are untouched: say what the widgets are now)
-        return std::to_string(document.widgets2D().function.widgets.size()) + " 2-D widgets over " + propertyKey(document.widgets2D());
-      return changed ? "" : "changed nothing";
-    case SessionOperation::Kind::Sketch:
-      if (op.name.empty() && op.sourcePoints.empty()) {
-        const Recognition best = recognizeSketch(host, strokeThrough(op.points), "the sketch", 0.0);
-        const std::string guess = best.gesture.empty() ? "none" : best.gesture + ", score " + score(best.confidence);
-        return "not recognised as a gesture (best guess: " + guess + ", below " + score(kGestureThreshold) + "): drawn as a colored line" +
-               (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
-      }
-      if (!op.sourcePoints.empty()) return changed ? "" : whyNothingUnderStroke(op, document, renderer);
-      if (op.name == "pigtail" && changed) return "recognised as pigtail" + removalShare(r, before);
-      return "recognised as " + op.name + (changed ? "" : "; " + whyNothingUnderStroke(op, document, renderer));
-    case SessionOperation::Kind::Tool:
-      return changed ? "" : whyNothingUnderStroke(op, document, renderer);
-  }
-  return "";
+  const bool changed = changedAnything(r, before, document);
+  return std::visit(
+      Overloaded{
+          [&](const ViewOperation&) -> std::string { return "the camera of the operations after it"; },
+          [&](const AnnotateOperation&) -> std::string { return changed ? "anchored at the most visible sample under the stroke" : ""; },
+          [&](const SplitOperation&) { return splitNote(before, document); },
+          [&](const SketchOperation& sketch) { return sketchNote(sketch, changed, r, before, document, renderer, host); },
+          [&](const ToolOperation& tool) { return changed ? std::string() : whyNothingUnderStroke(tool.points, document, renderer); },
+          [&](const UndoCommand&) { return undoNote(true, before, document); },
+          [&](const RedoCommand&) { return undoNote(false, before, document); },
+          [&](const SetTf2dCommand&) -> std::string {  // (the tables' rows are untouched: say what the widgets are now)
+            if (!changed) return "changed nothing";
+            return std::to_string(document.widgets2D().function.widgets.size()) + " 2-D widgets over " + propertyKey(document.widgets2D());
+          },
+          [&](const SessionCommandType auto&) -> std::string { return changed ? "" : "changed nothing"; },
+      },
+      op);
 }
 
 }  // namespace
@@ -180,7 +202,7 @@ OperationReport reportOperation(std::size_t index, const SessionOperation& op, c
   if (document.splits().size() < before.splits.size()) branches.insert(before.splits.back()->from);  // an undone split: both
   r.branches.assign(branches.begin(), branches.end());
   r.bins = changedBins(before.table, table);
-  if (op.kind != SessionOperation::Kind::View) r.pixels = changedPixels(before.image, after);
+  if (!std::holds_alternative<ViewOperation>(op)) r.pixels = changedPixels(before.image, after);
   r.note = noteOf(op, r, before, document, renderer, host);
   return r;
 }

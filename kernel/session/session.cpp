@@ -10,6 +10,7 @@
 #include <lwv/camera.hpp>
 
 #include "common/input_error.hpp"
+#include "common/overloaded.hpp"
 #include "common/number_ranges.hpp"
 #include "io/bounded_read.hpp"
 #include "inference/seed_pixels.hpp"
@@ -77,14 +78,14 @@ lwv::ParameterValue parseParameter(const lwv::ParameterSpec& spec, const json& v
   throw InputError(where, what + " has an unknown type");
 }
 
-SessionOperation parseTool(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
-  SessionOperation o;
-  o.kind = SessionOperation::Kind::Tool;
-  o.name = op["tool"].get<std::string>();
-  if (!host.find(lwv::PluginKind::Tool, o.name)) {
+ToolOperation parseTool(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
+  if (!op["tool"].is_string()) throw InputError(where, "'tool' must be a string");
+  ToolOperation o;
+  o.tool = op["tool"].get<std::string>();
+  if (!host.find(lwv::PluginKind::Tool, o.tool)) {
     std::string known;
     for (const auto& n : host.names(lwv::PluginKind::Tool)) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(where, "unknown tool '" + o.name + "' (loaded: " + (known.empty() ? "none" : known) + ")");
+    throw InputError(where, "unknown tool '" + o.tool + "' (loaded: " + (known.empty() ? "none" : known) + ")");
   }
   if (!op.contains("points")) throw InputError(where, "a tool operation needs 'points'");
   o.points = parsePoints(op["points"], where, view);
@@ -97,9 +98,9 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
   }
   lwv::ToolInfo info;
   try {
-    info = host.create<lwv::PluginKind::Tool>(o.name)->info();
+    info = host.create<lwv::PluginKind::Tool>(o.tool)->info();
   } catch (const std::exception& e) {
-    throw InputError(where, std::string("tool '") + o.name + "' failed: " + e.what());
+    throw InputError(where, std::string("tool '") + o.tool + "' failed: " + e.what());
   }
   for (const auto& spec : info.parameters) o.parameters[spec.name] = lwv::defaultValue(spec);
   if (op.contains("inference")) {
@@ -119,7 +120,7 @@ SessionOperation parseTool(const json& op, const std::string& where, const Plugi
     const json& value = item.value();
     if (key == "tool" || key == "points" || key == "scope" || key == "inference" || key == "brush") continue;
     const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
-    if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.name + "'");
+    if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.tool + "'");
     o.parameters[key] = parseParameter(*spec, value, where);
   }
   return o;
@@ -161,6 +162,77 @@ SessionView parseView(const json& v, const std::string& where) {
   return view;
 }
 
+ViewOperation parseViewEntry(const json& op, const std::string& where) {
+  if (op.size() != 1) throw InputError(where, "a view entry holds only 'view'");
+  return {parseView(op["view"], where)};
+}
+
+SplitOperation parseSplit(const json& op, const std::string& where, const lwv::Viewport& view) {
+  if (op.size() != 1) throw InputError(where, "a split entry holds only 'split' (its stroke)");
+  return {parsePoints(op["split"], where, view)};
+}
+
+AnnotateOperation parseAnnotation(const json& op, const std::string& where, const lwv::Viewport& view) {
+  AnnotateOperation o;
+  o.points = parsePoints(op["annotate"], where, view);
+  if (!op.contains("text") || !op["text"].is_string() || op["text"].get<std::string>().empty())
+    throw InputError(where, "an annotation needs a non-empty 'text'");
+  o.text = op["text"].get<std::string>();
+  for (const auto& [key, value] : op.items())
+    if (key != "annotate" && key != "text") throw InputError(where, "unknown field '" + key + "' of an annotation");
+  return o;
+}
+
+// A command's own fields are read by its entry in the command table.
+SessionOperation parseCommand(const json& op, const std::string& where) {
+  const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
+  const SessionCommand* command = findSessionCommand(name);
+  if (!command) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
+  return command->parse(op, where);
+}
+
+SketchOperation parseSketch(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
+  SketchOperation o;
+  o.points = parsePoints(op["sketch"], where, view);
+  if (op.contains("color")) {
+    const auto& c = op["color"];
+    if (!c.is_array() || c.size() != 3) throw InputError(where, "'color' must be [r,g,b]");
+    for (int k = 0; k < 3; ++k) {
+      if (!c[k].is_number() || !ranges::kColour.contains(c[k].get<double>()))
+        throw InputError(where, "'color' components must lie in [0,1]");
+      o.color[k] = c[k].get<float>();
+    }
+  }
+  for (const auto& [key, value] : op.items())
+    if (key != "sketch" && key != "color" && key != "source" && key != "destination")
+      throw InputError(where, "unknown field '" + key + "' of a sketch");
+  o.gesture = recognizeSketch(host, strokeThrough(o.points), where).gesture;  // checked (and recognised) before anything applies
+  if (op.contains("source") != op.contains("destination"))
+    throw InputError(where, "a style transfer needs both 'source' and 'destination' strokes");
+  if (op.contains("source")) {
+    if (o.gesture != "arrow")
+      throw InputError(where, "'source' and 'destination' follow an arrow, but the sketch was recognised as " +
+                                  (o.gesture.empty() ? std::string("a colored line") : "'" + o.gesture + "'"));
+    o.source = parsePoints(op["source"], where + " source", view);
+    o.destination = parsePoints(op["destination"], where + " destination", view);
+  }
+  return o;
+}
+
+// One entry of "operations"; `view` is the image its strokes are in.
+SessionOperation parseOperation(const json& op, const std::string& where, const PluginHost& host, const lwv::Viewport& view) {
+  if (!op.is_object()) throw InputError(where, "not an object");
+  const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate") +
+                    op.contains("view") + op.contains("split");
+  if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command', 'annotate', 'split' or 'view'");
+  if (op.contains("view")) return parseViewEntry(op, where);
+  if (op.contains("split")) return parseSplit(op, where, view);
+  if (op.contains("annotate")) return parseAnnotation(op, where, view);
+  if (op.contains("tool")) return parseTool(op, where, host, view);
+  if (op.contains("command")) return parseCommand(op, where);
+  return parseSketch(op, where, host, view);
+}
+
 }  // namespace
 
 Session parseSession(const std::string& text, const std::string& what, const PluginHost& host, const lwv::Viewport& view) {
@@ -176,74 +248,9 @@ Session parseSession(const std::string& text, const std::string& what, const Plu
   Session s;
   lwv::Viewport current = view;  // the image the strokes are in: the given one, then each "view" entry's
   for (std::size_t i = 0; i < j["operations"].size(); ++i) {
-    const auto& op = j["operations"][i];
-    const std::string where = what + ": operation " + std::to_string(i);
-    if (!op.is_object()) throw InputError(where, "not an object");
-    const int kinds = op.contains("tool") + op.contains("sketch") + op.contains("command") + op.contains("annotate") +
-                      op.contains("view") + op.contains("split");
-    if (kinds != 1) throw InputError(where, "needs exactly one of 'tool', 'sketch', 'command', 'annotate', 'split' or 'view'");
-    if (op.contains("view")) {
-      if (op.size() != 1) throw InputError(where, "a view entry holds only 'view'");
-      SessionOperation o;
-      o.kind = SessionOperation::Kind::View;
-      o.view = parseView(op["view"], where);
-      current = o.view.viewport();
-      s.operations.push_back(o);
-    } else if (op.contains("split")) {
-      if (op.size() != 1) throw InputError(where, "a split entry holds only 'split' (its stroke)");
-      SessionOperation o;
-      o.kind = SessionOperation::Kind::Split;
-      o.points = parsePoints(op["split"], where, current);
-      s.operations.push_back(o);
-    } else if (op.contains("annotate")) {
-      SessionOperation o;
-      o.kind = SessionOperation::Kind::Annotate;
-      o.points = parsePoints(op["annotate"], where, current);
-      if (!op.contains("text") || !op["text"].is_string() || op["text"].get<std::string>().empty())
-        throw InputError(where, "an annotation needs a non-empty 'text'");
-      o.text = op["text"].get<std::string>();
-      for (const auto& [key, value] : op.items())
-        if (key != "annotate" && key != "text") throw InputError(where, "unknown field '" + key + "' of an annotation");
-      s.operations.push_back(o);
-    } else if (op.contains("tool")) {
-      if (!op["tool"].is_string()) throw InputError(where, "'tool' must be a string");
-      s.operations.push_back(parseTool(op, where, host, current));
-    } else if (op.contains("command")) {
-      const auto name = op["command"].is_string() ? op["command"].get<std::string>() : "";
-      const SessionCommand* command = findSessionCommand(name);
-      if (!command) throw InputError(where, "unknown command '" + op["command"].dump() + "'");
-      SessionOperation o;
-      o.name = name;
-      if (command->parse) command->parse(op, where, o);
-      s.operations.push_back(o);
-    } else {
-      SessionOperation o;
-      o.kind = SessionOperation::Kind::Sketch;
-      o.points = parsePoints(op["sketch"], where, current);
-      if (op.contains("color")) {
-        const auto& c = op["color"];
-        if (!c.is_array() || c.size() != 3) throw InputError(where, "'color' must be [r,g,b]");
-        for (int k = 0; k < 3; ++k) {
-          if (!c[k].is_number() || !ranges::kColour.contains(c[k].get<double>()))
-            throw InputError(where, "'color' components must lie in [0,1]");
-          o.color[k] = c[k].get<float>();
-        }
-      }
-      for (const auto& [key, value] : op.items())
-        if (key != "sketch" && key != "color" && key != "source" && key != "destination")
-          throw InputError(where, "unknown field '" + key + "' of a sketch");
-      o.name = recognizeSketch(host, strokeThrough(o.points), where).gesture;  // checked (and recognised) before anything applies
-      if (op.contains("source") != op.contains("destination"))
-        throw InputError(where, "a style transfer needs both 'source' and 'destination' strokes");
-      if (op.contains("source")) {
-        if (o.name != "arrow")
-          throw InputError(where, "'source' and 'destination' follow an arrow, but the sketch was recognised as " +
-                                      (o.name.empty() ? std::string("a colored line") : "'" + o.name + "'"));
-        o.sourcePoints = parsePoints(op["source"], where + " source", current);
-        o.destinationPoints = parsePoints(op["destination"], where + " destination", current);
-      }
-      s.operations.push_back(o);
-    }
+    SessionOperation op = parseOperation(j["operations"][i], what + ": operation " + std::to_string(i), host, current);
+    if (const auto* v = std::get_if<ViewOperation>(&op)) current = v->view.viewport();
+    s.operations.push_back(std::move(op));
   }
   return s;
 }
@@ -254,18 +261,8 @@ Session readSession(const std::filesystem::path& file, const PluginHost& host, c
 
 namespace {
 
-void runCommand(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
-  const SessionCommand* command = findSessionCommand(op.name);
-  if (!command) throw InputError(where, "unknown command '" + op.name + "'");
-  command->apply(op, doc, renderer, where);
-}
-
-}  // namespace
-
-namespace {
-
 /// Cuts the branch under the stroke in two, as one undo step, and shows the new regions.
-void applySplit(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+void applySplit(const SplitOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
   auto split = splitUnderStroke(op.points, renderer, doc.table(), where + " (split)");
   doc.beginEdit("split");
   doc.addSplit(std::move(split));
@@ -286,46 +283,53 @@ void applySplit(const SessionOperation& op, EditDocument& doc, RendererSession& 
   doc.endEdit();
 }
 
+/// The camera and viewport change; the renderer's other settings stay.
+void applyView(const ViewOperation& op, RendererSession& renderer) {
+  renderer.setView(sessionCamera(op.view, renderer.bundle().volume.dims, renderer.bundle().volume.spacing), op.view.viewport(),
+                   renderer.settings());
+}
+
+void applyAnnotation(const AnnotateOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  const lwv::Image image = renderer.render();
+  const auto anchor = anchorUnder(renderer.trace(strokePixels(image, op.points)));
+  if (!anchor) throw InputError(where + " (annotate)", "nothing visible under the stroke to anchor the annotation to");
+  doc.beginEdit("annotate");
+  doc.mutableAnnotations().push_back({*anchor, op.text});
+  doc.endEdit();
+}
+
+void applySketchOperation(const SketchOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
+                          const std::string& where) {
+  if (op.transfersStyle())
+    applyStyleTransferSketch(strokeThrough(op.source), strokeThrough(op.destination), doc, renderer.branches(), renderer,
+                             where + " (style transfer)");
+  else  // (recognised again: a studio's operation need not name its gesture)
+    applySketch(recognizeSketch(host, strokeThrough(op.points), where), op.color, doc, renderer.branches(), renderer,
+                where + " (sketch)");
+}
+
+/// Through a ToolStroke, exactly as an interactive stroke.
+void applyTool(const ToolOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  try {
+    ToolStroke stroke(strokeOptionsOf(op), host, doc, renderer);
+    for (const auto& p : op.points) stroke.add(p);
+    stroke.finish();
+  } catch (const InputError& e) {
+    throw InputError(where + " (tool '" + op.tool + "')", e.reason());
+  }
+}
+
 void applyOperationToDocument(const SessionOperation& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer,
                               const std::string& where) {
-  const lwv::BranchList& branches = renderer.branches();
-  switch (op.kind) {
-    case SessionOperation::Kind::Split:
-      applySplit(op, doc, renderer, where);
-      return;
-    case SessionOperation::Kind::View:
-      renderer.setView(sessionCamera(op.view, renderer.bundle().volume.dims, renderer.bundle().volume.spacing),
-                       op.view.viewport(), renderer.settings());
-      return;
-    case SessionOperation::Kind::Command:
-      runCommand(op, doc, renderer, where);
-      return;
-    case SessionOperation::Kind::Annotate: {
-      const lwv::Image image = renderer.render();
-      const auto anchor = anchorUnder(renderer.trace(strokePixels(image, op.points)));
-      if (!anchor) throw InputError(where + " (annotate)", "nothing visible under the stroke to anchor the annotation to");
-      doc.beginEdit("annotate");
-      doc.mutableAnnotations().push_back({*anchor, op.text});
-      doc.endEdit();
-      return;
-    }
-    case SessionOperation::Kind::Sketch:
-      if (!op.sourcePoints.empty())
-        applyStyleTransferSketch(strokeThrough(op.sourcePoints), strokeThrough(op.destinationPoints), doc, branches, renderer,
-                                 where + " (style transfer)");
-      else
-        applySketch(recognizeSketch(host, strokeThrough(op.points), where), op.color, doc, branches, renderer, where + " (sketch)");
-      return;
-    case SessionOperation::Kind::Tool:
-      try {
-        ToolStroke stroke(strokeOptionsOf(op), host, doc, renderer);
-        for (const auto& p : op.points) stroke.add(p);
-        stroke.finish();
-      } catch (const InputError& e) {
-        throw InputError(where + " (tool '" + op.name + "')", e.reason());
-      }
-      return;
-  }
+  std::visit(Overloaded{
+                 [&](const ToolOperation& tool) { applyTool(tool, host, doc, renderer, where); },
+                 [&](const SketchOperation& sketch) { applySketchOperation(sketch, host, doc, renderer, where); },
+                 [&](const AnnotateOperation& annotation) { applyAnnotation(annotation, doc, renderer, where); },
+                 [&](const SplitOperation& split) { applySplit(split, doc, renderer, where); },
+                 [&](const ViewOperation& view) { applyView(view, renderer); },
+                 [&](const SessionCommandType auto&) { commandOf(op)->apply(op, doc, renderer, where); },
+             },
+             op);
 }
 
 }  // namespace
@@ -349,14 +353,13 @@ void checkBranchIds(const Session& session, std::size_t branches, const std::str
   std::size_t splits = 0;
   for (std::size_t i = 0; i < session.operations.size(); ++i) {
     const auto& op = session.operations[i];
-    if (op.kind == SessionOperation::Kind::Split) ++branches, ++splits;  // (at most: a split that fails stops the session)
-    std::set<lwv::BranchId> widgets;  // (the 2-D widgets confined to branches)
-    for (const auto& w : op.tf2d.function.widgets) widgets.insert(w.branches.begin(), w.branches.end());
-    const std::set<lwv::BranchId>& widgetBranches = widgets;
-    for (const auto* ids : {&op.selectBranches, &op.styleSource, &op.styleDestination, &op.tfBranches, &widgetBranches})
-      if (!ids->empty() && *ids->rbegin() >= branches)
+    if (std::holds_alternative<SplitOperation>(op)) ++branches, ++splits;  // (at most: a split that fails stops the session)
+    const SessionCommand* command = commandOf(op);
+    if (!command) continue;
+    for (const std::set<lwv::BranchId>& ids : command->branchesNamed(op))
+      if (!ids.empty() && *ids.rbegin() >= branches)
         throw InputError(prefix + "operation " + std::to_string(i),
-                         "branch " + std::to_string(*ids->rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
+                         "branch " + std::to_string(*ids.rbegin()) + " does not exist (the bundle has " + std::to_string(branches) +
                              " branches" + (splits ? " with the session's splits before it" : "") + ", ids 0 to " +
                              std::to_string(branches - 1) + ")");
   }
@@ -397,41 +400,51 @@ json parameterJson(const lwv::ParameterValue& v) {
   return std::get<std::string>(v);
 }
 
-json operationJson(const SessionOperation& op) {
-  json j;
-  switch (op.kind) {
-    case SessionOperation::Kind::View:
-      j["view"] = {{"width", op.view.width},         {"height", op.view.height}, {"azimuth", op.view.azimuth},
-                   {"elevation", op.view.elevation}, {"zoom", op.view.zoom},     {"pan", {op.view.panX, op.view.panY}},
-                   {"ortho", op.view.orthographic}};
-      if (op.view.roll != 0) j["view"]["roll"] = op.view.roll;  // only the presets roll: other views stay as they were written
-      break;
-    case SessionOperation::Kind::Command:
-      j["command"] = op.name;
-      if (const SessionCommand* command = findSessionCommand(op.name); command && command->write) command->write(op, j);
-      break;
-    case SessionOperation::Kind::Split:
-      j["split"] = pointsJson(op.points);
-      break;
-    case SessionOperation::Kind::Annotate:
-      j["annotate"] = pointsJson(op.points);
-      j["text"] = op.text;
-      break;
-    case SessionOperation::Kind::Sketch:
-      j["sketch"] = pointsJson(op.points);
-      j["color"] = {op.color[0], op.color[1], op.color[2]};
-      if (!op.sourcePoints.empty()) j["source"] = pointsJson(op.sourcePoints), j["destination"] = pointsJson(op.destinationPoints);
-      break;
-    case SessionOperation::Kind::Tool:
-      j["tool"] = op.name;
-      j["points"] = pointsJson(op.points);
-      if (op.scope) j["scope"] = *op.scope == lwv::Scope::Local ? "local" : *op.scope == lwv::Scope::Group ? "group" : "global";
-      if (op.relativeVisibility) j["inference"] = "relative-visibility";
-      if (op.brush != kDefaultBrush) j["brush"] = op.brush;
-      for (const auto& [name, value] : op.parameters) j[name] = parameterJson(value);
-      break;
-  }
+json viewJson(const SessionView& view) {
+  json j = {{"width", view.width}, {"height", view.height}, {"azimuth", view.azimuth}, {"elevation", view.elevation},
+            {"zoom", view.zoom},   {"pan", {view.panX, view.panY}}, {"ortho", view.orthographic}};
+  if (view.roll != 0) j["roll"] = view.roll;  // only the presets roll: other views stay as they were written
   return j;
+}
+
+json toolJson(const ToolOperation& op) {
+  json j;
+  j["tool"] = op.tool;
+  j["points"] = pointsJson(op.points);
+  if (op.scope) j["scope"] = *op.scope == lwv::Scope::Local ? "local" : *op.scope == lwv::Scope::Group ? "group" : "global";
+  if (op.relativeVisibility) j["inference"] = "relative-visibility";
+  if (op.brush != kDefaultBrush) j["brush"] = op.brush;
+  for (const auto& [name, value] : op.parameters) j[name] = parameterJson(value);
+  return j;
+}
+
+json sketchJson(const SketchOperation& op) {
+  json j;
+  j["sketch"] = pointsJson(op.points);
+  j["color"] = {op.color[0], op.color[1], op.color[2]};
+  if (op.transfersStyle()) j["source"] = pointsJson(op.source), j["destination"] = pointsJson(op.destination);
+  return j;
+}
+
+// A command's fields are written by its entry in the command table.
+template <SessionCommandType Command>
+json commandJson(const SessionOperation& op) {
+  json j;
+  j["command"] = Command::kCommand;
+  commandOf(op)->write(op, j);
+  return j;
+}
+
+json operationJson(const SessionOperation& op) {
+  return std::visit(Overloaded{
+                        [](const ToolOperation& tool) { return toolJson(tool); },
+                        [](const SketchOperation& sketch) { return sketchJson(sketch); },
+                        [](const AnnotateOperation& a) { return json{{"annotate", pointsJson(a.points)}, {"text", a.text}}; },
+                        [](const SplitOperation& split) { return json{{"split", pointsJson(split.points)}}; },
+                        [](const ViewOperation& view) { return json{{"view", viewJson(view.view)}}; },
+                        [&]<SessionCommandType Command>(const Command&) { return commandJson<Command>(op); },
+                    },
+                    op);
 }
 
 }  // namespace
@@ -443,8 +456,8 @@ std::string writeSession(const Session& session) {
   return out + "]}\n";
 }
 
-ToolStrokeOptions strokeOptionsOf(const SessionOperation& op) {
-  return {op.name, op.parameters, op.scope, op.brush, op.relativeVisibility};
+ToolStrokeOptions strokeOptionsOf(const ToolOperation& op) {
+  return {op.tool, op.parameters, op.scope, op.brush, op.relativeVisibility};
 }
 
 }  // namespace lwv::kernel

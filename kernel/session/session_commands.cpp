@@ -37,63 +37,80 @@ void editSets(EditDocument& doc, const std::string& label, Change&& change) {
   doc.endEdit();
 }
 
+// Every command has an apply of its own (below). Most have no fields: nothing to read or write,
+// no branch ids named. Those with fields overload these.
+template <SessionCommandType Command>
+void parseFields(const json&, const std::string&, Command&) {}
+template <SessionCommandType Command>
+void writeFields(const Command&, json&) {}
+template <SessionCommandType Command>
+std::vector<std::set<lwv::BranchId>> branchesNamed(const Command&) {
+  return {};
+}
+
 // --- undo, redo: no step of their own ---------------------------------------------------------
-void applyUndoOrRedo(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string&) {
-  const auto rows = op.name == "undo" ? doc.undo() : doc.redo();
+void showUndoneOrRedone(const std::vector<lwv::BranchId>& rows, EditDocument& doc, RendererSession& renderer) {
   doc.takeChangedRows();
   if (renderer.setSplits(doc.splits())) renderer.setTables(doc.table());  // the regions first: the rows follow them
   else if (!rows.empty()) renderer.setTables(doc.table(), rows);
 }
+void applyCommand(const UndoCommand&, EditDocument& doc, RendererSession& renderer, const std::string&) {
+  showUndoneOrRedone(doc.undo(), doc, renderer);
+}
+void applyCommand(const RedoCommand&, EditDocument& doc, RendererSession& renderer, const std::string&) {
+  showUndoneOrRedone(doc.redo(), doc, renderer);
+}
 
 // --- the branch sets --------------------------------------------------------------------------
-void applyGroup(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  editSets(doc, op.name, [](BranchSets& sets) { sets.groupSelection(); });
+void applyCommand(const GroupCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  editSets(doc, c.kCommand, [](BranchSets& sets) { sets.groupSelection(); });
 }
-void applyUngroup(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  editSets(doc, op.name, [](BranchSets& sets) { sets.ungroupSelection(); });
+void applyCommand(const UngroupCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  editSets(doc, c.kCommand, [](BranchSets& sets) { sets.ungroupSelection(); });
 }
-void applyLock(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  editSets(doc, op.name, [](BranchSets& sets) { sets.locks.insert(sets.selection.begin(), sets.selection.end()); });
+void applyCommand(const LockCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  editSets(doc, c.kCommand, [](BranchSets& sets) { sets.locks.insert(sets.selection.begin(), sets.selection.end()); });
 }
-void applyUnlock(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  editSets(doc, op.name, [](BranchSets& sets) {
+void applyCommand(const UnlockCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  editSets(doc, c.kCommand, [](BranchSets& sets) {
     for (auto b : sets.selection) sets.locks.erase(b);
   });
 }
-void applySelectNone(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  editSets(doc, op.name, [](BranchSets& sets) { sets.selection.clear(); });
+void applyCommand(const SelectNoneCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  editSets(doc, c.kCommand, [](BranchSets& sets) { sets.selection.clear(); });
 }
 
 // {"command":"select","branches":[ids],"mode":"replace"|"add"|"remove"}
-void parseSelect(const json& entry, const std::string& where, SessionOperation& o) {
+void parseFields(const json& entry, const std::string& where, SelectCommand& c) {
   if (!entry.contains("branches")) throw InputError(where, "select needs 'branches' (branch ids)");
-  o.selectBranches = branchIds(entry, "branches", where);
+  c.branches = branchIds(entry, "branches", where);
   const std::string mode = entry.contains("mode") && entry["mode"].is_string() ? entry["mode"].get<std::string>()
                            : entry.contains("mode")                             ? "?"
                                                                                  : "replace";
-  if (mode == "add") o.selectMode = lwv::SelectionMode::Add;
-  else if (mode == "remove") o.selectMode = lwv::SelectionMode::Remove;
+  if (mode == "add") c.mode = lwv::SelectionMode::Add;
+  else if (mode == "remove") c.mode = lwv::SelectionMode::Remove;
   else if (mode != "replace") throw InputError(where, "select 'mode' must be replace, add or remove");
 }
-void applySelect(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
+void applyCommand(const SelectCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
   const std::size_t rows = doc.table().rows();
-  editSets(doc, op.name, [&](BranchSets& sets) {
-    if (op.selectMode == lwv::SelectionMode::Replace) sets.selection.clear();
-    for (auto b : op.selectBranches) {
+  editSets(doc, c.kCommand, [&](BranchSets& sets) {
+    if (c.mode == lwv::SelectionMode::Replace) sets.selection.clear();
+    for (auto b : c.branches) {
       if (b >= rows) continue;
-      if (op.selectMode == lwv::SelectionMode::Remove) sets.selection.erase(b);
+      if (c.mode == lwv::SelectionMode::Remove) sets.selection.erase(b);
       else sets.selection.insert(b);
     }
   });
 }
-void writeSelect(const SessionOperation& op, json& j) {
-  j["branches"] = op.selectBranches;
-  j["mode"] = op.selectMode == lwv::SelectionMode::Add ? "add" : op.selectMode == lwv::SelectionMode::Remove ? "remove" : "replace";
+void writeFields(const SelectCommand& c, json& j) {
+  j["branches"] = c.branches;
+  j["mode"] = c.mode == lwv::SelectionMode::Add ? "add" : c.mode == lwv::SelectionMode::Remove ? "remove" : "replace";
 }
+std::vector<std::set<lwv::BranchId>> branchesNamed(const SelectCommand& c) { return {c.branches}; }
 
 // --- roll-up: the innermost drill-down undone ---------------------------------------------------
-void applyRollUp(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
-  doc.beginEdit(op.name);
+void applyCommand(const RollUpCommand& c, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  doc.beginEdit(c.kCommand);
   const bool rolled = rollUp(doc);
   doc.endEdit();
   renderer.setTables(doc.table(), doc.takeChangedRows());
@@ -101,34 +118,35 @@ void applyRollUp(const SessionOperation& op, EditDocument& doc, RendererSession&
 }
 
 // --- {"command":"style-transfer","from":[ids],"to":[ids]} ("to": default the selection) --------
-void parseStyleTransfer(const json& entry, const std::string& where, SessionOperation& o) {
-  o.styleSource = branchIds(entry, "from", where);
-  o.styleDestination = branchIds(entry, "to", where);
-  if (o.styleSource.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
+void parseFields(const json& entry, const std::string& where, StyleTransferCommand& c) {
+  c.from = branchIds(entry, "from", where);
+  c.to = branchIds(entry, "to", where);
+  if (c.from.empty()) throw InputError(where, "style-transfer needs 'from' (source branch ids)");
 }
-void applyStyleTransfer(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
-  doc.beginEdit(op.name);
-  const auto& to = op.styleDestination.empty() ? doc.sets().selection : op.styleDestination;
+void applyCommand(const StyleTransferCommand& c, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+  doc.beginEdit(c.kCommand);
+  const auto& to = c.to.empty() ? doc.sets().selection : c.to;
   if (to.empty()) {
     doc.cancelEdit();
     throw InputError(where, "style-transfer: no destination ('to' or a selection)");
   }
-  transferStyle(doc, op.styleSource, to);
+  transferStyle(doc, c.from, to);
   doc.endEdit();
   renderer.setTables(doc.table(), doc.takeChangedRows());
 }
-void writeStyleTransfer(const SessionOperation& op, json& j) {
-  j["from"] = op.styleSource;
-  if (!op.styleDestination.empty()) j["to"] = op.styleDestination;
+void writeFields(const StyleTransferCommand& c, json& j) {
+  j["from"] = c.from;
+  if (!c.to.empty()) j["to"] = c.to;
 }
+std::vector<std::set<lwv::BranchId>> branchesNamed(const StyleTransferCommand& c) { return {c.from, c.to}; }
 
 // --- {"command":"style","style":{...}|null}: the selection's lit-sphere style ------------------
-void parseStyle(const json& entry, const std::string& where, SessionOperation& o) {
+void parseFields(const json& entry, const std::string& where, StyleCommand& c) {
   if (!entry.contains("style")) throw InputError(where, "style needs 'style': {...} (or null to remove)");
-  if (!entry["style"].is_null()) o.litSphere = parseLitSphereStyle(entry["style"], where + " (style)");
+  if (!entry["style"].is_null()) c.style = parseLitSphereStyle(entry["style"], where + " (style)");
 }
-void applyStyle(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string& where) {
-  doc.beginEdit(op.name);
+void applyCommand(const StyleCommand& c, EditDocument& doc, RendererSession&, const std::string& where) {
+  doc.beginEdit(c.kCommand);
   if (doc.sets().selection.empty()) {
     doc.cancelEdit();
     throw InputError(where, "style: select the branches to style first (magic wand, or a select command)");
@@ -136,82 +154,106 @@ void applyStyle(const SessionOperation& op, EditDocument& doc, RendererSession&,
   LitSphereAssignment& a = doc.mutableLitSpheres();
   for (auto b : doc.sets().selection) {
     if (doc.sets().locks.count(b)) continue;  // locked: protected from edits, styles included
-    if (op.litSphere) a.styles[b] = *op.litSphere;
+    if (c.style) a.styles[b] = *c.style;
     else a.styles.erase(b);
   }
   doc.endEdit();
 }
-void writeStyle(const SessionOperation& op, json& j) { j["style"] = op.litSphere ? litSphereStyleJson(*op.litSphere) : json(); }
+void writeFields(const StyleCommand& c, json& j) { j["style"] = c.style ? litSphereStyleJson(*c.style) : json(); }
 
 // --- {"command":"light","direction":[x,y,z]}: the one light of every style ---------------------
-void parseLight(const json& entry, const std::string& where, SessionOperation& o) {
+void parseFields(const json& entry, const std::string& where, LightCommand& c) {
   const auto& d = entry.contains("direction") ? entry["direction"] : json();
   if (!d.is_array() || d.size() != 3 || !d[0].is_number() || !d[1].is_number() || !d[2].is_number())
     throw InputError(where, "light needs 'direction': [x,y,z] (eye space: +x right, +y up, +z toward the viewer)");
-  o.light = {d[0].get<double>(), d[1].get<double>(), d[2].get<double>()};
-  checkedLight(o.light, where);  // kept as given (maps normalize it), so sessions round-trip exactly
+  c.direction = {d[0].get<double>(), d[1].get<double>(), d[2].get<double>()};
+  checkedLight(c.direction, where);  // kept as given (maps normalize it), so sessions round-trip exactly
 }
-void applyLight(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  doc.beginEdit(op.name);
-  doc.mutableLitSpheres().light = op.light;
+void applyCommand(const LightCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  doc.beginEdit(c.kCommand);
+  doc.mutableLitSpheres().light = c.direction;
   doc.endEdit();
 }
-void writeLight(const SessionOperation& op, json& j) { j["direction"] = op.light; }
+void writeFields(const LightCommand& c, json& j) { j["direction"] = c.direction; }
 
 // --- {"command":"set-tf","points":[[v,r,g,b,a],...],"branches":[ids]} ---------------------------
-void parseSetTf(const json& entry, const std::string& where, SessionOperation& o) {
+void parseFields(const json& entry, const std::string& where, SetTfCommand& c) {
   json tf{{"points", entry.contains("points") ? entry["points"] : json()}};
-  o.tfPoints = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
+  c.points = parseTransferFunction(tf.dump(), where + " (set-tf)").points;
   if (entry.contains("branches")) {
-    o.tfBranches = branchIds(entry, "branches", where);
-    if (o.tfBranches.empty()) throw InputError(where, "set-tf 'branches' is empty (leave it out for every branch)");
+    c.branches = branchIds(entry, "branches", where);
+    if (c.branches.empty()) throw InputError(where, "set-tf 'branches' is empty (leave it out for every branch)");
   }
 }
-void applySetTf(const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string&) {
-  doc.beginEdit(op.name);
+void applyCommand(const SetTfCommand& c, EditDocument& doc, RendererSession& renderer, const std::string&) {
+  doc.beginEdit(c.kCommand);
   TransferFunctionSpec spec;
-  spec.points = op.tfPoints;
+  spec.points = c.points;
   for (lwv::BranchId b = 0; b < doc.table().rows(); ++b) {
-    if (doc.sets().locks.count(b) || (!op.tfBranches.empty() && !op.tfBranches.count(b))) continue;
+    if (doc.sets().locks.count(b) || (!c.branches.empty() && !c.branches.count(b))) continue;
     lwv::Rgba* row = doc.row(b);
     for (std::size_t i = 0; i < doc.table().bins(); ++i) row[i] = spec.at((static_cast<double>(i) + 0.5) / static_cast<double>(doc.table().bins()));
   }
   doc.endEdit();
   renderer.setTables(doc.table(), doc.takeChangedRows());
 }
-void writeSetTf(const SessionOperation& op, json& j) {
-  j["points"] = op.tfPoints;
-  if (!op.tfBranches.empty()) j["branches"] = op.tfBranches;
+void writeFields(const SetTfCommand& c, json& j) {
+  j["points"] = c.points;
+  if (!c.branches.empty()) j["branches"] = c.branches;
 }
+std::vector<std::set<lwv::BranchId>> branchesNamed(const SetTfCommand& c) { return {c.branches}; }
 
 // --- {"command":"set-tf2d","tf2d":{...}}: the 2-D widgets ------------------------------------------
-void parseSetTf2d(const json& entry, const std::string& where, SessionOperation& o) {
+void parseFields(const json& entry, const std::string& where, SetTf2dCommand& c) {
   if (!entry.contains("tf2d")) throw InputError(where, "set-tf2d needs 'tf2d': {\"property\",\"widgets\":[...]}");
-  o.tf2d = transferFunction2DFrom(entry["tf2d"], where + " (set-tf2d)");
+  c.tf2d = transferFunction2DFrom(entry["tf2d"], where + " (set-tf2d)");
 }
-void applySetTf2d(const SessionOperation& op, EditDocument& doc, RendererSession&, const std::string&) {
-  doc.beginEdit(op.name);
-  doc.mutableWidgets2D() = op.tf2d;
+void applyCommand(const SetTf2dCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
+  doc.beginEdit(c.kCommand);
+  doc.mutableWidgets2D() = c.tf2d;
   doc.endEdit();  // (the renderer follows in applyOperation, as for styles)
 }
-void writeSetTf2d(const SessionOperation& op, json& j) { j["tf2d"] = transferFunction2DJson(op.tf2d); }
+void writeFields(const SetTf2dCommand& c, json& j) { j["tf2d"] = transferFunction2DJson(c.tf2d); }
+std::vector<std::set<lwv::BranchId>> branchesNamed(const SetTf2dCommand& c) {  // the widgets confined to branches
+  std::set<lwv::BranchId> ids;
+  for (const auto& w : c.tf2d.function.widgets) ids.insert(w.branches.begin(), w.branches.end());
+  return {ids};
+}
 
-const std::array<SessionCommand, 14> kCommands{{
-    {"undo", nullptr, applyUndoOrRedo, nullptr},
-    {"redo", nullptr, applyUndoOrRedo, nullptr},
-    {"group", nullptr, applyGroup, nullptr},
-    {"ungroup", nullptr, applyUngroup, nullptr},
-    {"lock", nullptr, applyLock, nullptr},
-    {"unlock", nullptr, applyUnlock, nullptr},
-    {"select-none", nullptr, applySelectNone, nullptr},
-    {"select", parseSelect, applySelect, writeSelect},
-    {"roll-up", nullptr, applyRollUp, nullptr},
-    {"style-transfer", parseStyleTransfer, applyStyleTransfer, writeStyleTransfer},
-    {"style", parseStyle, applyStyle, writeStyle},
-    {"light", parseLight, applyLight, writeLight},
-    {"set-tf", parseSetTf, applySetTf, writeSetTf},
-    {"set-tf2d", parseSetTf2d, applySetTf2d, writeSetTf2d},
-}};
+// A command's entry: its functions above, reached from an operation that holds its struct.
+template <SessionCommandType Command>
+constexpr SessionCommand entryOf() {
+  return {
+      Command::kCommand,
+      [](const json& entry, const std::string& where) -> SessionOperation {
+        Command command;
+        parseFields(entry, where, command);
+        return command;
+      },
+      [](const SessionOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
+        applyCommand(std::get<Command>(op), doc, renderer, where);
+      },
+      [](const SessionOperation& op, json& entry) { writeFields(std::get<Command>(op), entry); },
+      [](const SessionOperation& op) { return branchesNamed(std::get<Command>(op)); },
+  };
+}
+
+const std::array kCommands{
+    entryOf<UndoCommand>(),
+    entryOf<RedoCommand>(),
+    entryOf<GroupCommand>(),
+    entryOf<UngroupCommand>(),
+    entryOf<LockCommand>(),
+    entryOf<UnlockCommand>(),
+    entryOf<SelectNoneCommand>(),
+    entryOf<SelectCommand>(),
+    entryOf<RollUpCommand>(),
+    entryOf<StyleTransferCommand>(),
+    entryOf<StyleCommand>(),
+    entryOf<LightCommand>(),
+    entryOf<SetTfCommand>(),
+    entryOf<SetTf2dCommand>(),
+};
 
 }  // namespace
 
@@ -219,6 +261,11 @@ const SessionCommand* findSessionCommand(const std::string& name) {
   for (const SessionCommand& c : kCommands)
     if (name == c.name) return &c;
   return nullptr;
+}
+
+const SessionCommand* commandOf(const SessionOperation& operation) {
+  const char* name = commandName(operation);
+  return name ? findSessionCommand(name) : nullptr;
 }
 
 }  // namespace lwv::kernel

@@ -405,10 +405,10 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
     {"command":"set-tf","points":[[0,0,0,0,0],[1,1,1,1,1]],"branches":[1,2]}]})";
   const Session first = parseSession(json, "session", host_, {10, 10});
   ASSERT_EQ(first.operations.size(), 16u);
-  EXPECT_EQ(first.operations[1].brush, 30);
-  EXPECT_TRUE(first.operations[2].scope == lwv::Scope::Group);
-  EXPECT_DOUBLE_EQ(first.operations[0].view.panY, -0.2);
-  EXPECT_DOUBLE_EQ(first.operations[0].view.roll, -90);
+  EXPECT_EQ(std::get<ToolOperation>(first.operations[1]).brush, 30);
+  EXPECT_TRUE(std::get<ToolOperation>(first.operations[2]).scope == lwv::Scope::Group);
+  EXPECT_DOUBLE_EQ(std::get<ViewOperation>(first.operations[0]).view.panY, -0.2);
+  EXPECT_DOUBLE_EQ(std::get<ViewOperation>(first.operations[0]).view.roll, -90);
   const std::string written = writeSession(first);
   // Against the input: the same JSON values (a writer that drops or alters a field fails here,
   // even if it reads its own output back the same).
@@ -416,10 +416,10 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
   EXPECT_TRUE(sameJson(nlohmann::json::parse(written), nlohmann::json::parse(json))) << written;
   const Session second = parseSession(written, "written", host_, {10, 10});
   EXPECT_EQ(writeSession(second), written);
-  EXPECT_EQ(second.operations[10].text, "a \"quoted\" note");
+  EXPECT_EQ(std::get<AnnotateOperation>(second.operations[10]).text, "a \"quoted\" note");
   const std::array<float, 3> colour{0.1f, 0.2f, 0.3f};
   using Colour = std::array<float, 3>;
-  EXPECT_TRUE(std::get<Colour>(second.operations[1].parameters.at("color")) == colour);
+  EXPECT_TRUE(std::get<Colour>(std::get<ToolOperation>(second.operations[1]).parameters.at("color")) == colour);
 }
 
 TEST_F(Editing, AViewEntryMovesTheCameraForTheStrokesAfterIt) {
@@ -558,8 +558,8 @@ TEST_F(Editing, SetTf2dMakesTheWidgetsOneUndoStepDrawnOnlyOverTheirOwnPropertyAn
                           R"("opacity":0.333,"branches":[1,2]}]}}]})";
   const Session first = parseSession(odd, "s", host_, view_);
   const Session second = parseSession(writeSession(first), "w", host_, view_);
-  EXPECT_TRUE(second.operations[0].tf2d == first.operations[0].tf2d);
-  EXPECT_EQ(second.operations[0].tf2d.susan.radius, 2.0);
+  EXPECT_TRUE(std::get<SetTf2dCommand>(second.operations[0]).tf2d == std::get<SetTf2dCommand>(first.operations[0]).tf2d);
+  EXPECT_EQ(std::get<SetTf2dCommand>(second.operations[0]).tf2d.susan.radius, 2.0);
   EXPECT_EQ(writeSession(second), writeSession(first));
 
   const std::vector<std::pair<std::string, std::string>> bad{
@@ -615,7 +615,7 @@ TEST_F(Editing, StyleCommandsStyleTheSelectionRelightUndoAndTravelWithStyleTrans
   const Session s = parseSession(R"({"version":1,"operations":[{"command":"style","style":{"color":[0.5,0.5,0.5],"contour":{"color":[0,0,0],"width":0.2}}},{"command":"style","style":null},{"command":"light","direction":[0,1,1]}]})",
                                  "s", host_, view_);
   EXPECT_EQ(writeSession(parseSession(writeSession(s), "w", host_, view_)), writeSession(s));
-  EXPECT_FALSE(s.operations[1].litSphere) << "null removes";
+  EXPECT_FALSE(std::get<StyleCommand>(s.operations[1]).style) << "null removes";
 }
 
 namespace {
@@ -865,7 +865,7 @@ TEST_F(Editing, AStrokeEndsWhereThePenLiftedEvenWhenItsLastPointIsCloseToTheOneB
   const double c = columnOf(23.5), r = view_.height / 2.0;
   const Session colorize = parseSession(
       R"({"version":1,"operations":[{"tool":"colorize","points":[[1,1]],"color":[0,0,1],"strength":1}]})", "session", host_, view_);
-  ToolStroke stroke(strokeOptionsOf(colorize.operations.front()), host_, *document_, *renderer_);
+  ToolStroke stroke(strokeOptionsOf(std::get<ToolOperation>(colorize.operations.front())), host_, *document_, *renderer_);
   const std::vector<lwv::PixelPoint> given{{c - 6, r}, {c - 5.7, r}, {c, r}, {c + 0.4, r}};
   for (const auto& p : given) stroke.add(p);
   const std::vector<lwv::PixelPoint> recorded = stroke.points();

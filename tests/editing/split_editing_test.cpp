@@ -193,8 +193,8 @@ TEST_F(Split, ASessionKeepsItsSplitsAndNamesTheNewBranch) {
   EXPECT_NE(written.find("\"split\""), std::string::npos);
   const Session again = parseSession(written, "s", host_, view_.viewport());
   ASSERT_EQ(again.operations.size(), 2u);
-  EXPECT_EQ(again.operations[0].kind, SessionOperation::Kind::Split);
-  EXPECT_EQ(again.operations[0].points.size(), session.operations[0].points.size());
+  ASSERT_TRUE(std::holds_alternative<SplitOperation>(again.operations[0]));
+  EXPECT_EQ(std::get<SplitOperation>(again.operations[0]).points.size(), std::get<SplitOperation>(session.operations[0]).points.size());
   editing_->run(again);
   EXPECT_EQ(document_->sets().selection, (std::set<lwv::BranchId>{static_cast<lwv::BranchId>(branches)}));
   // Without the split before it, the new id does not exist: refused before anything applies.

@@ -297,7 +297,7 @@ TEST_F(Sketching, APigtailRemovesWhatItsLoopCirclesNotWhatItsTailCrosses) {
   ASSERT_GT(at(before, 24)[3], 0.3f);
   const std::string stroke = pigtailAroundCWithItsTailAcrossB();
   const auto parsed = parseSession(R"({"version":1,"operations":[{"sketch":[)" + stroke + "]}]}", "session", host_, view_);
-  ASSERT_EQ(recognise(strokeThrough(parsed.operations.at(0).points)), "pigtail");
+  ASSERT_EQ(recognise(strokeThrough(std::get<SketchOperation>(parsed.operations.at(0)).points)), "pigtail");
   run(R"({"sketch":[)" + stroke + "]}");
   const auto after = renderer_->render();
   EXPECT_LT(at(after, 40)[3], 0.02f) << "blob C, inside the loop, vanished";

@@ -78,10 +78,7 @@ class StudioDesignAids : public ::testing::Test {
     return panel;
   }
   void select(lwv::BranchId b) {
-    lwv::kernel::SessionOperation op;
-    op.name = "select";
-    op.selectBranches = {b};
-    document().apply(op);
+    document().apply(lwv::kernel::SelectCommand{{b}});
   }
   // The largest branch other than the root.
   lwv::BranchId largestLobe() const {

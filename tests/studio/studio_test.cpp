@@ -277,16 +277,14 @@ TEST_F(Studio, ClickingABranchInTheListSelectsItAndTheViewOutlinesIt) {
 TEST_F(Studio, GroupAndLockFromTheMenusWorkOnTheSelection) {
   const auto found = lobes();
   ASSERT_GE(found.size(), 2u);
-  lwv::kernel::SessionOperation select;
-  select.kind = lwv::kernel::SessionOperation::Kind::Command;
-  select.name = "select";
-  select.selectBranches = {found.begin()->first, std::next(found.begin())->first};
+  lwv::kernel::SelectCommand select;
+  select.branches = {found.begin()->first, std::next(found.begin())->first};
   document().apply(select);
   QTest::keyClick(window_.get(), Qt::Key_G, Qt::ControlModifier);
   ASSERT_EQ(document().edits().sets().groups.size(), 1u);
-  EXPECT_EQ(document().edits().sets().groups[0], select.selectBranches);
+  EXPECT_EQ(document().edits().sets().groups[0], select.branches);
   QTest::keyClick(window_.get(), Qt::Key_L, Qt::ControlModifier);
-  EXPECT_EQ(document().edits().sets().locks, select.selectBranches);
+  EXPECT_EQ(document().edits().sets().locks, select.branches);
 }
 
 TEST_F(Studio, ASavedSessionReplaysInLwvApplyToTheSameTables) {
@@ -454,7 +452,7 @@ TEST(StudioOutOfTree, ATutorialToolBuiltOutOfTreeAppearsInThePalette) {
   ASSERT_NE(button, nullptr);
   button->click();
   EXPECT_EQ(palette.currentTool(), "desaturate");
-  EXPECT_EQ(palette.currentOperation().name, "desaturate");
+  EXPECT_EQ(palette.currentOperation().tool, "desaturate");
 }
 
 TEST_F(Studio, TheDesignGalleryShowsSixThumbnailsIteratesOnAClickAndAppliesTheChoice) {
@@ -497,9 +495,8 @@ TEST_F(Studio, AfterALoadWhoseProgressShowedTheWindowIsActiveAgainAndCtrlZUndoes
   ASSERT_TRUE(QTest::qWaitForWindowActive(progress));
   ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
   ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())) << "the window took the activation back";
-  lwv::kernel::SessionOperation edit;
-  edit.name = "set-tf";
-  edit.tfPoints = {{0, 0.5f, 0.5f, 0.5f, 0.5f}};
+  lwv::kernel::SetTfCommand edit;
+  edit.points = {{0, 0.5f, 0.5f, 0.5f, 0.5f}};
   document().apply(edit);
   ASSERT_TRUE(document().edits().canUndo());
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
@@ -868,10 +865,7 @@ TEST(StudioCommandLine, SpacingTakesThreePositiveNumbersOrIsAUsageError) {
 // Issue 27 item 5: the transfer-function panel edits the selection's curve.
 TEST_F(Studio, ATransferFunctionPointDraggedInThePanelIsOneUndoStepAndReplaysInLwvApplyToTheSameTables) {
   const lwv::BranchId branch = lobes().begin()->first;
-  lwv::kernel::SessionOperation select;
-  select.name = "select";
-  select.selectBranches = {branch};
-  document().apply(select);
+  document().apply(lwv::kernel::SelectCommand{{branch}});
   TransferFunctionEditor* editor = window_->transferFunctionEditor();
   ASSERT_TRUE(QTest::qWaitFor([&] { return editor->hasHistogram(); })) << "the histograms come from their worker";
   ASSERT_EQ(editor->editedBranches(), (std::set<lwv::BranchId>{branch}));
@@ -1036,11 +1030,7 @@ TEST_F(Studio, AnArrowOverTheSelectionOpensTheGhostWindowWithThatLobeAloneAndRol
   const auto found = lobes();
   ASSERT_GE(found.size(), 2u);
   const auto [lobe, where] = *found.begin();
-  lwv::kernel::SessionOperation select;
-  select.kind = lwv::kernel::SessionOperation::Kind::Command;
-  select.name = "select";
-  select.selectBranches = {lobe};
-  document().apply(select);
+  document().apply(lwv::kernel::SelectCommand{{lobe}});
   view()->setMode(EditMode::Sketch);
   drag(shape("arrow", where, 0.6));
   ASSERT_EQ(document().edits().sets().ghostView, (std::set<lwv::BranchId>{lobe}));
@@ -1056,10 +1046,7 @@ TEST_F(Studio, AnArrowOverTheSelectionOpensTheGhostWindowWithThatLobeAloneAndRol
     for (int x = 0; x < image.width(); ++x) shown += qAlpha(image.pixel(x, y)) > 0;
   EXPECT_GT(shown, 100) << "the lobe is in the ghost view";
   EXPECT_LT(shown, image.width() * image.height() / 2) << "and only the lobe, framed: not the whole volume";
-  lwv::kernel::SessionOperation rollUp;
-  rollUp.kind = lwv::kernel::SessionOperation::Kind::Command;
-  rollUp.name = "roll-up";
-  document().apply(rollUp);
+  document().apply(lwv::kernel::RollUpCommand{});
   EXPECT_TRUE(QTest::qWaitFor([&] { return !ghost->isVisible(); }, 10000)) << "roll-up closes the ghost view";
   EXPECT_TRUE(document().edits().sets().ghostView.empty());
 }
@@ -1069,19 +1056,14 @@ TEST_F(Studio, TheGhostWindowDrawsTheTwoDimensionalWidgetsOnceTheirPropertyIsCom
   const auto found = lobes();
   ASSERT_FALSE(found.empty());
   const auto [lobe, where] = *found.begin();
-  lwv::kernel::SessionOperation select;
-  select.kind = lwv::kernel::SessionOperation::Kind::Command;
-  select.name = "select";
-  select.selectBranches = {lobe};
-  document().apply(select);
+  document().apply(lwv::kernel::SelectCommand{{lobe}});
   view()->setMode(EditMode::Sketch);
   drag(shape("arrow", where, 0.6));
   GhostWindow* ghost = window_->ghostWindow();
   ASSERT_NE(ghost, nullptr);
   ASSERT_TRUE(QTest::qWaitFor([&] { return ghost->isVisible() && !ghost->image().isNull(); }, 10000));
   const QImage plain = ghost->image();
-  lwv::kernel::SessionOperation widgets;
-  widgets.name = "set-tf2d";
+  lwv::kernel::SetTf2dCommand widgets;
   widgets.tf2d.property = "gradient";
   lwv::TransferWidget2D w;  // everything, opaque green: no pixel of the lobe keeps its colour
   w.color = {0.f, 1.f, 0.f};

@@ -145,8 +145,8 @@ TEST_F(StudioWorkers, AStrokeAt5msPerMoveWhileTheRendererSleepsKeepsEveryPointOf
 
   const auto session = lwv::kernel::parseSession(document().sessionText(), "the session", host_, document().view().viewport());
   ASSERT_FALSE(session.operations.empty());
-  const auto& stroke = session.operations.back();
-  ASSERT_EQ(stroke.kind, lwv::kernel::SessionOperation::Kind::Tool);
+  ASSERT_TRUE(std::holds_alternative<lwv::kernel::ToolOperation>(session.operations.back()));
+  const auto& stroke = std::get<lwv::kernel::ToolOperation>(session.operations.back());
   ASSERT_EQ(stroke.points.size(), hand.size()) << "the recorded stroke has every point of the hand";
   for (std::size_t i = 0; i < hand.size(); ++i) {
     EXPECT_EQ(stroke.points[i].x, hand[i].x()) << i;

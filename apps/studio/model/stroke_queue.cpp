@@ -21,7 +21,7 @@ void StrokeQueue::push(Job job) {
   wake_.notify_one();
 }
 
-void StrokeQueue::begin(const kernel::SessionOperation& tool) { push({Kind::Begin, tool, {}}); }
+void StrokeQueue::begin(const kernel::ToolOperation& tool) { push({Kind::Begin, tool, {}}); }
 
 void StrokeQueue::add(const lwv::PixelPoint& point) {
   {

@@ -23,7 +23,7 @@ class StrokeQueue {
   using Points = std::vector<lwv::PixelPoint>;
   /// Run on the worker thread, one at a time, in the order the calls were made.
   struct Handlers {
-    std::function<void(const kernel::SessionOperation& tool)> begin;
+    std::function<void(const kernel::ToolOperation& tool)> begin;
     std::function<void(const Points& batch)> add;
     std::function<void()> finish;
     std::function<void()> cancel;
@@ -35,7 +35,7 @@ class StrokeQueue {
   StrokeQueue(const StrokeQueue&) = delete;
   StrokeQueue& operator=(const StrokeQueue&) = delete;
 
-  void begin(const kernel::SessionOperation& tool);
+  void begin(const kernel::ToolOperation& tool);
   void add(const lwv::PixelPoint& point);
   void finish();
   void cancel();
@@ -49,7 +49,7 @@ class StrokeQueue {
   enum class Kind { Begin, Add, Finish, Cancel };
   struct Job {
     Kind kind;
-    kernel::SessionOperation tool;  // Begin
+    kernel::ToolOperation tool;     // Begin
     Points points;                  // Add: every point handed over since the previous job
   };
   void push(Job job);

@@ -51,7 +51,7 @@ std::unique_ptr<kernel::RendererSession> startRenderer(const kernel::PluginHost&
 // positions read off one carry to the other.
 StudioDocument::StudioDocument(const kernel::PluginHost& host, QObject* parent) : QObject(parent), host_(host) {
   strokes_ = std::make_unique<StrokeQueue>(StrokeQueue::Handlers{
-      [this](const kernel::SessionOperation& tool) { runStrokeBegin(tool); },
+      [this](const kernel::ToolOperation& tool) { runStrokeBegin(tool); },
       [this](const StrokeQueue::Points& points) { runStrokeAdd(points); },
       [this] { runStrokeFinish(); },
       [this] { runStrokeCancel(); },
@@ -200,7 +200,7 @@ std::optional<kernel::PigtailRemoval> StudioDocument::pigtailTarget(const std::v
   return kernel::pigtailRemoval(*edits_, *renderer_, kernel::strokeThrough(points));
 }
 
-void StudioDocument::beginToolStroke(const kernel::SessionOperation& tool) {
+void StudioDocument::beginToolStroke(const kernel::ToolOperation& tool) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   if (strokeOpen_) {  // a stroke not yet ended (a press without its release): it goes first
     cancelToolStroke();
@@ -250,7 +250,7 @@ std::unique_lock<std::mutex> StudioDocument::lockEngineFirst() {
   return std::unique_lock(engine_);
 }
 
-void StudioDocument::runStrokeBegin(const kernel::SessionOperation& tool) {
+void StudioDocument::runStrokeBegin(const kernel::ToolOperation& tool) {
   auto lock = lockEngineFirst();
   stroke_.reset();
   strokeOperation_ = tool;
@@ -282,7 +282,7 @@ void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
 void StudioDocument::runStrokeFinish() {
   auto lock = lockEngineFirst();
   if (!stroke_) return;
-  kernel::SessionOperation op = strokeOperation_;
+  kernel::ToolOperation op = strokeOperation_;
   op.points = stroke_->points();
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);
@@ -335,7 +335,7 @@ void StudioDocument::takeStrokeOutcomes() {
         break;
       case StrokeOutcome::Kind::Finished:
         strokeOpen_ = false;
-        if (!outcome.operation.points.empty()) record(outcome.operation);
+        if (!outcome.stroke.points.empty()) record(outcome.stroke);
         emit changed();
         break;
     }
@@ -395,10 +395,7 @@ std::string StudioDocument::widgetPropertyKey() {
 
 void StudioDocument::record(const kernel::SessionOperation& operation) {
   if (!recordedView_ || *recordedView_ != view_) {
-    kernel::SessionOperation view;
-    view.kind = kernel::SessionOperation::Kind::View;
-    view.view = view_;
-    session_.operations.push_back(view);
+    session_.operations.push_back(kernel::ViewOperation{view_});
     recordedView_ = view_;
   }
   session_.operations.push_back(operation);
@@ -458,12 +455,8 @@ std::function<StudioDocument::Replay(const std::function<void(std::size_t, std::
     replay.renderer->setView(kernel::sessionCamera(view, bundle->volume.dims, bundle->volume.spacing), view.viewport(), settings);
     // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
     kernel::runSession(session, host, *replay.edits, *replay.renderer, what, nullptr, beforeOperation);
-    if (session.operations.empty() || session.operations.front().kind != kernel::SessionOperation::Kind::View) {
-      kernel::SessionOperation start;  // the view it replayed in, so that the saved session says so
-      start.kind = kernel::SessionOperation::Kind::View;
-      start.view = view;
-      session.operations.insert(session.operations.begin(), start);
-    }
+    if (session.operations.empty() || !std::holds_alternative<kernel::ViewOperation>(session.operations.front()))
+      session.operations.insert(session.operations.begin(), kernel::ViewOperation{view});  // the view it replayed in, so that the saved session says so
     replay.session = std::move(session);
     return replay;
   };
@@ -482,7 +475,7 @@ void StudioDocument::adoptReplay(Replay replay) {
   followWidgets2D();
   session_ = std::move(replay.session);
   for (const auto& op : session_.operations)
-    if (op.kind == kernel::SessionOperation::Kind::View) recordedView_ = op.view;
+    if (const auto* v = std::get_if<kernel::ViewOperation>(&op)) recordedView_ = v->view;
   kernel::SessionView v = *recordedView_;
   v.width = view_.width, v.height = view_.height;  // the camera of the session, the size of this window
   view_ = v;

@@ -103,7 +103,7 @@ class StudioDocument : public QObject {
   /// returns at once: the stroke runs on the stroke queue's worker, the points that came while
   /// it was busy in one batch (strokeProgressed after each). An error ends the stroke with the
   /// document as before it (strokeFailed); finishing records it (changed).
-  void beginToolStroke(const kernel::SessionOperation& tool);
+  void beginToolStroke(const kernel::ToolOperation& tool);
   void addToolPoint(const lwv::PixelPoint& point);
   void finishToolStroke();
   void cancelToolStroke();
@@ -175,14 +175,14 @@ class StudioDocument : public QObject {
   void setModified(bool modified);
   void syncViewOf(const kernel::SessionView& view, const lwv::RenderSettings& settings, double imageScale);
   // The stroke worker's side (engine lock held inside) and what it hands back to the GUI thread.
-  void runStrokeBegin(const kernel::SessionOperation& tool);
+  void runStrokeBegin(const kernel::ToolOperation& tool);
   void runStrokeAdd(const StrokeQueue::Points& points);
   void runStrokeFinish();
   void runStrokeCancel();
   struct StrokeOutcome {
     enum class Kind { Progress, Failed, Finished, Cancelled } kind;
     QString message;                   // Failed
-    kernel::SessionOperation operation;  // Finished: what the session records
+    kernel::ToolOperation stroke;        // Finished: what the session records
     std::size_t pointsApplied = 0;        // Progress
   };
   void post(StrokeOutcome outcome);
@@ -200,7 +200,7 @@ class StudioDocument : public QObject {
   std::unique_ptr<kernel::EditDocument> edits_;
   std::unique_ptr<kernel::RendererSession> renderer_;
   std::unique_ptr<kernel::ToolStroke> stroke_;  // the stroke worker's, under the engine lock
-  kernel::SessionOperation strokeOperation_;
+  kernel::ToolOperation strokeOperation_;
   kernel::SessionView strokeView_;  // the view a stroke began in: its rays keep that sampling
   lwv::RenderSettings strokeSettings_;
   bool strokeOpen_ = false;         // GUI side: begun, its outcome not taken yet

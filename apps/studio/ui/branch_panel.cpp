@@ -76,15 +76,13 @@ void BranchPanel::refresh() {
 
 void BranchPanel::clicked(int row) {
   if (!document_.isOpen() || row < 0) return;
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Command;
-  op.name = "select";
+  kernel::SelectCommand select;
   const auto id = static_cast<lwv::BranchId>(row);
-  op.selectBranches = {id};
+  select.branches = {id};
   if (QApplication::keyboardModifiers() & Qt::ControlModifier)
-    op.selectMode = document_.edits().sets().selection.count(id) ? lwv::SelectionMode::Remove : lwv::SelectionMode::Add;
+    select.mode = document_.edits().sets().selection.count(id) ? lwv::SelectionMode::Remove : lwv::SelectionMode::Add;
   try {
-    document_.apply(op);
+    document_.apply(select);
   } catch (const kernel::InputError& e) {
     emit message(QString::fromStdString(e.what()));
   }

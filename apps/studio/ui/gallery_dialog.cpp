@@ -183,12 +183,10 @@ void GalleryDialog::choose(int index) {
 void GalleryDialog::applyChosen() {
   if (chosen_.empty() && candidates_.empty()) return;  // (the first candidates are still being made)
   const auto& bumps = chosen_.empty() ? candidates_.front() : chosen_;
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Command;
-  op.name = "set-tf";
-  op.tfPoints = kernel::specOf(bumps).points;
+  kernel::SetTfCommand setTf;  // every unlocked branch
+  setTf.points = kernel::specOf(bumps).points;
   try {
-    document_.apply(op);
+    document_.apply(setTf);
     accept();
   } catch (const kernel::InputError& e) {
     caption_->setText(QString::fromStdString(e.what()));

@@ -269,12 +269,8 @@ bool Histogram2DPanel::commit(const kernel::TransferFunction2DSpec& next) {
     reloadWidgets();
     return false;
   }
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Command;
-  op.name = "set-tf2d";
-  op.tf2d = next;
   try {
-    document_.apply(op);  // (changed: reloadWidgets takes them from the document)
+    document_.apply(kernel::SetTf2dCommand{next});  // (changed: reloadWidgets takes them from the document)
   } catch (const kernel::InputError& e) {
     editError_ = QString::fromStdString(e.what());
     reloadWidgets();

@@ -177,15 +177,15 @@ void MainWindow::buildMenus() {
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); }, false);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  undo_ = add(edit, tr("&Undo"), QKeySequence(tr("Ctrl+Z")), [this] { command("undo"); });
-  redo_ = add(edit, tr("&Redo"), QKeySequence(tr("Ctrl+Shift+Z")), [this] { command("redo"); });
+  undo_ = add(edit, tr("&Undo"), QKeySequence(tr("Ctrl+Z")), [this] { command(kernel::UndoCommand{}); });
+  redo_ = add(edit, tr("&Redo"), QKeySequence(tr("Ctrl+Shift+Z")), [this] { command(kernel::RedoCommand{}); });
   edit->addSeparator();
-  QAction* group = add(edit, tr("&Group selection"), QKeySequence(tr("Ctrl+G")), [this] { command("group"); });
-  QAction* ungroup = add(edit, tr("U&ngroup selection"), QKeySequence(tr("Ctrl+Shift+G")), [this] { command("ungroup"); });
-  QAction* lock = add(edit, tr("&Lock selection"), QKeySequence(tr("Ctrl+L")), [this] { command("lock"); });
-  QAction* unlock = add(edit, tr("Unloc&k selection"), QKeySequence(tr("Ctrl+Shift+L")), [this] { command("unlock"); });
-  add(edit, tr("Select &none"), QKeySequence(tr("Ctrl+Shift+A")), [this] { command("select-none"); });
-  add(edit, tr("Roll &up (undo drill-down / close ghost view)"), QKeySequence(tr("Ctrl+U")), [this] { command("roll-up"); });
+  QAction* group = add(edit, tr("&Group selection"), QKeySequence(tr("Ctrl+G")), [this] { command(kernel::GroupCommand{}); });
+  QAction* ungroup = add(edit, tr("U&ngroup selection"), QKeySequence(tr("Ctrl+Shift+G")), [this] { command(kernel::UngroupCommand{}); });
+  QAction* lock = add(edit, tr("&Lock selection"), QKeySequence(tr("Ctrl+L")), [this] { command(kernel::LockCommand{}); });
+  QAction* unlock = add(edit, tr("Unloc&k selection"), QKeySequence(tr("Ctrl+Shift+L")), [this] { command(kernel::UnlockCommand{}); });
+  add(edit, tr("Select &none"), QKeySequence(tr("Ctrl+Shift+A")), [this] { command(kernel::SelectNoneCommand{}); });
+  add(edit, tr("Roll &up (undo drill-down / close ghost view)"), QKeySequence(tr("Ctrl+U")), [this] { command(kernel::RollUpCommand{}); });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   add(viewMenu, tr("&Reset camera"), QKeySequence(tr("Home")), [this] {
@@ -335,12 +335,9 @@ void MainWindow::fillRendererMenu() {
   }
 }
 
-void MainWindow::command(const std::string& name) {
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Command;
-  op.name = name;
+void MainWindow::command(const kernel::SessionOperation& operation) {
   try {
-    document_.apply(op);
+    document_.apply(operation);
   } catch (const kernel::InputError& e) {
     showMessage(QString::fromStdString(e.what()));
   }

@@ -89,7 +89,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void buildDocks();
-  void command(const std::string& name);
+  void command(const kernel::SessionOperation& operation);
   void chooseFileToOpen();
   void chooseFolderToOpen();
   /// Sets `options.series` for the DICOM folder `path`, asking when it holds several series.

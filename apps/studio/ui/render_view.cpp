@@ -410,13 +410,12 @@ void RenderView::finishSketch() {
     pendingTransfer_ = 2;
     return;
   }
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Sketch;
+  kernel::SketchOperation op;
   op.color = sketchColor_;
-  op.name = recognition.gesture;  // as a parsed session has it (the report reads it)
+  op.gesture = recognition.gesture;  // as a parsed session has it (the report reads it)
   if (pendingTransfer_ == 2) {
-    op.name = "arrow";
-    op.points = arrow_, op.sourcePoints = source_, op.destinationPoints = points;
+    op.gesture = "arrow";
+    op.points = arrow_, op.source = source_, op.destination = points;
     pendingTransfer_ = 0;
     label_ = tr("style transfer");
     emit gestureRecognized(label_);
@@ -443,20 +442,13 @@ void RenderView::finishAnnotation() {
   if (points.empty()) return;
   const QString text = textProvider_ ? textProvider_() : QString();
   if (text.trimmed().isEmpty()) return;
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Annotate;
-  op.points = points;
-  op.text = text.toStdString();
-  applyOrReport(op);
+  applyOrReport(kernel::AnnotateOperation{points, text.toStdString()});
 }
 
 void RenderView::finishSplit() {
   const auto points = strokePoints();
   if (points.size() < 2) return;
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Split;
-  op.points = points;
-  applyOrReport(op);  // the new branch appears in the branch list; the image is unchanged until one side is edited
+  applyOrReport(kernel::SplitOperation{points});  // the new branch appears in the branch list; the image is unchanged until one side is edited
 }
 
 void RenderView::rotate(double degreesAzimuth, double degreesElevation) {

@@ -41,7 +41,7 @@ class RenderView : public QWidget {
   void setMode(EditMode mode);
   EditMode mode() const { return mode_; }
   /// The tool operation a paint stroke starts (tool, parameters, scope, brush), from the palette.
-  void setToolOperation(std::function<kernel::SessionOperation()> provider) { toolOperation_ = std::move(provider); }
+  void setToolOperation(std::function<kernel::ToolOperation()> provider) { toolOperation_ = std::move(provider); }
   /// The colour of colored lines (sketch mode), components in [0,1].
   void setSketchColor(const std::array<float, 3>& color) { sketchColor_ = color; }
   /// Asks for an annotation's text (default: a dialog); an empty answer cancels.
@@ -112,7 +112,7 @@ class RenderView : public QWidget {
 
   StudioDocument& document_;
   EditMode mode_ = EditMode::Navigate;  // a stray click must not edit: painting is chosen
-  std::function<kernel::SessionOperation()> toolOperation_;
+  std::function<kernel::ToolOperation()> toolOperation_;
   std::function<QString()> textProvider_;
   std::function<bool(const QString&)> confirm_;
   std::array<float, 3> sketchColor_{1.f, 0.3f, 0.1f};

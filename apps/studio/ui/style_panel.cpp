@@ -203,26 +203,19 @@ bool StylePanel::apply(const kernel::SessionOperation& op) {
 
 bool StylePanel::setStyled(bool on) {
   if (selection_.empty() || on == styled_) return false;
-  kernel::SessionOperation op;
-  op.name = "style";
-  if (on) op.litSphere = style_;  // the default style, or the one shown
-  return apply(op);
+  kernel::StyleCommand command;
+  if (on) command.style = style_;  // the default style, or the one shown
+  return apply(command);
 }
 
 bool StylePanel::setStyle(const kernel::LitSphereStyle& style) {
   if (selection_.empty() || (styled_ && style == style_)) return false;
-  kernel::SessionOperation op;
-  op.name = "style";
-  op.litSphere = style;
-  return apply(op);
+  return apply(kernel::StyleCommand{style});
 }
 
 bool StylePanel::setLight(const lwv::Vec3& direction) {
   if (!document_.isOpen() || direction == light_) return false;
-  kernel::SessionOperation op;
-  op.name = "light";
-  op.light = direction;
-  return apply(op);
+  return apply(kernel::LightCommand{direction});
 }
 
 }  // namespace lwv::studio

@@ -79,14 +79,10 @@ void TransferFunctionEditor::commit(const kernel::TransferFunctionSpec& points) 
     reload();
     return;
   }
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Command;
-  op.name = "set-tf";
-  op.tfPoints = points.points;
-  op.tfBranches = branches_;  // never empty: an empty set would mean every branch
-  points_ = points;           // kept by reload, as they reproduce the row set from them
+  const kernel::SetTfCommand setTf{points.points, branches_};  // never empty: an empty set would mean every branch
+  points_ = points;  // kept by reload, as they reproduce the row set from them
   try {
-    document_.apply(op);
+    document_.apply(setTf);
   } catch (const kernel::InputError& e) {
     error_ = QString::fromStdString(e.what());
     reload();

@@ -181,11 +181,10 @@ bool ToolPalette::setParameter(const std::string& name, const lwv::ParameterValu
   return true;
 }
 
-kernel::SessionOperation ToolPalette::currentOperation() const {
-  kernel::SessionOperation op;
-  op.kind = kernel::SessionOperation::Kind::Tool;
-  op.name = current_.toStdString();
-  if (const auto it = values_.find(op.name); it != values_.end()) op.parameters = it->second;
+kernel::ToolOperation ToolPalette::currentOperation() const {
+  kernel::ToolOperation op;
+  op.tool = current_.toStdString();
+  if (const auto it = values_.find(op.tool); it != values_.end()) op.parameters = it->second;
   switch (scope_->currentIndex()) {
     case 1: op.scope = lwv::Scope::Local; break;
     case 2: op.scope = lwv::Scope::Group; break;

@@ -28,7 +28,7 @@ class ToolPalette : public QWidget {
   explicit ToolPalette(const kernel::PluginHost& host, QWidget* parent = nullptr);
 
   /// The operation a paint stroke with the current tool starts (points empty).
-  kernel::SessionOperation currentOperation() const;
+  kernel::ToolOperation currentOperation() const;
   QString currentTool() const { return current_; }
   QStringList toolNames() const;
   void selectTool(const QString& name);

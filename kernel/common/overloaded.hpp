@@ -1,0 +1,12 @@
+// The visitor of std::visit made of one lambda per alternative:
+//   std::visit(Overloaded{[](const A& a) {...}, [](const B& b) {...}}, variant);
+#pragma once
+
+namespace lwv::kernel {
+
+template <typename... Functions>
+struct Overloaded : Functions... {
+  using Functions::operator()...;
+};
+
+}  // namespace lwv::kernel
