@@ -8,6 +8,7 @@ endif()
 add_library(lwv_studio STATIC
   bench/latency_bench.cpp
   model/branch_histograms.cpp
+  model/crosshair_picker.cpp
   model/feature_fields.cpp
   model/histogram2d_request.cpp
   model/latest_job_worker.cpp
@@ -15,6 +16,8 @@ add_library(lwv_studio STATIC
   model/stroke_queue.cpp
   model/render_worker.cpp
   model/replay_task.cpp
+  model/slice_geometry.cpp
+  model/slice_state.cpp
   model/tf_control_points.cpp
   model/volume_loader.cpp
   ui/annotation_panel.cpp
@@ -27,6 +30,7 @@ add_library(lwv_studio STATIC
   ui/render_view.cpp
   ui/selection_outline.cpp
   ui/series_dialog.cpp
+  ui/slice_view.cpp
   ui/style_panel.cpp
   ui/tf_editor.cpp
   ui/tool_palette.cpp

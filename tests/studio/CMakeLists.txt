@@ -5,7 +5,7 @@ if(NOT TARGET lwv_studio)
 endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 
-add_executable(studio_test studio_test.cpp studio_workers_test.cpp studio_design_aids_test.cpp orientation_marker_test.cpp studio_main.cpp)
+add_executable(studio_test studio_test.cpp studio_workers_test.cpp studio_design_aids_test.cpp orientation_marker_test.cpp studio_slices_test.cpp studio_main.cpp)
 target_link_libraries(studio_test PRIVATE lwv_studio Qt6::Test lwv_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(studio_test PRIVATE LWV_BUILD_PLUGIN_DIR="${LWV_PLUGIN_OUTPUT_DIR}"
   LWV_SLOW_RENDERER_DIR="${PROJECT_BINARY_DIR}/tests/fixtures/plugins/slow"

@@ -176,6 +176,14 @@ std::vector<lwv::RayTrace> StudioDocument::trace(const std::vector<lwv::PixelPoi
   return renderer_->trace(pixels);
 }
 
+std::vector<lwv::RayTrace> StudioDocument::traceView(const kernel::SessionView& view, const lwv::RenderSettings& settings,
+                                                     const std::vector<lwv::PixelPoint>& pixels) {
+  auto lock = lockEngineFirst();
+  if (!renderer_) return {};
+  syncViewOf(view, settings, 1.0);
+  return renderer_->trace(pixels);
+}
+
 kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& operation) {
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   settle();

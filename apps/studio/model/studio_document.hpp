@@ -63,6 +63,9 @@ class StudioDocument : public QObject {
   }
   /// The branches shown: the bundle's with the document's splits (the branch list, the TF plot).
   const lwv::BranchList& branches() const { return renderer_->branches(); }
+  /// The labels drawn: the bundle's with the document's splits (the slice views' overlay). Splits
+  /// change only on the GUI thread, so the GUI thread reads them without the lock.
+  lwv::LabelView labels() const { return renderer_->labels(); }
 
   QString rendererName() const;
   /// Switches renderer; throws InputError (naming the renderer and why) and keeps the old one.
@@ -85,6 +88,10 @@ class StudioDocument : public QObject {
   lwv::Image renderFrame(const FrameRequest& request, const std::atomic<bool>* cancel, lwv::RenderStats* stats);
   /// The rays under pixels of the current view, at full quality.
   std::vector<lwv::RayTrace> trace(const std::vector<lwv::PixelPoint>& pixels);
+  /// The rays under pixels of `view` at full quality, from any thread (a click's hit point, traced
+  /// off the GUI thread): a full frame in flight gives way and is rendered again after.
+  std::vector<lwv::RayTrace> traceView(const kernel::SessionView& view, const lwv::RenderSettings& settings,
+                                       const std::vector<lwv::PixelPoint>& pixels);
 
   /// Applies one operation as one undo step and records it; returns what it changed (the
   /// report of `lwv apply --report`, without the changed pixels: no image is rendered for it).

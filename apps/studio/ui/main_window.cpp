@@ -18,6 +18,7 @@
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QSet>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolBar>
@@ -38,6 +39,7 @@
 #include "ui/ghost_window.hpp"
 #include "ui/raw_volume_dialog.hpp"
 #include "ui/series_dialog.hpp"
+#include "ui/slice_view.hpp"
 #include "ui/tf_editor.hpp"
 #include "ui/tool_palette.hpp"
 
@@ -47,7 +49,7 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   setWindowTitle("lwv-studio[*]");
   view_ = new RenderView(document_, this);
   view_->setObjectName("render-view");
-  setCentralWidget(view_);
+  buildSliceViews();
   setAcceptDrops(true);
   buildDocks();
   buildMenus();
@@ -60,6 +62,10 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
   resize(1280, 800);
 
   view_->setToolOperation([this] { return palette_->currentOperation(); });
+  for (SliceView* slice : slices_) {
+    slice->setToolOperation([this] { return palette_->currentOperation(); });
+    connect(slice, &SliceView::message, this, &MainWindow::showMessage);
+  }
   view_->setSketchColor(palette_->sketchColor());
   connect(palette_, &ToolPalette::sketchColorChanged, view_, &RenderView::setSketchColor);
   connect(view_, &RenderView::message, this, &MainWindow::showMessage);
@@ -127,6 +133,57 @@ MainWindow::MainWindow(const kernel::PluginHost& host, QWidget* parent) : QMainW
 
 // The view's worker renders from the document, a member destroyed before the child widgets.
 MainWindow::~MainWindow() { view_->stopRendering(); }
+
+// The central widget: two rows of two (axial | 3-D over sagittal | coronal), the slices hidden
+// until View ▸ Slice views: then the 3-D view has the whole centre, as before.
+void MainWindow::buildSliceViews() {
+  auto* rows = new QSplitter(Qt::Vertical, this);
+  rows->setObjectName("slice-layout");
+  auto* top = new QSplitter(Qt::Horizontal, rows);
+  bottomRow_ = new QSplitter(Qt::Horizontal, rows);
+  for (SliceAxis axis : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal})
+    slices_[static_cast<std::size_t>(axis)] = new SliceView(document_, sliceState_, axis, this);
+  top->addWidget(sliceView(SliceAxis::Axial));
+  top->addWidget(view_);
+  bottomRow_->addWidget(sliceView(SliceAxis::Sagittal));
+  bottomRow_->addWidget(sliceView(SliceAxis::Coronal));
+  rows->addWidget(top);
+  rows->addWidget(bottomRow_);
+  for (QSplitter* s : {top, bottomRow_, rows}) s->setChildrenCollapsible(false);
+  sliceView(SliceAxis::Axial)->hide();
+  bottomRow_->hide();
+  setCentralWidget(rows);
+
+  connect(&document_, &StudioDocument::opened, this, [this] {
+    const auto& v = document_.bundle().volume;
+    sliceState_.reset(v.dims, v.minValue, v.maxValue);
+  });
+  connect(&sliceState_, &SliceState::crosshairChanged, this, &MainWindow::followCrosshair);
+  connect(view_, &RenderView::clicked, this, [this](const QPointF& p) {
+    if (slicesShown_) picker_.pick(p.x(), p.y());
+  });
+  connect(&picker_, &CrosshairPicker::picked, this, [this](const std::array<int, 3>& voxel) { sliceState_.setCrosshair(voxel); });
+  connect(&picker_, &CrosshairPicker::missed, this, [this](const QString& why) {
+    showMessage(why.isEmpty() ? tr("Nothing visible under the click: the crosshair stays") : why);
+  });
+}
+
+void MainWindow::followCrosshair() {
+  view_->setCrosshairMarker(slicesShown_ && document_.isOpen() ? std::optional(sliceState_.crosshair()) : std::nullopt);
+}
+
+void MainWindow::setSliceViewsShown(bool shown) {
+  slicesShown_ = shown;
+  sliceView(SliceAxis::Axial)->setVisible(shown);
+  bottomRow_->setVisible(shown);
+  if (slicesAction_) slicesAction_->setChecked(shown);
+  if (shown) {  // the four views the same size
+    auto* rows = static_cast<QSplitter*>(centralWidget());
+    rows->setSizes({rows->height() / 2, rows->height() / 2});
+    for (QSplitter* row : {static_cast<QSplitter*>(view_->parentWidget()), bottomRow_}) row->setSizes({row->width() / 2, row->width() / 2});
+  }
+  followCrosshair();
+}
 
 void MainWindow::buildDocks() {
   auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
@@ -220,6 +277,27 @@ void MainWindow::buildMenus() {
     GalleryDialog gallery(document_, this);
     gallery.exec();
   });
+  slicesAction_ = add(viewMenu, tr("&Slice views (four-up)"), QKeySequence(tr("F6")), [this](bool on) { setSliceViewsShown(on); });
+  slicesAction_->setCheckable(true);
+  slicesAction_->setObjectName("view:slices");
+  QAction* overlay = add(viewMenu, tr("&Label overlay in the slices"), QKeySequence(tr("Shift+F6")),
+                         [this](bool on) { sliceState_.setOverlayOn(on); });
+  overlay->setCheckable(true);
+  overlay->setChecked(true);
+  overlay->setObjectName("view:overlay");
+  // Window/level presets of the volume (its full range; CT presets in Hounsfield units).
+  QMenu* windows = viewMenu->addMenu(tr("&Window/level"));
+  windows->setObjectName("window-level");
+  connect(&sliceState_, &SliceState::volumeChanged, this, [this, windows] {
+    windows->clear();
+    int n = 0;
+    for (const auto& preset : windowPresets(sliceState_.minValue(), sliceState_.maxValue())) {
+      QAction* a = windows->addAction(tr("%1 (W %2, L %3)").arg(preset.name).arg(preset.windowLevel.window, 0, 'g', 5).arg(preset.windowLevel.level, 0, 'g', 5));
+      if (n++ == 0) a->setShortcut(QKeySequence(tr("Ctrl+F6")));  // the reset
+      const WindowLevel wl = preset.windowLevel;
+      connect(a, &QAction::triggered, this, [this, wl] { sliceState_.setWindowLevel(wl); });
+    }
+  });
   rendererMenu_ = viewMenu->addMenu(tr("Re&nderer"));
   fillRendererMenu();
   // A closed panel comes back from here (before, only from a toolbar's context menu).
@@ -248,7 +326,7 @@ void MainWindow::buildMenus() {
     a->setData(static_cast<int>(mode));
     modes_->addAction(a);
     const EditMode m = mode;
-    connect(a, &QAction::triggered, this, [this, m] { view_->setMode(m); });
+    connect(a, &QAction::triggered, this, [this, m] { setMode(m); });
   }
   bar->addSeparator();
   for (QAction* a : {group, ungroup, lock, unlock}) bar->addAction(a);
@@ -274,6 +352,7 @@ QList<QPair<QString, QString>> MainWindow::keyboardShortcuts() const {
   walk(menuBar()->actions());
   for (QToolBar* bar : findChildren<QToolBar*>()) walk(bar->actions());
   for (const auto& [what, keys] : RenderView::viewKeys()) rows.append({what, keys});
+  for (const auto& [what, keys] : SliceView::viewKeys()) rows.append({what, keys});
   return rows;
 }
 
@@ -303,6 +382,7 @@ void MainWindow::showShortcuts() {
 
 void MainWindow::setMode(EditMode mode) {
   view_->setMode(mode);
+  for (SliceView* slice : slices_) slice->setMode(mode);
   for (QAction* a : modes_->actions()) a->setChecked(a->data().toInt() == static_cast<int>(mode));
 }
 

@@ -13,6 +13,8 @@
 #include <array>
 #include <optional>
 
+#include "model/crosshair_picker.hpp"
+#include "model/slice_state.hpp"
 #include "model/studio_document.hpp"
 #include "render/view_presets.hpp"
 #include "model/replay_task.hpp"
@@ -23,6 +25,7 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QProgressDialog;
+class QSplitter;
 
 namespace lwv::studio {
 
@@ -32,6 +35,7 @@ class Histogram2DPanel;
 class StylePanel;
 class GhostWindow;
 class ToolPalette;
+class SliceView;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -80,6 +84,14 @@ class MainWindow : public QMainWindow {
   /// View ▸ View from: anterior, posterior, left, right, superior, inferior (kernel::ViewPreset order).
   const QList<QAction*>& presetActions() const { return presets_; }
 
+  /// View ▸ Slice views (F6): the four-up layout — axial top left, the 3-D view top right, sagittal
+  /// bottom left, coronal bottom right (Slicer's) — or the 3-D view alone.
+  void setSliceViewsShown(bool shown);
+  bool sliceViewsShown() const { return slicesShown_; }
+  SliceView* sliceView(SliceAxis axis) const { return slices_[static_cast<std::size_t>(axis)]; }
+  SliceState& sliceState() { return sliceState_; }
+  CrosshairPicker& crosshairPicker() { return picker_; }
+
  protected:
   void closeEvent(QCloseEvent* event) override;
   /// A file or a folder dropped on the window opens as File ▸ Open would open it.
@@ -114,10 +126,18 @@ class MainWindow : public QMainWindow {
   void showShortcuts();
 
   StudioDocument document_;
+  SliceState sliceState_;
+  CrosshairPicker picker_{document_};  // (after the document: its worker stops first)
   VolumeLoader loader_;
   ReplayTask replay_;
   QProgressDialog* replayProgress_ = nullptr;
   RenderView* view_;
+  std::array<SliceView*, 3> slices_{};  // axial, coronal, sagittal (SliceAxis order)
+  QSplitter* bottomRow_ = nullptr;
+  QAction* slicesAction_ = nullptr;
+  bool slicesShown_ = false;
+  void buildSliceViews();
+  void followCrosshair();
   ToolPalette* palette_ = nullptr;
   BranchPanel* branches_ = nullptr;
   TransferFunctionEditor* tfEditor_ = nullptr;

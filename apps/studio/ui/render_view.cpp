@@ -111,6 +111,12 @@ void RenderView::cancelPending() {
 
 QImage RenderView::frame() { return grab().toImage(); }
 
+void RenderView::setCrosshairMarker(std::optional<std::array<int, 3>> voxel) {
+  if (voxel == crosshair_) return;
+  crosshair_ = voxel;
+  update();
+}
+
 void RenderView::stopRendering() {
   if (stopped_) return;
   stopped_ = true;
@@ -260,6 +266,21 @@ void RenderView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
     p.drawEllipse(cursor_, r, r);
   }
+  if (crosshair_) {  // the slices' crosshair where it lies (in front of or behind what shows)
+    const auto& v = document_.bundle().volume;
+    const lwv::Vec3 world{(*crosshair_)[0] * v.spacing[0], (*crosshair_)[1] * v.spacing[1], (*crosshair_)[2] * v.spacing[2]};
+    double px = 0, py = 0;
+    if (lwv::projectToPixel(document_.camera(), document_.view().viewport(), world, px, py)) {
+      p.setRenderHint(QPainter::Antialiasing);
+      for (const auto& [colour, width] : {std::pair{QColor(0, 0, 0, 160), 3.0}, std::pair{QColor(255, 230, 60), 1.5}}) {
+        p.setPen(QPen(colour, width));
+        p.drawLine(QPointF(px - 7, py), QPointF(px - 2, py));
+        p.drawLine(QPointF(px + 2, py), QPointF(px + 7, py));
+        p.drawLine(QPointF(px, py - 7), QPointF(px, py - 2));
+        p.drawLine(QPointF(px, py + 2), QPointF(px, py + 7));
+      }
+    }
+  }
   drawOrientationMarker(p);
   if (shownScale_ < 1.0) {  // a coarse image on screen: the full one is on its way
     p.setPen(QColor(230, 230, 230, 200));
@@ -288,7 +309,8 @@ bool RenderView::inside(const QPointF& p) const { return p.x() >= 0 && p.y() >= 
 
 void RenderView::mousePressEvent(QMouseEvent* e) {
   setFocus();
-  last_ = cursor_ = e->position();
+  last_ = cursor_ = pressed_ = e->position();
+  dragged_ = false;
   if (!document_.isOpen()) return;
   const bool navigate = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
                         (e->button() == Qt::LeftButton && (mode_ == EditMode::Navigate || e->modifiers() & Qt::AltModifier));
@@ -321,6 +343,11 @@ void RenderView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF d = e->position() - last_;
   cursor_ = e->position();
   if (drag_ == Drag::Paint || drag_ == Drag::Sketch) hand_.add({e->position().x(), e->position().y(), e->timestamp()});
+  if ((drag_ == Drag::Rotate || drag_ == Drag::Pan) && !dragged_) {  // a click moves less than this
+    const QPointF moved = e->position() - pressed_;
+    if (std::hypot(moved.x(), moved.y()) < 3.0) return;
+    dragged_ = true;
+  }
   switch (drag_) {
     case Drag::Rotate:
       rotate(-0.4 * d.x(), 0.4 * d.y());
@@ -341,11 +368,13 @@ void RenderView::mouseMoveEvent(QMouseEvent* e) {
   update();
 }
 
-void RenderView::mouseReleaseEvent(QMouseEvent*) {
+void RenderView::mouseReleaseEvent(QMouseEvent* e) {
   const Drag was = drag_;
   drag_ = Drag::None;
   setCursor(mode_ == EditMode::Navigate ? Qt::OpenHandCursor : Qt::CrossCursor);
-  if (was == Drag::Paint) {
+  if (was == Drag::Rotate && !dragged_ && e->button() == Qt::LeftButton && mode_ == EditMode::Navigate) {
+    emit clicked(e->position());
+  } else if (was == Drag::Paint) {
     document_.finishToolStroke();  // recorded when the worker is done (StudioDocument::changed)
   } else if (was == Drag::Sketch) {
     drag_ = Drag::Sketch;  // keep drawing the stroke until it is handled

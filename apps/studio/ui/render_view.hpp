@@ -69,6 +69,9 @@ class RenderView : public QWidget {
   /// Cancels a pending style transfer or a stroke in progress.
   void cancelPending();
   bool styleTransferPending() const { return pendingTransfer_ != 0; }
+  /// The slice views' crosshair (a voxel), drawn as a small cross where it lies in the view; none
+  /// while the slice views are hidden.
+  void setCrosshairMarker(std::optional<std::array<int, 3>> voxel);
 
  signals:
   void frameRendered(double milliseconds, quint64 samples, double imageScale);
@@ -76,6 +79,9 @@ class RenderView : public QWidget {
   void gestureRecognized(const QString& name);
   /// Hints and refusals for the status bar.
   void message(const QString& text);
+  /// A left click in Navigate mode (pressed and released without dragging): the slice views'
+  /// crosshair goes to the point it hit.
+  void clicked(const QPointF& position);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -131,7 +137,9 @@ class RenderView : public QWidget {
   QTimer refineTimer_, antsTimer_, labelTimer_;
 
   Drag drag_ = Drag::None;
-  QPointF last_, cursor_;
+  QPointF last_, cursor_, pressed_;
+  bool dragged_ = false;  // the left button moved the camera since the press: no click
+  std::optional<std::array<int, 3>> crosshair_;
   std::vector<QPointF> stroke_;
   QString label_;
   int antsOffset_ = 0;

@@ -1,0 +1,234 @@
+#include "ui/slice_view.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lwv::studio {
+
+namespace {
+
+// Slicer's colours: the red (axial), green (coronal) and yellow (sagittal) slice views.
+QColor colourOf(SliceAxis axis) {
+  switch (axis) {
+    case SliceAxis::Axial: return QColor(240, 80, 70);
+    case SliceAxis::Coronal: return QColor(110, 200, 90);
+    case SliceAxis::Sagittal: return QColor(240, 210, 70);
+  }
+  return Qt::white;
+}
+
+constexpr double kClickSlop = 3.0;  // pixels a press may move and still be a click
+
+}  // namespace
+
+SliceView::SliceView(StudioDocument& document, SliceState& state, SliceAxis axis, QWidget* parent)
+    : QWidget(parent), document_(document), state_(state), axis_(axis) {
+  setObjectName(QStringLiteral("slice:") + sliceAxisName(axis).toLower());
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(64, 64);
+  setCursor(Qt::CrossCursor);
+  connect(&state_, &SliceState::volumeChanged, this, [this] {
+    updateGeometry();
+    invalidate();
+  });
+  connect(&state_, &SliceState::crosshairChanged, this, [this] {
+    if (sliceIndex() != imageIndex_) dirty_ = true;  // another slice; else only the lines move
+    update();
+  });
+  connect(&state_, &SliceState::windowLevelChanged, this, &SliceView::invalidate);
+  connect(&state_, &SliceState::overlayChanged, this, &SliceView::invalidate);
+  connect(&document_, &StudioDocument::changed, this, [this] {
+    colours_.clear();  // the colours (and, after a split, the labels) are read again
+    invalidate();
+  });
+  if (document_.isOpen()) updateGeometry();
+}
+
+void SliceView::updateGeometry() {
+  if (!document_.isOpen()) return;
+  const auto& v = document_.bundle().volume;
+  geometry_ = sliceGeometry(axis_, v.dims, v.spacing, v.orientation);
+}
+
+void SliceView::invalidate() {
+  dirty_ = true;
+  update();
+}
+
+int SliceView::sliceIndex() const { return state_.crosshair()[static_cast<std::size_t>(geometry_.nAxis)]; }
+
+const QImage& SliceView::sliceImage() {
+  if (!dirty_ || !document_.isOpen()) return image_;
+  if (colours_.empty()) colours_ = overlayColours(document_.edits().table());  // (settles a stroke first)
+  const auto& volume = document_.bundle().volume;
+  SliceStyle style;
+  style.windowLevel = state_.windowLevel();
+  style.overlayOpacity = state_.overlayOpacity();
+  imageIndex_ = sliceIndex();
+  image_ = studio::sliceImage(volume.view(), document_.labels(), colours_, geometry_, imageIndex_, style);
+  dirty_ = false;
+  return image_;
+}
+
+QRectF SliceView::imageRect() const {
+  const double w = std::max(1, geometry_.width) * geometry_.pixelWidth, h = std::max(1, geometry_.height) * geometry_.pixelHeight;
+  const double scale = std::min(width() / w, height() / h);
+  const double dw = w * scale, dh = h * scale;
+  return {(width() - dw) / 2, (height() - dh) / 2, dw, dh};
+}
+
+QPointF SliceView::positionOf(const std::array<int, 3>& voxel) const {
+  const auto p = geometry_.pixelOf(voxel);
+  const QRectF r = imageRect();
+  return {r.left() + (p[0] + 0.5) * r.width() / std::max(1, geometry_.width),
+          r.top() + (p[1] + 0.5) * r.height() / std::max(1, geometry_.height)};
+}
+
+std::optional<std::array<int, 3>> SliceView::voxelAt(const QPointF& position) const {
+  const QRectF r = imageRect();
+  if (!document_.isOpen() || r.isEmpty()) return std::nullopt;
+  const int column = static_cast<int>(std::floor((position.x() - r.left()) / r.width() * geometry_.width));
+  const int row = static_cast<int>(std::floor((position.y() - r.top()) / r.height() * geometry_.height));
+  if (column < 0 || row < 0 || column >= geometry_.width || row >= geometry_.height) return std::nullopt;
+  return geometry_.voxelAt(column, row, sliceIndex());
+}
+
+std::vector<std::pair<QString, QString>> SliceView::viewKeys() {
+  return {{tr("Slice views: window/level"), tr("Left-drag (right: wider, down: brighter)")},
+          {tr("Slice views: move the crosshair"), tr("Click, Shift+drag or Shift+move; a click in the 3-D view (Navigate)")},
+          {tr("Slice views: next / previous slice"), tr("Mouse wheel, Up / Down, Page Up / Page Down")}};
+}
+
+void SliceView::setMode(EditMode mode) {
+  mode_ = mode;
+  drag_ = Drag::None;
+  update();
+}
+
+void SliceView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), Qt::black);
+  const QColor own = colourOf(axis_);
+  if (!document_.isOpen()) return;
+  const QImage& image = sliceImage();
+  const QRectF r = imageRect();
+  p.setRenderHint(QPainter::SmoothPixmapTransform, false);  // voxels as voxels, as the labels are
+  p.drawImage(r, image);
+  // The crosshair: the planes of the other two views, each in its view's colour.
+  const QPointF c = positionOf(state_.crosshair());
+  for (SliceAxis other : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal}) {
+    if (other == axis_) continue;
+    const auto& v = document_.bundle().volume;
+    const int normal = sliceGeometry(other, v.dims, v.spacing, v.orientation).nAxis;
+    QColor colour = colourOf(other);
+    colour.setAlpha(200);
+    p.setPen(QPen(colour, 1.0));
+    if (normal == geometry_.uAxis) p.drawLine(QPointF(c.x(), r.top()), QPointF(c.x(), r.bottom()));
+    else if (normal == geometry_.vAxis) p.drawLine(QPointF(r.left(), c.y()), QPointF(r.right(), c.y()));
+  }
+  if (drag_ == Drag::Paint && stroke_.size() > 1) {
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(255, 255, 255, 140), 1.5));
+    for (std::size_t i = 1; i < stroke_.size(); ++i) p.drawLine(stroke_[i - 1], stroke_[i]);
+  }
+  // Top left: the view's name in its colour, the slice; bottom left: window/level and the voxel
+  // under the mouse with its value, in the volume's units.
+  p.setPen(own);
+  p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignTop | Qt::AlignLeft,
+             tr("%1  %2 / %3").arg(sliceAxisName(axis_)).arg(sliceIndex() + 1).arg(geometry_.depth));
+  p.setPen(QColor(220, 220, 220));
+  QString text = tr("W %1  L %2").arg(state_.windowLevel().window, 0, 'g', 5).arg(state_.windowLevel().level, 0, 'g', 5);
+  if (underMouse())
+    if (const auto voxel = voxelAt(cursor_)) {
+      const auto& v = document_.bundle().volume;
+      const std::size_t i = lwv::voxelIndex(v.dims, static_cast<std::uint32_t>((*voxel)[0]), static_cast<std::uint32_t>((*voxel)[1]),
+                                            static_cast<std::uint32_t>((*voxel)[2]));
+      text += tr("   (%1, %2, %3) = %4  branch %5")
+                  .arg((*voxel)[0])
+                  .arg((*voxel)[1])
+                  .arg((*voxel)[2])
+                  .arg(v.view().valueAt(i), 0, 'g', 6)
+                  .arg(document_.labels().data[i]);
+    }
+  p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft, text);
+  if (mode_ == EditMode::Paint && underMouse() && toolOperation_) {  // the brush, in screen pixels
+    const double radius = toolOperation_().brush;
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
+    p.drawEllipse(cursor_, radius, radius);
+  }
+  if (hasFocus()) {
+    p.setPen(QPen(own, 2.0));
+    p.drawRect(rect().adjusted(1, 1, -1, -1));
+  }
+}
+
+void SliceView::moveCrosshairTo(const QPointF& position) {
+  if (const auto voxel = voxelAt(position)) state_.setCrosshair(*voxel);
+}
+
+void SliceView::mousePressEvent(QMouseEvent* e) {
+  setFocus();
+  cursor_ = pressed_ = e->position();
+  if (!document_.isOpen() || e->button() != Qt::LeftButton) return;
+  if (e->modifiers() & Qt::ShiftModifier) {
+    drag_ = Drag::Crosshair;
+    moveCrosshairTo(e->position());
+    return;
+  }
+  drag_ = Drag::Pending;  // a click (crosshair) or a drag (window/level), told apart by the motion
+  pressedWindow_ = state_.windowLevel();
+}
+
+void SliceView::mouseMoveEvent(QMouseEvent* e) {
+  cursor_ = e->position();
+  const QPointF d = e->position() - pressed_;
+  if (drag_ == Drag::Pending && std::hypot(d.x(), d.y()) > kClickSlop) drag_ = Drag::WindowLevel;
+  switch (drag_) {
+    case Drag::WindowLevel:
+      state_.setWindowLevel(dragged(pressedWindow_, d.x(), d.y(), state_.maxValue() - state_.minValue()));
+      break;
+    case Drag::Crosshair:
+      moveCrosshairTo(e->position());
+      break;
+    case Drag::None:
+      if (e->modifiers() & Qt::ShiftModifier) moveCrosshairTo(e->position());  // Slicer's Shift+move
+      break;
+    case Drag::Pending:
+    case Drag::Paint:
+      break;
+  }
+  update();
+}
+
+void SliceView::mouseReleaseEvent(QMouseEvent* e) {
+  const Drag was = drag_;
+  drag_ = Drag::None;
+  if (was == Drag::Pending || was == Drag::Crosshair) moveCrosshairTo(e->position());  // a click, or where a Shift+drag ends
+  update();
+}
+
+void SliceView::wheelEvent(QWheelEvent* e) {
+  if (!document_.isOpen()) return;
+  const int steps = e->angleDelta().y() / 120;
+  if (steps != 0) state_.step(geometry_.nAxis, steps);
+}
+
+void SliceView::keyPressEvent(QKeyEvent* e) {
+  if (!document_.isOpen()) return QWidget::keyPressEvent(e);
+  switch (e->key()) {
+    case Qt::Key_Up: state_.step(geometry_.nAxis, 1); break;
+    case Qt::Key_Down: state_.step(geometry_.nAxis, -1); break;
+    case Qt::Key_PageUp: state_.step(geometry_.nAxis, std::max(1, geometry_.depth / 10)); break;
+    case Qt::Key_PageDown: state_.step(geometry_.nAxis, -std::max(1, geometry_.depth / 10)); break;
+    default: QWidget::keyPressEvent(e); return;
+  }
+}
+
+}  // namespace lwv::studio

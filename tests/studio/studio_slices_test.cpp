@@ -1,0 +1,334 @@
+// The slice views (issue 27 item 6): a synthetic volume with known values — two balls of different
+// density over a gradient, every voxel's value a function of its position — opened in the window
+// with the slices shown. The slices' pixels are checked against the voxels they must show, for a
+// given window/level; the overlay against the branches' colours; the crosshair against clicks in
+// a slice and in the 3-D view.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QTest>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "bundle/bundle.hpp"
+#include "model/slice_geometry.hpp"
+#include "session/session.hpp"
+#include "temp_dir.hpp"
+#include "ui/main_window.hpp"
+#include "ui/slice_view.hpp"
+
+using namespace lwv::studio;
+
+namespace {
+
+constexpr std::uint32_t kNx = 40, kNy = 30, kNz = 24;
+constexpr std::array<double, 3> kBallA{12, 15, 12}, kBallB{28, 15, 12};
+
+// Two balls (A denser than B) over a gentle gradient: every voxel's value is distinct enough that
+// a slice shown the wrong way round, or the wrong slice, reads other values.
+double valueAt(double x, double y, double z) {
+  auto ball = [&](const std::array<double, 3>& c, double peak) {
+    const double r2 = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
+    return peak * std::exp(-r2 / 30.0);
+  };
+  return 10 + 2 * x + 3 * y + 5 * z + ball(kBallA, 2000) + ball(kBallB, 1200);
+}
+
+lwv::kernel::Volume syntheticVolume() {
+  std::vector<double> values;
+  values.reserve(std::size_t{kNx} * kNy * kNz);
+  for (std::uint32_t z = 0; z < kNz; ++z)
+    for (std::uint32_t y = 0; y < kNy; ++y)
+      for (std::uint32_t x = 0; x < kNx; ++x) values.push_back(valueAt(x, y, z));
+  return lwv::kernel::makeVolume({kNx, kNy, kNz}, lwv::ScalarType::UInt16, values, {1.0, 1.0, 2.0});
+}
+
+QRgb expectedGrey(double value, const WindowLevel& wl) {
+  const int g = toByte(greyOf(value, wl));
+  return qRgb(g, g, g);
+}
+
+// --- the model alone ------------------------------------------------------------------------------
+
+TEST(SliceGeometry, AxialCoronalAndSagittalShowTheirPlanesTheWaySlicerDoes) {
+  const lwv::kernel::Volume volume = syntheticVolume();
+  const lwv::kernel::Orientation identity;  // read as LPS: x to the left, y posterior, z superior
+  const SliceGeometry axial = sliceGeometry(SliceAxis::Axial, volume.dims, volume.spacing, identity);
+  const SliceGeometry coronal = sliceGeometry(SliceAxis::Coronal, volume.dims, volume.spacing, identity);
+  const SliceGeometry sagittal = sliceGeometry(SliceAxis::Sagittal, volume.dims, volume.spacing, identity);
+  EXPECT_EQ((std::array<int, 3>{axial.width, axial.height, axial.depth}), (std::array<int, 3>{40, 30, 24}));
+  EXPECT_EQ((std::array<int, 3>{coronal.width, coronal.height, coronal.depth}), (std::array<int, 3>{40, 24, 30}));
+  EXPECT_EQ((std::array<int, 3>{sagittal.width, sagittal.height, sagittal.depth}), (std::array<int, 3>{30, 24, 40}));
+  EXPECT_EQ(coronal.pixelHeight, 2.0) << "the z spacing: the view keeps the voxels' aspect";
+  // Axial: column x, row y (anterior up); coronal: column x, row from superior down; sagittal:
+  // column from posterior (left) to anterior, row from superior down.
+  EXPECT_EQ(axial.voxelAt(3, 4, 5), (std::array<int, 3>{3, 4, 5}));
+  EXPECT_EQ(coronal.voxelAt(3, 4, 5), (std::array<int, 3>{3, 5, 23 - 4}));
+  EXPECT_EQ(sagittal.voxelAt(3, 4, 5), (std::array<int, 3>{5, 29 - 3, 23 - 4}));
+  for (const SliceGeometry* g : {&axial, &coronal, &sagittal}) {
+    const auto v = g->voxelAt(7, 9, 11);
+    EXPECT_EQ(g->pixelOf(v), (std::array<int, 2>{7, 9}));
+  }
+  // A RAS-like grid (x to the right, y anterior): the axial view flips both, so that the
+  // patient's right is still on the screen's left and anterior up.
+  lwv::kernel::Orientation ras;
+  ras.direction = {-1, 0, 0, 0, -1, 0, 0, 0, 1};
+  ras.patient = true;
+  const SliceGeometry flipped = sliceGeometry(SliceAxis::Axial, volume.dims, volume.spacing, ras);
+  EXPECT_EQ(flipped.voxelAt(0, 0, 5), (std::array<int, 3>{39, 29, 5}));
+}
+
+TEST(SliceGeometry, WindowLevelMapsTheVolumesUnitsToGrey) {
+  const WindowLevel wl{400, 40};  // CT abdomen: −160 black, 240 white
+  EXPECT_EQ(greyOf(-160, wl), 0.0);
+  EXPECT_EQ(greyOf(-1000, wl), 0.0);
+  EXPECT_DOUBLE_EQ(greyOf(40, wl), 0.5);
+  EXPECT_DOUBLE_EQ(greyOf(140, wl), 0.75);
+  EXPECT_EQ(greyOf(240, wl), 1.0);
+  EXPECT_EQ(toByte(greyOf(140, wl)), 191);
+  EXPECT_EQ(fullRange(-1024, 3071), (WindowLevel{4095, 1023.5}));
+  // A drag: 64 pixels right widen the window by 64 × range/256, 32 down lower the level by 32 × range/256.
+  const WindowLevel d = dragged({400, 40}, 64, 32, 4096);
+  EXPECT_DOUBLE_EQ(d.window, 400 + 1024);
+  EXPECT_DOUBLE_EQ(d.level, 40 - 512);
+  EXPECT_GT(dragged({10, 40}, -1000, 0, 4096).window, 0) << "never a window of zero or less";
+  EXPECT_EQ(windowPresets(0, 255).size(), 1u) << "only the full range for a volume not in Hounsfield units";
+  const auto ct = windowPresets(-1024, 3071);
+  ASSERT_EQ(ct.size(), 5u);
+  EXPECT_EQ(ct[4].name, "CT lung");
+  EXPECT_EQ(ct[4].windowLevel, (WindowLevel{1400, -500}));
+}
+
+// --- in the window -----------------------------------------------------------------------------
+
+class StudioSlices : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = new lwv::test::TempDir;
+    const auto bundle = lwv::kernel::makeBundle(syntheticVolume(), "balls.raw", {6, 0.0, lwv::kernel::topology::Measure::Volume});
+    lwv::kernel::writeBundle(bundle, *folder_ / "balls.lwv");
+  }
+  static void TearDownTestSuite() { delete folder_; }
+
+  void SetUp() override {
+    qputenv("LWV_STUDIO_AUTOSAVE_DIR", QByteArray::fromStdString((*folder_ / "autosave").string()));
+    host_.loadFrom({LWV_BUILD_PLUGIN_DIR});
+    window_ = std::make_unique<MainWindow>(host_);
+    window_->setOfferRecovery(false);
+    window_->setPreferredRenderer("cpu");
+    window_->resize(1100, 760);
+    window_->show();
+    window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+    window_->openFile(bundlePath());
+    ASSERT_TRUE(window_->waitForLoad()) << window_->lastError().toStdString();
+    // (A load slower than the progress dialog's minimum duration showed it, which took the
+    // activation; offscreen, it does not always come back by itself. The shortcuts need it.)
+    if (!QTest::qWaitForWindowActive(window_.get(), 1000)) window_->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get()));
+    window_->setSliceViewsShown(true);
+    QApplication::processEvents();
+    window_->renderView()->refine();
+  }
+  void TearDown() override {
+    if (window_) window_->document().discardAutosave();
+    window_.reset();
+  }
+
+  static QString bundlePath() { return QString::fromStdString((*folder_ / "balls.lwv").string()); }
+  StudioDocument& document() const { return window_->document(); }
+  SliceState& state() const { return window_->sliceState(); }
+  SliceView* slice(SliceAxis axis) const { return window_->sliceView(axis); }
+  const lwv::kernel::Volume& volume() const { return document().bundle().volume; }
+  double value(const std::array<int, 3>& v) const {
+    return volume().view().valueAt(lwv::voxelIndex(volume().dims, static_cast<std::size_t>(v[0]), static_cast<std::size_t>(v[1]),
+                                                   static_cast<std::size_t>(v[2])));
+  }
+  lwv::BranchId label(const std::array<int, 3>& v) const {
+    return document().labels().data[lwv::voxelIndex(volume().dims, static_cast<std::size_t>(v[0]), static_cast<std::size_t>(v[1]),
+                                                    static_cast<std::size_t>(v[2]))];
+  }
+  QPoint at(SliceAxis axis, const std::array<int, 3>& voxel) const { return slice(axis)->positionOf(voxel).toPoint(); }
+
+  static lwv::test::TempDir* folder_;
+  lwv::kernel::PluginHost host_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+lwv::test::TempDir* StudioSlices::folder_ = nullptr;
+
+TEST_F(StudioSlices, TheThreeSlicesShowTheVoxelsThroughTheCrosshairInTheWindowLevel) {
+  ASSERT_TRUE(slice(SliceAxis::Axial)->isVisible() && slice(SliceAxis::Coronal)->isVisible() && slice(SliceAxis::Sagittal)->isVisible());
+  state().setOverlayOn(false);
+  const WindowLevel wl{1500, 900};
+  state().setWindowLevel(wl);
+  state().setCrosshair({10, 7, 5});
+  const QImage axial = slice(SliceAxis::Axial)->sliceImage();
+  const QImage coronal = slice(SliceAxis::Coronal)->sliceImage();
+  const QImage sagittal = slice(SliceAxis::Sagittal)->sliceImage();
+  ASSERT_EQ(axial.size(), QSize(40, 30));
+  ASSERT_EQ(coronal.size(), QSize(40, 24));
+  ASSERT_EQ(sagittal.size(), QSize(30, 24));
+  for (int c = 0; c < 40; c += 3)
+    for (int r = 0; r < 24; r += 2) {
+      EXPECT_EQ(axial.pixel(c, r), expectedGrey(value({c, r, 5}), wl)) << "axial " << c << "," << r;
+      EXPECT_EQ(coronal.pixel(c, r), expectedGrey(value({c, 7, 23 - r}), wl)) << "coronal " << c << "," << r;
+      if (c < 30) {
+        EXPECT_EQ(sagittal.pixel(c, r), expectedGrey(value({10, 29 - c, 23 - r}), wl)) << "sagittal " << c << "," << r;
+      }
+    }
+  // (The volume holds the formula rounded to 16 bits.)
+  EXPECT_NEAR(value({12, 15, 5}), valueAt(12, 15, 5), 0.5);
+  // A window/level change shows at once, in the volume's units.
+  const WindowLevel narrow{100, 400};
+  state().setWindowLevel(narrow);
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceImage().pixel(20, 10), expectedGrey(value({20, 10, 5}), narrow));
+  EXPECT_NE(narrow, wl);
+}
+
+TEST_F(StudioSlices, ADragAdjustsWindowLevelAsInSlicerAndTheResetRestoresTheFullRange) {
+  SliceView* axial = slice(SliceAxis::Axial);
+  const WindowLevel start = state().windowLevel();
+  EXPECT_EQ(start, fullRange(volume().minValue, volume().maxValue));
+  const QPoint from = axial->rect().center();
+  QTest::mousePress(axial, Qt::LeftButton, {}, from);
+  QTest::mouseMove(axial, from + QPoint(20, 0));
+  QTest::mouseMove(axial, from + QPoint(40, 10));
+  QTest::mouseRelease(axial, Qt::LeftButton, {}, from + QPoint(40, 10));
+  const WindowLevel expected = dragged(start, 40, 10, volume().maxValue - volume().minValue);
+  EXPECT_DOUBLE_EQ(state().windowLevel().window, expected.window);
+  EXPECT_DOUBLE_EQ(state().windowLevel().level, expected.level);
+  EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 15, 12})) << "a drag is no click: the crosshair stays at the centre";
+  QTest::keyClick(window_.get(), Qt::Key_F6, Qt::ControlModifier);  // Window/level ▸ Full range
+  EXPECT_EQ(state().windowLevel(), start);
+}
+
+TEST_F(StudioSlices, TheOverlayShowsEachBranchInItsCurrentColourAndFollowsAColourChange) {
+  state().setWindowLevel({2000, 1000});
+  state().setCrosshair({12, 15, 12});  // the centre of ball A
+  const std::array<int, 3> a{12, 15, 12}, b{28, 15, 12};
+  const lwv::BranchId branchA = label(a), branchB = label(b);
+  ASSERT_NE(branchA, branchB) << "the two balls are two branches";
+  auto expected = [&](const std::array<int, 3>& voxel, const std::array<float, 3>& rgb) {
+    const double g = greyOf(value(voxel), state().windowLevel()), w = 0.4;
+    return qRgb(toByte(g * (1 - w) + rgb[0] * w), toByte(g * (1 - w) + rgb[1] * w), toByte(g * (1 - w) + rgb[2] * w));
+  };
+  const OverlayColour before = overlayColour(document().edits().table(), branchA);
+  ASSERT_TRUE(before.shown);
+  const auto pixelA = slice(SliceAxis::Axial)->geometry().pixelOf(a), pixelB = slice(SliceAxis::Axial)->geometry().pixelOf(b);
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceImage().pixel(pixelA[0], pixelA[1]), expected(a, before.rgb));
+  const QRgb otherBefore = slice(SliceAxis::Axial)->sliceImage().pixel(pixelB[0], pixelB[1]);
+  // Ball A's branch turns blue (the TF panel's edit: set-tf on that branch).
+  document().apply(lwv::kernel::SetTfCommand{{{0.f, 0.f, 0.f, 1.f, 0.5f}, {1.f, 0.f, 0.f, 1.f, 0.5f}}, {branchA}});
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceImage().pixel(pixelA[0], pixelA[1]), expected(a, {0.f, 0.f, 1.f}));
+  EXPECT_EQ(slice(SliceAxis::Coronal)->sliceImage().pixel(slice(SliceAxis::Coronal)->geometry().pixelOf(a)[0],
+                                                          slice(SliceAxis::Coronal)->geometry().pixelOf(a)[1]),
+            expected(a, {0.f, 0.f, 1.f}))
+      << "every slice view follows";
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceImage().pixel(pixelB[0], pixelB[1]), otherBefore) << "the other branch keeps its colour";
+  // Off, the slice is grey alone.
+  state().setOverlayOn(false);
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceImage().pixel(pixelA[0], pixelA[1]), expectedGrey(value(a), state().windowLevel()));
+}
+
+TEST_F(StudioSlices, AClickOrTheWheelInASliceMovesTheCrosshairAndTheOtherSlicesFollow) {
+  const QImage coronalBefore = slice(SliceAxis::Coronal)->sliceImage();
+  QTest::mouseClick(slice(SliceAxis::Axial), Qt::LeftButton, {}, at(SliceAxis::Axial, {30, 8, 12}));
+  EXPECT_EQ(state().crosshair(), (std::array<int, 3>{30, 8, 12}));
+  EXPECT_EQ(slice(SliceAxis::Coronal)->sliceIndex(), 8);
+  EXPECT_EQ(slice(SliceAxis::Sagittal)->sliceIndex(), 30);
+  EXPECT_NE(slice(SliceAxis::Coronal)->sliceImage(), coronalBefore) << "the coronal view shows another slice";
+  state().setOverlayOn(false);
+  const WindowLevel wl = state().windowLevel();
+  EXPECT_EQ(slice(SliceAxis::Sagittal)->sliceImage().pixel(29 - 4, 23 - 6), expectedGrey(value({30, 4, 6}), wl));
+  // Shift+drag in the coronal view: the crosshair follows the mouse, the axial slice with it.
+  SliceView* coronal = slice(SliceAxis::Coronal);
+  QTest::mousePress(coronal, Qt::LeftButton, Qt::ShiftModifier, at(SliceAxis::Coronal, {30, 8, 12}));
+  QTest::mouseMove(coronal, at(SliceAxis::Coronal, {25, 8, 16}));
+  QTest::mouseRelease(coronal, Qt::LeftButton, Qt::ShiftModifier, at(SliceAxis::Coronal, {20, 8, 18}));
+  EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 8, 18}));
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceIndex(), 18);
+  // The wheel steps through the slices of the view it turns in.
+  QWheelEvent wheel(QPointF(coronal->rect().center()), coronal->mapToGlobal(QPointF(coronal->rect().center())), {}, {0, 240},
+                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(coronal, &wheel);
+  EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 10, 18}));
+  QTest::keyClick(slice(SliceAxis::Axial), Qt::Key_Down);
+  EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 10, 17}));
+}
+
+TEST_F(StudioSlices, AClickInTheThreeDViewSetsTheCrosshairAtTheHitPoint) {
+  RenderView* view = window_->renderView();
+  // Ball A's centre as the camera sees it (azimuth 0: the eye on the +z side).
+  const lwv::Vec3 world{kBallA[0] * volume().spacing[0], kBallA[1] * volume().spacing[1], kBallA[2] * volume().spacing[2]};
+  double px = 0, py = 0;
+  ASSERT_TRUE(lwv::projectToPixel(document().camera(), document().view().viewport(), world, px, py));
+  const QPoint click(static_cast<int>(px), static_cast<int>(py));
+  const auto hit = voxelUnder(document().trace({{click.x() + 0.5, click.y() + 0.5}}), volume().dims);
+  ASSERT_TRUE(hit) << "ball A shows at its centre";
+  bool picked = false;
+  QObject::connect(&window_->crosshairPicker(), &CrosshairPicker::picked, [&] { picked = true; });
+  QTest::mouseClick(view, Qt::LeftButton, {}, click);
+  window_->crosshairPicker().waitUntilIdle();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return picked; }, 5000));
+  EXPECT_EQ(state().crosshair(), *hit) << "the most visible sample under the click";
+  EXPECT_EQ(label(state().crosshair()), label({12, 15, 12})) << "on ball A";
+  EXPECT_GT(state().crosshair()[2], 12) << "on its near side (the camera looks along −z)";
+  EXPECT_EQ(slice(SliceAxis::Axial)->sliceIndex(), state().crosshair()[2]);
+  // A drag rotates and sets nothing.
+  const auto before = state().crosshair();
+  picked = false;
+  QTest::mousePress(view, Qt::LeftButton, {}, click);
+  QTest::mouseMove(view, click + QPoint(30, 0));
+  QTest::mouseRelease(view, Qt::LeftButton, {}, click + QPoint(30, 0));
+  window_->crosshairPicker().waitUntilIdle();
+  QApplication::processEvents();
+  EXPECT_FALSE(picked);
+  EXPECT_EQ(state().crosshair(), before);
+}
+
+TEST_F(StudioSlices, F6TogglesTheFourUpLayout) {
+  EXPECT_TRUE(window_->sliceViewsShown());
+  bool listed = false;
+  for (const auto& [action, keys] : window_->keyboardShortcuts()) listed = listed || (action == "Slice views (four-up)" && keys == "F6");
+  EXPECT_TRUE(listed) << "Help ▸ Keyboard shortcuts names it";
+  QTest::keyClick(window_.get(), Qt::Key_F6);
+  EXPECT_FALSE(window_->sliceViewsShown());
+  EXPECT_FALSE(slice(SliceAxis::Axial)->isVisible());
+  EXPECT_FALSE(slice(SliceAxis::Coronal)->isVisible());
+  QTest::keyClick(window_.get(), Qt::Key_F6);
+  EXPECT_TRUE(slice(SliceAxis::Sagittal)->isVisible());
+}
+
+}  // namespace
+
+namespace {
+
+// The cost of one slice of a large CT (512 × 512 × 400, 16 bits, labelled), each orientation: a
+// measurement, not a check (run with --gtest_also_run_disabled_tests; docs/decisions.md has the figures).
+TEST(SliceGeometry, DISABLED_TheSlicesOfALargeCtTakeMilliseconds) {
+  const lwv::Dims dims{512, 512, 400};
+  std::vector<std::uint16_t> values(lwv::voxelCount(dims));
+  std::vector<lwv::BranchId> labels(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<std::uint16_t>(i * 2654435761u >> 20), labels[i] = static_cast<lwv::BranchId>(i % 7);
+  lwv::VolumeView view{dims, {0.7, 0.7, 1.25}, lwv::ScalarType::UInt16, values.data(), 0, 4095};
+  lwv::TransferFunctionTable table(7, 256);
+  for (std::size_t b = 0; b < 7; ++b)
+    for (std::size_t i = 0; i < 256; ++i) table.at(b, i) = {0.2f * b, 0.5f, 0.3f, 0.1f};
+  const auto colours = overlayColours(table);
+  for (SliceAxis axis : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal}) {
+    const SliceGeometry g = sliceGeometry(axis, dims, view.spacing, {});
+    double best = 1e9;
+    for (int k = 0; k < 5; ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      const QImage image = sliceImage(view, {dims, labels.data()}, colours, g, g.depth / 2 + k, {{4096, 2048}, 0.4f});
+      best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::printf("%s %dx%d: %.2f ms\n", sliceAxisName(axis).toStdString().c_str(), g.width, g.height, best);
+  }
+}
+
+}  // namespace
