@@ -211,7 +211,7 @@ void parseFields(const json& entry, const std::string& where, SetTf2dCommand& c)
 void applyCommand(const SetTf2dCommand& c, EditDocument& doc, RendererSession&, const std::string&) {
   doc.beginEdit(c.kCommand);
   doc.mutableWidgets2D() = c.tf2d;
-  doc.endEdit();  // (the renderer follows in applyOperation, as for styles)
+  doc.endEdit();  // (the renderer follows in EditingSession::apply, as for styles)
 }
 void writeFields(const SetTf2dCommand& c, json& j) { j["tf2d"] = transferFunction2DJson(c.tf2d); }
 std::vector<std::set<lwv::BranchId>> branchesNamed(const SetTf2dCommand& c) {  // the widgets confined to branches

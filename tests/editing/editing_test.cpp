@@ -348,16 +348,14 @@ TEST(EditingRealData, ColouringTheToothsCrownLeavesTheRestOfTheImage) {
   host.loadFrom({LWV_BUILD_PLUGIN_DIR});
   const Bundle bundle = makeBundle(readVolume(std::filesystem::path(LWV_PROJECT_DATA_DIR) / "tooth_103x94x161_uint8.raw.gz"),
                                    "tooth", {32, 0.0, topology::Measure::Persistence});
-  EditDocument doc(tableFrom(defaultTransferFunction(bundle.volume.view()), bundle.branches.size()));
-  RendererSession renderer(host, "cpu", bundle);
-  renderer.setTables(doc.table());
+  EditingSession editing(host, bundle, "cpu", tableFrom(defaultTransferFunction(bundle.volume.view()), bundle.branches.size()));
+  RendererSession& renderer = editing.renderer();
   const lwv::Viewport view{400, 300};
   renderer.setView(lwv::framingCamera(bundle.volume.dims, bundle.volume.spacing, 30, 20, 1, false), view, {});
   const auto before = renderer.render();
-  runSession(parseSession(R"({"version":1,"operations":[{"tool":"colorize","color":[0.1,0.4,1],"strength":0.8,
+  editing.run(parseSession(R"({"version":1,"operations":[{"tool":"colorize","color":[0.1,0.4,1],"strength":0.8,
       "points":[[165,150],[175,155],[185,160],[195,165],[205,167],[215,170]]}]})",
-                          "session", host, view),
-             host, doc, renderer);
+                           "session", host, view));
   const auto after = renderer.render();
   std::size_t visible = 0, changed = 0;
   for (std::size_t i = 0; i < before.rgba.size(); i += 4) {

@@ -225,12 +225,10 @@ TEST_F(Split, ARelabelledBundleReplaysTheSplit) {
   auto params = fewer.params;
   params.branches = 4;
   fewer.relabel(params);
-  EditDocument doc(tableFrom(highValuesVisible(), fewer.branches.size()));
-  RendererSession renderer(host_, "cpu", fewer);
-  renderer.setTables(doc.table());
+  EditingSession editing(host_, fewer, "cpu", tableFrom(highValuesVisible(), fewer.branches.size()));
+  RendererSession& renderer = editing.renderer();
   renderer.setView(camera(), view_.viewport(), settings());
-  runSession(parseSession(R"({"version":1,"operations":[{"split":)" + strokeAcross(30) + "}]}", "s", host_, view_.viewport()), host_, doc,
-             renderer);
+  editing.run(parseSession(R"({"version":1,"operations":[{"split":)" + strokeAcross(30) + "}]}", "s", host_, view_.viewport()));
   ASSERT_EQ(renderer.branches().size(), fewer.branches.size() + 1);
   const auto v = renderer.labels();
   const std::vector<lwv::BranchId> after(v.data, v.data + v.size());

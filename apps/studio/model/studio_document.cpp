@@ -64,18 +64,16 @@ StudioDocument::~StudioDocument() {  // the workers use the rest
 }
 
 void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QString& bundlePath, const QString& renderer) {
-  auto edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle));
-  auto session = startRenderer(host_, *bundle, renderer.toStdString());
-  session->setTables(edits->table());
+  auto editing = std::make_unique<kernel::EditingSession>(host_, *bundle, startRenderer(host_, *bundle, renderer.toStdString()),
+                                                          defaultTable(*bundle));
   if (strokeOpen_) cancelToolStroke();
   settle();
   {
     std::lock_guard lock(engine_);  // (signals are emitted after: their slots may wait for a frame)
     stroke_.reset();
+    editing_ = std::move(editing);  // (before the bundle goes: the group it replaces reads the old one)
     bundle_ = std::move(bundle);
     fields_ = std::make_shared<FeatureFields>(bundle_);
-    edits_ = std::move(edits);
-    renderer_ = std::move(session);
     property_.reset();  // (after the renderer that read it)
   }
   propertyWanted_.clear();
@@ -89,18 +87,17 @@ void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QS
   emit changed();
 }
 
-QString StudioDocument::rendererName() const { return renderer_ ? QString::fromStdString(renderer_->name()) : QString(); }
+QString StudioDocument::rendererName() const {
+  return editing_ ? QString::fromStdString(editing_->renderer().name()) : QString();
+}
 
 void StudioDocument::setRenderer(const QString& name) {
   if (!isOpen()) return;
   settle();
-  auto session = std::make_unique<kernel::RendererSession>(host_, name.toStdString(), *bundle_);
-  session->setSplits(edits_->splits());  // the same regions, rows and styles on the new renderer
-  session->setTables(edits_->table());
-  session->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
+  auto renderer = editing_->makeRenderer(name.toStdString());  // the same regions, rows and styles, made outside the lock
   {
     std::lock_guard lock(engine_);
-    renderer_ = std::move(session);
+    editing_->useRenderer(std::move(renderer));
   }
   propertyWanted_.clear();
   followWidgets2D();  // (a property computed before is handed over at once)
@@ -110,8 +107,8 @@ void StudioDocument::setRenderer(const QString& name) {
 
 std::unique_ptr<kernel::RendererSession> StudioDocument::makeRenderer() const {
   // (GUI thread: only the GUI thread changes the splits, under the lock; reading them needs none.)
-  auto renderer = std::make_unique<kernel::RendererSession>(host_, renderer_->name(), *bundle_);
-  renderer->setSplits(edits_->splits());  // the regions the main view shows
+  auto renderer = std::make_unique<kernel::RendererSession>(host_, editing_->renderer().name(), *bundle_);
+  renderer->setSplits(editing_->document().splits());  // the regions the main view shows
   return renderer;
 }
 
@@ -134,7 +131,7 @@ void StudioDocument::setSettings(const lwv::RenderSettings& settings) {
 void StudioDocument::syncViewOf(const kernel::SessionView& view, const lwv::RenderSettings& settings, double imageScale) {
   lwv::RenderSettings s = settings;
   s.imageScale = imageScale;
-  renderer_->setView(kernel::sessionCamera(view, bundle_->volume.dims, bundle_->volume.spacing), view.viewport(), s);
+  editing_->renderer().setView(kernel::sessionCamera(view, bundle_->volume.dims, bundle_->volume.spacing), view.viewport(), s);
 }
 
 void StudioDocument::syncView(double imageScale) { syncViewOf(view_, settings_, imageScale); }
@@ -150,22 +147,23 @@ lwv::Image StudioDocument::render(double imageScale, lwv::RenderStats* stats) {
 
 lwv::Image StudioDocument::renderFrame(const FrameRequest& request, const std::atomic<bool>* cancel, lwv::RenderStats* stats) {
   std::lock_guard lock(engine_);
-  if (!renderer_) return {};
+  if (!editing_) return {};
   // (A stroke's own rays keep the sampling of the image it began on: the stroke worker sets its
   // view again before each batch, so the views may show coarse frames meanwhile.)
   syncViewOf(request.view, request.settings, request.settings.imageScale);
-  renderer_->setCancelFlag(cancel);
+  kernel::RendererSession& renderer = editing_->renderer();
+  renderer.setCancelFlag(cancel);
   lwv::Image image;
   try {
-    image = renderer_->render(stats);
+    image = renderer.render(stats);
   } catch (...) {
-    renderer_->setCancelFlag(nullptr);
+    renderer.setCancelFlag(nullptr);
     throw;
   }
-  renderer_->setCancelFlag(nullptr);
+  renderer.setCancelFlag(nullptr);
   if (image.width == 0) return image;  // cancelled
   const lwv::Camera camera = kernel::sessionCamera(request.view, bundle_->volume.dims, bundle_->volume.spacing);
-  kernel::drawAnnotations(image, edits_->annotations(), camera, request.view.viewport(), bundle_->volume.spacing);
+  kernel::drawAnnotations(image, editing_->document().annotations(), camera, request.view.viewport(), bundle_->volume.spacing);
   return image;
 }
 
@@ -173,15 +171,15 @@ std::vector<lwv::RayTrace> StudioDocument::trace(const std::vector<lwv::PixelPoi
   settle();
   std::lock_guard lock(engine_);
   syncView(1.0);
-  return renderer_->trace(pixels);
+  return editing_->renderer().trace(pixels);
 }
 
 std::vector<lwv::RayTrace> StudioDocument::traceView(const kernel::SessionView& view, const lwv::RenderSettings& settings,
                                                      const std::vector<lwv::PixelPoint>& pixels) {
   auto lock = lockEngineFirst();
-  if (!renderer_) return {};
+  if (!editing_) return {};
   syncViewOf(view, settings, 1.0);
-  return renderer_->trace(pixels);
+  return editing_->renderer().trace(pixels);
 }
 
 kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& operation) {
@@ -190,10 +188,11 @@ kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& op
   if (strokeOpen_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
   std::unique_lock lock(engine_);
   syncView(1.0);
-  const kernel::OperationBefore before = kernel::captureBefore(*edits_, {});
-  kernel::applyOperation(operation, host_, *edits_, *renderer_, "the operation");
+  const kernel::OperationBefore before = kernel::captureBefore(editing_->document(), {});
+  editing_->apply(operation, "the operation");
   record(operation);
-  auto report = kernel::reportOperation(session_.operations.size() - 1, operation, before, *edits_, *renderer_, host_, {});
+  auto report = kernel::reportOperation(session_.operations.size() - 1, operation, before, editing_->document(), editing_->renderer(),
+                                        host_, {});
   lock.unlock();  // the views render again on their workers
   followWidgets2D();
   emit changed();
@@ -205,7 +204,7 @@ std::optional<kernel::PigtailRemoval> StudioDocument::pigtailTarget(const std::v
   settle();
   std::lock_guard lock(engine_);
   syncView(1.0);
-  return kernel::pigtailRemoval(*edits_, *renderer_, kernel::strokeThrough(points));
+  return kernel::pigtailRemoval(editing_->document(), editing_->renderer(), kernel::strokeThrough(points));
 }
 
 void StudioDocument::beginToolStroke(const kernel::ToolOperation& tool) {
@@ -265,7 +264,7 @@ void StudioDocument::runStrokeBegin(const kernel::ToolOperation& tool) {
   strokePointsApplied_ = 0;
   try {
     syncViewOf(strokeView_, strokeSettings_, 1.0);  // strokes start on a full-quality frame
-    stroke_ = std::make_unique<kernel::ToolStroke>(kernel::strokeOptionsOf(tool), host_, *edits_, *renderer_);
+    stroke_ = editing_->beginStroke(kernel::strokeOptionsOf(tool));
   } catch (const std::exception& e) {
     stroke_.reset();
     post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
@@ -355,7 +354,7 @@ void StudioDocument::takeStrokeOutcomes() {
 // again with it under the engine lock, as a stroke's batch does (a CT's scene takes longer than
 // the GUI thread may wait). Until then the image shows the widgets' absence, never a wait.
 void StudioDocument::followWidgets2D() {
-  const kernel::TransferFunction2DSpec& widgets = edits_->widgets2D();
+  const kernel::TransferFunction2DSpec& widgets = editing_->document().widgets2D();
   if (widgets.function.empty()) return;  // (a property set stays: nothing reads it without widgets)
   const std::string key = kernel::propertyKey(widgets);
   if (key == propertyWanted_) return;
@@ -378,27 +377,29 @@ void StudioDocument::followWidgets2D() {
 void StudioDocument::attachProperty(const std::shared_ptr<FeatureFields>& fields, std::shared_ptr<const kernel::FeatureField> field,
                                     const std::string& key) {
   auto lock = lockEngineFirst();
-  if (fields != fields_ || kernel::propertyKey(edits_->widgets2D()) != key || renderer_->propertyKey() == key) return;
+  const kernel::EditDocument& document = editing_->document();
+  kernel::RendererSession& renderer = editing_->renderer();
+  if (fields != fields_ || kernel::propertyKey(document.widgets2D()) != key || renderer.propertyKey() == key) return;
   const auto previous = std::exchange(property_, std::move(field));  // released once the renderer reads the new one
   try {
-    renderer_->setProperty(property_->values.data(), key);
+    renderer.setProperty(property_->values.data(), key);
   } catch (...) {
     property_ = previous;
     throw;
   }
-  renderer_->setTables(edits_->table());  // (a new scene needs its table)
-  renderer_->setLitSpheres(edits_->litSpheres().styles, edits_->litSpheres().light);
+  renderer.setTables(document.table());  // (a new scene needs its table)
+  renderer.setLitSpheres(document.litSpheres().styles, document.litSpheres().light);
 }
 
 std::pair<std::shared_ptr<const kernel::FeatureField>, std::string> StudioDocument::widgetProperty() {
   std::lock_guard lock(engine_);
-  if (!renderer_ || renderer_->propertyKey().empty()) return {};
-  return {property_, renderer_->propertyKey()};
+  if (!editing_ || editing_->renderer().propertyKey().empty()) return {};
+  return {property_, editing_->renderer().propertyKey()};
 }
 
 std::string StudioDocument::widgetPropertyKey() {
   std::lock_guard lock(engine_);
-  return renderer_ ? renderer_->propertyKey() : std::string();
+  return editing_ ? editing_->renderer().propertyKey() : std::string();
 }
 
 void StudioDocument::record(const kernel::SessionOperation& operation) {
@@ -452,17 +453,16 @@ std::function<StudioDocument::Replay(const std::function<void(std::size_t, std::
     const std::string& text, const QString& what) const {
   if (!isOpen()) throw kernel::InputError(what.toStdString(), "open a volume before loading a session");
   // What the job needs, copied now: it runs while the user may move the camera or open another file.
-  return [&host = host_, bundle = bundle_, rendererName = renderer_->name(), view = view_, settings = settings_, text,
+  return [&host = host_, bundle = bundle_, rendererName = editing_->renderer().name(), view = view_, settings = settings_, text,
           what = what.toStdString()](const std::function<void(std::size_t, std::size_t)>& beforeOperation) {
     kernel::Session session = kernel::parseSession(text, what, host, view.viewport());
     // Replayed on a fresh document and renderer: the current ones stay untouched until it succeeds.
     Replay replay;
-    replay.edits = std::make_unique<kernel::EditDocument>(defaultTable(*bundle));
-    replay.renderer = std::make_unique<kernel::RendererSession>(host, rendererName, *bundle);  // the bundle's regions: no splits yet
-    replay.renderer->setTables(replay.edits->table());
-    replay.renderer->setView(kernel::sessionCamera(view, bundle->volume.dims, bundle->volume.spacing), view.viewport(), settings);
+    replay.editing = std::make_unique<kernel::EditingSession>(host, *bundle, rendererName, defaultTable(*bundle));  // no splits yet
+    replay.editing->renderer().setView(kernel::sessionCamera(view, bundle->volume.dims, bundle->volume.spacing), view.viewport(),
+                                       settings);
     // Run as the file has it, so that errors number its operations as lwv apply does (from 0).
-    kernel::runSession(session, host, *replay.edits, *replay.renderer, what, nullptr, beforeOperation);
+    replay.editing->run(session, what, nullptr, beforeOperation);
     if (session.operations.empty() || !std::holds_alternative<kernel::ViewOperation>(session.operations.front()))
       session.operations.insert(session.operations.begin(), kernel::ViewOperation{view});  // the view it replayed in, so that the saved session says so
     replay.session = std::move(session);
@@ -476,8 +476,7 @@ void StudioDocument::adoptReplay(Replay replay) {
   {
     std::lock_guard lock(engine_);
     stroke_.reset();
-    edits_ = std::move(replay.edits);
-    renderer_ = std::move(replay.renderer);
+    editing_ = std::move(replay.editing);
   }
   propertyWanted_.clear();
   followWidgets2D();

@@ -1,8 +1,8 @@
 // What the studio edits: one bundle, its local transfer functions with exact undo, the camera, and
 // the session that records every operation (with a view entry whenever the camera moved between
 // two), so that saving writes a session `lwv apply` replays to the same tables. Every operation
-// goes through the kernel's session code (applyOperation / ToolStroke), the same path as `lwv
-// apply`.
+// goes through the kernel's editing group (kernel::EditingSession: apply, beginStroke), the same
+// path as `lwv apply`.
 //
 // Threads: the public functions are for the GUI thread; renderFrame is for render workers, and a
 // paint stroke runs on the stroke queue's worker. The edit state and the renderer are changed only
@@ -27,6 +27,7 @@
 #include "editing/edit_document.hpp"
 #include "plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
+#include "session/editing_session.hpp"
 #include "session/operation_report.hpp"
 #include "session/session.hpp"
 #include "sketch/sketch_operations.hpp"
@@ -59,13 +60,13 @@ class StudioDocument : public QObject {
   /// The edit state, once a paint stroke handed to the worker has been applied (settle()).
   const kernel::EditDocument& edits() {
     settle();
-    return *edits_;
+    return editing_->document();
   }
   /// The branches shown: the bundle's with the document's splits (the branch list, the TF plot).
-  const lwv::BranchList& branches() const { return renderer_->branches(); }
+  const lwv::BranchList& branches() const { return editing_->renderer().branches(); }
   /// The labels drawn: the bundle's with the document's splits (the slice views' overlay). Splits
   /// change only on the GUI thread, so the GUI thread reads them without the lock.
-  lwv::LabelView labels() const { return renderer_->labels(); }
+  lwv::LabelView labels() const { return editing_->renderer().labels(); }
 
   QString rendererName() const;
   /// Switches renderer; throws InputError (naming the renderer and why) and keeps the old one.
@@ -137,8 +138,7 @@ class StudioDocument : public QObject {
 
   /// A session replayed on a fresh document and renderer, not yet shown (prepareReplay).
   struct Replay {
-    std::unique_ptr<kernel::EditDocument> edits;
-    std::unique_ptr<kernel::RendererSession> renderer;
+    std::unique_ptr<kernel::EditingSession> editing;
     kernel::Session session;
   };
   /// Replays `text` on a fresh document: the slow part of loadSession and replaySession, safe to
@@ -204,9 +204,8 @@ class StudioDocument : public QObject {
   std::shared_ptr<const kernel::FeatureField> property_;  // what the renderer reads the 2-D widgets over (engine lock)
   std::string propertyWanted_;  // GUI side: the key asked of the property worker last
   QString bundlePath_, sessionPath_;
-  std::unique_ptr<kernel::EditDocument> edits_;
-  std::unique_ptr<kernel::RendererSession> renderer_;
-  std::unique_ptr<kernel::ToolStroke> stroke_;  // the stroke worker's, under the engine lock
+  std::unique_ptr<kernel::EditingSession> editing_;  // the edit state and the renderer (engine lock); null until open
+  std::unique_ptr<kernel::ToolStroke> stroke_;        // the stroke worker's, under the engine lock
   kernel::ToolOperation strokeOperation_;
   kernel::SessionView strokeView_;  // the view a stroke began in: its rays keep that sampling
   lwv::RenderSettings strokeSettings_;
@@ -217,7 +216,7 @@ class StudioDocument : public QObject {
   kernel::Session session_;
   std::optional<kernel::SessionView> recordedView_;
   bool modified_ = false;
-  std::mutex engine_;  // edits_, renderer_, stroke_ and the renderer's view
+  std::mutex engine_;  // editing_ (the document, the renderer and its view) and stroke_
   std::mutex outcomesMutex_;
   std::mutex workersMutex_;
   std::vector<RenderWorker*> workers_;
