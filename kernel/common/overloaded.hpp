@@ -8,5 +8,7 @@ template <typename... Functions>
 struct Overloaded : Functions... {
   using Functions::operator()...;
 };
+template <typename... Functions>
+Overloaded(Functions...) -> Overloaded<Functions...>;  // (clang before 17 deduces no aggregate's arguments without it)
 
 }  // namespace lwv::kernel
