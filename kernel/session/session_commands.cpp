@@ -1,7 +1,10 @@
 #include "session/session_commands.hpp"
 
 #include <array>
+#include <cstddef>
 #include <set>
+#include <type_traits>
+#include <variant>
 
 #include "common/input_error.hpp"
 #include "editing/style_transfer.hpp"
@@ -238,22 +241,20 @@ constexpr SessionCommand entryOf() {
   };
 }
 
-const std::array kCommands{
-    entryOf<UndoCommand>(),
-    entryOf<RedoCommand>(),
-    entryOf<GroupCommand>(),
-    entryOf<UngroupCommand>(),
-    entryOf<LockCommand>(),
-    entryOf<UnlockCommand>(),
-    entryOf<SelectNoneCommand>(),
-    entryOf<SelectCommand>(),
-    entryOf<RollUpCommand>(),
-    entryOf<StyleTransferCommand>(),
-    entryOf<StyleCommand>(),
-    entryOf<LightCommand>(),
-    entryOf<SetTfCommand>(),
-    entryOf<SetTf2dCommand>(),
-};
+// One entry per command of the SessionOperation variant, made from the variant itself: a command
+// added there has its entry here (and does not compile without its applyCommand).
+template <typename... Alternatives>
+constexpr auto entriesFor(std::type_identity<std::variant<Alternatives...>>) {
+  std::array<SessionCommand, (std::size_t{SessionCommandType<Alternatives>} + ...)> entries{};
+  std::size_t next = 0;
+  auto add = [&]<typename Alternative>(std::type_identity<Alternative>) {
+    if constexpr (SessionCommandType<Alternative>) entries[next++] = entryOf<Alternative>();
+  };
+  (add(std::type_identity<Alternatives>{}), ...);
+  return entries;
+}
+
+constexpr auto kCommands = entriesFor(std::type_identity<SessionOperation>{});
 
 }  // namespace
 

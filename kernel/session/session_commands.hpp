@@ -1,8 +1,8 @@
 // The session's commands, {"command":NAME,...}: for each one its name, how it reads its own
 // fields, what it does to the document and how it writes itself back — one entry per command in
-// one table (session_commands.cpp), made from the command's struct (session_operation.hpp). The
-// parser, the interpreter and the writer each dispatched on the name by hand before, in three
-// lists that had to agree.
+// one table (session_commands.cpp), made from each command struct of the SessionOperation variant
+// (session_operation.hpp). The parser, the interpreter and the writer each dispatched on the name
+// by hand before, in three lists that had to agree.
 #pragma once
 
 #include <set>
