@@ -15,3 +15,8 @@ if(TARGET lwv_renderer_cuda)
   gtest_discover_tests(cuda_renderer_test TEST_FILTER "*LoadsEverywhere*" PROPERTIES LABELS renderer DISCOVERY_TIMEOUT 60)
   gtest_discover_tests(cuda_renderer_test TEST_FILTER "-*LoadsEverywhere*" PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 endif()
+
+# The sampling functions the CPU and CUDA renderers share, on known answers.
+add_executable(march_test march_test.cpp)
+target_link_libraries(march_test PRIVATE lwv_renderer_common GTest::gtest_main lwv_warnings)
+gtest_discover_tests(march_test PROPERTIES LABELS "unit;renderer" DISCOVERY_TIMEOUT 60)

@@ -11,14 +11,10 @@
 #include <lwv/transfer_function.hpp>
 #include <lwv/transfer_function_2d.hpp>
 
-namespace lwv::rendering {
+#include "march/classification.hpp"
+#include "march/rgba.hpp"
 
-template <typename Real>
-struct Rgba4 {
-  Real r = 0, g = 0, b = 0, a = 0;
-  Real corrected = -1;  ///< opacity already corrected for the regular step, or −1 if not known
-  Real brightness = 1;  ///< the row's brightness (lit-sphere styles take it on their map's colour)
-};
+namespace lwv::rendering {
 
 /// The renderer's copy of the table (rows × bins, straight RGBA) and per-branch styles.
 struct TableCopy {
@@ -56,29 +52,6 @@ struct TableCopy {
     return row < litSphere.size() ? litSphere[row] : -1;
   }
 
-  /// A sphere map's straight colour and alpha at eye-space normal (ex, ey), bilinear with exact
-  /// weights, the position clamped inside the disc.
-  template <typename Real>
-  std::array<Real, 4> sphereMapAt(std::int32_t map, Real ex, Real ey) const {
-    const lwv::Image& m = sphereMaps[static_cast<std::size_t>(map)];
-    const Real n = static_cast<Real>(m.width);
-    const Real r = std::sqrt(ex * ex + ey * ey), limit = 1 - Real(1.5) / n;
-    if (r > limit) ex *= limit / r, ey *= limit / r;
-    const Real fx = (ex + 1) * Real(0.5) * n - Real(0.5), fy = (1 - ey) * Real(0.5) * n - Real(0.5);
-    const auto ix = std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(fx), 0, static_cast<std::ptrdiff_t>(m.width) - 2);
-    const auto iy = std::clamp<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(fy), 0, static_cast<std::ptrdiff_t>(m.height) - 2);
-    const Real tx = std::clamp<Real>(fx - static_cast<Real>(ix), 0, 1), ty = std::clamp<Real>(fy - static_cast<Real>(iy), 0, 1);
-    std::array<Real, 4> out{};
-    for (int k = 0; k < 4; ++k) {
-      const auto at = [&](std::ptrdiff_t x, std::ptrdiff_t y) { return static_cast<Real>(m.rgba[(static_cast<std::size_t>(y) * m.width + static_cast<std::size_t>(x)) * 4 + static_cast<std::size_t>(k)]); };
-      const Real top = at(ix, iy) + tx * (at(ix + 1, iy) - at(ix, iy));
-      const Real bottom = at(ix, iy + 1) + tx * (at(ix + 1, iy + 1) - at(ix, iy + 1));
-      out[static_cast<std::size_t>(k)] = top + ty * (bottom - top);
-    }
-    if (out[3] > 0) out[0] /= out[3], out[1] /= out[3], out[2] /= out[3];
-    return out;
-  }
-
   /// Replaces the widgets (throws PluginError for more than kMaxWidgets2D).
   void setWidgets(const lwv::TransferFunction2D& f) {
     if (f.widgets.size() > lwv::kMaxWidgets2D) throw lwv::PluginError("more than 32 2-D transfer-function widgets");
@@ -105,27 +78,14 @@ struct TableCopy {
     const std::size_t row = std::min<std::size_t>(branch, rows - 1);
     std::uint32_t mask = widgetMask.empty() ? 0u : widgetMask[row];
     if (!mask) return false;
-    Real transmit = 1 - c.a, total = c.a, r = c.a * c.r, g = c.a * c.g, b = c.a * c.b;
-    bool any = false;
+    WidgetBlend<Real> blend(c);
     for (std::size_t k = 0; mask; ++k, mask >>= 1) {
       if (!(mask & 1u)) continue;
       const lwv::TransferWidget2D& w = widgets[k];
       const float weight = lwv::widgetWeight(w, static_cast<float>(value), static_cast<float>(property));
-      if (!(weight > 0.f)) continue;
-      const Real a = static_cast<Real>(weight * std::clamp(w.opacity, 0.f, 1.f) * keep[row]);
-      const Real bright = static_cast<Real>(brightness[row]);
-      transmit *= 1 - a;
-      total += a;
-      r += a * std::min<Real>(1, static_cast<Real>(w.color[0]) * bright);
-      g += a * std::min<Real>(1, static_cast<Real>(w.color[1]) * bright);
-      b += a * std::min<Real>(1, static_cast<Real>(w.color[2]) * bright);
-      any = true;
+      if (weight > 0.f) blend.add(weight, w.opacity, keep[row], w.color.data(), static_cast<Real>(brightness[row]));
     }
-    if (!any) return false;
-    if (total > 0) c.r = r / total, c.g = g / total, c.b = b / total;
-    c.a = 1 - transmit;
-    c.corrected = -1;  // the table's pre-corrected opacity no longer applies
-    return true;
+    return blend.finish(c);
   }
 
   /// Takes the listed rows of `table` (all of them when the list is empty or the shape changed)

@@ -14,6 +14,8 @@
 #include <lwv/renderer.hpp>
 #include <lwv/volume.hpp>
 
+#include "march/cell_interpolation.hpp"
+
 namespace lwv::rendering {
 
 /// The scene's voxels as the renderer keeps them: scalars normalized to [0,1] as float.
@@ -132,19 +134,8 @@ struct Cell {
     base = static_cast<std::size_t>(x0) + static_cast<std::size_t>(y0) * g.rowStride +
            static_cast<std::size_t>(z0) * g.sliceStride;
   }
-  static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) {
-    if (n == 1) {
-      i0 = 0;
-      f = 0;
-      return;
-    }
-    p = std::clamp<Real>(p, 0, static_cast<Real>(n - 1));
-    i0 = std::min<std::int64_t>(static_cast<std::int64_t>(p), n - 2);
-    f = p - static_cast<Real>(i0);
-  }
-  Real weight(int corner) const {
-    return ((corner & 1) ? fx : 1 - fx) * ((corner & 2) ? fy : 1 - fy) * ((corner & 4) ? fz : 1 - fz);
-  }
+  static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) { cellAxis(p, n, i0, f); }
+  Real weight(int corner) const { return cornerWeight(corner, fx, fy, fz); }
   std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
 };
 
@@ -152,13 +143,7 @@ struct Cell {
 template <typename Real>
 Real trilinearField(const float* field, const Cell<Real>& c) {
   const float* p = field + c.base;
-  const Real c00 = p[0] + c.fx * (p[c.sx] - p[0]);
-  const Real c10 = p[c.sy] + c.fx * (p[c.sy + c.sx] - p[c.sy]);
-  const Real c01 = p[c.sz] + c.fx * (p[c.sz + c.sx] - p[c.sz]);
-  const Real c11 = p[c.sz + c.sy] + c.fx * (p[c.sz + c.sy + c.sx] - p[c.sz + c.sy]);
-  const Real c0 = c00 + c.fy * (c10 - c00);
-  const Real c1 = c01 + c.fy * (c11 - c01);
-  return c0 + c.fz * (c1 - c0);
+  return trilinearLerps([&](int k) { return p[c.offset(k)]; }, c.fx, c.fy, c.fz);
 }
 
 template <typename Real>
@@ -175,16 +160,10 @@ Real sampleScalar(const SampledVolume& v, Real px, Real py, Real pz) {
 template <typename Real>
 std::array<Real, 3> interpolatedGradient(const SampledVolume& v, const Cell<Real>& c) {
   const float* p = v.gradients.data() + 3 * c.base;
-  const std::size_t sx = 3 * c.sx, sy = 3 * c.sy, sz = 3 * c.sz;
   std::array<Real, 3> g;
   for (int a = 0; a < 3; ++a) {
     const float* q = p + a;
-    const Real c00 = q[0] + c.fx * (q[sx] - q[0]);
-    const Real c10 = q[sy] + c.fx * (q[sy + sx] - q[sy]);
-    const Real c01 = q[sz] + c.fx * (q[sz + sx] - q[sz]);
-    const Real c11 = q[sz + sy] + c.fx * (q[sz + sy + sx] - q[sz + sy]);
-    const Real c0 = c00 + c.fy * (c10 - c00), c1 = c01 + c.fy * (c11 - c01);
-    g[a] = c0 + c.fz * (c1 - c0);
+    g[static_cast<std::size_t>(a)] = trilinearLerps([&](int k) { return q[3 * c.offset(k)]; }, c.fx, c.fy, c.fz);
   }
   return g;
 }

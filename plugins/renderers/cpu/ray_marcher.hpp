@@ -1,11 +1,11 @@
 // One primary ray through the volume: the sampling shared by render() and trace().
 //
-// Samples sit at the midpoints of segments [t_k, t_k + Δ] from the box entry, the last one
-// shortened at the box exit, so that the segment lengths add up exactly to the path length.
-// Each sample's opacity is corrected for its segment: α' = 1 − (1 − α)^(ℓ / voxel), with the
-// voxel length the smallest spacing. Empty bricks are skipped by jumping to the first segment
-// beyond them, so the samples that are taken are the same as without skipping; in an image (not
-// a trace), a sample whose cell lies below every table is transparent without its loads.
+// The sampling, compositing, shading and classification rules are the host-and-device functions
+// of renderers/common/march/ (ray_segments.hpp says how a ray is sampled), which the CUDA
+// renderer's kernels call too; this class is how the CPU reads its data for them, and its own
+// shortcuts that change no result: in an image (not a trace), a sample whose cell lies below
+// every table is transparent without its loads, and rows without silhouette, lit sphere or
+// widgets take a lean path.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +18,10 @@
 #include <lwv/renderer.hpp>
 
 #include "cell_maxima.hpp"
+#include "march/box_and_bricks.hpp"
+#include "march/classification.hpp"
+#include "march/ray_segments.hpp"
+#include "march/shading.hpp"
 #include "occupancy_grid.hpp"
 #include "packed_voxels.hpp"
 #include "step_table.hpp"
@@ -60,9 +64,12 @@ class RayMarcher {
              const StepTable* steps, const CellMaxima* maxima, const TableCopy& t, const OccupancyGrid& o, const MarchConfig& c)
       : v_(v), values_(values), labels_(labels), packed_(packed), steps_(steps), maxima_(maxima), t_(t), o_(o), c_(c), grid_(v) {
     voxel_ = std::min({v.spacing[0], v.spacing[1], v.spacing[2]});
-    lo_ = lwv::boxLow(v.dims);
-    hi_ = lwv::boxHigh(v.dims);
-    for (int a = 0; a < 3; ++a) invSpacing_[a] = static_cast<Real>(1.0 / v.spacing[static_cast<std::size_t>(a)]);
+    const auto lo = lwv::boxLow(v.dims), hi = lwv::boxHigh(v.dims);
+    for (int a = 0; a < 3; ++a) {
+      lo_[a] = static_cast<Real>(lo[static_cast<std::size_t>(a)]);
+      hi_[a] = static_cast<Real>(hi[static_cast<std::size_t>(a)]);
+      invSpacing_[a] = static_cast<Real>(1.0 / v.spacing[static_cast<std::size_t>(a)]);
+    }
     earlyTermination_ = static_cast<Real>(c.earlyTermination);
     delta_ = static_cast<Real>(c.step * voxel_);
     invVoxel_ = static_cast<Real>(1.0 / voxel_);
@@ -83,7 +90,7 @@ class RayMarcher {
   /// One ray's progress through the volume (index space per world unit of t).
   struct RayState {
     Real o[3], d[3], toEye[3];
-    Real tEnter = 0, tExit = 0;
+    RaySegments<Real> path;
     std::int64_t segments = 0, k = 0;  // segment count, next segment
     Real occupiedUntil = -1;  // samples before this ray parameter lie in the occupied brick found last
     Rgba4<Real> acc;
@@ -124,8 +131,9 @@ class RayMarcher {
       r.d[a] = static_cast<Real>(ray.direction[a] / v_.spacing[a]);
       r.toEye[a] = static_cast<Real>(-ray.direction[a]);
     }
-    if (!clip(r.o, r.d, r.tEnter, r.tExit)) return false;
-    r.segments = static_cast<std::int64_t>(std::ceil((r.tExit - r.tEnter) / delta_));
+    if (!clipToBox(r.o, r.d, lo_, hi_, r.path.tEnter, r.path.tExit)) return false;
+    r.path.delta = delta_;
+    r.segments = r.path.count();
     return r.segments > 0;
   }
 
@@ -134,10 +142,8 @@ class RayMarcher {
   [[gnu::always_inline]] bool step(RayState& r, std::uint64_t& samples, Visit&& visit) const {
     const std::int64_t k = r.k++;
     if (k >= r.segments) return false;
-    const Real t0 = r.tEnter + static_cast<Real>(k) * delta_;
-    const Real length = std::min(delta_, r.tExit - t0);
-    if (!(length > 0)) return false;
-    const Real t = t0 + Real(0.5) * length;
+    Real t, length;
+    if (!r.path.at(k, t, length)) return false;
     const Real p[3] = {r.o[0] + t * r.d[0], r.o[1] + t * r.d[1], r.o[2] + t * r.d[2]};
     if (c_.skipping && !(t < r.occupiedUntil)) {
       bool occupied = false;
@@ -145,8 +151,7 @@ class RayMarcher {
       if (occupied) {
         r.occupiedUntil = leave;
       } else if (leave > t) {  // empty brick: resume at the first segment whose midpoint lies beyond it
-        const auto next = static_cast<std::int64_t>(std::ceil((leave - r.tEnter) / delta_ - Real(0.5)));
-        r.k = std::max(r.k, next);
+        r.k = std::max(r.k, r.path.firstBeyond(leave));
         return true;
       }
     }
@@ -158,59 +163,21 @@ class RayMarcher {
       visit(s);
       return true;
     }
-    const bool final = s.preCorrected >= 0 && length == delta_;  // the table's corrected opacity
-    const Real corrected = s.opacity >= Real(1) ? Real(1)
-                           : final              ? s.preCorrected
-                                                : Real(1) - std::pow(Real(1) - s.opacity, length * invVoxel_);
-    if (corrected != s.opacity) {
-      const Real scale = corrected / s.opacity;
-      s.premultiplied = {s.premultiplied.r * scale, s.premultiplied.g * scale, s.premultiplied.b * scale, corrected};
-      s.opacity = corrected;
-    }
-    Rgba4<Real>& acc = r.acc;
-    const Real remaining = Real(1) - acc.a;
-    s.visibility = corrected * remaining;
-    acc.r += remaining * s.premultiplied.r;
-    acc.g += remaining * s.premultiplied.g;
-    acc.b += remaining * s.premultiplied.b;
-    acc.a += remaining * corrected;
+    const Real corrected = correctedOpacity(s.opacity, s.preCorrected, length, delta_, invVoxel_);
+    rescalePremultiplied(s.premultiplied, s.opacity, corrected);
+    s.opacity = corrected;
+    s.visibility = compositeUnder(r.acc, s.premultiplied);
     visit(s);
-    return acc.a < earlyTermination_;
-  }
-
-  // Slab clipping against the box in index space.
-  bool clip(const Real* o, const Real* d, Real& tEnter, Real& tExit) const {
-    tEnter = 0;
-    tExit = std::numeric_limits<Real>::max();
-    for (int a = 0; a < 3; ++a) {
-      const Real lo = static_cast<Real>(lo_[a]), hi = static_cast<Real>(hi_[a]);
-      if (std::abs(d[a]) < Real(1e-12)) {
-        if (o[a] < lo || o[a] > hi) return false;
-        continue;
-      }
-      Real t1 = (lo - o[a]) / d[a], t2 = (hi - o[a]) / d[a];
-      if (t1 > t2) std::swap(t1, t2);
-      tEnter = std::max(tEnter, t1);
-      tExit = std::min(tExit, t2);
-    }
-    return tExit > tEnter;
+    return r.acc.a < earlyTermination_;
   }
 
   // The ray parameter where the ray leaves the brick that p lies in, and whether that brick is
   // occupied.
   Real brickExit(const Real* p, const Real* o, const Real* d, bool& occupied) const {
-    const auto& n = o_.bricks();
     std::int64_t b[3];
-    for (int a = 0; a < 3; ++a)
-      b[a] = std::min<std::int64_t>(floorNonNegative(p[a] * (Real(1) / OccupancyGrid::kBrick)), n[a] - 1);
+    brickOf(p, o_.bricks().data(), OccupancyGrid::kBrick, b);
     occupied = o_.occupied(b[0], b[1], b[2]);
-    Real leave = std::numeric_limits<Real>::max();
-    for (int a = 0; a < 3; ++a) {
-      if (std::abs(d[a]) < Real(1e-12)) continue;
-      const Real face = static_cast<Real>((d[a] > 0 ? b[a] + 1 : b[a]) * OccupancyGrid::kBrick);
-      leave = std::min(leave, (face - o[a]) / d[a]);
-    }
-    return leave;
+    return leaveBrick(b, OccupancyGrid::kBrick, o, d);
   }
 
   // The sample's scalar, branch, colour and opacity (shaded). The lean path — nearest labels and
@@ -302,31 +269,20 @@ class RayMarcher {
       Real sil = 0;
       const Rgba4<Real> e = styled(labels_[cell.base + cell.offset(k)], scalar, property, sil);
       const Real w = cell.weight(k);
-      c.r += w * e.r * e.a;  // interpolate premultiplied
-      c.g += w * e.g * e.a;
-      c.b += w * e.b * e.a;
-      c.a += w * e.a;
-      c.corrected = e.corrected < 0 ? Real(-1) : (c.corrected < 0 ? c.corrected : c.corrected + w * e.corrected);
+      addCorner(c, e, w);
       silhouette += w * sil;
     }
-    if (c.a > 0) {
-      c.r /= c.a;
-      c.g /= c.a;
-      c.b /= c.a;
-    }
+    finishCorners(c);
     c.brightness = t_.brightness.empty() ? Real(1) : static_cast<Real>(t_.brightness[std::min<std::size_t>(branch, t_.rows - 1)]);
     return c;
   }
-
-  // floor(max(x, 0)) by truncation: std::floor is a library call on baseline x86-64 (no SSE4.1).
-  static std::int64_t floorNonNegative(Real x) { return x > 0 ? static_cast<std::int64_t>(x) : 0; }
 
   // The label of the cell's corner nearest to the sample (on the upper border the cell's lower
   // corner is one voxel in, with weight 1 on the border voxel, which this then picks).
   [[gnu::always_inline]] lwv::BranchId labelAt(const Cell<Real>& cell) const {
     if (!labels_) return 0;
-    const std::size_t i = cell.base + (cell.fx >= Real(0.5) ? cell.sx : 0) + (cell.fy >= Real(0.5) ? cell.sy : 0) +
-                          (cell.fz >= Real(0.5) ? cell.sz : 0);
+    const std::size_t i = cell.base + (nearestIsUpper(cell.fx) ? cell.sx : 0) + (nearestIsUpper(cell.fy) ? cell.sy : 0) +
+                          (nearestIsUpper(cell.fz) ? cell.sz : 0);
     return labels_[i];
   }
 
@@ -347,9 +303,7 @@ class RayMarcher {
       g = {packedGradient[0], packedGradient[1], packedGradient[2]};
     else
       g = v_.gradients.empty() ? gradientOnTheFly(p) : interpolatedGradient(v_, cell);
-    for (int a = 0; a < 3; ++a) n[a] = g[static_cast<std::size_t>(a)] * invSpacing_[a];
-    length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    return length > static_cast<Real>(lwv::ShadingModel::minGradient);
+    return worldNormal(g.data(), invSpacing_, n, length);
   }
 
   // Central differences of the interpolated field, half a voxel each way (rendering::sampleGradient's).
@@ -360,44 +314,15 @@ class RayMarcher {
             at(p[0], p[1], p[2] + h) - at(p[0], p[1], p[2] - h)};
   }
 
-  // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
-  [[gnu::always_inline]] void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) const {
-    Real ndotv = (n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2]) / length;
-    ndotv = std::min<Real>(1, std::abs(ndotv));
-    using M = lwv::ShadingModel;
-    const Real diffuse = static_cast<Real>(M::ambient) + static_cast<Real>(M::diffuse) * ndotv;
-    static_assert(M::shininess == 32.0, "the specular power is computed by five squarings");
-    Real power = ndotv;
-    for (int i = 0; i < 5; ++i) power *= power;
-    const Real specular = static_cast<Real>(M::specular) * power;
-    if (!(silhouette > 0)) {
-      c.r = std::min<Real>(1, c.r * diffuse + specular);
-      c.g = std::min<Real>(1, c.g * diffuse + specular);
-      c.b = std::min<Real>(1, c.b * diffuse + specular);
-      return;
-    }
-    const Real edge = M::silhouetteEdge<Real>(ndotv, length * static_cast<Real>(voxel_));
-    const Real darken = 1 - silhouette * edge;
-    c.r = std::min<Real>(1, (c.r * diffuse + specular) * darken);
-    c.g = std::min<Real>(1, (c.g * diffuse + specular) * darken);
-    c.b = std::min<Real>(1, (c.b * diffuse + specular) * darken);
-    c.a = std::min<Real>(1, c.a * (1 + static_cast<Real>(M::silhouetteOpacityGain) * silhouette * edge));
+  void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) const {
+    phongShade(n, length, toEye, silhouette, static_cast<Real>(voxel_), c);
   }
 
-  // Lit-sphere style: the map at the eye-space normal (turned toward the viewer) gives the colour
-  // (times the branch's brightness, already in the table colour's place) and scales the opacity.
+  // Lit-sphere style: the map at the eye-space normal gives the colour (times the branch's
+  // brightness, already in the table colour's place) and scales the opacity.
   void styleShade(const Real* n, Real length, Rgba4<Real>& c, std::int32_t style) const {
-    Real e[3] = {0, 0, 0};
-    const lwv::Vec3* axes[3] = {&c_.view.right, &c_.view.up, &c_.view.forward};
-    for (int k = 0; k < 3; ++k)
-      for (int a = 0; a < 3; ++a) e[k] += (n[a] / length) * static_cast<Real>((*axes[k])[static_cast<std::size_t>(a)]);
-    if (-e[2] < 0) e[0] = -e[0], e[1] = -e[1];  // eye z = −forward; two-sided: face the viewer
-    const auto m = t_.sphereMapAt<Real>(style, e[0], e[1]);
-    const Real bright = c.brightness;
-    c.r = std::min<Real>(1, m[0] * bright);
-    c.g = std::min<Real>(1, m[1] * bright);
-    c.b = std::min<Real>(1, m[2] * bright);
-    c.a = c.a * m[3];
+    const lwv::Image& map = t_.sphereMaps[static_cast<std::size_t>(style)];
+    litSphereShade(n, length, c_.view.right, c_.view.up, c_.view.forward, map.rgba.data(), static_cast<int>(map.width), c);
   }
 
   const SampledVolume& v_;
@@ -411,7 +336,7 @@ class RayMarcher {
   MarchConfig c_;
   CellGrid grid_;
   double voxel_;
-  std::array<double, 3> lo_, hi_;
+  Real lo_[3], hi_[3];  // the box in index space
   Real invSpacing_[3];
   Real earlyTermination_, transparentBelow_;
   Real delta_, invVoxel_;  // the step in world units; 1 / the voxel length

@@ -35,18 +35,12 @@ struct InPlaceFloats {
   float operator[](std::size_t i) const { return static_cast<float>(view.normalize(static_cast<const float*>(view.data)[i])); }
 };
 
-/// Trilinear interpolation over a cell, in the order of rendering::trilinearField (so that a
-/// reader giving the same floats gives the same result).
+/// Trilinear interpolation over a cell (rendering::trilinearLerps, the CUDA kernels' too), so that
+/// a reader giving the same floats gives the same result.
 template <typename Real, typename Values>
 [[gnu::always_inline]] inline Real trilinearOf(const Values& f, const rendering::Cell<Real>& c) {
   const std::size_t b = c.base;
-  const Real c00 = f[b] + c.fx * (f[b + c.sx] - f[b]);
-  const Real c10 = f[b + c.sy] + c.fx * (f[b + c.sy + c.sx] - f[b + c.sy]);
-  const Real c01 = f[b + c.sz] + c.fx * (f[b + c.sz + c.sx] - f[b + c.sz]);
-  const Real c11 = f[b + c.sz + c.sy] + c.fx * (f[b + c.sz + c.sy + c.sx] - f[b + c.sz + c.sy]);
-  const Real c0 = c00 + c.fy * (c10 - c00);
-  const Real c1 = c01 + c.fy * (c11 - c01);
-  return c0 + c.fz * (c1 - c0);
+  return rendering::trilinearLerps([&](int k) { return f[b + c.offset(k)]; }, c.fx, c.fy, c.fz);
 }
 
 }  // namespace lwv::cpu

@@ -30,7 +30,7 @@ find_package(CUDAToolkit REQUIRED)
 message(STATUS "lwv: building the CUDA renderer for sm_${CMAKE_CUDA_ARCHITECTURES}")
 
 lwv_add_plugin(lwv_renderer_cuda
-  SOURCES plugin.cpp cuda_renderer.cpp device_scene.cu
+  SOURCES plugin.cpp cuda_renderer.cpp device_resources.cu render_kernels.cu
   LIBRARIES lwv_renderer_common CUDA::cudart_static)
 target_include_directories(lwv_renderer_cuda PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(lwv_renderer_cuda PROPERTIES CUDA_ARCHITECTURES "${CMAKE_CUDA_ARCHITECTURES}-real;${CMAKE_CUDA_ARCHITECTURES}-virtual")

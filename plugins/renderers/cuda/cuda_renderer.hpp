@@ -1,6 +1,8 @@
 // The CUDA renderer: the CPU reference's images at GPU speed. Host-side state (styled tables,
-// occupancy grid, precomputed gradients) is the CPU renderer's own code (renderers/common); the
-// device does the per-pixel marching. Nothing touches CUDA until setScene(), so the plugin loads
+// occupancy grid, precomputed gradients) is the CPU renderer's own code (renderers/common), and so
+// is the marching: the kernels (render_kernels.cu) call the host-and-device functions of
+// renderers/common/march/ that the CPU ray marcher calls; device_resources.cu holds what the GPU
+// keeps (device_params.hpp is what a launch receives). Nothing touches CUDA until setScene(), so the plugin loads
 // and reports its availability on machines without a GPU.
 //
 // Layouts (issue 28): the float layout holds normalized floats on the device (4 B per voxel) and

@@ -1,4 +1,4 @@
-// The CUDA renderer's device side, behind a host-only interface: the .cu file owns every CUDA
+// The CUDA renderer's device side, behind a host-only interface: the .cu files own every CUDA
 // type, so the rest of the plugin compiles as plain C++.
 #pragma once
 

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include <lwv/host_device.hpp>
 #include <lwv/volume.hpp>
 
 namespace lwv {
@@ -110,6 +111,39 @@ struct Ray {
   Vec3 direction;  ///< unit length
 };
 
+/// The primary ray's formula on plain numbers: the ray through pixel (px, py) of a width × height
+/// image (pixel centres at +0.5, origin top-left), for a camera at `eye` with unit axes forward,
+/// right and up and half extents halfX, halfY of its image plane (at distance 1; orthographic:
+/// in world units). Host and device: the CPU renderer (through RayGenerator) and a CUDA
+/// renderer's kernels call this one function.
+LWV_HOST_DEVICE inline void rayThroughPixel(const double* eye, const double* forward, const double* right, const double* up,
+                                            double halfX, double halfY, bool orthographic, double width, double height,
+                                            double px, double py, double* origin, double* direction) {
+  const double ndcX = 2.0 * px / width - 1.0;
+  const double ndcY = 1.0 - 2.0 * py / height;
+  const double sx = ndcX * halfX, sy = ndcY * halfY;
+  if (orthographic) {
+    for (int a = 0; a < 3; ++a) {
+      origin[a] = eye[a] + sx * right[a] + sy * up[a];
+      direction[a] = forward[a];
+    }
+    return;
+  }
+  double d[3], squared = 0;
+  for (int a = 0; a < 3; ++a) {
+    origin[a] = eye[a];
+    d[a] = forward[a] + sx * right[a] + sy * up[a];
+  }
+  for (int a = 0; a < 3; ++a) squared += d[a] * d[a];
+#if defined(__CUDA_ARCH__)
+  const double n = sqrt(squared);
+#else
+  const double n = std::sqrt(squared);
+#endif
+  const double inverse = n > 0.0 ? 1.0 / n : 0.0;
+  for (int a = 0; a < 3; ++a) direction[a] = n > 0.0 ? inverse * d[a] : 0.0;
+}
+
 /// Primary rays of one camera and viewport, with the camera's basis computed once.
 class RayGenerator {
  public:
@@ -121,10 +155,10 @@ class RayGenerator {
   }
   /// The ray through pixel coordinates (px, py) — pixel centres at +0.5, origin top-left.
   Ray operator()(double px, double py) const {
-    const double ndcX = 2.0 * px / width_ - 1.0;
-    const double ndcY = 1.0 - 2.0 * py / height_;
-    if (ortho_) return {b_.eye + (ndcX * halfX_) * b_.right + (ndcY * halfY_) * b_.up, b_.forward};
-    return {b_.eye, normalized(b_.forward + (ndcX * halfX_) * b_.right + (ndcY * halfY_) * b_.up)};
+    Ray ray;
+    rayThroughPixel(b_.eye.data(), b_.forward.data(), b_.right.data(), b_.up.data(), halfX_, halfY_, ortho_, width_, height_, px,
+                    py, ray.origin.data(), ray.direction.data());
+    return ray;
   }
 
  private:

@@ -20,6 +20,7 @@
 #include <lwv/camera.hpp>
 #include <lwv/image.hpp>
 #include <lwv/error.hpp>
+#include <lwv/host_device.hpp>
 #include <lwv/transfer_function.hpp>
 #include <lwv/transfer_function_2d.hpp>
 #include <lwv/volume.hpp>
@@ -65,15 +66,6 @@ struct RenderStats {
 };
 
 /// Shading constants shared by renderers so that they agree (Blinn–Phong, headlight, two-sided).
-// Compiled for the host and, in a CUDA renderer, for the device: one formula for both.
-#ifndef LWV_HOST_DEVICE
-#if defined(__CUDACC__)
-#define LWV_HOST_DEVICE __host__ __device__
-#else
-#define LWV_HOST_DEVICE
-#endif
-#endif
-
 struct ShadingModel {
   static constexpr double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 32.0;
   /// Silhouette term e = silhouetteEdge(|n·v|, |∇f| per voxel); colour × (1 − s·e), opacity ×

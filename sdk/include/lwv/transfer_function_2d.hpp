@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <lwv/branch.hpp>
+#include <lwv/host_device.hpp>
 
 namespace lwv {
 
@@ -37,16 +38,23 @@ struct TransferWidget2D {
 /// Width of the ramp at a widget's edges: a quarter of a bin of the 256-bin axes.
 inline constexpr float kWidgetEdge = 1.f / 1024.f;
 
+/// widgetWeight on the widget's shape alone (a trapezoid's top at y1), for renderers that pack
+/// their widgets (a CUDA renderer's device code calls this very function).
+LWV_HOST_DEVICE inline float widgetShapeWeight(bool trapezoid, float x0, float x1, float topX0, float topX1, float y0, float y1,
+                                               float x, float y) {
+  const float t = trapezoid && y1 > y0 ? (y - y0) / (y1 - y0) : 0.f;
+  const float lo = x0 + t * (topX0 - x0), hi = x1 + t * (topX1 - x1);
+  const float wx = ((x - lo < hi - x ? x - lo : hi - x) + kWidgetEdge) / kWidgetEdge;
+  const float wy = ((y - y0 < y1 - y ? y - y0 : y1 - y) + kWidgetEdge) / kWidgetEdge;
+  const float cx = wx < 0.f ? 0.f : (wx > 1.f ? 1.f : wx), cy = wy < 0.f ? 0.f : (wy > 1.f ? 1.f : wy);
+  return cx * cy;
+}
+
 /// The widget's weight at (x, y): 1 inside (edges included), ramping linearly to 0 over
 /// kWidgetEdge outside each edge, 0 beyond. A trapezoid's intensity interval goes linearly from [x0, x1] at y0 to
 /// [topX0, topX1] at y1.
 inline float widgetWeight(const TransferWidget2D& w, float x, float y) {
-  const float t = w.shape == TransferWidget2D::Shape::Trapezoid && w.y1 > w.y0 ? (y - w.y0) / (w.y1 - w.y0) : 0.f;
-  const float lo = w.x0 + t * (w.topX0 - w.x0), hi = w.x1 + t * (w.topX1 - w.x1);
-  const float wx = ((x - lo < hi - x ? x - lo : hi - x) + kWidgetEdge) / kWidgetEdge;
-  const float wy = ((y - w.y0 < w.y1 - y ? y - w.y0 : w.y1 - y) + kWidgetEdge) / kWidgetEdge;
-  const float cx = wx < 0.f ? 0.f : (wx > 1.f ? 1.f : wx), cy = wy < 0.f ? 0.f : (wy > 1.f ? 1.f : wy);
-  return cx * cy;
+  return widgetShapeWeight(w.shape == TransferWidget2D::Shape::Trapezoid, w.x0, w.x1, w.topX0, w.topX1, w.y0, w.y1, x, y);
 }
 
 /// At most kMaxWidgets2D widgets (renderers keep one bit per widget and branch).

@@ -1,8 +1,9 @@
-// Device side of the CUDA renderer: the CPU reference's sampling (ray_marcher.hpp), per pixel on
-// the GPU. Scalars come from a 3-D texture with hardware trilinear filtering — of normalized floats
-// (the float layout) or of the volume's own 8/16-bit codes (the compact layout, issue 28) — the styled
-// table and its corrected opacities from 2-D textures (linear along the value axis, rows at their
-// centres), labels and the occupancy grid from global memory.
+// The CUDA renderer's device resources: what DeviceScene keeps on the GPU and how it gets there.
+// Scalars go into a 3-D array read through textures — of normalized floats (the float layout) or
+// of the volume's own 8/16-bit codes (the compact layout, issue 28) — the styled table and its
+// corrected opacities into 2-D arrays (linear along the value axis, rows at their centres),
+// labels, the property, widgets, styles and the occupancy grid into global memory. The kernels
+// that read them are render_kernels.cu.
 #include <cuda_runtime.h>
 #include <dlfcn.h>
 
@@ -14,6 +15,7 @@
 
 #include <lwv/error.hpp>
 
+#include "device_params.hpp"
 #include "device_scene.hpp"
 
 namespace lwv::cuda {
@@ -24,475 +26,6 @@ void check(cudaError_t status, const char* what) {
   if (status != cudaSuccess)
     throw lwv::PluginError(std::string("cuda renderer: ") + what + ": " + cudaGetErrorString(status));
 }
-
-struct DeviceParams {
-  cudaTextureObject_t volume = 0, table = 0, corrected = 0, gradients = 0;
-  cudaTextureObject_t voxels = 0;  // the volume's array again, point-sampled: exact voxel values
-  cudaTextureObject_t gradientVoxels = 0;  // the gradients' array, point-sampled
-  // The compact layout: the array holds the volume's codes — 8-bit ones as they are, 16-bit ones
-  // spread over the full 16 bits (the texture unit filters 16-bit texels to 16-bit precision: a
-  // volume spanning a few thousand codes would have its interpolated values rounded to whole
-  // codes). Point reads look a code's normalized value up in valueTable (from the host's
-  // rendering::normalizedTableOf, so that they equal the float layout's values); filtered reads
-  // map the texture's [0,1] through
-  // valueScale and valueOffset. valueTable null: the float layout.
-  const float* valueTable = nullptr;
-  int codeBytes = 0;
-  float valueScale = 1, valueOffset = 0;
-  const unsigned short* labels = nullptr;
-  const unsigned char* occupancy = nullptr;
-  const float* silhouette = nullptr;  // per row
-  // 2-D transfer functions: the property per voxel on [0,1], the widgets, per row the widgets'
-  // bits and the style's brightness and opacity factor (as TableCopy::blendWidgets).
-  const float* property = nullptr;
-  const float* widgets = nullptr;  // 12 floats per widget: shape, x0, x1, topX0, topX1, y0, y1, r, g, b, opacity, 0
-  int widgetCount = 0;
-  const unsigned* widgetMask = nullptr;
-  const float* brightness = nullptr;
-  const float* keep = nullptr;
-  // Lit-sphere styles: the maps (RGBA, sphereSize² each, one after the other) and per row the map or −1.
-  const float* sphereMaps = nullptr;
-  int sphereSize = 0;
-  const int* litSphere = nullptr;
-  int litSphereRows = 0;
-  int dims[3] = {0, 0, 0};
-  long long bricks[3] = {0, 0, 0};
-  double spacing[3] = {1, 1, 1};
-  double boxLo[3], boxHi[3];
-  float voxel = 1;
-  int rows = 0, bins = 0;
-  float transparentBelow = 0;
-  // Frame:
-  double eye[3], forward[3], right[3], up[3];
-  double halfX = 1, halfY = 1;
-  int width = 0, height = 0;
-  bool ortho = false;
-  float step = 0.5f, earlyTermination = 2.f;
-  bool skipping = true, shading = true, classified = false, precomputed = false;
-  float background[4] = {0, 0, 0, 0};
-  // Trace output:
-  const double* tracePixels = nullptr;
-  int traceCount = 0, traceCapacity = 0;
-  float* traceOut = nullptr;  // 8 floats per sample
-  int* traceLengths = nullptr;
-};
-
-constexpr int kBrick = rendering::OccupancyGrid::kBrick;
-
-__device__ void primaryRay(const DeviceParams& p, double px, double py, double o[3], double d[3]) {
-  const double ndcX = 2.0 * px / p.width - 1.0, ndcY = 1.0 - 2.0 * py / p.height;
-  if (p.ortho) {
-    for (int a = 0; a < 3; ++a) {
-      o[a] = p.eye[a] + (ndcX * p.halfX) * p.right[a] + (ndcY * p.halfY) * p.up[a];
-      d[a] = p.forward[a];
-    }
-    return;
-  }
-  double n = 0;
-  for (int a = 0; a < 3; ++a) {
-    o[a] = p.eye[a];
-    d[a] = p.forward[a] + (ndcX * p.halfX) * p.right[a] + (ndcY * p.halfY) * p.up[a];
-    n += d[a] * d[a];
-  }
-  n = sqrt(n);
-  for (int a = 0; a < 3; ++a) d[a] = n > 0 ? d[a] / n : 0.0;
-}
-
-__device__ bool clip(const DeviceParams& p, const float o[3], const float d[3], float& t0, float& t1) {
-  t0 = 0;
-  t1 = 3.4e38f;
-  for (int a = 0; a < 3; ++a) {
-    const float lo = static_cast<float>(p.boxLo[a]), hi = static_cast<float>(p.boxHi[a]);
-    if (fabsf(d[a]) < 1e-12f) {
-      if (o[a] < lo || o[a] > hi) return false;
-      continue;
-    }
-    float a1 = (lo - o[a]) / d[a], a2 = (hi - o[a]) / d[a];
-    if (a1 > a2) {
-      const float t = a1;
-      a1 = a2;
-      a2 = t;
-    }
-    t0 = fmaxf(t0, a1);
-    t1 = fminf(t1, a2);
-  }
-  return t1 > t0;
-}
-
-__device__ long long floorNonNegative(float x) { return x > 0 ? static_cast<long long>(x) : 0; }
-
-__device__ float brickExit(const DeviceParams& p, const float q[3], const float o[3], const float d[3]) {
-  long long b[3];
-  for (int a = 0; a < 3; ++a) b[a] = min(floorNonNegative(q[a] * (1.f / kBrick)), p.bricks[a] - 1);
-  if (p.occupancy[b[0] + p.bricks[0] * (b[1] + p.bricks[1] * b[2])]) return -1.f;
-  float leave = 3.4e38f;
-  for (int a = 0; a < 3; ++a) {
-    if (fabsf(d[a]) < 1e-12f) continue;
-    const float face = static_cast<float>((d[a] > 0 ? b[a] + 1 : b[a]) * kBrick);
-    leave = fminf(leave, (face - o[a]) / d[a]);
-  }
-  return leave;
-}
-
-__device__ float scalarAt(const DeviceParams& p, float x, float y, float z) {
-  const float t = tex3D<float>(p.volume, x + 0.5f, y + 0.5f, z + 0.5f);
-  return p.valueTable ? fminf(fmaxf(fmaf(t, p.valueScale, p.valueOffset), 0.f), 1.f) : t;
-}
-
-// One voxel's normalized value, at texel coordinates (centres at +0.5). The table stays in global
-// memory (L1-cached): a copy in each block's shared memory was slower (1.54× the float layout's
-// frame against 1.38× on an H200; likely the lookups' bank conflicts).
-__device__ float voxelValue(const DeviceParams& p, float x, float y, float z) {
-  if (!p.valueTable) return tex3D<float>(p.voxels, x, y, z);
-  if (p.codeBytes == 1) return p.valueTable[tex3D<unsigned char>(p.voxels, x, y, z)];
-  return p.valueTable[tex3D<unsigned short>(p.voxels, x, y, z)];
-}
-
-// Trilinear interpolation with exact float weights, as the CPU renderer computes it. Used for the
-// central differences of shading: their differences of nearby samples would amplify the texture
-// unit's 8-bit weight quantization into visibly different normals (and specular highlights).
-__device__ float exactScalarAt(const DeviceParams& p, float x, float y, float z) {
-  const float pos[3] = {x, y, z};
-  float base[3], f[3], step[3];
-  for (int a = 0; a < 3; ++a) {
-    if (p.dims[a] == 1) {
-      base[a] = 0, f[a] = 0, step[a] = 0;
-      continue;
-    }
-    const float q = fminf(fmaxf(pos[a], 0.f), static_cast<float>(p.dims[a] - 1));
-    base[a] = fminf(floorf(q), static_cast<float>(p.dims[a] - 2));
-    f[a] = q - base[a];
-    step[a] = 1;
-  }
-  auto at = [&](int dx, int dy, int dz) {
-    return voxelValue(p, base[0] + dx * step[0] + 0.5f, base[1] + dy * step[1] + 0.5f, base[2] + dz * step[2] + 0.5f);
-  };
-  const float c00 = at(0, 0, 0) + f[0] * (at(1, 0, 0) - at(0, 0, 0));
-  const float c10 = at(0, 1, 0) + f[0] * (at(1, 1, 0) - at(0, 1, 0));
-  const float c01 = at(0, 0, 1) + f[0] * (at(1, 0, 1) - at(0, 0, 1));
-  const float c11 = at(0, 1, 1) + f[0] * (at(1, 1, 1) - at(0, 1, 1));
-  const float c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
-  return c0 + f[2] * (c1 - c0);
-}
-
-__device__ float clampPosition(float x, int n) { return n == 1 ? 0.f : fminf(fmaxf(x, 0.f), static_cast<float>(n - 1)); }
-
-__device__ unsigned short labelAt(const DeviceParams& p, long long x, long long y, long long z) {
-  return p.labels ? p.labels[x + p.dims[0] * (y + static_cast<long long>(p.dims[1]) * z)] : 0;
-}
-
-struct Entry {
-  float r, g, b, a, corrected;
-};
-
-__device__ Entry lookup(const DeviceParams& p, int branch, float value) {
-  const int row = min(branch, p.rows - 1);
-  const float x = fminf(fmaxf(value, 0.f), 1.f) * p.bins;  // texel centres at b + 0.5
-  const float4 e = tex2D<float4>(p.table, x, row + 0.5f);
-  return {e.x, e.y, e.z, e.w, tex2D<float>(p.corrected, x, row + 0.5f)};
-}
-
-struct Sample {
-  float scalar, opacity, preCorrected, r, g, b;
-  unsigned short branch;
-};
-
-// TableCopy::sphereMapAt and RayMarcher::styleShade, in the same operations.
-__device__ void styleShade(const DeviceParams& p, const float n[3], float length, int style, int row, float& r, float& g, float& b,
-                           float& a) {
-  float e[3] = {0, 0, 0};
-  const double* axes[3] = {p.right, p.up, p.forward};
-  for (int k = 0; k < 3; ++k)
-    for (int c = 0; c < 3; ++c) e[k] += (n[c] / length) * static_cast<float>(axes[k][c]);
-  if (-e[2] < 0) e[0] = -e[0], e[1] = -e[1];
-  const float size = static_cast<float>(p.sphereSize);
-  const float radius = sqrtf(e[0] * e[0] + e[1] * e[1]), limit = 1 - 1.5f / size;
-  if (radius > limit) e[0] *= limit / radius, e[1] *= limit / radius;
-  const float fx = (e[0] + 1) * 0.5f * size - 0.5f, fy = (1 - e[1]) * 0.5f * size - 0.5f;
-  const long long ix = min(max(static_cast<long long>(fx), 0LL), static_cast<long long>(p.sphereSize - 2));
-  const long long iy = min(max(static_cast<long long>(fy), 0LL), static_cast<long long>(p.sphereSize - 2));
-  const float tx = fminf(fmaxf(fx - static_cast<float>(ix), 0.f), 1.f), ty = fminf(fmaxf(fy - static_cast<float>(iy), 0.f), 1.f);
-  const float* m = p.sphereMaps + static_cast<long long>(style) * p.sphereSize * p.sphereSize * 4;
-  float out[4];
-  for (int k = 0; k < 4; ++k) {
-    auto at = [&](long long x, long long y) { return m[(y * p.sphereSize + x) * 4 + k]; };
-    const float top = at(ix, iy) + tx * (at(ix + 1, iy) - at(ix, iy));
-    const float bottom = at(ix, iy + 1) + tx * (at(ix + 1, iy + 1) - at(ix, iy + 1));
-    out[k] = top + ty * (bottom - top);
-  }
-  if (out[3] > 0) out[0] /= out[3], out[1] /= out[3], out[2] /= out[3];
-  const float bright = p.brightness ? p.brightness[row] : 1.f;
-  r = fminf(1.f, out[0] * bright);
-  g = fminf(1.f, out[1] * bright);
-  b = fminf(1.f, out[2] * bright);
-  a = a * out[3];
-}
-
-__device__ void shade(const DeviceParams& p, const float q[3], const double dir[3], float& r, float& g, float& b,
-                      float& a, float silhouette, int branch) {
-  float grad[3];
-  if (p.precomputed) {
-    // Exact-weight trilinear of the per-voxel gradients (the texture unit's 8-bit weights would
-    // show in the specular highlights, as for the central differences below).
-    const float pos[3] = {q[0], q[1], q[2]};
-    float base[3], f[3], step[3];
-    for (int a = 0; a < 3; ++a) {
-      if (p.dims[a] == 1) {
-        base[a] = 0, f[a] = 0, step[a] = 0;
-        continue;
-      }
-      const float c = fminf(fmaxf(pos[a], 0.f), static_cast<float>(p.dims[a] - 1));
-      base[a] = fminf(floorf(c), static_cast<float>(p.dims[a] - 2));
-      f[a] = c - base[a];
-      step[a] = 1;
-    }
-    float4 acc = make_float4(0, 0, 0, 0);
-    for (int c = 0; c < 8; ++c) {
-      const float w = ((c & 1) ? f[0] : 1 - f[0]) * ((c & 2) ? f[1] : 1 - f[1]) * ((c & 4) ? f[2] : 1 - f[2]);
-      const float4 t = tex3D<float4>(p.gradientVoxels, base[0] + ((c & 1) ? step[0] : 0.f) + 0.5f,
-                                     base[1] + ((c & 2) ? step[1] : 0.f) + 0.5f, base[2] + ((c & 4) ? step[2] : 0.f) + 0.5f);
-      acc.x += w * t.x, acc.y += w * t.y, acc.z += w * t.z;
-    }
-    grad[0] = acc.x;
-    grad[1] = acc.y;
-    grad[2] = acc.z;
-  } else {
-    grad[0] = exactScalarAt(p, q[0] + 0.5f, q[1], q[2]) - exactScalarAt(p, q[0] - 0.5f, q[1], q[2]);
-    grad[1] = exactScalarAt(p, q[0], q[1] + 0.5f, q[2]) - exactScalarAt(p, q[0], q[1] - 0.5f, q[2]);
-    grad[2] = exactScalarAt(p, q[0], q[1], q[2] + 0.5f) - exactScalarAt(p, q[0], q[1], q[2] - 0.5f);
-  }
-  float n[3];
-  for (int k = 0; k < 3; ++k) n[k] = grad[k] / static_cast<float>(p.spacing[k]);
-  const float length = sqrtf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (!(length > static_cast<float>(lwv::ShadingModel::minGradient))) return;
-  const int row = min(branch, p.rows - 1);
-  const int style = p.litSphere && row < p.litSphereRows ? p.litSphere[row] : -1;
-  if (style >= 0) return styleShade(p, n, length, style, row, r, g, b, a);
-  float ndotv = 0;
-  for (int k = 0; k < 3; ++k) ndotv += (n[k] / length) * static_cast<float>(-dir[k]);
-  ndotv = fminf(1.f, fabsf(ndotv));
-  using M = lwv::ShadingModel;
-  const float diffuse = static_cast<float>(M::ambient) + static_cast<float>(M::diffuse) * ndotv;
-  float power = ndotv;
-  for (int i = 0; i < 5; ++i) power *= power;  // shininess 32
-  const float specular = static_cast<float>(M::specular) * power;
-  const float edge = silhouette > 0 ? M::silhouetteEdge<float>(ndotv, length * p.voxel) : 0.f;  // most samples have none
-  const float darken = 1 - silhouette * edge;
-  r = fminf(1.f, (r * diffuse + specular) * darken);
-  g = fminf(1.f, (g * diffuse + specular) * darken);
-  b = fminf(1.f, (b * diffuse + specular) * darken);
-  a = fminf(1.f, a * (1 + static_cast<float>(M::silhouetteOpacityGain) * silhouette * edge));
-}
-
-// The property at a position: trilinear with exact weights, the lerp order of trilinearField.
-__device__ float propertyAt(const DeviceParams& p, float x, float y, float z) {
-  const float pos[3] = {x, y, z};
-  long long base[3];
-  long long stride[3] = {1, p.dims[0], static_cast<long long>(p.dims[0]) * p.dims[1]};
-  float f[3];
-  for (int a = 0; a < 3; ++a) {
-    if (p.dims[a] == 1) {
-      base[a] = 0, f[a] = 0, stride[a] = 0;
-      continue;
-    }
-    base[a] = min(static_cast<long long>(pos[a]), static_cast<long long>(p.dims[a] - 2));
-    f[a] = pos[a] - static_cast<float>(base[a]);
-  }
-  const float* q = p.property + base[0] + p.dims[0] * (base[1] + static_cast<long long>(p.dims[1]) * base[2]);
-  const long long sx = stride[0], sy = stride[1], sz = stride[2];
-  const float c00 = q[0] + f[0] * (q[sx] - q[0]);
-  const float c10 = q[sy] + f[0] * (q[sy + sx] - q[sy]);
-  const float c01 = q[sz] + f[0] * (q[sz + sx] - q[sz]);
-  const float c11 = q[sz + sy] + f[0] * (q[sz + sy + sx] - q[sz + sy]);
-  const float c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
-  return c0 + f[2] * (c1 - c0);
-}
-
-// lwv::widgetWeight on a packed widget, in the same operations.
-__device__ float widgetWeight(const float* w, float x, float y) {
-  const float t = w[0] != 0.f && w[6] > w[5] ? (y - w[5]) / (w[6] - w[5]) : 0.f;
-  const float lo = w[1] + t * (w[3] - w[1]), hi = w[2] + t * (w[4] - w[2]);
-  const float wx = ((x - lo < hi - x ? x - lo : hi - x) + lwv::kWidgetEdge) / lwv::kWidgetEdge;
-  const float wy = ((y - w[5] < w[6] - y ? y - w[5] : w[6] - y) + lwv::kWidgetEdge) / lwv::kWidgetEdge;
-  const float cx = wx < 0.f ? 0.f : (wx > 1.f ? 1.f : wx), cy = wy < 0.f ? 0.f : (wy > 1.f ? 1.f : wy);
-  return cx * cy;
-}
-
-// TableCopy::blendWidgets: the widgets of `branch` containing (value, property) added to e.
-__device__ void blendWidgets(const DeviceParams& p, int branch, float value, float property, Entry& e) {
-  const int row = min(branch, p.rows - 1);
-  unsigned mask = p.widgetMask[row];
-  if (!mask) return;
-  float transmit = 1 - e.a, weight = e.a, r = e.a * e.r, g = e.a * e.g, b = e.a * e.b;
-  bool any = false;
-  for (int k = 0; mask; ++k, mask >>= 1) {
-    if (!(mask & 1u)) continue;
-    const float* w = p.widgets + 12 * k;
-    const float weightHere = widgetWeight(w, value, property);
-    if (!(weightHere > 0.f)) continue;
-    const float a = weightHere * fminf(fmaxf(w[10], 0.f), 1.f) * p.keep[row];
-    const float bright = p.brightness[row];
-    transmit *= 1 - a;
-    weight += a;
-    r += a * fminf(1.f, w[7] * bright);
-    g += a * fminf(1.f, w[8] * bright);
-    b += a * fminf(1.f, w[9] * bright);
-    any = true;
-  }
-  if (!any) return;
-  if (weight > 0) e.r = r / weight, e.g = g / weight, e.b = b / weight;
-  e.a = 1 - transmit;
-  e.corrected = -1.f;
-}
-
-__device__ Sample classify(const DeviceParams& p, const float q[3], const double dir[3]) {
-  Sample s{};
-  const float x = clampPosition(q[0], p.dims[0]), y = clampPosition(q[1], p.dims[1]), z = clampPosition(q[2], p.dims[2]);
-  s.scalar = scalarAt(p, x, y, z);
-  const long long nx = min(floorNonNegative(q[0] + 0.5f), static_cast<long long>(p.dims[0] - 1));
-  const long long ny = min(floorNonNegative(q[1] + 0.5f), static_cast<long long>(p.dims[1] - 1));
-  const long long nz = min(floorNonNegative(q[2] + 0.5f), static_cast<long long>(p.dims[2] - 1));
-  s.branch = labelAt(p, nx, ny, nz);
-  if (s.scalar < p.transparentBelow && !p.classified) {
-    s.opacity = 0;
-    s.preCorrected = 0;
-    return s;
-  }
-  float r = 0, g = 0, b = 0, a = 0, corrected = 0, silhouette = 0;
-  // Widgets test the exactly interpolated scalar, as the CPU renderer does (hard edges would
-  // otherwise flip samples on the texture unit's 8-bit interpolation weights).
-  const bool widgets = p.widgetCount > 0 && p.property;
-  const float exact = widgets ? exactScalarAt(p, x, y, z) : s.scalar;
-  const float property = widgets ? propertyAt(p, x, y, z) : 0.f;
-  if (!p.classified || !p.labels) {
-    Entry e = lookup(p, s.branch, s.scalar);
-    if (widgets) blendWidgets(p, s.branch, exact, property, e);
-    r = e.r, g = e.g, b = e.b, a = e.a, corrected = e.corrected;
-    silhouette = p.silhouette[min(static_cast<int>(s.branch), p.rows - 1)];
-  } else {
-    // Weber et al.: classify the 8 corners with their own branches' tables, interpolate RGBA.
-    long long i0[3];
-    float f[3];
-    const float pos[3] = {x, y, z};
-    for (int k = 0; k < 3; ++k) {
-      if (p.dims[k] == 1) {
-        i0[k] = 0;
-        f[k] = 0;
-        continue;
-      }
-      i0[k] = min(static_cast<long long>(pos[k]), static_cast<long long>(p.dims[k] - 2));
-      f[k] = pos[k] - static_cast<float>(i0[k]);
-    }
-    for (int c = 0; c < 8; ++c) {
-      const long long cx = i0[0] + ((c & 1) && p.dims[0] > 1), cy = i0[1] + ((c & 2) && p.dims[1] > 1),
-                      cz = i0[2] + ((c & 4) && p.dims[2] > 1);
-      const float w = ((c & 1) ? f[0] : 1 - f[0]) * ((c & 2) ? f[1] : 1 - f[1]) * ((c & 4) ? f[2] : 1 - f[2]);
-      const int branch = labelAt(p, cx, cy, cz);
-      Entry e = lookup(p, branch, s.scalar);
-      if (widgets) blendWidgets(p, branch, exact, property, e);
-      r += w * e.r * e.a;
-      g += w * e.g * e.a;
-      b += w * e.b * e.a;
-      a += w * e.a;
-      corrected = (e.corrected < 0 || corrected < 0) ? -1.f : corrected + w * e.corrected;
-      silhouette += w * p.silhouette[min(branch, p.rows - 1)];
-    }
-    if (a > 0) {
-      r /= a;
-      g /= a;
-      b /= a;
-    }
-  }
-  if (a > 0 && p.shading) shade(p, q, dir, r, g, b, a, silhouette, s.branch);
-  s.opacity = fminf(fmaxf(a, 0.f), 1.f);
-  // Silhouettes, lit-sphere maps and widgets change the opacity after the lookup: correct it afresh.
-  const int row = min(static_cast<int>(s.branch), p.rows - 1);
-  const bool styled = p.shading && p.litSphere && row < p.litSphereRows && p.litSphere[row] >= 0;
-  s.preCorrected = silhouette > 0 || corrected < 0 || styled ? -1.f : corrected;
-  s.r = r;
-  s.g = g;
-  s.b = b;
-  return s;
-}
-
-// The march of ray_marcher.hpp; `record` receives (sample, corrected opacity, visibility, depth, position).
-template <typename Record>
-__device__ float4 march(const DeviceParams& p, double px, double py, unsigned long long& samples, Record&& record) {
-  double od[3], dd[3];
-  primaryRay(p, px, py, od, dd);
-  float o[3], d[3];
-  for (int a = 0; a < 3; ++a) {
-    o[a] = static_cast<float>(od[a] / p.spacing[a]);
-    d[a] = static_cast<float>(dd[a] / p.spacing[a]);
-  }
-  float4 acc = make_float4(0, 0, 0, 0);
-  float tEnter, tExit;
-  if (!clip(p, o, d, tEnter, tExit)) return acc;
-  const float delta = p.step * p.voxel, invVoxel = 1.f / p.voxel;
-  const long long segments = static_cast<long long>(ceilf((tExit - tEnter) / delta));
-  for (long long k = 0; k < segments; ++k) {
-    const float t0 = tEnter + static_cast<float>(k) * delta;
-    const float length = fminf(delta, tExit - t0);
-    if (!(length > 0)) break;
-    const float t = t0 + 0.5f * length;
-    const float q[3] = {o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-    if (p.skipping) {
-      const float leave = brickExit(p, q, o, d);
-      if (leave > t) {
-        const long long next = static_cast<long long>(ceilf((leave - tEnter) / delta - 0.5f));
-        k = max(k, next - 1);
-        continue;
-      }
-    }
-    ++samples;
-    const Sample s = classify(p, q, dd);
-    if (!(s.opacity > 0)) {
-      record(s, 0.f, 0.f, t, q);
-      continue;
-    }
-    const float corrected = s.opacity >= 1.f                           ? 1.f
-                            : (s.preCorrected >= 0 && length == delta) ? s.preCorrected
-                                                                       : 1.f - powf(1.f - s.opacity, length * invVoxel);
-    const float remaining = 1.f - acc.w;
-    acc.x += remaining * s.r * corrected;
-    acc.y += remaining * s.g * corrected;
-    acc.z += remaining * s.b * corrected;
-    acc.w += remaining * corrected;
-    record(s, corrected, corrected * remaining, t, q);
-    if (acc.w >= p.earlyTermination) break;
-  }
-  return acc;
-}
-
-__global__ void renderKernel(DeviceParams p, float4* out, unsigned long long* sampleCount) {
-  const int x = blockIdx.x * blockDim.x + threadIdx.x, y = blockIdx.y * blockDim.y + threadIdx.y;
-  if (x >= p.width || y >= p.height) return;
-  unsigned long long samples = 0;
-  const float4 c = march(p, x + 0.5, y + 0.5, samples, [](const Sample&, float, float, float, const float*) {});
-  const float rest = (1 - c.w) * p.background[3];
-  out[static_cast<long long>(y) * p.width + x] =
-      make_float4(fminf(fmaxf(c.x + rest * p.background[0], 0.f), 1.f), fminf(fmaxf(c.y + rest * p.background[1], 0.f), 1.f),
-                  fminf(fmaxf(c.z + rest * p.background[2], 0.f), 1.f), fminf(fmaxf(c.w + rest, 0.f), 1.f));
-  atomicAdd(sampleCount, samples);
-}
-
-__global__ void traceKernel(DeviceParams p) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= p.traceCount) return;
-  unsigned long long samples = 0;
-  int n = 0;
-  float* out = p.traceOut + static_cast<long long>(i) * p.traceCapacity * 8;
-  march(p, p.tracePixels[2 * i], p.tracePixels[2 * i + 1], samples,
-        [&](const Sample& s, float opacity, float visibility, float depth, const float* q) {
-          if (n >= p.traceCapacity) return;
-          float* o = out + 8 * n++;
-          o[0] = s.scalar, o[1] = opacity, o[2] = visibility, o[3] = depth, o[4] = static_cast<float>(s.branch);
-          o[5] = q[0], o[6] = q[1], o[7] = q[2];
-        });
-  p.traceLengths[i] = n;
-}
-
-// ---- host-side resource handling ----------------------------------------------------------------
 
 template <typename T>
 struct DeviceBuffer {
@@ -788,10 +321,11 @@ void DeviceScene::uploadVolume(const rendering::SampledVolume& v, const VoxelSou
   impl_->scalarBytes = scalarBytes;
   const auto lo = lwv::boxLow(v.dims), hi = lwv::boxHigh(v.dims);
   for (int a = 0; a < 3; ++a) {
-    p.dims[a] = static_cast<int>(v.dims[a]);
+    p.dims[a] = v.dims[a];
     p.spacing[a] = v.spacing[a];
-    p.boxLo[a] = lo[a];
-    p.boxHi[a] = hi[a];
+    p.invSpacing[a] = static_cast<float>(1.0 / v.spacing[a]);
+    p.boxLo[a] = static_cast<float>(lo[a]);
+    p.boxHi[a] = static_cast<float>(hi[a]);
   }
   p.voxel = static_cast<float>(std::min({v.spacing[0], v.spacing[1], v.spacing[2]}));
 }
@@ -806,8 +340,7 @@ bool DeviceScene::uploadGradients(const std::vector<float>& g) {
   if (g.size() / 3 * sizeof(float4) + (64u << 20) > freeBytes) return false;  // shading takes them on the fly
   std::vector<float4> packed(g.size() / 3);
   for (std::size_t i = 0; i < packed.size(); ++i) packed[i] = make_float4(g[3 * i], g[3 * i + 1], g[3 * i + 2], 0.f);
-  const lwv::Dims dims{static_cast<std::uint32_t>(impl_->params.dims[0]), static_cast<std::uint32_t>(impl_->params.dims[1]),
-                       static_cast<std::uint32_t>(impl_->params.dims[2])};
+  const lwv::Dims dims{impl_->params.dims[0], impl_->params.dims[1], impl_->params.dims[2]};
   upload3d(impl_->gradients, packed.data(), dims, "uploading gradients");
   impl_->params.gradients = impl_->gradients.texture;
   impl_->params.gradientVoxels = impl_->gradients.pointTexture;
@@ -859,6 +392,18 @@ void DeviceScene::uploadTables(const rendering::TableCopy& t, const std::vector<
   uploadWidgets(t);
 }
 
+namespace {
+
+// A widget as the kernels read it (kWidgetFloats floats; the order of lwv::widgetShapeWeight's
+// arguments, then colour and opacity).
+void packWidget(const lwv::TransferWidget2D& w, std::vector<float>& out) {
+  const float packed[kWidgetFloats] = {w.shape == lwv::TransferWidget2D::Shape::Rectangle ? 0.f : 1.f,
+                                       w.x0, w.x1, w.topX0, w.topX1, w.y0, w.y1, w.color[0], w.color[1], w.color[2], w.opacity, 0.f};
+  out.insert(out.end(), packed, packed + kWidgetFloats);
+}
+
+}  // namespace
+
 void DeviceScene::uploadWidgets(const rendering::TableCopy& t) {
   auto& p = impl_->params;
   p.transparentBelow = t.transparentBelow;  // widgets may make lower values visible
@@ -878,9 +423,7 @@ void DeviceScene::uploadWidgets(const rendering::TableCopy& t) {
     return;
   }
   std::vector<float> packed;
-  for (const auto& w : t.widgets)
-    packed.insert(packed.end(), {w.shape == lwv::TransferWidget2D::Shape::Rectangle ? 0.f : 1.f, w.x0, w.x1, w.topX0, w.topX1,
-                                 w.y0, w.y1, w.color[0], w.color[1], w.color[2], w.opacity, 0.f});
+  for (const auto& w : t.widgets) packWidget(w, packed);
   put(impl_->widgets, packed, "uploading 2-D widgets");
   std::vector<unsigned> mask(t.widgetMask.begin(), t.widgetMask.end());
   mask.resize(t.rows, 0u);
@@ -926,9 +469,8 @@ lwv::Image DeviceScene::render(const FrameSettings& frame, std::uint64_t& sample
   const std::size_t pixels = std::size_t{frame.viewport.width} * frame.viewport.height;
   m.image.resize(pixels, "allocating the image");
   check(cudaMemset(m.counter.ptr, 0, sizeof(unsigned long long)), "clearing a counter");
-  const dim3 block(16, 8), grid((frame.viewport.width + 15) / 16, (frame.viewport.height + 7) / 8);
   check(cudaEventRecord(m.start), "recording an event");
-  renderKernel<<<grid, block>>>(m.params, m.image.ptr, m.counter.ptr);
+  launchRender(m.params, m.image.ptr, m.counter.ptr);
   check(cudaGetLastError(), "launching the render kernel");
   check(cudaEventRecord(m.stop), "recording an event");
   check(cudaEventSynchronize(m.stop), "rendering");
@@ -961,7 +503,7 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
   std::vector<double> host(2 * pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) host[2 * i] = pixels[i].x, host[2 * i + 1] = pixels[i].y;
   coordinates.resize(host.size(), "allocating trace input");
-  out.resize(pixels.size() * capacity * 8, "allocating trace output");
+  out.resize(pixels.size() * capacity * kTraceFloats, "allocating trace output");
   lengths.resize(pixels.size(), "allocating trace output");
   check(cudaMemcpy(coordinates.ptr, host.data(), host.size() * sizeof(double), cudaMemcpyHostToDevice), "uploading pixels");
   DeviceParams p = m.params;
@@ -970,7 +512,7 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
   p.traceCapacity = capacity;
   p.traceOut = out.ptr;
   p.traceLengths = lengths.ptr;
-  traceKernel<<<static_cast<unsigned>((pixels.size() + 63) / 64), 64>>>(p);
+  launchTrace(p);
   check(cudaGetLastError(), "launching the trace kernel");
   std::vector<float> samples(out.count);
   std::vector<int> counts(pixels.size());
@@ -978,8 +520,8 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
   check(cudaMemcpy(samples.data(), out.ptr, samples.size() * sizeof(float), cudaMemcpyDeviceToHost), "reading traces");
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     traces[i].pixel = pixels[i];
-    const float* s = samples.data() + i * capacity * 8;
-    for (int k = 0; k < counts[i]; ++k, s += 8)
+    const float* s = samples.data() + i * capacity * kTraceFloats;
+    for (int k = 0; k < counts[i]; ++k, s += kTraceFloats)
       traces[i].samples.push_back({s[0], s[1], s[2], s[3], static_cast<lwv::BranchId>(s[4]), {s[5], s[6], s[7]}});
   }
   return traces;
