@@ -106,7 +106,8 @@ TEST(March, TheCellKeepsItsCornerInsideAndInterpolatesLinearFieldsExactly) {
   EXPECT_TRUE(r::nearestIsUpper(0.5)) << "ties go up";
   EXPECT_FALSE(r::nearestIsUpper(0.4999));
   // f(x, y, z) = 1 + 2x + 3y + 4z over the unit cell.
-  const auto field = [](int c) { return 1.0 + 2.0 * (c & 1) + 3.0 * ((c >> 1) & 1) + 4.0 * ((c >> 2) & 1); };
+  double field[8];
+  for (int c = 0; c < 8; ++c) field[c] = 1.0 + 2.0 * (c & 1) + 3.0 * ((c >> 1) & 1) + 4.0 * ((c >> 2) & 1);
   EXPECT_DOUBLE_EQ(r::trilinearLerps(field, 0.25, 0.5, 0.75), 1 + 0.5 + 1.5 + 3);
   double total = 0;
   for (int c = 0; c < 8; ++c) total += r::cornerWeight(c, 0.25, 0.5, 0.75);

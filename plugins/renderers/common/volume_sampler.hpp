@@ -127,23 +127,29 @@ struct Cell {
   Real fx, fy, fz;
 
   Cell(const SampledVolume& v, Real px, Real py, Real pz) : Cell(CellGrid(v), px, py, pz) {}
-  Cell(const CellGrid& g, Real px, Real py, Real pz) : sx(g.sx), sy(g.sy), sz(g.sz) {
+  [[gnu::always_inline]] Cell(const CellGrid& g, Real px, Real py, Real pz) : sx(g.sx), sy(g.sy), sz(g.sz) {
     axis(px, g.dims[0], x0, fx);
     axis(py, g.dims[1], y0, fy);
     axis(pz, g.dims[2], z0, fz);
     base = static_cast<std::size_t>(x0) + static_cast<std::size_t>(y0) * g.rowStride +
            static_cast<std::size_t>(z0) * g.sliceStride;
   }
-  static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) { cellAxis(p, n, i0, f); }
+  [[gnu::always_inline]] static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) { cellAxis(p, n, i0, f); }
   Real weight(int corner) const { return cornerWeight(corner, fx, fy, fz); }
   std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
+  /// Trilinear interpolation (rendering::trilinearLerps) of a field read as f[i] at voxel index i
+  /// times `stride`.
+  template <typename Field>
+  [[gnu::always_inline]] Real interpolate(const Field& f, std::size_t stride = 1) const {
+    const std::size_t b = base * stride, x = sx * stride, y = sy * stride, z = sz * stride;
+    return trilinearLerps(f[b], f[b + x], f[b + y], f[b + y + x], f[b + z], f[b + z + x], f[b + z + y], f[b + z + y + x], fx, fy, fz);
+  }
 };
 
 /// Trilinear interpolation over a cell of any per-voxel field of the volume's grid.
 template <typename Real>
 Real trilinearField(const float* field, const Cell<Real>& c) {
-  const float* p = field + c.base;
-  return trilinearLerps([&](int k) { return p[c.offset(k)]; }, c.fx, c.fy, c.fz);
+  return c.interpolate(field);
 }
 
 template <typename Real>
@@ -159,11 +165,9 @@ Real sampleScalar(const SampledVolume& v, Real px, Real py, Real pz) {
 /// Trilinear interpolation of the precomputed per-voxel gradients over a cell (as lerps).
 template <typename Real>
 std::array<Real, 3> interpolatedGradient(const SampledVolume& v, const Cell<Real>& c) {
-  const float* p = v.gradients.data() + 3 * c.base;
   std::array<Real, 3> g;
   for (int a = 0; a < 3; ++a) {
-    const float* q = p + a;
-    g[static_cast<std::size_t>(a)] = trilinearLerps([&](int k) { return q[3 * c.offset(k)]; }, c.fx, c.fy, c.fz);
+    g[static_cast<std::size_t>(a)] = c.interpolate(v.gradients.data() + a, 3);
   }
   return g;
 }

@@ -314,7 +314,8 @@ class RayMarcher {
             at(p[0], p[1], p[2] + h) - at(p[0], p[1], p[2] - h)};
   }
 
-  void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) const {
+  // Blinn–Phong with a headlight (light = view direction), two-sided, and the silhouette term.
+  [[gnu::always_inline]] void phong(const Real* n, Real length, const Real* toEye, Real silhouette, Rgba4<Real>& c) const {
     phongShade(n, length, toEye, silhouette, static_cast<Real>(voxel_), c);
   }
 

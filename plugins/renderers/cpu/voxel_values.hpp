@@ -39,8 +39,7 @@ struct InPlaceFloats {
 /// a reader giving the same floats gives the same result.
 template <typename Real, typename Values>
 [[gnu::always_inline]] inline Real trilinearOf(const Values& f, const rendering::Cell<Real>& c) {
-  const std::size_t b = c.base;
-  return rendering::trilinearLerps([&](int k) { return f[b + c.offset(k)]; }, c.fx, c.fy, c.fz);
+  return c.interpolate(f);
 }
 
 }  // namespace lwv::cpu

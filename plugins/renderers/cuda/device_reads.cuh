@@ -51,13 +51,13 @@ __device__ inline void cornerOf(const DeviceParams& p, const DeviceCell& cell, i
 /// texture unit's 8-bit weights into visibly different normals, and widgets' hard edges would
 /// flip samples on them.
 __device__ inline float exactScalar(const DeviceParams& p, const DeviceCell& cell) {
-  return rendering::trilinearLerps(
-      [&](int c) {
-        std::int64_t v[3];
-        cornerOf(p, cell, c, v);
-        return voxelValue(p, v[0], v[1], v[2]);
-      },
-      cell.f[0], cell.f[1], cell.f[2]);
+  float values[8];
+  for (int c = 0; c < 8; ++c) {
+    std::int64_t v[3];
+    cornerOf(p, cell, c, v);
+    values[c] = voxelValue(p, v[0], v[1], v[2]);
+  }
+  return rendering::trilinearLerps(values, cell.f[0], cell.f[1], cell.f[2]);
 }
 
 __device__ inline std::size_t voxelIndex(const DeviceParams& p, std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -66,27 +66,28 @@ __device__ inline std::size_t voxelIndex(const DeviceParams& p, std::int64_t x, 
 
 /// The second property (2-D widgets) with exact weights.
 __device__ inline float propertyAt(const DeviceParams& p, const DeviceCell& cell) {
-  return rendering::trilinearLerps(
-      [&](int c) {
-        std::int64_t v[3];
-        cornerOf(p, cell, c, v);
-        return p.property[voxelIndex(p, v[0], v[1], v[2])];
-      },
-      cell.f[0], cell.f[1], cell.f[2]);
+  float values[8];
+  for (int c = 0; c < 8; ++c) {
+    std::int64_t v[3];
+    cornerOf(p, cell, c, v);
+    values[c] = p.property[voxelIndex(p, v[0], v[1], v[2])];
+  }
+  return rendering::trilinearLerps(values, cell.f[0], cell.f[1], cell.f[2]);
 }
 
 /// The precomputed gradient (index space) with exact weights, component by component.
 __device__ inline void precomputedGradient(const DeviceParams& p, const DeviceCell& cell, float* g) {
-  float4 corners[8];
+  float x[8], y[8], z[8];
   for (int c = 0; c < 8; ++c) {
     std::int64_t v[3];
     cornerOf(p, cell, c, v);
-    corners[c] = tex3D<float4>(p.gradientVoxels, static_cast<float>(v[0]) + 0.5f, static_cast<float>(v[1]) + 0.5f,
-                               static_cast<float>(v[2]) + 0.5f);
+    const float4 t = tex3D<float4>(p.gradientVoxels, static_cast<float>(v[0]) + 0.5f, static_cast<float>(v[1]) + 0.5f,
+                                   static_cast<float>(v[2]) + 0.5f);
+    x[c] = t.x, y[c] = t.y, z[c] = t.z;
   }
-  g[0] = rendering::trilinearLerps([&](int c) { return corners[c].x; }, cell.f[0], cell.f[1], cell.f[2]);
-  g[1] = rendering::trilinearLerps([&](int c) { return corners[c].y; }, cell.f[0], cell.f[1], cell.f[2]);
-  g[2] = rendering::trilinearLerps([&](int c) { return corners[c].z; }, cell.f[0], cell.f[1], cell.f[2]);
+  g[0] = rendering::trilinearLerps(x, cell.f[0], cell.f[1], cell.f[2]);
+  g[1] = rendering::trilinearLerps(y, cell.f[0], cell.f[1], cell.f[2]);
+  g[2] = rendering::trilinearLerps(z, cell.f[0], cell.f[1], cell.f[2]);
 }
 
 /// The label of voxel (x, y, z), or 0 without labels.

@@ -8,7 +8,7 @@ namespace lwv::rendering {
 
 /// Slab clipping of the ray o + t·d against [lo, hi]; false if the ray misses (or only touches) it.
 template <typename Real>
-LWV_HOST_DEVICE inline bool clipToBox(const Real* o, const Real* d, const Real* lo, const Real* hi, Real& tEnter, Real& tExit) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE bool clipToBox(const Real* o, const Real* d, const Real* lo, const Real* hi, Real& tEnter, Real& tExit) {
   tEnter = 0;
   tExit = hd::largest<Real>();
   for (int a = 0; a < 3; ++a) {
@@ -30,13 +30,13 @@ LWV_HOST_DEVICE inline bool clipToBox(const Real* o, const Real* d, const Real* 
 
 /// The brick (of `brickSize` voxels a side) holding position p, within a grid of `bricks` bricks.
 template <typename Real>
-LWV_HOST_DEVICE inline void brickOf(const Real* p, const std::int64_t* bricks, int brickSize, std::int64_t* b) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void brickOf(const Real* p, const std::int64_t* bricks, int brickSize, std::int64_t* b) {
   for (int a = 0; a < 3; ++a) b[a] = hd::minOf<std::int64_t>(hd::floorNonNegative(p[a] * (Real(1) / brickSize)), bricks[a] - 1);
 }
 
 /// The ray parameter where o + t·d leaves brick b.
 template <typename Real>
-LWV_HOST_DEVICE inline Real leaveBrick(const std::int64_t* b, int brickSize, const Real* o, const Real* d) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE Real leaveBrick(const std::int64_t* b, int brickSize, const Real* o, const Real* d) {
   Real leave = hd::largest<Real>();
   for (int a = 0; a < 3; ++a) {
     if (hd::absOf(d[a]) < Real(1e-12)) continue;

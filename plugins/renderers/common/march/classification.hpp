@@ -16,11 +16,11 @@ struct WidgetBlend {
   Real transmit, total, r, g, b;
   bool any = false;
 
-  LWV_HOST_DEVICE explicit WidgetBlend(const Rgba4<Real>& c) : transmit(1 - c.a), total(c.a), r(c.a * c.r), g(c.a * c.g), b(c.a * c.b) {}
+  LWV_HOST_DEVICE LWV_MARCH_INLINE explicit WidgetBlend(const Rgba4<Real>& c) : transmit(1 - c.a), total(c.a), r(c.a * c.r), g(c.a * c.g), b(c.a * c.b) {}
 
   /// One widget of weight `weight` (> 0) at the sample: its opacity times the row's opacity
   /// factor `keep`, its colour times the row's brightness.
-  LWV_HOST_DEVICE void add(float weight, float opacity, float keep, const float* colour, Real brightness) {
+  LWV_HOST_DEVICE LWV_MARCH_INLINE void add(float weight, float opacity, float keep, const float* colour, Real brightness) {
     const Real a = static_cast<Real>(weight * hd::clampTo(opacity, 0.f, 1.f) * keep);
     transmit *= 1 - a;
     total += a;
@@ -32,7 +32,7 @@ struct WidgetBlend {
 
   /// The blend into c; false (c unchanged) if no widget was added. The table's pre-corrected
   /// opacity no longer applies to the result.
-  LWV_HOST_DEVICE bool finish(Rgba4<Real>& c) const {
+  LWV_HOST_DEVICE LWV_MARCH_INLINE bool finish(Rgba4<Real>& c) const {
     if (!any) return false;
     if (total > 0) c.r = r / total, c.g = g / total, c.b = b / total;
     c.a = 1 - transmit;
@@ -45,7 +45,7 @@ struct WidgetBlend {
 /// everything 0, corrected included). The sum's pre-corrected opacity is known only if every
 /// corner's is.
 template <typename Real>
-LWV_HOST_DEVICE inline void addCorner(Rgba4<Real>& c, const Rgba4<Real>& e, Real w) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void addCorner(Rgba4<Real>& c, const Rgba4<Real>& e, Real w) {
   c.r += w * e.r * e.a;
   c.g += w * e.g * e.a;
   c.b += w * e.b * e.a;
@@ -55,7 +55,7 @@ LWV_HOST_DEVICE inline void addCorner(Rgba4<Real>& c, const Rgba4<Real>& e, Real
 
 /// The corners' sum back to straight colour.
 template <typename Real>
-LWV_HOST_DEVICE inline void finishCorners(Rgba4<Real>& c) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void finishCorners(Rgba4<Real>& c) {
   if (c.a > 0) {
     c.r /= c.a;
     c.g /= c.a;

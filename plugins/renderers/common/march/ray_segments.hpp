@@ -19,10 +19,10 @@ struct RaySegments {
   Real tEnter = 0, tExit = 0, delta = 1;
 
   /// How many segments the path holds (the last one possibly shorter).
-  LWV_HOST_DEVICE std::int64_t count() const { return static_cast<std::int64_t>(hd::ceiling((tExit - tEnter) / delta)); }
+  LWV_HOST_DEVICE LWV_MARCH_INLINE std::int64_t count() const { return static_cast<std::int64_t>(hd::ceiling((tExit - tEnter) / delta)); }
 
   /// Segment k's midpoint t and length; false where nothing of the path is left.
-  LWV_HOST_DEVICE bool at(std::int64_t k, Real& t, Real& length) const {
+  LWV_HOST_DEVICE LWV_MARCH_INLINE bool at(std::int64_t k, Real& t, Real& length) const {
     const Real t0 = tEnter + static_cast<Real>(k) * delta;
     length = hd::minOf(delta, tExit - t0);
     if (!(length > 0)) return false;
@@ -31,7 +31,7 @@ struct RaySegments {
   }
 
   /// The first segment whose midpoint lies beyond ray parameter `leave` (the far side of an empty brick).
-  LWV_HOST_DEVICE std::int64_t firstBeyond(Real leave) const {
+  LWV_HOST_DEVICE LWV_MARCH_INLINE std::int64_t firstBeyond(Real leave) const {
     return static_cast<std::int64_t>(hd::ceiling((leave - tEnter) / delta - Real(0.5)));
   }
 };
@@ -40,7 +40,7 @@ struct RaySegments {
 /// pre-corrected opacity where the segment is a whole step and the table has one (≥ 0), else
 /// the exact power.
 template <typename Real>
-LWV_HOST_DEVICE inline Real correctedOpacity(Real opacity, Real preCorrected, Real length, Real delta, Real invVoxel) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE Real correctedOpacity(Real opacity, Real preCorrected, Real length, Real delta, Real invVoxel) {
   if (opacity >= Real(1)) return Real(1);
   if (preCorrected >= 0 && length == delta) return preCorrected;
   return Real(1) - hd::power(Real(1) - opacity, length * invVoxel);
@@ -48,7 +48,7 @@ LWV_HOST_DEVICE inline Real correctedOpacity(Real opacity, Real preCorrected, Re
 
 /// Premultiplied colour `p` (alpha `opacity`) rescaled to the corrected opacity.
 template <typename Real>
-LWV_HOST_DEVICE inline void rescalePremultiplied(Rgba4<Real>& p, Real opacity, Real corrected) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void rescalePremultiplied(Rgba4<Real>& p, Real opacity, Real corrected) {
   if (corrected == opacity) return;
   const Real scale = corrected / opacity;
   p.r *= scale;
@@ -60,7 +60,7 @@ LWV_HOST_DEVICE inline void rescalePremultiplied(Rgba4<Real>& p, Real opacity, R
 /// Front-to-back compositing of premultiplied `p` under `acc`; returns the sample's visibility
 /// (its opacity times what was still transparent in front of it).
 template <typename Real>
-LWV_HOST_DEVICE inline Real compositeUnder(Rgba4<Real>& acc, const Rgba4<Real>& p) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE Real compositeUnder(Rgba4<Real>& acc, const Rgba4<Real>& p) {
   const Real remaining = Real(1) - acc.a;
   acc.r += remaining * p.r;
   acc.g += remaining * p.g;

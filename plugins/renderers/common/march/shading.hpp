@@ -11,7 +11,7 @@ namespace lwv::rendering {
 /// The normal per world unit from a gradient in index space (per voxel step), and its length;
 /// false where it is too short to give one.
 template <typename Real>
-LWV_HOST_DEVICE inline bool worldNormal(const Real* gradient, const Real* invSpacing, Real* n, Real& length) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE bool worldNormal(const Real* gradient, const Real* invSpacing, Real* n, Real& length) {
   for (int a = 0; a < 3; ++a) n[a] = gradient[a] * invSpacing[a];
   length = hd::squareRoot(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   return length > static_cast<Real>(lwv::ShadingModel::minGradient);
@@ -20,7 +20,7 @@ LWV_HOST_DEVICE inline bool worldNormal(const Real* gradient, const Real* invSpa
 /// Blinn–Phong with the light at the eye (two-sided), darkening and thickening silhouettes by
 /// `silhouette` ∈ [0,1]; `voxel` is the voxel length (the edge term reads the gradient per voxel).
 template <typename Real>
-LWV_HOST_DEVICE inline void phongShade(const Real* n, Real length, const Real* toEye, Real silhouette, Real voxel, Rgba4<Real>& c) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void phongShade(const Real* n, Real length, const Real* toEye, Real silhouette, Real voxel, Rgba4<Real>& c) {
   Real ndotv = (n[0] * toEye[0] + n[1] * toEye[1] + n[2] * toEye[2]) / length;
   ndotv = hd::minOf<Real>(1, hd::absOf(ndotv));
   using M = lwv::ShadingModel;
@@ -46,7 +46,7 @@ LWV_HOST_DEVICE inline void phongShade(const Real* n, Real length, const Real* t
 /// The unit normal's x and y in eye space (camera axes right, up, forward), turned to face the
 /// viewer (two-sided: eye z is −forward).
 template <typename Real, typename Axis>
-LWV_HOST_DEVICE inline void eyeSpaceNormal(const Real* n, Real length, const Axis& right, const Axis& up, const Axis& forward,
+LWV_HOST_DEVICE LWV_MARCH_INLINE void eyeSpaceNormal(const Real* n, Real length, const Axis& right, const Axis& up, const Axis& forward,
                                            Real& ex, Real& ey) {
   Real e[3] = {0, 0, 0};
   for (int a = 0; a < 3; ++a) e[0] += (n[a] / length) * static_cast<Real>(right[a]);
@@ -60,7 +60,7 @@ LWV_HOST_DEVICE inline void eyeSpaceNormal(const Real* n, Real length, const Axi
 /// A sphere map's straight colour and alpha at eye-space normal (ex, ey): bilinear with exact
 /// weights in the square RGBA map of `size`² texels, the position clamped inside the disc.
 template <typename Real>
-LWV_HOST_DEVICE inline void sphereMapAt(const float* rgba, int size, Real ex, Real ey, Real* out) {
+LWV_HOST_DEVICE LWV_MARCH_INLINE void sphereMapAt(const float* rgba, int size, Real ex, Real ey, Real* out) {
   const Real n = static_cast<Real>(size);
   const Real r = hd::squareRoot(ex * ex + ey * ey), limit = 1 - Real(1.5) / n;
   if (r > limit) ex *= limit / r, ey *= limit / r;
@@ -80,7 +80,7 @@ LWV_HOST_DEVICE inline void sphereMapAt(const float* rgba, int size, Real ex, Re
 /// A lit-sphere style on colour c: the map's colour times the row's brightness, its alpha
 /// scaling the opacity.
 template <typename Real, typename Axis>
-LWV_HOST_DEVICE inline void litSphereShade(const Real* n, Real length, const Axis& right, const Axis& up, const Axis& forward,
+LWV_HOST_DEVICE LWV_MARCH_INLINE void litSphereShade(const Real* n, Real length, const Axis& right, const Axis& up, const Axis& forward,
                                            const float* map, int size, Rgba4<Real>& c) {
   Real ex, ey, m[4];
   eyeSpaceNormal(n, length, right, up, forward, ex, ey);
