@@ -135,8 +135,8 @@ struct Cell {
            static_cast<std::size_t>(z0) * g.sliceStride;
   }
   [[gnu::always_inline]] static void axis(Real p, std::uint32_t n, std::int64_t& i0, Real& f) { cellAxis(p, n, i0, f); }
-  Real weight(int corner) const { return cornerWeight(corner, fx, fy, fz); }
-  std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
+  [[gnu::always_inline]] Real weight(int corner) const { return cornerWeight(corner, fx, fy, fz); }
+  [[gnu::always_inline]] std::size_t offset(int c) const { return (c & 1 ? sx : 0) + (c & 2 ? sy : 0) + (c & 4 ? sz : 0); }
   /// Trilinear interpolation (rendering::trilinearLerps) of a field read as f[i] at voxel index i
   /// times `stride`.
   template <typename Field>
