@@ -19,7 +19,7 @@ set(LWV_KERNEL_SOURCES
   styles/lit_sphere.cpp styles/style_json.cpp
   render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp render/branch_map.cpp render/session_view.cpp
   inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp
-  editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp editing/tool_stroke.cpp editing/table_dump.cpp
+  editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/slice_stroke.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp editing/tool_stroke.cpp editing/table_dump.cpp
   splits/branch_cut.cpp splits/stroke_split.cpp
   sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp
   gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp

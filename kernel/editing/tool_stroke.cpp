@@ -1,18 +1,26 @@
 #include "editing/tool_stroke.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "common/input_error.hpp"
 
 namespace lwv::kernel {
 
 ToolStroke::ToolStroke(const ToolStrokeOptions& op, const PluginHost& host, EditDocument& doc, RendererSession& renderer)
-    : name_(op.tool), document_(doc) {
+    : name_(op.tool), slice_(op.slice), dims_(renderer.bundle().volume.dims), document_(doc) {
   const lwv::Scope scope = op.scope.value_or(doc.sets().groups.empty() ? lwv::Scope::Local : lwv::Scope::Group);
   tool_ = host.create<lwv::PluginKind::Tool>(op.tool);
-  SeedOptions seeds;
-  seeds.margin = op.brush;
-  context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.render(),
-                                             op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
-                                             seeds);
+  if (slice_) {  // read off the slice: no image to render
+    checkSlicePoints(dims_, *slice_, {}, "tool '" + name_ + "'");
+    context_ = std::make_unique<SliceStrokeContext>(doc, renderer, *slice_, std::max(0.5, static_cast<double>(op.brush)));
+  } else {
+    SeedOptions seeds;
+    seeds.margin = op.brush;
+    context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.render(),
+                                               op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
+                                               seeds);
+  }
   doc.beginEdit(op.tool);
   open_ = true;
   try {
@@ -37,6 +45,13 @@ void ToolStroke::fail(const std::exception& e) {
 
 void ToolStroke::add(const lwv::PixelPoint& p) {
   if (!open_) throw InputError("tool '" + name_ + "'", "the stroke is already finished");
+  if (slice_) {
+    try {
+      checkSlicePoints(dims_, *slice_, {p}, "the slice");
+    } catch (const InputError& e) {
+      fail(std::runtime_error(e.what()));
+    }
+  }
   if (!inputs_.empty() && !farEnough(inputs_.back(), p)) {
     pending_ = p;  // adds nothing the image can show, unless it is where the stroke ends
     return;

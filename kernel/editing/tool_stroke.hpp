@@ -12,6 +12,7 @@
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
+#include "editing/slice_stroke.hpp"
 #include "editing/stroke_context.hpp"
 #include "editing/stroke_path.hpp"
 #include "plugins/plugin_host.hpp"
@@ -26,6 +27,10 @@ struct ToolStrokeOptions {
   std::optional<lwv::Scope> scope;    ///< default: group if a group exists, else local
   int brush = 0;                      ///< pixels around the stroke that seed the inference
   bool relativeVisibility = false;    ///< inference by relative visibility (else by clusters)
+  /// A stroke painted in a slice (editing/slice_stroke.hpp): its points are in the plane's voxel
+  /// coordinates, `brush` is the radius in voxels, and what it covers is read off the labels there
+  /// (nothing rendered; relativeVisibility does not apply). None: a stroke in the image.
+  std::optional<SlicePlane> slice;
 };
 
 /// One tool stroke fed point by point (the studio, while the user paints; sessions, from their
@@ -55,6 +60,8 @@ class ToolStroke {
   StrokePath path_;
   std::size_t fed_ = 0;
   std::string name_;
+  std::optional<SlicePlane> slice_;
+  const lwv::Dims dims_;
   EditDocument& document_;
   std::shared_ptr<lwv::Tool> tool_;
   std::unique_ptr<StrokeContext> context_;

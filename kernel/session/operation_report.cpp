@@ -167,7 +167,12 @@ std::string noteOf(const SessionOperation& op, const OperationReport& r, const O
           [&](const AnnotateOperation&) -> std::string { return changed ? "anchored at the most visible sample under the stroke" : ""; },
           [&](const SplitOperation&) { return splitNote(before, document); },
           [&](const SketchOperation& sketch) { return sketchNote(sketch, changed, r, before, document, renderer, host); },
-          [&](const ToolOperation& tool) { return changed ? std::string() : whyNothingUnderStroke(tool.points, document, renderer); },
+          [&](const ToolOperation& tool) {
+            if (changed) return std::string();
+            if (tool.slice)  // (its points are voxels of the plane, not pixels: no rays to ask)
+              return std::string("the stroke in the slice changed nothing: only locked branches under it, or what it covers already looks so");
+            return whyNothingUnderStroke(tool.points, document, renderer);
+          },
           [&](const UndoCommand&) { return undoNote(true, before, document); },
           [&](const RedoCommand&) { return undoNote(false, before, document); },
           [&](const SetTf2dCommand&) -> std::string {  // (the tables' rows are untouched: say what the widgets are now)

@@ -85,7 +85,18 @@ ToolOperation parseTool(const json& op, const std::string& where, const PluginHo
     throw InputError(where, "unknown tool '" + o.tool + "' (loaded: " + (known.empty() ? "none" : known) + ")");
   }
   if (!op.contains("points")) throw InputError(where, "a tool operation needs 'points'");
-  o.points = parsePoints(op["points"], where, view);
+  if (op.contains("slice")) {
+    // In the plane's voxel coordinates, checked against the grid when applied (no bundle here).
+    const auto& s = op["slice"];
+    const std::string axis = s.is_object() && s.contains("axis") && s["axis"].is_string() ? s["axis"].get<std::string>() : "";
+    if (!s.is_object() || s.size() != 2 || (axis != "x" && axis != "y" && axis != "z") || !s.contains("index") ||
+        !s["index"].is_number_unsigned() || s["index"].get<std::uint64_t>() >= (std::uint64_t{1} << 31))
+      throw InputError(where, "'slice' must be {\"axis\":\"x\"|\"y\"|\"z\",\"index\":K} (K a whole number)");
+    o.slice = SlicePlane{axis[0] - 'x', static_cast<std::int64_t>(s["index"].get<std::uint64_t>())};
+    o.points = parsePoints(op["points"], where, {std::uint32_t{1} << 31, std::uint32_t{1} << 31});
+  } else {
+    o.points = parsePoints(op["points"], where, view);
+  }
   if (op.contains("scope")) {
     const auto s = op["scope"].is_string() ? op["scope"].get<std::string>() : "";
     if (s == "local") o.scope = lwv::Scope::Local;
@@ -115,7 +126,7 @@ ToolOperation parseTool(const json& op, const std::string& where, const PluginHo
   for (const auto& item : op.items()) {  // (not a structured binding: clang 14 cannot capture one below)
     const std::string& key = item.key();
     const json& value = item.value();
-    if (key == "tool" || key == "points" || key == "scope" || key == "inference" || key == "brush") continue;
+    if (key == "tool" || key == "points" || key == "scope" || key == "inference" || key == "brush" || key == "slice") continue;
     const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(), [&](const auto& s) { return s.name == key; });
     if (spec == info.parameters.end()) throw InputError(where, "unknown parameter '" + key + "' for tool '" + o.tool + "'");
     o.parameters[key] = parseParameter(*spec, value, where);
@@ -285,6 +296,7 @@ json toolJson(const ToolOperation& op) {
   if (op.scope) j["scope"] = *op.scope == lwv::Scope::Local ? "local" : *op.scope == lwv::Scope::Group ? "group" : "global";
   if (op.relativeVisibility) j["inference"] = "relative-visibility";
   if (op.brush != kDefaultBrush) j["brush"] = op.brush;
+  if (op.slice) j["slice"] = {{"axis", std::string(1, static_cast<char>('x' + op.slice->axis))}, {"index", op.slice->index}};
   for (const auto& [name, value] : op.parameters) j[name] = parameterJson(value);
   return j;
 }
@@ -328,7 +340,7 @@ std::string writeSession(const Session& session) {
 }
 
 ToolStrokeOptions strokeOptionsOf(const ToolOperation& op) {
-  return {op.tool, op.parameters, op.scope, op.brush, op.relativeVisibility};
+  return {op.tool, op.parameters, op.scope, op.brush, op.relativeVisibility, op.slice};
 }
 
 }  // namespace lwv::kernel

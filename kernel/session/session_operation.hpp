@@ -17,6 +17,7 @@
 #include <lwv/tool.hpp>
 #include <lwv/volume.hpp>
 
+#include "editing/slice_plane.hpp"
 #include "render/session_view.hpp"
 #include "render/transfer_function_2d_spec.hpp"
 #include "styles/lit_sphere.hpp"
@@ -33,6 +34,10 @@ struct ToolOperation {
   lwv::ParameterValues parameters;   ///< checked against the tool's declared parameters
   int brush = kDefaultBrush;         ///< "brush" in pixels, 1–200
   bool relativeVisibility = false;   ///< "inference":"relative-visibility" (default "clusters")
+  /// "slice":{"axis":"x"|"y"|"z","index":K}: a stroke painted in a slice view — its points in the
+  /// plane's voxel coordinates (editing/slice_plane.hpp), "brush" the radius in voxels; it acts on
+  /// the branches labelling the voxels it covers there (editing/slice_stroke.hpp).
+  std::optional<SlicePlane> slice;
 };
 
 /// {"sketch":[[x,y],...],"color":[r,g,b]}, recognised as a gesture or drawn as a colored line. An

@@ -420,6 +420,40 @@ TEST_F(Editing, ASessionWrittenOutReadsBackToTheSameOperations) {
   EXPECT_TRUE(std::get<Colour>(std::get<ToolOperation>(second.operations[1]).parameters.at("color")) == colour);
 }
 
+// A stroke painted in a slice (issue 27 item 6): it acts on the branches under it in that plane —
+// here the middle blob's, in the plane z = 7 through the three blobs' centres — whatever the view;
+// one undo step; written back with its plane; a bad plane or a point off the grid changes nothing.
+TEST_F(Editing, AStrokeInASliceActsOnTheBranchesUnderItInThatPlane) {
+  const auto labelAt = [&](std::size_t x) { return bundle_.labels[lwv::voxelIndex(bundle_.volume.dims, x, 7, 7)]; };
+  const lwv::BranchId left = labelAt(8), middle = labelAt(24), right = labelAt(40);
+  ASSERT_TRUE(left != middle && middle != right);
+  const std::string stroke =
+      R"({"tool":"colorize","slice":{"axis":"z","index":7},"points":[[23,7],[25,8]],"brush":2,"color":[0,0,1],"strength":1,"scope":"local"})";
+  const auto before = document_->table();
+  run(R"({"version":1,"operations":[)" + stroke + "]}");
+  const auto& after = document_->table();
+  auto same = [&](lwv::BranchId b) { return std::equal(before.row(b), before.row(b) + before.bins(), after.row(b)); };
+  EXPECT_FALSE(same(middle)) << "the blob under the stroke";
+  EXPECT_TRUE(same(left) && same(right)) << "not the blobs elsewhere in the plane";
+  EXPECT_EQ(document_->undoSteps(), 1u);
+  document_->undo();
+  EXPECT_TRUE(document_->table() == before);
+  const Session session = parseSession(R"({"version":1,"operations":[)" + stroke + "]}", "s", host_, {10, 10});
+  const auto& tool = std::get<ToolOperation>(session.operations[0]);
+  ASSERT_TRUE(tool.slice.has_value()) << "its points lie outside the 10x10 image: they are the plane's voxels";
+  EXPECT_EQ(*tool.slice, (SlicePlane{2, 7}));
+  EXPECT_EQ(nlohmann::json::parse(writeSession(session))["operations"][0]["slice"], nlohmann::json::parse(R"({"axis":"z","index":7})"));
+  EXPECT_THROW(parseSession(R"({"version":1,"operations":[{"tool":"colorize","slice":{"axis":"w","index":7},"points":[[1,1]]}]})", "s",
+                            host_, view_),
+               InputError);
+  const auto undone = document_->table();
+  for (const char* bad : {R"({"tool":"colorize","slice":{"axis":"z","index":16},"points":[[23,7]]})",
+                          R"({"tool":"colorize","slice":{"axis":"x","index":3},"points":[[7,16.5]]})"}) {
+    EXPECT_THROW(run(std::string(R"({"version":1,"operations":[)") + bad + "]}"), InputError) << bad;
+    EXPECT_TRUE(document_->table() == undone) << bad;
+  }
+}
+
 TEST_F(Editing, AViewEntryMovesTheCameraForTheStrokesAfterIt) {
   // Panned to blob C, a stroke at the image centre paints blob C (unpanned it would be blob B).
   const double radius = 0.5 * std::sqrt(47.0 * 47 + 15 * 15 + 15 * 15);

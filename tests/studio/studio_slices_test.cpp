@@ -12,13 +12,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "bundle/bundle.hpp"
+#include "editing/table_dump.hpp"
 #include "model/slice_geometry.hpp"
+#include "run_command.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"
 #include "ui/main_window.hpp"
 #include "ui/slice_view.hpp"
+#include "ui/tool_palette.hpp"
 
 using namespace lwv::studio;
 
@@ -329,6 +335,83 @@ TEST(SliceGeometry, DISABLED_TheSlicesOfALargeCtTakeMilliseconds) {
     }
     std::printf("%s %dx%d: %.2f ms\n", sliceAxisName(axis).toStdString().c_str(), g.width, g.height, best);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The labels of the voxels of axial plane `z` within `radius` of the polyline through `points`
+// (x, y): what a stroke covers there, computed here on its own.
+std::set<lwv::BranchId> coveredLabels(const lwv::LabelView& labels, const lwv::Dims& dims, int z,
+                                      const std::vector<lwv::PixelPoint>& points, double radius) {
+  std::set<lwv::BranchId> out;
+  for (int y = 0; y < static_cast<int>(dims[1]); ++y)
+    for (int x = 0; x < static_cast<int>(dims[0]); ++x) {
+      bool in = std::hypot(x - points[0].x, y - points[0].y) <= radius;
+      for (std::size_t i = 0; i + 1 < points.size() && !in; ++i) {
+        const auto& a = points[i];
+        const auto& b = points[i + 1];
+        const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+        const double t = len2 > 0 ? std::clamp(((x - a.x) * dx + (y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+        in = std::hypot(x - a.x - t * dx, y - a.y - t * dy) <= radius;
+      }
+      if (in)
+        out.insert(labels.data[lwv::voxelIndex(dims, static_cast<std::size_t>(x), static_cast<std::size_t>(y), static_cast<std::size_t>(z))]);
+    }
+  return out;
+}
+
+TEST_F(StudioSlices, AStrokeInASliceChangesExactlyTheBranchesItCoversInOneUndoStepAndReplaysInLwvApply) {
+  window_->setMode(EditMode::Paint);
+  window_->palette()->selectTool("colorize");
+  ASSERT_TRUE(window_->palette()->setParameter("color", std::array<float, 3>{0.1f, 0.2f, 1.f}));
+  ASSERT_TRUE(window_->palette()->setParameter("strength", 1.0));
+  state().setCrosshair({20, 15, 12});  // the axial slice through both balls' centres
+  ASSERT_NE(label({28, 15, 12}), label({38, 15, 12})) << "ball B is a branch of its own";
+  SliceView* axial = slice(SliceAxis::Axial);
+  const lwv::TransferFunctionTable before = document().edits().table();
+  const std::size_t steps = document().edits().undoSteps();
+  // Along row y = 15 across ball B's right edge (B is x = 22 … 34 there) into the background: a
+  // short stroke, so that each of its inferences covers both (not one branch, then the other).
+  const QPoint from = axial->positionOfPlanePoint({31.0, 15.0}).toPoint(), to = axial->positionOfPlanePoint({37.0, 15.0}).toPoint();
+  QTest::mousePress(axial, Qt::LeftButton, {}, from);
+  for (int i = 1; i <= 6; ++i) QTest::mouseMove(axial, from + (to - from) * i / 6);
+  QTest::mouseRelease(axial, Qt::LeftButton, {}, to);
+  document().settle();
+  ASSERT_EQ(document().edits().undoSteps(), steps + 1) << "one stroke, one undo step";
+
+  // What the session recorded: the plane, the points in its voxel coordinates, the brush in voxels.
+  const auto session = nlohmann::json::parse(document().sessionText());
+  const auto& op = session["operations"].back();
+  ASSERT_EQ(op["tool"], "colorize");
+  EXPECT_EQ(op["slice"], (nlohmann::json{{"axis", "z"}, {"index", 12}}));
+  std::vector<lwv::PixelPoint> points;
+  for (const auto& p : op["points"]) points.push_back({p[0].get<double>(), p[1].get<double>()});
+  ASSERT_GE(points.size(), 2u);
+  EXPECT_NEAR(points.front().x, 31.0, 0.6);
+  EXPECT_NEAR(points.back().x, 37.0, 0.6);
+  const int brush = op.contains("brush") ? op["brush"].get<int>() : lwv::kernel::kDefaultBrush;
+  const auto covered = coveredLabels(document().labels(), volume().dims, 12, points, brush);
+  ASSERT_GE(covered.size(), 2u) << "ball B and the background beside it: not only the branch it covers most";
+  ASSERT_LT(covered.size(), before.rows()) << "not every branch";
+  std::set<lwv::BranchId> changed;
+  for (lwv::BranchId b = 0; b < before.rows(); ++b)
+    if (!std::equal(before.row(b), before.row(b) + before.bins(), document().edits().table().row(b))) changed.insert(b);
+  EXPECT_EQ(changed, covered) << "exactly the branches under the brush in this slice";
+  const lwv::TransferFunctionTable edited = document().edits().table();
+
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_TRUE(document().edits().table() == before) << "undo restores the table exactly";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_TRUE(document().edits().table() == edited);
+
+  const std::string saved = (*folder_ / "slice-stroke.json").string(), dump = (*folder_ / "slice-stroke-tf.json").string();
+  document().saveSession(QString::fromStdString(saved));
+  const auto r = lwv::test::runCommand(std::string(LWV_EXE) + " apply " + bundlePath().toStdString() + " --session " + saved + " -o " +
+                                       (*folder_ / "slice-stroke.png").string() + " --dump-tf " + dump);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(document().edits().table())) << "lwv apply replays the stroke exactly";
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/input_error.hpp"
+
 namespace lwv::studio {
 
 namespace {
@@ -43,6 +45,12 @@ SliceView::SliceView(StudioDocument& document, SliceState& state, SliceAxis axis
   });
   connect(&state_, &SliceState::windowLevelChanged, this, &SliceView::invalidate);
   connect(&state_, &SliceState::overlayChanged, this, &SliceView::invalidate);
+  connect(&document_, &StudioDocument::strokeFailed, this, [this](const QString& text) {
+    if (drag_ != Drag::Paint) return;  // (the 3-D view's own stroke: it says so itself)
+    drag_ = Drag::None;
+    stroke_.clear();
+    emit message(text);
+  });
   connect(&document_, &StudioDocument::changed, this, [this] {
     colours_.clear();  // the colours (and, after a split, the labels) are read again
     invalidate();
@@ -105,7 +113,34 @@ std::vector<std::pair<QString, QString>> SliceView::viewKeys() {
           {tr("Slice views: next / previous slice"), tr("Mouse wheel, Up / Down, Page Up / Page Down")}};
 }
 
+std::optional<lwv::PixelPoint> SliceView::planePoint(const QPointF& position) const {
+  const QRectF r = imageRect();
+  if (!document_.isOpen() || r.isEmpty()) return std::nullopt;
+  const double column = (position.x() - r.left()) / r.width() * geometry_.width;  // continuous, voxel edges at integers
+  const double row = (position.y() - r.top()) / r.height() * geometry_.height;
+  if (!(column >= 0 && row >= 0 && column < geometry_.width && row < geometry_.height)) return std::nullopt;
+  // (Between the first voxel's centre and the last's: the session's points lie there.)
+  const double u = std::clamp(geometry_.uFlip ? geometry_.width - column - 0.5 : column - 0.5, 0.0, geometry_.width - 1.0);
+  const double v = std::clamp(geometry_.vFlip ? geometry_.height - row - 0.5 : row - 0.5, 0.0, geometry_.height - 1.0);
+  return geometry_.uAxis < geometry_.vAxis ? lwv::PixelPoint{u, v} : lwv::PixelPoint{v, u};
+}
+
+QPointF SliceView::positionOfPlanePoint(const lwv::PixelPoint& point) const {
+  const double u = geometry_.uAxis < geometry_.vAxis ? point.x : point.y, v = geometry_.uAxis < geometry_.vAxis ? point.y : point.x;
+  const double column = geometry_.uFlip ? geometry_.width - u - 0.5 : u + 0.5, row = geometry_.vFlip ? geometry_.height - v - 0.5 : v + 0.5;
+  const QRectF r = imageRect();
+  return {r.left() + column * r.width() / std::max(1, geometry_.width), r.top() + row * r.height() / std::max(1, geometry_.height)};
+}
+
+int SliceView::brushVoxels(int brushPixels) const {
+  const QRectF r = imageRect();
+  const double voxel = std::min(r.width() / std::max(1, geometry_.width), r.height() / std::max(1, geometry_.height));
+  return std::clamp(static_cast<int>(std::lround(brushPixels / std::max(1e-6, voxel))), 1, 200);  // (a session's brush: 1–200)
+}
+
 void SliceView::setMode(EditMode mode) {
+  if (drag_ == Drag::Paint) document_.cancelToolStroke();
+  stroke_.clear();
   mode_ = mode;
   drag_ = Drag::None;
   update();
@@ -158,7 +193,8 @@ void SliceView::paintEvent(QPaintEvent*) {
     }
   p.drawText(rect().adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft, text);
   if (mode_ == EditMode::Paint && underMouse() && toolOperation_) {  // the brush, in screen pixels
-    const double radius = toolOperation_().brush;
+    const double radius = brushVoxels(toolOperation_().brush) * std::min(imageRect().width() / std::max(1, geometry_.width),
+                                                                         imageRect().height() / std::max(1, geometry_.height));
     p.setRenderHint(QPainter::Antialiasing);
     p.setPen(QPen(QColor(255, 255, 255, 160), 1.0, Qt::DotLine));
     p.drawEllipse(cursor_, radius, radius);
@@ -182,6 +218,23 @@ void SliceView::mousePressEvent(QMouseEvent* e) {
     moveCrosshairTo(e->position());
     return;
   }
+  if (mode_ == EditMode::Paint) {
+    const auto point = planePoint(e->position());
+    if (!point) return;
+    if (!toolOperation_) return emit message(tr("Choose a tool in the palette first"));
+    kernel::ToolOperation op = toolOperation_();
+    op.slice = kernel::SlicePlane{geometry_.nAxis, sliceIndex()};
+    op.brush = brushVoxels(op.brush);
+    try {
+      document_.beginToolStroke(op);  // returns at once: the stroke runs on the stroke worker
+      document_.addToolPoint(*point);
+      drag_ = Drag::Paint;
+      stroke_ = {e->position()};
+    } catch (const kernel::InputError& err) {
+      emit message(QString::fromStdString(err.what()));
+    }
+    return;
+  }
   drag_ = Drag::Pending;  // a click (crosshair) or a drag (window/level), told apart by the motion
   pressedWindow_ = state_.windowLevel();
 }
@@ -200,8 +253,13 @@ void SliceView::mouseMoveEvent(QMouseEvent* e) {
     case Drag::None:
       if (e->modifiers() & Qt::ShiftModifier) moveCrosshairTo(e->position());  // Slicer's Shift+move
       break;
-    case Drag::Pending:
     case Drag::Paint:
+      if (const auto point = planePoint(e->position())) {
+        document_.addToolPoint(*point);
+        stroke_.push_back(e->position());
+      }
+      break;
+    case Drag::Pending:
       break;
   }
   update();
@@ -211,6 +269,10 @@ void SliceView::mouseReleaseEvent(QMouseEvent* e) {
   const Drag was = drag_;
   drag_ = Drag::None;
   if (was == Drag::Pending || was == Drag::Crosshair) moveCrosshairTo(e->position());  // a click, or where a Shift+drag ends
+  if (was == Drag::Paint) {
+    document_.finishToolStroke();  // recorded when the worker is done (changed: the slices follow)
+    stroke_.clear();
+  }
   update();
 }
 

@@ -4,7 +4,10 @@
 //
 // Mouse, as in Slicer: left-drag adjusts window/level (right: wider, down: brighter); a click, or
 // Shift+drag, or moving the mouse with Shift held, puts the crosshair there (the other slices
-// follow); the wheel, Up/Down and Page Up/Down move through the slices.
+// follow); the wheel, Up/Down and Page Up/Down move through the slices. In Paint mode a left-drag
+// paints with the palette's tool on the branches under the brush in this slice: the document's
+// tool stroke with its plane (kernel::SlicePlane), its points in the plane's voxel coordinates and
+// the brush in voxels — one undo step, recorded in the session, replayed by `lwv apply`.
 //
 // The image is made on the GUI thread, one pass over the voxels of one slice, only when what it
 // shows changed (its slice, the window, the colours or labels), and drawn scaled to the view.
@@ -40,6 +43,13 @@ class SliceView : public QWidget {
   /// outside the slice).
   QPointF positionOf(const std::array<int, 3>& voxel) const;
   std::optional<std::array<int, 3>> voxelAt(const QPointF& position) const;
+  /// A widget position in the slice's plane coordinates (kernel::SlicePlane: the two in-plane
+  /// index axes in increasing order, voxel centres at integers); nullopt outside the slice.
+  std::optional<lwv::PixelPoint> planePoint(const QPointF& position) const;
+  /// The widget position of plane coordinates (the inverse of planePoint).
+  QPointF positionOfPlanePoint(const lwv::PixelPoint& point) const;
+  /// The palette's brush (screen pixels) in voxels of this view: 1 to 200, as a session's brush.
+  int brushVoxels(int brushPixels) const;
 
   void setMode(EditMode mode);
   /// The keys and mouse moves of a slice view: for Help ▸ Keyboard shortcuts.
