@@ -24,10 +24,13 @@ echo "== [3/3] AddressSanitizer + UndefinedBehaviorSanitizer"
 # (-O1 -g1: sanitizer builds compile slowly; line tables are enough for the reports)
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
   -DLWV_SANITIZE=ON -DLWV_WERROR=ON -DLWV_CUDA=OFF
-# The studio suite runs sanitized only for its worker threads (stroke queue, render workers, session
-# replay: where lifetimes and locks are the studio's own); its other tests replay sessions through the
-# kernel code that the CLI, editing and unit suites run sanitized already, and took half of this
-# stage's time (544 of 1096 s of test time, session 14).
+# Of the studio suite, the sanitizers run what is the studio's own: its worker threads (stroke
+# queue, render workers, session replay, the crosshair picker, the property worker, the background
+# loader), the slice images' raw indexing and the hostile inputs. Its other tests replay sessions
+# through kernel code that the CLI, editing and unit suites run sanitized already, and took half
+# of this stage's time (544 of 1096 s of test time, session 14). --no-tests=error: a renamed suite
+# must not leave this selection empty without a word.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-asan -j "$jobs" -LE "gpu|bench|sdk|extremes|studio" --timeout 900
-ctest --test-dir build-asan -j "$jobs" -R "^StudioWorkers\." --timeout 900
+ctest --test-dir build-asan -j "$jobs" --no-tests=error --timeout 900 \
+  -R "^(StudioWorkers|StudioSlices|SliceGeometry|StudioCache)\.|^StudioCommandLine\.Hostile|^Studio\.(OpeningARawVolume|TheGhostWindowDraws)"

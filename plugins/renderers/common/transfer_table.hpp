@@ -39,9 +39,12 @@ struct TableCopy {
   std::vector<std::int32_t> litSphere;
 
   void setLitSpheres(const std::vector<lwv::Image>& maps, const std::vector<std::int32_t>& styleOfRow) {
-    for (const auto& m : maps)
+    for (const auto& m : maps) {
       if (m.width == 0 || m.width != m.height || m.rgba.size() != std::size_t{4} * m.width * m.height)
         throw lwv::PluginError("a sphere map must be a square image");
+      if (m.width != maps.front().width)  // the CUDA renderer reads them at one stride
+        throw lwv::PluginError("the sphere maps must all be of one size");
+    }
     for (auto s : styleOfRow)
       if (s >= static_cast<std::int32_t>(maps.size())) throw lwv::PluginError("a branch refers to a sphere map that is not there");
     sphereMaps = maps;

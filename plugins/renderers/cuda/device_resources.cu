@@ -219,6 +219,9 @@ struct DeviceScene::Impl {
     params.height = static_cast<int>(vp.height);
     const lwv::RenderSettings& s = f.settings;
     params.step = static_cast<float>(s.step);
+    const double voxel = std::min({params.spacing[0], params.spacing[1], params.spacing[2]});
+    params.delta = static_cast<float>(s.step * voxel);
+    params.invVoxel = static_cast<float>(1.0 / voxel);
     params.earlyTermination = s.referenceQuality ? 2.f : static_cast<float>(s.earlyTermination);
     params.skipping = s.emptySpaceSkipping && !s.referenceQuality;
     params.shading = s.shading;

@@ -138,8 +138,7 @@ __device__ Rgba4<float> march(const DeviceParams& p, double px, double py, unsig
   acc.corrected = 0;
   rendering::RaySegments<float> path;
   if (!rendering::clipToBox(o, d, p.boxLo, p.boxHi, path.tEnter, path.tExit)) return acc;
-  path.delta = p.step * p.voxel;
-  const float invVoxel = 1.f / p.voxel;
+  path.delta = p.delta;
   const std::int64_t segments = path.count();
   for (std::int64_t k = 0; k < segments; ++k) {
     float t, length;
@@ -162,7 +161,7 @@ __device__ Rgba4<float> march(const DeviceParams& p, double px, double py, unsig
       record(s, 0.f, 0.f, t, q);
       continue;
     }
-    const float corrected = rendering::correctedOpacity(s.opacity, s.preCorrected, length, path.delta, invVoxel);
+    const float corrected = rendering::correctedOpacity(s.opacity, s.preCorrected, length, path.delta, p.invVoxel);
     Rgba4<float> premultiplied;
     premultiplied.r = s.colour.r * s.opacity, premultiplied.g = s.colour.g * s.opacity, premultiplied.b = s.colour.b * s.opacity;
     premultiplied.a = s.opacity;
