@@ -73,7 +73,8 @@ class EditingSession {
   /// styles), made without changing the group: a caller may make it outside its lock and hand it
   /// over under the lock (useRenderer). Throws InputError, the group unchanged.
   std::unique_ptr<RendererSession> makeRenderer(const std::string& name) const;
-  /// The group's renderer from now on (one of makeRenderer's); the one before is destroyed.
+  /// The group's renderer from now on (one of makeRenderer's); the one before is destroyed, so no
+  /// stroke of beginStroke may be alive (it holds the renderer it began with).
   void useRenderer(std::unique_ptr<RendererSession> renderer);
 
  private:

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "bundle/bundle.hpp"
+#include "editing/table_dump.hpp"
 #include "io/volume_reader.hpp"
 #include "model/view_navigation.hpp"
 #include "session/session.hpp"
@@ -152,6 +153,30 @@ TEST_F(StudioWorkers, AStrokeAt5msPerMoveWhileTheRendererSleepsKeepsEveryPointOf
     EXPECT_EQ(stroke.points[i].x, hand[i].x()) << i;
     EXPECT_EQ(stroke.points[i].y, hand[i].y()) << i;
   }
+}
+
+// Switching the renderer mid-stroke (the View menu, a failed CUDA start) ends the stroke first:
+// the stroke held the renderer it began with, which the switch destroys (a use after free before,
+// which the sanitizer stage sees). The stroke is cancelled, the tables are as before the press,
+// and the moves after the switch do nothing.
+TEST_F(StudioWorkers, SwitchingTheRendererDuringAStrokeCancelsTheStrokeFirst) {
+  const QPoint start = lobe();
+  ASSERT_FALSE(start.isNull()) << "a lobe is visible";
+  window_->setMode(EditMode::Paint);
+  window_->palette()->selectTool("colorize");
+  const std::string before = lwv::kernel::dumpTables(document().edits().table(), document().edits().widgets2D());
+  const std::size_t steps = document().edits().undoSteps();
+  QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
+  for (int i = 1; i <= 6; ++i) QTest::mouseMove(view(), start + QPoint(2 * i, 0), 5);
+  document().settle();  // the stroke has begun on the worker, with the renderer of the moment
+  document().setRenderer("slow");
+  for (int i = 7; i <= 12; ++i) QTest::mouseMove(view(), start + QPoint(2 * i, 0), 5);
+  QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(24, 0), 5);
+  document().settle();
+  EXPECT_EQ(document().rendererName(), "slow");
+  EXPECT_EQ(document().edits().undoSteps(), steps) << "the cancelled stroke is no undo step";
+  EXPECT_EQ(lwv::kernel::dumpTables(document().edits().table(), document().edits().widgets2D()), before);
+  view()->refine();  // and the new renderer draws
 }
 
 // Item 2: a camera move while a full frame renders cancels that frame (the renderer's cooperative

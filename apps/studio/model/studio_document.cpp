@@ -93,10 +93,12 @@ QString StudioDocument::rendererName() const {
 
 void StudioDocument::setRenderer(const QString& name) {
   if (!isOpen()) return;
+  if (strokeOpen_) cancelToolStroke();  // a stroke holds the renderer it began with: it ends first
   settle();
   auto renderer = editing_->makeRenderer(name.toStdString());  // the same regions, rows and styles, made outside the lock
   {
     std::lock_guard lock(engine_);
+    stroke_.reset();
     editing_->useRenderer(std::move(renderer));
   }
   propertyWanted_.clear();
