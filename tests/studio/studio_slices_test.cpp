@@ -262,6 +262,14 @@ TEST_F(StudioSlices, AClickOrTheWheelInASliceMovesTheCrosshairAndTheOtherSlicesF
                     Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(coronal, &wheel);
   EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 10, 18}));
+  // A touchpad's or high-resolution wheel's fractions of a notch add up: three of 40 are one step.
+  for (int i = 0; i < 3; ++i) {
+    QWheelEvent fine(QPointF(coronal->rect().center()), coronal->mapToGlobal(QPointF(coronal->rect().center())), {}, {0, 40},
+                     Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(coronal, &fine);
+    EXPECT_EQ(state().crosshair()[1], i < 2 ? 10 : 11) << "after " << i + 1 << " fractions";
+  }
+  state().step(1, -1);  // (back where the keys below expect it)
   QTest::keyClick(slice(SliceAxis::Axial), Qt::Key_Down);
   EXPECT_EQ(state().crosshair(), (std::array<int, 3>{20, 10, 17}));
 }

@@ -52,7 +52,11 @@ SliceView::SliceView(StudioDocument& document, SliceState& state, SliceAxis axis
     emit message(text);
   });
   connect(&document_, &StudioDocument::changed, this, [this] {
-    colours_.clear();  // the colours (and, after a split, the labels) are read again
+    // The colours (and, after a split, the labels) are read again — here, not in paintEvent:
+    // reading the tables settles a stroke, which the GUI thread must not wait for while one runs
+    // (a `changed` may come mid-stroke from the property worker; the stroke's end sends another).
+    if (!document_.isOpen() || document_.toolStrokeInProgress()) return;
+    colours_ = overlayColours(document_.edits().table());
     invalidate();
   });
   if (document_.isOpen()) updateGeometry();
@@ -73,7 +77,7 @@ int SliceView::sliceIndex() const { return state_.crosshair()[static_cast<std::s
 
 const QImage& SliceView::sliceImage() {
   if (!dirty_ || !document_.isOpen()) return image_;
-  if (colours_.empty()) colours_ = overlayColours(document_.edits().table());  // (settles a stroke first)
+  if (colours_.empty() && !document_.toolStrokeInProgress()) colours_ = overlayColours(document_.edits().table());
   const auto& volume = document_.bundle().volume;
   SliceStyle style;
   style.windowLevel = state_.windowLevel();
@@ -278,7 +282,10 @@ void SliceView::mouseReleaseEvent(QMouseEvent* e) {
 
 void SliceView::wheelEvent(QWheelEvent* e) {
   if (!document_.isOpen()) return;
-  const int steps = e->angleDelta().y() / 120;
+  // High-resolution wheels and touchpads send fractions of a notch (120): they add up to steps.
+  wheelRemainder_ += e->angleDelta().y();
+  const int steps = wheelRemainder_ / 120;
+  wheelRemainder_ -= steps * 120;
   if (steps != 0) state_.step(geometry_.nAxis, steps);
 }
 

@@ -82,6 +82,7 @@ class SliceView : public QWidget {
   bool dirty_ = true;
   int imageIndex_ = -1;  // the slice the image shows
   std::vector<OverlayColour> colours_;
+  int wheelRemainder_ = 0;  // eighths of a degree not yet a whole notch
   EditMode mode_ = EditMode::Navigate;
   std::function<kernel::ToolOperation()> toolOperation_;
   Drag drag_ = Drag::None;
