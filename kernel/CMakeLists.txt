@@ -5,24 +5,26 @@
 # lwv_session, each linking only the layer below it. The layering check (scripts/check-layers.py,
 # CTest kernel_layers) is what guarantees no include goes up; a link error on an upward call is a
 # bonus (it shows only where the definition was not already pulled in). lwv_kernel is all of them. A new source goes into
-# LWV_KERNEL_SOURCES; its folder decides its layer.
+# LWV_KERNEL_SOURCES; its folder decides its layer. Every folder lies under its layer's
+# (kernel/core/io/, kernel/render/plugins/, kernel/editing/ and kernel/editing/sketch/, …), so an
+# include names the layer first: "core/io/gzip.hpp", "editing/sketch/straighten.hpp".
 set(LWV_KERNEL_SOURCES
-  common/log.cpp common/number_ranges.cpp
-  memory/large_allocations.cpp memory/memory_guard.cpp
-  volume/volume.cpp volume/patient_axes.cpp
-  io/raw_name.cpp io/byte_order.cpp io/gzip.cpp io/nrrd_header.cpp io/volume_reader.cpp io/volume_format.cpp io/real_values.cpp io/nifti_reader.cpp io/metaimage_reader.cpp io/vti_reader.cpp io/dicom/slice_geometry.cpp io/dicom/dicom_series.cpp io/isolated_process.cpp io/bounded_read.cpp io/atomic_file.cpp io/checksum.cpp io/mapped_file.cpp
-  image/png_writer.cpp image/plot.cpp image/bitmap_font.cpp image/text_raster.cpp
+  core/common/log.cpp core/common/number_ranges.cpp
+  core/memory/large_allocations.cpp core/memory/memory_guard.cpp
+  core/volume/volume.cpp core/volume/patient_axes.cpp
+  core/io/raw_name.cpp core/io/byte_order.cpp core/io/gzip.cpp core/io/nrrd_header.cpp core/io/volume_reader.cpp core/io/volume_format.cpp core/io/real_values.cpp core/io/nifti_reader.cpp core/io/metaimage_reader.cpp core/io/vti_reader.cpp core/io/dicom/slice_geometry.cpp core/io/dicom/dicom_series.cpp core/io/isolated_process.cpp core/io/bounded_read.cpp core/io/atomic_file.cpp core/io/checksum.cpp core/io/mapped_file.cpp
+  core/image/png_writer.cpp core/image/plot.cpp core/image/bitmap_font.cpp core/image/text_raster.cpp
   topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
   features/susan.cpp features/histogram2d.cpp features/background.cpp
   bundle/bundle.cpp bundle/assembled_bundle.cpp bundle/bundle_checks.cpp bundle/bundle_sections.cpp bundle/bricked_array.cpp bundle/susan_cache.cpp
-  plugins/plugin_host.cpp plugins/shared_library.cpp
-  styles/lit_sphere.cpp styles/style_json.cpp
+  render/plugins/plugin_host.cpp render/plugins/shared_library.cpp
+  render/styles/lit_sphere.cpp render/styles/style_json.cpp
   render/transfer_function_spec.cpp render/view_presets.cpp render/transfer_function_2d_spec.cpp render/renderer_session.cpp render/split_scene.cpp render/branch_map.cpp render/session_view.cpp
-  inference/seed_pixels.cpp inference/feature_inference.cpp inference/relative_visibility.cpp
+  editing/inference/seed_pixels.cpp editing/inference/feature_inference.cpp editing/inference/relative_visibility.cpp
   editing/annotations.cpp editing/color_lab.cpp editing/edit_document.cpp editing/slice_stroke.cpp editing/stroke_context.cpp editing/stroke_path.cpp editing/style_transfer.cpp editing/tool_stroke.cpp editing/table_dump.cpp
-  splits/branch_cut.cpp splits/stroke_split.cpp
-  sketch/sketch_operations.cpp sketch/straighten.cpp sketch/loop_target.cpp sketch/ghost_camera.cpp
-  gallery/design_gallery.cpp gallery/materials.cpp gallery/reveal.cpp gallery/contact_sheet.cpp
+  editing/splits/branch_cut.cpp editing/splits/stroke_split.cpp
+  editing/sketch/sketch_operations.cpp editing/sketch/straighten.cpp editing/sketch/loop_target.cpp editing/sketch/ghost_camera.cpp
+  editing/gallery/design_gallery.cpp editing/gallery/materials.cpp editing/gallery/reveal.cpp editing/gallery/contact_sheet.cpp
   session/session.cpp session/session_commands.cpp session/operation_report.cpp session/editing_session.cpp
 )
 
@@ -37,21 +39,41 @@ foreach(line IN LISTS layer_lines)
   set(LWV_LAYER_${layer}_FOLDERS ${folders})
 endforeach()
 
-set(below "")
-set(placed "")
+# Every listed folder, checked to lie under its layer's and named once.
 set(LWV_KERNEL_FOLDERS "")
 foreach(layer IN LISTS LWV_KERNEL_LAYERS)
-  set(layer_sources "")
   foreach(folder IN LISTS LWV_LAYER_${layer}_FOLDERS)
-    if(folder MATCHES "/" OR folder IN_LIST LWV_KERNEL_FOLDERS)
-      message(FATAL_ERROR "kernel/layers.txt: '${folder}' is not a top-level kernel folder named once")
+    string(REGEX MATCH "^[a-z_0-9]+" first "${folder}")
+    if(NOT first STREQUAL layer OR folder IN_LIST LWV_KERNEL_FOLDERS)
+      message(FATAL_ERROR "kernel/layers.txt: '${folder}' is not a folder of layer ${layer} named once")
     endif()
     list(APPEND LWV_KERNEL_FOLDERS ${folder})
-    foreach(source IN LISTS LWV_KERNEL_SOURCES)
-      if(source MATCHES "^${folder}/")
-        list(APPEND layer_sources ${source})
-      endif()
-    endforeach()
+  endforeach()
+endforeach()
+
+# A source's folder: the longest listed folder its path lies in (core/io/dicom/x.cpp is core/io's).
+function(lwv_folder_of source out)
+  set(best "")
+  foreach(folder IN LISTS LWV_KERNEL_FOLDERS)
+    string(LENGTH "${folder}" length)
+    string(LENGTH "${best}" best_length)
+    string(FIND "${source}" "${folder}/" at)
+    if(at EQUAL 0 AND length GREATER best_length)
+      set(best ${folder})
+    endif()
+  endforeach()
+  set(${out} ${best} PARENT_SCOPE)
+endfunction()
+
+set(below "")
+set(placed "")
+foreach(layer IN LISTS LWV_KERNEL_LAYERS)
+  set(layer_sources "")
+  foreach(source IN LISTS LWV_KERNEL_SOURCES)
+    lwv_folder_of(${source} folder)
+    if(folder IN_LIST LWV_LAYER_${layer}_FOLDERS)
+      list(APPEND layer_sources ${source})
+    endif()
   endforeach()
   if(NOT layer_sources)
     message(FATAL_ERROR "kernel/layers.txt: layer '${layer}' has no sources")
@@ -90,16 +112,16 @@ find_package(EXPAT REQUIRED)
 target_include_directories(lwv_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS} ${LWV_NIFTI_INCLUDE_DIR} ${LWV_METAIO_INCLUDE_DIR})
 target_link_libraries(lwv_core PRIVATE gdcmMSFF ${LWV_NIFTI_LIBRARY} ${LWV_ZNZ_LIBRARY} ${LWV_METAIO_LIBRARY} EXPAT::EXPAT)
 
-# The apps' operator new (memory/huge_page_new.cpp): an object library, so that only the
+# The apps' operator new (core/memory/huge_page_new.cpp): an object library, so that only the
 # executables that link it replace operator new.
-add_library(lwv_huge_page_new OBJECT memory/huge_page_new.cpp)
+add_library(lwv_huge_page_new OBJECT core/memory/huge_page_new.cpp)
 target_include_directories(lwv_huge_page_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lwv_huge_page_new PRIVATE lwv_warnings)
 
 find_package(PNG REQUIRED)
-find_package(Freetype REQUIRED)  # annotation text (image/text_raster.cpp)
-target_link_libraries(lwv_core PUBLIC PNG::PNG PRIVATE Freetype::Freetype)  # image/
-target_link_libraries(lwv_render PUBLIC ${CMAKE_DL_LIBS})  # plugins/
+find_package(Freetype REQUIRED)  # annotation text (core/image/text_raster.cpp)
+target_link_libraries(lwv_core PUBLIC PNG::PNG PRIVATE Freetype::Freetype)  # core/image/
+target_link_libraries(lwv_render PUBLIC ${CMAKE_DL_LIBS})  # render/plugins/
 # zstd (Debian libzstd-dev) compresses the bundle's per-voxel sections by bricks (issue 28).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)

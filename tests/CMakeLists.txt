@@ -17,7 +17,7 @@ target_compile_definitions(lwv_test_support INTERFACE
 target_link_libraries(lwv_test_support INTERFACE GTest::gtest GTest::gtest_main lwv_kernel lwv_warnings)
 
 add_subdirectory(fixtures/plugins)
-add_subdirectory(unit)
+add_subdirectory(kernel)
 add_subdirectory(renderers)
 add_subdirectory(editing)
 add_subdirectory(gestures)

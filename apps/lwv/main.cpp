@@ -10,10 +10,10 @@
 #include <spdlog/spdlog.h>
 
 #include "commands/command.hpp"
-#include "common/input_error.hpp"
-#include "common/log.hpp"
-#include "memory/large_allocations.hpp"
-#include "memory/memory_guard.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/log.hpp"
+#include "core/memory/large_allocations.hpp"
+#include "core/memory/memory_guard.hpp"
 
 namespace {
 

@@ -21,11 +21,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "common/input_error.hpp"
-#include "io/atomic_file.hpp"
-#include "io/raw_name.hpp"
-#include "memory/large_allocations.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/raw_name.hpp"
+#include "core/memory/large_allocations.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "bench/latency_bench.hpp"
 #include "ui/main_window.hpp"
 #include "ui/tool_palette.hpp"

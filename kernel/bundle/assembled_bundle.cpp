@@ -9,8 +9,8 @@
 
 #include "bundle/bundle_parts.hpp"
 #include "bundle/bundle_sections.hpp"
-#include "common/input_error.hpp"
-#include "memory/memory_guard.hpp"
+#include "core/common/input_error.hpp"
+#include "core/memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 

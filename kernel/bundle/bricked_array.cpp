@@ -6,8 +6,8 @@
 
 #include <zstd.h>
 
-#include "common/input_error.hpp"
-#include "io/checksum.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/checksum.hpp"
 #include "topology/parallel.hpp"
 
 namespace lwv::kernel::bricks {

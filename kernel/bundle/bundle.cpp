@@ -12,9 +12,9 @@
 #include "bundle/bundle_checks.hpp"
 #include "bundle/bundle_parts.hpp"
 #include "bundle/bundle_sections.hpp"
-#include "common/input_error.hpp"
-#include "common/number_ranges.hpp"
-#include "memory/memory_guard.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/number_ranges.hpp"
+#include "core/memory/memory_guard.hpp"
 
 namespace lwv::kernel {
 

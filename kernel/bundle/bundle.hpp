@@ -19,7 +19,7 @@
 #include "topology/simplification.hpp"
 #include "features/susan.hpp"
 #include "topology/topology.hpp"
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::kernel {
 

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "bundle/bundle.hpp"
-#include "common/input_error.hpp"
-#include "common/number_ranges.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/number_ranges.hpp"
 
 namespace lwv::kernel {
 

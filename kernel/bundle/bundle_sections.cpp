@@ -4,9 +4,9 @@
 #include <fstream>
 
 #include "bundle/bricked_array.hpp"
-#include "common/input_error.hpp"
-#include "io/checksum.hpp"
-#include "io/volume_format.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/checksum.hpp"
+#include "core/io/volume_format.hpp"
 
 namespace lwv::kernel {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/atomic_file.hpp"
-#include "io/mapped_file.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/mapped_file.hpp"
 
 namespace lwv::kernel {
 

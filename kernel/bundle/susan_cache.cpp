@@ -8,11 +8,11 @@
 #include <optional>
 
 
-#include "common/input_error.hpp"
-#include "io/checksum.hpp"
-#include "common/log.hpp"
-#include "io/atomic_file.hpp"
-#include "io/bounded_read.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/checksum.hpp"
+#include "core/common/log.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 
 namespace lwv::kernel {
 

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "image/bitmap_font.hpp"
-#include "image/text_raster.hpp"
+#include "core/image/bitmap_font.hpp"
+#include "core/image/text_raster.hpp"
 
 namespace lwv::kernel {
 

@@ -14,7 +14,7 @@
 #include "editing/branch_sets.hpp"
 #include "render/split_scene.hpp"
 #include "render/transfer_function_2d_spec.hpp"
-#include "styles/lit_sphere.hpp"
+#include "render/styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include "common/input_error.hpp"
-#include "inference/feature_inference.hpp"
+#include "core/common/input_error.hpp"
+#include "editing/inference/feature_inference.hpp"
 
 namespace lwv::kernel {
 

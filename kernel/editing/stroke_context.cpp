@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "editing/color_lab.hpp"
-#include "inference/feature_inference.hpp"
-#include "inference/relative_visibility.hpp"
-#include "inference/seed_pixels.hpp"
+#include "editing/inference/feature_inference.hpp"
+#include "editing/inference/relative_visibility.hpp"
+#include "editing/inference/seed_pixels.hpp"
 
 namespace lwv::kernel {
 

@@ -9,7 +9,7 @@
 #include <lwv/tool.hpp>
 
 #include "editing/edit_document.hpp"
-#include "inference/seed_pixels.hpp"
+#include "editing/inference/seed_pixels.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::kernel {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 namespace lwv::kernel {
 

@@ -15,7 +15,7 @@
 #include "editing/slice_stroke.hpp"
 #include "editing/stroke_context.hpp"
 #include "editing/stroke_path.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::kernel {

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "features/background.hpp"
-#include "image/text_raster.hpp"
+#include "core/image/text_raster.hpp"
 
 namespace lwv::kernel {
 

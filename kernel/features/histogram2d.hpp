@@ -10,7 +10,7 @@
 #include <lwv/volume.hpp>
 
 #include "features/susan.hpp"
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::kernel {
 

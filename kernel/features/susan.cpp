@@ -6,7 +6,7 @@
 
 #include <lwv/parallel.hpp>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 namespace lwv::kernel {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::kernel {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <map>
 
-#include "image/text_raster.hpp"
+#include "core/image/text_raster.hpp"
 
 namespace lwv::kernel {
 

@@ -11,10 +11,10 @@
 #include <lwv/renderer.hpp>
 
 #include "bundle/bundle.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/split_scene.hpp"
 #include "render/transfer_function_2d_spec.hpp"
-#include "styles/lit_sphere.hpp"
+#include "render/styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/input_error.hpp"
-#include "io/bounded_read.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/bounded_read.hpp"
 
 namespace lwv::kernel {
 

@@ -5,9 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/input_error.hpp"
-#include "io/bounded_read.hpp"
-#include "volume/volume.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/bounded_read.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::kernel {
 

@@ -4,13 +4,13 @@
 #include <set>
 #include <utility>
 
-#include "common/input_error.hpp"
-#include "common/overloaded.hpp"
-#include "inference/seed_pixels.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/overloaded.hpp"
+#include "editing/inference/seed_pixels.hpp"
 #include "session/operation_report.hpp"
 #include "session/session_commands.hpp"
-#include "sketch/sketch_operations.hpp"
-#include "splits/stroke_split.hpp"
+#include "editing/sketch/sketch_operations.hpp"
+#include "editing/splits/stroke_split.hpp"
 
 namespace lwv::kernel {
 

@@ -22,7 +22,7 @@
 #include "bundle/bundle.hpp"
 #include "editing/edit_document.hpp"
 #include "editing/tool_stroke.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "session/session.hpp"
 

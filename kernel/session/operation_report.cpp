@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/overloaded.hpp"
+#include "core/common/overloaded.hpp"
 #include "editing/stroke_context.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 
 namespace lwv::kernel {
 

@@ -14,7 +14,7 @@
 #include <lwv/image.hpp>
 
 #include "editing/edit_document.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "session/session.hpp"
 

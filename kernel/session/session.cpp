@@ -9,11 +9,11 @@
 
 #include <lwv/camera.hpp>
 
-#include "common/input_error.hpp"
-#include "common/overloaded.hpp"
-#include "common/number_ranges.hpp"
-#include "io/bounded_read.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/overloaded.hpp"
+#include "core/common/number_ranges.hpp"
+#include "core/io/bounded_read.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 #include "session/session_commands.hpp"
 
 namespace lwv::kernel {

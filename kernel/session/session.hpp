@@ -16,7 +16,7 @@
 #include "editing/edit_document.hpp"
 #include "editing/table_dump.hpp"
 #include "editing/tool_stroke.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "render/session_view.hpp"
 #include "session/session_operation.hpp"

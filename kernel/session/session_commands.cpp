@@ -6,12 +6,12 @@
 #include <type_traits>
 #include <variant>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "editing/style_transfer.hpp"
 #include "render/transfer_function_spec.hpp"
-#include "sketch/sketch_operations.hpp"
-#include "styles/lit_sphere.hpp"
-#include "styles/style_json.hpp"
+#include "editing/sketch/sketch_operations.hpp"
+#include "render/styles/lit_sphere.hpp"
+#include "render/styles/style_json.hpp"
 
 namespace lwv::kernel {
 

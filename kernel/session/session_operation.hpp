@@ -20,7 +20,7 @@
 #include "editing/slice_plane.hpp"
 #include "render/session_view.hpp"
 #include "render/transfer_function_2d_spec.hpp"
-#include "styles/lit_sphere.hpp"
+#include "render/styles/lit_sphere.hpp"
 
 namespace lwv::kernel {
 

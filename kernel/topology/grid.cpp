@@ -1,6 +1,6 @@
 #include "topology/grid.hpp"
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 namespace lwv::kernel::topology {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "memory/uninitialized_vector.hpp"
+#include "core/memory/uninitialized_vector.hpp"
 #include "topology/candidates.hpp"
 #include "topology/extrema.hpp"
 #include "topology/grid.hpp"

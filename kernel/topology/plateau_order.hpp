@@ -27,7 +27,7 @@
 
 #include <lwv/volume.hpp>
 
-#include "memory/uninitialized_vector.hpp"
+#include "core/memory/uninitialized_vector.hpp"
 #include "topology/grid.hpp"
 
 namespace lwv::kernel::topology {

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "topology/parallel.hpp"
 
 namespace lwv::kernel::topology {

@@ -12,7 +12,7 @@
 
 #include "topology/branch_decomposition.hpp"
 #include "topology/plateau_order.hpp"
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::kernel::topology {
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "../gestures/stroke_generator.hpp"
-#include "plugins/plugin_host.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "render/plugins/plugin_host.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 
 int main(int argc, char** argv) {
   int perClass = 250;

@@ -21,8 +21,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bundle/bundle.hpp"
-#include "io/volume_reader.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/io/volume_reader.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/transfer_function_spec.hpp"
 
 namespace {

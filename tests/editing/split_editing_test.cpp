@@ -8,7 +8,7 @@
 #include <lwv/camera.hpp>
 
 #include "bundle/bundle.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "editing/edit_document.hpp"
 #include "feature_scenes.hpp"
 #include "render/transfer_function_spec.hpp"

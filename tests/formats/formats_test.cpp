@@ -14,14 +14,14 @@
 #include <metaImage.h>
 #include <nifti2_io.h>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "dicom_transcode.hpp"
-#include "io/dicom/dicom_series.hpp"
-#include "io/dicom/slice_geometry.hpp"
-#include "io/volume_reader.hpp"
+#include "core/io/dicom/dicom_series.hpp"
+#include "core/io/dicom/slice_geometry.hpp"
+#include "core/io/volume_reader.hpp"
 #include "bundle/bundle.hpp"
 #include "render/view_presets.hpp"
-#include "volume/patient_axes.hpp"
+#include "core/volume/patient_axes.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 #include "volume_errors.hpp"

@@ -19,7 +19,7 @@
 #include <zlib.h>
 
 #include "bundle/bundle.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 extern "C" std::size_t LLVMFuzzerMutate(std::uint8_t* data, std::size_t size, std::size_t maxSize);
 

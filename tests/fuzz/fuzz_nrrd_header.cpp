@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "common/input_error.hpp"
-#include "io/nrrd_header.hpp"
-#include "volume/volume.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/nrrd_header.hpp"
+#include "core/volume/volume.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "io/raw_name.hpp"
+#include "core/io/raw_name.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto info = lwv::kernel::parseRawName(std::string_view(reinterpret_cast<const char*>(data), size));

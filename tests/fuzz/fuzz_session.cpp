@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "common/input_error.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/common/input_error.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "session/session.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

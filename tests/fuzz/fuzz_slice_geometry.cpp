@@ -8,8 +8,8 @@
 #include <cstring>
 #include <vector>
 
-#include "common/input_error.hpp"
-#include "io/dicom/slice_geometry.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/dicom/slice_geometry.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using lwv::kernel::dicom::SliceHeader;

@@ -16,8 +16,8 @@
 #include <fstream>
 #include <string>
 
-#include "common/input_error.hpp"
-#include "io/volume_reader.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/volume_reader.hpp"
 
 namespace {
 

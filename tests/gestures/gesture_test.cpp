@@ -6,14 +6,14 @@
 
 #include "blob_scenes.hpp"
 #include "bundle/bundle.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/editing_session.hpp"
 #include "session/session.hpp"
 #include "editing/annotations.hpp"
-#include "sketch/ghost_camera.hpp"
-#include "sketch/sketch_operations.hpp"
-#include "sketch/straighten.hpp"
+#include "editing/sketch/ghost_camera.hpp"
+#include "editing/sketch/sketch_operations.hpp"
+#include "editing/sketch/straighten.hpp"
 #include "stroke_generator.hpp"
 
 using namespace lwv::kernel;

@@ -13,8 +13,8 @@
 #include <map>
 #include <sstream>
 
-#include "plugins/plugin_host.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "render/plugins/plugin_host.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 
 namespace {
 

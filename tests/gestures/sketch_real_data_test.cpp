@@ -9,15 +9,15 @@
 #include <set>
 
 #include "bundle/bundle.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "editing/style_transfer.hpp"
 #include "render/branch_map.hpp"
-#include "io/volume_reader.hpp"
+#include "core/io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "session/editing_session.hpp"
 #include "session/session.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 #include "stroke_generator.hpp"
 
 using namespace lwv::kernel;

@@ -10,8 +10,8 @@
 
 #include "bundle/bundle.hpp"
 #include "features/susan.hpp"
-#include "styles/lit_sphere.hpp"
-#include "io/volume_reader.hpp"
+#include "render/styles/lit_sphere.hpp"
+#include "core/io/volume_reader.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "renderer_fixture.hpp"
 #include "temp_dir.hpp"

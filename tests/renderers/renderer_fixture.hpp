@@ -6,8 +6,8 @@
 #include <cmath>
 #include <functional>
 
-#include "plugins/plugin_host.hpp"
-#include "volume/volume.hpp"
+#include "render/plugins/plugin_host.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::test {
 

@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bundle/bundle.hpp"
-#include "gallery/reveal.hpp"
-#include "io/volume_reader.hpp"
+#include "editing/gallery/reveal.hpp"
+#include "core/io/volume_reader.hpp"
 #include "run_command.hpp"
 #include "render/transfer_function_2d_spec.hpp"
 #include "render/transfer_function_spec.hpp"

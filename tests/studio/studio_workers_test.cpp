@@ -16,7 +16,7 @@
 
 #include "bundle/bundle.hpp"
 #include "editing/table_dump.hpp"
-#include "io/volume_reader.hpp"
+#include "core/io/volume_reader.hpp"
 #include "model/view_navigation.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"

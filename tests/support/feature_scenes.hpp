@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::test {
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "common/input_error.hpp"
-#include "io/volume_reader.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/volume_reader.hpp"
 
 namespace lwv::test {
 

@@ -15,7 +15,7 @@
 #include "commands/bench_timing.hpp"
 #include "commands/synthetic_volume.hpp"
 #include "commands/volume_options.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "topology/parallel.hpp"
 
 namespace lwv::cli {

@@ -12,9 +12,9 @@
 #include "commands/bench_timing.hpp"
 #include "commands/render_options.hpp"
 #include "editing/branch_sets.hpp"
-#include "inference/feature_inference.hpp"
-#include "inference/seed_pixels.hpp"
-#include "plugins/plugin_host.hpp"
+#include "editing/inference/feature_inference.hpp"
+#include "editing/inference/seed_pixels.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::cli {

@@ -13,11 +13,11 @@
 #include "bundle/bundle.hpp"
 #include "commands/number_options.hpp"
 #include "commands/render_options.hpp"
-#include "common/input_error.hpp"
-#include "image/plot.hpp"
-#include "io/atomic_file.hpp"
-#include "image/png_writer.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/common/input_error.hpp"
+#include "core/image/plot.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/image/png_writer.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::cli {

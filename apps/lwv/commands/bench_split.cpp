@@ -14,11 +14,11 @@
 #include "bundle/bundle.hpp"
 #include "commands/bench_timing.hpp"
 #include "commands/render_options.hpp"
-#include "common/input_error.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/common/input_error.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 #include "render/transfer_function_spec.hpp"
-#include "splits/stroke_split.hpp"
+#include "editing/splits/stroke_split.hpp"
 
 namespace lwv::cli {
 

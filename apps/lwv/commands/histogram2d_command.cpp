@@ -15,10 +15,10 @@
 #include "bundle/susan_cache.hpp"
 #include "commands/command.hpp"
 #include "commands/number_options.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "features/histogram2d.hpp"
-#include "image/png_writer.hpp"
-#include "io/atomic_file.hpp"
+#include "core/image/png_writer.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace lwv::cli {
 

@@ -7,9 +7,9 @@
 
 #include "commands/command.hpp"
 #include "commands/volume_options.hpp"
-#include "io/dicom/dicom_series.hpp"
-#include "io/volume_format.hpp"
-#include "volume/patient_axes.hpp"
+#include "core/io/dicom/dicom_series.hpp"
+#include "core/io/volume_format.hpp"
+#include "core/volume/patient_axes.hpp"
 
 namespace lwv::cli {
 

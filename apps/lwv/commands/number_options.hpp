@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/number_ranges.hpp"
+#include "core/common/number_ranges.hpp"
 
 namespace lwv::cli {
 

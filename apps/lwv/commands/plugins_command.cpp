@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/command.hpp"
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 
 namespace lwv::cli {
 

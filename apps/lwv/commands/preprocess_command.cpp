@@ -10,7 +10,7 @@
 #include "commands/progress_bar.hpp"
 #include "commands/topology_options.hpp"
 #include "commands/volume_options.hpp"
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace lwv::cli {
 

@@ -9,13 +9,13 @@
 #include "bundle/susan_cache.hpp"
 #include "commands/command.hpp"
 #include "commands/render_options.hpp"
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "features/histogram2d.hpp"
 #include "render/branch_map.hpp"
 #include "render/transfer_function_2d_spec.hpp"
-#include "image/png_writer.hpp"
-#include "io/atomic_file.hpp"
-#include "plugins/plugin_host.hpp"
+#include "core/image/png_writer.hpp"
+#include "core/io/atomic_file.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "render/renderer_session.hpp"
 
 namespace lwv::cli {

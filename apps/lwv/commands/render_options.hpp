@@ -10,7 +10,7 @@
 #include <lwv/renderer.hpp>
 
 #include "render/transfer_function_spec.hpp"
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::cli {
 

@@ -4,10 +4,10 @@
 // Writes the lit sphere map of a style as an RGBA PNG (transparent outside the disc; the light in
 // eye space: +x right, +y up, +z toward the viewer; WIDTH, RADIUS, BAND fractions of the radius).
 #include "commands/command.hpp"
-#include "common/input_error.hpp"
-#include "image/png_writer.hpp"
-#include "io/atomic_file.hpp"
-#include "styles/lit_sphere.hpp"
+#include "core/common/input_error.hpp"
+#include "core/image/png_writer.hpp"
+#include "core/io/atomic_file.hpp"
+#include "render/styles/lit_sphere.hpp"
 
 namespace lwv::cli {
 

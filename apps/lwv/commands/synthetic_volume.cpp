@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "memory/memory_guard.hpp"
+#include "core/memory/memory_guard.hpp"
 #include "topology/parallel.hpp"
 
 namespace lwv::cli {

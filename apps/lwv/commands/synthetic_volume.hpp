@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::cli {
 

@@ -8,8 +8,8 @@
 #include "bundle/bundle.hpp"
 #include "commands/command.hpp"
 #include "commands/topology_options.hpp"
-#include "common/input_error.hpp"
-#include "io/atomic_file.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace lwv::cli {
 

@@ -1,7 +1,7 @@
 #include "commands/volume_options.hpp"
 
-#include "common/input_error.hpp"
-#include "io/raw_name.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/raw_name.hpp"
 
 namespace lwv::cli {
 

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "io/volume_reader.hpp"
+#include "core/io/volume_reader.hpp"
 
 namespace lwv::cli {
 

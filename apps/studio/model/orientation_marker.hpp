@@ -11,8 +11,8 @@
 
 #include <lwv/camera.hpp>
 
-#include "volume/patient_axes.hpp"
-#include "volume/volume.hpp"
+#include "core/volume/patient_axes.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::studio {
 

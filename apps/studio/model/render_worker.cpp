@@ -1,6 +1,6 @@
 #include "model/render_worker.hpp"
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "ui/image_convert.hpp"
 
 namespace lwv::studio {

@@ -1,6 +1,6 @@
 #include "model/replay_task.hpp"
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 namespace lwv::studio {
 

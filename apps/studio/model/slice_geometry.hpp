@@ -18,7 +18,7 @@
 #include <lwv/transfer_function.hpp>
 #include <lwv/volume.hpp>
 
-#include "volume/volume.hpp"
+#include "core/volume/volume.hpp"
 
 namespace lwv::studio {
 

@@ -11,12 +11,12 @@
 #include <algorithm>
 #include <utility>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "editing/annotations.hpp"
-#include "io/atomic_file.hpp"
-#include "io/bounded_read.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/bounded_read.hpp"
 #include "render/transfer_function_spec.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 
 namespace lwv::studio {
 

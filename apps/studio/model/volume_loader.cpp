@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include "common/input_error.hpp"
-#include "io/volume_format.hpp"
+#include "core/common/input_error.hpp"
+#include "core/io/volume_format.hpp"
 
 namespace lwv::studio {
 

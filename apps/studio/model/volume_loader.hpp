@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "bundle/bundle.hpp"
-#include "io/volume_reader.hpp"
+#include "core/io/volume_reader.hpp"
 
 namespace lwv::studio {
 

@@ -10,7 +10,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "render/transfer_function_spec.hpp"
 #include "ui/image_convert.hpp"
 

@@ -15,8 +15,8 @@
 #include <memory>
 #include <vector>
 
-#include "gallery/design_gallery.hpp"
-#include "gallery/reveal.hpp"
+#include "editing/gallery/design_gallery.hpp"
+#include "editing/gallery/reveal.hpp"
 #include "model/latest_job_worker.hpp"
 #include "model/studio_document.hpp"
 

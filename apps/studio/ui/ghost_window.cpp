@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "editing/annotations.hpp"
 #include "model/view_navigation.hpp"
-#include "sketch/ghost_camera.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "editing/sketch/ghost_camera.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 #include "ui/image_convert.hpp"
 
 namespace lwv::studio {

@@ -13,8 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/input_error.hpp"
-#include "common/number_ranges.hpp"
+#include "core/common/input_error.hpp"
+#include "core/common/number_ranges.hpp"
 #include "ui/image_convert.hpp"
 
 namespace lwv::studio {

@@ -8,7 +8,7 @@
 
 #include <lwv/image.hpp>
 
-#include "image/png_writer.hpp"
+#include "core/image/png_writer.hpp"
 
 namespace lwv::studio {
 

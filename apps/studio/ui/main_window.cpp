@@ -26,10 +26,10 @@
 
 #include <functional>
 
-#include "common/input_error.hpp"
-#include "image/png_writer.hpp"
-#include "io/bounded_read.hpp"
-#include "io/dicom/dicom_series.hpp"
+#include "core/common/input_error.hpp"
+#include "core/image/png_writer.hpp"
+#include "core/io/bounded_read.hpp"
+#include "core/io/dicom/dicom_series.hpp"
 #include "model/view_navigation.hpp"
 #include "ui/annotation_panel.hpp"
 #include "ui/branch_panel.hpp"

@@ -10,7 +10,7 @@
 #include <QLabel>
 #include <QSpinBox>
 
-#include "io/raw_name.hpp"
+#include "core/io/raw_name.hpp"
 
 namespace lwv::studio {
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <optional>
 
-#include "io/volume_reader.hpp"
+#include "core/io/volume_reader.hpp"
 
 class QCheckBox;
 class QComboBox;

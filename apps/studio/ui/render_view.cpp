@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/input_error.hpp"
-#include "sketch/sketch_operations.hpp"
+#include "core/common/input_error.hpp"
+#include "editing/sketch/sketch_operations.hpp"
 #include "model/view_navigation.hpp"
 #include "model/orientation_marker.hpp"
 #include "ui/image_convert.hpp"

@@ -6,7 +6,7 @@
 
 #include <QDialog>
 
-#include "io/dicom/dicom_series.hpp"
+#include "core/io/dicom/dicom_series.hpp"
 
 class QTableWidget;
 class QPushButton;

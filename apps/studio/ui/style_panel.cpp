@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "ui/image_convert.hpp"
 
 namespace lwv::studio {

@@ -12,7 +12,7 @@
 #include <set>
 
 #include "model/studio_document.hpp"
-#include "styles/lit_sphere.hpp"
+#include "render/styles/lit_sphere.hpp"
 
 class QCheckBox;
 class QDoubleSpinBox;

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 #include "model/tf_control_points.hpp"
 
 namespace lwv::studio {

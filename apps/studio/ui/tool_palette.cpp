@@ -15,7 +15,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "common/input_error.hpp"
+#include "core/common/input_error.hpp"
 
 namespace lwv::studio {
 

@@ -10,7 +10,7 @@
 
 #include <lwv/tool.hpp>
 
-#include "plugins/plugin_host.hpp"
+#include "render/plugins/plugin_host.hpp"
 #include "session/session.hpp"
 
 class QButtonGroup;

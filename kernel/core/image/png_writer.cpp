@@ -1,0 +1,55 @@
+#include "core/image/png_writer.hpp"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/input_error.hpp"
+#include "core/io/atomic_file.hpp"
+
+namespace lwv::kernel {
+
+namespace {
+
+std::uint8_t encodeSrgb(float linear) {
+  const double c = std::clamp(static_cast<double>(linear), 0.0, 1.0);
+  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  return static_cast<std::uint8_t>(std::lround(s * 255.0));
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> toSrgb8(const lwv::Image& image) {
+  std::vector<std::uint8_t> out(image.rgba.size());
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const float a = image.rgba[i + 3];
+    for (int c = 0; c < 3; ++c) out[i + c] = a > 0.f ? encodeSrgb(image.rgba[i + c] / a) : 0;
+    out[i + 3] = static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.f, 1.f) * 255.f));
+  }
+  return out;
+}
+
+std::string encodePng(const lwv::Image& image, const std::string& what) {
+  if (image.width == 0 || image.height == 0) throw InputError(what, "empty image");
+  const std::vector<std::uint8_t> bytes = toSrgb8(image);
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = image.width;
+  png.height = image.height;
+  png.format = PNG_FORMAT_RGBA;
+  png_alloc_size_t size = 0;  // first call: the size the encoding needs
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, bytes.data(), 0, nullptr))
+    throw InputError(what, std::string("cannot encode PNG: ") + png.message);
+  std::string out(size, '\0');
+  if (!png_image_write_to_memory(&png, out.data(), &size, 0, bytes.data(), 0, nullptr))
+    throw InputError(what, std::string("cannot encode PNG: ") + png.message);
+  out.resize(size);
+  return out;
+}
+
+void writePng(const lwv::Image& image, const std::filesystem::path& file) {
+  writeOutputFile(file, encodePng(image, file.string()));
+}
+
+}  // namespace lwv::kernel

@@ -1,0 +1,10 @@
+# core: file formats and names, bounded reads, atomic writes, memory, text rasters, the fan-out.
+lwv_unit_test(raw_name_test)
+lwv_unit_test(nrrd_header_test)
+lwv_unit_test(volume_reader_test)
+lwv_unit_test(atomic_file_test)
+lwv_unit_test(bounded_read_test)
+lwv_unit_test(large_allocations_test lwv_huge_page_new)
+lwv_unit_test(memory_budget_test)
+lwv_unit_test(text_raster_test)
+lwv_unit_test(parallel_test)

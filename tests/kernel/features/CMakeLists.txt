@@ -1,0 +1,2 @@
+# features: SUSAN.
+lwv_unit_test(susan_test)
