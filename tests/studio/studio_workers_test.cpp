@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QTest>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -201,6 +202,32 @@ TEST_F(StudioWorkers, ACameraMoveDuringAFrameCancelsItAndTheNewViewIsShown) {
   slow(0);
   ASSERT_TRUE(document().view() == second);
   EXPECT_TRUE(last->image == toQImage(document().render(1.0))) << "and it shows the second view";
+}
+
+// Item 2: a one-shot operation on the GUI thread (here a selection; sketches, undo, the outline's
+// traces and opening a file alike) does not wait for a full frame in flight: the frame gives way
+// at its next slab and is rendered again after. Before, the GUI thread waited for the whole frame
+// (1.9–4.3 s on the chest with the CPU renderer).
+TEST_F(StudioWorkers, AnOperationDuringAFullFrameDoesNotWaitForItsEnd) {
+  slow(3000);
+  clearCalls();
+  document().setView(orbited(document().view(), 30, 0));  // a coarse frame, then the full one
+  ASSERT_TRUE(QTest::qWaitFor([&] { return calls().size() >= 3; }, 30000)) << "the full frame started";
+  lwv::kernel::SelectCommand select;
+  select.branches = {1};
+  document().apply(select);
+  const auto whenApplied = calls();
+  ASSERT_GE(whenApplied.size(), 4u);
+  EXPECT_EQ((std::vector<std::string>(whenApplied.begin(), whenApplied.begin() + 4)),
+            (std::vector<std::string>{"render worker begin", "render worker done",           // coarse
+                                      "render worker begin", "render worker cancelled"}))  // full: gave way
+      << "the full frame ran to its end before the operation could take the engine";
+  slow(0);
+  view()->renderWorker().waitUntilIdle();
+  QCoreApplication::processEvents();
+  const auto all = calls();
+  EXPECT_NE(std::find(all.begin() + 4, all.end(), "render worker done"), all.end()) << "and the view rendered again after the operation";
+  EXPECT_EQ(document().edits().sets().selection, (std::set<lwv::BranchId>{1}));
 }
 
 // Item 2: closing the window while a frame renders cancels it and stops the worker.

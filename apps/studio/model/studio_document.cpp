@@ -69,7 +69,7 @@ void StudioDocument::open(std::shared_ptr<const kernel::Bundle> bundle, const QS
   if (strokeOpen_) cancelToolStroke();
   settle();
   {
-    std::lock_guard lock(engine_);  // (signals are emitted after: their slots may wait for a frame)
+    auto lock = lockEngineFirst();  // (signals are emitted after: their slots may wait for a frame)
     stroke_.reset();
     editing_ = std::move(editing);  // (before the bundle goes: the group it replaces reads the old one)
     bundle_ = std::move(bundle);
@@ -97,7 +97,7 @@ void StudioDocument::setRenderer(const QString& name) {
   settle();
   auto renderer = editing_->makeRenderer(name.toStdString());  // the same regions, rows and styles, made outside the lock
   {
-    std::lock_guard lock(engine_);
+    auto lock = lockEngineFirst();
     stroke_.reset();
     editing_->useRenderer(std::move(renderer));
   }
@@ -171,7 +171,7 @@ lwv::Image StudioDocument::renderFrame(const FrameRequest& request, const std::a
 
 std::vector<lwv::RayTrace> StudioDocument::trace(const std::vector<lwv::PixelPoint>& pixels) {
   settle();
-  std::lock_guard lock(engine_);
+  auto lock = lockEngineFirst();
   syncView(1.0);
   return editing_->renderer().trace(pixels);
 }
@@ -188,7 +188,7 @@ kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& op
   if (!isOpen()) throw kernel::InputError("lwv-studio", "open a volume first");
   settle();
   if (strokeOpen_) throw kernel::InputError("lwv-studio", "a tool stroke is still in progress");
-  std::unique_lock lock(engine_);
+  auto lock = lockEngineFirst();  // a full frame in flight gives way (and is rendered again after)
   syncView(1.0);
   const kernel::OperationBefore before = kernel::captureBefore(editing_->document(), {});
   editing_->apply(operation, "the operation");
@@ -204,7 +204,7 @@ kernel::OperationReport StudioDocument::apply(const kernel::SessionOperation& op
 std::optional<kernel::PigtailRemoval> StudioDocument::pigtailTarget(const std::vector<lwv::PixelPoint>& points) {
   if (!isOpen()) return std::nullopt;
   settle();
-  std::lock_guard lock(engine_);
+  auto lock = lockEngineFirst();
   syncView(1.0);
   return kernel::pigtailRemoval(editing_->document(), editing_->renderer(), kernel::strokeThrough(points));
 }
@@ -476,7 +476,7 @@ void StudioDocument::adoptReplay(Replay replay) {
   if (strokeOpen_) cancelToolStroke();
   settle();
   {
-    std::lock_guard lock(engine_);
+    auto lock = lockEngineFirst();
     stroke_.reset();
     editing_ = std::move(replay.editing);
   }
