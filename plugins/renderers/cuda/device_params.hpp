@@ -50,7 +50,7 @@ struct DeviceParams {
   double halfX = 1, halfY = 1;
   int width = 0, height = 0;
   bool ortho = false;
-  float step = 0.5f, earlyTermination = 2.f;
+  float earlyTermination = 2.f;
   float delta = 0.5f, invVoxel = 1;  // the step in world units and 1 / the voxel length, rounded from double as the CPU's
   bool skipping = true, shading = true, classified = false, precomputed = false;
   float background[4] = {0, 0, 0, 0};

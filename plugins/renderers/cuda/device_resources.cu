@@ -218,7 +218,6 @@ struct DeviceScene::Impl {
     params.width = static_cast<int>(vp.width);
     params.height = static_cast<int>(vp.height);
     const lwv::RenderSettings& s = f.settings;
-    params.step = static_cast<float>(s.step);
     const double voxel = std::min({params.spacing[0], params.spacing[1], params.spacing[2]});
     params.delta = static_cast<float>(s.step * voxel);
     params.invVoxel = static_cast<float>(1.0 / voxel);
@@ -499,7 +498,7 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
     const double e = (m.params.boxHi[a] - m.params.boxLo[a]) * m.params.spacing[a];
     diagonal += e * e;
   }
-  const int capacity = static_cast<int>(std::ceil(std::sqrt(diagonal) / (m.params.step * m.params.voxel))) + 2;
+  const int capacity = static_cast<int>(std::ceil(std::sqrt(diagonal) / m.params.delta)) + 2;
   DeviceBuffer<double> coordinates;
   DeviceBuffer<float> out;
   DeviceBuffer<int> lengths;
