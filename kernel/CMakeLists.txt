@@ -13,7 +13,7 @@ set(LWV_KERNEL_SOURCES
   core/memory/large_allocations.cpp core/memory/memory_guard.cpp
   core/volume/volume.cpp core/volume/patient_axes.cpp
   core/io/raw_name.cpp core/io/byte_order.cpp core/io/gzip.cpp core/io/nrrd_header.cpp core/io/volume_reader.cpp core/io/volume_format.cpp core/io/real_values.cpp core/io/nifti_reader.cpp core/io/metaimage_reader.cpp core/io/vti_reader.cpp core/io/dicom/slice_geometry.cpp core/io/dicom/dicom_series.cpp core/io/isolated_process.cpp core/io/bounded_read.cpp core/io/atomic_file.cpp core/io/checksum.cpp core/io/mapped_file.cpp
-  core/image/png_writer.cpp core/image/plot.cpp core/image/bitmap_font.cpp core/image/text_raster.cpp
+  core/image/png_writer.cpp core/image/srgb_encoding.cpp core/image/plot.cpp core/image/bitmap_font.cpp core/image/text_raster.cpp
   topology/grid.cpp topology/vertex_order.cpp topology/plateau_order.cpp topology/plateau_blobs.cpp topology/link.cpp topology/candidates.cpp topology/extrema.cpp topology/neighbourhood_scan.cpp topology/monotone_paths.cpp topology/voxel_segments.cpp topology/merge_tree.cpp topology/contour_tree.cpp topology/skeleton.cpp topology/rooted_skeleton.cpp topology/branch_decomposition.cpp topology/regions.cpp topology/simplification.cpp topology/topology.cpp
   features/susan.cpp features/histogram2d.cpp features/background.cpp
   bundle/bundle.cpp bundle/assembled_bundle.cpp bundle/bundle_checks.cpp bundle/bundle_sections.cpp bundle/bricked_array.cpp bundle/susan_cache.cpp

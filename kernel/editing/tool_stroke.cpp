@@ -17,7 +17,7 @@ ToolStroke::ToolStroke(const ToolStrokeOptions& op, const PluginHost& host, Edit
   } else {
     SeedOptions seeds;
     seeds.margin = op.brush;
-    context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.render(),
+    context_ = std::make_unique<StrokeContext>(doc, renderer.branches(), renderer, renderer.recallOrRender(),
                                                op.relativeVisibility ? InferenceMode::RelativeVisibility : InferenceMode::Clusters,
                                                seeds);
   }

@@ -37,6 +37,7 @@ void RendererSession::sendScene(SceneChange change) {
   scene.labels = scene_.labels();
   scene.branches = &scene_.branches();
   scene.property = property_;
+  forgetFrame();
   if (change == SceneChange::Labels) {  // ABI 1.2: the renderer keeps what it made of the values
     guarded("updateLabels", [&] {
       renderer_->updateLabels(scene);
@@ -95,6 +96,7 @@ bool RendererSession::setSplits(const SplitLog& splits) {
 }
 
 void RendererSession::setTables(const lwv::TransferFunctionTable& table, const std::vector<lwv::BranchId>& changedRows) {
+  forgetFrame();
   guarded("updateTransferFunctions", [&] {
     renderer_->updateTransferFunctions(table, changedRows);
     return 0;
@@ -118,6 +120,7 @@ void RendererSession::setTransferFunction2D(const lwv::TransferFunction2D& funct
   const std::string what = "renderer '" + name_ + "'";
   if (abiMinor_ < 1) throw InputError(what, "built against SDK ABI 1.0, which has no 2-D transfer functions");
   if (!hasProperty_ && !function.empty()) throw InputError(what, "2-D transfer functions need the scene's second property");
+  forgetFrame();
   guarded("updateTransferFunction2D", [&] {
     renderer_->updateTransferFunction2D(function);
     return 0;
@@ -141,6 +144,7 @@ void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle
     ofRow[branch] = static_cast<std::int32_t>(it - distinct.begin());
   }
   const auto& maps = sphereMaps_.maps(distinct, light);
+  forgetFrame();
   guarded("updateLitSpheres", [&] {
     renderer_->updateLitSpheres(maps, ofRow);
     return 0;
@@ -151,10 +155,27 @@ void RendererSession::setLitSpheres(const std::map<lwv::BranchId, LitSphereStyle
 }
 
 lwv::Image RendererSession::render(lwv::RenderStats* stats) {
-  lwv::Image image = guarded("render", [&] { return renderer_->render(stats); });
+  lwv::RenderStats rendered;
+  lwv::Image image = guarded("render", [&] { return renderer_->render(&rendered); });
   for (float& c : image.rgba)  // the contract: nothing non-finite reaches a pixel, whatever a plugin does
     if (!std::isfinite(c)) c = 0.f;
+  if (stats) *stats = rendered;
+  const bool full = settings_.imageScale >= 1.0 || settings_.referenceQuality;
+  if (remember_ && full && image.width != 0) frame_ = RememberedFrame{camera_, viewport_, settings_, image, rendered};
   return image;
+}
+
+void RendererSession::rememberFullFrames(bool on) {
+  remember_ = on;
+  if (!on) forgetFrame();
+}
+
+lwv::Image RendererSession::recallOrRender(lwv::RenderStats* stats) {
+  if (frame_ && frame_->camera == camera_ && frame_->viewport == viewport_ && frame_->settings == settings_) {
+    if (stats) *stats = frame_->stats;
+    return frame_->image;
+  }
+  return render(stats);
 }
 
 void RendererSession::setCancelFlag(const std::atomic<bool>* cancel) {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,15 @@ class RendererSession {
   /// Renders the current view. With a cancel flag set (setCancelFlag) and raised meanwhile, the
   /// image may come back empty (0×0): the frame was cancelled.
   lwv::Image render(lwv::RenderStats* stats = nullptr);
+  /// Whether render() keeps its last full-quality frame (image scale 1) with the view it shows,
+  /// for recallOrRender(). Off by default: a command renders a view once (or times its frames).
+  void rememberFullFrames(bool on);
+  /// The current view's full-quality frame: the remembered one when nothing was sent since that
+  /// could change it (no table, split, style, widget or property; the same camera, viewport and
+  /// settings), else render()'s. A stroke begins on the frame the user sees, which the studio has
+  /// just rendered (a second on the chest with the CPU renderer); renderers draw a function of
+  /// what they were sent, so the remembered image is the one they would draw again.
+  lwv::Image recallOrRender(lwv::RenderStats* stats = nullptr);
   /// The flag render() watches (checked per tile or slab by renderers of SDK ABI ≥ 1.4; older
   /// ones finish every frame); null: none. It must outlive the session or be reset first.
   void setCancelFlag(const std::atomic<bool>* cancel);
@@ -78,6 +88,18 @@ class RendererSession {
 
   enum class SceneChange { Everything, Labels };
   void sendScene(SceneChange change);
+  /// Before anything is sent that may change what render() draws.
+  void forgetFrame() { frame_.reset(); }
+
+  struct RememberedFrame {
+    lwv::Camera camera;
+    lwv::Viewport viewport;
+    lwv::RenderSettings settings;
+    lwv::Image image;
+    lwv::RenderStats stats;
+  };
+  std::optional<RememberedFrame> frame_;
+  bool remember_ = false;
 
   std::string name_;
   std::shared_ptr<lwv::Renderer> renderer_;

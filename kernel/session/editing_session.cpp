@@ -47,7 +47,7 @@ void applyView(const ViewOperation& op, RendererSession& renderer) {
 }
 
 void applyAnnotation(const AnnotateOperation& op, EditDocument& doc, RendererSession& renderer, const std::string& where) {
-  const lwv::Image image = renderer.render();
+  const lwv::Image image = renderer.recallOrRender();
   const auto anchor = anchorUnder(renderer.trace(strokePixels(image, op.points)));
   if (!anchor) throw InputError(where + " (annotate)", "nothing visible under the stroke to anchor the annotation to");
   doc.beginEdit("annotate");

@@ -683,6 +683,43 @@ TEST_F(CpuRenderer, ASilhouetteOutlinesTheContourAndDrawsNoBandsAcrossTheFeature
   EXPECT_LE(rimOutlined, 0.6 * rimPlain) << "the rim is darkened: " << rimOutlined / rimPixels << " against " << rimPlain / rimPixels;
 }
 
+// Traces skip the shading that changes only colours, not the one that changes opacities: a
+// silhouette makes the rim more opaque, and a trace's visibilities still add up to the pixel's.
+TEST_F(CpuRenderer, TracesCarryTheOpacityThatASilhouetteAdds) {
+  constexpr double kRadius = 14, kCentre = 19.5;
+  const SceneData s = makeScene({40, 40, 40}, [&](double x, double y, double z) {
+    const double r = std::sqrt((x - kCentre) * (x - kCentre) + (y - kCentre) * (y - kCentre) + (z - kCentre) * (z - kCentre));
+    return std::clamp(kRadius - r + 0.5, 0.0, 1.0) * 200.0 / 255.0;
+  }, {1, 1, 1}, [](double x, double, double) { return static_cast<lwv::BranchId>(x < kCentre ? 0 : 1); });
+  lwv::TransferFunctionTable t(2, 256);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t b = 100; b < 256; ++b) t.at(r, b) = {0.9f, 0.9f, 0.9f, 0.05f};
+  t.style(1).silhouette = 1.f;  // branch 0 plain (its colour-only shading skipped), branch 1 outlined
+  const lwv::Viewport vp{80, 80};
+  lwv::RenderSettings shaded;
+  shaded.earlyTermination = 2.0;
+  const auto image = render(s, t, orthoFitWidth(s.volume, vp), vp, shaded);
+  const double pixelsPerVoxel = vp.width / 39.0, cx = kCentre * pixelsPerVoxel, radius = kRadius * pixelsPerVoxel;
+  std::vector<lwv::PixelPoint> pixels;
+  for (double angle = 0; angle < 6.28; angle += 0.3)  // the rim, both halves, and the middle
+    pixels.push_back({std::floor(cx + 0.93 * radius * std::cos(angle)) + 0.5, std::floor(cx + 0.93 * radius * std::sin(angle)) + 0.5});
+  pixels.push_back({std::floor(cx - 0.3 * radius) + 0.5, std::floor(cx) + 0.5});
+  pixels.push_back({std::floor(cx + 0.3 * radius) + 0.5, std::floor(cx) + 0.5});
+  const auto traces = renderer_->trace(pixels);
+  t.style(1).silhouette = 0.f;
+  renderer_->updateTransferFunctions(t, {1});
+  const auto plain = renderer_->render(nullptr);
+  double rimGain = 0;
+  for (const auto& tr : traces) {
+    double visibility = 0;
+    for (const auto& sample : tr.samples) visibility += sample.visibility;
+    const auto x = static_cast<std::uint32_t>(tr.pixel.x), y = static_cast<std::uint32_t>(tr.pixel.y);
+    EXPECT_NEAR(visibility, image.pixel(x, y)[3], 1e-5) << "at " << tr.pixel.x << "," << tr.pixel.y;
+    if (tr.pixel.x > cx + 2) rimGain = std::max(rimGain, static_cast<double>(image.pixel(x, y)[3] - plain.pixel(x, y)[3]));
+  }
+  EXPECT_GT(rimGain, 0.01) << "the silhouette does add opacity at the rim (else the test shows nothing)";
+}
+
 // SDK ABI 1.4: a raised cancel flag stops a frame at its next tile (an empty image); lowered, the
 // same renderer renders the frame whole, the same bits as without a flag.
 TEST_F(CpuRenderer, ARaisedCancelFlagStopsTheFrameAndALoweredOneLeavesItWhole) {

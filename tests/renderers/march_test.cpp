@@ -3,6 +3,7 @@
 // them is checked by the parity tests on a GPU.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -11,6 +12,7 @@
 #include "march/classification.hpp"
 #include "march/ray_segments.hpp"
 #include "march/shading.hpp"
+#include "image_scale.hpp"
 
 namespace r = lwv::rendering;
 
@@ -193,4 +195,28 @@ TEST(March, WidgetsBlendOverTheTableEntryAndClassifiedCornersInterpolatePremulti
   unknown.a = 0.5, unknown.corrected = -1;
   r::addCorner(sum, unknown, 0.5);
   EXPECT_LT(sum.corrected, 0) << "known only if every corner's is";
+}
+
+TEST(March, UpscalingIsBilinearOnTheSmallImagesPixelCentres) {
+  // 3×2 → 7×5 (ratios that are not whole): each output pixel the bilinear blend of the four small
+  // pixels around its centre mapped back, clamped at the borders — written out per pixel here.
+  lwv::Image small(3, 2);
+  for (std::size_t i = 0; i < small.rgba.size(); ++i) small.rgba[i] = static_cast<float>((i * 37) % 11) / 10.f;
+  const lwv::Viewport to{7, 5};
+  const lwv::Image big = r::upscale(small, to);
+  ASSERT_EQ(big.width, 7u);
+  ASSERT_EQ(big.height, 5u);
+  for (std::uint32_t y = 0; y < 5; ++y)
+    for (std::uint32_t x = 0; x < 7; ++x) {
+      const double fx = std::clamp((x + 0.5) * 3.0 / 7.0 - 0.5, 0.0, 2.0), fy = std::clamp((y + 0.5) * 2.0 / 5.0 - 0.5, 0.0, 1.0);
+      const auto x0 = static_cast<std::uint32_t>(fx), y0 = static_cast<std::uint32_t>(fy);
+      const std::uint32_t x1 = std::min(x0 + 1, 2u), y1 = std::min(y0 + 1, 1u);
+      const double ax = fx - x0, ay = fy - y0;
+      for (int c = 0; c < 4; ++c) {
+        const double want = (1 - ay) * ((1 - ax) * small.pixel(x0, y0)[c] + ax * small.pixel(x1, y0)[c]) +
+                            ay * ((1 - ax) * small.pixel(x0, y1)[c] + ax * small.pixel(x1, y1)[c]);
+        ASSERT_EQ(big.pixel(x, y)[c], static_cast<float>(want)) << x << "," << y << " channel " << c;
+      }
+    }
+  EXPECT_EQ(big.pixel(0, 0)[0], small.pixel(0, 0)[0]) << "the corner's centre maps inside the first pixel: clamped";
 }

@@ -156,6 +156,27 @@ TEST_F(StudioWorkers, AStrokeAt5msPerMoveWhileTheRendererSleepsKeepsEveryPointOf
   }
 }
 
+// Item 3: a stroke begins on the frame the view shows. With the view's full frame current, the
+// stroke's inference seeds on it and the renderer is not asked to draw it again (on the chest with
+// the CPU renderer that was a second before the first point could act).
+TEST_F(StudioWorkers, AStrokeBeginsOnTheFrameTheViewShowsWithoutRenderingItAgain) {
+  const QPoint start = lobe();
+  ASSERT_FALSE(start.isNull()) << "a lobe is visible";
+  window_->setMode(EditMode::Paint);
+  window_->palette()->selectTool("colorize");
+  view()->refine();  // this view's full frame on screen
+  clearCalls();
+  QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
+  QTest::mouseMove(view(), start + QPoint(10, 0), 5);
+  document().settle();
+  const auto log = calls();
+  ASSERT_FALSE(log.empty()) << "the stroke traced its seeds";
+  EXPECT_EQ(log.front().rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << log.front();
+  QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(10, 0), 5);
+  document().settle();
+  EXPECT_EQ(document().edits().undoSteps(), 1u);
+}
+
 // Switching the renderer mid-stroke (the View menu, a failed CUDA start) ends the stroke first:
 // the stroke held the renderer it began with, which the switch destroys (a use after free before,
 // which the sanitizer stage sees). The stroke is cancelled, the tables are as before the press,

@@ -31,11 +31,14 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-// Spins the event loop until `done` or `limitMs` passed.
+// Runs the event loop until `done` or `limitMs` passed. It sleeps between events, as a user's
+// does: processEvents with a time limit ignores WaitForMoreEvents and spun, taking one of this
+// machine's two cores from the workers it measured. The block watch's timer (2 ms) wakes it, so
+// `done` is looked at every 2 ms at least.
 void spinUntil(const std::function<bool()>& done, int limitMs) {
   QElapsedTimer clock;
   clock.start();
-  while (!done() && clock.elapsed() < limitMs) QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
+  while (!done() && clock.elapsed() < limitMs) QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
 }
 
 // The longest gap between two ticks of a fast timer, less its period: how long the event loop

@@ -26,10 +26,17 @@ lwv::TransferFunctionTable defaultTable(const kernel::Bundle& bundle) {
   return kernel::tableFrom(kernel::defaultTransferFunction(bundle.volume.view()), bundle.branches.size());
 }
 
+// The view's full frames are kept: a stroke, a sketch or an annotation begins on the frame the
+// view shows, which the render worker has just rendered.
+std::unique_ptr<kernel::RendererSession> rememberingFullFrames(std::unique_ptr<kernel::RendererSession> renderer) {
+  renderer->rememberFullFrames(true);
+  return renderer;
+}
+
 // The renderer a newcomer wants: the GPU one when it can run here, else the CPU reference.
 std::unique_ptr<kernel::RendererSession> startRenderer(const kernel::PluginHost& host, const kernel::Bundle& bundle,
                                                        const std::string& requested) {
-  if (!requested.empty()) return std::make_unique<kernel::RendererSession>(host, requested, bundle);
+  if (!requested.empty()) return rememberingFullFrames(std::make_unique<kernel::RendererSession>(host, requested, bundle));
   std::vector<std::string> order{"cuda", "cpu"};
   for (const auto& n : host.names(lwv::PluginKind::Renderer))
     if (n != "cuda" && n != "cpu") order.push_back(n);
@@ -37,7 +44,7 @@ std::unique_ptr<kernel::RendererSession> startRenderer(const kernel::PluginHost&
   for (const auto& name : order) {
     if (!host.find(lwv::PluginKind::Renderer, name)) continue;
     try {
-      return std::make_unique<kernel::RendererSession>(host, name, bundle);
+      return rememberingFullFrames(std::make_unique<kernel::RendererSession>(host, name, bundle));
     } catch (const kernel::InputError& e) {
       reasons += std::string(reasons.empty() ? "" : "; ") + e.what();
     }
@@ -95,7 +102,7 @@ void StudioDocument::setRenderer(const QString& name) {
   if (!isOpen()) return;
   if (strokeOpen_) cancelToolStroke();  // a stroke holds the renderer it began with: it ends first
   settle();
-  auto renderer = editing_->makeRenderer(name.toStdString());  // the same regions, rows and styles, made outside the lock
+  auto renderer = rememberingFullFrames(editing_->makeRenderer(name.toStdString()));  // the same regions, rows and styles, made outside the lock
   {
     auto lock = lockEngineFirst();
     stroke_.reset();

@@ -6,19 +6,10 @@
 #include <cmath>
 
 #include "core/common/input_error.hpp"
+#include "core/image/srgb_encoding.hpp"
 #include "core/io/atomic_file.hpp"
 
 namespace lwv::kernel {
-
-namespace {
-
-std::uint8_t encodeSrgb(float linear) {
-  const double c = std::clamp(static_cast<double>(linear), 0.0, 1.0);
-  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-  return static_cast<std::uint8_t>(std::lround(s * 255.0));
-}
-
-}  // namespace
 
 std::vector<std::uint8_t> toSrgb8(const lwv::Image& image) {
   std::vector<std::uint8_t> out(image.rgba.size());

@@ -141,7 +141,7 @@ std::optional<PigtailRemoval> pigtailRemoval(const EditDocument& document, Rende
 
 void applyStyleTransferSketch(const lwv::Stroke& source, const lwv::Stroke& destination, EditDocument& doc,
                               const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
-  StrokeContext context(doc, branches, renderer, renderer.render());
+  StrokeContext context(doc, branches, renderer, renderer.recallOrRender());
   const auto from = featureOrGroupUnder(doc, context, straightenStroke(source), what + ": the source stroke");
   const auto to = featureOrGroupUnder(doc, context, straightenStroke(destination), what + ": the destination stroke");
   if (from == to) throw InputError(what, "source and destination strokes mark the same feature");
@@ -155,7 +155,7 @@ void applySketch(const Recognition& recognised, const std::array<float, 3>& colo
                  const lwv::BranchList& branches, RendererSession& renderer, const std::string& what) {
   Recognition rec = recognised;
   if (!rec.gesture.empty()) rec.positional = straightenStroke(rec.positional);
-  StrokeContext context(doc, branches, renderer, renderer.render());
+  StrokeContext context(doc, branches, renderer, renderer.recallOrRender());
   doc.beginEdit(rec.gesture.empty() ? "colored line" : rec.gesture);
   try {
     if (rec.gesture == "roll-up") {

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include <lwv/image.hpp>
 #include <lwv/renderer.hpp>
@@ -17,24 +19,39 @@ inline lwv::Viewport scaledViewport(const lwv::Viewport& viewport, const lwv::Re
           std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(viewport.height * scale)))};
 }
 
-// Bilinear upscaling of a premultiplied image (image scale < 1).
+// Bilinear upscaling of a premultiplied image (image scale < 1). Each column's taps and weight
+// are found once, not per pixel: a coarse 700×730 frame spent 10 ms here (the studio shows one
+// after every change), for the same arithmetic per pixel, hence the same image.
 inline lwv::Image upscale(const lwv::Image& small, const lwv::Viewport& to) {
+  struct Taps {
+    std::uint32_t first, second;
+    double weight;  // of the second
+  };
+  auto tapsOf = [](std::uint32_t i, double ratio, std::uint32_t size) {
+    const double f = std::clamp((i + 0.5) * ratio - 0.5, 0.0, size - 1.0);
+    const auto first = static_cast<std::uint32_t>(f);
+    return Taps{first, std::min(first + 1, size - 1), f - first};
+  };
   lwv::Image out(to.width, to.height);
   const double sx = static_cast<double>(small.width) / to.width, sy = static_cast<double>(small.height) / to.height;
-  for (std::uint32_t y = 0; y < to.height; ++y)
-    for (std::uint32_t x = 0; x < to.width; ++x) {
-      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, small.width - 1.0);
-      const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, small.height - 1.0);
-      const auto x0 = static_cast<std::uint32_t>(fx), y0 = static_cast<std::uint32_t>(fy);
-      const std::uint32_t x1 = std::min(x0 + 1, small.width - 1), y1 = std::min(y0 + 1, small.height - 1);
-      const double ax = fx - x0, ay = fy - y0;
-      float* o = out.pixel(x, y);
+  std::vector<Taps> columns(to.width);
+  for (std::uint32_t x = 0; x < to.width; ++x) columns[x] = tapsOf(x, sx, small.width);
+  for (std::uint32_t y = 0; y < to.height; ++y) {
+    const Taps row = tapsOf(y, sy, small.height);
+    const double ay = row.weight;
+    const float* top = small.pixel(0, row.first);
+    const float* bottom = small.pixel(0, row.second);
+    float* o = out.pixel(0, y);
+    for (std::uint32_t x = 0; x < to.width; ++x, o += 4) {
+      const Taps& t = columns[x];
+      const double ax = t.weight;
+      const float *p00 = top + 4 * t.first, *p10 = top + 4 * t.second;
+      const float *p01 = bottom + 4 * t.first, *p11 = bottom + 4 * t.second;
       for (int c = 0; c < 4; ++c)
-        o[c] = static_cast<float>((1 - ay) * ((1 - ax) * small.pixel(x0, y0)[c] + ax * small.pixel(x1, y0)[c]) +
-                                  ay * ((1 - ax) * small.pixel(x0, y1)[c] + ax * small.pixel(x1, y1)[c]));
+        o[c] = static_cast<float>((1 - ay) * ((1 - ax) * p00[c] + ax * p10[c]) + ay * ((1 - ax) * p01[c] + ax * p11[c]));
     }
+  }
   return out;
 }
-
 
 }  // namespace lwv::rendering

@@ -228,8 +228,9 @@ lwv::Image CpuRenderer::render(lwv::RenderStats* stats) {
 template <typename Real, typename Values>
 std::vector<lwv::RayTrace> CpuRenderer::traceAt(const Values& values, const std::vector<lwv::PixelPoint>& pixels) const {
   std::vector<lwv::RayTrace> traces(pixels.size());
-  const RayMarcher<Real, Values> marcher(volume_, values, labels(), &packed_, &steps_, &maxima_, table_, occupancy_,
-                                         configOf(settings_, camera_));
+  MarchConfig config = configOf(settings_, camera_);
+  config.colour = false;  // a trace reports opacities and visibility: no colour is composited
+  const RayMarcher<Real, Values> marcher(volume_, values, labels(), &packed_, &steps_, &maxima_, table_, occupancy_, config);
   const lwv::RayGenerator rays(camera_, viewport_);
   std::atomic<std::size_t> next{0};
   auto work = [&] {

@@ -50,6 +50,11 @@ struct MarchConfig {
   lwv::LabelMode labelMode = lwv::LabelMode::Nearest;
   lwv::CameraBasis view;  // the camera's axes: eye space for lit-sphere styles
   bool labelTransparent = true;  // also label samples below every table's first opacity (traces)
+  // The samples' colours are wanted (images). Traces want opacities only: shading that changes
+  // nothing but the colour (Phong on a plain row) is skipped there; silhouettes and lit spheres,
+  // which change the opacity too, are not. A stroke's inference traced 256 rays in 14 ms on the
+  // chest, two thirds of it gradients for colours no one read.
+  bool colour = true;
 };
 
 /// `Values`: where the scalars are read (voxel_values.hpp: the float copy or the scene's voxels
@@ -215,7 +220,7 @@ class RayMarcher {
       } else {
         c = t_.lookup<Real>(s.branch, s.scalar);
       }
-      if (c.a > 0 && c_.shading) {
+      if (c.a > 0 && c_.shading && c_.colour) {
         Real n[3], length;
         if (normalAt(p, cell, packed ? gradient : nullptr, n, length)) phong(n, length, toEye, 0, c);
       }

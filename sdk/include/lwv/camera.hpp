@@ -47,12 +47,14 @@ struct Camera {
   double fovY = 30.0;          ///< perspective: full vertical field of view, (0, 180)
   double orthoHalfHeight = 1.0;  ///< orthographic: half the view's height in world units, > 0
   double roll = 0.0;           ///< degrees about the view direction (ABI 1.3; appended, so 1.2 plugins read the rest)
+  friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 /// Output image size in pixels.
 struct Viewport {
   std::uint32_t width = 800;
   std::uint32_t height = 600;
+  friend bool operator==(const Viewport&, const Viewport&) = default;
 };
 
 /// Eye position and orthonormal axes of a camera.

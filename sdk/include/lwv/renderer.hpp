@@ -47,6 +47,7 @@ struct RenderSettings {
   bool referenceQuality = false;     ///< double precision, no skipping, no ERT (overrides above)
   unsigned threads = 0;              ///< worker threads; 0 = one per core. Never changes the image.
   std::array<float, 4> background{0.f, 0.f, 0.f, 0.f};  ///< straight RGBA composited behind
+  friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 
 /// Measurements of one render() call.

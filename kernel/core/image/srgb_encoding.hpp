@@ -1,0 +1,18 @@
+// Linear [0,1] → 8-bit sRGB, the bytes every PNG and every frame on screen carries. The rule is
+// round(255 · sRGB(clamp(c))) (IEC 61966-2-1's curve); the encoder gives exactly its bytes without
+// a pow() per channel: a linear value's byte is the number of thresholds at or below it, the
+// thresholds being where the rule's byte steps up (found once, by bisection on the rule itself).
+// A 700×730 frame took 16 ms to convert with pow(); the studio converts every frame it shows.
+#pragma once
+
+#include <cstdint>
+
+namespace lwv::kernel {
+
+/// The reference rule (pow), for the thresholds and the tests. NaN gives 0.
+std::uint8_t encodeSrgbByRule(float linear);
+
+/// The same byte as encodeSrgbByRule for every float, by table.
+std::uint8_t encodeSrgb(float linear);
+
+}  // namespace lwv::kernel
