@@ -90,9 +90,10 @@ SpacingArgument takeSpacing(int& argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // As in the lwv CLI: volume-sized arrays go back to the system when freed, and into huge
-  // pages when allocated (memory/large_allocations.hpp).
-  lwv::kernel::memory::configureLargeAllocations();
+  // As in the lwv CLI, volume-sized arrays go back to the system when freed, and into huge pages
+  // when allocated; frame-sized buffers stay in the heap for the next frame
+  // (memory/large_allocations.hpp).
+  lwv::kernel::memory::configureLargeAllocations(lwv::kernel::memory::AllocationProfile::Interactive);
   // With --screenshot the studio is a batch command: its stderr is one line on failure, as the
   // CLI's is, so Qt's own notes (XDG_RUNTIME_DIR, the offscreen platform's limits) are dropped.
   const auto given = [&](const char* option) {

@@ -23,9 +23,13 @@ void adviseHugePages(void* data, std::size_t bytes) noexcept {
 #endif
 }
 
-void configureLargeAllocations() noexcept {
+void configureLargeAllocations(AllocationProfile profile) noexcept {
 #if defined(__linux__)
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  const bool interactive = profile == AllocationProfile::Interactive;
+  mallopt(M_MMAP_THRESHOLD, interactive ? static_cast<int>(kInteractiveMmapBytes) : 1 << 20);
+  mallopt(M_TRIM_THRESHOLD, interactive ? static_cast<int>(kInteractiveTrimBytes) : 128 << 10);  // (glibc's default)
+#else
+  (void)profile;
 #endif
 }
 

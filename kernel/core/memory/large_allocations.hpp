@@ -23,8 +23,22 @@ inline constexpr std::size_t kHugePageAdviceBytes = kHugePageBytes;
 /// transparent huge pages are off or unavailable nothing changes, and nothing fails. Thread-safe.
 void adviseHugePages(void* data, std::size_t bytes) noexcept;
 
-/// Call first in main: blocks of 1 MiB or more are mmapped and go back to the system when freed
-/// (glibc's dynamic threshold kept up to a third more resident in preprocessing).
-void configureLargeAllocations() noexcept;
+/// How an app allocates. A batch command (lwv) allocates volume-sized arrays stage after stage;
+/// an interactive one (lwv-studio) also allocates frame-sized buffers many times a second — a
+/// frame, its upscaled copy, its 8-bit conversion: 8 MB each at 700×730, 33 MB at 1920×1080.
+enum class AllocationProfile { Batch, Interactive };
+
+/// Blocks below this are served from the heap in the interactive profile (a 1920×1080 frame fits).
+inline constexpr std::size_t kInteractiveMmapBytes = std::size_t{48} << 20;
+/// The free memory the heap keeps for the next frames in the interactive profile.
+inline constexpr std::size_t kInteractiveTrimBytes = std::size_t{128} << 20;
+
+/// Call first in main. Batch: blocks of 1 MiB or more are mmapped and go back to the system when
+/// freed (glibc's dynamic threshold kept up to a third more resident in preprocessing).
+/// Interactive: blocks below kInteractiveMmapBytes come from the heap, which keeps up to
+/// kInteractiveTrimBytes free, so that a frame reuses the pages of the one before instead of
+/// faulting in fresh ones — on the chest a coarse frame spent more time in those faults than in
+/// marching (docs/decisions.md); volume-sized arrays still go back when freed.
+void configureLargeAllocations(AllocationProfile profile = AllocationProfile::Batch) noexcept;
 
 }  // namespace lwv::kernel::memory

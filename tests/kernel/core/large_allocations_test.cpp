@@ -4,9 +4,12 @@
 // is set whether or not huge pages are free at the time.
 #include <gtest/gtest.h>
 
+#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <new>
@@ -108,6 +111,39 @@ TEST_F(LargeAllocations, OperatorNewAlignsAndAdvisesLargeBlocksOnly) {
   const std::vector<char> small(kHugePageAdviceBytes - 1);
   EXPECT_FALSE(advised(small.data()));
   EXPECT_FALSE(advised(small.data() + kHugePageAdviceBytes - 2));
+}
+
+// The profiles' thresholds, read back from glibc's own counts: mmapped blocks (hblks) and the
+// main heap's free bytes (fordblks). malloc, not new, whose large blocks take the aligned path.
+TEST(AllocationProfiles, InteractiveKeepsFrameSizedBlocksInTheHeapAndBatchMapsThem) {
+#if defined(__SANITIZE_ADDRESS__) || !defined(__GLIBC__)
+  GTEST_SKIP() << "the policy is glibc's allocator's";
+#else
+  using namespace lwv::kernel::memory;
+  const std::size_t frame = std::size_t{8} << 20, volume = kInteractiveMmapBytes + (std::size_t{16} << 20);
+  const auto mapped = [] { return mallinfo2().hblks; };
+  const std::size_t before = mapped();
+  configureLargeAllocations(AllocationProfile::Batch);  // (first: a free heap chunk would serve it)
+  void* b = std::malloc(frame);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(mapped(), before + 1) << "batch: a block of 1 MiB or more is mapped";
+  std::free(b);
+  EXPECT_EQ(mapped(), before) << "and given back when freed";
+
+  configureLargeAllocations(AllocationProfile::Interactive);
+  void* f = std::malloc(frame);
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(mapped(), before) << "interactive: a frame comes from the heap";
+  std::memset(f, 1, frame);
+  std::free(f);
+  EXPECT_GE(mallinfo2().fordblks, frame) << "and its pages stay there for the next frame";
+  void* v = std::malloc(volume);
+  ASSERT_NE(v, nullptr);
+  EXPECT_EQ(mapped(), before + 1) << "a volume-sized array is still mapped, and given back when freed";
+  std::free(v);
+  EXPECT_EQ(mapped(), before);
+  configureLargeAllocations(AllocationProfile::Batch);  // (the other tests' policy)
+#endif
 }
 
 TEST(LargeAllocationsNew, AFailedAllocationCallsTheNewHandlerThenThrows) {
