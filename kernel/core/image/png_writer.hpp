@@ -4,7 +4,10 @@
 #pragma once
 
 #include <filesystem>
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <lwv/image.hpp>
 
@@ -17,5 +20,8 @@ std::string encodePng(const lwv::Image& image, const std::string& what);
 
 /// The 8-bit straight sRGB RGBA bytes writePng stores.
 std::vector<std::uint8_t> toSrgb8(const lwv::Image& image);
+/// The same bytes written into `out`, `rowBytes` apart per row (a QImage's lines), the rows
+/// shared out over `threads` threads (the caller's among them).
+void toSrgb8(const lwv::Image& image, std::uint8_t* out, std::size_t rowBytes, unsigned threads);
 
 }  // namespace lwv::kernel

@@ -45,6 +45,26 @@ struct DeviceBuffer {
   ~DeviceBuffer() { release(); }
 };
 
+// Page-locked host memory for the frames' way back: a copy from the device into it runs at the
+// bus's speed, where a copy into pageable memory goes through the driver's own staging in pieces
+// (an 8 MB frame took milliseconds more). Kept between frames; grown, never shrunk.
+struct PinnedBuffer {
+  float* ptr = nullptr;
+  std::size_t count = 0;
+  void reserve(std::size_t n, const char* what) {
+    if (n <= count) return;
+    release();
+    check(cudaMallocHost(&ptr, n * sizeof(float)), what);
+    count = n;
+  }
+  void release() {
+    if (ptr) cudaFreeHost(ptr);
+    ptr = nullptr;
+    count = 0;
+  }
+  ~PinnedBuffer() { release(); }
+};
+
 struct TextureArray {
   cudaArray_t array = nullptr;
   cudaTextureObject_t texture = 0;
@@ -198,6 +218,7 @@ struct DeviceScene::Impl {
   DeviceBuffer<float> valueTable;  // the compact layout's normalized value per code
   std::size_t scalarBytes = 0;     // per voxel, as the volume's array holds it
   DeviceBuffer<float4> image;
+  PinnedBuffer imageOnHost;
   DeviceBuffer<unsigned long long> counter;
   std::vector<float> hostCorrected;
   std::uint64_t rowsUploaded = 0;
@@ -479,8 +500,11 @@ lwv::Image DeviceScene::render(const FrameSettings& frame, std::uint64_t& sample
   float ms = 0;
   check(cudaEventElapsedTime(&ms, m.start, m.stop), "timing");
   milliseconds = ms;
-  lwv::Image image(frame.viewport.width, frame.viewport.height);
-  check(cudaMemcpy(image.rgba.data(), m.image.ptr, pixels * sizeof(float4), cudaMemcpyDeviceToHost), "reading the image");
+  m.imageOnHost.reserve(4 * pixels, "allocating the image on the host");
+  check(cudaMemcpy(m.imageOnHost.ptr, m.image.ptr, pixels * sizeof(float4), cudaMemcpyDeviceToHost), "reading the image");
+  lwv::Image image;
+  image.width = frame.viewport.width, image.height = frame.viewport.height;
+  image.rgba.assign(m.imageOnHost.ptr, m.imageOnHost.ptr + 4 * pixels);
   unsigned long long count = 0;
   check(cudaMemcpy(&count, m.counter.ptr, sizeof count, cudaMemcpyDeviceToHost), "reading a counter");
   samples = count;

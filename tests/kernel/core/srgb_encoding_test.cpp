@@ -1,12 +1,15 @@
 // The table encoder gives the rule's byte for every float (the PNGs and the studio's frames stay
-// byte for byte what pow() gave): around every threshold, on a dense sweep, and at the extremes.
+// byte for byte what pow() gave): around every threshold, on a dense sweep, and at the extremes;
+// and a whole image, into strided lines on threads (the studio's frames), as the PNG has it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
+#include "core/image/png_writer.hpp"
 #include "core/image/srgb_encoding.hpp"
 
 using namespace lwv::kernel;
@@ -50,4 +53,27 @@ TEST(SrgbEncoding, TheExtremesAreClampedAsTheRuleClampsThem) {
   EXPECT_EQ(encodeSrgb(std::numeric_limits<float>::quiet_NaN()), 0);
   EXPECT_EQ(encodeSrgb(1.f), 255);
   EXPECT_EQ(encodeSrgb(0.5f), 188);  // 1.055·0.5^(1/2.4) − 0.055 = 0.7354 → 187.5 → 188
+}
+
+TEST(SrgbEncoding, AnImageConvertedIntoStridedLinesOnThreadsHasThePngsBytes) {
+  // 37×23, premultiplied (colour ≤ alpha, some pixels transparent, some values out of range),
+  // written into lines 12 bytes longer than a row, on 1 to 5 threads.
+  lwv::Image image(37, 23);
+  for (std::size_t p = 0; p < std::size_t{37} * 23; ++p) {
+    const float a = static_cast<float>((p * 7919) % 101) / 100.f;
+    for (int c = 0; c < 3; ++c) image.rgba[4 * p + c] = a * static_cast<float>((p * (c + 3) * 104729) % 1000) / 990.f;
+    image.rgba[4 * p + 3] = p % 17 == 0 ? 1.5f : a;
+  }
+  const std::vector<std::uint8_t> png = toSrgb8(image);
+  const std::size_t row = 37 * 4, stride = row + 12;
+  for (unsigned threads = 1; threads <= 5; ++threads) {
+    std::vector<std::uint8_t> lines(stride * 23, 0xAB);
+    toSrgb8(image, lines.data(), stride, threads);
+    for (std::size_t y = 0; y < 23; ++y) {
+      ASSERT_TRUE(std::equal(png.begin() + static_cast<std::ptrdiff_t>(y * row), png.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                             lines.begin() + static_cast<std::ptrdiff_t>(y * stride)))
+          << "row " << y << " on " << threads << " threads";
+      EXPECT_EQ(lines[y * stride + row], 0xAB) << "nothing written past a row";
+    }
+  }
 }
