@@ -177,6 +177,22 @@ TEST_F(StudioWorkers, AStrokeBeginsOnTheFrameTheViewShowsWithoutRenderingItAgain
   EXPECT_EQ(document().edits().undoSteps(), 1u);
 }
 
+// Item 2: the selection's outline (32 000 rays at this size) is traced on a worker once the view
+// is still, never on the GUI thread, and shows when it is ready. It was traced on the GUI thread
+// after every full frame: a quarter of a second on the chest with the CPU renderer.
+TEST_F(StudioWorkers, TheSelectionsOutlineIsTracedOffTheGuiThread) {
+  lwv::kernel::SelectCommand select;
+  for (std::size_t b = 1; b < document().edits().table().rows(); ++b) select.branches.insert(static_cast<lwv::BranchId>(b));
+  slow(20);
+  clearCalls();
+  document().apply(select);  // the view refines once still, then outlines the selection
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !view()->outline().empty(); }, 30000)) << "the outline arrived";
+  const auto log = calls();
+  const auto traced = std::count_if(log.begin(), log.end(), [](const std::string& c) { return c.rfind("trace ", 0) == 0; });
+  EXPECT_GE(traced, 1) << "the outline was traced";
+  for (const auto& call : log) EXPECT_FALSE(onGuiThread(call)) << "the GUI thread called the renderer: " << call;
+}
+
 // Switching the renderer mid-stroke (the View menu, a failed CUDA start) ends the stroke first:
 // the stroke held the renderer it began with, which the switch destroys (a use after free before,
 // which the sanitizer stage sees). The stroke is cancelled, the tables are as before the press,

@@ -1,5 +1,6 @@
 #include "ui/render_view.hpp"
 
+#include <QCoreApplication>
 #include <QMessageBox>
 
 #include <QInputDialog>
@@ -122,6 +123,7 @@ void RenderView::stopRendering() {
   stopped_ = true;
   document_.removeRenderWorker(worker_.get());
   worker_->stop();
+  outlineWorker_.reset();  // the outline being traced is finished, none waiting starts (the document may go next)
 }
 
 // The request carries the view and settings of now: the worker renders them whatever the GUI does next.
@@ -183,15 +185,43 @@ void RenderView::refine() {
     if (frame && frame->id == id) showFrame(frame->id, frame->image, frame->stats.milliseconds, frame->stats.samples, frame->imageScale);
   }
   updateOutline();
+  waitForOutline();
 }
 
+// The selection's outline in the view of now, traced on the outline worker (a quarter of a second
+// of rays on the chest with the CPU renderer: never on the GUI thread). A newer request, a camera
+// move or a pigtail's outline meanwhile makes its result stale: it is dropped.
 void RenderView::updateOutline() {
-  try {
-    outline_ = selectionOutline(document_, document_.edits().sets().selection);
-  } catch (const kernel::InputError& e) {
-    outline_.clear();
-    emit message(QString::fromStdString(e.what()));
-  }
+  const quint64 generation = ++outlineGeneration_;
+  const std::set<lwv::BranchId> selection = document_.edits().sets().selection;
+  if (selection.empty() || !document_.isOpen() || stopped_) return setOutline({});
+  const kernel::SessionView view = document_.view();
+  const lwv::RenderSettings settings = document_.settings();
+  outlineWorker_->post([this, view, settings, selection, generation] {
+    std::vector<QLineF> lines;
+    QString error;
+    try {
+      const auto trace = [&](const std::vector<lwv::PixelPoint>& pixels) { return document_.traceView(view, settings, pixels); };
+      lines = selectionOutline(trace, static_cast<int>(view.width), static_cast<int>(view.height), selection);
+    } catch (const kernel::InputError& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(this, [this, lines = std::move(lines), error, generation] {
+      if (generation != outlineGeneration_) return;
+      if (!error.isEmpty()) emit message(error);
+      setOutline(lines);
+    }, Qt::QueuedConnection);
+  });
+}
+
+void RenderView::waitForOutline() {
+  if (!outlineWorker_) return;
+  outlineWorker_->waitUntilIdle();
+  QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);  // its result, queued to this view
+}
+
+void RenderView::setOutline(std::vector<QLineF> lines) {
+  outline_ = std::move(lines);
   if (outline_.empty()) antsTimer_.stop();
   else if (!antsTimer_.isActive()) antsTimer_.start();
   update();
@@ -200,6 +230,7 @@ void RenderView::updateOutline() {
 void RenderView::interacted() {
   // Coarse while moving: the image scale at which a frame takes about kTargetInteractiveMs.
   const double scale = lastFullMs_ > 0 ? std::clamp(std::sqrt(kTargetInteractiveMs / lastFullMs_), 0.25, 1.0) : 0.5;
+  ++outlineGeneration_;  // (an outline on its way shows the view before the move)
   outline_.clear();
   requestRender(scale, true);
   refineTimer_.start();
@@ -407,8 +438,8 @@ void RenderView::applyOrReport(const kernel::SessionOperation& operation) {
 bool RenderView::confirmPigtail(const std::vector<lwv::PixelPoint>& points) {
   const auto removal = document_.pigtailTarget(points);
   if (!removal) return true;  // the shaft decides: what it covers is what the stroke covered
-  outline_ = selectionOutline(document_, removal->branches);
-  if (!antsTimer_.isActive()) antsTimer_.start();
+  ++outlineGeneration_;  // (the selection's outline on its way would replace this one)
+  setOutline(selectionOutline(document_, removal->branches));
   repaint();
   if (removal->viewShare < kernel::kLargeRemovalShare) return true;  // the frame after shows it gone
   QStringList ids;

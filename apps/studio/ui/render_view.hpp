@@ -16,10 +16,13 @@
 #include <QWidget>
 
 #include <functional>
+#include <memory>
+#include <set>
 #include <optional>
 #include <vector>
 
 #include "model/hand_path.hpp"
+#include "model/latest_job_worker.hpp"
 #include "model/render_worker.hpp"
 #include "model/studio_document.hpp"
 
@@ -53,11 +56,16 @@ class RenderView : public QWidget {
   /// Renders now at full quality and updates the outline, waiting for the frame (screenshots,
   /// tests, a preset's first view); the view itself refines on its worker (refineSoon).
   void refine();
+  /// Waits for the outline being traced, and shows it (tests, refine()).
+  void waitForOutline();
+  /// The selection's outline on screen (cell edges in view pixels).
+  const std::vector<QLineF>& outline() const { return outline_; }
   /// The moves of the last paint or sketch stroke, as they arrived (positions and timestamps).
   const HandPath& handPath() const { return hand_; }
   /// Where the brush is drawn: the last position the mouse was seen at.
   QPointF brushCentre() const { return cursor_; }
-  /// Stops the render worker (the window closes): the frame in flight is cancelled, none follows.
+  /// Stops the render and outline workers (the window closes): the frame in flight is cancelled,
+  /// none follows.
   void stopRendering();
   RenderWorker& renderWorker() { return *worker_; }
   /// The id of the frame on screen (RenderWorker::request's).
@@ -104,6 +112,7 @@ class RenderView : public QWidget {
   void refineSoon();
   void showFrame(quint64 id, const QImage& image, double milliseconds, quint64 samples, double imageScale);
   void updateOutline();
+  void setOutline(std::vector<QLineF> lines);
   void interacted();
   void finishSketch();
   void finishAnnotation();
@@ -148,6 +157,8 @@ class RenderView : public QWidget {
   // An arrow with nothing selected: 1 = waiting for the source stroke, 2 = for the destination.
   int pendingTransfer_ = 0;
   std::vector<lwv::PixelPoint> arrow_, source_;
+  quint64 outlineGeneration_ = 0;  // the outline request whose result is wanted
+  std::unique_ptr<LatestJobWorker> outlineWorker_ = std::make_unique<LatestJobWorker>();  // last: stops first
 };
 
 }  // namespace lwv::studio

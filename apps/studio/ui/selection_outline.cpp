@@ -2,16 +2,16 @@
 
 namespace lwv::studio {
 
-std::vector<QLineF> selectionOutline(StudioDocument& document, const std::set<lwv::BranchId>& selection, int step) {
-  if (selection.empty() || !document.isOpen()) return {};
-  const int width = static_cast<int>(document.view().width), height = static_cast<int>(document.view().height);
+std::vector<QLineF> selectionOutline(const TraceFunction& trace, int width, int height, const std::set<lwv::BranchId>& selection,
+                                     int step) {
+  if (selection.empty() || width <= 0 || height <= 0) return {};
   const int columns = (width + step - 1) / step, rows = (height + step - 1) / step;
   std::vector<lwv::PixelPoint> pixels;
   pixels.reserve(static_cast<std::size_t>(columns * rows));
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < columns; ++c)
       pixels.push_back({std::min(width - 1, c * step + step / 2) + 0.5, std::min(height - 1, r * step + step / 2) + 0.5});
-  const auto traces = document.trace(pixels);
+  const auto traces = trace(pixels);
   std::vector<char> in(pixels.size(), 0);
   for (std::size_t i = 0; i < traces.size() && i < in.size(); ++i) {
     float best = 0.f;
@@ -29,6 +29,12 @@ std::vector<QLineF> selectionOutline(StudioDocument& document, const std::set<lw
       if (at(c, r) != at(c, r - 1) && c < columns) lines.emplace_back(x, y, x + step, y);  // horizontal edge
     }
   return lines;
+}
+
+std::vector<QLineF> selectionOutline(StudioDocument& document, const std::set<lwv::BranchId>& selection, int step) {
+  if (!document.isOpen()) return {};
+  return selectionOutline([&document](const std::vector<lwv::PixelPoint>& pixels) { return document.trace(pixels); },
+                          static_cast<int>(document.view().width), static_cast<int>(document.view().height), selection, step);
 }
 
 }  // namespace lwv::studio

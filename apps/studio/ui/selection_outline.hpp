@@ -1,17 +1,29 @@
-// The outline of the selected branches in the current view: rays on a grid of every `step`-th
-// pixel, each cell in when its most visible sample belongs to the selection; the outline is the
-// cell edges between in and out (drawn dashed and moving: "marching ants").
+// The outline of the selected branches in a view: rays on a grid of every `step`-th pixel, each
+// cell in when its most visible sample belongs to the selection; the outline is the cell edges
+// between in and out (drawn dashed and moving: "marching ants"). The rays are many (32 000 for a
+// 700×730 view, a quarter of a second on the chest with the CPU renderer): the view traces them
+// on a worker (RenderView::updateOutline), through `trace`.
 #pragma once
 
 #include <QLineF>
 
+#include <functional>
 #include <set>
 #include <vector>
+
+#include <lwv/image.hpp>
 
 #include "model/studio_document.hpp"
 
 namespace lwv::studio {
 
+using TraceFunction = std::function<std::vector<lwv::RayTrace>(const std::vector<lwv::PixelPoint>&)>;
+
+/// The outline of `selection` in a width × height view whose rays `trace` follows.
+std::vector<QLineF> selectionOutline(const TraceFunction& trace, int width, int height, const std::set<lwv::BranchId>& selection,
+                                     int step = 4);
+
+/// The same in the document's current view (GUI thread; it waits for the engine).
 std::vector<QLineF> selectionOutline(StudioDocument& document, const std::set<lwv::BranchId>& selection, int step = 4);
 
 }  // namespace lwv::studio
