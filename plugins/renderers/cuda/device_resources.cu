@@ -37,6 +37,12 @@ struct DeviceBuffer {
     if (n) check(cudaMalloc(&ptr, n * sizeof(T)), what);
     count = n;
   }
+  /// At least n elements, the contents not kept: for buffers reused call after call (a frame, a
+  /// stroke's traces), which a size that changes (coarse and full frames, 215 or 256 seeds) would
+  /// otherwise free and allocate again each time.
+  void reserve(std::size_t n, const char* what) {
+    if (n > count) resize(n, what);
+  }
   void release() {
     if (ptr) cudaFree(ptr);
     ptr = nullptr;
@@ -219,6 +225,11 @@ struct DeviceScene::Impl {
   std::size_t scalarBytes = 0;     // per voxel, as the volume's array holds it
   DeviceBuffer<float4> image;
   PinnedBuffer imageOnHost;
+  // A trace's pixels, samples (capacity per ray) and sample counts, and the samples' way back.
+  DeviceBuffer<double> tracePixels;
+  DeviceBuffer<float> traceSamples;
+  DeviceBuffer<int> traceLengths;
+  PinnedBuffer traceOnHost;
   DeviceBuffer<unsigned long long> counter;
   std::vector<float> hostCorrected;
   std::uint64_t rowsUploaded = 0;
@@ -490,7 +501,7 @@ lwv::Image DeviceScene::render(const FrameSettings& frame, std::uint64_t& sample
   Impl& m = *impl_;
   m.setFrame(frame, frame.viewport);
   const std::size_t pixels = std::size_t{frame.viewport.width} * frame.viewport.height;
-  m.image.resize(pixels, "allocating the image");
+  m.image.reserve(pixels, "allocating the image");
   check(cudaMemset(m.counter.ptr, 0, sizeof(unsigned long long)), "clearing a counter");
   check(cudaEventRecord(m.start), "recording an event");
   launchRender(m.params, m.image.ptr, m.counter.ptr);
@@ -523,30 +534,37 @@ std::vector<lwv::RayTrace> DeviceScene::trace(const FrameSettings& frame, const 
     diagonal += e * e;
   }
   const int capacity = static_cast<int>(std::ceil(std::sqrt(diagonal) / m.params.delta)) + 2;
-  DeviceBuffer<double> coordinates;
-  DeviceBuffer<float> out;
-  DeviceBuffer<int> lengths;
   std::vector<double> host(2 * pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) host[2 * i] = pixels[i].x, host[2 * i + 1] = pixels[i].y;
-  coordinates.resize(host.size(), "allocating trace input");
-  out.resize(pixels.size() * capacity * kTraceFloats, "allocating trace output");
-  lengths.resize(pixels.size(), "allocating trace output");
-  check(cudaMemcpy(coordinates.ptr, host.data(), host.size() * sizeof(double), cudaMemcpyHostToDevice), "uploading pixels");
+  const std::size_t stride = static_cast<std::size_t>(capacity) * kTraceFloats;  // floats per ray on the device
+  m.tracePixels.reserve(host.size(), "allocating trace input");
+  m.traceSamples.reserve(pixels.size() * stride, "allocating trace output");
+  m.traceLengths.reserve(pixels.size(), "allocating trace output");
+  check(cudaMemcpy(m.tracePixels.ptr, host.data(), host.size() * sizeof(double), cudaMemcpyHostToDevice), "uploading pixels");
   DeviceParams p = m.params;
-  p.tracePixels = coordinates.ptr;
+  p.tracePixels = m.tracePixels.ptr;
   p.traceCount = static_cast<int>(pixels.size());
   p.traceCapacity = capacity;
-  p.traceOut = out.ptr;
-  p.traceLengths = lengths.ptr;
+  p.traceOut = m.traceSamples.ptr;
+  p.traceLengths = m.traceLengths.ptr;
   launchTrace(p);
   check(cudaGetLastError(), "launching the trace kernel");
-  std::vector<float> samples(out.count);
   std::vector<int> counts(pixels.size());
-  check(cudaMemcpy(counts.data(), lengths.ptr, counts.size() * sizeof(int), cudaMemcpyDeviceToHost), "reading traces");
-  check(cudaMemcpy(samples.data(), out.ptr, samples.size() * sizeof(float), cudaMemcpyDeviceToHost), "reading traces");
+  check(cudaMemcpy(counts.data(), m.traceLengths.ptr, counts.size() * sizeof(int), cudaMemcpyDeviceToHost), "reading traces");
+  // Only the samples taken come back: each ray's first `longest` of its capacity (a ray ends early
+  // where it is opaque; the capacity is the box's diagonal — 7 MB a stroke's inference on the bonsai).
+  const std::size_t longest = static_cast<std::size_t>(std::max(0, *std::max_element(counts.begin(), counts.end())));
+  const std::size_t taken = longest * kTraceFloats;
+  if (taken > 0) {
+    m.traceOnHost.reserve(pixels.size() * taken, "allocating traces on the host");
+    check(cudaMemcpy2D(m.traceOnHost.ptr, taken * sizeof(float), m.traceSamples.ptr, stride * sizeof(float), taken * sizeof(float),
+                       pixels.size(), cudaMemcpyDeviceToHost),
+          "reading traces");
+  }
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     traces[i].pixel = pixels[i];
-    const float* s = samples.data() + i * capacity * kTraceFloats;
+    traces[i].samples.reserve(static_cast<std::size_t>(std::max(0, counts[i])));
+    const float* s = m.traceOnHost.ptr + i * taken;
     for (int k = 0; k < counts[i]; ++k, s += kTraceFloats)
       traces[i].samples.push_back({s[0], s[1], s[2], s[3], static_cast<lwv::BranchId>(s[4]), {s[5], s[6], s[7]}});
   }
