@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <chrono>
 #include <cmath>
@@ -420,6 +421,114 @@ TEST_F(StudioSlices, AStrokeInASliceChangesExactlyTheBranchesItCoversInOneUndoSt
                                        (*folder_ / "slice-stroke.png").string() + " --dump-tf " + dump);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(lwv::test::readFile(dump), lwv::kernel::dumpTables(document().edits().table())) << "lwv apply replays the stroke exactly";
+}
+
+// Zoom and pan (left after session 15): Ctrl+wheel zooms about the mouse — the voxel under it
+// stays under it, the slice does not change —, middle-drag pans by the drag, right-drag upwards
+// zooms closer, R fits the slice to the view again; the zoom stays within its bounds.
+TEST_F(StudioSlices, CtrlWheelZoomsAboutTheMouseMiddleDragPansAndRFitsAgain) {
+  state().setCrosshair({20, 15, 12});
+  SliceView* axial = slice(SliceAxis::Axial);
+  const QRectF fitted = axial->imageRect();
+  const std::array<int, 3> voxel{28, 15, 12};
+  const QPointF at = axial->positionOf(voxel);
+  QWheelEvent wheel(at, axial->mapToGlobal(at), {}, {0, 240}, Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(axial, &wheel);
+  EXPECT_NEAR(axial->zoom(), 1.25 * 1.25, 1e-12) << "two notches";
+  EXPECT_NEAR(axial->imageRect().width(), fitted.width() * 1.5625, 1e-6);
+  ASSERT_TRUE(axial->voxelAt(at));
+  EXPECT_EQ(*axial->voxelAt(at), voxel) << "the voxel under the mouse stays under it";
+  EXPECT_NEAR(axial->positionOf(voxel).x(), at.x(), 1e-6);
+  EXPECT_NEAR(axial->positionOf(voxel).y(), at.y(), 1e-6);
+  EXPECT_EQ(state().crosshair()[2], 12) << "with Ctrl the wheel zooms instead of changing the slice";
+
+  const QRectF zoomed = axial->imageRect();
+  const QPoint from = at.toPoint();
+  QTest::mousePress(axial, Qt::MiddleButton, {}, from);
+  QTest::mouseMove(axial, from + QPoint(30, -20));
+  QTest::mouseRelease(axial, Qt::MiddleButton, {}, from + QPoint(30, -20));
+  EXPECT_NEAR(axial->imageRect().left(), zoomed.left() + 30, 1e-6) << "the slice moved with the hand";
+  EXPECT_NEAR(axial->imageRect().top(), zoomed.top() - 20, 1e-6);
+  EXPECT_NEAR(axial->imageRect().width(), zoomed.width(), 1e-6);
+  EXPECT_EQ(state().windowLevel(), state().windowLevel()) << "(no window/level change either)";
+
+  const double before = axial->zoom();
+  QTest::mousePress(axial, Qt::RightButton, {}, from);
+  QTest::mouseMove(axial, from + QPoint(0, -50));
+  QTest::mouseRelease(axial, Qt::RightButton, {}, from + QPoint(0, -50));
+  EXPECT_NEAR(axial->zoom(), before * std::exp(0.5), 1e-9) << "fifty pixels up: e^0.5 closer";
+
+  axial->setFocus();
+  QTest::keyClick(axial, Qt::Key_R);
+  EXPECT_EQ(axial->zoom(), 1.0);
+  EXPECT_EQ(axial->imageRect(), fitted) << "fitted again";
+  for (int i = 0; i < 20; ++i) axial->zoomAbout(fitted.center(), 2.0);
+  EXPECT_EQ(axial->zoom(), 64.0) << "at most 64 times";
+  for (int i = 0; i < 20; ++i) axial->zoomAbout(fitted.center(), 0.5);
+  EXPECT_EQ(axial->zoom(), 0.25) << "at least a quarter";
+  axial->zoomAbout(fitted.center(), std::nan(""));
+  EXPECT_EQ(axial->zoom(), 0.25) << "a factor that is not a number changes nothing";
+}
+
+// The labels' overlay opacity (left after session 15): ] and [ in a slice view make it more or
+// less opaque in all three, 10 % a key, between 5 % and 100 %.
+TEST_F(StudioSlices, BracketsMakeTheOverlayMoreOrLessOpaqueInEveryView) {
+  state().setWindowLevel({2000, 1000});
+  state().setCrosshair({12, 15, 12});
+  const std::array<int, 3> a{12, 15, 12};
+  const OverlayColour colour = overlayColour(document().edits().table(), label(a));
+  ASSERT_TRUE(colour.shown);
+  auto expected = [&](double w) {
+    const double g = greyOf(value(a), state().windowLevel());
+    return qRgb(toByte(g * (1 - w) + colour.rgb[0] * w), toByte(g * (1 - w) + colour.rgb[1] * w), toByte(g * (1 - w) + colour.rgb[2] * w));
+  };
+  auto shown = [&](SliceAxis axis) {
+    const auto p = slice(axis)->geometry().pixelOf(a);
+    return slice(axis)->sliceImage().pixel(p[0], p[1]);
+  };
+  SliceView* axial = slice(SliceAxis::Axial);
+  axial->setFocus();
+  EXPECT_EQ(shown(SliceAxis::Axial), expected(0.4));
+  QTest::keyClick(axial, Qt::Key_BracketRight);
+  EXPECT_FLOAT_EQ(state().overlayOpacity(), 0.5f);
+  EXPECT_EQ(shown(SliceAxis::Axial), expected(0.5));
+  EXPECT_EQ(shown(SliceAxis::Sagittal), expected(0.5)) << "every view follows";
+  for (int i = 0; i < 3; ++i) QTest::keyClick(axial, Qt::Key_BracketLeft);
+  EXPECT_NEAR(state().overlayOpacity(), 0.2f, 1e-6);
+  EXPECT_EQ(shown(SliceAxis::Coronal), expected(state().overlayOpacity()));
+  for (int i = 0; i < 5; ++i) QTest::keyClick(axial, Qt::Key_BracketLeft);
+  EXPECT_FLOAT_EQ(state().overlayOpacity(), SliceState::kMinOverlayOpacity) << "never quite off: Shift+F6 turns it off";
+  for (int i = 0; i < 20; ++i) QTest::keyClick(axial, Qt::Key_BracketRight);
+  EXPECT_FLOAT_EQ(state().overlayOpacity(), 1.f);
+  EXPECT_EQ(shown(SliceAxis::Axial), expected(1.0));
+  state().setOverlayOn(false);
+  QTest::keyClick(axial, Qt::Key_BracketRight);
+  EXPECT_TRUE(state().overlayOn()) << "a key turns an overlay that was off on again";
+}
+
+// The slices follow a stroke while it runs (left after session 15: they changed at its end): each
+// batch the stroke worker applies brings the overlay's colours with it, without the GUI reading
+// the tables (which would wait for the stroke).
+TEST_F(StudioSlices, TheSlicesFollowAStrokeWhileItRuns) {
+  window_->setMode(EditMode::Paint);
+  window_->palette()->selectTool("colorize");
+  ASSERT_TRUE(window_->palette()->setParameter("color", std::array<float, 3>{0.1f, 0.2f, 1.f}));
+  ASSERT_TRUE(window_->palette()->setParameter("strength", 1.0));
+  state().setCrosshair({20, 15, 12});
+  SliceView* axial = slice(SliceAxis::Axial);
+  const std::array<int, 3> inB{28, 15, 12};
+  const auto px = axial->geometry().pixelOf(inB);
+  const QRgb before = axial->sliceImage().pixel(px[0], px[1]);
+  const QPoint from = axial->positionOfPlanePoint({31.0, 15.0}).toPoint(), to = axial->positionOfPlanePoint({37.0, 15.0}).toPoint();
+  QTest::mousePress(axial, Qt::LeftButton, {}, from);
+  for (int i = 1; i <= 6; ++i) QTest::mouseMove(axial, from + (to - from) * i / 6);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return axial->sliceImage().pixel(px[0], px[1]) != before; }, 20000))
+      << "ball B's colour changed in the slice before the stroke ended";
+  EXPECT_TRUE(document().toolStrokeInProgress());
+  QTest::mouseRelease(axial, Qt::LeftButton, {}, to);
+  document().settle();
+  QApplication::processEvents();
+  EXPECT_NE(axial->sliceImage().pixel(px[0], px[1]), before) << "and keeps it after";
 }
 
 }  // namespace

@@ -40,4 +40,12 @@ void SliceState::setOverlayOn(bool on) {
   emit overlayChanged();
 }
 
+void SliceState::setOverlayOpacity(float opacity) {
+  const float a = std::clamp(std::isfinite(opacity) ? opacity : overlayOpacity_, kMinOverlayOpacity, 1.f);
+  if (a == overlayOpacity_ && overlayOn_) return;
+  overlayOpacity_ = a;
+  overlayOn_ = true;
+  emit overlayChanged();
+}
+
 }  // namespace lwv::studio

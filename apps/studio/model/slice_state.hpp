@@ -37,6 +37,9 @@ class SliceState : public QObject {
   float overlayOpacity() const { return overlayOn_ ? overlayOpacity_ : 0.f; }
   bool overlayOn() const { return overlayOn_; }
   void setOverlayOn(bool on);
+  /// The overlay's opacity when on, clamped to [kMinOverlayOpacity, 1]; turns it on.
+  void setOverlayOpacity(float opacity);
+  static constexpr float kMinOverlayOpacity = 0.05f;
 
  signals:
   void crosshairChanged();

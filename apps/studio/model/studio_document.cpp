@@ -292,7 +292,7 @@ void StudioDocument::runStrokeAdd(const StrokeQueue::Points& points) {
     post({StrokeOutcome::Kind::Failed, QString::fromStdString(e.what()), {}});
     return;
   }
-  post({StrokeOutcome::Kind::Progress, {}, {}, strokePointsApplied_});
+  post({StrokeOutcome::Kind::Progress, {}, {}, strokePointsApplied_, overlayColours(editing_->document().table())});
 }
 
 void StudioDocument::runStrokeFinish() {
@@ -338,19 +338,23 @@ void StudioDocument::takeStrokeOutcomes() {
   for (auto& outcome : outcomes) {
     switch (outcome.kind) {
       case StrokeOutcome::Kind::Progress:
+        strokeOverlay_ = std::move(outcome.overlay);
         emit strokeProgressed(static_cast<int>(outcome.pointsApplied));
         break;
       case StrokeOutcome::Kind::Failed:
         strokeOpen_ = false;
+        strokeOverlay_.clear();
         emit strokeFailed(outcome.message);
         emit changed();
         break;
       case StrokeOutcome::Kind::Cancelled:
         strokeOpen_ = false;
+        strokeOverlay_.clear();
         emit changed();
         break;
       case StrokeOutcome::Kind::Finished:
         strokeOpen_ = false;
+        strokeOverlay_.clear();
         if (!outcome.stroke.points.empty()) record(outcome.stroke);
         emit changed();
         break;

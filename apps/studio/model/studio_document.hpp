@@ -34,6 +34,7 @@
 #include "model/feature_fields.hpp"
 #include "model/latest_job_worker.hpp"
 #include "model/render_worker.hpp"
+#include "model/slice_geometry.hpp"
 #include "model/stroke_queue.hpp"
 
 namespace lwv::studio {
@@ -116,6 +117,10 @@ class StudioDocument : public QObject {
   void finishToolStroke();
   void cancelToolStroke();
   bool toolStrokeInProgress() const { return strokeOpen_; }
+  /// The overlay colours of the tables after the running stroke's last batch (empty when none has
+  /// come): the slice views follow a stroke while it runs, without reading the tables (which would
+  /// wait for the stroke).
+  const std::vector<OverlayColour>& strokeOverlayColours() const { return strokeOverlay_; }
   /// Waits for the stroke worker to run what it was handed and takes its results (records a
   /// finished stroke, reports a failed one). Every reader and writer of the edit state calls it.
   void settle();
@@ -191,6 +196,7 @@ class StudioDocument : public QObject {
     QString message;                   // Failed
     kernel::ToolOperation stroke;        // Finished: what the session records
     std::size_t pointsApplied = 0;        // Progress
+    std::vector<OverlayColour> overlay{};  // Progress: the tables' overlay colours after the batch
   };
   void post(StrokeOutcome outcome);
   void followWidgets2D();
@@ -210,6 +216,7 @@ class StudioDocument : public QObject {
   kernel::SessionView strokeView_;  // the view a stroke began in: its rays keep that sampling
   lwv::RenderSettings strokeSettings_;
   bool strokeOpen_ = false;         // GUI side: begun, its outcome not taken yet
+  std::vector<OverlayColour> strokeOverlay_;  // GUI side: the last Progress's
   std::size_t strokePointsApplied_ = 0;  // the stroke worker's count
   kernel::SessionView view_;
   lwv::RenderSettings settings_;

@@ -25,6 +25,9 @@ QColor colourOf(SliceAxis axis) {
 }
 
 constexpr double kClickSlop = 3.0;  // pixels a press may move and still be a click
+constexpr double kZoomPerNotch = 1.25;
+constexpr double kMinZoom = 0.25, kMaxZoom = 64.0;  // (a 512² slice: two screen pixels to 32 voxels across a view)
+constexpr float kOverlayStep = 0.1f;
 
 }  // namespace
 
@@ -50,6 +53,12 @@ SliceView::SliceView(StudioDocument& document, SliceState& state, SliceAxis axis
     drag_ = Drag::None;
     stroke_.clear();
     emit message(text);
+  });
+  connect(&document_, &StudioDocument::strokeProgressed, this, [this] {
+    // A stroke's batch applied (in this view or another): the overlay follows it while it runs.
+    if (document_.strokeOverlayColours().empty()) return;
+    colours_ = document_.strokeOverlayColours();
+    invalidate();
   });
   connect(&document_, &StudioDocument::changed, this, [this] {
     // The colours (and, after a split, the labels) are read again — here, not in paintEvent:
@@ -88,11 +97,36 @@ const QImage& SliceView::sliceImage() {
   return image_;
 }
 
-QRectF SliceView::imageRect() const {
+QRectF SliceView::fittedRect() const {
   const double w = std::max(1, geometry_.width) * geometry_.pixelWidth, h = std::max(1, geometry_.height) * geometry_.pixelHeight;
   const double scale = std::min(width() / w, height() / h);
   const double dw = w * scale, dh = h * scale;
   return {(width() - dw) / 2, (height() - dh) / 2, dw, dh};
+}
+
+QRectF SliceView::imageRect() const {
+  const QRectF fitted = fittedRect();
+  const QPointF centre = fitted.center() + pan_;
+  const QSizeF size = fitted.size() * zoom_;
+  return {centre.x() - size.width() / 2, centre.y() - size.height() / 2, size.width(), size.height()};
+}
+
+void SliceView::zoomAbout(const QPointF& anchor, double factor) {
+  const double zoom = std::clamp(zoom_ * factor, kMinZoom, kMaxZoom);
+  if (!std::isfinite(zoom) || zoom == zoom_) return;
+  // The point under the anchor stays there: the image's centre moves away from the anchor by the
+  // zoom's ratio.
+  const QPointF centre = imageRect().center();
+  const QPointF moved = anchor + (centre - anchor) * (zoom / zoom_);
+  zoom_ = zoom;
+  pan_ = moved - fittedRect().center();
+  update();
+}
+
+void SliceView::resetZoom() {
+  zoom_ = 1.0;
+  pan_ = {};
+  update();
 }
 
 QPointF SliceView::positionOf(const std::array<int, 3>& voxel) const {
@@ -114,7 +148,11 @@ std::optional<std::array<int, 3>> SliceView::voxelAt(const QPointF& position) co
 std::vector<std::pair<QString, QString>> SliceView::viewKeys() {
   return {{tr("Slice views: window/level"), tr("Left-drag (right: wider, down: brighter)")},
           {tr("Slice views: move the crosshair"), tr("Click, Shift+drag or Shift+move; a click in the 3-D view (Navigate)")},
-          {tr("Slice views: next / previous slice"), tr("Mouse wheel, Up / Down, Page Up / Page Down")}};
+          {tr("Slice views: next / previous slice"), tr("Mouse wheel, Up / Down, Page Up / Page Down")},
+          {tr("Slice views: zoom about the mouse"), tr("Ctrl+wheel, right-drag (up: closer)")},
+          {tr("Slice views: pan"), tr("Middle-drag")},
+          {tr("Slice views: fit the slice to the view"), tr("R")},
+          {tr("Slice views: labels' overlay more / less opaque"), tr("] / [")}};
 }
 
 std::optional<lwv::PixelPoint> SliceView::planePoint(const QPointF& position) const {
@@ -216,7 +254,13 @@ void SliceView::moveCrosshairTo(const QPointF& position) {
 void SliceView::mousePressEvent(QMouseEvent* e) {
   setFocus();
   cursor_ = pressed_ = e->position();
-  if (!document_.isOpen() || e->button() != Qt::LeftButton) return;
+  if (!document_.isOpen()) return;
+  if (e->button() == Qt::MiddleButton || e->button() == Qt::RightButton) {
+    drag_ = e->button() == Qt::MiddleButton ? Drag::Pan : Drag::Zoom;
+    last_ = e->position();
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
   if (e->modifiers() & Qt::ShiftModifier) {
     drag_ = Drag::Crosshair;
     moveCrosshairTo(e->position());
@@ -263,6 +307,14 @@ void SliceView::mouseMoveEvent(QMouseEvent* e) {
         stroke_.push_back(e->position());
       }
       break;
+    case Drag::Pan:
+      pan_ += e->position() - last_;
+      last_ = e->position();
+      break;
+    case Drag::Zoom:  // about where the drag began; a hundred pixels up is e (2.7×) closer
+      zoomAbout(pressed_, std::exp((last_.y() - e->position().y()) / 100.0));
+      last_ = e->position();
+      break;
     case Drag::Pending:
       break;
   }
@@ -282,6 +334,10 @@ void SliceView::mouseReleaseEvent(QMouseEvent* e) {
 
 void SliceView::wheelEvent(QWheelEvent* e) {
   if (!document_.isOpen()) return;
+  if (e->modifiers() & Qt::ControlModifier) {  // zoom: fractions of a notch zoom by as much
+    zoomAbout(e->position(), std::pow(kZoomPerNotch, e->angleDelta().y() / 120.0));
+    return;
+  }
   // High-resolution wheels and touchpads send fractions of a notch (120): they add up to steps.
   wheelRemainder_ += e->angleDelta().y();
   const int steps = wheelRemainder_ / 120;
@@ -296,6 +352,14 @@ void SliceView::keyPressEvent(QKeyEvent* e) {
     case Qt::Key_Down: state_.step(geometry_.nAxis, -1); break;
     case Qt::Key_PageUp: state_.step(geometry_.nAxis, std::max(1, geometry_.depth / 10)); break;
     case Qt::Key_PageDown: state_.step(geometry_.nAxis, -std::max(1, geometry_.depth / 10)); break;
+    case Qt::Key_R: resetZoom(); break;  // (Slicer's key; Home resets the 3-D camera)
+    case Qt::Key_BracketRight:
+    case Qt::Key_BracketLeft: {
+      const float step = e->key() == Qt::Key_BracketRight ? kOverlayStep : -kOverlayStep;
+      state_.setOverlayOpacity((state_.overlayOn() ? state_.overlayOpacity() : 0.f) + step);
+      emit message(tr("Labels' overlay: %1 % opaque").arg(std::lround(100 * state_.overlayOpacity())));
+      break;
+    }
     default: QWidget::keyPressEvent(e); return;
   }
 }

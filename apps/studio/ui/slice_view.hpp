@@ -4,7 +4,9 @@
 //
 // Mouse, as in Slicer: left-drag adjusts window/level (right: wider, down: brighter); a click, or
 // Shift+drag, or moving the mouse with Shift held, puts the crosshair there (the other slices
-// follow); the wheel, Up/Down and Page Up/Down move through the slices. In Paint mode a left-drag
+// follow); the wheel, Up/Down and Page Up/Down move through the slices; right-drag and Ctrl+wheel
+// zoom about the mouse, middle-drag pans, R fits the slice again (as in Slicer); ] and [ make the labels'
+// overlay more or less opaque (all three views). In Paint mode a left-drag
 // paints with the palette's tool on the branches under the brush in this slice: the document's
 // tool stroke with its plane (kernel::SlicePlane), its points in the plane's voxel coordinates and
 // the brush in voxels — one undo step, recorded in the session, replayed by `lwv apply`.
@@ -37,8 +39,14 @@ class SliceView : public QWidget {
   int sliceIndex() const;
   /// The slice's image as drawn (voxel resolution), made now if anything changed since.
   const QImage& sliceImage();
-  /// Where the slice's image lies in the widget (aspect kept: the voxels' spacing).
+  /// Where the slice's image lies in the widget (aspect kept: the voxels' spacing), zoomed and
+  /// panned.
   QRectF imageRect() const;
+  /// Zooms by `factor` about a widget position (the voxel under it stays there), 1/4 to 64 times
+  /// the fitted size; resetZoom fits the slice to the view again.
+  void zoomAbout(const QPointF& anchor, double factor);
+  void resetZoom();
+  double zoom() const { return zoom_; }
   /// The widget position of a voxel's centre, and the voxel under a widget position (nullopt
   /// outside the slice).
   QPointF positionOf(const std::array<int, 3>& voxel) const;
@@ -69,7 +77,9 @@ class SliceView : public QWidget {
   void keyPressEvent(QKeyEvent* event) override;
 
  private:
-  enum class Drag { None, Pending, WindowLevel, Crosshair, Paint };
+  enum class Drag { None, Pending, WindowLevel, Crosshair, Paint, Pan, Zoom };
+  /// The slice fitted to the widget, before zoom and pan.
+  QRectF fittedRect() const;
   void invalidate();
   void updateGeometry();
   void moveCrosshairTo(const QPointF& position);
@@ -86,7 +96,9 @@ class SliceView : public QWidget {
   EditMode mode_ = EditMode::Navigate;
   std::function<kernel::ToolOperation()> toolOperation_;
   Drag drag_ = Drag::None;
-  QPointF pressed_, cursor_;
+  QPointF pressed_, cursor_, last_;
+  double zoom_ = 1.0;
+  QPointF pan_;  // of the image's centre from the fitted one, widget pixels
   WindowLevel pressedWindow_;
   std::vector<QPointF> stroke_;
 };
