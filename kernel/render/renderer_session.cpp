@@ -109,10 +109,15 @@ void RendererSession::setView(const lwv::Camera& camera, const lwv::Viewport& vi
   if (camera.roll != 0.0 && abiMinor_ < 3)
     throw InputError("renderer '" + name_ + "'", "built against SDK ABI 1." + std::to_string(abiMinor_) +
                                                      ", which has no camera roll (the view presets need ABI 1.3)");
-  guarded("setView", [&] {
-    renderer_->setView(camera, viewport, settings);
-    return 0;
-  });
+  try {
+    guarded("setView", [&] {
+      renderer_->setView(camera, viewport, settings);
+      return 0;
+    });
+  } catch (...) {
+    forgetFrame();  // a plugin that threw may have taken part of the view: nothing is recalled after
+    throw;
+  }
   camera_ = camera, viewport_ = viewport, settings_ = settings;
 }
 

@@ -266,7 +266,9 @@ TEST_F(Studio, ClickingABranchInTheListSelectsItAndTheViewOutlinesIt) {
   QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, cell.center());
   EXPECT_EQ(document().edits().sets().selection, (std::set<lwv::BranchId>{branch}));
   EXPECT_TRUE(list->item(static_cast<int>(branch), 4)->text().contains("selected"));
-  const auto outline = selectionOutline(document(), document().edits().sets().selection);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !view()->outline().empty(); }, 30000)) << "the view outlines the selection";
+  const auto outline = view()->outline();
+  EXPECT_EQ(outline, selectionOutline(document(), document().edits().sets().selection)) << "the selection's outline in this view";
   ASSERT_FALSE(outline.empty()) << "marching ants around the selected lobe";
   QRectF box(outline.front().p1(), outline.front().p2());  // the outline surrounds where the lobe shows most
   for (const auto& l : outline) box = box.united(QRectF(l.p1(), l.p2()).normalized());

@@ -177,6 +177,32 @@ TEST_F(StudioWorkers, AStrokeBeginsOnTheFrameTheViewShowsWithoutRenderingItAgain
   EXPECT_EQ(document().edits().undoSteps(), 1u);
 }
 
+// The same after a session was loaded: the replay's renderer, made on the replay's worker, keeps
+// the view's full frames too (it did not: every stroke after a Load session rendered again).
+TEST_F(StudioWorkers, AfterALoadedSessionAStrokeStillBeginsOnTheFrameTheViewShows) {
+  const QPoint start = lobe();
+  ASSERT_FALSE(start.isNull()) << "a lobe is visible";
+  lwv::kernel::SelectCommand select;
+  select.branches = {1};
+  document().apply(select);
+  const QString session = QString::fromStdString((*folder_ / "one-selection.json").string());
+  document().saveSession(session);
+  window_->loadSession(session);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !window_->replayTask().running(); }, 60000));
+  window_->setMode(EditMode::Paint);
+  window_->palette()->selectTool("colorize");
+  view()->refine();
+  clearCalls();
+  QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
+  QTest::mouseMove(view(), start + QPoint(10, 0), 5);
+  document().settle();
+  const auto log = calls();
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log.front().rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << log.front();
+  QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(10, 0), 5);
+  document().settle();
+}
+
 // Item 2: the selection's outline (32 000 rays at this size) is traced on a worker once the view
 // is still, never on the GUI thread, and shows when it is ready. It was traced on the GUI thread
 // after every full frame: a quarter of a second on the chest with the CPU renderer.

@@ -34,10 +34,13 @@ double median(std::vector<double> v) {
 // Runs the event loop until `done` or `limitMs` passed. It sleeps between events, as a user's
 // does: processEvents with a time limit ignores WaitForMoreEvents and spun, taking one of this
 // machine's two cores from the workers it measured. The block watch's timer (2 ms) wakes it, so
-// `done` is looked at every 2 ms at least.
+// `done` is looked at every 2 ms at least; a timer of its own wakes it at the limit.
 void spinUntil(const std::function<bool()>& done, int limitMs) {
   QElapsedTimer clock;
   clock.start();
+  QTimer limit;  // (wakes the loop at the limit, whatever else comes)
+  limit.setSingleShot(true);
+  limit.start(limitMs);
   while (!done() && clock.elapsed() < limitMs) QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
 }
 

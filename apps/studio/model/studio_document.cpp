@@ -490,6 +490,7 @@ void StudioDocument::adoptReplay(Replay replay) {
     auto lock = lockEngineFirst();
     stroke_.reset();
     editing_ = std::move(replay.editing);
+    editing_->renderer().rememberFullFrames(true);  // (the replay's renderer was made off the GUI thread, plainly)
   }
   propertyWanted_.clear();
   followWidgets2D();

@@ -250,8 +250,7 @@ void MainWindow::buildMenus() {
     const kernel::SessionView start;  // the command line's default view
     v.azimuth = start.azimuth, v.elevation = start.elevation, v.roll = start.roll, v.zoom = start.zoom, v.panX = start.panX,
     v.panY = start.panY;
-    document_.setView(v);
-    view_->refine();
+    document_.setView(v);  // (the view answers: a coarse frame, the full one, the outline — on workers)
   });
   // The patient-orientation presets of lwv render --view: the same camera for the same bundle.
   QMenu* from = viewMenu->addMenu(tr("View &from"));
@@ -269,8 +268,7 @@ void MainWindow::buildMenus() {
   QAction* ortho = add(viewMenu, tr("&Orthographic"), QKeySequence(tr("O")), [this](bool on) {
     kernel::SessionView v = document_.view();
     v.orthographic = on;
-    document_.setView(v);
-    view_->refine();
+    document_.setView(v);  // (the view answers: a coarse frame, the full one, the outline — on workers)
   });
   ortho->setCheckable(true);
   add(viewMenu, tr("Design &gallery…"), QKeySequence(tr("Ctrl+D")), [this] {
@@ -667,8 +665,7 @@ void MainWindow::showPreset(kernel::ViewPreset preset) {
   if (!document_.isOpen()) return;
   try {
     const auto angles = kernel::presetAngles(document_.bundle().volume.orientation, preset, document_.bundlePath().toStdString());
-    document_.setView(presetView(document_.view(), angles));
-    view_->refine();
+    document_.setView(presetView(document_.view(), angles));  // (answered on the view's workers)
   } catch (const kernel::InputError& e) {
     showMessage(QString::fromStdString(e.what()));
   }

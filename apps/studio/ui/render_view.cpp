@@ -71,6 +71,8 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
   });
   connect(&document_, &StudioDocument::viewChanged, this, [this] {
     fullFrameValid_ = false;
+    ++outlineGeneration_;  // an outline on its way shows the view before
+    if (!outline_.empty()) setOutline({});
     if (drag_ == Drag::Rotate || drag_ == Drag::Pan) requestRender(pendingScale_, true);
     else requestProgressive();  // a preset, Home, a loaded session: one change, not a drag
   });
@@ -89,7 +91,8 @@ RenderView::RenderView(StudioDocument& document, QWidget* parent) : QWidget(pare
     v.width = static_cast<std::uint32_t>(std::max(1, width())), v.height = static_cast<std::uint32_t>(std::max(1, height()));
     document_.setView(v);
     cancelPending();
-    refine();
+    fullFrameValid_ = false;
+    requestProgressive();  // (not refine(): the GUI thread does not wait for the new volume's frame)
   });
 }
 
@@ -202,7 +205,8 @@ void RenderView::updateOutline() {
     QString error;
     try {
       const auto trace = [&](const std::vector<lwv::PixelPoint>& pixels) { return document_.traceView(view, settings, pixels); };
-      lines = selectionOutline(trace, static_cast<int>(view.width), static_cast<int>(view.height), selection);
+      const auto stale = [this, generation] { return generation != outlineGeneration_.load(); };
+      lines = selectionOutline(trace, static_cast<int>(view.width), static_cast<int>(view.height), selection, 4, stale);
     } catch (const kernel::InputError& e) {
       error = QString::fromStdString(e.what());
     }

@@ -15,6 +15,7 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <set>
@@ -157,7 +158,7 @@ class RenderView : public QWidget {
   // An arrow with nothing selected: 1 = waiting for the source stroke, 2 = for the destination.
   int pendingTransfer_ = 0;
   std::vector<lwv::PixelPoint> arrow_, source_;
-  quint64 outlineGeneration_ = 0;  // the outline request whose result is wanted
+  std::atomic<quint64> outlineGeneration_{0};  // the outline request whose result is wanted (read by the worker)
   std::unique_ptr<LatestJobWorker> outlineWorker_ = std::make_unique<LatestJobWorker>();  // last: stops first
 };
 

@@ -19,9 +19,13 @@ namespace lwv::studio {
 
 using TraceFunction = std::function<std::vector<lwv::RayTrace>(const std::vector<lwv::PixelPoint>&)>;
 
-/// The outline of `selection` in a width × height view whose rays `trace` follows.
+/// The outline of `selection` in a width × height view whose rays `trace` follows, traced in
+/// chunks of kOutlineChunk rays (each takes the engine on its own: a stroke's batch or a frame
+/// goes between two); once `stop` says so, between two chunks, nothing more is traced and the
+/// outline is empty.
 std::vector<QLineF> selectionOutline(const TraceFunction& trace, int width, int height, const std::set<lwv::BranchId>& selection,
-                                     int step = 4);
+                                     int step = 4, const std::function<bool()>& stop = {});
+inline constexpr std::size_t kOutlineChunk = 4096;
 
 /// The same in the document's current view (GUI thread; it waits for the engine).
 std::vector<QLineF> selectionOutline(StudioDocument& document, const std::set<lwv::BranchId>& selection, int step = 4);

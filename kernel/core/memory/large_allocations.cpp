@@ -25,9 +25,14 @@ void adviseHugePages(void* data, std::size_t bytes) noexcept {
 
 void configureLargeAllocations(AllocationProfile profile) noexcept {
 #if defined(__linux__)
-  const bool interactive = profile == AllocationProfile::Interactive;
-  mallopt(M_MMAP_THRESHOLD, interactive ? static_cast<int>(kInteractiveMmapBytes) : 1 << 20);
-  mallopt(M_TRIM_THRESHOLD, interactive ? static_cast<int>(kInteractiveTrimBytes) : 128 << 10);  // (glibc's default)
+  // (A glibc before 2.35 refuses a threshold above 32 MiB; the batch profile then, rather than a
+  // trim threshold alone, which would pin the mmap threshold at glibc's 128 KiB.)
+  if (profile == AllocationProfile::Interactive && mallopt(M_MMAP_THRESHOLD, static_cast<int>(kInteractiveMmapBytes)) == 1) {
+    mallopt(M_TRIM_THRESHOLD, static_cast<int>(kInteractiveTrimBytes));
+    return;
+  }
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 10);  // (glibc's default)
 #else
   (void)profile;
 #endif

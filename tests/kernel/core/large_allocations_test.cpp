@@ -116,8 +116,13 @@ TEST_F(LargeAllocations, OperatorNewAlignsAndAdvisesLargeBlocksOnly) {
 // The profiles' thresholds, read back from glibc's own counts: mmapped blocks (hblks) and the
 // main heap's free bytes (fordblks). malloc, not new, whose large blocks take the aligned path.
 TEST(AllocationProfiles, InteractiveKeepsFrameSizedBlocksInTheHeapAndBatchMapsThem) {
-#if defined(__SANITIZE_ADDRESS__) || !defined(__GLIBC__)
-  GTEST_SKIP() << "the policy is glibc's allocator's";
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if __GLIBC_PREREQ(2, 35)
+#define LWV_PROFILES_TESTABLE 1
+#endif
+#endif
+#if !defined(LWV_PROFILES_TESTABLE)
+  GTEST_SKIP() << "the policy is glibc's allocator's (2.35 or later: thresholds above 32 MiB)";
 #else
   using namespace lwv::kernel::memory;
   const std::size_t frame = std::size_t{8} << 20, volume = kInteractiveMmapBytes + (std::size_t{16} << 20);

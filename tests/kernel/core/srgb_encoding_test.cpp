@@ -64,7 +64,14 @@ TEST(SrgbEncoding, AnImageConvertedIntoStridedLinesOnThreadsHasThePngsBytes) {
     for (int c = 0; c < 3; ++c) image.rgba[4 * p + c] = a * static_cast<float>((p * (c + 3) * 104729) % 1000) / 990.f;
     image.rgba[4 * p + 3] = p % 17 == 0 ? 1.5f : a;
   }
-  const std::vector<std::uint8_t> png = toSrgb8(image);
+  // The bytes by the rule itself (not by the conversion under test): straight colour, alpha rounded.
+  std::vector<std::uint8_t> png(image.rgba.size());
+  for (std::size_t i = 0; i < png.size(); i += 4) {
+    const float a = image.rgba[i + 3];
+    for (int c = 0; c < 3; ++c) png[i + c] = a > 0.f ? encodeSrgbByRule(image.rgba[i + c] / a) : 0;
+    png[i + 3] = static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.f, 1.f) * 255.f));
+  }
+  EXPECT_EQ(toSrgb8(image), png) << "the PNG's bytes";
   const std::size_t row = 37 * 4, stride = row + 12;
   for (unsigned threads = 1; threads <= 5; ++threads) {
     std::vector<std::uint8_t> lines(stride * 23, 0xAB);

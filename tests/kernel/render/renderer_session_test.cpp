@@ -105,3 +105,36 @@ TEST_F(RememberedFrames, StylesSentForgetTheFrame) {
   session_->recallOrRender();
   EXPECT_EQ(renders(), 3) << "a style sent with the table";
 }
+
+TEST_F(RememberedFrames, APropertyAndItsWidgetsForgetTheFrame) {
+  session_->rememberFullFrames(true);
+  session_->render();
+  const std::vector<std::uint8_t> property(lwv::voxelCount(bundle_.volume.dims), 200);
+  session_->setProperty(property.data(), "gradient");  // a new scene: the renderer draws anew
+  session_->setTables(table_);
+  session_->recallOrRender();
+  EXPECT_EQ(renders(), 2) << "a property sent";
+  session_->recallOrRender();
+  EXPECT_EQ(renders(), 2);
+  lwv::TransferFunction2D widgets;
+  widgets.widgets.push_back({});
+  widgets.widgets.back().opacity = 0.5f;
+  session_->setTransferFunction2D(widgets);
+  session_->recallOrRender();
+  EXPECT_EQ(renders(), 3) << "a 2-D widget sent";
+}
+
+TEST_F(RememberedFrames, NewLabelsForgetTheFrame) {
+  session_->rememberFullFrames(true);
+  session_->render();
+  const std::uint64_t voxel = lwv::voxelIndex(bundle_.volume.dims, 8, 7, 7);  // the first blob's centre
+  auto split = std::make_shared<BranchSplit>();
+  split->from = bundle_.labels[voxel];
+  split->to = static_cast<lwv::BranchId>(bundle_.branches.size());
+  split->voxels = {voxel};
+  split->fromBefore = split->fromAfter = split->created = bundle_.branches[split->from];
+  ASSERT_TRUE(session_->setSplits({split})) << "a split changes the regions";
+  session_->setTables(lwv::TransferFunctionTable(session_->branches().size(), 256));
+  session_->recallOrRender();
+  EXPECT_EQ(renders(), 2);
+}
