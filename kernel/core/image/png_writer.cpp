@@ -16,15 +16,7 @@ namespace lwv::kernel {
 void toSrgb8(const lwv::Image& image, std::uint8_t* out, std::size_t rowBytes, unsigned threads) {
   // Rows in slabs: a 700×730 frame is 1.5 M channels, 3–5 ms on one core of the machines measured.
   lwv::forEachSlab(image.height, std::max(1u, threads), [&](unsigned, std::uint64_t y0, std::uint64_t y1) {
-    for (std::uint64_t y = y0; y < y1; ++y) {
-      const float* in = image.rgba.data() + y * image.width * 4;
-      std::uint8_t* o = out + y * rowBytes;
-      for (std::size_t i = 0; i < std::size_t{image.width} * 4; i += 4) {
-        const float a = in[i + 3];
-        for (int c = 0; c < 3; ++c) o[i + c] = a > 0.f ? encodeSrgb(in[i + c] / a) : 0;
-        o[i + 3] = static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.f, 1.f) * 255.f));
-      }
-    }
+    for (std::uint64_t y = y0; y < y1; ++y) encodeSrgbPixels(image.rgba.data() + y * image.width * 4, image.width, out + y * rowBytes);
   });
 }
 

@@ -29,16 +29,26 @@ float firstFloatWithByte(int byte) {
 }
 
 // thresholds[k]: the smallest float encoded as k or more (k = 1…255); [0] unused.
-// buckets[i]: the byte of the bucket's lowest value, the search's start (a bucket spans at most
-// a few bytes, even where the curve is steepest, near black).
+// A bucket per value of a float's top 16 bits (sign, exponent, 7 bits of mantissa: a bucket spans
+// under 1 % of its values) in (0, 1): the byte at its lowest value and the next step's threshold.
+// The curve is never steep enough to step twice within one bucket (checked as the tables are
+// made; where it would, the bucket falls back to the search), so a value's byte is its bucket's,
+// or one more at or past the threshold: no loop, no branch to mispredict.
 struct Tables {
-  static constexpr int kBuckets = 4096;
+  static constexpr std::uint32_t kBuckets = 0x3f80;  // the top halves below 1.0f's
   std::array<float, 257> thresholds{};
-  std::array<std::uint8_t, kBuckets> buckets{};
+  std::array<std::uint8_t, kBuckets> base{};
+  std::array<float, kBuckets> next{};
+  std::array<bool, kBuckets> search{};
   Tables() {
     for (int k = 1; k <= 255; ++k) thresholds[static_cast<std::size_t>(k)] = firstFloatWithByte(k);
     thresholds[256] = INFINITY;  // the search's sentinel
-    for (int i = 0; i < kBuckets; ++i) buckets[static_cast<std::size_t>(i)] = encodeSrgbByRule(static_cast<float>(i) / kBuckets);
+    for (std::uint32_t b = 0; b < kBuckets; ++b) {
+      const float low = std::bit_cast<float>(b << 16), high = std::bit_cast<float>((b << 16) | 0xffffu);
+      base[b] = encodeSrgbByRule(low);
+      next[b] = thresholds[std::size_t{base[b]} + 1];
+      search[b] = base[b] < 254 && thresholds[std::size_t{base[b]} + 2] <= high;  // two steps inside
+    }
   }
 };
 
@@ -49,13 +59,35 @@ const Tables& tables() {
 
 }  // namespace
 
-std::uint8_t encodeSrgb(float linear) {
+namespace {
+
+[[gnu::always_inline]] inline std::uint8_t encodeWith(const Tables& t, float linear) {
   if (!(linear > 0.f)) return 0;  // zero, negative, NaN
   if (linear >= 1.f) return 255;
-  const Tables& t = tables();
-  auto byte = static_cast<unsigned>(t.buckets[static_cast<std::size_t>(linear * Tables::kBuckets)]);
-  while (linear >= t.thresholds[byte + 1]) ++byte;
+  const std::uint32_t b = std::bit_cast<std::uint32_t>(linear) >> 16;
+  auto byte = static_cast<unsigned>(t.base[b]) + (linear >= t.next[b] ? 1u : 0u);
+  if (t.search[b]) [[unlikely]]
+    while (linear >= t.thresholds[byte + 1]) ++byte;
   return static_cast<std::uint8_t>(byte);
+}
+
+// round(s) for s in [0, 255], as std::lround does (half away from zero), without its call: a
+// float plus one half is exact in double. NaN gives 0, as lround's cast of LONG_MIN does.
+inline std::uint8_t roundedByte(float s) {
+  return s >= 0.f ? static_cast<std::uint8_t>(static_cast<int>(static_cast<double>(s) + 0.5)) : 0;
+}
+
+}  // namespace
+
+std::uint8_t encodeSrgb(float linear) { return encodeWith(tables(), linear); }
+
+void encodeSrgbPixels(const float* rgba, std::size_t pixels, std::uint8_t* out) {
+  const Tables& t = tables();
+  for (std::size_t i = 0; i < 4 * pixels; i += 4) {
+    const float a = rgba[i + 3];
+    for (int c = 0; c < 3; ++c) out[i + c] = a > 0.f ? encodeWith(t, rgba[i + c] / a) : 0;
+    out[i + 3] = roundedByte(std::clamp(a, 0.f, 1.f) * 255.f);
+  }
 }
 
 }  // namespace lwv::kernel

@@ -5,6 +5,7 @@
 // A 700×730 frame took 16 ms to convert with pow(); the studio converts every frame it shows.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace lwv::kernel {
@@ -14,5 +15,10 @@ std::uint8_t encodeSrgbByRule(float linear);
 
 /// The same byte as encodeSrgbByRule for every float, by table.
 std::uint8_t encodeSrgb(float linear);
+
+/// Premultiplied linear RGBA floats → straight sRGB RGBA bytes (colour ÷ alpha encoded, 0 where
+/// alpha is 0; alpha round(255 · clamp(alpha)), as lround rounds): what a PNG and a frame on
+/// screen hold. The per-pixel loop of every conversion, here so that the encoding inlines.
+void encodeSrgbPixels(const float* rgba, std::size_t pixels, std::uint8_t* out);
 
 }  // namespace lwv::kernel

@@ -84,3 +84,23 @@ TEST(SrgbEncoding, AnImageConvertedIntoStridedLinesOnThreadsHasThePngsBytes) {
     }
   }
 }
+
+TEST(SrgbEncoding, AlphaIsRoundedAsLroundRoundsItForEveryFloat) {
+  // Every 97th float from 0 to 1, the values whose 255-fold lies on a half, and the extremes.
+  std::vector<float> alphas;
+  for (std::uint32_t bits = 0; bits <= std::bit_cast<std::uint32_t>(1.0f); bits += 97) alphas.push_back(std::bit_cast<float>(bits));
+  for (int k = 0; k < 255; ++k)
+    for (float f = (k + 0.5f) / 255.f, i = 0; i < 3; ++i, f = std::nextafter(f, 2.f)) alphas.push_back(std::nextafter(f, 0.f)), alphas.push_back(f);
+  for (float f : {-1.f, 1.5f, 1e30f, std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                  std::numeric_limits<float>::quiet_NaN()})
+    alphas.push_back(f);
+  std::size_t mismatches = 0;
+  for (float a : alphas) {
+    const float pixel[4] = {0.f, 0.f, 0.f, a};
+    std::uint8_t out[4];
+    encodeSrgbPixels(pixel, 1, out);
+    const std::uint8_t want = static_cast<std::uint8_t>(std::lround(std::clamp(a, 0.f, 1.f) * 255.f));
+    if (out[3] != want) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0u) << "of " << alphas.size();
+}
