@@ -195,6 +195,10 @@ void RenderView::refine() {
 // of rays on the chest with the CPU renderer: never on the GUI thread). A newer request, a camera
 // move or a pigtail's outline meanwhile makes its result stale: it is dropped.
 void RenderView::updateOutline() {
+  // A stroke running: the selection is read once it ends (its `changed` refines the view again).
+  // Reading it now would settle the stroke — the GUI thread waiting for every batch queued, which
+  // it did after each full frame that came between two batches (the CUDA renderer's do).
+  if (document_.toolStrokeInProgress()) return;
   const quint64 generation = ++outlineGeneration_;
   const std::set<lwv::BranchId> selection = document_.edits().sets().selection;
   if (selection.empty() || !document_.isOpen() || stopped_) return setOutline({});
