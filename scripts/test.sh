@@ -33,4 +33,4 @@ scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ctest --test-dir build-asan -j "$jobs" -LE "gpu|bench|sdk|extremes|studio" --timeout 900
 ctest --test-dir build-asan -j "$jobs" --no-tests=error --timeout 900 \
-  -R "^(StudioWorkers|StudioSlices|SliceGeometry|StudioCache)\.|^StudioCommandLine\.Hostile|^Studio\.(OpeningARawVolume|TheGhostWindowDraws)"
+  -R "^(StudioWorkers|RenderWorkerAlone|StudioSlices|SliceGeometry|StudioCache)\.|^StudioCommandLine\.Hostile|^Studio\.(OpeningARawVolume|TheGhostWindowDraws)"

@@ -13,11 +13,15 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <thread>
+#include <mutex>
+#include <condition_variable>
 #include <sstream>
 
 #include "bundle/bundle.hpp"
 #include "editing/table_dump.hpp"
 #include "core/io/volume_reader.hpp"
+#include "model/render_worker.hpp"
 #include "model/view_navigation.hpp"
 #include "session/session.hpp"
 #include "temp_dir.hpp"
@@ -217,6 +221,68 @@ TEST_F(StudioWorkers, TheSelectionsOutlineIsTracedOffTheGuiThread) {
   const auto traced = std::count_if(log.begin(), log.end(), [](const std::string& c) { return c.rfind("trace ", 0) == 0; });
   EXPECT_GE(traced, 1) << "the outline was traced";
   for (const auto& call : log) EXPECT_FALSE(onGuiThread(call)) << "the GUI thread called the renderer: " << call;
+}
+
+// A preempted frame that the renderer finished anyway (the CUDA renderer does not read the cancel
+// flag: its kernel is one launch) was shown; it is not rendered a second time after the batch that
+// preempted it — which, for every batch of a stroke, doubled the frames the GPU machine rendered
+// and delayed the one showing the batch.
+TEST(RenderWorkerAlone, AFramePreemptedButFinishedIsNotRenderedAgain) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool started = false, preempted = false;
+  RenderWorker worker([&](const FrameRequest&, const std::atomic<bool>&, lwv::RenderStats&) {
+    std::unique_lock lock(mutex);
+    started = true;
+    cv.notify_all();
+    cv.wait(lock, [&] { return preempted; });  // finishes whatever the flag says
+    return lwv::Image(4, 4);
+  });
+  worker.request(FrameRequest{});
+  {
+    std::unique_lock lock(mutex);
+    cv.wait(lock, [&] { return started; });
+  }
+  worker.preempt();
+  {
+    std::lock_guard lock(mutex);
+    preempted = true;
+  }
+  cv.notify_all();
+  const auto last = worker.waitUntilIdle();
+  ASSERT_TRUE(last.has_value()) << "the frame was shown";
+  EXPECT_EQ(worker.renderedFrames(), 1u) << "and not rendered again";
+  EXPECT_EQ(worker.cancelledFrames(), 0u);
+}
+
+// One that was cancelled is rendered again (nothing newer asked for): the view still needs it.
+TEST(RenderWorkerAlone, AFramePreemptedAndCancelledIsRenderedAgain) {
+  std::atomic<int> calls{0};
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool started = false;
+  RenderWorker worker([&](const FrameRequest&, const std::atomic<bool>& cancel, lwv::RenderStats&) {
+    if (calls++ == 0) {
+      {
+        std::lock_guard lock(mutex);
+        started = true;
+      }
+      cv.notify_all();
+      while (!cancel.load()) std::this_thread::yield();
+      return lwv::Image();  // cancelled
+    }
+    return lwv::Image(4, 4);
+  });
+  worker.request(FrameRequest{});
+  {
+    std::unique_lock lock(mutex);
+    cv.wait(lock, [&] { return started; });
+  }
+  worker.preempt();
+  const auto last = worker.waitUntilIdle();
+  ASSERT_TRUE(last.has_value()) << "rendered again, and shown";
+  EXPECT_EQ(worker.renderedFrames(), 2u);
+  EXPECT_EQ(worker.cancelledFrames(), 1u);
 }
 
 // Switching the renderer mid-stroke (the View menu, a failed CUDA start) ends the stroke first:

@@ -55,11 +55,12 @@ void RenderWorker::run() {
     const FrameRequest request = *inFlight_;
     if (request.coarseScale > 0) inFlight_->interactive = true;  // its coarse stage is let finish
     lock.unlock();
-    if (request.coarseScale > 0) renderProgressively(request);
-    else renderOne(request);
+    const bool shown = request.coarseScale > 0 ? renderProgressively(request) : renderOne(request);
     lock.lock();
-    // Preempted (the engine was wanted) with nothing newer asked for: the same frame again.
-    if (preempted_ && !pending_ && !stop_) pending_ = *inFlight_;
+    // Preempted (the engine was wanted) and cancelled, with nothing newer asked for: the same frame
+    // again. A frame that was not cancelled (a renderer that does not read the flag, as the CUDA
+    // one, or one that was done first) was shown: what the engine was wanted for asks for its own.
+    if (preempted_ && !shown && !pending_ && !stop_) pending_ = *inFlight_;
     preempted_ = false;
     inFlight_.reset();
     if (!pending_) drained_.notify_all();
@@ -67,7 +68,7 @@ void RenderWorker::run() {
   drained_.notify_all();
 }
 
-void RenderWorker::renderProgressively(const FrameRequest& request) {
+bool RenderWorker::renderProgressively(const FrameRequest& request) {
   FrameRequest coarse = request;
   coarse.settings.imageScale = request.coarseScale;
   coarse.settings.step *= 2;
@@ -76,25 +77,26 @@ void RenderWorker::renderProgressively(const FrameRequest& request) {
   full.coarseScale = 0;
   {
     std::lock_guard lock(mutex_);
-    if (pending_ || stop_) return;  // superseded: the newer request starts over
+    if (pending_ || stop_) return true;  // superseded: the newer request starts over
     inFlight_->interactive = request.interactive;  // the full stage may be cancelled
     inFlight_->coarseScale = 0;                    // (and, preempted, is rendered again alone)
   }
-  renderOne(full);
+  return renderOne(full);
 }
 
-void RenderWorker::renderOne(const FrameRequest& request) {
+bool RenderWorker::renderOne(const FrameRequest& request) {
   lwv::RenderStats stats;
   lwv::Image image;
+  ++rendered_;
   try {
     image = render_(request, cancel_, stats);
   } catch (const kernel::InputError& e) {
     emit failed(request.id, QString::fromStdString(e.what()));
-    return;
+    return true;  // (nothing to render again: it would fail again)
   }
   if (image.width == 0) {  // cancelled: a newer frame is on its way
     ++cancelled_;
-    return;
+    return false;
   }
   Frame frame{request.id, toQImage(image), stats, request.settings.imageScale};
   {
@@ -102,6 +104,7 @@ void RenderWorker::renderOne(const FrameRequest& request) {
     last_ = frame;
   }
   emit frameReady(frame.id, frame.image, stats.milliseconds, stats.samples, frame.imageScale);
+  return true;
 }
 
 }  // namespace lwv::studio

@@ -59,8 +59,9 @@ class RenderWorker : public QObject {
   /// Asks for a frame; returns its id. Replaces a request still waiting; cancels a full-quality
   /// frame in flight.
   quint64 request(FrameRequest request);
-  /// Someone else needs the engine (a stroke's batch): a full frame in flight is cancelled and
-  /// rendered again afterwards unless a newer request comes meanwhile. Any thread.
+  /// Someone else needs the engine (a stroke's batch): a full frame in flight is cancelled and,
+  /// if the renderer did stop it, rendered again afterwards unless a newer request comes meanwhile.
+  /// Any thread.
   void preempt();
   /// Cancels the frame in flight, drops what waits and joins the thread; no frame comes after.
   void stop();
@@ -68,6 +69,8 @@ class RenderWorker : public QObject {
   std::optional<Frame> waitUntilIdle();
   /// Frames cancelled in flight so far (tests).
   std::size_t cancelledFrames() const { return cancelled_; }
+  /// Frames rendered (or cancelled) so far (tests).
+  std::size_t renderedFrames() const { return rendered_; }
 
  signals:
   /// A finished frame, on the GUI thread (queued).
@@ -76,8 +79,9 @@ class RenderWorker : public QObject {
 
  private:
   void run();
-  void renderOne(const FrameRequest& request);
-  void renderProgressively(const FrameRequest& request);
+  /// Whether the frame (the last stage of a progressive one) was shown, i.e. not cancelled.
+  bool renderOne(const FrameRequest& request);
+  bool renderProgressively(const FrameRequest& request);
 
   RenderFunction render_;
   std::mutex mutex_;
@@ -87,6 +91,7 @@ class RenderWorker : public QObject {
   std::optional<Frame> last_;
   std::atomic<bool> cancel_{false};
   std::atomic<std::size_t> cancelled_{0};
+  std::atomic<std::size_t> rendered_{0};
   quint64 nextId_ = 1;
   bool stop_ = false;
   bool preempted_ = false;
