@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 #include <mutex>
 #include <condition_variable>
@@ -82,6 +83,23 @@ class StudioWorkers : public ::testing::Test {
   }
   void clearCalls() const { std::ofstream(log_, std::ios::trunc); }
   static bool onGuiThread(const std::string& call) { return call.find(" main ") != std::string::npos; }
+
+  /// A 10-pixel colorize stroke from `start` on this view's full frame (refined first): the first
+  /// renderer call logged once its first points were applied, if any. The stroke is finished.
+  std::optional<std::string> firstRendererCallOfAStrokeAt(const QPoint& start) {
+    window_->setMode(EditMode::Paint);
+    window_->palette()->selectTool("colorize");
+    view()->refine();  // this view's full frame on screen
+    clearCalls();
+    QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
+    QTest::mouseMove(view(), start + QPoint(10, 0), 5);
+    document().settle();
+    const auto log = calls();
+    QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(10, 0), 5);
+    document().settle();
+    if (log.empty()) return std::nullopt;
+    return log.front();
+  }
 
   /// The pixel where a branch other than the root is most visible.
   QPoint lobe() {
@@ -166,18 +184,9 @@ TEST_F(StudioWorkers, AStrokeAt5msPerMoveWhileTheRendererSleepsKeepsEveryPointOf
 TEST_F(StudioWorkers, AStrokeBeginsOnTheFrameTheViewShowsWithoutRenderingItAgain) {
   const QPoint start = lobe();
   ASSERT_FALSE(start.isNull()) << "a lobe is visible";
-  window_->setMode(EditMode::Paint);
-  window_->palette()->selectTool("colorize");
-  view()->refine();  // this view's full frame on screen
-  clearCalls();
-  QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
-  QTest::mouseMove(view(), start + QPoint(10, 0), 5);
-  document().settle();
-  const auto log = calls();
-  ASSERT_FALSE(log.empty()) << "the stroke traced its seeds";
-  EXPECT_EQ(log.front().rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << log.front();
-  QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(10, 0), 5);
-  document().settle();
+  const auto first = firstRendererCallOfAStrokeAt(start);
+  ASSERT_TRUE(first) << "the stroke traced its seeds";
+  EXPECT_EQ(first->rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << *first;
   EXPECT_EQ(document().edits().undoSteps(), 1u);
 }
 
@@ -193,18 +202,9 @@ TEST_F(StudioWorkers, AfterALoadedSessionAStrokeStillBeginsOnTheFrameTheViewShow
   document().saveSession(session);
   window_->loadSession(session);
   ASSERT_TRUE(QTest::qWaitFor([&] { return !window_->replayTask().running(); }, 60000));
-  window_->setMode(EditMode::Paint);
-  window_->palette()->selectTool("colorize");
-  view()->refine();
-  clearCalls();
-  QTest::mousePress(view(), Qt::LeftButton, {}, start, 5);
-  QTest::mouseMove(view(), start + QPoint(10, 0), 5);
-  document().settle();
-  const auto log = calls();
-  ASSERT_FALSE(log.empty());
-  EXPECT_EQ(log.front().rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << log.front();
-  QTest::mouseRelease(view(), Qt::LeftButton, {}, start + QPoint(10, 0), 5);
-  document().settle();
+  const auto first = firstRendererCallOfAStrokeAt(start);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->rfind("trace ", 0), 0u) << "the stroke's first call is its inference, not a frame: " << *first;
 }
 
 // Item 2: the selection's outline (32 000 rays at this size) is traced on a worker once the view
